@@ -3,7 +3,10 @@ SHELL := /bin/bash
 WASM_BINDGEN_VERSION := 0.2.130
 CARGO_BIN := $(HOME)/.cargo/bin
 export PATH := $(CARGO_BIN):$(CURDIR)/node_modules/.bin:$(PATH)
-WASM := target/wasm32-unknown-unknown/release/fullcar.wasm
+# Two wasm modules from one crate: the solver (numbers, speed first) and the text module (symbolic
+# matrices, derivation, errata; size first), so the first view downloads only the solver.
+WASM_SOLVER := target/wasm32-unknown-unknown/release/fullcar.wasm
+WASM_TEXT := target/wasm32-unknown-unknown/release-text/fullcar.wasm
 PORT ?= 8000
 
 .PHONY: setup setup-rust setup-node setup-browser build serve test test-native test-wasm test-node test-browser dist bench clean
@@ -24,9 +27,12 @@ setup-browser:
 	@command -v chromium >/dev/null || { apt-get update && apt-get install -y chromium; }
 
 build: setup
-	cargo build --release --target wasm32-unknown-unknown --lib
-	wasm-bindgen --target web --out-dir www/pkg --no-typescript $(WASM)
+	cargo build --release --target wasm32-unknown-unknown --lib --no-default-features --features solver
+	cargo build --profile release-text --target wasm32-unknown-unknown --lib --no-default-features --features text
+	wasm-bindgen --target web --out-dir www/pkg --no-typescript $(WASM_SOLVER)
+	wasm-bindgen --target web --out-dir www/pkg --out-name fullcar_text --no-typescript $(WASM_TEXT)
 	node tools/optimize-wasm.mjs www/pkg/fullcar_bg.wasm
+	node tools/optimize-wasm.mjs www/pkg/fullcar_text_bg.wasm --size
 	node tools/copy-vendor.mjs
 
 serve: build

@@ -1,5 +1,5 @@
 // Build the distributable page:
-//   dist/fullcar.html — one self-contained file: the wasm module as base64, all JavaScript bundled
+//   dist/fullcar.html — one self-contained file: the two wasm modules as base64, all JavaScript bundled
 //                        by esbuild into one inline module (the figures' dynamic imports included),
 //                        every stylesheet inlined with KaTeX's fonts and the favicon as data: URLs.
 //                        It works opened from file:// and makes no request at all.
@@ -23,7 +23,9 @@ function fail(message) {
   process.exit(1);
 }
 
-if (!fs.existsSync(path.join(www, "pkg", "fullcar_bg.wasm"))) fail("www/pkg/fullcar_bg.wasm is missing; run `make build` first");
+for (const module of ["fullcar_bg.wasm", "fullcar_text_bg.wasm"]) {
+  if (!fs.existsSync(path.join(www, "pkg", module))) fail(`www/pkg/${module} is missing; run \`make build\` first`);
+}
 if (!fs.existsSync(path.join(www, "vendor", "uplot", "uPlot.esm.js")) || !fs.existsSync(path.join(www, "vendor", "katex", "katex.mjs"))) {
   const copy = spawnSync(process.execPath, [path.join(root, "tools", "copy-vendor.mjs")], { stdio: "inherit" });
   if (copy.status !== 0) fail("could not copy the vendor files");
@@ -82,8 +84,12 @@ function inlineCss(relative) {
 }
 
 const wasmBase64 = fs.readFileSync(path.join(www, "pkg", "fullcar_bg.wasm")).toString("base64");
+const textWasmBase64 = fs.readFileSync(path.join(www, "pkg", "fullcar_text_bg.wasm")).toString("base64");
 let page = html;
 page = page.replace(linkPattern, (whole, href) => `<style data-source="${href}">\n${inlineCss(href)}\n</style>`);
+// A stylesheet the page switches on later (KaTeX's) stays inline but off until then.
+const lazyLinkPattern = /<link\s+rel="stylesheet"\s+href="([^"]+)"\s+disabled\s+data-lazy-stylesheet\s*>/g;
+page = page.replace(lazyLinkPattern, (whole, href) => `<style data-source="${href}" media="not all" data-lazy-stylesheet>\n${inlineCss(href)}\n</style>`);
 // Preload hints name files that the single file carries inline: drop them.
 page = page.replace(/\s*<link rel="(?:preload|modulepreload)"[^>]*>/g, "");
 page = page.replace(/<link rel="icon" href="([^"]+)" type="image\/svg\+xml">/, (whole, href) => `<link rel="icon" href="${dataUrl(path.join(www, href))}" type="image/svg+xml">`);
@@ -94,7 +100,9 @@ if (leftovers.length) fail(`the single file would still request: ${leftovers.joi
 const scriptTag = /<script type="module" src="app\.js"><\/script>/;
 if (!scriptTag.test(page)) fail("index.html no longer loads app.js the way dist.mjs expects");
 page = page.replace(scriptTag, () =>
-  `<script type="application/wasm;base64" id="fullcar-wasm">${wasmBase64}</script>\n  <script type="module">${script}</script>`);
+  `<script type="application/wasm;base64" id="fullcar-wasm">${wasmBase64}</script>\n`
+  + `  <script type="application/wasm;base64" id="fullcar-text-wasm">${textWasmBase64}</script>\n`
+  + `  <script type="module">${script}</script>`);
 page = page.replace("<html lang=\"en\">", "<html lang=\"en\" data-build=\"single-file\">");
 // The single file's policy: its one inline module by hash, wasm compiled from bytes, no network at all.
 const scriptHash = crypto.createHash("sha256").update(script, "utf8").digest("base64");
@@ -112,6 +120,6 @@ fs.rmSync(path.join(dist, "site"), { recursive: true, force: true });
 fs.cpSync(www, path.join(dist, "site"), { recursive: true, filter: (source) => !path.basename(source).startsWith(".") });
 
 const kib = (n) => `${(n / 1024).toFixed(0)} KiB`;
-console.log(`dist: dist/fullcar.html ${kib(Buffer.byteLength(page))} (wasm ${kib(wasmBase64.length)} as base64, script ${kib(script.length)}, ${stylesheets.length} stylesheets)`);
+console.log(`dist: dist/fullcar.html ${kib(Buffer.byteLength(page))} (wasm ${kib(wasmBase64.length)} + ${kib(textWasmBase64.length)} as base64, script ${kib(script.length)}, ${stylesheets.length} stylesheets)`);
 if (missingFigures.length) console.log(`dist: not yet written, shown as "figure unavailable": ${missingFigures.join(", ")}`);
 console.log("dist: dist/site/ is a copy of www/ for static hosting");

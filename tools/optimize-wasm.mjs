@@ -1,5 +1,6 @@
-// Optimise a wasm file in place with binaryen's wasm-opt -O3, when it is available. -O3, not -Oz:
-// measured on this module, -Oz saves under 1 % more and makes the transient 1.5 times slower.
+// Optimise a wasm file in place with binaryen's wasm-opt, when it is available: -O3 by default (for
+// the solver: measured, -Oz saves under 1 % more and makes the transient 1.5 times slower), -Oz
+// with `--size` (for the text module, which runs once per view, not per frame).
 // wasm-opt is optional (as in ruffle's build_wasm.ts): if it is missing or fails, say so and leave
 // the file as it is, exiting 0, so the build still succeeds with the unoptimised module.
 import fs from "node:fs";
@@ -10,8 +11,9 @@ import { fileURLToPath } from "node:url";
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), "..");
 const file = process.argv[2];
+const level = process.argv.includes("--size") ? "-Oz" : "-O3";
 if (!file) {
-  console.error("usage: node tools/optimize-wasm.mjs FILE.wasm");
+  console.error("usage: node tools/optimize-wasm.mjs FILE.wasm [--size]");
   process.exit(2);
 }
 if (!fs.existsSync(file)) {
@@ -41,7 +43,7 @@ if (!fs.existsSync(binary)) {
 }
 
 const temporary = path.join(os.tmpdir(), `optimize-wasm-${process.pid}.wasm`);
-const result = spawnSync(binary, [file, "-O3", ...features, "-o", temporary], { encoding: "utf8" });
+const result = spawnSync(binary, [file, level, ...features, "-o", temporary], { encoding: "utf8" });
 if (result.status !== 0 || !fs.existsSync(temporary)) {
   const reason = (result.error?.message || result.stderr || `exit status ${result.status}`).trim().split("\n").slice(0, 5).join("\n  ");
   console.log(`optimize-wasm: wasm-opt failed, leaving ${file} unoptimised (${kib(before)}):\n  ${reason}`);
@@ -56,4 +58,4 @@ if (after >= before) {
 }
 fs.copyFileSync(temporary, file);
 fs.rmSync(temporary, { force: true });
-console.log(`optimize-wasm: ${file} ${kib(before)} → ${kib(after)} (${((1 - after / before) * 100).toFixed(0)} % smaller, wasm-opt -O3)`);
+console.log(`optimize-wasm: ${file} ${kib(before)} → ${kib(after)} (${((1 - after / before) * 100).toFixed(0)} % smaller, wasm-opt ${level})`);

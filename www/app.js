@@ -12,11 +12,15 @@ import { initTheme, setTheme, storedTheme, effectiveTheme } from "./lib/theme.js
 import { parseHash, buildHash } from "./lib/hash.js";
 import { el, clear } from "./lib/dom.js";
 
-/** Every panel of the page: the module that draws it and the results it reads. */
+/**
+ * Every panel of the page: the module that draws it and the results it reads. `text: true` marks
+ * the panels that typeset equations: they need the second wasm module (symbolic matrices,
+ * derivation, errata), which is loaded when the first of them mounts.
+ */
 const FIGURES = {
   parameters: { load: () => import("./figures/parameters.js"), needs: [] },
-  derivation: { load: () => import("./figures/derivation.js"), needs: ["derivation", "matrices"] },
-  matrices: { load: () => import("./figures/matrices.js"), needs: ["matrices"] },
+  derivation: { load: () => import("./figures/derivation.js"), needs: ["derivation", "matrices"], text: true },
+  matrices: { load: () => import("./figures/matrices.js"), needs: ["matrices"], text: true },
   frequencies: { load: () => import("./figures/frequencies.js"), needs: ["modes", "damped"] },
   modes: { load: () => import("./figures/modes.js"), needs: ["modes", "damped", "matrices"] },
   iteration: { load: () => import("./figures/iteration.js"), needs: ["iteration", "modes"] },
@@ -35,9 +39,9 @@ const COMPUTATIONS = {
   // The derivation's symbols never change; its numbers are only worth recomputing while they
   // are shown ("Substitute numbers" sets state.ui.derivationNumbers).
   derivation: (s) => {
-    if (typeof s.fc.derivation !== "function") return null;
+    if (!s.text) return undefined; // the text module is not loaded yet
     if (s.results.derivation && !s.ui.derivationNumbers) return s.results.derivation;
-    return s.fc.derivation(s.params);
+    return s.text.derivation(s.params);
   },
   reduced: (s) => (typeof s.fc.reducedModels === "function" ? s.fc.reducedModels(s.params) : null),
 };
@@ -48,6 +52,7 @@ const SETTLE_MS = 160;
 
 const state = {
   fc,
+  text: null, // the text module, once loaded
   info: null,
   defaults: null,
   presets: [],
@@ -524,7 +529,7 @@ async function mountFigure(name, section) {
   host.after(status);
   let module;
   try {
-    module = await FIGURES[name].load();
+    [module] = await Promise.all([FIGURES[name].load(), FIGURES[name].text ? loadText() : null]);
   } catch (error) {
     loading.remove();
     host.append(el("p", { class: "figure-unavailable" }, `This figure is unavailable (${name}: ${error?.message || "could not be loaded"}).`));
@@ -532,6 +537,10 @@ async function mountFigure(name, section) {
   }
   for (const [result, fn] of Object.entries(module.computations || {})) {
     app.registerComputation(result, fn, { deferred: Boolean(fn.deferred) });
+  }
+  // A figure may read its results as it mounts: compute the missing ones first.
+  for (const need of module.needs || FIGURES[name].needs) {
+    if (state.results[need] === undefined && !COMPUTATIONS[need]?.deferred) compute(need);
   }
   loading.remove();
   try {
@@ -565,29 +574,48 @@ function observeVisibility() {
 
 // ---------------------------------------------------------------- start
 
-async function loadSolver() {
-  const embedded = document.getElementById("fullcar-wasm");
+/**
+ * Instantiate a wasm module through its wasm-bindgen glue. The single-file build carries each
+ * module as base64 text in a <script> element (a .wasm cannot be fetched from file://); the
+ * served page lets the glue fetch it.
+ */
+async function instantiate(initModule, embeddedId) {
+  const embedded = document.getElementById(embeddedId);
   if (embedded) {
-    // The single-file build carries the module as base64 text; decode it and skip the fetch.
-    const text = embedded.textContent.trim();
-    const binary = atob(text);
+    const binary = atob(embedded.textContent.trim());
     const bytes = new Uint8Array(binary.length);
     for (let i = 0; i < binary.length; i += 1) bytes[i] = binary.charCodeAt(i);
-    await init({ module_or_path: bytes });
+    await initModule({ module_or_path: bytes });
   } else {
-    await init();
+    await initModule();
   }
+}
+
+/** The text module, loaded once, when the first panel that typesets equations mounts. */
+let textLoading = null;
+function loadText() {
+  textLoading ??= import("./pkg/fullcar_text.js").then(async (module) => {
+    await instantiate(module.default, "fullcar-text-wasm");
+    state.text = module;
+    state.results.symbolic = module.symbolicMatrices();
+    staleResults.add("derivation");
+    for (const [name, entry] of Object.entries(FIGURES)) if (entry.text && mounted.has(name)) dirtyFigures.add(name);
+    schedule();
+    return module;
+  });
+  return textLoading;
 }
 
 async function start() {
   initTheme();
   setupHeader();
   try {
-    await loadSolver();
+    await instantiate(init, "fullcar-wasm");
   } catch (error) {
     showBanner([`The solver (WebAssembly) could not be loaded: ${error?.message || error}`]);
     return;
   }
+  performance.mark("fullcar-solver-loaded");
   window.fullcarState = state; // for the browser tests and for curious readers in the console
   state.info = fc.modelInfo();
   state.defaults = fc.defaultParameters();
@@ -646,8 +674,8 @@ async function start() {
   if (!state.ui.embed) addEmbedButtons();
   const first = wanted.filter((section) => ["parameters", "frequencies"].includes(section.dataset.panel));
   await Promise.all(first.map((section) => mountFigure(section.dataset.panel, section)));
-  schedule();
-  for (const name of ["iteration", "derivation", "reduced"]) compute(name);
+  performance.mark("fullcar-first-mounted");
+  frame(); // draw them now rather than on the next animation frame
   // The rest mount when they come near the viewport, and otherwise one by one when the page is
   // idle: the first view does not wait for (or download) KaTeX, uPlot and the 3-D view.
   const pending = new Set(wanted.filter((section) => !first.includes(section)));

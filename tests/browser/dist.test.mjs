@@ -61,7 +61,7 @@ test("dist/fullcar.html works from file:// and makes no request", async () => {
 });
 
 test("dist/site is a copy of www for static hosting", () => {
-  for (const file of ["index.html", "app.js", "style.css", "favicon.svg", "pkg/fullcar.js", "pkg/fullcar_bg.wasm", "vendor/uplot/uPlot.esm.js", "vendor/katex/katex.mjs"]) {
+  for (const file of ["index.html", "app.js", "style.css", "favicon.svg", "pkg/fullcar.js", "pkg/fullcar_bg.wasm", "pkg/fullcar_text.js", "pkg/fullcar_text_bg.wasm", "vendor/uplot/uPlot.esm.js", "vendor/katex/katex.mjs"]) {
     assert.ok(fs.existsSync(path.join(root, "dist", "site", file)), `dist/site/${file}`);
   }
 });

@@ -6,10 +6,14 @@ import { test } from "node:test";
 import assert from "node:assert/strict";
 import fs from "node:fs";
 import { fileURLToPath } from "node:url";
-import * as fc from "../../www/pkg/fullcar.js";
+import * as solver from "../../www/pkg/fullcar.js";
+import * as text from "../../www/pkg/fullcar_text.js";
 
 const root = fileURLToPath(new URL("../../", import.meta.url));
-fc.initSync({ module: fs.readFileSync(root + "www/pkg/fullcar_bg.wasm") });
+solver.initSync({ module: fs.readFileSync(root + "www/pkg/fullcar_bg.wasm") });
+text.initSync({ module: fs.readFileSync(root + "www/pkg/fullcar_text_bg.wasm") });
+// The two modules' exports do not overlap, so one namespace holds them all.
+const fc = { ...solver, ...text };
 
 // Deterministic generator (mulberry32) so that a failure can be replayed.
 function rng(seed) {
@@ -91,6 +95,7 @@ const calls = {
   presets: () => fc.presets(),
   transientPresets: () => fc.transientPresets(),
   errata: () => fc.errata(),
+  symbolicMatrices: () => fc.symbolicMatrices(),
   systemMatrices: () => fc.systemMatrices(params()),
   naturalModes: () => fc.naturalModes(params()),
   dampedModes: () => fc.dampedModes(params()),

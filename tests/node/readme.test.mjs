@@ -4,25 +4,35 @@ import { test } from "node:test";
 import assert from "node:assert/strict";
 import fs from "node:fs";
 import { fileURLToPath } from "node:url";
-import * as fc from "../../www/pkg/fullcar.js";
+import * as solver from "../../www/pkg/fullcar.js";
+import * as text from "../../www/pkg/fullcar_text.js";
 
 const root = fileURLToPath(new URL("../../", import.meta.url));
 const readme = fs.readFileSync(root + "README.md", "utf8");
-fc.initSync({ module: fs.readFileSync(root + "www/pkg/fullcar_bg.wasm") });
+solver.initSync({ module: fs.readFileSync(root + "www/pkg/fullcar_bg.wasm") });
+text.initSync({ module: fs.readFileSync(root + "www/pkg/fullcar_text_bg.wasm") });
 
 test("every documented call exists and every export is documented", () => {
   const api = readme.slice(readme.indexOf("## JavaScript API"), readme.indexOf("## How it is built"));
   const documented = new Set([...api.matchAll(/`([a-zA-Z]\w*)\(/g)].map((m) => m[1]));
-  const exported = Object.keys(fc).filter((k) => typeof fc[k] === "function" && !["default", "initSync", "start"].includes(k));
-  assert.ok(documented.size >= 15, `found ${documented.size} documented calls`);
-  for (const name of documented) assert.equal(typeof fc[name], "function", `README documents ${name}(), which the module lacks`);
-  for (const name of exported) assert.ok(documented.has(name), `the module exports ${name}(), which the README does not document`);
+  const exportsOf = (module) => Object.keys(module).filter((k) => typeof module[k] === "function" && !["default", "initSync", "start"].includes(k));
+  const [solverExports, textExports] = [exportsOf(solver), exportsOf(text)];
+  assert.deepEqual(solverExports.filter((name) => textExports.includes(name)), [], "the two modules export disjoint sets");
+  assert.ok(documented.size >= 17, `found ${documented.size} documented calls`);
+  for (const name of documented) {
+    assert.ok(solverExports.includes(name) || textExports.includes(name), `README documents ${name}(), which neither module exports`);
+  }
+  for (const name of [...solverExports, ...textExports]) assert.ok(documented.has(name), `a module exports ${name}(), which the README does not document`);
+  // The README says which module each call is in: the text module's calls are listed under its heading.
+  const textSection = api.slice(api.indexOf("### The text module"));
+  assert.ok(textSection.length < api.length, "the README has a section for the text module");
+  for (const name of textExports) assert.ok(textSection.includes(`\`${name}(`), `README lists ${name}() under the text module`);
 });
 
 test("the README's example runs: stiffer front springs raise the fundamental", () => {
   // The example's car has stiffer front springs (k2 = 60000 N/m), which raise the fundamental.
-  const car = { ...fc.defaultParameters(), k2: 60000 };
-  const modes = fc.naturalModes(car);
+  const car = { ...solver.defaultParameters(), k2: 60000 };
+  const modes = solver.naturalModes(car);
   assert.equal(modes.length, 7);
   assert.ok(modes[0].frequencyHz > 1.795, "stiffer front springs raise the fundamental");
   assert.deepEqual([...new Set(modes.map((m) => m.group))].sort(), [1, 2]);

@@ -115,9 +115,9 @@ export function mount(container, state) {
 
   function fetchDerivation() {
     if (state.results?.derivation) return state.results.derivation;
-    if (typeof state.fc?.derivation === "function") {
+    if (typeof state.text?.derivation === "function") {
       try {
-        return state.fc.derivation(state.params);
+        return state.text.derivation(state.params);
       } catch (error) {
         return { error: String(error?.message ?? error) };
       }
@@ -289,10 +289,10 @@ export function mount(container, state) {
     numericButton.setAttribute("aria-pressed", String(numeric));
     figure.classList.toggle("fb-numeric", numeric);
     if (state.ui) state.ui.derivationNumbers = numeric;
-    if (numeric && typeof state.fc?.derivation === "function" && state.results) {
+    if (numeric && typeof state.text?.derivation === "function" && state.results) {
       // The page skips the numbers while they are hidden: bring them up to date now.
       try {
-        state.results.derivation = state.fc.derivation(state.params);
+        state.results.derivation = state.text.derivation(state.params);
       } catch (error) {
         state.results.derivation = { error: String(error?.message ?? error) };
       }

@@ -59,7 +59,8 @@ export function mount(container, state) {
   const id = `fb-matrices-${++mountCount}`;
   const info = state.info;
   const dofInfo = info?.dofs ?? [];
-  let result = state.results.matrices;
+  // The numbers come from the solver, the symbols and contributors from the text module.
+  let result = { ...state.results.matrices, ...state.results.symbolic };
   let current = "K";
   let view = "symbolic";
   const tables = new Map(); // matrix key → { table, cells: [[{ cell, sym, num, latex, text }]] }
@@ -316,7 +317,7 @@ export function mount(container, state) {
   return {
     update(next) {
       state = next;
-      result = next.results.matrices;
+      result = { ...next.results.matrices, ...next.results.symbolic };
       for (const entry of tables.values()) fillTable(entry);
       refreshStructure();
       refreshDetail();

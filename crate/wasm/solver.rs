@@ -1,151 +1,10 @@
-//! The one boundary between JavaScript and the core: converts JS values to core types, calls the
-//! core, converts back. Errors become `JsError` here and only here; every input is validated
-//! before it reaches the core, so no input can reach a panic.
+//! The numeric exports: parameters, matrices, modes, frequency and transient responses.
 
-use crate::assembly::{full_car_model, full_car_symbolic, PolyMatrix, System};
-use crate::error::ModelError;
+use super::*;
+use crate::assembly::{full_car_model, full_car_symbolic};
 use crate::modal::{self, IterationSettings};
-use crate::model::{DOF_LATEX, DOF_NAMES, INPUT_LATEX, INPUT_NAMES, CORNER_NAMES};
-use crate::params::{self, Parameters, PARAMETER_NAMES};
-use js_sys::{Array, Float64Array, Object, Reflect};
-use serde::Serialize;
-use wasm_bindgen::prelude::*;
+use crate::model::{CORNER_NAMES, DOF_LATEX, DOF_NAMES, INPUT_LATEX, INPUT_NAMES};
 
-type JsResult = Result<JsValue, JsError>;
-
-fn js_error(e: ModelError) -> JsError {
-    JsError::new(&e.to_string())
-}
-
-/// Serializes small results as plain objects (never `Map`).
-fn to_js<T: Serialize + ?Sized>(value: &T) -> JsResult {
-    let serializer = serde_wasm_bindgen::Serializer::new().serialize_maps_as_objects(true);
-    value.serialize(&serializer).map_err(|e| JsError::new(&format!("internal: cannot convert a result to JS: {e}")))
-}
-
-fn set(target: &Object, key: &str, value: &JsValue) {
-    // Reflect.set on a fresh plain object cannot fail.
-    let _ = Reflect::set(target, &JsValue::from_str(key), value);
-}
-
-fn float_array(values: &[f64]) -> JsValue {
-    Float64Array::from(values).into()
-}
-
-/// Describes a JS value for an error message, briefly.
-fn describe(value: &JsValue) -> String {
-    if value.is_undefined() {
-        "undefined".into()
-    } else if value.is_null() {
-        "null".into()
-    } else if let Some(s) = value.as_string() {
-        let short: String = s.chars().take(40).collect();
-        format!("the string {short:?}")
-    } else if let Some(n) = value.as_f64() {
-        format!("{n}")
-    } else if value.is_array() || Array::is_array(value) {
-        "an array".into()
-    } else if value.is_function() {
-        "a function".into()
-    } else if value.is_object() {
-        "an object".into()
-    } else if value.as_bool().is_some() {
-        format!("the boolean {}", value.as_bool().unwrap_or_default())
-    } else {
-        "a value of another type".into()
-    }
-}
-
-/// Reads a property without invoking a getter that throws into Rust.
-fn get(source: &JsValue, key: &str) -> Result<JsValue, ModelError> {
-    Reflect::get(source, &JsValue::from_str(key)).map_err(|_| ModelError::option(key, "unreadable", "a readable property"))
-}
-
-/// Checks that a value is a plain (non-array) object.
-fn expect_object(value: &JsValue, what: &str) -> Result<(), ModelError> {
-    if value.is_object() && !Array::is_array(value) && !value.is_function() {
-        Ok(())
-    } else {
-        Err(ModelError::option(what, describe(value), "an object"))
-    }
-}
-
-/// The own enumerable keys of an object.
-/// The own string keys of an object, through a binding that catches: a Proxy whose trap
-/// throws gives an error here instead of a JS exception unwinding through Rust.
-fn keys(value: &JsValue) -> Result<Vec<String>, ModelError> {
-    let Some(o) = value.dyn_ref::<Object>() else { return Ok(Vec::new()) };
-    let own = Reflect::own_keys(o).map_err(|_| ModelError::option("object", "whose keys cannot be read", "a plain object"))?;
-    let mut out = Vec::new();
-    for i in 0..own.length() {
-        if let Some(k) = own.get(i).as_string() {
-            out.push(k);
-        }
-    }
-    Ok(out)
-}
-
-/// The length of an array, read without copying it (`Array.from` would walk every slot first).
-fn array_length(value: &JsValue, path: &str) -> Result<usize, ModelError> {
-    match get(value, "length")?.as_f64() {
-        Some(n) if n >= 0.0 && n.fract() == 0.0 => Ok(n.min(usize::MAX as f64) as usize),
-        _ => Err(ModelError::option(path, "an array without a length", "an array")),
-    }
-}
-
-/// Element `i` of an array, through a binding that catches.
-fn element(value: &JsValue, i: usize, path: &str) -> Result<JsValue, ModelError> {
-    Reflect::get_u32(value, i as u32).map_err(|_| ModelError::option(format!("{path}[{i}]"), "unreadable", "a readable element"))
-}
-
-/// Converts a JS object with the paper's 16 names into validated parameters.
-pub(crate) fn parse_parameters(value: &JsValue) -> Result<Parameters, ModelError> {
-    expect_object(value, "params")?;
-    for key in keys(value)? {
-        if !PARAMETER_NAMES.contains(&key.as_str()) {
-            let short: String = key.chars().take(40).collect();
-            return Err(ModelError::UnknownField { field: format!("params.{short} (the parameters are {})", PARAMETER_NAMES.join(", ")) });
-        }
-    }
-    let mut values = [0.0; params::PARAMETER_COUNT];
-    for (i, name) in PARAMETER_NAMES.iter().enumerate() {
-        let v = get(value, name)?;
-        if v.is_undefined() {
-            return Err(ModelError::InvalidParameter { field: name.to_string(), value: "missing".into(), expected: "a number".into() });
-        }
-        let number = v.as_f64().ok_or_else(|| ModelError::InvalidParameter {
-            field: name.to_string(),
-            value: describe(&v),
-            expected: "a number".into(),
-        })?;
-        values[i] = number;
-    }
-    Parameters::from_values(values)
-}
-
-/// Reads an optional number field of an options object.
-pub(crate) fn optional_number(options: &JsValue, key: &str, path: &str) -> Result<Option<f64>, ModelError> {
-    let v = get(options, key)?;
-    if v.is_undefined() || v.is_null() {
-        return Ok(None);
-    }
-    match v.as_f64() {
-        Some(n) if n.is_finite() => Ok(Some(n)),
-        Some(n) => Err(ModelError::option(format!("{path}{key}"), n, "a finite number")),
-        None => Err(ModelError::option(format!("{path}{key}"), describe(&v), "a number")),
-    }
-}
-
-fn system(params: &JsValue) -> Result<System, JsError> {
-    let p = parse_parameters(params).map_err(js_error)?;
-    System::new(&p).map_err(js_error)
-}
-
-/// Installs the panic hook, for diagnosis only: a panic still ends the module.
-#[wasm_bindgen(start)]
-pub fn start() {
-    console_error_panic_hook::set_once();
-}
 
 /// The paper's car (section 3) with this project's assumed damping.
 #[wasm_bindgen(js_name = defaultParameters)]
@@ -224,44 +83,6 @@ pub fn model_info() -> JsResult {
 fn rows<const R: usize, const C: usize>(m: &nalgebra::SMatrix<f64, R, C>) -> Vec<Vec<f64>> {
     (0..R).map(|i| (0..C).map(|j| m[(i, j)]).collect()).collect()
 }
-
-#[derive(Serialize, Clone)]
-struct SymbolicMatrix {
-    latex: Vec<Vec<String>>,
-    text: Vec<Vec<String>>,
-}
-
-fn symbolic_matrix(m: &PolyMatrix) -> SymbolicMatrix {
-    SymbolicMatrix {
-        latex: m.iter().map(|r| r.iter().map(|p| p.latex()).collect()).collect(),
-        text: m.iter().map(|r| r.iter().map(|p| p.text()).collect()).collect(),
-    }
-}
-
-fn source_names(sources: &[Vec<Vec<usize>>]) -> Vec<Vec<Vec<&'static str>>> {
-    let model = full_car_model();
-    sources.iter().map(|r| r.iter().map(|c| c.iter().map(|&e| model.elements[e].name).collect()).collect()).collect()
-}
-
-#[derive(Serialize, Clone)]
-#[allow(non_snake_case)]
-struct SymbolicSet {
-    M: SymbolicMatrix,
-    C: SymbolicMatrix,
-    K: SymbolicMatrix,
-    Ky: SymbolicMatrix,
-    Cy: SymbolicMatrix,
-}
-
-#[derive(Serialize, Clone)]
-#[allow(non_snake_case)]
-struct SourceSet {
-    C: Vec<Vec<Vec<&'static str>>>,
-    K: Vec<Vec<Vec<&'static str>>>,
-    Ky: Vec<Vec<Vec<&'static str>>>,
-    Cy: Vec<Vec<Vec<&'static str>>>,
-}
-
 #[derive(Serialize)]
 struct GroupInfo {
     group: usize,
@@ -271,7 +92,7 @@ struct GroupInfo {
 
 #[derive(Serialize)]
 #[allow(non_snake_case)]
-struct Matrices<'a> {
+struct Matrices {
     dofs: [&'static str; 7],
     dofsLatex: [&'static str; 7],
     inputs: [&'static str; 4],
@@ -280,36 +101,12 @@ struct Matrices<'a> {
     K: Vec<Vec<f64>>,
     Ky: Vec<Vec<f64>>,
     Cy: Vec<Vec<f64>>,
-    symbolic: &'a SymbolicSet,
-    sources: &'a SourceSet,
     groups: Vec<GroupInfo>,
     coupled: bool,
 }
 
-/// The symbolic strings and contributor names do not depend on the numbers: built once.
-fn symbolic_parts() -> &'static (SymbolicSet, SourceSet) {
-    static PARTS: std::sync::OnceLock<(SymbolicSet, SourceSet)> = std::sync::OnceLock::new();
-    PARTS.get_or_init(|| {
-        let s = full_car_symbolic();
-        (
-            SymbolicSet {
-                M: symbolic_matrix(&s.mass),
-                C: symbolic_matrix(&s.damping),
-                K: symbolic_matrix(&s.stiffness),
-                Ky: symbolic_matrix(&s.input_stiffness),
-                Cy: symbolic_matrix(&s.input_damping),
-            },
-            SourceSet {
-                C: source_names(&s.damping_sources),
-                K: source_names(&s.stiffness_sources),
-                Ky: source_names(&s.input_stiffness_sources),
-                Cy: source_names(&s.input_damping_sources),
-            },
-        )
-    })
-}
-
-/// M, C, K, Ky, Cy of M q̈ + C q̇ + K q = Ky y + Cy ẏ, numeric and symbolic, with the groups.
+/// M, C, K, Ky, Cy of M q̈ + C q̇ + K q = Ky y + Cy ẏ, numeric, with the groups (the symbolic
+/// entries are `symbolicMatrices` in the text module).
 #[wasm_bindgen(js_name = systemMatrices)]
 pub fn system_matrices(params: JsValue) -> JsResult {
     let sys = system(&params)?;
@@ -322,8 +119,6 @@ pub fn system_matrices(params: JsValue) -> JsResult {
         K: rows(&sys.stiffness),
         Ky: rows(&sys.input_stiffness),
         Cy: rows(&sys.input_damping),
-        symbolic: &symbolic_parts().0,
-        sources: &symbolic_parts().1,
         groups: sys
             .groups
             .iter()
@@ -917,18 +712,5 @@ pub fn reduced_models(params: JsValue) -> JsResult {
 #[wasm_bindgen(js_name = transientPresets)]
 pub fn transient_presets() -> JsResult {
     to_js(&crate::presets::transient_cases())
-}
-
-/// The derivation of the equations of motion, step by step, with the paper's errata.
-#[wasm_bindgen]
-pub fn derivation(params: JsValue) -> JsResult {
-    let p = parse_parameters(&params).map_err(js_error)?;
-    to_js(&crate::derivation::derivation(&p))
-}
-
-/// Every difference found between the paper's printed equations and the derivation.
-#[wasm_bindgen]
-pub fn errata() -> JsResult {
-    to_js(&crate::derivation::errata())
 }
 
