@@ -17,8 +17,8 @@ pub enum ModelError {
 
 impl ModelError {
     /// Shorthand for an invalid option.
-    pub fn option(field: impl Into<String>, value: impl fmt::Display, expected: impl Into<String>) -> Self {
-        ModelError::InvalidOption { field: field.into(), value: value.to_string(), expected: expected.into() }
+    pub fn option(field: impl Into<String>, value: impl MessageValue, expected: impl Into<String>) -> Self {
+        ModelError::InvalidOption { field: field.into(), value: value.message_text(), expected: expected.into() }
     }
 
     /// Shorthand for a numerical failure.
@@ -34,6 +34,43 @@ impl ModelError {
             | ModelError::InvalidOption { field, .. } => Some(field),
             ModelError::Numerical { .. } => None,
         }
+    }
+}
+
+/// A value quoted in an error message: numbers are written by [`crate::numfmt::number`] (as a
+/// JavaScript caller wrote them), text as it is.
+pub trait MessageValue {
+    /// The value as the message shows it.
+    fn message_text(self) -> String;
+}
+
+impl MessageValue for f64 {
+    fn message_text(self) -> String {
+        crate::numfmt::number(self)
+    }
+}
+
+impl MessageValue for &str {
+    fn message_text(self) -> String {
+        self.to_string()
+    }
+}
+
+impl MessageValue for usize {
+    fn message_text(self) -> String {
+        self.to_string()
+    }
+}
+
+impl MessageValue for char {
+    fn message_text(self) -> String {
+        self.to_string()
+    }
+}
+
+impl MessageValue for String {
+    fn message_text(self) -> String {
+        self
     }
 }
 

@@ -75,7 +75,7 @@ pub fn validate_frequencies(frequencies: &[f64]) -> Result<(), ModelError> {
     }
     for (i, &f) in frequencies.iter().enumerate() {
         if !(f.is_finite() && (0.0..=MAX_FREQUENCY_HZ).contains(&f)) {
-            return Err(ModelError::option(format!("frequenciesHz[{i}]"), f, format!("a frequency from 0 to {MAX_FREQUENCY_HZ} Hz")));
+            return Err(ModelError::option(format!("frequenciesHz[{i}]"), f, format!("a frequency from 0 to {} Hz", crate::numfmt::number(MAX_FREQUENCY_HZ))));
         }
     }
     Ok(())

@@ -10,6 +10,7 @@ pub mod frf;
 pub mod frf_rk4;
 pub mod modal;
 pub mod model;
+pub mod numfmt;
 pub mod params;
 pub mod presets;
 pub mod reduced;

@@ -8,6 +8,12 @@ use crate::model::DOF;
 use nalgebra::{Complex, DMatrix, DVector};
 use std::f64::consts::PI;
 
+/// A complex root for a message: `-1.234e0 + 5.678e1i`.
+fn complex_text(s: &Complex<f64>) -> String {
+    let sign = if s.im < 0.0 { '-' } else { '+' };
+    format!("{} {sign} {}i", crate::numfmt::exponential(s.re, 4), crate::numfmt::exponential(s.im.abs(), 4))
+}
+
 /// Sorts a short slice in place by insertion. The slices sorted here hold at most 14 items, and
 /// one shared, non-generic comparison keeps the wasm module small (each `sort_by` closure would
 /// bring its own copy of the standard library's sort).
@@ -171,7 +177,7 @@ pub fn natural_modes(system: &System) -> Result<Vec<NaturalMode>, ModelError> {
             if !(w2 > 0.0) || !w2.is_finite() {
                 return Err(ModelError::numerical(
                     "modal analysis",
-                    format!("eigenvalue ω² = {w2:e} of group {} is not positive: the stiffness matrix is not positive definite", g + 1),
+                    format!("eigenvalue ω² = {} of group {} is not positive: the stiffness matrix is not positive definite", crate::numfmt::number(w2), g + 1),
                 ));
             }
             let mut shape = [0.0; DOF];
@@ -519,12 +525,12 @@ pub fn damped_modes(system: &System) -> Result<Vec<DampedMode>, ModelError> {
             if s.re > 1e-6 * s.norm() {
                 return Err(ModelError::numerical(
                     "damped modes",
-                    format!("group {} has a root {s:.3e} with a positive real part, impossible for passive springs and dampers: the car's time scales are too far apart for double precision", g + 1),
+                    format!("group {} has a root {} with a positive real part, impossible for passive springs and dampers: the car's time scales are too far apart for double precision", g + 1, complex_text(s)),
                 ));
             }
             let modulus = s.norm();
             if !modulus.is_finite() || modulus == 0.0 {
-                return Err(ModelError::numerical("damped modes", format!("eigenvalue {s} of group {} is degenerate", g + 1)));
+                return Err(ModelError::numerical("damped modes", format!("eigenvalue {} of group {} is degenerate", complex_text(s), g + 1)));
             }
             let oscillatory = s.im > 1e-9 * modulus;
             out.push(DampedMode {

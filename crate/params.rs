@@ -243,9 +243,9 @@ pub fn validate_value(index: usize, value: f64) -> Result<(), ModelError> {
     let (name, _, kind, _, _) = INFO[index];
     let unit = kind.unit();
     let expected = if kind.allows_zero() {
-        format!("a finite number ≥ 0 and ≤ {MAX_PARAMETER_VALUE:e} {unit}")
+        format!("a finite number ≥ 0 and ≤ {} {unit}", crate::numfmt::exponential(MAX_PARAMETER_VALUE, 3))
     } else {
-        format!("a finite number > 0 ({MIN_POSITIVE_VALUE:e} at least) and ≤ {MAX_PARAMETER_VALUE:e} {unit}")
+        format!("a finite number > 0 ({} at least) and ≤ {} {unit}", crate::numfmt::exponential(MIN_POSITIVE_VALUE, 3), crate::numfmt::exponential(MAX_PARAMETER_VALUE, 3))
     };
     let ok = value.is_finite()
         && value <= MAX_PARAMETER_VALUE
@@ -253,7 +253,7 @@ pub fn validate_value(index: usize, value: f64) -> Result<(), ModelError> {
     if ok {
         Ok(())
     } else {
-        Err(ModelError::InvalidParameter { field: name.to_string(), value: format!("{value}"), expected })
+        Err(ModelError::InvalidParameter { field: name.to_string(), value: crate::numfmt::number(value), expected })
     }
 }
 

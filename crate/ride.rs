@@ -209,8 +209,8 @@ pub fn ride_measures(system: &System, t: &Trajectory) -> (RideMeasures, Vec<Stri
     let mut warnings = Vec::new();
     let weighting = wk_filter(&body_acceleration, dt);
     match &weighting {
-        None => warnings.push(format!("the time step {dt} s is too coarse for the ISO 2631-1 Wk weighting (at most {:.3} s): no weighted measures", wk_longest_step())),
-        Some((_, false)) => warnings.push(format!("the time step {dt} s is too coarse for the Wk weighting's 100 Hz band limit; it was left out")),
+        None => warnings.push(format!("the time step {} s is too coarse for the ISO 2631-1 Wk weighting (at most {} s): no weighted measures", crate::numfmt::number(dt), crate::numfmt::fixed(wk_longest_step(), 3))),
+        Some((_, false)) => warnings.push(format!("the time step {} s is too coarse for the Wk weighting's 100 Hz band limit; it was left out", crate::numfmt::number(dt))),
         Some((_, true)) => {}
     }
     let weighted = weighting.map(|(w, _)| w).unwrap_or_default();

@@ -88,17 +88,17 @@ pub struct Trajectory {
 /// Validates the options and returns the number of steps.
 pub fn step_count(duration: f64, time_step: f64) -> Result<usize, ModelError> {
     if !(duration.is_finite() && duration > 0.0 && duration <= MAX_DURATION) {
-        return Err(ModelError::option("duration", duration, format!("a duration > 0 and ≤ {MAX_DURATION} s")));
+        return Err(ModelError::option("duration", duration, format!("a duration > 0 and ≤ {} s", crate::numfmt::number(MAX_DURATION))));
     }
     if !(time_step.is_finite() && time_step >= MIN_TIME_STEP && time_step <= duration) {
-        return Err(ModelError::option("timeStep", time_step, format!("a step ≥ {MIN_TIME_STEP:e} s and ≤ the duration ({duration} s)")));
+        return Err(ModelError::option("timeStep", time_step, format!("a step ≥ {} s and ≤ the duration ({} s)", crate::numfmt::exponential(MIN_TIME_STEP, 3), crate::numfmt::number(duration))));
     }
     let steps = (duration / time_step - 1e-9).ceil();
     if steps > MAX_STEPS as f64 {
         return Err(ModelError::option(
             "timeStep",
             time_step,
-            format!("a step giving at most {MAX_STEPS} steps (duration/timeStep = {steps:.0}); use a step ≥ {:.3e} s", duration / MAX_STEPS as f64),
+            format!("a step giving at most {MAX_STEPS} steps (duration/timeStep = {}); use a step ≥ {} s", crate::numfmt::fixed(steps, 0), crate::numfmt::exponential(duration / MAX_STEPS as f64, 4)),
         ));
     }
     Ok(steps as usize)
@@ -189,14 +189,18 @@ pub(crate) fn integrate_with_spectrum(system: &System, options: &TransientOption
             "timeStep",
             h,
             format!(
-                "a step within RK4's stability limit {limit:.4e} s for this car (highest natural frequency {highest:.3} Hz); use timeStep ≤ {limit:.4e} s or method \"exact\""
+                "a step within RK4's stability limit {limit} s for this car (highest natural frequency {} Hz); use timeStep ≤ {limit} s or method \"exact\"",
+                crate::numfmt::fixed(highest, 3),
+                limit = crate::numfmt::exponential(limit, 5),
             ),
         ));
     }
     if h * highest * 2.0 > 1.0 {
         warnings.push(format!(
-            "timeStep {h} s samples the highest mode ({highest:.2} Hz) fewer than twice per period: the samples alias it; use timeStep ≤ {:.2e} s to resolve it",
-            0.5 / highest
+            "timeStep {} s samples the highest mode ({} Hz) fewer than twice per period: the samples alias it; use timeStep ≤ {} s to resolve it",
+            crate::numfmt::number(h),
+            crate::numfmt::fixed(highest, 2),
+            crate::numfmt::exponential(0.5 / highest, 3)
         ));
     }
     let grid = input_grid(&options.wheels, h, steps);

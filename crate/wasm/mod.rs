@@ -55,7 +55,7 @@ fn describe(value: &JsValue) -> String {
         let short: String = s.chars().take(40).collect();
         format!("the string {short:?}")
     } else if let Some(n) = value.as_f64() {
-        format!("{n}")
+        crate::numfmt::number(n)
     } else if value.is_array() || Array::is_array(value) {
         "an array".into()
     } else if value.is_function() {

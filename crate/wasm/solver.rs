@@ -553,7 +553,7 @@ pub fn road_speed_response(params: JsValue, options: JsValue) -> JsResult {
             return Err(ModelError::option(
                 format!("speedsMps[{i}]"),
                 speeds[i],
-                format!("a speed whose excitation V/L stays within {} Hz on this {wavelength} m wavelength", frf::MAX_FREQUENCY_HZ),
+                format!("a speed whose excitation V/L stays within {} Hz on this {} m wavelength", crate::numfmt::number(frf::MAX_FREQUENCY_HZ), crate::numfmt::number(wavelength)),
             ));
         }
         let r = frf::frequency_response(&sys, &frequencies, &wheels)?;
