@@ -61,7 +61,13 @@ bench: build
 	BENCH_JSON=tests/bench/out/wasm.json node tests/bench/wasm.mjs
 	@if [ ! -x tests/bench/.venv/bin/python ]; then python3 -m venv tests/bench/.venv && tests/bench/.venv/bin/pip install -q numpy scipy || echo "bench: numpy/SciPy could not be installed; skipping the comparison"; fi
 	-BENCH_JSON=tests/bench/out/scipy.json tests/bench/.venv/bin/python tests/bench/scipy_bench.py
-	@node tests/bench/summary.mjs tests/bench/out/wasm.json tests/bench/out/scipy.json "$$(awk '/full recompute/ {print $$NF}' tests/bench/out/native.txt)"
+	@echo "wasm / native: 5 interleaved rounds of the full recompute"
+	@rm -f tests/bench/out/rounds.txt
+	@for round in 1 2 3 4 5; do \
+	  cargo bench -q --bench native -- --full-only >> tests/bench/out/rounds.txt 2>/dev/null; \
+	  node tests/bench/wasm.mjs --full-only >> tests/bench/out/rounds.txt; \
+	done
+	@node tests/bench/summary.mjs tests/bench/out/wasm.json tests/bench/out/scipy.json tests/bench/out/rounds.txt
 	@$(MAKE) --no-print-directory setup-browser
 	@node --test tests/browser/perf.test.mjs 2>&1 | grep -E "^# (recompute|first view)" | sed -E 's/; last frame.*//' | sort -u
 

@@ -241,20 +241,20 @@ impl Parameters {
 /// Validates one value against the range of parameter `index`.
 pub fn validate_value(index: usize, value: f64) -> Result<(), ModelError> {
     let (name, _, kind, _, _) = INFO[index];
+    let ok = value.is_finite()
+        && value <= MAX_PARAMETER_VALUE
+        && if kind.allows_zero() { value >= 0.0 } else { value >= MIN_POSITIVE_VALUE };
+    if ok {
+        return Ok(());
+    }
+    // The message is written only for a value that fails (validation runs on every recompute).
     let unit = kind.unit();
     let expected = if kind.allows_zero() {
         format!("a finite number ≥ 0 and ≤ {} {unit}", crate::numfmt::exponential(MAX_PARAMETER_VALUE, 3))
     } else {
         format!("a finite number > 0 ({} at least) and ≤ {} {unit}", crate::numfmt::exponential(MIN_POSITIVE_VALUE, 3), crate::numfmt::exponential(MAX_PARAMETER_VALUE, 3))
     };
-    let ok = value.is_finite()
-        && value <= MAX_PARAMETER_VALUE
-        && if kind.allows_zero() { value >= 0.0 } else { value >= MIN_POSITIVE_VALUE };
-    if ok {
-        Ok(())
-    } else {
-        Err(ModelError::InvalidParameter { field: name.to_string(), value: crate::numfmt::number(value), expected })
-    }
+    Err(ModelError::InvalidParameter { field: name.to_string(), value: crate::numfmt::number(value), expected })
 }
 
 #[cfg(test)]

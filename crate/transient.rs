@@ -361,15 +361,18 @@ fn run_group<const N: usize, const S: usize>(
     }
     let record = |z: &[f64; S], k: usize, out: &mut Trajectory| {
         let y = &grid[2 * k];
+        // Most samples of a pulse or a bump have the road flat: skip its terms there.
+        let flat = y.iter().all(|&w| w == 0.0);
         let mut q = [0.0; N];
         let mut v = [0.0; N];
         for r in 0..N {
             q[r] = z[r];
-            v[r] = z[N + r] + dot(&feed[r], y);
+            v[r] = if flat { z[N + r] } else { z[N + r] + dot(&feed[r], y) };
         }
         let mut e = 0.0;
         for r in 0..N {
-            e += v[r] * dot(&half_m[r], &v) + q[r] * (dot(&half_k[r], &q) - dot(&ky[r], y));
+            let spring = if flat { dot(&half_k[r], &q) } else { dot(&half_k[r], &q) - dot(&ky[r], y) };
+            e += v[r] * dot(&half_m[r], &v) + q[r] * spring;
         }
         out.energy[k] += e;
         for (r, &i) in idx.iter().enumerate() {
@@ -377,7 +380,7 @@ fn run_group<const N: usize, const S: usize>(
             out.velocity[i][k] = v[r];
         }
         if let Some(r) = bounce_row {
-            out.body_acceleration[k] = dot(&a[N + r], z) + dot(&b[N + r], y);
+            out.body_acceleration[k] = if flat { dot(&a[N + r], z) } else { dot(&a[N + r], z) + dot(&b[N + r], y) };
         }
     };
     let apply_impulses = |k: usize, z: &mut [f64; S]| {

@@ -713,4 +713,3 @@ pub fn reduced_models(params: JsValue) -> JsResult {
 pub fn transient_presets() -> JsResult {
     to_js(&crate::presets::transient_cases())
 }
-

@@ -37,6 +37,17 @@ fn main() {
     let p = Parameters::default();
     let wheels = [Some(Harmonic { amplitude: 0.01, phase_deg: 0.0 }), None, None, None];
     let f1000 = frequencies(1000);
+    let full_recompute = || {
+        let sys = System::new(&p).unwrap();
+        natural_modes(&sys).unwrap();
+        frequency_response(&sys, &f1000, &wheels).unwrap();
+        transient(&sys, 10.0, 1e-3, Method::Exact);
+    };
+    // `--full-only`: one line, for the interleaved wasm/native rounds of `make bench`.
+    if std::env::args().any(|a| a == "--full-only") {
+        println!("native full {:.4}", median_ms(30, full_recompute));
+        return;
+    }
     let modes = median_ms(200, || {
         let sys = System::new(&p).unwrap();
         natural_modes(&sys).unwrap();
@@ -51,12 +62,7 @@ fn main() {
     });
     let exact = median_ms(30, || transient(&sys, 10.0, 1e-3, Method::Exact));
     let rk4 = median_ms(30, || transient(&sys, 10.0, 1e-3, Method::Rk4));
-    let full = median_ms(30, || {
-        let sys = System::new(&p).unwrap();
-        natural_modes(&sys).unwrap();
-        frequency_response(&sys, &f1000, &wheels).unwrap();
-        transient(&sys, 10.0, 1e-3, Method::Exact);
-    });
+    let full = median_ms(30, full_recompute);
     println!("native (median ms)");
     println!("  modal analysis (assembly + eigen)      {modes:8.4}");
     println!("  matrix iteration with sweeping         {iteration:8.4}");

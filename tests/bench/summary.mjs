@@ -1,15 +1,43 @@
 // Prints the benchmark figures side by side with the targets of the performance work: the ratio
-// to SciPy, wasm against native, the module's size. A report, never a pass/fail test.
+// to SciPy, wasm against native, the modules' sizes. A report, never a pass/fail test.
+//
+//   node tests/bench/summary.mjs WASM.json SCIPY.json ROUNDS.txt
+//
+// ROUNDS.txt holds interleaved "native full T" / "wasm full T" lines: the two builds measured in
+// turn, so that both see the same state of a noisy machine; the ratio is the median of the rounds'.
 import fs from "node:fs";
+import zlib from "node:zlib";
+import { fileURLToPath } from "node:url";
 
-const [wasmFile, scipyFile, nativeFull] = process.argv.slice(2);
+const root = fileURLToPath(new URL("../../", import.meta.url));
+const [wasmFile, scipyFile, roundsFile] = process.argv.slice(2);
 const wasm = JSON.parse(fs.readFileSync(wasmFile, "utf8"));
 const scipy = fs.existsSync(scipyFile) ? JSON.parse(fs.readFileSync(scipyFile, "utf8")) : null;
-const native = Number(nativeFull);
-const row = (label, value, target, ok) => console.log(`  ${label.padEnd(44)} ${value.padStart(12)}   target ${target.padEnd(10)} ${ok ? "met" : "NOT met"}`);
+const median = (values) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)];
+
+const row = (label, value, target, ok) => console.log(`  ${label.padEnd(48)} ${value.padStart(12)}   target ${target.padEnd(10)} ${ok === null ? "" : ok ? "met" : "NOT met"}`);
 console.log("summary");
 row("full recompute in wasm (median)", `${wasm.full.toFixed(3)} ms`, "≤ 3 ms", wasm.full <= 3);
 if (scipy) row("SciPy / wasm", `${(scipy.full / wasm.full).toFixed(1)}×`, "≥ 20×", scipy.full / wasm.full >= 20);
 else console.log("  SciPy / wasm: SciPy was not available");
-if (Number.isFinite(native) && native > 0) row("wasm / native", `${(wasm.full / native).toFixed(2)}×`, "≤ 1.5×", wasm.full / native <= 1.5);
-row("wasm module", `${(wasm.wasmBytes / 1024).toFixed(1)} KiB`, "≤ 150 KiB", wasm.wasmBytes <= 150 * 1024);
+
+const lines = fs.existsSync(roundsFile) ? fs.readFileSync(roundsFile, "utf8").split("\n") : [];
+const times = (kind) => lines.filter((l) => l.startsWith(`${kind} full `)).map((l) => Number(l.split(" ")[2]));
+const [nativeTimes, wasmTimes] = [times("native"), times("wasm")];
+const ratios = nativeTimes.map((n, i) => wasmTimes[i] / n).filter(Number.isFinite);
+if (ratios.length) {
+  const ratio = median(ratios);
+  row(`wasm / native (median of ${ratios.length} interleaved rounds)`, `${ratio.toFixed(2)}×`, "≤ 1.5×", ratio <= 1.5);
+  console.log(`    rounds: ${ratios.map((r, i) => `${wasmTimes[i].toFixed(2)}/${nativeTimes[i].toFixed(2)} ms = ${r.toFixed(2)}×`).join(", ")}`);
+}
+
+for (const [label, file, budget] of [["solver module (first view)", "fullcar_bg.wasm", 150], ["text module (equation panels, lazy)", "fullcar_text_bg.wasm", null]]) {
+  const path = root + "www/pkg/" + file;
+  if (!fs.existsSync(path)) continue;
+  const bytes = fs.readFileSync(path);
+  const kib = (n) => `${(n / 1024).toFixed(1)} KiB`;
+  row(`${label}, uncompressed`, kib(bytes.length), budget ? `≤ ${budget} KiB` : "-", budget ? bytes.length <= budget * 1024 : null);
+  const gzip = zlib.gzipSync(bytes, { level: 9 }).length;
+  const brotli = zlib.brotliCompressSync(bytes).length;
+  row(`${label}, as sent gzip / brotli`, `${kib(gzip)} / ${kib(brotli)}`, budget ? `≤ ${budget} KiB` : "-", budget ? gzip <= budget * 1024 : null);
+}

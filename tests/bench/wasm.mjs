@@ -7,8 +7,12 @@ import * as fc from "../../www/pkg/fullcar.js";
 const root = fileURLToPath(new URL("../../", import.meta.url));
 fc.initSync({ module: fs.readFileSync(root + "www/pkg/fullcar_bg.wasm") });
 
+// V8 first runs wasm from its baseline compiler and moves hot functions to the optimising one in
+// the background: warm up for half a second (and at least five runs) so the medians are of the
+// code a page runs once it has been used, not of the first calls.
 function median(runs, f) {
-  f();
+  const warm = performance.now();
+  for (let i = 0; i < 5 || performance.now() - warm < 500; i++) f();
   const times = [];
   for (let i = 0; i < runs; i++) {
     const t = performance.now();
@@ -26,17 +30,24 @@ const f1000 = grid(1000);
 const pulse = { y1: { kind: "pulse", height: 0.1, duration: 0.05, delay: 0 } };
 const transient = (duration, method) => fc.transientResponse(params, { duration, timeStep: 1e-3, method, wheels: pulse });
 
+const full = () => {
+  fc.naturalModes(params);
+  fc.frequencyResponse(params, { frequenciesHz: f1000, wheels });
+  transient(10, "exact");
+};
+// `--full-only`: one line, for the interleaved wasm/native rounds of `make bench`.
+if (process.argv.includes("--full-only")) {
+  console.log(`wasm full ${median(30, full).toFixed(4)}`);
+  process.exit(0);
+}
+
 const results = {
   modes: median(200, () => fc.naturalModes(params)),
   iteration: median(50, () => fc.matrixIteration(params)),
   frf: median(100, () => fc.frequencyResponse(params, { frequenciesHz: f1000, wheels })),
   exact: median(30, () => transient(10, "exact")),
   rk4: median(30, () => transient(10, "rk4")),
-  full: median(50, () => {
-    fc.naturalModes(params);
-    fc.frequencyResponse(params, { frequenciesHz: f1000, wheels });
-    transient(10, "exact");
-  }),
+  full: median(50, full),
 };
 const line = (label, ms) => console.log(`  ${label.padEnd(40)} ${ms.toFixed(4).padStart(9)}`);
 console.log("wasm in Node (median ms)");
