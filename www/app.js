@@ -46,6 +46,9 @@ const COMPUTATIONS = {
   reduced: (s) => (typeof s.fc.reducedModels === "function" ? s.fc.reducedModels(s.params) : null),
 };
 
+/** The panels drawn before any other: the car's parameters and its natural frequencies. */
+const FIRST_PANELS = ["parameters", "frequencies"];
+
 /** A computation slower than this (ms) waits until the input settles instead of running every frame. */
 const FRAME_BUDGET_MS = 14;
 const SETTLE_MS = 160;
@@ -199,6 +202,10 @@ function refreshFigure(name, entry) {
   try {
     entry.figure.update(state);
     entry.status.textContent = figureErrorText(needs);
+    if (!entry.drawn) {
+      entry.drawn = true;
+      performance.mark(`fullcar-drawn-${name}`); // the first time this figure shows its results
+    }
   } catch (error) {
     entry.status.textContent = `This figure could not redraw: ${error?.message || error}`;
     console.warn(`figure ${name}:`, error);
@@ -521,6 +528,16 @@ function updateEmbedLink() {
 
 // ---------------------------------------------------------------- figures
 
+/** A figure's module, imported once (the first panels' imports start while the solver compiles). */
+const figureModules = {};
+function loadFigure(name) {
+  if (!figureModules[name]) {
+    figureModules[name] = FIGURES[name].load();
+    figureModules[name].catch(() => {}); // reported where it is awaited, in mountFigure
+  }
+  return figureModules[name];
+}
+
 async function mountFigure(name, section) {
   const host = section.querySelector(".figure-host");
   const status = el("p", { class: "figure-error", role: "status" });
@@ -529,7 +546,7 @@ async function mountFigure(name, section) {
   host.after(status);
   let module;
   try {
-    [module] = await Promise.all([FIGURES[name].load(), FIGURES[name].text ? loadText() : null]);
+    [module] = await Promise.all([loadFigure(name), FIGURES[name].text ? loadText() : null]);
   } catch (error) {
     loading.remove();
     host.append(el("p", { class: "figure-unavailable" }, `This figure is unavailable (${name}: ${error?.message || "could not be loaded"}).`));
@@ -609,6 +626,8 @@ function loadText() {
 async function start() {
   initTheme();
   setupHeader();
+  const query = new URLSearchParams(location.search);
+  for (const name of query.has("panel") ? [query.get("panel")] : FIRST_PANELS) if (Object.hasOwn(FIGURES, name)) loadFigure(name);
   try {
     await instantiate(init, "fullcar-wasm");
   } catch (error) {
@@ -641,7 +660,6 @@ async function start() {
     }
   }
 
-  const query = new URLSearchParams(location.search);
   const panel = query.get("panel");
   if (panel !== null) {
     if (Object.hasOwn(FIGURES, panel)) {
@@ -672,10 +690,16 @@ async function start() {
   for (const name of ["matrices", "modes", "damped"]) compute(name);
   observeVisibility();
   if (!state.ui.embed) addEmbedButtons();
-  const first = wanted.filter((section) => ["parameters", "frequencies"].includes(section.dataset.panel));
+  const first = wanted.filter((section) => FIRST_PANELS.includes(section.dataset.panel));
   await Promise.all(first.map((section) => mountFigure(section.dataset.panel, section)));
   performance.mark("fullcar-first-mounted");
-  frame(); // draw them now rather than on the next animation frame
+  // Draw them now rather than on the next animation frame; the visibility observer reports only
+  // after that frame, so the panels on screen now are marked visible here.
+  for (const section of first) {
+    const box = section.getBoundingClientRect();
+    if (box.bottom > -150 && box.top < innerHeight + 150) visible.add(section.dataset.panel);
+  }
+  frame();
   // The rest mount when they come near the viewport, and otherwise one by one when the page is
   // idle: the first view does not wait for (or download) KaTeX, uPlot and the 3-D view.
   const pending = new Set(wanted.filter((section) => !first.includes(section)));

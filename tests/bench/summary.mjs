@@ -23,12 +23,13 @@ else console.log("  SciPy / wasm: SciPy was not available");
 
 const lines = fs.existsSync(roundsFile) ? fs.readFileSync(roundsFile, "utf8").split("\n") : [];
 const times = (kind) => lines.filter((l) => l.startsWith(`${kind} full `)).map((l) => Number(l.split(" ")[2]));
-const [nativeTimes, wasmTimes] = [times("native"), times("wasm")];
-const ratios = nativeTimes.map((n, i) => wasmTimes[i] / n).filter(Number.isFinite);
-if (ratios.length) {
+for (const [suffix, label] of [["", "glibc defaults"], ["-kept", "memory kept"]]) {
+  const [nativeTimes, wasmTimes] = [times(`native${suffix}`), times(`wasm${suffix}`)];
+  const ratios = nativeTimes.map((n, i) => wasmTimes[i] / n).filter(Number.isFinite);
+  if (!ratios.length) continue;
   const ratio = median(ratios);
-  row(`wasm / native (median of ${ratios.length} interleaved rounds)`, `${ratio.toFixed(2)}×`, "≤ 1.5×", ratio <= 1.5);
-  console.log(`    rounds: ${ratios.map((r, i) => `${wasmTimes[i].toFixed(2)}/${nativeTimes[i].toFixed(2)} ms = ${r.toFixed(2)}×`).join(", ")}`);
+  row(`wasm / native, ${label} (median of ${ratios.length} rounds)`, `${ratio.toFixed(2)}×`, "≤ 1.5×", ratio <= 1.5);
+  console.log(`    rounds (wasm/native ms): ${ratios.map((r, i) => `${wasmTimes[i].toFixed(2)}/${nativeTimes[i].toFixed(2)}`).join(", ")}`);
 }
 
 for (const [label, file, budget] of [["solver module (first view)", "fullcar_bg.wasm", 150], ["text module (equation panels, lazy)", "fullcar_text_bg.wasm", null]]) {

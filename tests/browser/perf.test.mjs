@@ -62,7 +62,7 @@ test("first view: bytes transferred and time until the frequencies show (reporte
       const navigation = performance.getEntriesByType("navigation")[0];
       const fonts = resources.filter((e) => /\.woff2$/.test(e.name)).reduce((s, e) => s + e.encodedBodySize, 0);
       const bytes = resources.reduce((s, e) => s + e.encodedBodySize, 0) + navigation.encodedBodySize - fonts;
-      const first = performance.getEntriesByName("fullcar-frame-end")[0];
+      const first = performance.getEntriesByName("fullcar-drawn-frequencies")[0];
       return { kib: bytes / 1024, ms: first ? first.startTime : NaN };
     }));
     await context.close();

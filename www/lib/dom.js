@@ -49,3 +49,14 @@ export function uid(prefix = "id") {
   uniqueCounter += 1;
   return `${prefix}-${uniqueCounter}`;
 }
+
+/**
+ * Switch on a stylesheet that index.html carries disabled (`data-lazy-stylesheet="name"`) because
+ * the first view does not need it; the single-file build inlines it as a <style media="not all">.
+ */
+export function enableStylesheet(name) {
+  for (const sheet of document.querySelectorAll(`[data-lazy-stylesheet="${name}"]`)) {
+    if (sheet instanceof HTMLLinkElement) sheet.disabled = false;
+    else sheet.media = "all";
+  }
+}

@@ -4,14 +4,11 @@
 // innerHTML is used anywhere here; a cached render is reused with cloneNode.
 
 import katex from "../vendor/katex/katex.mjs";
+import { enableStylesheet } from "./dom.js";
 
 // KaTeX's stylesheet (21 KiB) is not part of the first view: index.html carries it disabled, and
-// the first figure that typesets math switches it on (the single-file build inlines it as a
-// <style> with media="not all").
-for (const sheet of document.querySelectorAll("[data-lazy-stylesheet]")) {
-  if (sheet instanceof HTMLLinkElement) sheet.disabled = false;
-  else sheet.media = "all";
-}
+// the first figure that typesets math switches it on.
+enableStylesheet("katex");
 
 const KATEX_OPTIONS = { output: "htmlAndMathml", throwOnError: false, trust: false, strict: "ignore" };
 const CACHE_LIMIT = 1500;

@@ -5,7 +5,10 @@
 import uPlot from "../vendor/uplot/uPlot.esm.js";
 import { cssColor } from "./theme.js";
 import { sig, superscript } from "./format.js";
-import { el } from "./dom.js";
+import { el, enableStylesheet } from "./dom.js";
+
+// uPlot's stylesheet is switched on with the first plot (the first view has none).
+enableStylesheet("uplot");
 
 /** Charts sharing a syncKey also share x zoom: dragging across one zooms them all. */
 const zoomGroups = new Map();
