@@ -1,8 +1,10 @@
 // A small static file server for www/ on 127.0.0.1, used by `make serve` and the browser tests.
 // It sends correct MIME types (application/wasm matters for streaming compilation), refuses paths
-// outside the root, and sends the Content-Security-Policy the page is written to satisfy.
+// outside the root, sends the Content-Security-Policy the page is written to satisfy, and compresses
+// text and wasm with gzip for clients that accept it, as a static host would.
 import http from "node:http";
 import fs from "node:fs";
+import zlib from "node:zlib";
 import path from "node:path";
 import { fileURLToPath, pathToFileURL } from "node:url";
 
@@ -41,6 +43,19 @@ export const contentSecurityPolicy = [
   "base-uri 'none'",
   "frame-ancestors *",
 ].join("; ");
+
+/** Types worth compressing (fonts and images are compressed already). */
+const compressible = /^(text\/|application\/(wasm|json)|image\/svg)/;
+const gzipCache = new Map(); // file → { mtimeMs, size, body }
+
+/** The gzip encoding of a file, computed once per version of it. */
+function gzipped(file, stats) {
+  const cached = gzipCache.get(file);
+  if (cached && cached.mtimeMs === stats.mtimeMs && cached.size === stats.size) return cached.body;
+  const body = zlib.gzipSync(fs.readFileSync(file), { level: 9 });
+  gzipCache.set(file, { mtimeMs: stats.mtimeMs, size: stats.size, body });
+  return body;
+}
 
 function send(response, status, body, headers = {}) {
   response.writeHead(status, {
@@ -90,9 +105,13 @@ export function startServer({ root = defaultRoot, port = 8000, host = "127.0.0.1
         return;
       }
       const type = mimeTypes[path.extname(file).toLowerCase()] || "application/octet-stream";
+      const gzip = compressible.test(type) && /\bgzip\b/.test(request.headers["accept-encoding"] || "");
+      const body = gzip ? gzipped(file, stats) : null;
       response.writeHead(200, {
         "Content-Type": type,
-        "Content-Length": stats.size,
+        "Content-Length": body ? body.length : stats.size,
+        ...(body ? { "Content-Encoding": "gzip" } : {}),
+        "Vary": "Accept-Encoding",
         "Content-Security-Policy": contentSecurityPolicy,
         "X-Content-Type-Options": "nosniff",
         "Cache-Control": "no-cache",
@@ -101,7 +120,8 @@ export function startServer({ root = defaultRoot, port = 8000, host = "127.0.0.1
         response.end();
         return;
       }
-      fs.createReadStream(file).pipe(response);
+      if (body) response.end(body);
+      else fs.createReadStream(file).pipe(response);
     });
   });
   return new Promise((resolve, reject) => {

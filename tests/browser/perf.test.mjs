@@ -58,19 +58,18 @@ test("first view: bytes transferred and time until the frequencies show (reporte
     await page.goto(server.url);
     await page.waitForFunction(() => document.documentElement.dataset.ready === "true");
     samples.push(await page.evaluate(() => {
-      const resources = performance.getEntriesByType("resource");
       const navigation = performance.getEntriesByType("navigation")[0];
-      const fonts = resources.filter((e) => /\.woff2$/.test(e.name)).reduce((s, e) => s + e.encodedBodySize, 0);
-      const bytes = resources.reduce((s, e) => s + e.encodedBodySize, 0) + navigation.encodedBodySize - fonts;
+      const entries = [navigation, ...performance.getEntriesByType("resource").filter((e) => !/\.woff2$/.test(e.name))];
+      const sum = (key) => entries.reduce((s, e) => s + e[key], 0);
       const first = performance.getEntriesByName("fullcar-drawn-frequencies")[0];
-      return { kib: bytes / 1024, ms: first ? first.startTime : NaN };
+      // decodedBodySize: the bytes as the files hold them; encodedBodySize: as sent (gzip).
+      return { kib: sum("decodedBodySize") / 1024, sentKib: sum("encodedBodySize") / 1024, ms: first ? first.startTime : NaN };
     }));
     await context.close();
   }
   const median = (values) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)];
-  const kib = median(samples.map((s) => s.kib));
-  const ms = median(samples.map((s) => s.ms));
-  const line = `first view: ${kib.toFixed(0)} KiB transferred without fonts (target ≤ 500), frequencies drawn ${ms.toFixed(0)} ms after navigation (target ≤ 300), median of ${samples.length}`;
+  const [kib, sentKib, ms] = ["kib", "sentKib", "ms"].map((key) => median(samples.map((s) => s[key])));
+  const line = `first view: ${kib.toFixed(0)} KiB uncompressed without fonts (target ≤ 500), ${sentKib.toFixed(0)} KiB as sent (gzip), frequencies drawn ${ms.toFixed(0)} ms after navigation (target ≤ 300), median of ${samples.length}`;
   t.diagnostic(line);
   console.log(line);
 });
