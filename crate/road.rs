@@ -88,23 +88,45 @@ impl RoadProfile {
         z
     }
 
-    /// Heights at x0, x0 + dx, …: the same sum, by rotating each component's phasor.
+    /// Heights at x0, x0 + dx, …: the same sum, each component by the recurrence
+    /// cos(φ + (j+1)θ) = 2cosθ·cos(φ + jθ) − cos(φ + (j−1)θ), one multiply and one subtraction
+    /// per sample. Four components advance together, so they do not wait on one another.
     pub fn heights(&self, x0: f64, dx: f64, count: usize) -> Vec<f64> {
+        const LANES: usize = 4;
         let mut out = vec![0.0; count];
-        for k in 0..self.frequencies.len() {
-            let w = 2.0 * PI * self.frequencies[k];
-            let (step_s, step_c) = (w * dx).sin_cos();
-            let a = self.amplitudes[k];
+        let n = self.frequencies.len();
+        for first in (0..n).step_by(LANES) {
+            let lanes = (n - first).min(LANES);
+            let mut w = [0.0; LANES];
+            let mut a = [0.0; LANES]; // unused lanes keep a zero amplitude
+            let mut twice_cos = [0.0; LANES];
+            let mut step = [(0.0, 1.0); LANES];
+            for l in 0..lanes {
+                w[l] = 2.0 * PI * self.frequencies[first + l];
+                a[l] = self.amplitudes[first + l];
+                step[l] = (w[l] * dx).sin_cos();
+                twice_cos[l] = 2.0 * step[l].1;
+            }
             let mut i = 0;
             while i < count {
-                // Restart exactly every 512 samples to keep rounding from accumulating.
-                let (mut s, mut c) = (w * (x0 + dx * i as f64) + self.phases[k]).sin_cos();
+                // Restart exactly every 512 samples, so rounding cannot accumulate.
+                let mut current = [0.0; LANES];
+                let mut previous = [0.0; LANES];
+                for l in 0..lanes {
+                    let (s, c) = (w[l] * (x0 + dx * i as f64) + self.phases[first + l]).sin_cos();
+                    current[l] = c;
+                    previous[l] = c * step[l].1 + s * step[l].0; // cos(φ − θ)
+                }
                 let end = (i + 512).min(count);
-                for value in out.iter_mut().take(end).skip(i) {
-                    *value += a * c;
-                    let next_c = c * step_c - s * step_s;
-                    s = s * step_c + c * step_s;
-                    c = next_c;
+                for value in &mut out[i..end] {
+                    let mut sum = 0.0;
+                    for l in 0..LANES {
+                        sum += a[l] * current[l];
+                        let next = twice_cos[l] * current[l] - previous[l];
+                        previous[l] = current[l];
+                        current[l] = next;
+                    }
+                    *value += sum;
                 }
                 i = end;
             }
@@ -172,11 +194,13 @@ mod tests {
     }
 
     #[test]
-    fn heights_by_rotation_equal_the_direct_sum() {
+    fn heights_by_recurrence_equal_the_direct_sum() {
         let p = RoadProfile::iso8608(class_gd0('C').unwrap(), 7);
-        let fast = p.heights(-3.0, 0.01, 2000);
-        for (i, z) in fast.iter().enumerate().step_by(97) {
-            assert!((z - p.height(-3.0 + 0.01 * i as f64)).abs() < 1e-12);
+        for (x0, dx, count) in [(-3.0, 0.01, 2000), (-3.5, 0.02, 10_176), (0.0, 0.001, 4000)] {
+            let fast = p.heights(x0, dx, count);
+            for (i, z) in fast.iter().enumerate().step_by(37) {
+                assert!((z - p.height(x0 + dx * i as f64)).abs() < 1e-12, "x0 {x0}, dx {dx}, sample {i}");
+            }
         }
     }
 
