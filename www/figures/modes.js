@@ -134,7 +134,11 @@ export function mount(container, state) {
   speedSelect.append(new Option("speed: auto (≈1 Hz shown)", "auto"));
   SPEEDS.forEach((speed, k) => speedSelect.append(new Option(`speed: ${SPEED_NAMES[k]}`, String(k))));
   const timeScale = h("span", { class: "fb-time-scale" });
-  const playbar = h("div", { class: "fb-toolbar fb-playbar" }, playButton, speedSelect, timeScale);
+  // The phase ωt of the oscillation as shown; dragging it pauses the animation at that instant.
+  const phaseInput = h("input", { type: "range", min: "0", max: "359", step: "1", value: "0", id: `${id}-phase` });
+  const phaseOut = h("output", { for: `${id}-phase`, class: "fb-phase-out" });
+  const phaseControl = h("span", { class: "fb-phase" }, h("label", { for: `${id}-phase` }, "phase ωt"), phaseInput, phaseOut);
+  const playbar = h("div", { class: "fb-toolbar fb-playbar" }, playButton, speedSelect, phaseControl, timeScale);
 
   const frequencyInput = h("input", { type: "range", min: "0", max: "1000", step: "1", id: `${id}-f`, list: `${id}-ticks` });
   const ticks = h("datalist", { id: `${id}-ticks` });
@@ -621,8 +625,19 @@ export function mount(container, state) {
     lastTime = now;
     const f = motionAmplitudes().frequency;
     phase = (phase + 2 * Math.PI * f * speedNow() * dt) % (2 * Math.PI);
+    showPhase();
     draw();
     frame = running() ? requestAnimationFrame(tick) : 0;
+  }
+
+  function showPhase() {
+    const degrees = Math.round((phase * 180) / Math.PI) % 360;
+    if (document.activeElement !== phaseInput) phaseInput.value = String(degrees);
+    const text = `${degrees}°`;
+    if (phaseOut.textContent !== text) {
+      phaseOut.textContent = text;
+      phaseInput.setAttribute("aria-valuetext", `${degrees} degrees`);
+    }
   }
 
   function syncAnimation() {
@@ -654,6 +669,7 @@ export function mount(container, state) {
           const current = modes[k];
           selection = { kind: "mode", group: current.group, order: current.order };
           phase = 0;
+          showPhase();
           refreshAll();
           const d = matchingDamped(current);
           announce(`Mode ${k + 1}: ${modeName(current)}, group ${current.group}, ${current.frequencyHz.toFixed(2)} hertz`
@@ -798,6 +814,13 @@ export function mount(container, state) {
     playing = !playing;
     syncAnimation();
   });
+  phaseInput.addEventListener("input", () => {
+    playing = false;
+    phase = (Number(phaseInput.value) * Math.PI) / 180;
+    showPhase();
+    syncAnimation();
+    requestDraw();
+  });
   speedSelect.addEventListener("change", () => {
     speedChoice = speedSelect.value;
     refreshInfo();
@@ -877,6 +900,7 @@ export function mount(container, state) {
 
   readColours();
   if (reducedMotion) phase = 0;
+  showPhase();
   refreshAll();
 
   return {
