@@ -11,6 +11,10 @@ import init, * as fc from "./pkg/fullcar.js";
 import { initTheme, setTheme, storedTheme, effectiveTheme } from "./lib/theme.js";
 import { parseHash, buildHash } from "./lib/hash.js";
 import { el, clear } from "./lib/dom.js";
+import {
+  WHEELS, SIGNAL_RULE, BUMP_RULE, ISO_RULE, defaultSignals, defaultBump, defaultIso,
+  signalToList, signalFromList, bumpToList, bumpFromList, isoToList, isoFromList,
+} from "./lib/signals.js";
 
 /**
  * Every panel of the page: the module that draws it and the results it reads. `text: true` marks
@@ -372,7 +376,59 @@ const VIEW_KEYS = {
     set: (v) => { state.ui.transient.method = v; },
     fallback: "exact",
   },
+  // The transient's duration and step (left out when they are the case's own), and a composed
+  // input ("Compose your own…"): its kind, then the bump, the random road or each wheel's signal.
+  T: {
+    rule: { number: true, min: 0.01, max: 120 },
+    get: () => state.ui.transient.duration,
+    set: (v) => { state.ui.transient.duration = v; },
+    fallback: () => transientCase()?.options.duration ?? 4,
+  },
+  dt: {
+    rule: { number: true, min: 1e-5, max: 1 },
+    get: () => state.ui.transient.timeStep,
+    set: (v) => { state.ui.transient.timeStep = v; },
+    fallback: () => transientCase()?.options.timeStep ?? 0.001,
+  },
+  input: {
+    rule: { values: ["wheels", "bump", "iso"] },
+    get: () => (composed() ? state.ui.transient.source : undefined),
+    set: (v) => { state.ui.transient.source = v; },
+    fallback: "wheels",
+  },
+  bump: {
+    rule: BUMP_RULE,
+    get: () => (composed("bump") && state.ui.transient.bump ? bumpToList(state.ui.transient.bump) : undefined),
+    set: (v) => { state.ui.transient.bump = bumpFromList(v); },
+    fallback: bumpToList(defaultBump()),
+  },
+  iso: {
+    rule: ISO_RULE,
+    get: () => (composed("iso") && state.ui.transient.iso ? isoToList(state.ui.transient.iso) : undefined),
+    set: (v) => { state.ui.transient.iso = isoFromList(v); },
+    fallback: isoToList(defaultIso()),
+  },
+  ...Object.fromEntries(WHEELS.map((wheel) => [wheel, {
+    rule: SIGNAL_RULE,
+    get: () => (composed("wheels") && state.ui.transient.signals ? signalToList(state.ui.transient.signals[wheel]) : undefined),
+    set: (v) => {
+      state.ui.transient.signals ??= defaultSignals();
+      state.ui.transient.signals[wheel] = signalFromList(v);
+    },
+    fallback: signalToList(defaultSignals()[wheel]),
+  }])),
 };
+
+/** The transient case shown, if it is one of the presets. */
+function transientCase() {
+  return (state.transientPresets || []).find((p) => p.id === state.ui.transient.caseId);
+}
+
+/** Whether the transient shows a composed input (of the given source, if one is named). */
+function composed(source) {
+  const ui = state.ui.transient;
+  return ui.caseId === "custom" && (source === undefined || (ui.source ?? "wheels") === source);
+}
 
 function hashSchema() {
   const view = {};
@@ -387,7 +443,7 @@ function currentHash() {
     const value = entry.get();
     if (value === undefined || value === null) continue;
     view[key] = value;
-    viewDefaults[key] = entry.fallback;
+    viewDefaults[key] = typeof entry.fallback === "function" ? entry.fallback() : entry.fallback;
   }
   return buildHash({
     preset: state.presetId,

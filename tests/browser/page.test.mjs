@@ -269,3 +269,27 @@ test("the mode view's phase scrubber pauses the animation and redraws the car at
   assertClean(record, new URL(server.url).origin);
   await context.close();
 });
+
+test("a link carries a composed transient input, and editing it writes the link", async () => {
+  const { page, context, record } = await openPage(browser, { allowedOrigin: new URL(server.url).origin });
+  await page.goto(`${server.url}#case=custom&input=bump&bump=1.2,0.05,30,right,pulse&T=3`);
+  await waitForFrequencies(page);
+  await page.locator("#transient").scrollIntoViewIfNeeded();
+  const run = () => page.evaluate(() => {
+    const r = window.fullcarState.results.transient;
+    if (!r) return null;
+    const peak = (a) => a.reduce((m, v) => Math.max(m, Math.abs(v)), 0);
+    return { end: r.time[r.time.length - 1], y1: peak(r.road.y1), y2: peak(r.road.y2), y3: peak(r.road.y3) };
+  });
+  await page.waitForFunction(() => window.fullcarState.results.transient);
+  // A 5 cm block under the right wheels only, for the 3 s the link asks for.
+  assert.deepEqual(await run(), { end: 3, y1: 0.05, y2: 0, y3: 0.05 });
+  const height = page.getByLabel("Height (negative: a hole) (m)");
+  assert.equal(await height.inputValue(), "0.05");
+  assert.equal(await page.locator("#banner").isHidden(), true, "a good link raises no banner");
+  await height.fill("0.06");
+  await page.waitForFunction(() => location.hash.includes("bump=1.2,0.06,30,right,pulse"));
+  await page.waitForFunction(() => Math.abs(Math.max(...window.fullcarState.results.transient.road.y1) - 0.06) < 1e-12);
+  assertClean(record, new URL(server.url).origin);
+  await context.close();
+});

@@ -8,19 +8,11 @@ import { createPlot } from "../lib/plot.js";
 import { fixed, sig, kmhPerMps } from "../lib/format.js";
 import { toCsv, download, parameterComment } from "../lib/csv.js";
 import { seriesVariable } from "../lib/theme.js";
+import { WHEELS, SIGNAL_FIELDS, ROAD_CLASSES, defaultSignals, defaultBump, defaultIso } from "../lib/signals.js";
 
-const WHEELS = ["y1", "y2", "y3", "y4"];
 const PLAIN = { x1: "x₁", x2: "x₂", x3: "x₃", lambda: "λ", gamma1: "γ₁", gamma2: "γ₂", gamma: "γ" };
 const CORNERS = ["front right", "front left", "rear right", "rear left"];
 
-/** Fields of each signal kind: [key, label, unit, default]. */
-const SIGNAL_FIELDS = {
-  step: [["height", "height", "m", 0.05], ["delay", "delay", "s", 0]],
-  pulse: [["height", "height", "m", 0.1], ["duration", "duration", "s", 0.05], ["delay", "delay", "s", 0]],
-  halfSine: [["height", "height", "m", 0.05], ["duration", "duration", "s", 0.1], ["delay", "delay", "s", 0]],
-  harmonic: [["amplitude", "amplitude", "m", 0.01], ["frequencyHz", "frequency", "Hz", 1.8], ["phaseDeg", "phase", "°", 0], ["delay", "delay", "s", 0]],
-  impulse: [["velocity", "velocity", "m/s", 500], ["width", "width", "s", 0.001], ["delay", "delay", "s", 0]],
-};
 const SIGNAL_NAMES = { none: "none", step: "step", pulse: "rectangular pulse", halfSine: "half-sine bump", harmonic: "harmonic", impulse: "velocity impulse" };
 
 function defaults(ui, state) {
@@ -32,9 +24,9 @@ function defaults(ui, state) {
   ui.duration ??= preset?.options.duration ?? 4;
   ui.timeStep ??= preset?.options.timeStep ?? 0.001;
   ui.source ??= "wheels";
-  ui.signals ??= { y1: { kind: "pulse", height: 0.1, duration: 0.05, delay: 0 }, y2: { kind: "none" }, y3: { kind: "none" }, y4: { kind: "none" } };
-  ui.bump ??= { length: 0.9, height: 0.07, speedKmh: 20, sides: "both", shape: "halfSine" };
-  ui.iso ??= { roadClass: "C", speedKmh: 72, seed: 1 };
+  ui.signals ??= defaultSignals();
+  ui.bump ??= defaultBump();
+  ui.iso ??= defaultIso();
   ui.errors ??= {};
   return ui;
 }
@@ -162,7 +154,14 @@ export function mount(container, state) {
     composer,
   );
 
+  // What the composer's controls depend on; a link can change it behind the figure's back.
+  const composerShape = () => [ui.caseId, ui.source, ...WHEELS.map((w) => ui.signals[w].kind)].join(" ");
+  let builtShape = null;
+  const menus = []; // [select, () => the value it shows], kept in step in update()
+
   function rebuildComposer() {
+    builtShape = composerShape();
+    menus.length = 0;
     composer.replaceChildren();
     for (const key of [...fieldInputs.keys()]) if (key !== "duration" && key !== "timeStep") fieldInputs.delete(key);
     if (ui.caseId !== "custom") return;
@@ -200,8 +199,10 @@ export function mount(container, state) {
     } else if (ui.source === "bump") {
       const sides = el("select", { "aria-label": "Sides" }, [["both", "both sides"], ["right", "right side"], ["left", "left side"]].map(([v, l]) => el("option", { value: v, selected: ui.bump.sides === v }, l)));
       sides.addEventListener("change", () => { ui.bump.sides = sides.value; invalidate(); });
+      menus.push([sides, () => ui.bump.sides]);
       const shape = el("select", { "aria-label": "Shape" }, [["halfSine", "half-sine hump"], ["pulse", "sharp-edged block"]].map(([v, l]) => el("option", { value: v, selected: ui.bump.shape === v }, l)));
       shape.addEventListener("change", () => { ui.bump.shape = shape.value; invalidate(); });
+      menus.push([shape, () => ui.bump.shape]);
       composer.append(el("div", { class: "controls" },
         numberField("road.length", "Length", "m", () => ui.bump.length, (v) => { ui.bump.length = v; }, { min: 0.01 }).node,
         numberField("road.height", "Height (negative: a hole)", "m", () => ui.bump.height, (v) => { ui.bump.height = v; }).node,
@@ -209,8 +210,9 @@ export function mount(container, state) {
         el("label", { class: "control" }, el("span", {}, "Sides"), sides),
         el("label", { class: "control" }, el("span", {}, "Shape"), shape)));
     } else {
-      const roadClass = el("select", { "aria-label": "Road class" }, "ABCDEFGH".split("").map((c) => el("option", { value: c, selected: ui.iso.roadClass === c }, `class ${c}${c === "A" ? " (very good)" : c === "C" ? " (average)" : c === "E" ? " (very poor)" : ""}`)));
+      const roadClass = el("select", { "aria-label": "Road class" }, ROAD_CLASSES.map((c) => el("option", { value: c, selected: ui.iso.roadClass === c }, `class ${c}${c === "A" ? " (very good)" : c === "C" ? " (average)" : c === "E" ? " (very poor)" : ""}`)));
       roadClass.addEventListener("change", () => { ui.iso.roadClass = roadClass.value; invalidate(); });
+      menus.push([roadClass, () => ui.iso.roadClass]);
       composer.append(el("div", { class: "controls" },
         el("label", { class: "control" }, el("span", {}, "Road class"), roadClass),
         numberField("road.speed", "Speed", "km/h", () => ui.iso.speedKmh, (v) => { ui.iso.speedKmh = v; }, { min: 0.1 }).node,
@@ -264,10 +266,9 @@ export function mount(container, state) {
 
   function update(current) {
     const preset = presets.find((p) => p.id === ui.caseId);
-    if (caseSelect.value !== ui.caseId) {
-      caseSelect.value = ui.caseId;
-      rebuildComposer();
-    }
+    if (caseSelect.value !== ui.caseId) caseSelect.value = ui.caseId;
+    if (builtShape !== composerShape()) rebuildComposer();
+    for (const [menu, value] of menus) if (menu.value !== value()) menu.value = value();
     explanation.textContent = preset ? preset.explanation : "Compose the input: a signal under each wheel, a bump the car drives over, or a random road.";
     for (const [value, button] of methodButtons) button.setAttribute("aria-pressed", String(ui.method === value));
     for (const [path, { input, error, get }] of fieldInputs) {

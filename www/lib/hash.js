@@ -34,7 +34,10 @@ function shown(value) {
 
 /**
  * Parse a hash against what the page knows.
- * schema: { parameters: [names], presets: [ids], view: { key: { values?: [words], number?: true, list?: [words] } } }
+ * schema: { parameters: [names], presets: [ids], view: { key: rule } }, a rule being one of
+ * { values: [words] }, { list: [words] } (any of them, comma-separated), { number: true, min?, max? },
+ * { tuple: [rules] } (comma-separated, one item per rule) or { variant: { word: [rules] } } (a
+ * word, then one item per rule of that word).
  * Returns { preset, params: {name: number}, view: {key: value}, problems: [message] }.
  */
 export function parseHash(hash, schema) {
@@ -61,13 +64,27 @@ export function parseHash(hash, schema) {
 }
 
 function parseViewValue(value, rule) {
+  if (rule.tuple) {
+    const items = value.split(",");
+    if (items.length !== rule.tuple.length) return undefined;
+    const parsed = items.map((item, i) => parseViewValue(item, rule.tuple[i]));
+    return parsed.includes(undefined) ? undefined : parsed;
+  }
+  if (rule.variant) {
+    const [kind, ...rest] = value.split(",");
+    if (!Object.hasOwn(rule.variant, kind)) return undefined;
+    const fields = rule.variant[kind];
+    if (rest.length !== fields.length) return undefined;
+    const parsed = rest.map((item, i) => parseViewValue(item, fields[i]));
+    return parsed.includes(undefined) ? undefined : [kind, ...parsed];
+  }
   if (rule.values) return rule.values.includes(value) ? value : undefined;
   if (rule.list) {
     const items = value === "" ? [] : value.split(",");
     return items.every((item) => rule.list.includes(item)) ? items : undefined;
   }
   if (rule.number) {
-    const number = Number(value);
+    const number = value.trim() === "" ? NaN : Number(value);
     if (!Number.isFinite(number)) return undefined;
     if (rule.min !== undefined && number < rule.min) return undefined;
     if (rule.max !== undefined && number > rule.max) return undefined;

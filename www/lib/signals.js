@@ -1,0 +1,50 @@
+// The road-input composer's vocabulary, shared by the transient figure (which edits it) and the
+// page's link (which carries a composed input, so a link reproduces it): the signal kinds with
+// their fields, the composer's starting values, and the list form a link writes.
+
+export const WHEELS = ["y1", "y2", "y3", "y4"];
+
+/** Fields of each signal kind, in the order a link lists them: [key, label, unit, default]. */
+export const SIGNAL_FIELDS = {
+  step: [["height", "height", "m", 0.05], ["delay", "delay", "s", 0]],
+  pulse: [["height", "height", "m", 0.1], ["duration", "duration", "s", 0.05], ["delay", "delay", "s", 0]],
+  halfSine: [["height", "height", "m", 0.05], ["duration", "duration", "s", 0.1], ["delay", "delay", "s", 0]],
+  harmonic: [["amplitude", "amplitude", "m", 0.01], ["frequencyHz", "frequency", "Hz", 1.8], ["phaseDeg", "phase", "°", 0], ["delay", "delay", "s", 0]],
+  impulse: [["velocity", "velocity", "m/s", 500], ["width", "width", "s", 0.001], ["delay", "delay", "s", 0]],
+};
+
+export const BUMP_SIDES = ["both", "right", "left"];
+export const BUMP_SHAPES = ["halfSine", "pulse"];
+export const ROAD_CLASSES = ["A", "B", "C", "D", "E", "F", "G", "H"];
+
+/** The composer's starting input: the paper's pulse under the front right wheel. */
+export function defaultSignals() {
+  return { y1: { kind: "pulse", height: 0.1, duration: 0.05, delay: 0 }, y2: { kind: "none" }, y3: { kind: "none" }, y4: { kind: "none" } };
+}
+export function defaultBump() {
+  return { length: 0.9, height: 0.07, speedKmh: 20, sides: "both", shape: "halfSine" };
+}
+export function defaultIso() {
+  return { roadClass: "C", speedKmh: 72, seed: 1 };
+}
+
+const number = { number: true };
+
+/** Link rules (see lib/hash.js): a signal is its kind and then its fields' numbers. */
+export const SIGNAL_RULE = { variant: Object.fromEntries([["none", []], ...Object.entries(SIGNAL_FIELDS).map(([kind, fields]) => [kind, fields.map(() => number)])]) };
+export const BUMP_RULE = { tuple: [number, number, number, { values: BUMP_SIDES }, { values: BUMP_SHAPES }] };
+export const ISO_RULE = { tuple: [{ values: ROAD_CLASSES }, number, { number: true, min: 0 }] };
+
+/** A signal as a link lists it: ["pulse", 0.1, 0.05, 0]. */
+export function signalToList(signal) {
+  return [signal.kind, ...(SIGNAL_FIELDS[signal.kind] || []).map(([key, , , fallback]) => signal[key] ?? fallback)];
+}
+export function signalFromList([kind, ...values]) {
+  const signal = { kind };
+  (SIGNAL_FIELDS[kind] || []).forEach(([key], i) => { signal[key] = values[i]; });
+  return signal;
+}
+export const bumpToList = (b) => [b.length, b.height, b.speedKmh, b.sides, b.shape];
+export const bumpFromList = ([length, height, speedKmh, sides, shape]) => ({ length, height, speedKmh, sides, shape });
+export const isoToList = (r) => [r.roadClass, r.speedKmh, r.seed];
+export const isoFromList = ([roadClass, speedKmh, seed]) => ({ roadClass, speedKmh, seed });
