@@ -12,7 +12,7 @@ import { initTheme, setTheme, storedTheme, effectiveTheme } from "./lib/theme.js
 import { parseHash, buildHash } from "./lib/hash.js";
 import { el, clear } from "./lib/dom.js";
 import {
-  WHEELS, SIGNAL_RULE, BUMP_RULE, ISO_RULE, defaultSignals, defaultBump, defaultIso,
+  WHEELS, SIGNAL_RULE, BUMP_RULE, ISO_RULE, defaultSignals, defaultBump, defaultIso, defaultHarmonics,
   signalToList, signalFromList, bumpToList, bumpFromList, isoToList, isoFromList,
 } from "./lib/signals.js";
 
@@ -339,6 +339,38 @@ const VIEW_KEYS = {
     get: () => state.ui.frf.drive,
     set: (v) => { state.ui.frf.drive = v; },
     fallback: ["y1"],
+  },
+  // Each wheel's sine: amplitudes in mm and phases in degrees, y1 to y4 (an anti-phase pair
+  // excites roll; without its phases a link would show bounce).
+  amp: {
+    rule: { tuple: WHEELS.map(() => ({ number: true, min: 0, max: 10000 })) },
+    get: () => state.ui.frf.wheels && WHEELS.map((w) => Number((state.ui.frf.wheels[w].amplitude * 1000).toPrecision(12))),
+    set: (v) => {
+      state.ui.frf.wheels ??= defaultHarmonics();
+      WHEELS.forEach((w, i) => { state.ui.frf.wheels[w].amplitude = v[i] / 1000; });
+    },
+    fallback: WHEELS.map(() => 10),
+  },
+  phase: {
+    rule: { tuple: WHEELS.map(() => ({ number: true, min: -1e6, max: 1e6 })) },
+    get: () => state.ui.frf.wheels && WHEELS.map((w) => state.ui.frf.wheels[w].phaseDeg),
+    set: (v) => {
+      state.ui.frf.wheels ??= defaultHarmonics();
+      WHEELS.forEach((w, i) => { state.ui.frf.wheels[w].phaseDeg = v[i]; });
+    },
+    fallback: WHEELS.map(() => 0),
+  },
+  fmax: {
+    rule: { number: true, min: 1, max: 200 },
+    get: () => state.ui.frf.fMax,
+    set: (v) => { state.ui.frf.fMax = v; },
+    fallback: 25,
+  },
+  frfq: {
+    rule: { values: ["amplitude", "magnitude"] },
+    get: () => state.ui.frf.quantity,
+    set: (v) => { state.ui.frf.quantity = v; },
+    fallback: "amplitude",
   },
   frfx: {
     rule: { values: ["lin", "log"] },

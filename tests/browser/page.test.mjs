@@ -293,3 +293,25 @@ test("a link carries a composed transient input, and editing it writes the link"
   assertClean(record, new URL(server.url).origin);
   await context.close();
 });
+
+test("a link carries the frequency response's wheel phases: front wheels in opposition excite roll", async () => {
+  const { page, context, record } = await openPage(browser, { allowedOrigin: new URL(server.url).origin });
+  const peakRoll = () => page.evaluate(() => {
+    const r = window.fullcarState.results.frf;
+    return r ? Math.max(...Array.from(r.amplitude.gamma1).filter(Number.isFinite)) : null;
+  });
+  // In phase, the two front wheels lift the axle without rolling it (the car is symmetric).
+  await page.goto(`${server.url}#drive=y1,y2&frfq=magnitude`);
+  await waitForFrequencies(page);
+  await page.locator("#frf").scrollIntoViewIfNeeded();
+  await page.waitForFunction(() => window.fullcarState.results.frf);
+  assert.ok((await peakRoll()) < 1e-9, "no front-axle roll in phase");
+  // The same link with the left wheel at 180° rolls the front axle; the table shows the phase.
+  await page.evaluate(() => { location.hash = "#drive=y1,y2&frfq=magnitude&phase=0,180,0,0&fmax=30"; });
+  await page.waitForFunction(() => window.fullcarState.results.frf && Math.max(...Array.from(window.fullcarState.results.frf.amplitude.gamma1)) > 1e-3);
+  assert.equal(await page.getByLabel("y2 phase in degrees").inputValue(), "180");
+  assert.equal(await page.evaluate(() => window.fullcarState.ui.frf.fMax), 30);
+  assert.equal(await page.locator("#banner").isHidden(), true);
+  assertClean(record, new URL(server.url).origin);
+  await context.close();
+});

@@ -7,8 +7,8 @@ import { createPlot } from "../lib/plot.js";
 import { fixed, sig, symbol } from "../lib/format.js";
 import { toCsv, download, parameterComment } from "../lib/csv.js";
 import { seriesVariable } from "../lib/theme.js";
+import { WHEELS, defaultHarmonics } from "../lib/signals.js";
 
-const WHEELS = ["y1", "y2", "y3", "y4"];
 const GROUP1 = ["x1", "x2", "x3", "lambda"];
 const GROUP2 = ["gamma1", "gamma2", "gamma"];
 const TILDE = { x1: "x̃₁", x2: "x̃₂", x3: "x̃₃", lambda: "λ̃", gamma1: "γ̃₁", gamma2: "γ̃₂", gamma: "γ̃" };
@@ -27,7 +27,7 @@ const RK4_POINTS = 30;
 
 function defaults(ui) {
   ui.drive ??= ["y1"];
-  ui.wheels ??= Object.fromEntries(WHEELS.map((w) => [w, { amplitude: 0.01, phaseDeg: 0 }]));
+  ui.wheels ??= defaultHarmonics();
   ui.xLog ??= false;
   ui.yLog ??= false;
   ui.showPhase ??= true;
@@ -262,6 +262,7 @@ export function mount(container, state) {
       row.amplitude.setAttribute("aria-invalid", String(Boolean(ui.errors[`${wheel}.amplitude`])));
       row.phase.setAttribute("aria-invalid", String(Boolean(ui.errors[`${wheel}.phase`])));
     }
+    if (document.activeElement !== fMaxInput && !ui.errors.fMax) fMaxInput.value = String(ui.fMax);
     fMaxError.textContent = ui.errors.fMax || "";
     fMaxInput.setAttribute("aria-invalid", String(Boolean(ui.errors.fMax)));
     for (const control of [xAxis, yAxis, quantity]) control.sync();

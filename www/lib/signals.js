@@ -1,6 +1,7 @@
-// The road-input composer's vocabulary, shared by the transient figure (which edits it) and the
-// page's link (which carries a composed input, so a link reproduces it): the signal kinds with
-// their fields, the composer's starting values, and the list form a link writes.
+// The road inputs' vocabulary, shared by the figures that edit them and the page's link (which
+// carries them, so a link reproduces a view): the transient composer's signal kinds with their
+// fields, its starting values and the list form a link writes, and the frequency response's
+// harmonic input per wheel.
 
 export const WHEELS = ["y1", "y2", "y3", "y4"];
 
@@ -26,6 +27,11 @@ export function defaultBump() {
 }
 export function defaultIso() {
   return { roadClass: "C", speedKmh: 72, seed: 1 };
+}
+
+/** The frequency response's input per wheel: a 1 cm sine at phase 0 (the paper's eq. 22). */
+export function defaultHarmonics() {
+  return Object.fromEntries(WHEELS.map((w) => [w, { amplitude: 0.01, phaseDeg: 0 }]));
 }
 
 const number = { number: true };
