@@ -88,7 +88,7 @@ const textWasmBase64 = fs.readFileSync(path.join(www, "pkg", "fullcar_text_bg.wa
 let page = html;
 page = page.replace(linkPattern, (whole, href) => `<style data-source="${href}">\n${inlineCss(href)}\n</style>`);
 // A stylesheet the page switches on later (KaTeX's, uPlot's) stays inline but off until then.
-const lazyLinkPattern = /<link\s+rel="stylesheet"\s+href="([^"]+)"\s+disabled\s+data-lazy-stylesheet="(\w+)"\s*>/g;
+const lazyLinkPattern = /<link\s+rel="stylesheet"\s+href="([^"]+)"\s+disabled\s+data-lazy-stylesheet="([\w-]+)"\s*>/g;
 page = page.replace(lazyLinkPattern, (whole, href, name) => `<style data-source="${href}" media="not all" data-lazy-stylesheet="${name}">\n${inlineCss(href)}\n</style>`);
 // Preload hints name files that the single file carries inline: drop them.
 page = page.replace(/\s*<link rel="(?:preload|modulepreload)"[^>]*>/g, "");

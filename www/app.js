@@ -781,12 +781,13 @@ async function start() {
   const first = wanted.filter((section) => FIRST_PANELS.includes(section.dataset.panel));
   await Promise.all(first.map((section) => mountFigure(section.dataset.panel, section)));
   performance.mark("fullcar-first-mounted");
-  // Draw them now rather than on the next animation frame; the visibility observer reports only
-  // after that frame, so the panels on screen now are marked visible here.
-  for (const section of first) {
-    const box = section.getBoundingClientRect();
-    if (box.bottom > -150 && box.top < innerHeight + 150) visible.add(section.dataset.panel);
-  }
+  // Draw them now rather than on the next animation frame. The visibility observer reports only
+  // after that frame, so they are taken as visible here: they open the page, unless its address
+  // names a panel further down (asking for their geometry would force a layout just before the
+  // frame changes it again). The observer corrects this when it reports.
+  const fragment = location.hash.slice(1); // panel ids are plain words; anything else is state
+  const scrolledAway = /^[\w-]+$/.test(fragment) && document.getElementById(fragment);
+  if (!scrolledAway) for (const section of first) visible.add(section.dataset.panel);
   frame();
   // The rest mount when they come near the viewport, and otherwise one by one when the page is
   // idle: the first view does not wait for (or download) KaTeX, uPlot and the 3-D view.

@@ -20,7 +20,7 @@ function percentile(values, p) {
   return sorted[Math.min(sorted.length - 1, Math.ceil((p / 100) * sorted.length) - 1)];
 }
 
-for (const [label, scrollTo] of [["top of the page", null], ["frequency response in view", "#frf"], ["transient response in view", "#transient"], ["mode shapes in view", "#modes"]]) {
+for (const [label, scrollTo] of [["top of the page", null], ["frequency response in view", "#frf"], ["transient response in view", "#transient"], ["mode shapes in view", "#modes"], ["road speed view in view", "#road"]]) {
   test(`recompute+redraw per slider input (${label})`, async (t) => {
     const { page, context } = await openPage(browser);
     await page.goto(server.url);

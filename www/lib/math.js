@@ -6,9 +6,11 @@
 import katex from "../vendor/katex/katex.mjs";
 import { enableStylesheet } from "./dom.js";
 
-// KaTeX's stylesheet (21 KiB) is not part of the first view: index.html carries it disabled, and
-// the first figure that typesets math switches it on.
+// KaTeX's stylesheet (21 KiB) and that of the figures that typeset math (the derivation, the
+// matrices, the modes, the matrix iteration; 15 KiB) are not part of the first view: index.html
+// carries them disabled, and the first such figure switches them on.
 enableStylesheet("katex");
+enableStylesheet("figures-b");
 
 const KATEX_OPTIONS = { output: "htmlAndMathml", throwOnError: false, trust: false, strict: "ignore" };
 const CACHE_LIMIT = 1500;

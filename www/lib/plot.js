@@ -10,6 +10,17 @@ import { el, enableStylesheet } from "./dom.js";
 // uPlot's stylesheet is switched on with the first plot (the first view has none).
 enableStylesheet("uplot");
 
+/** The series itself if every value can be drawn, else a copy with null where one cannot. */
+function drawable(array, log) {
+  for (let i = 0; i < array.length; i += 1) {
+    const v = array[i];
+    if (!(log ? v > 0 && v < Infinity : Number.isFinite(v))) {
+      return Array.from(array, (w) => ((log ? w > 0 && w < Infinity : Number.isFinite(w)) ? w : null));
+    }
+  }
+  return array;
+}
+
 /** Charts sharing a syncKey also share x zoom: dragging across one zooms them all. */
 const zoomGroups = new Map();
 let propagating = false;
@@ -86,12 +97,13 @@ export function createPlot(host, options) {
   wrapper.append(canvasHost);
   host.append(wrapper);
 
+  // uPlot draws a gap at null. A series with nothing to hide is handed over as it is (a
+  // Float64Array from the solver); only one with a value that cannot be drawn (non-finite, or not
+  // positive on a log axis) is copied with nulls in those places.
   function prepared() {
     if (!data) return null;
     const [x, ...ys] = data;
-    const positive = (array) => Array.from(array, (v) => (v > 0 && Number.isFinite(v) ? v : null));
-    const finite = (array) => Array.from(array, (v) => (Number.isFinite(v) ? v : null));
-    return [config.xLog ? positive(x) : Array.from(x), ...ys.map((y) => (config.yLog ? positive(y) : finite(y)))];
+    return [config.xLog ? drawable(x, true) : x, ...ys.map((y) => drawable(y, config.yLog))];
   }
 
   function drawDecorations(u) {
