@@ -5,6 +5,7 @@
 use crate::assembly::{full_car_model, full_car_symbolic, PolyMatrix};
 use crate::model::{append_signed_term, ElementKind, LinearForm, Model, DOF, DOF_LATEX, INPUTS, INPUT_LATEX};
 use crate::params::Parameters;
+use crate::numfmt::fixed;
 use crate::symbolic::Poly;
 use serde::Serialize;
 
@@ -85,15 +86,14 @@ pub fn latex_number(x: f64) -> String {
     }
     let a = x.abs();
     if (1e-3..1e4).contains(&a) {
-        let digits = (3 - a.log10().floor() as i32).max(0) as usize;
-        let s = format!("{:.*}", digits, x);
+        let digits = (3 - a.log10().floor() as i32).max(0) as u32;
+        let s = crate::numfmt::fixed(x, digits);
         let s = if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.').to_string() } else { s };
         return s;
     }
-    let exponent = a.log10().floor() as i32;
-    let mantissa = x / 10f64.powi(exponent);
-    let m = format!("{:.3}", mantissa);
-    let m = m.trim_end_matches('0').trim_end_matches('.');
+    // Four significant digits in exponent form, "2.5e5", rewritten as 2.5×10⁵.
+    let written = crate::numfmt::exponential(x, 4);
+    let (m, exponent) = written.split_once('e').unwrap_or((&written, "0"));
     if m == "1" {
         format!("10^{{{exponent}}}")
     } else if m == "-1" {
@@ -403,16 +403,16 @@ pub fn errata() -> Vec<Erratum> {
         Erratum {
             equation: "Section 4, Fig. 4(e)",
             printed: "\\tilde{x}_1 \\approx \\tilde{x}_3 \\text{ at resonance}",
-            derived: format!("\\tilde{{x}}_1 \\approx {:.2}\\,\\tilde{{x}}_3 \\text{{ in the fundamental mode}}", findings.mode_axle_to_body),
+            derived: format!("\\tilde{{x}}_1 \\approx {}\\,\\tilde{{x}}_3 \\text{{ in the fundamental mode}}", fixed(findings.mode_axle_to_body, 2)),
             kind: "substance",
-            note: format!("Not reproduced. With the paper's own matrices the fundamental mode moves the front axle {:.2} times as much as the body (the tyre, {:.0} times stiffer than the spring, compresses little), and the computed frequency response to the front right wheel gives a peak x̃₁ of {:.2} times the peak x̃₃ with this project's damping. The figure is missing from the text, so the claim cannot be checked against it.", findings.mode_axle_to_body, findings.tyre_to_spring, findings.peak_axle_to_body),
+            note: format!("Not reproduced. With the paper's own matrices the fundamental mode moves the front axle {} times as much as the body (the tyre, {} times stiffer than the spring, compresses little), and the computed frequency response to the front right wheel gives a peak x̃₁ of {} times the peak x̃₃ with this project's damping. The figure is missing from the text, so the claim cannot be checked against it.", fixed(findings.mode_axle_to_body, 2), fixed(findings.tyre_to_spring, 0), fixed(findings.peak_axle_to_body, 2)),
         },
         Erratum {
             equation: "Section 4, Fig. 4(e)",
             printed: "\\tilde{\\lambda} \\text{ very small}",
-            derived: format!("\\tilde{{\\lambda}} = \\lambda L_2/y_{{m_1}} \\approx {:.2}\\,\\tilde{{x}}_3 \\text{{ at the peak}}", findings.peak_pitch_to_body),
+            derived: format!("\\tilde{{\\lambda}} = \\lambda L_2/y_{{m_1}} \\approx {}\\,\\tilde{{x}}_3 \\text{{ at the peak}}", fixed(findings.peak_pitch_to_body, 2)),
             kind: "substance",
-            note: format!("Not reproduced: made nondimensional with L₂ as in eq. (24), the pitch response to front-wheel input peaks at {:.2} times the bounce (the front corner sits L₁ ahead of G₃ and the rear L₂ behind). Perhaps the paper plotted λ in radians, which is L₂ times smaller.", findings.peak_pitch_to_body),
+            note: format!("Not reproduced: made nondimensional with L₂ as in eq. (24), the pitch response to front-wheel input peaks at {} times the bounce (the front corner sits L₁ ahead of G₃ and the rear L₂ behind). Perhaps the paper plotted λ in radians, which is L₂ times smaller.", fixed(findings.peak_pitch_to_body, 2)),
         },
         Erratum {
             equation: "Section 4",
