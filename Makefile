@@ -63,15 +63,14 @@ bench: build
 	BENCH_JSON=tests/bench/out/wasm.json node tests/bench/wasm.mjs
 	@if [ ! -x tests/bench/.venv/bin/python ]; then python3 -m venv tests/bench/.venv && tests/bench/.venv/bin/pip install -q numpy scipy || echo "bench: numpy/SciPy could not be installed; skipping the comparison"; fi
 	-BENCH_JSON=tests/bench/out/scipy.json tests/bench/.venv/bin/python tests/bench/scipy_bench.py
-	@echo "wasm / native: 5 interleaved rounds of the full recompute, with glibc's default settings and with"
-	@echo "glibc keeping freed memory (as wasm's linear memory does; by default the native run and Node's typed"
-	@echo "arrays pay fresh page faults for every result)"
+	@echo "wasm / native: 5 interleaved rounds of the full recompute; native twice, with glibc's default"
+	@echo "settings and with glibc keeping freed memory (as wasm's linear memory does; by default the native"
+	@echo "run pays fresh page faults for every result)"
 	@rm -f tests/bench/out/rounds.txt
 	@for round in 1 2 3 4 5; do \
 	  cargo bench -q --bench native -- --full-only >> tests/bench/out/rounds.txt 2>/dev/null; \
-	  node tests/bench/wasm.mjs --full-only >> tests/bench/out/rounds.txt; \
 	  $(KEEP_MEMORY) cargo bench -q --bench native -- --full-only 2>/dev/null | sed 's/^native/native-kept/' >> tests/bench/out/rounds.txt; \
-	  $(KEEP_MEMORY) node tests/bench/wasm.mjs --full-only | sed 's/^wasm/wasm-kept/' >> tests/bench/out/rounds.txt; \
+	  node tests/bench/wasm.mjs --full-only >> tests/bench/out/rounds.txt; \
 	done
 	@node tests/bench/summary.mjs tests/bench/out/wasm.json tests/bench/out/scipy.json tests/bench/out/rounds.txt
 	@$(MAKE) --no-print-directory setup-browser

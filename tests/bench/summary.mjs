@@ -3,8 +3,9 @@
 //
 //   node tests/bench/summary.mjs WASM.json SCIPY.json ROUNDS.txt
 //
-// ROUNDS.txt holds interleaved "native full T" / "wasm full T" lines: the two builds measured in
-// turn, so that both see the same state of a noisy machine; the ratio is the median of the rounds'.
+// ROUNDS.txt holds interleaved "native full T", "native-kept full T" (glibc keeping freed memory)
+// and "wasm full T" lines: the builds measured in turn, so that all see the same state of a noisy
+// machine; each ratio is the median of the rounds'.
 import fs from "node:fs";
 import zlib from "node:zlib";
 import { fileURLToPath } from "node:url";
@@ -23,8 +24,9 @@ else console.log("  SciPy / wasm: SciPy was not available");
 
 const lines = fs.existsSync(roundsFile) ? fs.readFileSync(roundsFile, "utf8").split("\n") : [];
 const times = (kind) => lines.filter((l) => l.startsWith(`${kind} full `)).map((l) => Number(l.split(" ")[2]));
+const wasmTimes = times("wasm");
 for (const [suffix, label] of [["", "glibc defaults"], ["-kept", "memory kept"]]) {
-  const [nativeTimes, wasmTimes] = [times(`native${suffix}`), times(`wasm${suffix}`)];
+  const nativeTimes = times(`native${suffix}`);
   const ratios = nativeTimes.map((n, i) => wasmTimes[i] / n).filter(Number.isFinite);
   if (!ratios.length) continue;
   const ratio = median(ratios);

@@ -37,7 +37,7 @@ const full = () => {
 };
 // `--full-only`: one line, for the interleaved wasm/native rounds of `make bench`.
 if (process.argv.includes("--full-only")) {
-  console.log(`wasm full ${median(30, full).toFixed(4)}`);
+  console.log(`wasm full ${median(50, full).toFixed(4)}`);
   process.exit(0);
 }
 
