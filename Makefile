@@ -68,6 +68,7 @@ bench: build
 	@echo "run pays fresh page faults for every result)"
 	@rm -f tests/bench/out/rounds.txt
 	@for round in 1 2 3 4 5; do \
+	  echo "round $$round" >> tests/bench/out/rounds.txt; \
 	  cargo bench -q --bench native -- --full-only >> tests/bench/out/rounds.txt 2>/dev/null; \
 	  $(KEEP_MEMORY) cargo bench -q --bench native -- --full-only 2>/dev/null | sed 's/^native/native-kept/' >> tests/bench/out/rounds.txt; \
 	  node tests/bench/wasm.mjs --full-only >> tests/bench/out/rounds.txt; \

@@ -65,6 +65,75 @@ impl Decimal {
         Decimal { digits, exp: at }.trim()
     }
 
+    /// The two multiples of 10^at around this value, nearer first (a tie goes to the even
+    /// last digit, as JavaScript's Number#toString chooses); one if the value is such a multiple.
+    fn brackets_at(&self, at: i32) -> Vec<Decimal> {
+        if self.exp >= at || self.digits.is_empty() {
+            return vec![self.clone()];
+        }
+        let drop = (at - self.exp) as usize;
+        let (kept, dropped): (Vec<u8>, &[u8]) = if drop >= self.digits.len() {
+            (Vec::new(), &self.digits[..])
+        } else {
+            (self.digits[..self.digits.len() - drop].to_vec(), &self.digits[self.digits.len() - drop..])
+        };
+        // The dropped part against half a unit at `at`: below, exactly half, or above.
+        let below_half = if drop > self.digits.len() {
+            std::cmp::Ordering::Less
+        } else {
+            match dropped[0].cmp(&5) {
+                std::cmp::Ordering::Equal if dropped[1..].iter().all(|&d| d == 0) => std::cmp::Ordering::Equal,
+                std::cmp::Ordering::Equal => std::cmp::Ordering::Greater,
+                other => other,
+            }
+        };
+        let down = Decimal { digits: kept, exp: at }.trim();
+        let up = Decimal { digits: down.digits.clone(), exp: down.exp }.plus_unit_at(at);
+        let even_down = down.digit_at(at) % 2 == 0;
+        match below_half {
+            std::cmp::Ordering::Less => vec![down, up],
+            std::cmp::Ordering::Greater => vec![up, down],
+            std::cmp::Ordering::Equal if even_down => vec![down, up],
+            std::cmp::Ordering::Equal => vec![up, down],
+        }
+    }
+
+    /// The digit at position 10^at (0 where there is none).
+    fn digit_at(&self, at: i32) -> u8 {
+        let index = self.lead() - at;
+        if self.digits.is_empty() || index < 0 {
+            0
+        } else {
+            self.digits.get(index as usize).copied().unwrap_or(0)
+        }
+    }
+
+    /// This value plus 10^at, for a value that is a multiple of 10^at.
+    fn plus_unit_at(&self, at: i32) -> Decimal {
+        // Digits down to position `at`, least significant first, then carry.
+        let top = if self.digits.is_empty() { at } else { self.lead().max(at) };
+        let mut digits: Vec<u8> = (at..=top).map(|position| self.digit_at(position)).collect();
+        let mut i = 0;
+        loop {
+            if i == digits.len() {
+                digits.push(1);
+                break;
+            }
+            if digits[i] == 9 {
+                digits[i] = 0;
+                i += 1;
+            } else {
+                digits[i] += 1;
+                break;
+            }
+        }
+        digits.reverse();
+        while digits.first() == Some(&0) {
+            digits.remove(0);
+        }
+        Decimal { digits, exp: at }.trim()
+    }
+
     /// Rounded to `p` significant digits.
     fn round_significant(&self, p: u32) -> Decimal {
         let rounded = self.round_at(self.lead() - p as i32 + 1);
@@ -149,7 +218,8 @@ fn decompose(x: f64) -> (u64, i32) {
     if biased == 0 { (fraction, -1074) } else { (fraction | (1u64 << 52), biased - 1075) }
 }
 
-/// The fewest digits that read back as x: those between the midpoints to the neighbouring doubles.
+/// The fewest digits that read back as x: those between the midpoints to the neighbouring doubles;
+/// of two such, the nearer to x, and at a tie the even one (as JavaScript's Number#toString).
 fn shortest(x: f64) -> Decimal {
     let (m, e2) = decompose(x);
     let value = exact(m, e2);
@@ -161,9 +231,10 @@ fn shortest(x: f64) -> Decimal {
     let inside = |c: &Decimal| {
         (low.less_than(c) || (inclusive && *c == low)) && (c.less_than(&high) || (inclusive && *c == high))
     };
+    // At each length the two decimals around x, nearer first: at a power of two the interval
+    // is lopsided and the farther one can be the one that reads back.
     (1..=17)
-        .map(|p| value.round_significant(p))
-        .find(inside)
+        .find_map(|p| value.brackets_at(value.lead() - p as i32 + 1).into_iter().find(inside))
         .unwrap_or_else(|| value.round_significant(17))
 }
 
@@ -300,31 +371,58 @@ mod tests {
             (f64::NEG_INFINITY, "-Infinity"),
             (0.0, "0"),
             (1e23, "1e+23"),
+            (2f64.powi(-44), "5.684341886080802e-14"), // a power of two: the farther neighbour reads back
+            (2f64.powi(-25), "2.9802322387695312e-8"), // an exact tie at 17 digits: the even one
+            (2f64.powi(60), "1152921504606847000"), // shortest digits, padded with zeros
         ] {
             assert_eq!(number(x), s, "{x:e}");
         }
     }
 
+    /// The significant digits of a written number and the exponent of the first one:
+    /// "0.0000015" → ("15", -6), "1500" → ("15", 3), "1.5e-6" → ("15", -6).
+    fn digits_and_exponent(text: &str) -> (String, i32) {
+        let text = text.trim_start_matches('-');
+        let (mantissa, exponent) = match text.split_once('e') {
+            Some((m, e)) => (m, e.trim_start_matches('+').parse::<i32>().unwrap()),
+            None => (text, 0),
+        };
+        let point = mantissa.find('.').unwrap_or(mantissa.len()) as i32;
+        let all: String = mantissa.chars().filter(|c| *c != '.').collect();
+        let leading = all.len() - all.trim_start_matches('0').len();
+        let digits = all.trim_matches('0').to_string();
+        (digits, exponent + point - 1 - leading as i32)
+    }
+
     #[test]
-    fn shortest_digits_read_back_as_the_same_number() {
-        // The parse is Rust's correctly rounded one, independent of the writer under test.
+    fn shortest_digits_read_back_and_match_an_independent_writer() {
+        // The reference is Rust's own LowerExp ({:e}), which writes the shortest digits that read
+        // back, choosing the nearer of two (Grisu with Dragon4 fallback): a different algorithm
+        // from the big-integer search here. The read-back is Rust's correctly rounded parser.
         let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut values: Vec<f64> = (-1074..=1023).map(|k| 2f64.powi(k)).collect(); // lopsided intervals
         for _ in 0..20_000 {
             seed ^= seed << 13;
             seed ^= seed >> 7;
             seed ^= seed << 17;
-            let x = f64::from_bits(seed);
-            if !x.is_finite() {
-                continue;
-            }
+            values.push(f64::from_bits(seed));
+        }
+        for x in values.into_iter().filter(|x| x.is_finite() && *x != 0.0) {
             let s = number(x);
             let back: f64 = s.parse().unwrap();
             assert_eq!(back, x, "{x:e} → {s}");
-            // And no shorter: one digit fewer does not read back.
-            let digits = s.trim_start_matches('-').split('e').next().unwrap().replace('.', "").trim_matches('0').len();
-            if digits > 1 {
-                let fewer: f64 = exponential(x, digits as u32 - 1).parse().unwrap();
-                assert_ne!(fewer, x, "{x:e} → {s} is not the shortest");
+            let (ours, reference) = (digits_and_exponent(&s), digits_and_exponent(&format!("{x:e}")));
+            if ours != reference {
+                // Only at an exact tie (2^-25 = 2.98023223876953125e-8 to 17 digits) may the two
+                // differ: Rust rounds the 5 up, JavaScript (and this writer) to the even digit.
+                let last = |d: &str| d.as_bytes()[d.len() - 1] - b'0';
+                assert!(
+                    ours.1 == reference.1 && ours.0.len() == reference.0.len() && last(&ours.0) % 2 == 0 && last(&ours.0).abs_diff(last(&reference.0)) == 1,
+                    "{x:e} → {s}, independent writer {}",
+                    format!("{x:e}")
+                );
+                let (_, e2) = decompose(x);
+                assert!(e2 < 0, "a tie needs a binary fraction: {x:e}");
             }
         }
     }

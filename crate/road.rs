@@ -109,7 +109,7 @@ impl RoadProfile {
             }
             let mut i = 0;
             while i < count {
-                // Restart exactly every 512 samples, so rounding cannot accumulate.
+                // Restart exactly every 128 samples, so rounding cannot accumulate.
                 let mut current = [0.0; LANES];
                 let mut previous = [0.0; LANES];
                 for l in 0..lanes {
@@ -117,7 +117,7 @@ impl RoadProfile {
                     current[l] = c;
                     previous[l] = c * step[l].1 + s * step[l].0; // cos(φ − θ)
                 }
-                let end = (i + 512).min(count);
+                let end = (i + 128).min(count);
                 for value in &mut out[i..end] {
                     let mut sum = 0.0;
                     for l in 0..LANES {
@@ -195,11 +195,16 @@ mod tests {
 
     #[test]
     fn heights_by_recurrence_equal_the_direct_sum() {
-        let p = RoadProfile::iso8608(class_gd0('C').unwrap(), 7);
-        for (x0, dx, count) in [(-3.0, 0.01, 2000), (-3.5, 0.02, 10_176), (0.0, 0.001, 4000)] {
-            let fast = p.heights(x0, dx, count);
-            for (i, z) in fast.iter().enumerate().step_by(37) {
-                assert!((z - p.height(x0 + dx * i as f64)).abs() < 1e-12, "x0 {x0}, dx {dx}, sample {i}");
+        // Relative to the road's RMS height, so every class is held to the same standard.
+        for class in ['A', 'C', 'H'] {
+            let p = RoadProfile::iso8608(class_gd0(class).unwrap(), 7);
+            let rms = p.variance().sqrt();
+            for (x0, dx, count) in [(-3.0, 0.01, 2000), (-3.5, 0.02, 10_176), (0.0, 0.001, 4000), (0.0, 1e-6, 3000)] {
+                let fast = p.heights(x0, dx, count);
+                for (i, z) in fast.iter().enumerate().step_by(37) {
+                    let error = (z - p.height(x0 + dx * i as f64)).abs();
+                    assert!(error < 1e-11 * rms, "class {class}, x0 {x0}, dx {dx}, sample {i}: error {error:e} m, rms {rms:e} m");
+                }
             }
         }
     }

@@ -193,7 +193,10 @@ fn shared_tracks(wheels: &WheelSignals, dx_of: impl Fn(f64) -> f64, samples: usi
             let start = starts.iter().copied().fold(f64::INFINITY, f64::min);
             let leads: Option<Vec<usize>> = starts.iter().map(|&x0| whole_samples(x0 - start, dx)).collect();
             let longest = leads?.into_iter().max()? + samples;
-            Some(SharedTrack { profile: profile.clone(), dx, start, heights: profile.heights(start, dx, longest) })
+            // Only when the wheels' stretches overlap: at a crawl or a tiny step the delay can be
+            // many runs long, and one long evaluation would cost more than one per wheel.
+            (longest < starts.len() * samples)
+                .then(|| SharedTrack { profile: profile.clone(), dx, start, heights: profile.heights(start, dx, longest) })
         })
         .collect()
 }
@@ -670,7 +673,8 @@ mod tests {
         // cosines, Signal::value.
         let right = std::sync::Arc::new(crate::road::RoadProfile::iso8608(crate::road::class_gd0('C').unwrap(), 3));
         let left = std::sync::Arc::new(crate::road::RoadProfile::iso8608(crate::road::class_gd0('C').unwrap(), 4));
-        for speed in [20.0, 21.3] {
+        // 0.01 m/s: a delay of 350 s, far longer than the run, so nothing is shared.
+        for speed in [20.0, 21.3, 0.01] {
             let wheels = crate::signals::road_profile_wheels(right.clone(), left.clone(), speed, 3.5);
             for midpoints in [false, true] {
                 let (h, steps) = (1e-3, 1200);

@@ -120,6 +120,6 @@ fs.rmSync(path.join(dist, "site"), { recursive: true, force: true });
 fs.cpSync(www, path.join(dist, "site"), { recursive: true, filter: (source) => !path.basename(source).startsWith(".") });
 
 const kib = (n) => `${(n / 1024).toFixed(0)} KiB`;
-console.log(`dist: dist/fullcar.html ${kib(Buffer.byteLength(page))} (wasm ${kib(wasmBase64.length)} + ${kib(textWasmBase64.length)} as base64, script ${kib(script.length)}, ${stylesheets.length} stylesheets)`);
+console.log(`dist: dist/fullcar.html ${kib(Buffer.byteLength(page))} (wasm ${kib(wasmBase64.length)} + ${kib(textWasmBase64.length)} as base64, script ${kib(script.length)}, ${stylesheets.length + [...html.matchAll(lazyLinkPattern)].length} stylesheets)`);
 if (missingFigures.length) console.log(`dist: not yet written, shown as "figure unavailable": ${missingFigures.join(", ")}`);
 console.log("dist: dist/site/ is a copy of www/ for static hosting");

@@ -22,12 +22,20 @@ row("full recompute in wasm (median)", `${wasm.full.toFixed(3)} ms`, "≤ 3 ms",
 if (scipy) row("SciPy / wasm", `${(scipy.full / wasm.full).toFixed(1)}×`, "≥ 20×", scipy.full / wasm.full >= 20);
 else console.log("  SciPy / wasm: SciPy was not available");
 
-const lines = fs.existsSync(roundsFile) ? fs.readFileSync(roundsFile, "utf8").split("\n") : [];
-const times = (kind) => lines.filter((l) => l.startsWith(`${kind} full `)).map((l) => Number(l.split(" ")[2]));
-const wasmTimes = times("wasm");
-for (const [suffix, label] of [["", "glibc defaults"], ["-kept", "memory kept"]]) {
-  const nativeTimes = times(`native${suffix}`);
-  const ratios = nativeTimes.map((n, i) => wasmTimes[i] / n).filter(Number.isFinite);
+// One record per "round N" line, so a round whose run failed leaves a gap instead of shifting the
+// pairs after it.
+const rounds = (fs.existsSync(roundsFile) ? fs.readFileSync(roundsFile, "utf8") : "").split(/^round \d+$/m).slice(1).map((text) => {
+  const record = {};
+  for (const line of text.split("\n")) {
+    const [kind, what, value] = line.trim().split(" ");
+    if (what === "full" && Number.isFinite(Number(value))) record[kind] = Number(value);
+  }
+  return record;
+});
+for (const [kind, label] of [["native", "glibc defaults"], ["native-kept", "memory kept"]]) {
+  const paired = rounds.filter((r) => r.wasm > 0 && r[kind] > 0);
+  const [nativeTimes, wasmTimes] = [paired.map((r) => r[kind]), paired.map((r) => r.wasm)];
+  const ratios = nativeTimes.map((n, i) => wasmTimes[i] / n);
   if (!ratios.length) continue;
   const ratio = median(ratios);
   row(`wasm / native, ${label} (median of ${ratios.length} rounds)`, `${ratio.toFixed(2)}×`, "≤ 1.5×", ratio <= 1.5);

@@ -35,7 +35,7 @@ function shown(value) {
 /**
  * Parse a hash against what the page knows.
  * schema: { parameters: [names], presets: [ids], view: { key: rule } }, a rule being one of
- * { values: [words] }, { list: [words] } (any of them, comma-separated), { number: true, min?, max? },
+ * { values: [words] }, { list: [words] } (any of them, comma-separated), { number: true, min?, max?, integer? },
  * { tuple: [rules] } (comma-separated, one item per rule) or { variant: { word: [rules] } } (a
  * word, then one item per rule of that word).
  * Returns { preset, params: {name: number}, view: {key: value}, problems: [message] }.
@@ -88,6 +88,7 @@ function parseViewValue(value, rule) {
     if (!Number.isFinite(number)) return undefined;
     if (rule.min !== undefined && number < rule.min) return undefined;
     if (rule.max !== undefined && number > rule.max) return undefined;
+    if (rule.integer && !Number.isInteger(number)) return undefined;
     return number;
   }
   return undefined;

@@ -36,10 +36,15 @@ export function defaultHarmonics() {
 
 const number = { number: true };
 
-/** Link rules (see lib/hash.js): a signal is its kind and then its fields' numbers. */
+/**
+ * Link rules (see lib/hash.js), with the ranges the composer's own fields enforce: a signal is its
+ * kind and then its fields' numbers; a bump is length (m), height (m), speed (km/h), sides, shape;
+ * a random road is class, speed (km/h), seed. The solver checks the rest and the transient panel
+ * reports what it refuses at the field.
+ */
 export const SIGNAL_RULE = { variant: Object.fromEntries([["none", []], ...Object.entries(SIGNAL_FIELDS).map(([kind, fields]) => [kind, fields.map(() => number)])]) };
-export const BUMP_RULE = { tuple: [number, number, number, { values: BUMP_SIDES }, { values: BUMP_SHAPES }] };
-export const ISO_RULE = { tuple: [{ values: ROAD_CLASSES }, number, { number: true, min: 0 }] };
+export const BUMP_RULE = { tuple: [{ number: true, min: 0.01 }, number, { number: true, min: 0.1 }, { values: BUMP_SIDES }, { values: BUMP_SHAPES }] };
+export const ISO_RULE = { tuple: [{ values: ROAD_CLASSES }, { number: true, min: 0.1 }, { number: true, min: 0, integer: true }] };
 
 /** A signal as a link lists it: ["pulse", 0.1, 0.05, 0]. */
 export function signalToList(signal) {
