@@ -17,10 +17,6 @@ const scipy = fs.existsSync(scipyFile) ? JSON.parse(fs.readFileSync(scipyFile, "
 const median = (values) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)];
 
 const row = (label, value, target, ok) => console.log(`  ${label.padEnd(48)} ${value.padStart(12)}   target ${target.padEnd(10)} ${ok === null ? "" : ok ? "met" : "NOT met"}`);
-console.log("summary");
-row("full recompute in wasm (median)", `${wasm.full.toFixed(3)} ms`, "≤ 3 ms", wasm.full <= 3);
-if (scipy) row("SciPy / wasm", `${(scipy.full / wasm.full).toFixed(1)}×`, "≥ 20×", scipy.full / wasm.full >= 20);
-else console.log("  SciPy / wasm: SciPy was not available");
 
 // One record per "round N" line, so a round whose run failed leaves a gap instead of shifting the
 // pairs after it.
@@ -32,6 +28,19 @@ const rounds = (fs.existsSync(roundsFile) ? fs.readFileSync(roundsFile, "utf8") 
   }
   return record;
 });
+
+// The full recompute in wasm: the median of the rounds' medians when there are rounds (each in its
+// own process, so one slow spell of the machine moves one of them, not the verdict), else the
+// main run's median.
+const roundWasm = rounds.map((r) => r.wasm).filter((t) => t > 0);
+const wasmFull = roundWasm.length ? median(roundWasm) : wasm.full;
+const fullLabel = roundWasm.length ? `full recompute in wasm (median of ${roundWasm.length} rounds)` : "full recompute in wasm (median)";
+console.log("summary");
+row(fullLabel, `${wasmFull.toFixed(3)} ms`, "≤ 3 ms", wasmFull <= 3);
+if (roundWasm.length) console.log(`    main run: ${wasm.full.toFixed(3)} ms`);
+if (scipy) row("SciPy / wasm", `${(scipy.full / wasmFull).toFixed(1)}×`, "≥ 20×", scipy.full / wasmFull >= 20);
+else console.log("  SciPy / wasm: SciPy was not available");
+
 for (const [kind, label] of [["native", "glibc defaults"], ["native-kept", "memory kept"]]) {
   const paired = rounds.filter((r) => r.wasm > 0 && r[kind] > 0);
   const [nativeTimes, wasmTimes] = [paired.map((r) => r[kind]), paired.map((r) => r.wasm)];
