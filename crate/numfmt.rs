@@ -89,7 +89,7 @@ impl Decimal {
         };
         let down = Decimal { digits: kept, exp: at }.trim();
         let up = Decimal { digits: down.digits.clone(), exp: down.exp }.plus_unit_at(at);
-        let even_down = down.digit_at(at) % 2 == 0;
+        let even_down = down.digit_at(at).is_multiple_of(2);
         match below_half {
             std::cmp::Ordering::Less => vec![down, up],
             std::cmp::Ordering::Greater => vec![up, down],
@@ -203,7 +203,7 @@ fn exact(m: u64, e2: i32) -> Decimal {
     for (i, chunk) in chunks.iter().rev().enumerate() {
         let text = chunk.to_string();
         if i > 0 {
-            digits.extend(std::iter::repeat(0).take(9 - text.len()));
+            digits.extend(std::iter::repeat_n(0, 9 - text.len()));
         }
         digits.extend(text.bytes().map(|b| b - b'0'));
     }
@@ -233,8 +233,8 @@ fn shortest(x: f64) -> Decimal {
     };
     // At each length the two decimals around x, nearer first: at a power of two the interval
     // is lopsided and the farther one can be the one that reads back.
-    (1..=17)
-        .find_map(|p| value.brackets_at(value.lead() - p as i32 + 1).into_iter().find(inside))
+    (1..=17i32)
+        .find_map(|p| value.brackets_at(value.lead() - p + 1).into_iter().find(inside))
         .unwrap_or_else(|| value.round_significant(17))
 }
 
@@ -284,13 +284,13 @@ pub fn number(x: f64) -> String {
     if (-6..21).contains(&e) {
         if e < 0 {
             out.push_str("0.");
-            out.extend(std::iter::repeat('0').take((-e - 1) as usize));
+            out.extend(std::iter::repeat_n('0', (-e - 1) as usize));
             push_digits(&mut out, &d.digits);
         } else {
             let whole = e as usize + 1;
             if d.digits.len() <= whole {
                 push_digits(&mut out, &d.digits);
-                out.extend(std::iter::repeat('0').take(whole - d.digits.len()));
+                out.extend(std::iter::repeat_n('0', whole - d.digits.len()));
             } else {
                 push_digits(&mut out, &d.digits[..whole]);
                 out.push('.');

@@ -168,7 +168,7 @@ impl SharedTrack {
 fn whole_samples(distance: f64, dx: f64) -> Option<usize> {
     let n = distance / dx;
     let whole = n.round();
-    (whole >= 0.0 && whole <= 1e7 && (n - whole).abs() <= 1e-9 * whole.max(1.0)).then_some(whole as usize)
+    ((0.0..=1e7).contains(&whole) && (n - whole).abs() <= 1e-9 * whole.max(1.0)).then_some(whole as usize)
 }
 
 /// The front and rear wheels of a track meet the same profile a wheelbase apart. When that delay
