@@ -315,3 +315,25 @@ test("a link carries the frequency response's wheel phases: front wheels in oppo
   assertClean(record, new URL(server.url).origin);
   await context.close();
 });
+
+test("every view setting a link can carry comes back in the link the page writes", async () => {
+  const { page, context, record } = await openPage(browser, { allowedOrigin: new URL(server.url).origin });
+  const view = [
+    "drive=y1,y2", "amp=12,10,10,10", "phase=0,180,0,0", "fmax=30", "frfq=magnitude", "frfx=log", "frfy=log",
+    "wavelength=5", "tracks=antiPhase", "case=custom", "method=rk4", "T=3", "dt=0.0005", "input=iso", "iso=E,90,7",
+  ];
+  await page.goto(`${server.url}#k2=60000&${view.join("&")}`);
+  await waitForFrequencies(page);
+  assert.equal(await page.locator("#banner").isHidden(), true, "the link is accepted whole");
+  // Mount the figures that own these settings, then change the car so the page writes its link.
+  for (const id of ["frf", "road", "transient"]) {
+    await page.locator(`#${id}`).scrollIntoViewIfNeeded();
+    await page.locator(`#${id} .figure-host > *:not(.figure-loading)`).first().waitFor();
+  }
+  await parameterInput(page, "k2").fill("61000");
+  await page.waitForFunction(() => location.hash.includes("k2=61000"));
+  const written = new Set((await page.evaluate(() => location.hash)).slice(1).split("&").map(decodeURIComponent));
+  for (const pair of view) assert.ok(written.has(pair), `the page's link lost ${pair}: #${[...written].join("&")}`);
+  assertClean(record, new URL(server.url).origin);
+  await context.close();
+});
