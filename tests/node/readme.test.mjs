@@ -37,3 +37,12 @@ test("the README's example runs: stiffer front springs raise the fundamental", (
   assert.ok(modes[0].frequencyHz > 1.795, "stiffer front springs raise the fundamental");
   assert.deepEqual([...new Set(modes.map((m) => m.group))].sort(), [1, 2]);
 });
+
+test("the README's text-module example shows what the module returns", () => {
+  const shown = /symbolicMatrices\(\)\.symbolic\.K\.latex\[3\]\[3\];\s*\/\/ "([^"]+)"/.exec(readme);
+  assert.ok(shown, "the README has the example");
+  assert.equal(text.symbolicMatrices().symbolic.K.latex[3][3], shown[1]);
+  // eq. (12), an entry of the paper's printed K: 2(k2 L1² + k3 L2²).
+  assert.equal(shown[1], "2(k_2L_1^{2} + k_3L_2^{2})");
+  assert.equal(text.derivation(solver.defaultParameters()).steps[0].title, "Coordinates and assumptions");
+});
