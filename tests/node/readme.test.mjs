@@ -44,5 +44,8 @@ test("the README's text-module example shows what the module returns", () => {
   assert.equal(text.symbolicMatrices().symbolic.K.latex[3][3], shown[1]);
   // eq. (12), an entry of the paper's printed K: 2(k2 L1² + k3 L2²).
   assert.equal(shown[1], "2(k_2L_1^{2} + k_3L_2^{2})");
-  assert.equal(text.derivation(solver.defaultParameters()).steps[0].title, "Coordinates and assumptions");
+  // "from the coordinates to eq. (20)": the first step sets up the coordinates, the last ends in eq. (20).
+  const steps = text.derivation(solver.defaultParameters()).steps;
+  assert.match(steps[0].title, /coordinates/i);
+  assert.ok(steps.at(-1).equations.some((e) => /^\(20/.test(e.label)), "the last step holds eq. (20)");
 });
