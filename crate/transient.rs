@@ -114,12 +114,14 @@ fn input_grid(wheels: &WheelSignals, h: f64, steps: usize, midpoints: bool) -> V
     let stride = if midpoints { 1 } else { 2 };
     let samples = (count - 1) / stride + 1;
     let mut grid = vec![[0.0; INPUTS]; count];
-    let tracks = shared_tracks(wheels, |speed| speed * h / 2.0 * stride as f64, samples);
+    // Road distance between two entries read, for a wheel moving at `speed`.
+    let spacing = |speed: f64| speed * h / 2.0 * stride as f64;
+    let tracks = shared_tracks(wheels, spacing, samples);
     for (r, list) in wheels.0.iter().enumerate() {
         for s in list {
             match s {
                 Signal::Road { profile, speed, offset } => {
-                    let dx = speed * h / 2.0 * stride as f64;
+                    let dx = spacing(*speed);
                     let shared = tracks.iter().find_map(|t| t.slice(profile, dx, -offset, samples));
                     let own;
                     let heights = match shared {
