@@ -37,7 +37,7 @@ impl ModelError {
     }
 }
 
-/// A value quoted in an error message: numbers are written by [`crate::numfmt::number`] (as a
+/// A value quoted in an error message: numbers are written by [`crate::text::numfmt::number`] (as a
 /// JavaScript caller wrote them), text as it is.
 pub trait MessageValue {
     /// The value as the message shows it.
@@ -46,7 +46,7 @@ pub trait MessageValue {
 
 impl MessageValue for f64 {
     fn message_text(self) -> String {
-        crate::numfmt::number(self)
+        crate::text::numfmt::number(self)
     }
 }
 

@@ -2,28 +2,22 @@
 //! data, symbolic and numeric assembly of its matrices, modal analysis, frequency and transient
 //! response, road inputs and ride measures. The core is plain Rust; `wasm` is the only module that
 //! knows about JavaScript.
+//!
+//! The folders are the layers: `model` (the car as data, its parameters, symbolic algebra and
+//! assembly), `analysis` (modes, frequency and transient responses, reduced models), `inputs`
+//! (road signals and profiles), `measures` (ride comfort and road holding), `text` (the derivation
+//! and number writing), and `wasm`, the boundary.
 
-pub mod assembly;
-pub mod derivation;
+pub mod analysis;
 pub mod error;
-pub mod frf;
-pub mod frf_rk4;
-pub mod modal;
+pub mod inputs;
+pub mod measures;
 pub mod model;
-pub mod numfmt;
-pub mod params;
-pub mod presets;
-pub mod reduced;
-pub mod ride;
-pub mod road;
-pub mod signals;
-pub mod statespace;
-pub mod symbolic;
-pub mod transient;
+pub mod text;
 
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
 
-pub use assembly::System;
 pub use error::ModelError;
-pub use params::Parameters;
+pub use model::assembly::System;
+pub use model::params::Parameters;

@@ -2,10 +2,10 @@
 //! not only the paper's. Native only.
 #![cfg(not(target_arch = "wasm32"))]
 
-use fullcar::assembly::{full_car_symbolic, System};
-use fullcar::frf::{frequency_response, Harmonic};
-use fullcar::modal::{matrix_iteration, natural_modes, IterationSettings};
-use fullcar::transient::{free_vibration, integrate, Method};
+use fullcar::model::assembly::{full_car_symbolic, System};
+use fullcar::analysis::frf::{frequency_response, Harmonic};
+use fullcar::analysis::modal::{matrix_iteration, natural_modes, IterationSettings};
+use fullcar::analysis::transient::{free_vibration, integrate, Method};
 use fullcar::Parameters;
 use nalgebra::SVector;
 use proptest::prelude::*;
@@ -167,7 +167,7 @@ fn paper_matrix(p: &Parameters, a1: f64, a2: f64, a3: f64) -> [[f64; 7]; 7] {
 /// call says why not.
 #[test]
 fn ill_conditioned_cars_give_physical_results() {
-    use fullcar::modal::damped_modes;
+    use fullcar::analysis::modal::damped_modes;
     let base = Parameters::default();
     let cars = [
         Parameters { m3: 1e-6, ..base },

@@ -8,9 +8,9 @@
 //! that typeset equations need). This file holds what both share.
 #![cfg_attr(not(all(feature = "solver", feature = "text")), allow(dead_code, unused_imports))]
 
-use crate::assembly::System;
+use crate::model::assembly::System;
 use crate::error::ModelError;
-use crate::params::{self, Parameters, PARAMETER_NAMES};
+use crate::model::params::{self, Parameters, PARAMETER_NAMES};
 use js_sys::{Array, Float64Array, Object, Reflect};
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
@@ -55,7 +55,7 @@ fn describe(value: &JsValue) -> String {
         let short: String = s.chars().take(40).collect();
         format!("the string {short:?}")
     } else if let Some(n) = value.as_f64() {
-        crate::numfmt::number(n)
+        crate::text::numfmt::number(n)
     } else if value.is_array() || Array::is_array(value) {
         "an array".into()
     } else if value.is_function() {

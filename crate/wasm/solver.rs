@@ -1,8 +1,8 @@
 //! The numeric exports: parameters, matrices, modes, frequency and transient responses.
 
 use super::*;
-use crate::assembly::{full_car_model, full_car_symbolic};
-use crate::modal::{self, IterationSettings};
+use crate::model::assembly::{full_car_model, full_car_symbolic};
+use crate::analysis::modal::{self, IterationSettings};
 use crate::model::{CORNER_NAMES, DOF_LATEX, DOF_NAMES, INPUT_LATEX, INPUT_NAMES};
 
 
@@ -234,9 +234,9 @@ pub fn damped_modes(params: JsValue) -> JsResult {
 // ---------------------------------------------------------------------------------------------
 // Options parsing shared by the response calls.
 
-use crate::frf::{self, Harmonic, Tracks, WheelHarmonics};
-use crate::signals::{self, BumpShape, Sides, Signal, WheelSignals};
-use crate::transient::{self, Method, TransientOptions};
+use crate::analysis::frf::{self, Harmonic, Tracks, WheelHarmonics};
+use crate::inputs::signals::{self, BumpShape, Sides, Signal, WheelSignals};
+use crate::analysis::transient::{self, Method, TransientOptions};
 use std::sync::Arc;
 
 /// Rejects keys outside `allowed`, naming the first unknown one.
@@ -420,7 +420,7 @@ fn parse_road(value: &JsValue, sys: &System) -> Result<WheelSignals, ModelError>
             let (Some(letter), None) = (chars.next(), chars.next()) else {
                 return Err(ModelError::option("road.roadClass", format!("{class:?}"), "one letter A..H"));
             };
-            let gd0 = crate::road::class_gd0(letter)?;
+            let gd0 = crate::inputs::road::class_gd0(letter)?;
             let speed = required_number(value, "speed", p)?;
             if !(speed > 0.0 && speed <= 200.0) {
                 return Err(ModelError::option("road.speed", speed, "a speed > 0 and ≤ 200 m/s"));
@@ -429,9 +429,9 @@ fn parse_road(value: &JsValue, sys: &System) -> Result<WheelSignals, ModelError>
             if !(seed >= 0.0 && seed <= 9.007_199_254_740_991e15 && seed.fract() == 0.0) {
                 return Err(ModelError::option("road.seed", seed, "a whole number ≥ 0"));
             }
-            let (right, left) = crate::road::track_seeds(seed as u64);
-            let right = Arc::new(crate::road::RoadProfile::iso8608(gd0, right));
-            let left = Arc::new(crate::road::RoadProfile::iso8608(gd0, left));
+            let (right, left) = crate::inputs::road::track_seeds(seed as u64);
+            let right = Arc::new(crate::inputs::road::RoadProfile::iso8608(gd0, right));
+            let left = Arc::new(crate::inputs::road::RoadProfile::iso8608(gd0, left));
             Ok(signals::road_profile_wheels(right, left, speed, wheelbase))
         }
         other => Err(ModelError::option("road.kind", format!("{other:?}"), "\"bump\" or \"iso8608\"")),
@@ -495,7 +495,7 @@ pub fn frequency_response(params: JsValue, options: JsValue) -> JsResult {
 pub fn frequency_response_rk4(params: JsValue, options: JsValue) -> JsResult {
     let sys = system(&params)?;
     let (frequencies, wheels) = parse_frf_options(&options).map_err(js_error)?;
-    let r = crate::frf_rk4::frequency_response_rk4(&sys, &frequencies, &wheels).map_err(js_error)?;
+    let r = crate::analysis::frf_rk4::frequency_response_rk4(&sys, &frequencies, &wheels).map_err(js_error)?;
     let o = Object::new();
     set(&o, "frequencyHz", &float_array(&r.frequency_hz));
     set(&o, "amplitude", &coordinate_object(&r.amplitude));
@@ -553,7 +553,7 @@ pub fn road_speed_response(params: JsValue, options: JsValue) -> JsResult {
             return Err(ModelError::option(
                 format!("speedsMps[{i}]"),
                 speeds[i],
-                format!("a speed whose excitation V/L stays within {} Hz on this {} m wavelength", crate::numfmt::number(frf::MAX_FREQUENCY_HZ), crate::numfmt::number(wavelength)),
+                format!("a speed whose excitation V/L stays within {} Hz on this {} m wavelength", crate::text::numfmt::number(frf::MAX_FREQUENCY_HZ), crate::text::numfmt::number(wavelength)),
             ));
         }
         let r = frf::frequency_response(&sys, &frequencies, &wheels)?;
@@ -620,7 +620,7 @@ pub fn transient_response(params: JsValue, options: JsValue) -> JsResult {
         let (initial_displacement, initial_velocity) = parse_initial(&get(&options, "initial")?)?;
         let opts = TransientOptions { duration, time_step, method, wheels, initial_displacement, initial_velocity };
         let t = transient::integrate(&sys, &opts)?;
-        let (ride, ride_warnings) = crate::ride::ride_measures(&sys, &t);
+        let (ride, ride_warnings) = crate::measures::ride::ride_measures(&sys, &t);
         let o = Object::new();
         set(&o, "time", &float_array(&t.time));
         set(&o, "response", &coordinate_object(&t.displacement));
@@ -677,7 +677,7 @@ struct PresetOut {
 /// Ready-made cars, the paper's first, each with its source.
 #[wasm_bindgen]
 pub fn presets() -> JsResult {
-    let out: Vec<PresetOut> = crate::presets::presets()
+    let out: Vec<PresetOut> = crate::model::presets::presets()
         .into_iter()
         .map(|p| PresetOut { id: p.id, name: p.name, description: p.description, source: p.source, params: p.params })
         .collect();
@@ -698,7 +698,7 @@ struct ReducedOut {
 #[wasm_bindgen(js_name = reducedModels)]
 pub fn reduced_models(params: JsValue) -> JsResult {
     let p = parse_parameters(&params).map_err(js_error)?;
-    let models = crate::reduced::reduced_models(&p).map_err(js_error)?;
+    let models = crate::analysis::reduced::reduced_models(&p).map_err(js_error)?;
     let o = Object::new();
     for m in models {
         let id = m.id;
@@ -711,5 +711,5 @@ pub fn reduced_models(params: JsValue) -> JsResult {
 /// The paper's transient cases and common road events, as options for `transientResponse`.
 #[wasm_bindgen(js_name = transientPresets)]
 pub fn transient_presets() -> JsResult {
-    to_js(&crate::presets::transient_cases())
+    to_js(&crate::model::presets::transient_cases())
 }

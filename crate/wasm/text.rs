@@ -2,7 +2,7 @@
 //! errata of the paper's printed equations.
 
 use super::*;
-use crate::assembly::{full_car_model, full_car_symbolic, PolyMatrix};
+use crate::model::assembly::{full_car_model, full_car_symbolic, PolyMatrix};
 
 
 #[derive(Serialize, Clone)]
@@ -79,13 +79,13 @@ pub fn symbolic_matrices() -> JsResult {
 #[wasm_bindgen]
 pub fn derivation(params: JsValue) -> JsResult {
     let p = parse_parameters(&params).map_err(js_error)?;
-    to_js(&crate::derivation::derivation(&p))
+    to_js(&crate::text::derivation::derivation(&p))
 }
 
 /// Every difference found between the paper's printed equations and the derivation.
 #[wasm_bindgen]
 pub fn errata() -> JsResult {
-    to_js(&crate::derivation::errata())
+    to_js(&crate::text::derivation::errata())
 }
 
 

@@ -1,10 +1,10 @@
 //! Native benchmark of the solver core: prints medians, asserts nothing (timing belongs here,
 //! not in tests). Run with `cargo bench --bench native` or `make bench`.
 
-use fullcar::frf::{frequency_response, Harmonic};
-use fullcar::modal::{matrix_iteration, natural_modes, IterationSettings};
-use fullcar::signals::{Signal, WheelSignals};
-use fullcar::transient::{integrate, Method, TransientOptions};
+use fullcar::analysis::frf::{frequency_response, Harmonic};
+use fullcar::analysis::modal::{matrix_iteration, natural_modes, IterationSettings};
+use fullcar::inputs::signals::{Signal, WheelSignals};
+use fullcar::analysis::transient::{integrate, Method, TransientOptions};
 use fullcar::{Parameters, System};
 use std::time::Instant;
 
@@ -30,7 +30,7 @@ fn transient(sys: &System, duration: f64, step: f64, method: Method) {
     wheels.0[0].push(Signal::Pulse { height: 0.1, duration: 0.05, delay: 0.0 });
     let opts = TransientOptions { duration, time_step: step, method, wheels, initial_displacement: [0.0; 7], initial_velocity: [0.0; 7] };
     let t = integrate(sys, &opts).expect("transient");
-    let _ = fullcar::ride::ride_measures(sys, &t);
+    let _ = fullcar::measures::ride::ride_measures(sys, &t);
 }
 
 fn main() {

@@ -1,9 +1,9 @@
 //! Ride measures from a trajectory: body-corner displacements and the paper's comfort quantity
 //! z², suspension travel, dynamic tyre load, and the ISO 2631-1 Wk-weighted body acceleration.
 
-use crate::assembly::{full_car_model, System};
+use crate::model::assembly::{full_car_model, System};
 use crate::model::{points, DOF, INPUTS};
-use crate::transient::Trajectory;
+use crate::analysis::transient::Trajectory;
 use nalgebra::Complex;
 use std::f64::consts::PI;
 
@@ -209,8 +209,8 @@ pub fn ride_measures(system: &System, t: &Trajectory) -> (RideMeasures, Vec<Stri
     let mut warnings = Vec::new();
     let weighting = wk_filter(&body_acceleration, dt);
     match &weighting {
-        None => warnings.push(format!("the time step {} s is too coarse for the ISO 2631-1 Wk weighting (at most {} s): no weighted measures", crate::numfmt::number(dt), crate::numfmt::fixed(wk_longest_step(), 3))),
-        Some((_, false)) => warnings.push(format!("the time step {} s is too coarse for the Wk weighting's 100 Hz band limit; it was left out", crate::numfmt::number(dt))),
+        None => warnings.push(format!("the time step {} s is too coarse for the ISO 2631-1 Wk weighting (at most {} s): no weighted measures", crate::text::numfmt::number(dt), crate::text::numfmt::fixed(wk_longest_step(), 3))),
+        Some((_, false)) => warnings.push(format!("the time step {} s is too coarse for the Wk weighting's 100 Hz band limit; it was left out", crate::text::numfmt::number(dt))),
         Some((_, true)) => {}
     }
     let weighted = weighting.map(|(w, _)| w).unwrap_or_default();

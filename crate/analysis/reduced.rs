@@ -2,8 +2,8 @@
 //! their natural frequencies can be set beside the full car's.
 
 use crate::error::ModelError;
-use crate::modal::generalized_symmetric_eigen;
-use crate::params::Parameters;
+use crate::analysis::modal::generalized_symmetric_eigen;
+use crate::model::params::Parameters;
 use nalgebra::DMatrix;
 use std::f64::consts::PI;
 
@@ -103,8 +103,8 @@ pub fn reduced_models(p: &Parameters) -> Result<Vec<ReducedModel>, ModelError> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::assembly::System;
-    use crate::modal::natural_modes;
+    use crate::model::assembly::System;
+    use crate::analysis::modal::natural_modes;
 
     #[test]
     fn quarter_car_matches_its_closed_form() {

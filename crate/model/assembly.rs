@@ -3,8 +3,8 @@
 //! the decoupled groups from the matrices' structure.
 
 use crate::model::{ElementKind, Model, DOF, INPUTS};
-use crate::params::Parameters;
-use crate::symbolic::Poly;
+use crate::model::params::Parameters;
+use crate::model::symbolic::Poly;
 use nalgebra::{DMatrix, SMatrix};
 use std::sync::OnceLock;
 
@@ -220,7 +220,7 @@ impl System {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::symbolic::Poly;
+    use crate::model::symbolic::Poly;
 
     fn s(n: &str) -> Poly {
         Poly::param(n)
@@ -268,7 +268,7 @@ mod tests {
             for (mono, coef) in p.terms() {
                 let mut t = Poly::constant(*coef);
                 for sym in 0..16u8 {
-                    let symbol = crate::symbolic::Symbol(sym);
+                    let symbol = crate::model::symbolic::Symbol(sym);
                     let name = map.iter().find(|(k, _)| *k == symbol.name()).map_or(symbol.name(), |(_, c)| c);
                     for _ in 0..mono.power(symbol) {
                         t = &t * &s(name);

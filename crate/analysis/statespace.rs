@@ -6,7 +6,7 @@
 //! so a step in y needs no Dirac impulse in ẏ: the velocity jump M⁻¹Cy·Δy comes out of the
 //! output equation, exactly as the impulsive damper force of a step would give.
 
-use crate::assembly::System;
+use crate::model::assembly::System;
 use crate::error::ModelError;
 use crate::model::INPUTS;
 use nalgebra::DMatrix;
@@ -36,7 +36,7 @@ impl GroupModel {
         let m_inv = m.try_inverse().ok_or_else(|| ModelError::numerical("state-space model", "the mass matrix is singular"))?;
         let minv_c = &m_inv * &c;
         let minv_cy = &m_inv * &cy;
-        let a = crate::modal::companion(&k, &c, &m_inv);
+        let a = crate::analysis::modal::companion(&k, &c, &m_inv);
         let mut b = DMatrix::zeros(2 * n, INPUTS);
         b.view_mut((0, 0), (n, INPUTS)).copy_from(&minv_cy);
         b.view_mut((n, 0), (n, INPUTS)).copy_from(&(&m_inv * &ky - &minv_c * &minv_cy));
@@ -90,7 +90,7 @@ pub fn expm(a: &DMatrix<f64>) -> Result<DMatrix<f64>, ModelError> {
     }
     let squarings = if norm > 0.25 { (norm / 0.25).log2().ceil() as i32 } else { 0 };
     if squarings > 200 {
-        return Err(ModelError::numerical("matrix exponential", format!("the step is too long for the model's time scales (‖A·h‖₁ = {})", crate::numfmt::exponential(norm, 3))));
+        return Err(ModelError::numerical("matrix exponential", format!("the step is too long for the model's time scales (‖A·h‖₁ = {})", crate::text::numfmt::exponential(norm, 3))));
     }
     let scaled = a / 2f64.powi(squarings);
     let mut result = DMatrix::<f64>::identity(n, n);
@@ -148,7 +148,7 @@ pub fn rk4_step_limit(eigenvalues: &[(f64, f64)]) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::params::Parameters;
+    use crate::model::params::Parameters;
 
     #[test]
     fn expm_of_a_rotation_generator_is_a_rotation() {

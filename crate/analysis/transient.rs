@@ -1,12 +1,12 @@
 //! Transient response (paper, section 5) by two integrators behind one interface: the paper's
 //! classical RK4, and the exact discretisation of the linear model with a first-order hold.
 
-use crate::assembly::System;
+use crate::model::assembly::System;
 use crate::error::ModelError;
 use crate::model::{ElementKind, DOF, INPUTS};
-use crate::signals::{Signal, WheelSignals};
-use crate::statespace::{discretise, rk4_step_limit, GroupModel};
-use crate::road::RoadProfile;
+use crate::inputs::signals::{Signal, WheelSignals};
+use crate::analysis::statespace::{discretise, rk4_step_limit, GroupModel};
+use crate::inputs::road::RoadProfile;
 use std::f64::consts::PI;
 use std::sync::Arc;
 
@@ -90,17 +90,17 @@ pub struct Trajectory {
 /// Validates the options and returns the number of steps.
 pub fn step_count(duration: f64, time_step: f64) -> Result<usize, ModelError> {
     if !(duration.is_finite() && duration > 0.0 && duration <= MAX_DURATION) {
-        return Err(ModelError::option("duration", duration, format!("a duration > 0 and ≤ {} s", crate::numfmt::number(MAX_DURATION))));
+        return Err(ModelError::option("duration", duration, format!("a duration > 0 and ≤ {} s", crate::text::numfmt::number(MAX_DURATION))));
     }
     if !(time_step.is_finite() && time_step >= MIN_TIME_STEP && time_step <= duration) {
-        return Err(ModelError::option("timeStep", time_step, format!("a step ≥ {} s and ≤ the duration ({} s)", crate::numfmt::exponential(MIN_TIME_STEP, 3), crate::numfmt::number(duration))));
+        return Err(ModelError::option("timeStep", time_step, format!("a step ≥ {} s and ≤ the duration ({} s)", crate::text::numfmt::exponential(MIN_TIME_STEP, 3), crate::text::numfmt::number(duration))));
     }
     let steps = (duration / time_step - 1e-9).ceil();
     if steps > MAX_STEPS as f64 {
         return Err(ModelError::option(
             "timeStep",
             time_step,
-            format!("a step giving at most {MAX_STEPS} steps (duration/timeStep = {}); use a step ≥ {} s", crate::numfmt::fixed(steps, 0), crate::numfmt::exponential(duration / MAX_STEPS as f64, 4)),
+            format!("a step giving at most {MAX_STEPS} steps (duration/timeStep = {}); use a step ≥ {} s", crate::text::numfmt::fixed(steps, 0), crate::text::numfmt::exponential(duration / MAX_STEPS as f64, 4)),
         ));
     }
     Ok(steps as usize)
@@ -205,7 +205,7 @@ fn shared_tracks(wheels: &WheelSignals, dx_of: impl Fn(f64) -> f64, samples: usi
 
 /// Numeric deflection rows (d over q, e over y) and coefficient of every spring, for the energy.
 fn spring_rows(system: &System) -> Vec<(f64, [f64; DOF], [f64; INPUTS])> {
-    let model = crate::assembly::full_car_model();
+    let model = crate::model::assembly::full_car_model();
     let values = system.params.values();
     model
         .elements
@@ -231,7 +231,7 @@ fn spring_rows(system: &System) -> Vec<(f64, [f64; DOF], [f64; INPUTS])> {
 /// A passive car has no growing root, so a slightly positive real part (rounding on a slow root)
 /// is taken as zero rather than as a reason to refuse every step.
 pub(crate) fn spectrum(system: &System) -> Result<(Vec<(f64, f64)>, f64), ModelError> {
-    let roots = crate::modal::state_eigenvalues(system)?;
+    let roots = crate::analysis::modal::state_eigenvalues(system)?;
     let eig: Vec<(f64, f64)> = roots.iter().map(|s| (s.re.min(0.0), s.im)).collect();
     let top = roots.iter().map(|s| s.norm()).fold(0.0, |a: f64, b| if b > a { b } else { a }) / (2.0 * PI);
     Ok((eig, top))
@@ -264,17 +264,17 @@ pub(crate) fn integrate_with_spectrum(system: &System, options: &TransientOption
             h,
             format!(
                 "a step within RK4's stability limit {limit} s for this car (highest natural frequency {} Hz); use timeStep ≤ {limit} s or method \"exact\"",
-                crate::numfmt::fixed(highest, 3),
-                limit = crate::numfmt::exponential(limit, 5),
+                crate::text::numfmt::fixed(highest, 3),
+                limit = crate::text::numfmt::exponential(limit, 5),
             ),
         ));
     }
     if h * highest * 2.0 > 1.0 {
         warnings.push(format!(
             "timeStep {} s samples the highest mode ({} Hz) fewer than twice per period: the samples alias it; use timeStep ≤ {} s to resolve it",
-            crate::numfmt::number(h),
-            crate::numfmt::fixed(highest, 2),
-            crate::numfmt::exponential(0.5 / highest, 3)
+            crate::text::numfmt::number(h),
+            crate::text::numfmt::fixed(highest, 2),
+            crate::text::numfmt::exponential(0.5 / highest, 3)
         ));
     }
     let grid = input_grid(&options.wheels, h, steps, options.method == Method::Rk4);
@@ -527,9 +527,9 @@ pub fn omega(f: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::frf::{complex_response, Harmonic};
-    use crate::modal::natural_modes;
-    use crate::params::Parameters;
+    use crate::analysis::frf::{complex_response, Harmonic};
+    use crate::analysis::modal::natural_modes;
+    use crate::model::params::Parameters;
 
     fn sys(p: Parameters) -> System {
         System::new(&p).unwrap()
@@ -657,8 +657,8 @@ mod tests {
     #[test]
     fn a_random_road_starts_in_static_equilibrium_not_with_a_drop() {
         let s = sys(Parameters::default());
-        let profile = std::sync::Arc::new(crate::road::RoadProfile::iso8608(crate::road::class_gd0('C').unwrap(), 3));
-        let wheels = crate::signals::road_profile_wheels(profile.clone(), profile, 20.0, 3.5);
+        let profile = std::sync::Arc::new(crate::inputs::road::RoadProfile::iso8608(crate::inputs::road::class_gd0('C').unwrap(), 3));
+        let wheels = crate::inputs::signals::road_profile_wheels(profile.clone(), profile, 20.0, 3.5);
         let t = integrate(&s, &TransientOptions { duration: 5.0, time_step: 1e-3, method: Method::Exact, wheels, initial_displacement: [0.0; DOF], initial_velocity: [0.0; DOF] }).unwrap();
         let rms = (t.body_acceleration.iter().map(|a| a * a).sum::<f64>() / t.time.len() as f64).sqrt();
         // In static equilibrium only the road's velocity acts at t = 0, through c1: a small force.
@@ -673,11 +673,11 @@ mod tests {
         // wheelbase delay is a whole number of samples (3.5 m at 20 m/s and 1 ms: 175) and not
         // otherwise (21.3 m/s); either way each entry must equal the wheel's own direct sum of
         // cosines, Signal::value.
-        let right = std::sync::Arc::new(crate::road::RoadProfile::iso8608(crate::road::class_gd0('C').unwrap(), 3));
-        let left = std::sync::Arc::new(crate::road::RoadProfile::iso8608(crate::road::class_gd0('C').unwrap(), 4));
+        let right = std::sync::Arc::new(crate::inputs::road::RoadProfile::iso8608(crate::inputs::road::class_gd0('C').unwrap(), 3));
+        let left = std::sync::Arc::new(crate::inputs::road::RoadProfile::iso8608(crate::inputs::road::class_gd0('C').unwrap(), 4));
         // 0.01 m/s: a delay of 350 s, far longer than the run, so nothing is shared.
         for speed in [20.0, 21.3, 0.01] {
-            let wheels = crate::signals::road_profile_wheels(right.clone(), left.clone(), speed, 3.5);
+            let wheels = crate::inputs::signals::road_profile_wheels(right.clone(), left.clone(), speed, 3.5);
             for midpoints in [false, true] {
                 let (h, steps) = (1e-3, 1200);
                 let grid = input_grid(&wheels, h, steps, midpoints);

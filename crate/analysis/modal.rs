@@ -2,7 +2,7 @@
 //! paper's own matrix iteration with sweeping as an independent second solver, and the damped
 //! modes from the eigenvalues of the state-space matrix.
 
-use crate::assembly::System;
+use crate::model::assembly::System;
 use crate::error::ModelError;
 use crate::model::DOF;
 use nalgebra::{Complex, DMatrix, DVector};
@@ -11,7 +11,7 @@ use std::f64::consts::PI;
 /// A complex root for a message: `-1.234e0 + 5.678e1i`.
 fn complex_text(s: &Complex<f64>) -> String {
     let sign = if s.im < 0.0 { '-' } else { '+' };
-    format!("{} {sign} {}i", crate::numfmt::exponential(s.re, 4), crate::numfmt::exponential(s.im.abs(), 4))
+    format!("{} {sign} {}i", crate::text::numfmt::exponential(s.re, 4), crate::text::numfmt::exponential(s.im.abs(), 4))
 }
 
 /// Sorts a short slice in place by insertion. The slices sorted here hold at most 14 items, and
@@ -177,7 +177,7 @@ pub fn natural_modes(system: &System) -> Result<Vec<NaturalMode>, ModelError> {
             if !(w2 > 0.0) || !w2.is_finite() {
                 return Err(ModelError::numerical(
                     "modal analysis",
-                    format!("eigenvalue ω² = {} of group {} is not positive: the stiffness matrix is not positive definite", crate::numfmt::number(w2), g + 1),
+                    format!("eigenvalue ω² = {} of group {} is not positive: the stiffness matrix is not positive definite", crate::text::numfmt::number(w2), g + 1),
                 ));
             }
             let mut shape = [0.0; DOF];
@@ -461,7 +461,7 @@ pub fn state_eigenvalues(system: &System) -> Result<Vec<Complex<f64>>, ModelErro
 /// another root, is not kept.
 fn polish_roots(system: &System, idx: &[usize], estimates: &[Complex<f64>], scale: f64) -> Vec<Complex<f64>> {
     let n = idx.len();
-    let entry = |m: &crate::assembly::Mat7, r: usize, c: usize| m[(idx[r], idx[c])];
+    let entry = |m: &crate::model::assembly::Mat7, r: usize, c: usize| m[(idx[r], idx[c])];
     let newton_step = |s: Complex<f64>| -> Option<Complex<f64>> {
         let q: Vec<Complex<f64>> = (0..n * n)
             .map(|e| {
@@ -473,7 +473,7 @@ fn polish_roots(system: &System, idx: &[usize], estimates: &[Complex<f64>], scal
         for c in 0..n {
             let mut a = q.clone();
             let mut b: Vec<Complex<f64>> = (0..n).map(|r| s * 2.0 * entry(&system.mass, r, c) + entry(&system.damping, r, c)).collect();
-            if !crate::frf::solve_in_place(&mut a, &mut b, n) {
+            if !crate::analysis::frf::solve_in_place(&mut a, &mut b, n) {
                 return None;
             }
             trace += b[c];
@@ -551,7 +551,7 @@ pub fn damped_modes(system: &System) -> Result<Vec<DampedMode>, ModelError> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::params::Parameters;
+    use crate::model::params::Parameters;
 
     /// Paper, section 3: printed natural frequencies, Hz.
     const PAPER_GROUP_1: [f64; 4] = [1.795, 3.869, 11.290, 11.446];

@@ -1,8 +1,16 @@
 //! The 7-DOF full-car model (paper, section 2) as data: bodies and their coordinates, attachment
 //! points given in terms of the coordinates, and the springs and dampers between points.
 //! The matrices are not written here; `assembly` derives them from this description.
+//!
+//! The layer's other modules: `params` (the car's numbers and their ranges), `symbolic` (the small
+//! polynomial algebra), `assembly` (M, C, K, Ky, Cy from the elements) and `presets`.
 
-use crate::symbolic::Poly;
+pub mod assembly;
+pub mod params;
+pub mod presets;
+pub mod symbolic;
+
+use symbolic::Poly;
 
 /// Number of generalized coordinates.
 pub const DOF: usize = 7;

@@ -2,7 +2,7 @@
 //! with like terms collected, and display that factors out common factors as the paper does,
 //! e.g. `2(k_1 + k_2)B^2`.
 
-use crate::params::{Parameters, PARAMETER_COUNT, PARAMETER_NAMES};
+use crate::model::params::{Parameters, PARAMETER_COUNT, PARAMETER_NAMES};
 use std::cmp::Ordering;
 use std::collections::BTreeMap;
 use std::ops::{Add, Mul, Neg, Sub};
@@ -325,7 +325,7 @@ pub fn format_number(x: f64) -> String {
     if (x - x.round()).abs() < 1e-9 && x.abs() < 1e15 {
         format!("{}", x.round() as i64)
     } else {
-        let s = crate::numfmt::fixed(x, 6);
+        let s = crate::text::numfmt::fixed(x, 6);
         s.trim_end_matches('0').trim_end_matches('.').to_string()
     }
 }

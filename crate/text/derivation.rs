@@ -2,11 +2,11 @@
 //! and the assembled matrices (nothing here is typed-in mathematics except the paper's printed
 //! equations, kept for comparison), with the errata where the print differs from the derivation.
 
-use crate::assembly::{full_car_model, full_car_symbolic, PolyMatrix};
+use crate::model::assembly::{full_car_model, full_car_symbolic, PolyMatrix};
 use crate::model::{append_signed_term, ElementKind, LinearForm, Model, DOF, DOF_LATEX, INPUTS, INPUT_LATEX};
-use crate::params::Parameters;
-use crate::numfmt::fixed;
-use crate::symbolic::Poly;
+use crate::model::params::Parameters;
+use crate::text::numfmt::fixed;
+use crate::model::symbolic::Poly;
 use serde::Serialize;
 
 /// One displayed equation.
@@ -87,12 +87,12 @@ pub fn latex_number(x: f64) -> String {
     let a = x.abs();
     if (1e-3..1e4).contains(&a) {
         let digits = (3 - a.log10().floor() as i32).max(0) as u32;
-        let s = crate::numfmt::fixed(x, digits);
+        let s = crate::text::numfmt::fixed(x, digits);
         let s = if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.').to_string() } else { s };
         return s;
     }
     // Four significant digits in exponent form, "2.5e5", rewritten as 2.5×10⁵.
-    let written = crate::numfmt::exponential(x, 4);
+    let written = crate::text::numfmt::exponential(x, 4);
     let (m, exponent) = written.split_once('e').unwrap_or((&written, "0"));
     if m == "1" {
         format!("10^{{{exponent}}}")
@@ -276,11 +276,11 @@ struct Findings {
 fn findings() -> Findings {
     let p = Parameters::default();
     let fallback = Findings { mode_axle_to_body: f64::NAN, tyre_to_spring: p.k1 / p.k2, peak_axle_to_body: f64::NAN, peak_pitch_to_body: f64::NAN };
-    let Ok(system) = crate::assembly::System::new(&p) else { return fallback };
-    let Some(mode) = crate::modal::natural_modes(&system).ok().and_then(|m| m.into_iter().next()) else { return fallback };
+    let Ok(system) = crate::model::assembly::System::new(&p) else { return fallback };
+    let Some(mode) = crate::analysis::modal::natural_modes(&system).ok().and_then(|m| m.into_iter().next()) else { return fallback };
     let frequencies: Vec<f64> = (1..=400).map(|i| i as f64 * 0.01).collect();
-    let wheels = [Some(crate::frf::Harmonic { amplitude: 0.01, phase_deg: 0.0 }), None, None, None];
-    let Ok(r) = crate::frf::frequency_response(&system, &frequencies, &wheels) else { return fallback };
+    let wheels = [Some(crate::analysis::frf::Harmonic { amplitude: 0.01, phase_deg: 0.0 }), None, None, None];
+    let Ok(r) = crate::analysis::frf::frequency_response(&system, &frequencies, &wheels) else { return fallback };
     let peak = |i: usize| r.amplitude[i].iter().fold(0.0, |m: f64, &a| if a > m { a } else { m });
     Findings {
         mode_axle_to_body: mode.shape[0] / mode.shape[2],
@@ -506,7 +506,7 @@ fn build(p: &Parameters, mode: Mode) -> Derivation {
         let lower = &model.points[e.lower];
         let delta = e.deflection(model);
         let n = k + 1;
-        let symbol = crate::symbolic::Symbol::named(e.coefficient).map_or("", |s| s.latex());
+        let symbol = crate::model::symbolic::Symbol::named(e.coefficient).map_or("", |s| s.latex());
         deflections.push(eq(format!("deflection-{n}"), "", &|| format!("\\delta_{{{n}}} = {} - {} = {} \\qquad \\text{{({}, }}{symbol}\\text{{)}}", upper.latex, lower.latex, delta.latex(false), e.name), &|| format!("\\delta_{{{n}}} = {}", numeric_form(&delta, p, 0))));
     }
     let step3 = Step {
@@ -522,7 +522,7 @@ fn build(p: &Parameters, mode: Mode) -> Derivation {
     let kinetic = || -> Vec<String> { model
         .coordinates
         .iter()
-        .map(|c| format!("{}\\dot{{{}}}^2", crate::symbolic::Symbol::named(c.inertia).map_or("", |s| s.latex()), c.latex))
+        .map(|c| format!("{}\\dot{{{}}}^2", crate::model::symbolic::Symbol::named(c.inertia).map_or("", |s| s.latex()), c.latex))
         .collect() };
     let kinetic_numeric = || -> Vec<String> { model
         .coordinates
@@ -536,7 +536,7 @@ fn build(p: &Parameters, mode: Mode) -> Derivation {
             if numeric {
                 terms.push(format!("{}\\,({})^2", latex_number(p.get(e.coefficient).unwrap_or(0.0)), numeric_form(&delta, p, order)));
             } else {
-                let symbol = crate::symbolic::Symbol::named(e.coefficient).map_or("", |s| s.latex());
+                let symbol = crate::model::symbolic::Symbol::named(e.coefficient).map_or("", |s| s.latex());
                 terms.push(format!("{symbol}({})^2", delta.latex(order == 1)));
             }
         }

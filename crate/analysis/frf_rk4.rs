@@ -2,13 +2,13 @@
 //! RK4 from rest at each frequency until the transient has died, then read the amplitude of
 //! each coordinate over whole periods. A cross-check of the complex solve in `frf`.
 
-use crate::assembly::System;
+use crate::model::assembly::System;
 use crate::error::ModelError;
-use crate::frf::{nondimensional_scale, validate_frequencies, validate_wheels, WheelHarmonics};
+use crate::analysis::frf::{nondimensional_scale, validate_frequencies, validate_wheels, WheelHarmonics};
 use crate::model::DOF;
-use crate::signals::{Signal, WheelSignals};
-use crate::statespace::rk4_step_limit;
-use crate::transient::{integrate_with_spectrum, spectrum, Method, TransientOptions};
+use crate::inputs::signals::{Signal, WheelSignals};
+use crate::analysis::statespace::rk4_step_limit;
+use crate::analysis::transient::{integrate_with_spectrum, spectrum, Method, TransientOptions};
 use std::f64::consts::PI;
 
 /// Most frequencies in one call: each one is a full time integration.
@@ -45,12 +45,12 @@ pub fn frequency_response_rk4(system: &System, frequencies_hz: &[f64], wheels: &
         return Err(ModelError::option("frequenciesHz", format!("{} values", frequencies_hz.len()), format!("at most {MAX_RK4_FREQUENCIES} frequencies for the RK4 cross-check")));
     }
     let (_, ym) = validate_wheels(wheels)?;
-    let modes = crate::modal::damped_modes(system)?;
+    let modes = crate::analysis::modal::damped_modes(system)?;
     let slowest_decay = modes.iter().map(|m| -m.real).fold(f64::INFINITY, f64::min);
     if !(slowest_decay > 1e-3) {
         return Err(ModelError::option(
             "params",
-            format!("slowest decay rate {} 1/s", crate::numfmt::exponential(slowest_decay, 3)),
+            format!("slowest decay rate {} 1/s", crate::text::numfmt::exponential(slowest_decay, 3)),
             "damping (c1, c2, c3) that makes every mode decay: without it the free vibration never dies out and there is no steady state to read",
         ));
     }
@@ -72,7 +72,7 @@ pub fn frequency_response_rk4(system: &System, frequencies_hz: &[f64], wheels: &
         let h = period / per_period as f64;
         let periods = (settle / period).ceil().max(4.0) + 2.0;
         let total_steps = (periods as usize).saturating_mul(per_period);
-        if total_steps > crate::transient::MAX_STEPS {
+        if total_steps > crate::analysis::transient::MAX_STEPS {
             return Err(ModelError::option(format!("frequenciesHz[{k}]"), f, "a frequency whose steady state can be reached within 200000 RK4 steps"));
         }
         let so_far = steps_used.iter().sum::<usize>() + total_steps;
@@ -113,8 +113,8 @@ pub fn frequency_response_rk4(system: &System, frequencies_hz: &[f64], wheels: &
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::frf::{frequency_response, Harmonic};
-    use crate::params::Parameters;
+    use crate::analysis::frf::{frequency_response, Harmonic};
+    use crate::model::params::Parameters;
 
     #[test]
     fn rk4_steady_state_equals_the_complex_solve() {

@@ -3,7 +3,7 @@
 
 use crate::error::ModelError;
 use crate::model::{INPUTS, INPUT_NAMES};
-use crate::road::RoadProfile;
+use crate::inputs::road::RoadProfile;
 use std::f64::consts::PI;
 use std::sync::Arc;
 

@@ -1,7 +1,7 @@
 //! Steady-state response to harmonic road input (paper, section 4): at each frequency solve
 //! (K − ω²M + iωC) X = (Ky + iωCy) Y, one decoupled group at a time.
 
-use crate::assembly::System;
+use crate::model::assembly::System;
 use crate::error::ModelError;
 use crate::model::{DOF, INPUTS, INPUT_NAMES};
 use nalgebra::Complex;
@@ -75,7 +75,7 @@ pub fn validate_frequencies(frequencies: &[f64]) -> Result<(), ModelError> {
     }
     for (i, &f) in frequencies.iter().enumerate() {
         if !(f.is_finite() && (0.0..=MAX_FREQUENCY_HZ).contains(&f)) {
-            return Err(ModelError::option(format!("frequenciesHz[{i}]"), f, format!("a frequency from 0 to {} Hz", crate::numfmt::number(MAX_FREQUENCY_HZ))));
+            return Err(ModelError::option(format!("frequenciesHz[{i}]"), f, format!("a frequency from 0 to {} Hz", crate::text::numfmt::number(MAX_FREQUENCY_HZ))));
         }
     }
     Ok(())
@@ -200,7 +200,7 @@ fn solve_group(system: &System, idx: &[usize], omega: f64, y: &[C64; INPUTS], ma
 /// The natural circular frequencies of the groups that have no damping at all (None for a
 /// damped group): only there is a response unbounded, exactly at those frequencies.
 fn undamped_resonances(system: &System) -> Vec<Option<Vec<f64>>> {
-    let modes = crate::modal::natural_modes(system).unwrap_or_default();
+    let modes = crate::analysis::modal::natural_modes(system).unwrap_or_default();
     system
         .groups
         .iter()
@@ -289,8 +289,8 @@ pub fn road_wheels(system: &System, wavelength: f64, amplitude: f64, tracks: Tra
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::modal::natural_modes;
-    use crate::params::Parameters;
+    use crate::analysis::modal::natural_modes;
+    use crate::model::params::Parameters;
 
     fn all_wheels(amplitude: f64) -> WheelHarmonics {
         [Some(Harmonic { amplitude, phase_deg: 0.0 }); 4]
@@ -386,7 +386,7 @@ mod tests {
         // Why the paper's "x̃1 ≈ x̃3 at resonance" is not reproduced: with k1 = 4·k2 the tyre
         // compresses little, so the front axle follows only ~k2/(k1 + k2) of the body's corner.
         let sys = System::new(&Parameters::default()).unwrap();
-        let m = &crate::modal::natural_modes(&sys).unwrap()[0];
+        let m = &crate::analysis::modal::natural_modes(&sys).unwrap()[0];
         let ratio = m.shape[0] / m.shape[2];
         assert!(ratio > 0.15 && ratio < 0.4, "x1/x3 = {ratio}");
     }

@@ -250,11 +250,11 @@ pub fn validate_value(index: usize, value: f64) -> Result<(), ModelError> {
     // The message is written only for a value that fails (validation runs on every recompute).
     let unit = kind.unit();
     let expected = if kind.allows_zero() {
-        format!("a finite number ≥ 0 and ≤ {} {unit}", crate::numfmt::exponential(MAX_PARAMETER_VALUE, 3))
+        format!("a finite number ≥ 0 and ≤ {} {unit}", crate::text::numfmt::exponential(MAX_PARAMETER_VALUE, 3))
     } else {
-        format!("a finite number > 0 ({} at least) and ≤ {} {unit}", crate::numfmt::exponential(MIN_POSITIVE_VALUE, 3), crate::numfmt::exponential(MAX_PARAMETER_VALUE, 3))
+        format!("a finite number > 0 ({} at least) and ≤ {} {unit}", crate::text::numfmt::exponential(MIN_POSITIVE_VALUE, 3), crate::text::numfmt::exponential(MAX_PARAMETER_VALUE, 3))
     };
-    Err(ModelError::InvalidParameter { field: name.to_string(), value: crate::numfmt::number(value), expected })
+    Err(ModelError::InvalidParameter { field: name.to_string(), value: crate::text::numfmt::number(value), expected })
 }
 
 #[cfg(test)]

@@ -1,6 +1,6 @@
 //! Ready-made cars and the paper's transient cases.
 
-use crate::params::Parameters;
+use crate::model::params::Parameters;
 
 /// A named parameter set with its source.
 #[derive(Debug, Clone, PartialEq)]
