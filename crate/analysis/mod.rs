@@ -7,5 +7,6 @@ pub mod frf;
 pub mod frf_rk4;
 pub mod modal;
 pub mod reduced;
+pub mod spectral;
 pub mod statespace;
 pub mod transient;

@@ -1,0 +1,713 @@
+//! Ride on a random road in the frequency domain (Wong, *Theory of Ground Vehicles*, ch. 7;
+//! Mitschke & Wallentowitz): a linear car driven by a stationary random road answers with the
+//! response PSD S_o(f) = Σ_tracks |H_o,front(f) + H_o,rear(f)·e^{−iωτ}|²·G(f), where H is the
+//! steady-state transfer from a wheel's road height to the output, τ = (L1 + L2)/V the time the
+//! rear wheel of a track needs to reach the front wheel's road, and G(f) = Gd(f/V)/V the temporal
+//! road PSD of ISO 8608's spatial Gd(n). The RMS of an output is the square root of the integral
+//! of its PSD over a frequency band: exact for the linear model, with no random-seed noise.
+
+use crate::analysis::frf::{MAX_FREQUENCIES, MAX_FREQUENCY_HZ};
+use crate::error::ModelError;
+use crate::inputs::road::N0;
+use crate::measures::ride::{comfort_band, static_tyre_loads, wk_magnitude};
+use crate::model::assembly::{full_car_model, System};
+use crate::model::params::Parameters;
+use crate::model::{points, DOF, DOF_NAMES, INPUTS};
+use nalgebra::Complex;
+use std::f64::consts::PI;
+
+type C64 = Complex<f64>;
+
+/// Index of the body bounce x3 (the ride measures' body acceleration is ẍ3 at G3).
+const BODY_BOUNCE: usize = 2;
+/// The two wheel tracks as (front wheel, rear wheel): y1 front right and y3 rear right run on
+/// the right track, y2 front left and y4 rear left on the left one.
+const TRACKS: [(usize, usize); 2] = [(0, 2), (1, 3)];
+
+/// The outputs whose PSD and RMS are computed, in this order: the seven coordinates, the body
+/// acceleration ẍ3, its ISO 2631-1 Wk-weighted value, the suspension travel at each corner
+/// (body corner minus axle end, m) and the dynamic tyre load at each wheel (N).
+pub const OUTPUTS: usize = DOF + 2 + 2 * INPUTS;
+/// Output index of the body acceleration.
+pub const BODY_ACCELERATION: usize = DOF;
+/// Output index of the Wk-weighted body acceleration.
+pub const WEIGHTED_BODY_ACCELERATION: usize = DOF + 1;
+/// Output index of the suspension travel at wheel r: `SUSPENSION_TRAVEL + r`.
+pub const SUSPENSION_TRAVEL: usize = DOF + 2;
+/// Output index of the dynamic tyre load at wheel r: `TYRE_LOAD + r`.
+pub const TYRE_LOAD: usize = DOF + 2 + INPUTS;
+
+/// The output names used by the JS API, in output order.
+pub fn output_names() -> [&'static str; OUTPUTS] {
+    let mut names = [""; OUTPUTS];
+    names[..DOF].copy_from_slice(&DOF_NAMES);
+    names[BODY_ACCELERATION] = "bodyAcceleration";
+    names[WEIGHTED_BODY_ACCELERATION] = "weightedBodyAcceleration";
+    for r in 0..INPUTS {
+        names[SUSPENSION_TRAVEL + r] = ["suspensionTravel.y1", "suspensionTravel.y2", "suspensionTravel.y3", "suspensionTravel.y4"][r];
+        names[TYRE_LOAD + r] = ["tyreLoad.y1", "tyreLoad.y2", "tyreLoad.y3", "tyreLoad.y4"][r];
+    }
+    names
+}
+
+/// How the left and right tracks relate.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TrackModel {
+    /// Two independent tracks with the same PSD (the usual assumption; excites roll).
+    Independent,
+    /// The same road under both tracks: no roll input at all.
+    Identical,
+}
+
+/// A stationary random road driven at a constant speed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RoadSpectrum {
+    /// Gd(n0), m³ (ISO 8608, n0 = 0.1 cycles/m).
+    pub gd0: f64,
+    /// Waviness w of Gd(n) = Gd(n0)·(n/n0)^−w.
+    pub waviness: f64,
+    /// Speed V, m/s.
+    pub speed: f64,
+    /// Left–right relation.
+    pub tracks: TrackModel,
+}
+
+impl RoadSpectrum {
+    /// The one-sided temporal road PSD G(f) = Gd(f/V)/V, m²/Hz.
+    pub fn temporal_psd(&self, f: f64) -> f64 {
+        self.gd0 * (f / (self.speed * N0)).powf(-self.waviness) / self.speed
+    }
+
+    /// Checks the road's numbers, naming the field.
+    pub fn validate(&self) -> Result<(), ModelError> {
+        if !(self.gd0.is_finite() && self.gd0 > 0.0 && self.gd0 <= 1.0) {
+            return Err(ModelError::option("gd0", self.gd0, "a road roughness Gd(n0) > 0 and ≤ 1 m³ (ISO 8608 class A is 1.6e-5, H 0.262)"));
+        }
+        if !(self.waviness.is_finite() && self.waviness >= 0.5 && self.waviness <= 4.0) {
+            return Err(ModelError::option("waviness", self.waviness, "a waviness from 0.5 to 4 (ISO 8608 uses 2)"));
+        }
+        if !(self.speed.is_finite() && self.speed > 0.0 && self.speed <= 200.0) {
+            return Err(ModelError::option("speedMps", self.speed, "a speed > 0 and ≤ 200 m/s"));
+        }
+        Ok(())
+    }
+}
+
+/// Gd(n0) of an ISO 8608 class letter A..H (geometric mean of the class), m³.
+pub fn class_roughness(class: &str) -> Result<f64, ModelError> {
+    let mut chars = class.chars();
+    match (chars.next(), chars.next()) {
+        (Some(letter), None) if "ABCDEFGH".contains(letter.to_ascii_uppercase()) => crate::inputs::road::class_gd0(letter),
+        _ => Err(ModelError::option("roadClass", format!("{:?}", class.chars().take(40).collect::<String>()), "one of the ISO 8608 classes \"A\" … \"H\"")),
+    }
+}
+
+/// The frequency band of the RMS integrals, Hz.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Band {
+    /// Lower limit, Hz.
+    pub low: f64,
+    /// Upper limit, Hz.
+    pub high: f64,
+}
+
+impl Default for Band {
+    /// 0.5–50 Hz: ISO 2631-1's range for health and comfort starts at 0.5 Hz, and the car's
+    /// fastest mode (≈ 19 Hz) lies well inside.
+    fn default() -> Self {
+        Band { low: 0.5, high: 50.0 }
+    }
+}
+
+impl Band {
+    /// Checks the band, naming the field.
+    pub fn validate(&self) -> Result<(), ModelError> {
+        if !(self.low.is_finite() && self.low >= 0.01 && self.low < self.high && self.high <= 1000.0) {
+            return Err(ModelError::option(
+                "bandHz",
+                format!("[{}, {}]", crate::text::numfmt::number(self.low), crate::text::numfmt::number(self.high)),
+                "[low, high] with 0.01 ≤ low < high ≤ 1000 Hz",
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// The fixed linear maps from the coordinates to the outputs of one car.
+struct Outputs {
+    system: System,
+    /// Body corner and axle end rows of each wheel (coefficients of the coordinates).
+    corner: [[f64; DOF]; INPUTS],
+    axle: [[f64; DOF]; INPUTS],
+}
+
+impl Outputs {
+    fn new(system: System) -> Outputs {
+        let model = full_car_model();
+        let values = system.params.values();
+        let row = |point: usize| -> [f64; DOF] {
+            let mut row = [0.0; DOF];
+            for (i, c) in model.points[point].displacement.coordinates.iter().enumerate() {
+                row[i] = c.eval_values(&values);
+            }
+            row
+        };
+        let corner = std::array::from_fn(|r| row(points::body_corner(r)));
+        let axle = std::array::from_fn(|r| row(points::axle_end(r)));
+        Outputs { system, corner, axle }
+    }
+
+    /// The complex response of every coordinate to R road inputs u (one column each: the
+    /// phasors of the four wheels' heights) at ω; `false` where the dynamic stiffness is
+    /// singular (an undamped resonance).
+    fn coordinate_response<const R: usize>(&self, omega: f64, u: &[[C64; INPUTS]; R], q: &mut [[C64; R]; DOF]) -> bool {
+        let s = &self.system;
+        let w2 = omega * omega;
+        for idx in &s.groups {
+            let n = idx.len();
+            let mut a = [C64::new(0.0, 0.0); DOF * DOF];
+            let mut b = [[C64::new(0.0, 0.0); R]; DOF];
+            for (r, &i) in idx.iter().enumerate() {
+                for (c, &j) in idx.iter().enumerate() {
+                    a[r * n + c] = C64::new(s.stiffness[(i, j)] - w2 * s.mass[(i, j)], omega * s.damping[(i, j)]);
+                }
+                for k in 0..INPUTS {
+                    let force = C64::new(s.input_stiffness[(i, k)], omega * s.input_damping[(i, k)]);
+                    for (bj, uj) in b[r].iter_mut().zip(u) {
+                        *bj += force * uj[k];
+                    }
+                }
+            }
+            if !solve_multiple(&mut a[..n * n], &mut b[..n], n) {
+                return false;
+            }
+            for (r, &i) in idx.iter().enumerate() {
+                q[i] = b[r];
+            }
+        }
+        true
+    }
+
+    /// Adds |o|²·g of every output of one road input column to `out`.
+    fn add_outputs(&self, omega: f64, weight: f64, g: f64, u: &[C64; INPUTS], q: &[C64; DOF], out: &mut [f64; OUTPUTS]) {
+        for i in 0..DOF {
+            out[i] += g * q[i].norm_sqr();
+        }
+        let acceleration = q[BODY_BOUNCE] * (-omega * omega);
+        out[BODY_ACCELERATION] += g * acceleration.norm_sqr();
+        out[WEIGHTED_BODY_ACCELERATION] += g * weight * weight * acceleration.norm_sqr();
+        let p = &self.system.params;
+        let tyre = C64::new(p.k1, omega * p.c1);
+        for wheel in 0..INPUTS {
+            let mut corner = C64::new(0.0, 0.0);
+            let mut axle = C64::new(0.0, 0.0);
+            for i in 0..DOF {
+                corner += q[i] * self.corner[wheel][i];
+                axle += q[i] * self.axle[wheel][i];
+            }
+            out[SUSPENSION_TRAVEL + wheel] += g * (corner - axle).norm_sqr();
+            // Dynamic tyre force, compression positive: k1(y − u) + c1(ẏ − u̇).
+            out[TYRE_LOAD + wheel] += g * (tyre * (u[wheel] - axle)).norm_sqr();
+        }
+    }
+
+    /// The one-sided PSD of every output at f (Hz) on a road; +∞ at an undamped resonance.
+    /// Each track is one input column: its front wheel's road and the same road τ later at its
+    /// rear wheel, e^{−iωτ}; independent tracks add their PSDs, identical ones add their inputs.
+    fn psd(&self, road: &RoadSpectrum, f: f64, out: &mut [f64; OUTPUTS]) {
+        let omega = 2.0 * PI * f;
+        let tau = (self.system.params.L1 + self.system.params.L2) / road.speed;
+        let lag = C64::from_polar(1.0, -omega * tau);
+        let mut columns = [[C64::new(0.0, 0.0); INPUTS]; 2];
+        for (column, &(front, rear)) in columns.iter_mut().zip(&TRACKS) {
+            column[front] = C64::new(1.0, 0.0);
+            column[rear] = lag;
+        }
+        let g = road.temporal_psd(f);
+        let weight = wk_magnitude(f);
+        out.fill(0.0);
+        let solved = match road.tracks {
+            TrackModel::Independent => {
+                let mut q = [[C64::new(0.0, 0.0); 2]; DOF];
+                let ok = self.coordinate_response(omega, &columns, &mut q);
+                for (t, column) in columns.iter().enumerate() {
+                    self.add_outputs(omega, weight, g, column, &q.map(|row| row[t]), out);
+                }
+                ok
+            }
+            TrackModel::Identical => {
+                let both = [std::array::from_fn(|k| columns[0][k] + columns[1][k])];
+                let mut q = [[C64::new(0.0, 0.0); 1]; DOF];
+                let ok = self.coordinate_response(omega, &both, &mut q);
+                self.add_outputs(omega, weight, g, &both[0], &q.map(|row| row[0]), out);
+                ok
+            }
+        };
+        if !solved {
+            out.fill(f64::INFINITY);
+        }
+    }
+}
+
+
+/// Gaussian elimination with partial pivoting on an n×n complex matrix (row-major) with R
+/// right-hand sides; the solutions replace `b`. `false` if the matrix is singular.
+fn solve_multiple<const R: usize>(a: &mut [C64], b: &mut [[C64; R]], n: usize) -> bool {
+    let size = |z: &C64| z.re.abs() + z.im.abs();
+    for col in 0..n {
+        let pivot = (col..n).fold(col, |p, r| if size(&a[r * n + col]) > size(&a[p * n + col]) { r } else { p });
+        if !(size(&a[pivot * n + col]) > 0.0) {
+            return false;
+        }
+        if pivot != col {
+            for c in 0..n {
+                a.swap(col * n + c, pivot * n + c);
+            }
+            b.swap(col, pivot);
+        }
+        let inv = C64::new(1.0, 0.0) / a[col * n + col];
+        for r in col + 1..n {
+            let factor = a[r * n + col] * inv;
+            for c in col..n {
+                let v = a[col * n + c];
+                a[r * n + c] -= factor * v;
+            }
+            let pivot_row = b[col];
+            for (x, p) in b[r].iter_mut().zip(pivot_row) {
+                *x -= factor * p;
+            }
+        }
+    }
+    for col in (0..n).rev() {
+        let mut s = b[col];
+        for c in col + 1..n {
+            let known = b[c];
+            for (x, k) in s.iter_mut().zip(known) {
+                *x -= a[col * n + c] * k;
+            }
+        }
+        let inv = C64::new(1.0, 0.0) / a[col * n + col];
+        b[col] = s.map(|x| x * inv);
+    }
+    b[..n].iter().flatten().all(|x| x.re.is_finite() && x.im.is_finite())
+}
+
+/// Gauss–Kronrod 7–15 nodes on [−1, 1] (the positive half and the centre) and weights.
+const KRONROD_NODES: [f64; 8] = [
+    0.991_455_371_120_812_6, 0.949_107_912_342_758_5, 0.864_864_423_359_769_1, 0.741_531_185_599_394_4,
+    0.586_087_235_467_691_1, 0.405_845_151_377_397_2, 0.207_784_955_007_898_5, 0.0,
+];
+const KRONROD_WEIGHTS: [f64; 8] = [
+    0.022_935_322_010_529_22, 0.063_092_092_629_978_55, 0.104_790_010_322_250_2, 0.140_653_259_715_525_9,
+    0.169_004_726_639_267_9, 0.190_350_578_064_785_4, 0.204_432_940_075_298_9, 0.209_482_141_084_727_8,
+];
+/// Gauss weights of the 7-point rule, on Kronrod nodes 1, 3, 5 and the centre.
+const GAUSS_WEIGHTS: [f64; 4] = [0.129_484_966_168_869_7, 0.279_705_391_489_276_7, 0.381_830_050_505_118_9, 0.417_959_183_673_469_4];
+
+/// One panel of the adaptive quadrature in u = ln f: its ends, its Kronrod estimate of each
+/// output's integral and the estimate's error (|Kronrod − Gauss|).
+struct Panel {
+    low: f64,
+    high: f64,
+    value: [f64; OUTPUTS],
+    error: [f64; OUTPUTS],
+}
+
+/// The relative accuracy asked of every RMS² integral.
+const RELATIVE_TOLERANCE: f64 = 1e-6;
+/// Most panels, a guard against a pathological car: 15 PSD evaluations each.
+const MAX_PANELS: usize = 400;
+
+fn panel(outputs: &Outputs, road: &RoadSpectrum, low: f64, high: f64) -> Panel {
+    let centre = 0.5 * (low + high);
+    let half = 0.5 * (high - low);
+    let mut value = [0.0; OUTPUTS];
+    let mut gauss = [0.0; OUTPUTS];
+    let mut s = [0.0; OUTPUTS];
+    // ∫ S(f) df = ∫ S(e^u)·e^u du.
+    let mut add = |u: f64, kronrod: f64, gauss_weight: f64| {
+        let f = u.exp();
+        outputs.psd(road, f, &mut s);
+        for k in 0..OUTPUTS {
+            let g = s[k] * f;
+            value[k] += kronrod * g;
+            gauss[k] += gauss_weight * g;
+        }
+    };
+    for (j, (&x, &w)) in KRONROD_NODES.iter().zip(&KRONROD_WEIGHTS).enumerate() {
+        let gauss_weight = if j % 2 == 1 { GAUSS_WEIGHTS[j / 2] } else { 0.0 };
+        if x == 0.0 {
+            add(centre, w, GAUSS_WEIGHTS[3]);
+        } else {
+            add(centre - half * x, w, gauss_weight);
+            add(centre + half * x, w, gauss_weight);
+        }
+    }
+    let mut error = [0.0; OUTPUTS];
+    for k in 0..OUTPUTS {
+        value[k] *= half;
+        error[k] = (value[k] - gauss[k] * half).abs();
+    }
+    Panel { low, high, value, error }
+}
+
+/// ∫ S_o(f) df over the band for every output, adaptively in ln f: the band is first cut at the
+/// car's natural frequencies (the PSD's peaks), then the panel with the largest relative error
+/// is halved until every output meets the tolerance.
+fn band_integrals(outputs: &Outputs, road: &RoadSpectrum, band: Band, peaks: &[f64]) -> [f64; OUTPUTS] {
+    let (u0, u1) = (band.low.ln(), band.high.ln());
+    let mut cuts: Vec<f64> = (0..=8).map(|k| u0 + (u1 - u0) * k as f64 / 8.0).collect();
+    cuts.extend(peaks.iter().filter(|&&f| f > band.low && f < band.high).map(|f| f.ln()));
+    crate::analysis::modal::sort_small(&mut cuts, &|u: &f64| *u);
+    cuts.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
+    let mut panels: Vec<Panel> = cuts.windows(2).map(|w| panel(outputs, road, w[0], w[1])).collect();
+    loop {
+        let mut total = [0.0; OUTPUTS];
+        let mut error = [0.0; OUTPUTS];
+        for p in &panels {
+            for k in 0..OUTPUTS {
+                total[k] += p.value[k];
+                error[k] += p.error[k];
+            }
+        }
+        let converged = (0..OUTPUTS).all(|k| !(error[k] > RELATIVE_TOLERANCE * total[k].abs()) || !total[k].is_finite());
+        if converged || panels.len() >= MAX_PANELS {
+            return total;
+        }
+        // Halve the panel that contributes most to the worst output's relative error.
+        let worst = (0..OUTPUTS)
+            .filter(|&k| total[k] > 0.0 && total[k].is_finite())
+            .fold((0, 0.0), |(wk, we), k| if error[k] / total[k] > we { (k, error[k] / total[k]) } else { (wk, we) })
+            .0;
+        let i = (0..panels.len()).fold(0, |best, i| if panels[i].error[worst] > panels[best].error[worst] { i } else { best });
+        let p = panels.swap_remove(i);
+        let mid = 0.5 * (p.low + p.high);
+        panels.push(panel(outputs, road, p.low, mid));
+        panels.push(panel(outputs, road, mid, p.high));
+    }
+}
+
+/// The ride of one car on one road: PSDs on a grid, RMS over a band, loads and comfort.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RideSpectrum {
+    /// The grid of the PSDs, Hz.
+    pub frequency_hz: Vec<f64>,
+    /// The temporal road PSD G(f) of one track, m²/Hz.
+    pub road_psd: Vec<f64>,
+    /// `psd[output][k]`: one-sided PSD per Hz (m²/Hz, rad²/Hz, (m/s²)²/Hz, N²/Hz).
+    pub psd: Vec<Vec<f64>>,
+    /// RMS of every output over the band.
+    pub rms: [f64; OUTPUTS],
+    /// Static tyre load of each wheel, N.
+    pub static_load: [f64; INPUTS],
+    /// The Gaussian probability that a wheel's dynamic load exceeds its static load, i.e. that
+    /// the tyre would leave the road: P(|F| > F_static) / 2 = ½·erfc(F_static / (σ_F·√2)).
+    pub wheel_lift_probability: [f64; INPUTS],
+    /// ISO 2631-1 annex C band of the weighted RMS body acceleration.
+    pub comfort: String,
+}
+
+/// The ride measures (RMS, loads, comfort) without PSDs: what speed sweeps and maps need.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RideRms {
+    /// RMS of every output over the band.
+    pub rms: [f64; OUTPUTS],
+    /// Static tyre loads, N.
+    pub static_load: [f64; INPUTS],
+    /// Wheel-lift probabilities.
+    pub wheel_lift_probability: [f64; INPUTS],
+}
+
+impl RideRms {
+    /// The largest RMS dynamic tyre load over the wheels, as a fraction of the static load.
+    pub fn tyre_load_ratio(&self) -> f64 {
+        (0..INPUTS).map(|r| self.rms[TYRE_LOAD + r] / self.static_load[r]).fold(0.0, f64::max)
+    }
+    /// The largest RMS suspension travel over the corners, m.
+    pub fn suspension_travel(&self) -> f64 {
+        (0..INPUTS).map(|r| self.rms[SUSPENSION_TRAVEL + r]).fold(0.0, f64::max)
+    }
+}
+
+/// ½·erfc(x/√2) = P(Z > x) for a standard normal Z: Numerical Recipes' Chebyshev fit of erfc
+/// (fractional error below 1.2e-7 everywhere).
+pub fn normal_tail(x: f64) -> f64 {
+    let z = x.abs() / std::f64::consts::SQRT_2;
+    let t = 1.0 / (1.0 + 0.5 * z);
+    let poly = -z * z - 1.265_512_23
+        + t * (1.000_023_68
+            + t * (0.374_091_96 + t * (0.096_784_18 + t * (-0.186_288_06 + t * (0.278_868_07 + t * (-1.135_203_98 + t * (1.488_515_87 + t * (-0.822_152_23 + t * 0.170_872_77))))))));
+    let erfc = t * poly.exp();
+    if x >= 0.0 {
+        0.5 * erfc
+    } else {
+        1.0 - 0.5 * erfc
+    }
+}
+
+/// The ride measures of a car on a road over a band.
+pub fn ride_rms(system: &System, road: &RoadSpectrum, band: Band) -> Result<RideRms, ModelError> {
+    road.validate()?;
+    band.validate()?;
+    let peaks: Vec<f64> = crate::analysis::modal::natural_modes(system)?.iter().map(|m| m.frequency_hz).collect();
+    let outputs = Outputs::new(system.clone());
+    let squares = band_integrals(&outputs, road, band, &peaks);
+    let rms = squares.map(|s| s.max(0.0).sqrt());
+    let static_load = static_tyre_loads(system);
+    let wheel_lift_probability = std::array::from_fn(|r| {
+        let sigma = rms[TYRE_LOAD + r];
+        if sigma > 0.0 {
+            normal_tail(static_load[r] / sigma)
+        } else {
+            0.0
+        }
+    });
+    Ok(RideRms { rms, static_load, wheel_lift_probability })
+}
+
+/// The default PSD grid: 400 log-spaced frequencies over the band.
+pub fn default_grid(band: Band) -> Vec<f64> {
+    let n = 400;
+    (0..n).map(|k| band.low * (band.high / band.low).powf(k as f64 / (n - 1) as f64)).collect()
+}
+
+/// PSDs on a grid and the ride measures over a band.
+pub fn ride_spectrum(system: &System, road: &RoadSpectrum, band: Band, frequencies_hz: &[f64]) -> Result<RideSpectrum, ModelError> {
+    if frequencies_hz.len() > MAX_FREQUENCIES {
+        return Err(ModelError::option("frequenciesHz", format!("{} values", frequencies_hz.len()), format!("at most {MAX_FREQUENCIES} values")));
+    }
+    for (i, &f) in frequencies_hz.iter().enumerate() {
+        if !(f.is_finite() && f > 0.0 && f <= MAX_FREQUENCY_HZ) {
+            return Err(ModelError::option(format!("frequenciesHz[{i}]"), f, format!("a frequency > 0 and ≤ {} Hz", crate::text::numfmt::number(MAX_FREQUENCY_HZ))));
+        }
+    }
+    let measures = ride_rms(system, road, band)?;
+    let outputs = Outputs::new(system.clone());
+    let mut psd = vec![vec![0.0; frequencies_hz.len()]; OUTPUTS];
+    let mut s = [0.0; OUTPUTS];
+    for (k, &f) in frequencies_hz.iter().enumerate() {
+        outputs.psd(road, f, &mut s);
+        for (series, v) in psd.iter_mut().zip(s) {
+            series[k] = v;
+        }
+    }
+    Ok(RideSpectrum {
+        frequency_hz: frequencies_hz.to_vec(),
+        road_psd: frequencies_hz.iter().map(|&f| road.temporal_psd(f)).collect(),
+        psd,
+        rms: measures.rms,
+        static_load: measures.static_load,
+        wheel_lift_probability: measures.wheel_lift_probability,
+        comfort: comfort_band(measures.rms[WEIGHTED_BODY_ACCELERATION]),
+    })
+}
+
+/// Most speeds in one sweep, and most cells in one map.
+pub const MAX_SPEEDS: usize = 1000;
+/// Most cells of a design map.
+pub const MAX_MAP_CELLS: usize = 10_000;
+
+/// The ride measures at each speed, `[output][speed]`, with the wheel-lift probabilities.
+pub fn ride_vs_speed(system: &System, road: &RoadSpectrum, speeds_mps: &[f64], band: Band) -> Result<Vec<RideRms>, ModelError> {
+    if speeds_mps.is_empty() || speeds_mps.len() > MAX_SPEEDS {
+        return Err(ModelError::option("speedsMps", format!("{} values", speeds_mps.len()), format!("1 to {MAX_SPEEDS} speeds")));
+    }
+    speeds_mps
+        .iter()
+        .enumerate()
+        .map(|(i, &v)| {
+            let at = RoadSpectrum { speed: v, ..*road };
+            at.validate().map_err(|_| ModelError::option(format!("speedsMps[{i}]"), v, "a speed > 0 and ≤ 200 m/s"))?;
+            ride_rms(system, &at, band)
+        })
+        .collect()
+}
+
+/// One axis of a design map: a parameter and its values.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MapAxis {
+    /// The parameter's name (`k2`, `c2`, …).
+    pub name: String,
+    /// Its values.
+    pub values: Vec<f64>,
+}
+
+/// A design map over two parameters, row-major with y outer.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RideMap {
+    /// Wk-weighted RMS body acceleration, m/s².
+    pub weighted_body_acceleration: Vec<f64>,
+    /// Largest RMS dynamic tyre load / static load over the wheels.
+    pub tyre_load_ratio: Vec<f64>,
+    /// Largest RMS suspension travel over the corners, m.
+    pub suspension_travel: Vec<f64>,
+    /// Largest wheel-lift probability over the wheels.
+    pub wheel_lift_probability: Vec<f64>,
+}
+
+/// The ride measures over a grid of two parameters (y outer, x inner); a cell whose car is
+/// invalid is refused with the axis and value that make it so.
+pub fn ride_map(base: &Parameters, road: &RoadSpectrum, x: &MapAxis, y: &MapAxis, band: Band) -> Result<RideMap, ModelError> {
+    road.validate()?;
+    band.validate()?;
+    for (axis, field) in [(x, "x"), (y, "y")] {
+        if base.get(&axis.name).is_none() {
+            return Err(ModelError::option(format!("{field}.name"), format!("{:?}", axis.name.chars().take(40).collect::<String>()), "the name of a car parameter (k2, c2, …)"));
+        }
+        if axis.values.is_empty() {
+            return Err(ModelError::option(format!("{field}.values"), "an empty list", "at least one value"));
+        }
+    }
+    if x.name == y.name {
+        return Err(ModelError::option("y.name", format!("{:?}", y.name), "a parameter other than x.name"));
+    }
+    let cells = x.values.len().saturating_mul(y.values.len());
+    if cells > MAX_MAP_CELLS {
+        return Err(ModelError::option("x.values", format!("{} × {} cells", x.values.len(), y.values.len()), format!("at most {MAX_MAP_CELLS} cells")));
+    }
+    let mut map = RideMap { weighted_body_acceleration: Vec::with_capacity(cells), tyre_load_ratio: Vec::with_capacity(cells), suspension_travel: Vec::with_capacity(cells), wheel_lift_probability: Vec::with_capacity(cells) };
+    for (j, &vy) in y.values.iter().enumerate() {
+        for (i, &vx) in x.values.iter().enumerate() {
+            let cell = |axis: &'static str, k: usize| {
+                move |e: ModelError| match e {
+                    ModelError::InvalidParameter { field, value, expected } => ModelError::option(format!("{axis}.values[{k}]"), value, format!("a valid {field}: {expected}")),
+                    other => other,
+                }
+            };
+            let p = base.with(&x.name, vx).map_err(cell("x", i))?.with(&y.name, vy).map_err(cell("y", j))?;
+            let system = System::new(&p)?;
+            let m = ride_rms(&system, road, band)?;
+            map.weighted_body_acceleration.push(m.rms[WEIGHTED_BODY_ACCELERATION]);
+            map.tyre_load_ratio.push(m.tyre_load_ratio());
+            map.suspension_travel.push(m.suspension_travel());
+            map.wheel_lift_probability.push(m.wheel_lift_probability.iter().fold(0.0f64, |a, &b| a.max(b)));
+        }
+    }
+    Ok(map)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn paper() -> System {
+        System::new(&Parameters::default()).unwrap()
+    }
+
+    fn road(class: &str, speed: f64, tracks: TrackModel) -> RoadSpectrum {
+        RoadSpectrum { gd0: class_roughness(class).unwrap(), waviness: 2.0, speed, tracks }
+    }
+
+    #[test]
+    fn identical_tracks_excite_no_roll() {
+        let r = ride_rms(&paper(), &road("C", 20.0, TrackModel::Identical), Band::default()).unwrap();
+        for i in 4..DOF {
+            assert_eq!(r.rms[i], 0.0, "{} moves on identical tracks", DOF_NAMES[i]);
+        }
+        assert!(r.rms[BODY_BOUNCE] > 0.0);
+    }
+
+    #[test]
+    fn roughness_scales_every_rms_by_its_square_root() {
+        // Linearity: RMS ∝ √Gd(n0); class D is 4× class C.
+        let c = ride_rms(&paper(), &road("C", 25.0, TrackModel::Independent), Band::default()).unwrap();
+        let d = ride_rms(&paper(), &road("D", 25.0, TrackModel::Independent), Band::default()).unwrap();
+        for k in 0..OUTPUTS {
+            assert!((d.rms[k] / c.rms[k] - 2.0).abs() < 1e-9, "{}: {}", output_names()[k], d.rms[k] / c.rms[k]);
+        }
+    }
+
+    #[test]
+    fn adaptive_integral_matches_a_dense_trapezoid() {
+        let sys = paper();
+        let rd = road("B", 15.0, TrackModel::Independent);
+        let band = Band { low: 0.5, high: 40.0 };
+        let fast = ride_rms(&sys, &rd, band).unwrap();
+        // Independent check of the adaptive integral: a plain trapezoid on 400 000 log-spaced points.
+        let outputs = Outputs::new(sys.clone());
+        let n = 400_000;
+        let (u0, u1) = (band.low.ln(), band.high.ln());
+        let mut sum = [0.0; OUTPUTS];
+        let mut s = [0.0; OUTPUTS];
+        for k in 0..=n {
+            let u = u0 + (u1 - u0) * k as f64 / n as f64;
+            let f = u.exp();
+            outputs.psd(&rd, f, &mut s);
+            let w = if k == 0 || k == n { 0.5 } else { 1.0 } * (u1 - u0) / n as f64;
+            for o in 0..OUTPUTS {
+                sum[o] += w * s[o] * f;
+            }
+        }
+        for o in 0..OUTPUTS {
+            let reference = sum[o].sqrt();
+            assert!((fast.rms[o] / reference - 1.0).abs() < 1e-6, "{}: {} vs {}", output_names()[o], fast.rms[o], reference);
+        }
+    }
+
+    #[test]
+    fn rms_equals_the_independent_numpy_reference() {
+        // tests/reference/ride_spectrum.py: the matrices from the energies, a dense 7×7 solve and
+        // SciPy's quad, for 3 cars × 2 road classes × 3 speeds, every output.
+        let text = include_str!("../../tests/reference/ride_spectrum.txt");
+        let mut cars = std::collections::HashMap::new();
+        let mut checked = 0;
+        let mut worst = 0.0f64;
+        for line in text.lines().filter(|l| !l.starts_with('#')) {
+            let words: Vec<&str> = line.split_whitespace().collect();
+            match words[0] {
+                "car" => {
+                    let p = words[2..].iter().fold(Parameters::default(), |p, change| {
+                        let (name, value) = change.split_once('=').unwrap();
+                        p.with(name, value.parse().unwrap()).unwrap()
+                    });
+                    cars.insert(words[1].to_string(), System::new(&p).unwrap());
+                }
+                "rms" => {
+                    let system = &cars[words[1]];
+                    let rd = RoadSpectrum { gd0: class_roughness(words[2]).unwrap(), waviness: 2.0, speed: words[3].parse().unwrap(), tracks: TrackModel::Independent };
+                    let k = output_names().iter().position(|&n| n == words[4]).unwrap();
+                    let expected: f64 = words[5].parse().unwrap();
+                    let got = ride_rms(system, &rd, Band::default()).unwrap().rms[k];
+                    let error = (got / expected - 1.0).abs();
+                    worst = worst.max(error);
+                    assert!(error <= 1e-6, "{line}: got {got}");
+                    checked += 1;
+                }
+                other => panic!("unknown line kind {other}"),
+            }
+        }
+        assert_eq!(checked, 3 * 2 * 3 * OUTPUTS);
+        eprintln!("worst relative difference from the NumPy reference: {worst:e}");
+    }
+
+    #[test]
+    fn normal_tail_matches_known_values() {
+        // Standard normal upper tail: P(Z > 1) = 0.158655254, P(Z > 2) = 0.022750132, P(Z > 3) = 0.001349898.
+        for (x, p) in [(0.0, 0.5), (1.0, 0.158_655_254), (2.0, 0.022_750_132), (3.0, 0.001_349_898), (-1.0, 0.841_344_746)] {
+            assert!((normal_tail(x) / p - 1.0).abs() < 2e-7, "{x}: {}", normal_tail(x));
+        }
+    }
+
+    #[test]
+    fn map_cell_equals_the_spectrum_of_that_car() {
+        let base = Parameters::default();
+        let rd = road("C", 20.0, TrackModel::Independent);
+        let x = MapAxis { name: "k2".into(), values: vec![30_000.0, 60_000.0] };
+        let y = MapAxis { name: "c2".into(), values: vec![1000.0, 3000.0] };
+        let map = ride_map(&base, &rd, &x, &y, Band::default()).unwrap();
+        let p = base.with("k2", 60_000.0).unwrap().with("c2", 1000.0).unwrap();
+        let single = ride_rms(&System::new(&p).unwrap(), &rd, Band::default()).unwrap();
+        assert_eq!(map.weighted_body_acceleration[1], single.rms[WEIGHTED_BODY_ACCELERATION]);
+        assert_eq!(map.tyre_load_ratio[1], single.tyre_load_ratio());
+    }
+
+    #[test]
+    fn refusals_name_their_field() {
+        let sys = paper();
+        let bad = RoadSpectrum { speed: -1.0, ..road("C", 20.0, TrackModel::Independent) };
+        assert_eq!(ride_rms(&sys, &bad, Band::default()).unwrap_err().field(), Some("speedMps"));
+        assert_eq!(class_roughness("Z").unwrap_err().field(), Some("roadClass"));
+        let err = ride_rms(&sys, &road("C", 20.0, TrackModel::Independent), Band { low: 5.0, high: 1.0 }).unwrap_err();
+        assert_eq!(err.field(), Some("bandHz"));
+    }
+}
