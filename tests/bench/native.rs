@@ -4,6 +4,7 @@
 use fullcar::analysis::frf::{frequency_response, Harmonic};
 use fullcar::analysis::modal::{matrix_iteration, natural_modes, IterationSettings};
 use fullcar::inputs::signals::{Signal, WheelSignals};
+use fullcar::analysis::spectral::{default_grid, ride_map, ride_rms, ride_spectrum, ride_vs_speed, Band, MapAxis, RoadSpectrum, TrackModel};
 use fullcar::analysis::transient::{integrate, Method, TransientOptions};
 use fullcar::{Parameters, System};
 use std::time::Instant;
@@ -63,6 +64,24 @@ fn main() {
     let exact = median_ms(30, || transient(&sys, 10.0, 1e-3, Method::Exact));
     let rk4 = median_ms(30, || transient(&sys, 10.0, 1e-3, Method::Rk4));
     let full = median_ms(30, full_recompute);
+    let road = RoadSpectrum { gd0: 256e-6, waviness: 2.0, speed: 20.0, tracks: TrackModel::Independent };
+    let band = Band::default();
+    let grid = default_grid(band);
+    let spectrum = median_ms(50, || {
+        ride_spectrum(&sys, &road, band, &grid).unwrap();
+    });
+    let rms_only = median_ms(50, || {
+        ride_rms(&sys, &road, band).unwrap();
+    });
+    let speeds: Vec<f64> = (0..30).map(|i| 2.8 + 1.3 * i as f64).collect();
+    let sweep = median_ms(10, || {
+        ride_vs_speed(&sys, &road, &speeds, band).unwrap();
+    });
+    let axis = |name: &str, low: f64, high: f64| MapAxis { name: name.into(), values: (0..40).map(|i| low + (high - low) * i as f64 / 39.0).collect() };
+    let (kx, cy) = (axis("k2", 15_000.0, 120_000.0), axis("c2", 300.0, 6_000.0));
+    let map = median_ms(3, || {
+        ride_map(&p, &road, &kx, &cy, band).unwrap();
+    });
     println!("native (median ms)");
     println!("  modal analysis (assembly + eigen)      {modes:8.4}");
     println!("  matrix iteration with sweeping         {iteration:8.4}");
@@ -70,6 +89,10 @@ fn main() {
     println!("  transient 10 s at 1 ms, exact          {exact:8.4}");
     println!("  transient 10 s at 1 ms, rk4            {rk4:8.4}");
     println!("  full recompute (modes+FRF+exact)       {full:8.4}");
+    println!("  rideSpectrum, 400 frequencies + RMS     {spectrum:8.4}");
+    println!("  ride RMS only (adaptive quadrature)    {rms_only:8.4}");
+    println!("  rideVsSpeed, 30 speeds                 {sweep:8.4}");
+    println!("  rideMap, 40 × 40                       {map:8.4}");
     println!("growth (median ms)");
     for n in [250, 500, 1000, 2000, 4000] {
         let f = frequencies(n);
