@@ -7,8 +7,9 @@ use std::fmt;
 pub enum ModelError {
     /// A car parameter out of range.
     InvalidParameter { field: String, value: String, expected: String },
-    /// A field name that the model does not know.
-    UnknownField { field: String },
+    /// A field name that the model does not know: `field` is its path, `expected` the names
+    /// allowed there; `parameter` says whether it was among the car's parameters.
+    UnknownField { field: String, expected: String, parameter: bool },
     /// An option of an analysis out of range (frequencies, durations, input signals…).
     InvalidOption { field: String, value: String, expected: String },
     /// A numerical procedure did not succeed; `reason` says why, with numbers.
@@ -26,15 +27,53 @@ impl ModelError {
         ModelError::Numerical { what: what.into(), reason: reason.into() }
     }
 
+    /// Shorthand for an unknown key of an options object, with the keys allowed there.
+    pub fn unknown_option(field: impl Into<String>, allowed: &[&str]) -> Self {
+        ModelError::UnknownField { field: field.into(), expected: allowed.join(", "), parameter: false }
+    }
+
     /// The field the error is about, if any.
     pub fn field(&self) -> Option<&str> {
         match self {
             ModelError::InvalidParameter { field, .. }
-            | ModelError::UnknownField { field }
+            | ModelError::UnknownField { field, .. }
             | ModelError::InvalidOption { field, .. } => Some(field),
             ModelError::Numerical { .. } => None,
         }
     }
+
+    /// The error's parts for a structured report: field path, the value as quoted, what was
+    /// expected, and its kind ("parameter", "unknownField", "option" or "numerical"). A
+    /// numerical failure is about the car as a whole, the field "params".
+    pub fn parts(&self) -> ErrorParts<'_> {
+        match self {
+            ModelError::InvalidParameter { field, value, expected } => ErrorParts { field, value, expected: expected.clone(), kind: "parameter" },
+            ModelError::UnknownField { field, expected, .. } => ErrorParts { field, value: field, expected: format!("one of {expected}"), kind: "unknownField" },
+            ModelError::InvalidOption { field, value, expected } => ErrorParts { field, value, expected: expected.clone(), kind: "option" },
+            ModelError::Numerical { what, reason } => ErrorParts { field: "params", value: reason, expected: format!("a car for which the {what} succeeds"), kind: "numerical" },
+        }
+    }
+
+    /// For an error about one of the car's parameters, its name.
+    pub fn parameter(&self) -> Option<&str> {
+        match self {
+            ModelError::InvalidParameter { field, .. } if crate::model::params::PARAMETER_NAMES.contains(&field.as_str()) => Some(field),
+            _ => None,
+        }
+    }
+}
+
+/// The parts of a [`ModelError`] that a caller can act on, beside its message.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ErrorParts<'a> {
+    /// The path of the field, as the caller wrote it.
+    pub field: &'a str,
+    /// The offending value, as the message quotes it.
+    pub value: &'a str,
+    /// What was expected.
+    pub expected: String,
+    /// "parameter", "unknownField", "option" or "numerical".
+    pub kind: &'static str,
 }
 
 /// A value quoted in an error message: numbers are written by [`crate::text::numfmt::number`] (as a
@@ -80,7 +119,8 @@ impl fmt::Display for ModelError {
             ModelError::InvalidParameter { field, value, expected } => {
                 write!(f, "parameter {field} = {value} is invalid: expected {expected}")
             }
-            ModelError::UnknownField { field } => write!(f, "unknown field {field}"),
+            ModelError::UnknownField { field, expected, parameter: true } => write!(f, "unknown field params.{field} (the parameters are {expected})"),
+            ModelError::UnknownField { field, expected, parameter: false } => write!(f, "unknown field options.{field} (expected one of {expected})"),
             ModelError::InvalidOption { field, value, expected } => {
                 write!(f, "{field} = {value} is invalid: expected {expected}")
             }

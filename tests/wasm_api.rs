@@ -23,7 +23,7 @@ fn with(key: &str, value: JsValue) -> JsValue {
     set(&p, key, value);
     p
 }
-fn error_message(r: Result<JsValue, wasm_bindgen::JsError>) -> String {
+fn error_message(r: Result<JsValue, JsValue>) -> String {
     let e: JsValue = r.err().expect("expected an error").into();
     assert!(e.is_instance_of::<js_sys::Error>(), "errors are JS Error objects");
     e.dyn_into::<js_sys::Error>().unwrap().message().into()

@@ -52,8 +52,125 @@ pub struct Coordinate {
     pub motion: Motion,
     /// The parameter that is its inertia (mass or moment of inertia).
     pub inertia: &'static str,
-    /// One-line meaning.
+    /// What moves, in the one wording every panel uses ("front axle bounce", "body pitch").
     pub description: &'static str,
+    /// Plain Unicode symbol ("x₁", "λ").
+    pub plain: &'static str,
+    /// Plain Unicode symbol of the nondimensional coordinate of eq. (24) ("x̃₁", "λ̃").
+    pub nondimensional: &'static str,
+    /// LaTeX of the nondimensional coordinate ("\\tilde{x}_1").
+    pub nondimensional_latex: &'static str,
+    /// Which way is positive ("up", "front up", "left up").
+    pub positive: &'static str,
+}
+
+impl Motion {
+    /// The lower-case name: "bounce", "pitch" or "roll".
+    pub fn name(self) -> &'static str {
+        match self {
+            Motion::Bounce => "bounce",
+            Motion::Pitch => "pitch",
+            Motion::Roll => "roll",
+        }
+    }
+
+    /// The SI unit of a coordinate with this motion: "m" or "rad".
+    pub fn unit(self) -> &'static str {
+        match self {
+            Motion::Bounce => "m",
+            Motion::Pitch | Motion::Roll => "rad",
+        }
+    }
+}
+
+/// Which axle a wheel is on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Axle {
+    /// The front axle (G1, at L1 ahead of G3).
+    Front,
+    /// The rear axle (G2, at L2 behind G3).
+    Rear,
+}
+
+/// Which side of the car a wheel is on, looking forward.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Side {
+    /// The right side, at −B.
+    Right,
+    /// The left side, at +B.
+    Left,
+}
+
+/// One road input (wheel) of the model.
+#[derive(Debug, Clone, Copy)]
+pub struct Wheel {
+    /// JS name (`y1`…`y4`).
+    pub name: &'static str,
+    /// LaTeX symbol.
+    pub latex: &'static str,
+    /// Plain Unicode symbol ("y₁").
+    pub plain: &'static str,
+    /// The corner in words ("front right").
+    pub corner: &'static str,
+    /// Its axle.
+    pub axle: Axle,
+    /// Its side.
+    pub side: Side,
+    /// Two-letter short name ("FR").
+    pub short: &'static str,
+}
+
+impl Axle {
+    /// "front" or "rear".
+    pub fn name(self) -> &'static str {
+        match self {
+            Axle::Front => "front",
+            Axle::Rear => "rear",
+        }
+    }
+}
+
+impl Side {
+    /// "right" or "left".
+    pub fn name(self) -> &'static str {
+        match self {
+            Side::Right => "right",
+            Side::Left => "left",
+        }
+    }
+}
+
+/// The four wheels in input order: y1 front right, y2 front left, y3 rear right, y4 rear left.
+pub const WHEELS: [Wheel; INPUTS] = [
+    Wheel { name: "y1", latex: "y_1", plain: "y₁", corner: "front right", axle: Axle::Front, side: Side::Right, short: "FR" },
+    Wheel { name: "y2", latex: "y_2", plain: "y₂", corner: "front left", axle: Axle::Front, side: Side::Left, short: "FL" },
+    Wheel { name: "y3", latex: "y_3", plain: "y₃", corner: "rear right", axle: Axle::Rear, side: Side::Right, short: "RR" },
+    Wheel { name: "y4", latex: "y_4", plain: "y₄", corner: "rear left", axle: Axle::Rear, side: Side::Left, short: "RL" },
+];
+
+/// The paper's table of natural frequencies (section 3), Hz, by mode id "group.order": for
+/// comparison only, never used in a computation.
+pub const PAPER_TABLE: [(&str, f64); DOF] =
+    [("1.1", 1.795), ("1.2", 3.869), ("1.3", 11.290), ("1.4", 11.446), ("2.1", 2.129), ("2.2", 18.873), ("2.3", 18.904)];
+
+/// The paper's tabulated frequency for a mode id, if the table has one.
+pub fn paper_frequency(id: &str) -> Option<f64> {
+    PAPER_TABLE.iter().find(|(i, _)| *i == id).map(|&(_, f)| f)
+}
+
+/// The name of a group of coordinates from the motions in it: "bounce and pitch", "roll", or
+/// "bounce, pitch and roll" for a car whose groups do not decouple.
+pub fn group_name(coordinates: &[Coordinate], indices: &[usize]) -> String {
+    let present: Vec<&str> = [Motion::Bounce, Motion::Pitch, Motion::Roll]
+        .into_iter()
+        .filter(|m| indices.iter().any(|&i| coordinates.get(i).is_some_and(|c| c.motion == *m)))
+        .map(Motion::name)
+        .collect();
+    match present.as_slice() {
+        [] => String::new(),
+        [one] => one.to_string(),
+        [rest @ .., last] => format!("{} and {last}", rest.join(", ")),
+    }
 }
 
 /// A rigid body of the model.
@@ -227,6 +344,18 @@ impl Element {
     }
 }
 
+/// One coordinate of the paper's car; `symbols` are the plain, nondimensional and nondimensional
+/// LaTeX symbols. Positive is up for a bounce, front up for the pitch, left up for a roll.
+fn coordinate(name: &'static str, latex: &'static str, body: usize, motion: Motion, inertia: &'static str, description: &'static str, symbols: [&'static str; 3]) -> Coordinate {
+    let positive = match motion {
+        Motion::Bounce => "up",
+        Motion::Pitch => "front up",
+        Motion::Roll => "left up",
+    };
+    let [plain, nondimensional, nondimensional_latex] = symbols;
+    Coordinate { name, latex, body, motion, inertia, description, plain, nondimensional, nondimensional_latex, positive }
+}
+
 fn p(name: &str) -> Poly {
     Poly::param(name)
 }
@@ -242,13 +371,13 @@ pub fn full_car() -> Model {
         Body { name: "body", centre: "G_3" },
     ];
     let coordinates = vec![
-        Coordinate { name: "x1", latex: "x_1", body: 0, motion: Motion::Bounce, inertia: "m1", description: "front axle bounce" },
-        Coordinate { name: "x2", latex: "x_2", body: 1, motion: Motion::Bounce, inertia: "m2", description: "rear axle bounce" },
-        Coordinate { name: "x3", latex: "x_3", body: 2, motion: Motion::Bounce, inertia: "m3", description: "body bounce" },
-        Coordinate { name: "lambda", latex: "\\lambda", body: 2, motion: Motion::Pitch, inertia: "I4", description: "body pitch, front up" },
-        Coordinate { name: "gamma1", latex: "\\gamma_1", body: 0, motion: Motion::Roll, inertia: "I1", description: "front axle roll, left up" },
-        Coordinate { name: "gamma2", latex: "\\gamma_2", body: 1, motion: Motion::Roll, inertia: "I2", description: "rear axle roll, left up" },
-        Coordinate { name: "gamma", latex: "\\gamma", body: 2, motion: Motion::Roll, inertia: "I3", description: "body roll, left up" },
+        coordinate("x1", "x_1", 0, Motion::Bounce, "m1", "front axle bounce", ["x₁", "x̃₁", "\\tilde{x}_1"]),
+        coordinate("x2", "x_2", 1, Motion::Bounce, "m2", "rear axle bounce", ["x₂", "x̃₂", "\\tilde{x}_2"]),
+        coordinate("x3", "x_3", 2, Motion::Bounce, "m3", "body bounce", ["x₃", "x̃₃", "\\tilde{x}_3"]),
+        coordinate("lambda", "\\lambda", 2, Motion::Pitch, "I4", "body pitch", ["λ", "λ̃", "\\tilde{\\lambda}"]),
+        coordinate("gamma1", "\\gamma_1", 0, Motion::Roll, "I1", "front axle roll", ["γ₁", "γ̃₁", "\\tilde{\\gamma}_1"]),
+        coordinate("gamma2", "\\gamma_2", 1, Motion::Roll, "I2", "rear axle roll", ["γ₂", "γ̃₂", "\\tilde{\\gamma}_2"]),
+        coordinate("gamma", "\\gamma", 2, Motion::Roll, "I3", "body roll", ["γ", "γ̃", "\\tilde{\\gamma}"]),
     ];
     let one = || Poly::constant(1.0);
     let bounce = |i: usize| LinearForm::coordinate(i, one());

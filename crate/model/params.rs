@@ -213,7 +213,7 @@ impl Parameters {
         let index = PARAMETER_NAMES
             .iter()
             .position(|&n| n == name)
-            .ok_or_else(|| ModelError::UnknownField { field: name.to_string() })?;
+            .ok_or_else(|| ModelError::UnknownField { field: name.to_string(), expected: PARAMETER_NAMES.join(", "), parameter: true })?;
         let mut v = self.values();
         v[index] = value;
         Parameters::from_values(v)

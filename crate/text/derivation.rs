@@ -470,7 +470,9 @@ fn build(p: &Parameters, mode: Mode) -> Derivation {
     // 1. Coordinates and assumptions.
     let mut coordinates = vec![eq("coordinates".into(), "", &|| coordinate_vector(), &|| coordinate_vector())];
     for c in &model.coordinates {
-        coordinates.push(eq(format!("coordinate-{}", c.name), "", &|| format!("{} : \\text{{{}}}", c.latex, c.description), &|| format!("{} : \\text{{{}}}", c.latex, c.description)));
+        // A rotation says which way is positive ("body pitch, front up").
+        let meaning = if c.motion == crate::model::Motion::Bounce { c.description.to_string() } else { format!("{}, {}", c.description, c.positive) };
+        coordinates.push(eq(format!("coordinate-{}", c.name), "", &|| format!("{} : \\text{{{meaning}}}", c.latex), &|| format!("{} : \\text{{{meaning}}}", c.latex)));
     }
     let step1 = Step {
         id: "coordinates",

@@ -1,5 +1,5 @@
 //! The one boundary between JavaScript and the core: converts JS values to core types, calls the
-//! core, converts back. Errors become `JsError` here and only here; every input is validated
+//! core, converts back. Errors become JS `Error`s with `field`, `value`, `expected` and `kind` here and only here; every input is validated
 //! before it reaches the core, so no input can reach a panic.
 //!
 //! The exports come in two modules, built separately so that the page's first view downloads only
@@ -16,6 +16,8 @@ use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 #[cfg(feature = "solver")]
+mod options;
+#[cfg(feature = "solver")]
 mod solver;
 #[cfg(feature = "solver")]
 pub use solver::*;
@@ -24,16 +26,33 @@ mod text;
 #[cfg(feature = "text")]
 pub use text::*;
 
-type JsResult = Result<JsValue, JsError>;
+type JsResult = Result<JsValue, JsValue>;
 
-fn js_error(e: ModelError) -> JsError {
-    JsError::new(&e.to_string())
+/// The one conversion of a core error: a JS `Error` with the core's message and, as own
+/// properties, `field` (the path the caller passed), `value`, `expected`, `kind` and, for a car
+/// parameter, `parameter`.
+fn js_error(e: ModelError) -> JsValue {
+    let error = js_sys::Error::new(&e.to_string());
+    let parts = e.parts();
+    set(&error, "field", &JsValue::from_str(parts.field));
+    set(&error, "value", &JsValue::from_str(parts.value));
+    set(&error, "expected", &JsValue::from_str(&parts.expected));
+    set(&error, "kind", &JsValue::from_str(parts.kind));
+    if let Some(name) = e.parameter() {
+        set(&error, "parameter", &JsValue::from_str(name));
+    }
+    error.into()
 }
 
-/// Serializes small results as plain objects (never `Map`).
+/// An internal failure (a result that cannot be converted): an `Error` of kind "numerical".
+fn internal_error(message: &str) -> JsValue {
+    js_error(ModelError::numerical("conversion of a result to JS", message))
+}
+
+/// Serializes small results as plain objects (never `Map`); `None` becomes `null`.
 fn to_js<T: Serialize + ?Sized>(value: &T) -> JsResult {
-    let serializer = serde_wasm_bindgen::Serializer::new().serialize_maps_as_objects(true);
-    value.serialize(&serializer).map_err(|e| JsError::new(&format!("internal: cannot convert a result to JS: {e}")))
+    let serializer = serde_wasm_bindgen::Serializer::new().serialize_maps_as_objects(true).serialize_missing_as_null(true);
+    value.serialize(&serializer).map_err(|e| internal_error(&e.to_string()))
 }
 
 fn set(target: &Object, key: &str, value: &JsValue) {
@@ -117,7 +136,7 @@ pub(crate) fn parse_parameters(value: &JsValue) -> Result<Parameters, ModelError
     for key in keys(value)? {
         if !PARAMETER_NAMES.contains(&key.as_str()) {
             let short: String = key.chars().take(40).collect();
-            return Err(ModelError::UnknownField { field: format!("params.{short} (the parameters are {})", PARAMETER_NAMES.join(", ")) });
+            return Err(ModelError::UnknownField { field: short, expected: PARAMETER_NAMES.join(", "), parameter: true });
         }
     }
     let mut values = [0.0; params::PARAMETER_COUNT];
@@ -147,11 +166,6 @@ pub(crate) fn optional_number(options: &JsValue, key: &str, path: &str) -> Resul
         Some(n) => Err(ModelError::option(format!("{path}{key}"), n, "a finite number")),
         None => Err(ModelError::option(format!("{path}{key}"), describe(&v), "a number")),
     }
-}
-
-fn system(params: &JsValue) -> Result<System, JsError> {
-    let p = parse_parameters(params).map_err(js_error)?;
-    System::new(&p).map_err(js_error)
 }
 
 /// Installs the panic hook, for diagnosis only: a panic still ends the module.

@@ -1,10 +1,14 @@
-//! The numeric exports: parameters, matrices, modes, frequency and transient responses.
+//! The numeric exports: parameters, model facts, the `Car` class with one method per analysis,
+//! and the functional exports, each of which builds a `Car` and calls its method.
 
+use super::options::*;
 use super::*;
+use crate::analysis::frf;
+use crate::analysis::modal::{self, IdentifiedMode, ModeTable, NaturalMode};
+use crate::analysis::transient;
 use crate::model::assembly::{full_car_model, full_car_symbolic};
-use crate::analysis::modal::{self, IterationSettings};
-use crate::model::{CORNER_NAMES, DOF_LATEX, DOF_NAMES, INPUT_LATEX, INPUT_NAMES};
-
+use crate::model::{DOF_LATEX, DOF_NAMES, INPUT_NAMES, PAPER_TABLE, WHEELS};
+use std::cell::OnceCell;
 
 /// The paper's car (section 3) with this project's assumed damping.
 #[wasm_bindgen(js_name = defaultParameters)]
@@ -12,12 +16,23 @@ pub fn default_parameters() -> JsResult {
     to_js(&Parameters::default())
 }
 
+/// The validated parameters as a plain object; throws like `new Car`.
+#[wasm_bindgen(js_name = validateParameters)]
+pub fn validate_parameters(params: JsValue) -> JsResult {
+    to_js(&parse_parameters(&params).map_err(js_error)?)
+}
+
 #[derive(Serialize)]
 #[serde(rename_all = "camelCase")]
 struct DofInfo {
     name: &'static str,
     latex: &'static str,
+    plain: &'static str,
+    nondimensional: &'static str,
+    nondimensional_latex: &'static str,
+    unit: &'static str,
     description: &'static str,
+    positive: &'static str,
     motion: &'static str,
     group: usize,
 }
@@ -27,14 +42,32 @@ struct DofInfo {
 struct InputInfo {
     name: &'static str,
     latex: &'static str,
+    plain: &'static str,
     corner: &'static str,
+    axle: &'static str,
+    side: &'static str,
+    short: &'static str,
+}
+
+#[derive(Serialize)]
+struct GroupName {
+    group: usize,
+    name: String,
+    dofs: Vec<&'static str>,
+}
+
+#[derive(Serialize)]
+#[serde(rename_all = "camelCase")]
+struct PaperRow {
+    id: &'static str,
+    frequency_hz: f64,
 }
 
 #[derive(Serialize)]
 #[serde(rename_all = "camelCase")]
 struct PaperFrequencies {
-    group1: [f64; 4],
-    group2: [f64; 3],
+    group1: Vec<f64>,
+    group2: Vec<f64>,
 }
 
 #[derive(Serialize)]
@@ -44,15 +77,17 @@ struct ModelInfo {
     damping_source: &'static str,
     dofs: Vec<DofInfo>,
     inputs: Vec<InputInfo>,
+    groups: Vec<GroupName>,
+    paper_table: Vec<PaperRow>,
     paper_frequencies: PaperFrequencies,
 }
 
-/// Static facts about the model: parameters with units, coordinates, inputs, the paper's table.
+/// Static facts about the model: parameters with units, coordinates, wheels, groups, the paper's table.
 #[wasm_bindgen(js_name = modelInfo)]
 pub fn model_info() -> JsResult {
     let model = full_car_model();
-    let symbolic = full_car_symbolic();
-    let group_of = |i: usize| symbolic.groups.iter().position(|g| g.contains(&i)).map_or(0, |g| g + 1);
+    let groups = &full_car_symbolic().groups;
+    let group_of = |i: usize| groups.iter().position(|g| g.contains(&i)).map_or(0, |g| g + 1);
     let dofs = model
         .coordinates
         .iter()
@@ -60,29 +95,70 @@ pub fn model_info() -> JsResult {
         .map(|(i, c)| DofInfo {
             name: c.name,
             latex: c.latex,
+            plain: c.plain,
+            nondimensional: c.nondimensional,
+            nondimensional_latex: c.nondimensional_latex,
+            unit: c.motion.unit(),
             description: c.description,
-            motion: match c.motion {
-                crate::model::Motion::Bounce => "bounce",
-                crate::model::Motion::Pitch => "pitch",
-                crate::model::Motion::Roll => "roll",
-            },
+            positive: c.positive,
+            motion: c.motion.name(),
             group: group_of(i),
         })
         .collect();
-    let inputs = (0..4).map(|r| InputInfo { name: INPUT_NAMES[r], latex: INPUT_LATEX[r], corner: CORNER_NAMES[r] }).collect();
+    let inputs = WHEELS
+        .iter()
+        .map(|w| InputInfo { name: w.name, latex: w.latex, plain: w.plain, corner: w.corner, axle: w.axle.name(), side: w.side.name(), short: w.short })
+        .collect();
+    let groups = groups
+        .iter()
+        .enumerate()
+        .map(|(g, idx)| GroupName { group: g + 1, name: crate::model::group_name(&model.coordinates, idx), dofs: idx.iter().map(|&i| DOF_NAMES[i]).collect() })
+        .collect();
+    let of_group = |g: &str| PAPER_TABLE.iter().filter(|(id, _)| id.starts_with(g)).map(|&(_, f)| f).collect();
     to_js(&ModelInfo {
         parameters: params::parameter_info(),
         damping_source: params::DAMPING_SOURCE,
         dofs,
         inputs,
-        // Paper, section 3: the printed table of natural frequencies, Hz, for comparison only.
-        paper_frequencies: PaperFrequencies { group1: [1.795, 3.869, 11.290, 11.446], group2: [2.129, 18.873, 18.904] },
+        groups,
+        paper_table: PAPER_TABLE.iter().map(|&(id, frequency_hz)| PaperRow { id, frequency_hz }).collect(),
+        paper_frequencies: PaperFrequencies { group1: of_group("1."), group2: of_group("2.") },
     })
 }
+
+/// Ready-made cars, the paper's first, each with its source.
+#[wasm_bindgen]
+pub fn presets() -> JsResult {
+    let out: Vec<PresetOut> = crate::model::presets::presets()
+        .into_iter()
+        .map(|p| PresetOut { id: p.id, name: p.name, description: p.description, source: p.source, params: p.params })
+        .collect();
+    to_js(&out)
+}
+
+#[derive(Serialize)]
+#[serde(rename_all = "camelCase")]
+struct PresetOut {
+    id: &'static str,
+    name: &'static str,
+    description: &'static str,
+    source: &'static str,
+    params: Parameters,
+}
+
+/// The paper's transient cases and common road events, as options for `transientResponse`.
+#[wasm_bindgen(js_name = transientPresets)]
+pub fn transient_presets() -> JsResult {
+    to_js(&crate::model::presets::transient_cases())
+}
+
+// ---------------------------------------------------------------------------------------------
+// Results as JS.
 
 fn rows<const R: usize, const C: usize>(m: &nalgebra::SMatrix<f64, R, C>) -> Vec<Vec<f64>> {
     (0..R).map(|i| (0..C).map(|j| m[(i, j)]).collect()).collect()
 }
+
 #[derive(Serialize)]
 struct GroupInfo {
     group: usize,
@@ -105,46 +181,86 @@ struct Matrices {
     coupled: bool,
 }
 
-/// M, C, K, Ky, Cy of M q̈ + C q̇ + K q = Ky y + Cy ẏ, numeric, with the groups (the symbolic
-/// entries are `symbolicMatrices` in the text module).
-#[wasm_bindgen(js_name = systemMatrices)]
-pub fn system_matrices(params: JsValue) -> JsResult {
-    let sys = system(&params)?;
-    to_js(&Matrices {
-        dofs: DOF_NAMES,
-        dofsLatex: DOF_LATEX,
-        inputs: INPUT_NAMES,
-        M: rows(&sys.mass),
-        C: rows(&sys.damping),
-        K: rows(&sys.stiffness),
-        Ky: rows(&sys.input_stiffness),
-        Cy: rows(&sys.input_damping),
-        groups: sys
-            .groups
-            .iter()
-            .enumerate()
-            .map(|(g, idx)| GroupInfo { group: g + 1, dofs: idx.iter().map(|&i| DOF_NAMES[i]).collect(), indices: idx.clone() })
-            .collect(),
-        coupled: sys.groups.len() == 1,
-    })
+#[derive(Serialize)]
+#[serde(rename_all = "camelCase")]
+struct DampedOut<'a> {
+    group: usize,
+    natural_frequency_hz: f64,
+    damped_frequency_hz: f64,
+    damping_ratio: f64,
+    real: f64,
+    imag: f64,
+    oscillatory: bool,
+    mode: Option<&'a str>,
+}
+
+impl<'a> DampedOut<'a> {
+    fn new(m: &modal::DampedMode, mode: Option<&'a str>) -> Self {
+        DampedOut {
+            group: m.group,
+            natural_frequency_hz: m.natural_frequency_hz,
+            damped_frequency_hz: m.damped_frequency_hz,
+            damping_ratio: m.damping_ratio,
+            real: m.real,
+            imag: m.imag,
+            oscillatory: m.oscillatory,
+            mode,
+        }
+    }
 }
 
 #[derive(Serialize)]
 #[serde(rename_all = "camelCase")]
-struct ModeOut {
+struct PairedOut {
+    natural_frequency_hz: f64,
+    damped_frequency_hz: f64,
+    damping_ratio: f64,
+    real: f64,
+    imag: f64,
+}
+
+#[derive(Serialize)]
+#[serde(rename_all = "camelCase")]
+struct ModeOut<'a> {
     group: usize,
+    order: usize,
+    id: &'a str,
+    name: &'a str,
+    label: &'a str,
     frequency_hz: f64,
     omega: f64,
     shape: [f64; 7],
+    dominant: &'a str,
+    energy_share: [f64; 7],
+    paper_frequency_hz: Option<f64>,
+    modal_damping_ratio: f64,
+    damped: Option<PairedOut>,
 }
 
-/// Undamped natural modes (eq. 20), ascending by frequency, mass-normalised.
-#[wasm_bindgen(js_name = naturalModes)]
-pub fn natural_modes(params: JsValue) -> JsResult {
-    let sys = system(&params)?;
-    let modes = modal::natural_modes(&sys).map_err(js_error)?;
-    let out: Vec<ModeOut> = modes.into_iter().map(|m| ModeOut { group: m.group, frequency_hz: m.frequency_hz, omega: m.omega, shape: m.shape }).collect();
-    to_js(&out)
+impl<'a> ModeOut<'a> {
+    fn new(m: &'a IdentifiedMode) -> Self {
+        ModeOut {
+            group: m.mode.group,
+            order: m.order,
+            id: &m.id,
+            name: &m.name,
+            label: &m.label,
+            frequency_hz: m.mode.frequency_hz,
+            omega: m.mode.omega,
+            shape: m.mode.shape,
+            dominant: m.dominant,
+            energy_share: m.energy_share,
+            paper_frequency_hz: m.paper_frequency_hz,
+            modal_damping_ratio: m.modal_damping_ratio,
+            damped: m.damped.as_ref().map(|d| PairedOut {
+                natural_frequency_hz: d.natural_frequency_hz,
+                damped_frequency_hz: d.damped_frequency_hz,
+                damping_ratio: d.damping_ratio,
+                real: d.real,
+                imag: d.imag,
+            }),
+        }
+    }
 }
 
 #[derive(Serialize)]
@@ -156,9 +272,11 @@ struct HistoryOut {
 
 #[derive(Serialize)]
 #[serde(rename_all = "camelCase")]
-struct IteratedOut {
+struct IteratedOut<'a> {
     group: usize,
     order: usize,
+    id: &'a str,
+    label: &'a str,
     frequency_hz: f64,
     iterations: usize,
     converged: bool,
@@ -166,276 +284,14 @@ struct IteratedOut {
     history: Vec<HistoryOut>,
 }
 
-/// The paper's matrix iteration with sweeping, per group, with its convergence history.
-#[wasm_bindgen(js_name = matrixIteration)]
-pub fn matrix_iteration(params: JsValue, options: JsValue) -> JsResult {
-    let sys = system(&params)?;
-    let mut settings = IterationSettings::default();
-    if !options.is_undefined() && !options.is_null() {
-        expect_object(&options, "options").map_err(js_error)?;
-        if let Some(t) = optional_number(&options, "tolerance", "options.").map_err(js_error)? {
-            settings.tolerance = t;
-        }
-        if let Some(n) = optional_number(&options, "maxIterations", "options.").map_err(js_error)? {
-            if !(n >= 1.0 && n <= 1e6 && n.fract() == 0.0) {
-                return Err(js_error(ModelError::option("options.maxIterations", n, "an integer from 1 to 1000000")));
-            }
-            settings.max_iterations = n as usize;
-        }
-    }
-    let modes = modal::matrix_iteration(&sys, settings).map_err(js_error)?;
-    let out: Vec<IteratedOut> = modes
-        .into_iter()
-        .map(|m| IteratedOut {
-            group: m.group,
-            order: m.order,
-            frequency_hz: m.frequency_hz,
-            iterations: m.iterations,
-            converged: m.converged,
-            shape: m.shape,
-            history: m.history.into_iter().map(|(iteration, frequency_hz)| HistoryOut { iteration, frequency_hz }).collect(),
-        })
-        .collect();
-    to_js(&out)
-}
-
 #[derive(Serialize)]
 #[serde(rename_all = "camelCase")]
-struct DampedOut {
-    group: usize,
-    natural_frequency_hz: f64,
-    damped_frequency_hz: f64,
-    damping_ratio: f64,
-    real: f64,
-    imag: f64,
-    oscillatory: bool,
-}
-
-/// Damped modes from the eigenvalues of the state-space matrix of each group.
-#[wasm_bindgen(js_name = dampedModes)]
-pub fn damped_modes(params: JsValue) -> JsResult {
-    let sys = system(&params)?;
-    let modes = modal::damped_modes(&sys).map_err(js_error)?;
-    let out: Vec<DampedOut> = modes
-        .into_iter()
-        .map(|m| DampedOut {
-            group: m.group,
-            natural_frequency_hz: m.natural_frequency_hz,
-            damped_frequency_hz: m.damped_frequency_hz,
-            damping_ratio: m.damping_ratio,
-            real: m.real,
-            imag: m.imag,
-            oscillatory: m.oscillatory,
-        })
-        .collect();
-    to_js(&out)
-}
-
-// ---------------------------------------------------------------------------------------------
-// Options parsing shared by the response calls.
-
-use crate::analysis::frf::{self, Harmonic, Tracks, WheelHarmonics};
-use crate::inputs::signals::{self, BumpShape, Sides, Signal, WheelSignals};
-use crate::analysis::transient::{self, Method, TransientOptions};
-use std::sync::Arc;
-
-/// Rejects keys outside `allowed`, naming the first unknown one.
-fn check_keys(value: &JsValue, allowed: &[&str], path: &str) -> Result<(), ModelError> {
-    for key in keys(value)? {
-        if !allowed.contains(&key.as_str()) {
-            let short: String = key.chars().take(40).collect();
-            return Err(ModelError::UnknownField { field: format!("{path}{short} (expected one of {})", allowed.join(", ")) });
-        }
-    }
-    Ok(())
-}
-
-/// A required finite number.
-fn required_number(value: &JsValue, key: &str, path: &str) -> Result<f64, ModelError> {
-    optional_number(value, key, path)?.ok_or_else(|| ModelError::option(format!("{path}{key}"), "missing", "a number"))
-}
-
-/// An optional string field.
-fn optional_string(value: &JsValue, key: &str, path: &str) -> Result<Option<String>, ModelError> {
-    let v = get(value, key)?;
-    if v.is_undefined() || v.is_null() {
-        return Ok(None);
-    }
-    v.as_string().map(Some).ok_or_else(|| ModelError::option(format!("{path}{key}"), describe(&v), "a string"))
-}
-
-/// A list of numbers from an Array or a typed array, at most `max` long.
-fn number_list(value: &JsValue, path: &str, max: usize) -> Result<Vec<f64>, ModelError> {
-    if let Some(t) = value.dyn_ref::<Float64Array>() {
-        let length = t.length() as usize;
-        if length > max {
-            return Err(ModelError::option(path, format!("{length} values"), format!("at most {max} values")));
-        }
-        return Ok(t.to_vec());
-    }
-    if !Array::is_array(value) {
-        return Err(ModelError::option(path, describe(value), "an array of numbers or a Float64Array"));
-    }
-    let length = array_length(value, path)?;
-    if length > max {
-        return Err(ModelError::option(path, format!("{length} values"), format!("at most {max} values")));
-    }
-    let mut out = Vec::with_capacity(length);
-    for i in 0..length {
-        let item = element(value, i, path)?;
-        match item.as_f64() {
-            Some(n) => out.push(n),
-            None => return Err(ModelError::option(format!("{path}[{i}]"), describe(&item), "a number")),
-        }
-    }
-    Ok(out)
-}
-
-fn wheel_index(key: &str) -> Option<usize> {
-    INPUT_NAMES.iter().position(|&n| n == key)
-}
-
-/// `{ y1: { amplitude, phaseDeg }, … }`.
-fn parse_harmonic_wheels(value: &JsValue, path: &str) -> Result<WheelHarmonics, ModelError> {
-    expect_object(value, path)?;
-    check_keys(value, &INPUT_NAMES, &format!("{path}."))?;
-    let mut wheels: WheelHarmonics = [None; 4];
-    for (r, name) in INPUT_NAMES.iter().enumerate() {
-        let w = get(value, name)?;
-        if w.is_undefined() || w.is_null() {
-            continue;
-        }
-        let p = format!("{path}.{name}.");
-        expect_object(&w, &format!("{path}.{name}"))?;
-        check_keys(&w, &["amplitude", "phaseDeg"], &p)?;
-        wheels[r] = Some(Harmonic { amplitude: required_number(&w, "amplitude", &p)?, phase_deg: optional_number(&w, "phaseDeg", &p)?.unwrap_or(0.0) });
-    }
-    Ok(wheels)
-}
-
-/// One signal object, by its `kind`.
-fn parse_signal(value: &JsValue, path: &str) -> Result<Signal, ModelError> {
-    expect_object(value, path)?;
-    let p = format!("{path}.");
-    let kind = optional_string(value, "kind", &p)?.ok_or_else(|| ModelError::option(format!("{path}.kind"), "missing", "one of step, pulse, halfSine, harmonic, impulse"))?;
-    let delay = || optional_number(value, "delay", &p).map(|d| d.unwrap_or(0.0));
-    let signal = match kind.as_str() {
-        "step" => {
-            check_keys(value, &["kind", "height", "delay"], &p)?;
-            Signal::Step { height: required_number(value, "height", &p)?, delay: delay()? }
-        }
-        "pulse" => {
-            check_keys(value, &["kind", "height", "duration", "delay"], &p)?;
-            Signal::Pulse { height: required_number(value, "height", &p)?, duration: required_number(value, "duration", &p)?, delay: delay()? }
-        }
-        "halfSine" => {
-            check_keys(value, &["kind", "height", "duration", "delay"], &p)?;
-            Signal::HalfSine { height: required_number(value, "height", &p)?, duration: required_number(value, "duration", &p)?, delay: delay()? }
-        }
-        "harmonic" => {
-            check_keys(value, &["kind", "amplitude", "frequencyHz", "phaseDeg", "delay"], &p)?;
-            Signal::Harmonic {
-                amplitude: required_number(value, "amplitude", &p)?,
-                frequency_hz: required_number(value, "frequencyHz", &p)?,
-                phase_deg: optional_number(value, "phaseDeg", &p)?.unwrap_or(0.0),
-                delay: delay()?,
-            }
-        }
-        "impulse" => {
-            check_keys(value, &["kind", "velocity", "width", "delay"], &p)?;
-            Signal::Impulse { velocity: required_number(value, "velocity", &p)?, width: required_number(value, "width", &p)?, delay: delay()? }
-        }
-        other => {
-            let short: String = other.chars().take(40).collect();
-            return Err(ModelError::option(format!("{path}.kind"), format!("{short:?}"), "one of step, pulse, halfSine, harmonic, impulse"));
-        }
-    };
-    signal.validate(path)?;
-    Ok(signal)
-}
-
-/// Most signals per wheel.
-const MAX_SIGNALS: usize = 64;
-
-/// `{ y1: Signal | Signal[], … }`.
-fn parse_wheel_signals(value: &JsValue) -> Result<WheelSignals, ModelError> {
-    let mut wheels = WheelSignals::none();
-    if value.is_undefined() || value.is_null() {
-        return Ok(wheels);
-    }
-    expect_object(value, "wheels")?;
-    check_keys(value, &INPUT_NAMES, "wheels.")?;
-    for key in keys(value)? {
-        let Some(r) = wheel_index(&key) else { continue };
-        let v = get(value, &key)?;
-        if v.is_undefined() || v.is_null() {
-            continue;
-        }
-        if Array::is_array(&v) {
-            let path = format!("wheels.{key}");
-            let length = array_length(&v, &path)?;
-            if length > MAX_SIGNALS {
-                return Err(ModelError::option(path, format!("{length} signals"), format!("at most {MAX_SIGNALS} signals per wheel")));
-            }
-            for i in 0..length {
-                wheels.0[r].push(parse_signal(&element(&v, i, &path)?, &format!("{path}[{i}]"))?);
-            }
-        } else {
-            wheels.0[r].push(parse_signal(&v, &format!("wheels.{key}"))?);
-        }
-    }
-    Ok(wheels)
-}
-
-/// `road: { kind: "bump", … } | { kind: "iso8608", … }` into wheel signals.
-fn parse_road(value: &JsValue, sys: &System) -> Result<WheelSignals, ModelError> {
-    expect_object(value, "road")?;
-    let p = "road.";
-    let wheelbase = sys.params.L1 + sys.params.L2;
-    let kind = optional_string(value, "kind", p)?.ok_or_else(|| ModelError::option("road.kind", "missing", "\"bump\" or \"iso8608\""))?;
-    match kind.as_str() {
-        "bump" => {
-            check_keys(value, &["kind", "length", "height", "speed", "sides", "shape", "start"], p)?;
-            let sides = match optional_string(value, "sides", p)?.as_deref() {
-                None | Some("both") => Sides::Both,
-                Some("right") => Sides::Right,
-                Some("left") => Sides::Left,
-                Some(other) => return Err(ModelError::option("road.sides", format!("{other:?}"), "\"both\", \"right\" or \"left\"")),
-            };
-            let shape = match optional_string(value, "shape", p)?.as_deref() {
-                None | Some("halfSine") => BumpShape::HalfSine,
-                Some("pulse") => BumpShape::Pulse,
-                Some(other) => return Err(ModelError::option("road.shape", format!("{other:?}"), "\"halfSine\" or \"pulse\"")),
-            };
-            let start = optional_number(value, "start", p)?.unwrap_or(0.0);
-            if !(0.0..=signals::MAX_SIGNAL_TIME).contains(&start) {
-                return Err(ModelError::option("road.start", start, "a time ≥ 0 s"));
-            }
-            signals::bump(required_number(value, "length", p)?, required_number(value, "height", p)?, required_number(value, "speed", p)?, sides, shape, start, wheelbase)
-        }
-        "iso8608" => {
-            check_keys(value, &["kind", "roadClass", "speed", "seed"], p)?;
-            let class = optional_string(value, "roadClass", p)?.ok_or_else(|| ModelError::option("road.roadClass", "missing", "a class letter A..H"))?;
-            let mut chars = class.chars();
-            let (Some(letter), None) = (chars.next(), chars.next()) else {
-                return Err(ModelError::option("road.roadClass", format!("{class:?}"), "one letter A..H"));
-            };
-            let gd0 = crate::inputs::road::class_gd0(letter)?;
-            let speed = required_number(value, "speed", p)?;
-            if !(speed > 0.0 && speed <= 200.0) {
-                return Err(ModelError::option("road.speed", speed, "a speed > 0 and ≤ 200 m/s"));
-            }
-            let seed = optional_number(value, "seed", p)?.unwrap_or(1.0);
-            if !(seed >= 0.0 && seed <= 9.007_199_254_740_991e15 && seed.fract() == 0.0) {
-                return Err(ModelError::option("road.seed", seed, "a whole number ≥ 0"));
-            }
-            let (right, left) = crate::inputs::road::track_seeds(seed as u64);
-            let right = Arc::new(crate::inputs::road::RoadProfile::iso8608(gd0, right));
-            let left = Arc::new(crate::inputs::road::RoadProfile::iso8608(gd0, left));
-            Ok(signals::road_profile_wheels(right, left, speed, wheelbase))
-        }
-        other => Err(ModelError::option("road.kind", format!("{other:?}"), "\"bump\" or \"iso8608\"")),
-    }
+struct ReducedOut {
+    id: &'static str,
+    name: &'static str,
+    reduction: &'static str,
+    dofs: Vec<&'static str>,
+    frequencies_hz: Vec<f64>,
 }
 
 fn coordinate_object(series: &[Vec<f64>]) -> Object {
@@ -454,21 +310,6 @@ fn numbered_object(prefix: &str, series: &[Vec<f64>]) -> Object {
     o
 }
 
-fn parse_frf_options(options: &JsValue) -> Result<(Vec<f64>, WheelHarmonics), ModelError> {
-    expect_object(options, "options")?;
-    check_keys(options, &["frequenciesHz", "wheels"], "options.")?;
-    let f = get(options, "frequenciesHz")?;
-    if f.is_undefined() {
-        return Err(ModelError::option("frequenciesHz", "missing", "an array of frequencies in Hz"));
-    }
-    let frequencies = number_list(&f, "frequenciesHz", frf::MAX_FREQUENCIES)?;
-    let wheels = get(options, "wheels")?;
-    if wheels.is_undefined() {
-        return Err(ModelError::option("wheels", "missing", "an object such as { y1: { amplitude: 0.01, phaseDeg: 0 } }"));
-    }
-    Ok((frequencies, parse_harmonic_wheels(&wheels, "wheels")?))
-}
-
 fn frf_object(r: &frf::FrequencyResponse) -> Object {
     let o = Object::new();
     set(&o, "frequencyHz", &float_array(&r.frequency_hz));
@@ -481,39 +322,156 @@ fn frf_object(r: &frf::FrequencyResponse) -> Object {
     o
 }
 
-/// Steady-state response to harmonic road input (section 4), nondimensional as in eq. (24).
-#[wasm_bindgen(js_name = frequencyResponse)]
-pub fn frequency_response(params: JsValue, options: JsValue) -> JsResult {
-    let sys = system(&params)?;
-    let (frequencies, wheels) = parse_frf_options(&options).map_err(js_error)?;
-    let r = frf::frequency_response(&sys, &frequencies, &wheels).map_err(js_error)?;
-    Ok(frf_object(&r).into())
+// ---------------------------------------------------------------------------------------------
+// The car.
+
+/// A validated car, assembled once, with one method per analysis. Its natural modes are computed
+/// at most once and shared by the analyses that name modes.
+#[wasm_bindgen]
+pub struct Car {
+    system: System,
+    natural: OnceCell<Result<Vec<NaturalMode>, ModelError>>,
+    table: OnceCell<Result<ModeTable, ModelError>>,
 }
 
-/// The paper's method: RK4 to steady state at each frequency, as a cross-check.
-#[wasm_bindgen(js_name = frequencyResponseRk4)]
-pub fn frequency_response_rk4(params: JsValue, options: JsValue) -> JsResult {
-    let sys = system(&params)?;
-    let (frequencies, wheels) = parse_frf_options(&options).map_err(js_error)?;
-    let r = crate::analysis::frf_rk4::frequency_response_rk4(&sys, &frequencies, &wheels).map_err(js_error)?;
-    let o = Object::new();
-    set(&o, "frequencyHz", &float_array(&r.frequency_hz));
-    set(&o, "amplitude", &coordinate_object(&r.amplitude));
-    let steps: Vec<f64> = r.steps.iter().map(|&s| s as f64).collect();
-    set(&o, "steps", &float_array(&steps));
-    Ok(o.into())
+impl Car {
+    fn from_parameters(p: Parameters) -> Result<Car, ModelError> {
+        Ok(Car { system: System::new(&p)?, natural: OnceCell::new(), table: OnceCell::new() })
+    }
+
+    fn natural(&self) -> Result<&Vec<NaturalMode>, JsValue> {
+        self.natural.get_or_init(|| modal::natural_modes(&self.system)).as_ref().map_err(|e| js_error(e.clone()))
+    }
+
+    fn table(&self) -> Result<&ModeTable, JsValue> {
+        let natural = self.natural()?.clone();
+        let built = self.table.get_or_init(|| Ok(modal::identity::identify(&self.system, natural, modal::damped_modes(&self.system)?)));
+        built.as_ref().map_err(|e| js_error(e.clone()))
+    }
+
+    /// The undamped modes' identities without the damped modes (for labels only).
+    fn labels(&self) -> Result<ModeTable, JsValue> {
+        Ok(modal::identity::identify(&self.system, self.natural()?.clone(), Vec::new()))
+    }
 }
 
-/// Steady-state motion at one frequency, physical units, for animating the forced response.
-#[wasm_bindgen(js_name = forcedShape)]
-pub fn forced_shape(params: JsValue, options: JsValue) -> JsResult {
-    let sys = system(&params)?;
-    let run = || -> Result<JsValue, ModelError> {
-        expect_object(&options, "options")?;
-        check_keys(&options, &["frequencyHz", "wheels"], "options.")?;
-        let f = required_number(&options, "frequencyHz", "")?;
-        let wheels = parse_harmonic_wheels(&get(&options, "wheels")?, "wheels")?;
-        let r = frf::frequency_response(&sys, &[f], &wheels)?;
+#[wasm_bindgen]
+impl Car {
+    /// Validates the 16 parameters once and assembles M, C, K, Ky, Cy once.
+    #[wasm_bindgen(constructor)]
+    pub fn new(params: JsValue) -> Result<Car, JsValue> {
+        let p = parse_parameters(&params).map_err(js_error)?;
+        Car::from_parameters(p).map_err(js_error)
+    }
+
+    /// The validated parameters as a plain object.
+    pub fn params(&self) -> JsResult {
+        to_js(&self.system.params)
+    }
+
+    /// M, C, K, Ky, Cy of M q̈ + C q̇ + K q = Ky y + Cy ẏ, numeric, with the groups.
+    #[wasm_bindgen(js_name = systemMatrices)]
+    pub fn system_matrices(&self) -> JsResult {
+        let sys = &self.system;
+        to_js(&Matrices {
+            dofs: DOF_NAMES,
+            dofsLatex: DOF_LATEX,
+            inputs: INPUT_NAMES,
+            M: rows(&sys.mass),
+            C: rows(&sys.damping),
+            K: rows(&sys.stiffness),
+            Ky: rows(&sys.input_stiffness),
+            Cy: rows(&sys.input_damping),
+            groups: sys
+                .groups
+                .iter()
+                .enumerate()
+                .map(|(g, idx)| GroupInfo { group: g + 1, dofs: idx.iter().map(|&i| DOF_NAMES[i]).collect(), indices: idx.clone() })
+                .collect(),
+            coupled: sys.groups.len() == 1,
+        })
+    }
+
+    /// Undamped natural modes (eq. 20), ascending by frequency, mass-normalised, with their identities.
+    #[wasm_bindgen(js_name = naturalModes)]
+    pub fn natural_modes(&self) -> JsResult {
+        let out: Vec<ModeOut> = self.table()?.modes.iter().map(ModeOut::new).collect();
+        to_js(&out)
+    }
+
+    /// Damped modes from the eigenvalues of the state-space matrix of each group, each with the
+    /// id of the undamped mode it is paired with.
+    #[wasm_bindgen(js_name = dampedModes)]
+    pub fn damped_modes(&self) -> JsResult {
+        let out: Vec<DampedOut> = self.table()?.damped.iter().map(|(d, id)| DampedOut::new(d, id.as_deref())).collect();
+        to_js(&out)
+    }
+
+    /// The paper's matrix iteration with sweeping, per group, with its convergence history.
+    #[wasm_bindgen(js_name = matrixIteration)]
+    pub fn matrix_iteration(&self, options: JsValue) -> JsResult {
+        let settings = parse_iteration(&options).map_err(js_error)?;
+        let modes = modal::matrix_iteration(&self.system, settings).map_err(js_error)?;
+        let labels = self.labels()?;
+        let out: Vec<IteratedOut> = modes
+            .iter()
+            .map(|m| {
+                let named = labels.find(m.group, m.order);
+                IteratedOut {
+                    group: m.group,
+                    order: m.order,
+                    id: named.map_or("", |n| n.id.as_str()),
+                    label: named.map_or("", |n| n.label.as_str()),
+                    frequency_hz: m.frequency_hz,
+                    iterations: m.iterations,
+                    converged: m.converged,
+                    shape: m.shape,
+                    history: m.history.iter().map(|&(iteration, frequency_hz)| HistoryOut { iteration, frequency_hz }).collect(),
+                }
+            })
+            .collect();
+        to_js(&out)
+    }
+
+    /// Quarter-car and half-car reductions (paper, Figure 1) with their natural frequencies.
+    #[wasm_bindgen(js_name = reducedModels)]
+    pub fn reduced_models(&self) -> JsResult {
+        let models = crate::analysis::reduced::reduced_models(&self.system.params).map_err(js_error)?;
+        let o = Object::new();
+        for m in models {
+            let id = m.id;
+            let value = to_js(&ReducedOut { id: m.id, name: m.name, reduction: m.reduction, dofs: m.dofs, frequencies_hz: m.frequencies_hz })?;
+            set(&o, id, &value);
+        }
+        Ok(o.into())
+    }
+
+    /// Steady-state response to harmonic road input (section 4), nondimensional as in eq. (24).
+    #[wasm_bindgen(js_name = frequencyResponse)]
+    pub fn frequency_response(&self, options: JsValue) -> JsResult {
+        let (frequencies, wheels) = parse_frf_options(&options).map_err(js_error)?;
+        let r = frf::frequency_response(&self.system, &frequencies, &wheels).map_err(js_error)?;
+        Ok(frf_object(&r).into())
+    }
+
+    /// The paper's method: RK4 to steady state at each frequency, as a cross-check.
+    #[wasm_bindgen(js_name = frequencyResponseRk4)]
+    pub fn frequency_response_rk4(&self, options: JsValue) -> JsResult {
+        let (frequencies, wheels) = parse_frf_options(&options).map_err(js_error)?;
+        let r = crate::analysis::frf_rk4::frequency_response_rk4(&self.system, &frequencies, &wheels).map_err(js_error)?;
+        let o = Object::new();
+        set(&o, "frequencyHz", &float_array(&r.frequency_hz));
+        set(&o, "amplitude", &coordinate_object(&r.amplitude));
+        let steps: Vec<f64> = r.steps.iter().map(|&s| s as f64).collect();
+        set(&o, "steps", &float_array(&steps));
+        Ok(o.into())
+    }
+
+    /// Steady-state motion at one frequency, physical units, for animating the forced response.
+    #[wasm_bindgen(js_name = forcedShape)]
+    pub fn forced_shape(&self, options: JsValue) -> JsResult {
+        let (f, wheels) = parse_forced(&options).map_err(js_error)?;
+        let r = frf::frequency_response(&self.system, &[f], &wheels).map_err(js_error)?;
         let o = Object::new();
         let amplitude: Vec<f64> = r.magnitude.iter().map(|m| m[0]).collect();
         let phase: Vec<f64> = r.phase_deg.iter().map(|m| m[0]).collect();
@@ -522,105 +480,58 @@ pub fn forced_shape(params: JsValue, options: JsValue) -> JsResult {
         set(&o, "phaseDeg", &float_array(&phase));
         set(&o, "unbounded", &JsValue::from_bool(!r.unbounded.is_empty()));
         Ok(o.into())
-    };
-    run().map_err(js_error)
-}
+    }
 
-/// The response to a sinusoidal road of one wavelength over a range of speeds (eq. 21: f = V/L).
-#[wasm_bindgen(js_name = roadSpeedResponse)]
-pub fn road_speed_response(params: JsValue, options: JsValue) -> JsResult {
-    let sys = system(&params)?;
-    let run = || -> Result<JsValue, ModelError> {
-        expect_object(&options, "options")?;
-        check_keys(&options, &["wavelength", "speedsMps", "amplitude", "tracks"], "options.")?;
-        let wavelength = required_number(&options, "wavelength", "")?;
-        let amplitude = optional_number(&options, "amplitude", "")?.unwrap_or(0.01);
-        let tracks = match optional_string(&options, "tracks", "")?.as_deref() {
-            None | Some("inPhase") => Tracks::InPhase,
-            Some("antiPhase") => Tracks::AntiPhase,
-            Some("rightOnly") => Tracks::RightOnly,
-            Some(other) => return Err(ModelError::option("tracks", format!("{other:?}"), "\"inPhase\", \"antiPhase\" or \"rightOnly\"")),
-        };
-        let speeds = number_list(&get(&options, "speedsMps")?, "speedsMps", frf::MAX_FREQUENCIES)?;
-        for (i, &v) in speeds.iter().enumerate() {
-            if !(v.is_finite() && (0.0..=200.0).contains(&v)) {
-                return Err(ModelError::option(format!("speedsMps[{i}]"), v, "a speed from 0 to 200 m/s"));
+    /// The response to a sinusoidal road of one wavelength over a range of speeds (eq. 21: f = V/L).
+    #[wasm_bindgen(js_name = roadSpeedResponse)]
+    pub fn road_speed_response(&self, options: JsValue) -> JsResult {
+        let sys = &self.system;
+        let (wavelength, speeds, amplitude, tracks) = parse_road_speed(&options).map_err(js_error)?;
+        let run = || -> Result<Object, ModelError> {
+            for (i, &v) in speeds.iter().enumerate() {
+                if !(v.is_finite() && (0.0..=200.0).contains(&v)) {
+                    return Err(ModelError::option(format!("speedsMps[{i}]"), v, "a speed from 0 to 200 m/s"));
+                }
             }
-        }
-        let wheels = frf::road_wheels(&sys, wavelength, amplitude, tracks)?;
-        let frequencies: Vec<f64> = speeds.iter().map(|v| v / wavelength).collect();
-        if let Some(i) = frequencies.iter().position(|&f| f > frf::MAX_FREQUENCY_HZ) {
-            return Err(ModelError::option(
-                format!("speedsMps[{i}]"),
-                speeds[i],
-                format!("a speed whose excitation V/L stays within {} Hz on this {} m wavelength", crate::text::numfmt::number(frf::MAX_FREQUENCY_HZ), crate::text::numfmt::number(wavelength)),
-            ));
-        }
-        let r = frf::frequency_response(&sys, &frequencies, &wheels)?;
-        let o = frf_object(&r);
-        set(&o, "speedMps", &float_array(&speeds));
-        let rear_lag = -wheels[2].map_or(0.0, |h| h.phase_deg);
-        set(&o, "rearLagDeg", &JsValue::from_f64(rear_lag));
-        let modes = modal::natural_modes(&sys)?;
+            let wheels = frf::road_wheels(sys, wavelength, amplitude, tracks)?;
+            let frequencies: Vec<f64> = speeds.iter().map(|v| v / wavelength).collect();
+            if let Some(i) = frequencies.iter().position(|&f| f > frf::MAX_FREQUENCY_HZ) {
+                return Err(ModelError::option(
+                    format!("speedsMps[{i}]"),
+                    speeds[i],
+                    format!("a speed whose excitation V/L stays within {} Hz on this {} m wavelength", crate::text::numfmt::number(frf::MAX_FREQUENCY_HZ), crate::text::numfmt::number(wavelength)),
+                ));
+            }
+            let r = frf::frequency_response(sys, &frequencies, &wheels)?;
+            let o = frf_object(&r);
+            set(&o, "speedMps", &float_array(&speeds));
+            let rear_lag = -wheels[2].map_or(0.0, |h| h.phase_deg);
+            set(&o, "rearLagDeg", &JsValue::from_f64(rear_lag));
+            Ok(o)
+        };
+        let o = run().map_err(js_error)?;
+        let labels = self.labels()?;
         let critical = Array::new();
-        for m in &modes {
+        for m in &labels.modes {
             let c = Object::new();
-            set(&c, "group", &JsValue::from_f64(m.group as f64));
-            set(&c, "frequencyHz", &JsValue::from_f64(m.frequency_hz));
-            set(&c, "speedMps", &JsValue::from_f64(m.frequency_hz * wavelength));
+            set(&c, "group", &JsValue::from_f64(m.mode.group as f64));
+            set(&c, "id", &JsValue::from_str(&m.id));
+            set(&c, "label", &JsValue::from_str(&m.label));
+            set(&c, "frequencyHz", &JsValue::from_f64(m.mode.frequency_hz));
+            set(&c, "speedMps", &JsValue::from_f64(m.mode.frequency_hz * wavelength));
             critical.push(&c);
         }
         set(&o, "criticalSpeeds", &critical);
         Ok(o.into())
-    };
-    run().map_err(js_error)
-}
-
-fn parse_initial(value: &JsValue) -> Result<([f64; 7], [f64; 7]), ModelError> {
-    let mut q = [0.0; 7];
-    let mut v = [0.0; 7];
-    if value.is_undefined() || value.is_null() {
-        return Ok((q, v));
     }
-    expect_object(value, "initial")?;
-    check_keys(value, &["displacement", "velocity"], "initial.")?;
-    for (key, target) in [("displacement", &mut q), ("velocity", &mut v)] {
-        let list = get(value, key)?;
-        if list.is_undefined() || list.is_null() {
-            continue;
-        }
-        let numbers = number_list(&list, &format!("initial.{key}"), 7)?;
-        if numbers.len() != 7 {
-            return Err(ModelError::option(format!("initial.{key}"), format!("{} values", numbers.len()), "7 numbers, one per coordinate (x1, x2, x3, lambda, gamma1, gamma2, gamma)"));
-        }
-        target.copy_from_slice(&numbers);
-    }
-    Ok((q, v))
-}
 
-/// Transient response (section 5) to per-wheel signals and/or a road, by RK4 or the exact method.
-#[wasm_bindgen(js_name = transientResponse)]
-pub fn transient_response(params: JsValue, options: JsValue) -> JsResult {
-    let sys = system(&params)?;
-    let run = || -> Result<JsValue, ModelError> {
-        expect_object(&options, "options")?;
-        check_keys(&options, &["duration", "timeStep", "method", "wheels", "road", "initial"], "options.")?;
-        let duration = required_number(&options, "duration", "")?;
-        let time_step = required_number(&options, "timeStep", "")?;
-        let method = match optional_string(&options, "method", "")?.as_deref() {
-            None | Some("exact") => Method::Exact,
-            Some("rk4") => Method::Rk4,
-            Some(other) => return Err(ModelError::option("method", format!("{other:?}"), "\"rk4\" or \"exact\"")),
-        };
-        let mut wheels = parse_wheel_signals(&get(&options, "wheels")?)?;
-        let road = get(&options, "road")?;
-        if !road.is_undefined() && !road.is_null() {
-            wheels.extend(parse_road(&road, &sys)?);
-        }
-        let (initial_displacement, initial_velocity) = parse_initial(&get(&options, "initial")?)?;
-        let opts = TransientOptions { duration, time_step, method, wheels, initial_displacement, initial_velocity };
-        let t = transient::integrate(&sys, &opts)?;
-        let (ride, ride_warnings) = crate::measures::ride::ride_measures(&sys, &t);
+    /// Transient response (section 5) to per-wheel signals and/or a road, by RK4 or the exact method.
+    #[wasm_bindgen(js_name = transientResponse)]
+    pub fn transient_response(&self, options: JsValue) -> JsResult {
+        let opts = parse_transient(&options, &self.system).map_err(js_error)?;
+        let method = opts.method;
+        let t = transient::integrate(&self.system, &opts).map_err(js_error)?;
+        let (ride, ride_warnings) = crate::measures::ride::ride_measures(&self.system, &t);
         let o = Object::new();
         set(&o, "time", &float_array(&t.time));
         set(&o, "response", &coordinate_object(&t.displacement));
@@ -660,56 +571,69 @@ pub fn transient_response(params: JsValue, options: JsValue) -> JsResult {
         }
         set(&o, "warnings", &warnings);
         Ok(o.into())
-    };
-    run().map_err(js_error)
+    }
 }
 
-#[derive(Serialize)]
-#[serde(rename_all = "camelCase")]
-struct PresetOut {
-    id: &'static str,
-    name: &'static str,
-    description: &'static str,
-    source: &'static str,
-    params: Parameters,
+// ---------------------------------------------------------------------------------------------
+// The functional exports: one car per call.
+
+/// M, C, K, Ky, Cy of M q̈ + C q̇ + K q = Ky y + Cy ẏ, numeric, with the groups (the symbolic
+/// entries are `symbolicMatrices` in the text module).
+#[wasm_bindgen(js_name = systemMatrices)]
+pub fn system_matrices(params: JsValue) -> JsResult {
+    Car::new(params)?.system_matrices()
 }
 
-/// Ready-made cars, the paper's first, each with its source.
-#[wasm_bindgen]
-pub fn presets() -> JsResult {
-    let out: Vec<PresetOut> = crate::model::presets::presets()
-        .into_iter()
-        .map(|p| PresetOut { id: p.id, name: p.name, description: p.description, source: p.source, params: p.params })
-        .collect();
-    to_js(&out)
+/// Undamped natural modes (eq. 20), ascending by frequency, mass-normalised.
+#[wasm_bindgen(js_name = naturalModes)]
+pub fn natural_modes(params: JsValue) -> JsResult {
+    Car::new(params)?.natural_modes()
 }
 
-#[derive(Serialize)]
-#[serde(rename_all = "camelCase")]
-struct ReducedOut {
-    id: &'static str,
-    name: &'static str,
-    reduction: &'static str,
-    dofs: Vec<&'static str>,
-    frequencies_hz: Vec<f64>,
+/// The paper's matrix iteration with sweeping, per group, with its convergence history.
+#[wasm_bindgen(js_name = matrixIteration)]
+pub fn matrix_iteration(params: JsValue, options: JsValue) -> JsResult {
+    Car::new(params)?.matrix_iteration(options)
+}
+
+/// Damped modes from the eigenvalues of the state-space matrix of each group.
+#[wasm_bindgen(js_name = dampedModes)]
+pub fn damped_modes(params: JsValue) -> JsResult {
+    Car::new(params)?.damped_modes()
 }
 
 /// Quarter-car and half-car reductions (paper, Figure 1) with their natural frequencies.
 #[wasm_bindgen(js_name = reducedModels)]
 pub fn reduced_models(params: JsValue) -> JsResult {
-    let p = parse_parameters(&params).map_err(js_error)?;
-    let models = crate::analysis::reduced::reduced_models(&p).map_err(js_error)?;
-    let o = Object::new();
-    for m in models {
-        let id = m.id;
-        let value = to_js(&ReducedOut { id: m.id, name: m.name, reduction: m.reduction, dofs: m.dofs, frequencies_hz: m.frequencies_hz })?;
-        set(&o, id, &value);
-    }
-    Ok(o.into())
+    Car::new(params)?.reduced_models()
 }
 
-/// The paper's transient cases and common road events, as options for `transientResponse`.
-#[wasm_bindgen(js_name = transientPresets)]
-pub fn transient_presets() -> JsResult {
-    to_js(&crate::model::presets::transient_cases())
+/// Steady-state response to harmonic road input (section 4), nondimensional as in eq. (24).
+#[wasm_bindgen(js_name = frequencyResponse)]
+pub fn frequency_response(params: JsValue, options: JsValue) -> JsResult {
+    Car::new(params)?.frequency_response(options)
+}
+
+/// The paper's method: RK4 to steady state at each frequency, as a cross-check.
+#[wasm_bindgen(js_name = frequencyResponseRk4)]
+pub fn frequency_response_rk4(params: JsValue, options: JsValue) -> JsResult {
+    Car::new(params)?.frequency_response_rk4(options)
+}
+
+/// Steady-state motion at one frequency, physical units, for animating the forced response.
+#[wasm_bindgen(js_name = forcedShape)]
+pub fn forced_shape(params: JsValue, options: JsValue) -> JsResult {
+    Car::new(params)?.forced_shape(options)
+}
+
+/// The response to a sinusoidal road of one wavelength over a range of speeds (eq. 21: f = V/L).
+#[wasm_bindgen(js_name = roadSpeedResponse)]
+pub fn road_speed_response(params: JsValue, options: JsValue) -> JsResult {
+    Car::new(params)?.road_speed_response(options)
+}
+
+/// Transient response (section 5) to per-wheel signals and/or a road, by RK4 or the exact method.
+#[wasm_bindgen(js_name = transientResponse)]
+pub fn transient_response(params: JsValue, options: JsValue) -> JsResult {
+    Car::new(params)?.transient_response(options)
 }

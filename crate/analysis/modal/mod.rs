@@ -2,6 +2,10 @@
 //! paper's own matrix iteration with sweeping as an independent second solver, and the damped
 //! modes from the eigenvalues of the state-space matrix.
 
+pub mod identity;
+
+pub use identity::{mode_table, IdentifiedMode, ModeTable};
+
 use crate::model::assembly::System;
 use crate::error::ModelError;
 use crate::model::DOF;
@@ -228,6 +232,40 @@ impl Default for IterationSettings {
     }
 }
 
+/// Most iterations per mode a caller may ask for.
+pub const MAX_ITERATIONS: usize = 1_000_000;
+
+impl IterationSettings {
+    /// Settings from a caller's options, each defaulted when absent, validated.
+    pub fn from_options(tolerance: Option<f64>, max_iterations: Option<f64>) -> Result<Self, ModelError> {
+        let defaults = IterationSettings::default();
+        let max_iterations = match max_iterations {
+            None => defaults.max_iterations,
+            // Only whole numbers in range convert; anything else keeps its value for the message.
+            Some(n) if n.fract() == 0.0 && (1.0..=MAX_ITERATIONS as f64).contains(&n) => n as usize,
+            Some(n) => return Err(max_iterations_error(n)),
+        };
+        let settings = IterationSettings { tolerance: tolerance.unwrap_or(defaults.tolerance), max_iterations };
+        settings.validate()?;
+        Ok(settings)
+    }
+
+    /// Checks the tolerance (in (0, 1)) and the iteration limit (1 to [`MAX_ITERATIONS`]).
+    pub fn validate(&self) -> Result<(), ModelError> {
+        if !(self.tolerance > 0.0 && self.tolerance < 1.0) {
+            return Err(ModelError::option("tolerance", self.tolerance, "a number in (0, 1)"));
+        }
+        if self.max_iterations == 0 || self.max_iterations > MAX_ITERATIONS {
+            return Err(max_iterations_error(self.max_iterations as f64));
+        }
+        Ok(())
+    }
+}
+
+fn max_iterations_error(n: f64) -> ModelError {
+    ModelError::option("maxIterations", n, format!("an integer from 1 to {MAX_ITERATIONS}"))
+}
+
 /// Most history entries kept per mode.
 pub const HISTORY_LIMIT: usize = 200;
 
@@ -235,12 +273,7 @@ pub const HISTORY_LIMIT: usize = 200;
 /// converges to the lowest mode, then sweeping: D ← D·S with S = I − φφᵀM/(φᵀMφ) removes the
 /// modes found so far. Each group is iterated separately, as the paper does with eq. (20a, b).
 pub fn matrix_iteration(system: &System, settings: IterationSettings) -> Result<Vec<IteratedMode>, ModelError> {
-    if !(settings.tolerance > 0.0 && settings.tolerance < 1.0) {
-        return Err(ModelError::option("tolerance", settings.tolerance, "a number in (0, 1)"));
-    }
-    if settings.max_iterations == 0 || settings.max_iterations > 1_000_000 {
-        return Err(ModelError::option("maxIterations", settings.max_iterations, "an integer from 1 to 1000000"));
-    }
+    settings.validate()?;
     let mut out = Vec::new();
     for (g, idx) in system.groups.iter().enumerate() {
         let n = idx.len();

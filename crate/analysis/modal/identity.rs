@@ -1,0 +1,239 @@
+//! Who each mode is: its rank within its group, its id ("1.2"), what moves (from the kinetic-energy
+//! shares mᵢφᵢ²), the paper's tabulated frequency, its modal damping ratio and the damped mode
+//! paired with it. Computed once here so that every panel names the same mode the same way.
+
+use super::{damped_modes, natural_modes, sort_small, DampedMode, NaturalMode};
+use crate::error::ModelError;
+use crate::model::assembly::{full_car_model, System};
+use crate::model::{paper_frequency, DOF};
+
+/// A second coordinate holding more than this share of the kinetic energy is named beside the first.
+const SECOND_SHARE: f64 = 0.3;
+
+/// One undamped mode with its identity.
+#[derive(Debug, Clone, PartialEq)]
+pub struct IdentifiedMode {
+    /// The mode itself (group, frequency, shape).
+    pub mode: NaturalMode,
+    /// 1-based rank by frequency within its group.
+    pub order: usize,
+    /// "group.order", e.g. "1.2".
+    pub id: String,
+    /// What moves, e.g. "body pitch" or "front axle roll with body roll, in opposition".
+    pub name: String,
+    /// "id name", e.g. "1.2 body pitch": every panel shows this for this mode.
+    pub label: String,
+    /// The name of the coordinate with the largest kinetic-energy share.
+    pub dominant: &'static str,
+    /// Kinetic-energy shares mᵢφᵢ² / Σ mⱼφⱼ², summing to 1, in coordinate order.
+    pub energy_share: [f64; DOF],
+    /// The paper's tabulated frequency for this id (section 3), Hz, if there is one.
+    pub paper_frequency_hz: Option<f64>,
+    /// φᵀCφ / (2ω) with the mass-normalised φ: the damping ratio the mode would have if C did
+    /// not couple it to the others.
+    pub modal_damping_ratio: f64,
+    /// The damped mode paired with it, if any (see [`mode_table`]).
+    pub damped: Option<DampedMode>,
+}
+
+/// The undamped modes with their identities, and the damped modes with the id each is paired with.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModeTable {
+    /// Undamped modes, ascending by frequency.
+    pub modes: Vec<IdentifiedMode>,
+    /// Damped modes, ascending by natural frequency, each with the id of its undamped mode.
+    pub damped: Vec<(DampedMode, Option<String>)>,
+}
+
+impl ModeTable {
+    /// The mode with the given group and order.
+    pub fn find(&self, group: usize, order: usize) -> Option<&IdentifiedMode> {
+        self.modes.iter().find(|m| m.mode.group == group && m.order == order)
+    }
+}
+
+/// The rank of each item within its group, by the ascending `key` (items sorted by any key).
+fn orders<T>(items: &[T], group: &dyn Fn(&T) -> usize, key: &dyn Fn(&T) -> f64) -> Vec<usize> {
+    items
+        .iter()
+        .map(|a| 1 + items.iter().filter(|b| group(b) == group(a) && key(b).total_cmp(&key(a)).is_lt()).count())
+        .collect()
+}
+
+/// Kinetic-energy shares of a shape with the mass matrix's diagonal.
+pub fn energy_shares(system: &System, shape: &[f64; DOF]) -> [f64; DOF] {
+    let mut share = [0.0; DOF];
+    for i in 0..DOF {
+        share[i] = system.mass[(i, i)] * shape[i] * shape[i];
+    }
+    let total: f64 = share.iter().sum();
+    if total > 0.0 && total.is_finite() {
+        for s in share.iter_mut() {
+            *s /= total;
+        }
+    }
+    share
+}
+
+/// What moves in a mode: the dominant coordinate's description, or "A with B, in phase / in
+/// opposition" when the second share exceeds 0.3; two rolls share their common words ("front and
+/// rear axle roll, in phase", "front axle and body roll, …").
+pub fn mode_name(shape: &[f64; DOF], share: &[f64; DOF]) -> (usize, String) {
+    let model = full_car_model();
+    let mut ranked: Vec<usize> = (0..DOF).collect();
+    sort_small(&mut ranked, &|&i| -share[i]);
+    let (first, second) = (ranked[0], ranked[1]);
+    let a = model.coordinates[first].description;
+    if share[second] <= SECOND_SHARE {
+        return (first, a.to_string());
+    }
+    let b = model.coordinates[second].description;
+    let together = (shape[first] >= 0.0) == (shape[second] >= 0.0);
+    // Two motions of one kind share their last words: "front and rear axle roll".
+    let (a_words, b_words): (Vec<&str>, Vec<&str>) = (a.split(' ').collect(), b.split(' ').collect());
+    let shared = a_words.iter().rev().zip(b_words.iter().rev()).take_while(|(x, y)| x == y).count();
+    let common = if shared > 0 && shared < a_words.len() && a.ends_with(" roll") {
+        format!("{} and {}", a_words[..a_words.len() - shared].join(" "), b)
+    } else {
+        format!("{a} with {b}")
+    };
+    (first, format!("{common}, {}", if together { "in phase" } else { "in opposition" }))
+}
+
+/// φᵀCφ / (2ω) for a mass-normalised shape.
+fn modal_damping_ratio(system: &System, mode: &NaturalMode) -> f64 {
+    let phi = nalgebra::SVector::<f64, DOF>::from_column_slice(&mode.shape);
+    (phi.transpose() * system.damping * phi)[(0, 0)] / (2.0 * mode.omega)
+}
+
+/// The natural modes with their identities, and the damped modes paired with them. Pairing:
+/// within a group, the oscillatory damped modes sorted by |s| are paired by rank with the
+/// undamped modes sorted by frequency; overdamped roots pair with nothing.
+pub fn mode_table(system: &System) -> Result<ModeTable, ModelError> {
+    let natural = natural_modes(system)?;
+    let damped = damped_modes(system)?;
+    Ok(identify(system, natural, damped))
+}
+
+/// [`mode_table`] from modes already computed.
+pub fn identify(system: &System, natural: Vec<NaturalMode>, damped: Vec<DampedMode>) -> ModeTable {
+    let model = full_car_model();
+    let order = orders(&natural, &|m| m.group, &|m| m.frequency_hz);
+    // Overdamped roots rank after every oscillatory one and so pair with nothing.
+    let damped_order = orders(&damped, &|d| d.group, &|d| if d.oscillatory { d.natural_frequency_hz } else { f64::INFINITY });
+    let id = |group: usize, order: usize| format!("{group}.{order}");
+    let modes: Vec<IdentifiedMode> = natural
+        .into_iter()
+        .zip(order)
+        .map(|(mode, order)| {
+            let energy_share = energy_shares(system, &mode.shape);
+            let (first, name) = mode_name(&mode.shape, &energy_share);
+            let id = id(mode.group, order);
+            let paired = damped.iter().zip(&damped_order).find(|(d, &o)| d.oscillatory && d.group == mode.group && o == order).map(|(d, _)| d.clone());
+            IdentifiedMode {
+                order,
+                label: format!("{id} {name}"),
+                paper_frequency_hz: paper_frequency(&id),
+                modal_damping_ratio: modal_damping_ratio(system, &mode),
+                dominant: model.coordinates[first].name,
+                energy_share,
+                name,
+                id,
+                damped: paired,
+                mode,
+            }
+        })
+        .collect();
+    let damped = damped
+        .into_iter()
+        .zip(damped_order)
+        .map(|(d, o)| {
+            let paired = d.oscillatory && modes.iter().any(|m| m.mode.group == d.group && m.order == o);
+            let mode = paired.then(|| id(d.group, o));
+            (d, mode)
+        })
+        .collect();
+    ModeTable { modes, damped }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Parameters;
+
+    #[test]
+    fn the_papers_car_has_the_papers_ids_and_names() {
+        let sys = System::new(&Parameters::default()).unwrap();
+        let table = mode_table(&sys).unwrap();
+        // Paper, section 3: 1.795, 3.869, 11.290, 11.446 Hz (group 1) and 2.129, 18.873, 18.904 Hz (group 2).
+        for m in &table.modes {
+            let paper = m.paper_frequency_hz.unwrap();
+            assert!((m.mode.frequency_hz - paper).abs() / paper < 2e-3, "{} {} vs {paper}", m.id, m.mode.frequency_hz);
+            assert_eq!(m.label, format!("{} {}", m.id, m.name));
+            assert!((m.energy_share.iter().sum::<f64>() - 1.0).abs() < 1e-12);
+        }
+        let ids: Vec<&str> = table.modes.iter().map(|m| m.id.as_str()).collect();
+        assert_eq!(ids, ["1.1", "2.1", "1.2", "1.3", "1.4", "2.2", "2.3"]);
+        // The fundamental is mostly body bounce; the second bounce–pitch mode mostly pitch.
+        assert_eq!(table.find(1, 1).unwrap().dominant, "x3");
+        assert_eq!(table.find(1, 2).unwrap().dominant, "lambda");
+        assert_eq!(table.find(2, 1).unwrap().name, "body roll");
+        // The two axle-roll modes, 18.873 and 18.904 Hz: the axles roll against each other, then together.
+        // With equal axles (m1 = m2, I1 = I2, k2 = k3) the opposed roll leaves the body still, so its
+        // ω² is the closed form 2B²(k1 + k2)/I1 of one axle on its tyres and springs.
+        let p = Parameters::default();
+        let opposed = (2.0 * p.B * p.B * (p.k1 + p.k2) / p.I1).sqrt() / (2.0 * std::f64::consts::PI);
+        assert!((table.find(2, 2).unwrap().mode.frequency_hz - opposed).abs() < 1e-9 * opposed);
+        assert_eq!(table.find(2, 2).unwrap().name, "front and rear axle roll, in opposition");
+        assert_eq!(table.find(2, 3).unwrap().name, "front and rear axle roll, in phase");
+    }
+
+    #[test]
+    fn damped_modes_pair_by_rank_within_the_group() {
+        // In the limit of light damping each root's |s| tends to its own mode's ω: with the
+        // paper's dampers divided by 1000, every pair agrees to 0.1 %.
+        let light = Parameters { c1: 0.1, c2: 2.0, c3: 2.0, ..Parameters::default() };
+        let table = mode_table(&System::new(&light).unwrap()).unwrap();
+        for m in &table.modes {
+            let d = m.damped.as_ref().expect("every mode of the paper's car is underdamped");
+            assert_eq!(d.group, m.mode.group);
+            assert!((d.natural_frequency_hz - m.mode.frequency_hz).abs() / m.mode.frequency_hz < 1e-3, "{}", m.id);
+        }
+        // With the paper's damping the rule is by rank: ascending |s| within a group.
+        let table = mode_table(&System::new(&Parameters::default()).unwrap()).unwrap();
+        for g in [1, 2] {
+            let paired: Vec<f64> = (1..).map_while(|o| table.find(g, o)).map(|m| m.damped.as_ref().unwrap().natural_frequency_hz).collect();
+            assert!(paired.windows(2).all(|w| w[0] <= w[1]), "group {g}: {paired:?}");
+        }
+        for (d, id) in &table.damped {
+            let m = table.modes.iter().find(|m| Some(&m.id) == id.as_ref()).unwrap();
+            assert_eq!(m.damped.as_ref(), Some(d));
+        }
+    }
+
+    #[test]
+    fn overdamped_roots_pair_with_nothing() {
+        // A tyre damper of 1e6 N·s/m makes the axle-hop roots overdamped.
+        let p = Parameters { c1: 1e6, ..Parameters::default() };
+        let sys = System::new(&p).unwrap();
+        let table = mode_table(&sys).unwrap();
+        let overdamped: Vec<_> = table.damped.iter().filter(|(d, _)| !d.oscillatory).collect();
+        assert!(!overdamped.is_empty());
+        assert!(overdamped.iter().all(|(_, id)| id.is_none()));
+        let paired = table.damped.iter().filter(|(_, id)| id.is_some()).count();
+        assert_eq!(paired, table.modes.iter().filter(|m| m.damped.is_some()).count());
+    }
+
+    #[test]
+    fn modal_damping_ratio_agrees_with_the_state_space_roots_for_light_damping() {
+        // Zero damping gives zero; for the paper's lightly damped car φᵀCφ/(2ω) is the first-order
+        // estimate of ζ = −Re s/|s| from the state-space eigenvalues, an independent method.
+        let sys = System::new(&Parameters { c1: 0.0, c2: 0.0, c3: 0.0, ..Parameters::default() }).unwrap();
+        assert!(mode_table(&sys).unwrap().modes.iter().all(|m| m.modal_damping_ratio == 0.0));
+        let sys = System::new(&Parameters { c1: 10.0, c2: 200.0, c3: 200.0, ..Parameters::default() }).unwrap();
+        for m in &mode_table(&sys).unwrap().modes {
+            let zeta = m.damped.as_ref().unwrap().damping_ratio;
+            assert!((m.modal_damping_ratio - zeta).abs() < 0.05 * zeta + 1e-4, "{}: {} vs {zeta}", m.id, m.modal_damping_ratio);
+        }
+    }
+}
