@@ -14,6 +14,9 @@ pub const MAX_FREQUENCIES: usize = 100_000;
 /// Highest frequency accepted, Hz: far above the model's range, still finite in ω².
 pub const MAX_FREQUENCY_HZ: f64 = 1.0e4;
 
+/// Largest |phase| accepted for a wheel, degrees.
+pub const PHASE_LIMIT_DEG: f64 = 1e6;
+
 /// One wheel's harmonic input y = a·sin(2πft + φ) (eq. 22 with a phase).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Harmonic {
@@ -53,7 +56,7 @@ pub fn validate_wheels(wheels: &WheelHarmonics) -> Result<(usize, f64), ModelErr
             if !(h.amplitude.is_finite() && h.amplitude >= 0.0 && h.amplitude <= 10.0) {
                 return Err(ModelError::option(format!("wheels.{}.amplitude", INPUT_NAMES[r]), h.amplitude, "a number from 0 to 10 m"));
             }
-            if !(h.phase_deg.is_finite() && h.phase_deg.abs() <= 1e6) {
+            if !(h.phase_deg.is_finite() && h.phase_deg.abs() <= PHASE_LIMIT_DEG) {
                 return Err(ModelError::option(format!("wheels.{}.phaseDeg", INPUT_NAMES[r]), h.phase_deg, "a finite number of degrees, |φ| ≤ 1e6"));
             }
         }
@@ -200,15 +203,17 @@ fn solve_group(system: &System, idx: &[usize], omega: f64, y: &[C64; INPUTS], ma
 /// The natural circular frequencies of the groups that have no damping at all (None for a
 /// damped group): only there is a response unbounded, exactly at those frequencies.
 fn undamped_resonances(system: &System) -> Vec<Option<Vec<f64>>> {
-    let modes = crate::analysis::modal::natural_modes(system).unwrap_or_default();
-    system
+    let undamped: Vec<bool> = system
         .groups
         .iter()
+        .map(|idx| idx.iter().all(|&i| idx.iter().all(|&j| system.damping[(i, j)] == 0.0) && (0..INPUTS).all(|r| system.input_damping[(i, r)] == 0.0)))
+        .collect();
+    // The modes are needed only where a group has no damping at all.
+    let modes = if undamped.contains(&true) { crate::analysis::modal::natural_modes(system).unwrap_or_default() } else { Vec::new() };
+    undamped
+        .iter()
         .enumerate()
-        .map(|(g, idx)| {
-            let undamped = idx.iter().all(|&i| idx.iter().all(|&j| system.damping[(i, j)] == 0.0) && (0..INPUTS).all(|r| system.input_damping[(i, r)] == 0.0));
-            undamped.then(|| modes.iter().filter(|m| m.group == g + 1).map(|m| m.omega).collect())
-        })
+        .map(|(g, &u)| u.then(|| modes.iter().filter(|m| m.group == g + 1).map(|m| m.omega).collect()))
         .collect()
 }
 
@@ -277,6 +282,16 @@ pub fn road_wheels(system: &System, wavelength: f64, amplitude: f64, tracks: Tra
     }
     let wheelbase = system.params.L1 + system.params.L2;
     let rear_lag = -360.0 * wheelbase / wavelength;
+    // The wheels' phases are inputs too (|φ| ≤ 1e6°, with 180° more on an anti-phase track): a
+    // short wavelength under a long car exceeds that, and the wavelength is what to change.
+    if rear_lag.abs() + 180.0 > PHASE_LIMIT_DEG {
+        let shortest = 360.0 * wheelbase / (PHASE_LIMIT_DEG - 180.0);
+        return Err(ModelError::option(
+            "wavelength",
+            wavelength,
+            format!("a wavelength ≥ {} m for this car's wheelbase of {} m (the rear wheels' phase lag 360°·(L1 + L2)/L stays within 1e6°)", crate::text::numfmt::exponential(shortest, 3), crate::text::numfmt::number(wheelbase)),
+        ));
+    }
     let left = match tracks {
         Tracks::InPhase => Some(0.0),
         Tracks::AntiPhase => Some(180.0),
@@ -284,6 +299,104 @@ pub fn road_wheels(system: &System, wavelength: f64, amplitude: f64, tracks: Tra
     };
     let h = |phase: f64| Some(Harmonic { amplitude, phase_deg: phase });
     Ok([h(0.0), left.and_then(|l| h(l)), h(rear_lag), left.and_then(|l| h(l + rear_lag))])
+}
+
+/// The steady motion at one frequency, physical units, for animating the forced response.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ForcedShape {
+    /// The frequency, Hz.
+    pub frequency_hz: f64,
+    /// Amplitude of each coordinate, m or rad.
+    pub amplitude: [f64; DOF],
+    /// Phase of each coordinate relative to the sine input, degrees.
+    pub phase_deg: [f64; DOF],
+    /// True at an undamped resonance (the amplitudes are then +∞).
+    pub unbounded: bool,
+}
+
+/// The steady motion at `frequency_hz` under the given wheel inputs.
+pub fn forced_shape(system: &System, frequency_hz: f64, wheels: &WheelHarmonics) -> Result<ForcedShape, ModelError> {
+    if !(frequency_hz.is_finite() && (0.0..=MAX_FREQUENCY_HZ).contains(&frequency_hz)) {
+        return Err(ModelError::option("frequencyHz", frequency_hz, format!("a frequency from 0 to {} Hz", crate::text::numfmt::number(MAX_FREQUENCY_HZ))));
+    }
+    let r = frequency_response(system, &[frequency_hz], wheels)?;
+    let mut shape = ForcedShape { frequency_hz, amplitude: [0.0; DOF], phase_deg: [0.0; DOF], unbounded: !r.unbounded.is_empty() };
+    for i in 0..DOF {
+        shape.amplitude[i] = r.magnitude[i][0];
+        shape.phase_deg[i] = r.phase_deg[i][0];
+    }
+    Ok(shape)
+}
+
+/// A sinusoidal road of one wavelength crossed at a range of speeds.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RoadSpeedOptions {
+    /// Wavelength L, m.
+    pub wavelength: f64,
+    /// Speeds V, m/s.
+    pub speeds_mps: Vec<f64>,
+    /// Road amplitude, m.
+    pub amplitude: f64,
+    /// How the two tracks relate.
+    pub tracks: Tracks,
+}
+
+/// The speed at which the road excites one natural mode: V = f·L (eq. 21).
+#[derive(Debug, Clone, PartialEq)]
+pub struct CriticalSpeed {
+    /// The mode's group.
+    pub group: usize,
+    /// The mode's id ("1.1") and label ("1.1 body bounce"), as the mode table names it.
+    pub id: String,
+    /// See `id`.
+    pub label: String,
+    /// Its natural frequency, Hz.
+    pub frequency_hz: f64,
+    /// f·L, m/s.
+    pub speed_mps: f64,
+}
+
+/// The response over the speeds, with the rear wheels' lag and the critical speeds.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RoadSpeedResponse {
+    /// The frequency response at f = V/L for each speed.
+    pub response: FrequencyResponse,
+    /// The speeds, m/s.
+    pub speed_mps: Vec<f64>,
+    /// The rear wheels meet each crest (L1 + L2)/V later: a lag of 360°·(L1 + L2)/L.
+    pub rear_lag_deg: f64,
+    /// One per natural mode.
+    pub critical_speeds: Vec<CriticalSpeed>,
+}
+
+/// The response to a sinusoidal road of one wavelength over a range of speeds (eq. 21: f = V/L);
+/// `modes` names the critical speeds.
+pub fn road_speed_response(system: &System, options: &RoadSpeedOptions, modes: &crate::analysis::modal::ModeTable) -> Result<RoadSpeedResponse, ModelError> {
+    let RoadSpeedOptions { wavelength, ref speeds_mps, amplitude, tracks } = *options;
+    if speeds_mps.is_empty() {
+        return Err(ModelError::option("speedsMps", "an empty list", "at least one speed"));
+    }
+    for (i, &v) in speeds_mps.iter().enumerate() {
+        if !(v.is_finite() && (0.0..=200.0).contains(&v)) {
+            return Err(ModelError::option(format!("speedsMps[{i}]"), v, "a speed from 0 to 200 m/s"));
+        }
+    }
+    let wheels = road_wheels(system, wavelength, amplitude, tracks)?;
+    let frequencies: Vec<f64> = speeds_mps.iter().map(|v| v / wavelength).collect();
+    if let Some(i) = frequencies.iter().position(|&f| f > MAX_FREQUENCY_HZ) {
+        return Err(ModelError::option(
+            format!("speedsMps[{i}]"),
+            speeds_mps[i],
+            format!("a speed whose excitation V/L stays within {} Hz on this {} m wavelength", crate::text::numfmt::number(MAX_FREQUENCY_HZ), crate::text::numfmt::number(wavelength)),
+        ));
+    }
+    let response = frequency_response(system, &frequencies, &wheels)?;
+    let critical_speeds = modes
+        .modes
+        .iter()
+        .map(|m| CriticalSpeed { group: m.mode.group, id: m.id.clone(), label: m.label.clone(), frequency_hz: m.mode.frequency_hz, speed_mps: m.mode.frequency_hz * wavelength })
+        .collect();
+    Ok(RoadSpeedResponse { response, speed_mps: speeds_mps.clone(), rear_lag_deg: -wheels[2].map_or(0.0, |h| h.phase_deg), critical_speeds })
 }
 
 #[cfg(test)]

@@ -3,7 +3,7 @@
 use crate::model::params::Parameters;
 
 /// A named parameter set with its source.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Preset {
     /// Identifier, used in the URL hash as `preset=`.
     pub id: &'static str,

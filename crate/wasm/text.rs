@@ -78,8 +78,7 @@ pub fn symbolic_matrices() -> JsResult {
 /// The derivation of the equations of motion, step by step, with the paper's errata.
 #[wasm_bindgen]
 pub fn derivation(params: JsValue) -> JsResult {
-    let p = parse_parameters(&params).map_err(js_error)?;
-    to_js(&crate::text::derivation::derivation(&p))
+    to_js(&crate::text::derivation::derivation(&parameters(&params)?))
 }
 
 /// Every difference found between the paper's printed equations and the derivation.

@@ -1,0 +1,168 @@
+//! Static facts about the model for the page: the parameters with units, the coordinates with
+//! their symbols and the one wording of each, the wheels, the groups and the paper's table, all
+//! derived from the model data.
+
+use super::assembly::{full_car_model, full_car_symbolic};
+use super::params::{self, ParameterInfo};
+use super::{group_name, DOF_NAMES, PAPER_TABLE, WHEELS};
+use serde::Serialize;
+
+/// One coordinate.
+#[derive(Debug, Clone, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct DofInfo {
+    /// JS name (`x1`, `lambda`, …).
+    pub name: &'static str,
+    /// LaTeX symbol.
+    pub latex: &'static str,
+    /// Unicode symbol ("x₁").
+    pub plain: &'static str,
+    /// Unicode symbol of the nondimensional coordinate ("x̃₁").
+    pub nondimensional: &'static str,
+    /// LaTeX of the nondimensional coordinate.
+    pub nondimensional_latex: &'static str,
+    /// "m" or "rad".
+    pub unit: &'static str,
+    /// What moves ("front axle bounce").
+    pub description: &'static str,
+    /// Which way is positive ("up", "front up", "left up").
+    pub positive: &'static str,
+    /// "bounce", "pitch" or "roll".
+    pub motion: &'static str,
+    /// Its group, 1-based.
+    pub group: usize,
+}
+
+/// One wheel (road input).
+#[derive(Debug, Clone, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct InputInfo {
+    /// JS name (`y1`…).
+    pub name: &'static str,
+    /// LaTeX symbol.
+    pub latex: &'static str,
+    /// Unicode symbol.
+    pub plain: &'static str,
+    /// "front right" …
+    pub corner: &'static str,
+    /// "front" or "rear".
+    pub axle: &'static str,
+    /// "right" or "left".
+    pub side: &'static str,
+    /// "FR", "FL", "RR", "RL".
+    pub short: &'static str,
+}
+
+/// One group of coordinates that the paper's car decouples.
+#[derive(Debug, Clone, Serialize)]
+pub struct GroupInfo {
+    /// 1-based.
+    pub group: usize,
+    /// "bounce and pitch", "roll".
+    pub name: String,
+    /// Its coordinates' names.
+    pub dofs: Vec<&'static str>,
+}
+
+/// One row of the paper's table.
+#[derive(Debug, Clone, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct PaperRow {
+    /// Mode id, "1.1" …
+    pub id: &'static str,
+    /// Hz.
+    pub frequency_hz: f64,
+}
+
+/// The paper's table by group, Hz.
+#[derive(Debug, Clone, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct PaperFrequencies {
+    /// Bounce and pitch.
+    pub group1: Vec<f64>,
+    /// Roll.
+    pub group2: Vec<f64>,
+}
+
+/// Everything `modelInfo()` answers.
+#[derive(Debug, Clone, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct ModelInfo {
+    /// The 16 parameters.
+    pub parameters: Vec<ParameterInfo>,
+    /// Where the assumed damping comes from.
+    pub damping_source: &'static str,
+    /// The 7 coordinates.
+    pub dofs: Vec<DofInfo>,
+    /// The 4 wheels.
+    pub inputs: Vec<InputInfo>,
+    /// The groups of the paper's car.
+    pub groups: Vec<GroupInfo>,
+    /// The paper's table by mode id.
+    pub paper_table: Vec<PaperRow>,
+    /// The same by group.
+    pub paper_frequencies: PaperFrequencies,
+}
+
+/// The model's facts, from the model data and the paper's car's groups.
+pub fn model_info() -> ModelInfo {
+    let model = full_car_model();
+    let groups = &full_car_symbolic().groups;
+    let group_of = |i: usize| groups.iter().position(|g| g.contains(&i)).map_or(0, |g| g + 1);
+    let dofs = model
+        .coordinates
+        .iter()
+        .enumerate()
+        .map(|(i, c)| DofInfo {
+            name: c.name,
+            latex: c.latex,
+            plain: c.plain,
+            nondimensional: c.nondimensional,
+            nondimensional_latex: c.nondimensional_latex,
+            unit: c.motion.unit(),
+            description: c.description,
+            positive: c.positive,
+            motion: c.motion.name(),
+            group: group_of(i),
+        })
+        .collect();
+    let inputs = WHEELS
+        .iter()
+        .map(|w| InputInfo { name: w.name, latex: w.latex, plain: w.plain, corner: w.corner, axle: w.axle.name(), side: w.side.name(), short: w.short })
+        .collect();
+    let groups = groups
+        .iter()
+        .enumerate()
+        .map(|(g, idx)| GroupInfo { group: g + 1, name: group_name(&model.coordinates, idx), dofs: idx.iter().map(|&i| DOF_NAMES[i]).collect() })
+        .collect();
+    let of_group = |g: &str| PAPER_TABLE.iter().filter(|(id, _)| id.starts_with(g)).map(|&(_, f)| f).collect();
+    ModelInfo {
+        parameters: params::parameter_info(),
+        damping_source: params::DAMPING_SOURCE,
+        dofs,
+        inputs,
+        groups,
+        paper_table: PAPER_TABLE.iter().map(|&(id, frequency_hz)| PaperRow { id, frequency_hz }).collect(),
+        paper_frequencies: PaperFrequencies { group1: of_group("1."), group2: of_group("2.") },
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_papers_car_has_two_named_groups_and_the_papers_table() {
+        let info = model_info();
+        let names: Vec<&str> = info.groups.iter().map(|g| g.name.as_str()).collect();
+        assert_eq!(names, ["bounce and pitch", "roll"]);
+        assert_eq!(info.groups[0].dofs, ["x1", "x2", "x3", "lambda"]);
+        // Paper, section 3.
+        assert_eq!(info.paper_frequencies.group1, [1.795, 3.869, 11.290, 11.446]);
+        assert_eq!(info.paper_frequencies.group2, [2.129, 18.873, 18.904]);
+        let shorts: Vec<&str> = info.inputs.iter().map(|w| w.short).collect();
+        assert_eq!(shorts, ["FR", "FL", "RR", "RL"]);
+        assert_eq!(info.dofs[3].unit, "rad");
+        assert_eq!(info.dofs[0].unit, "m");
+    }
+}

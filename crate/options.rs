@@ -1,0 +1,427 @@
+//! A caller's input as a small value tree (read once by the boundary, or built natively), and the
+//! typed parameters and options of every analysis built from it. Every refusal names the field by
+//! the path the caller wrote ("wheels.y1[0].height", "road.speed", "m3"); the ranges themselves
+//! are checked by the analyses, each in one place.
+
+use crate::analysis::frf::{self, Harmonic, RoadSpeedOptions, Tracks, WheelHarmonics};
+use crate::analysis::modal::IterationSettings;
+use crate::analysis::transient::{Method, TransientOptions};
+use crate::error::ModelError;
+use crate::inputs::signals::{BumpShape, Sides, Signal, WheelSignals};
+use crate::model::params::{Parameters, PARAMETER_COUNT, PARAMETER_NAMES};
+use crate::model::{DOF, DOF_NAMES, INPUT_NAMES};
+use crate::System;
+
+/// A caller's value, as far as the options need to know it.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Value {
+    /// Absent, or `undefined`.
+    Undefined,
+    /// `null`.
+    Null,
+    /// A boolean.
+    Bool(bool),
+    /// A number (any double, NaN included).
+    Number(f64),
+    /// A string (long strings cut: no option takes a long one).
+    Text(String),
+    /// An array, element by element.
+    List(Vec<Value>),
+    /// A `Float64Array`'s numbers.
+    Numbers(Vec<f64>),
+    /// A plain object's own string-keyed properties, in order.
+    Record(Vec<(String, Value)>),
+    /// Anything else, described ("a function", "an Int32Array").
+    Other(&'static str),
+}
+
+impl Value {
+    /// The value as an error message quotes it.
+    pub fn describe(&self) -> String {
+        match self {
+            Value::Undefined => "undefined".into(),
+            Value::Null => "null".into(),
+            Value::Bool(b) => format!("the boolean {b}"),
+            Value::Number(n) => crate::text::numfmt::number(*n),
+            Value::Text(s) => {
+                let short: String = s.chars().take(40).collect();
+                format!("the string {short:?}")
+            }
+            Value::List(_) | Value::Numbers(_) => "an array".into(),
+            Value::Record(_) => "an object".into(),
+            Value::Other(what) => (*what).into(),
+        }
+    }
+
+    /// Whether the field counts as not given (`undefined` or `null`).
+    pub fn is_absent(&self) -> bool {
+        matches!(self, Value::Undefined | Value::Null)
+    }
+}
+
+/// `path.key`, or `key` at the root.
+fn join(path: &str, key: &str) -> String {
+    if path.is_empty() {
+        key.to_string()
+    } else {
+        format!("{path}.{key}")
+    }
+}
+
+/// The fields of one object, with its path, after its keys were checked.
+struct Fields<'a> {
+    entries: &'a [(String, Value)],
+    path: String,
+}
+
+const UNDEFINED: Value = Value::Undefined;
+
+impl<'a> Fields<'a> {
+    /// The object at `path` whose keys are all in `allowed`.
+    fn new(value: &'a Value, path: &str, allowed: &[&str]) -> Result<Self, ModelError> {
+        let Value::Record(entries) = value else {
+            return Err(ModelError::option(if path.is_empty() { "options" } else { path }, value.describe(), "an object"));
+        };
+        if let Some((key, _)) = entries.iter().find(|(k, _)| !allowed.contains(&k.as_str())) {
+            let short: String = key.chars().take(40).collect();
+            return Err(ModelError::unknown_option(join(path, &short), allowed));
+        }
+        Ok(Fields { entries, path: path.to_string() })
+    }
+
+    fn get(&self, key: &str) -> &'a Value {
+        self.entries.iter().find(|(k, _)| k == key).map_or(&UNDEFINED, |(_, v)| v)
+    }
+
+    fn path(&self, key: &str) -> String {
+        join(&self.path, key)
+    }
+
+    /// An optional finite number.
+    fn optional_number(&self, key: &str) -> Result<Option<f64>, ModelError> {
+        finite(self.get(key), &self.path(key))
+    }
+
+    /// A required finite number.
+    fn number(&self, key: &str) -> Result<f64, ModelError> {
+        self.optional_number(key)?.ok_or_else(|| ModelError::option(self.path(key), "missing", "a number"))
+    }
+
+    /// An optional string.
+    fn text(&self, key: &str) -> Result<Option<&'a str>, ModelError> {
+        match self.get(key) {
+            v if v.is_absent() => Ok(None),
+            Value::Text(s) => Ok(Some(s)),
+            v => Err(ModelError::option(self.path(key), v.describe(), "a string")),
+        }
+    }
+
+    /// An optional string that must be one of `choices`, quoted in the message.
+    fn choice(&self, key: &str, choices: &[&str]) -> Result<Option<usize>, ModelError> {
+        let Some(s) = self.text(key)? else { return Ok(None) };
+        choices.iter().position(|c| *c == s).map(Some).ok_or_else(|| {
+            let quoted: Vec<String> = choices.iter().map(|c| format!("{c:?}")).collect();
+            let expected = match quoted.split_last() {
+                Some((last, rest)) if !rest.is_empty() => format!("{} or {last}", rest.join(", ")),
+                _ => quoted.concat(),
+            };
+            let short: String = s.chars().take(40).collect();
+            ModelError::option(self.path(key), format!("{short:?}"), expected)
+        })
+    }
+}
+
+/// A number that, if given, is finite.
+fn finite(value: &Value, path: &str) -> Result<Option<f64>, ModelError> {
+    match value {
+        v if v.is_absent() => Ok(None),
+        Value::Number(n) if n.is_finite() => Ok(Some(*n)),
+        Value::Number(n) => Err(ModelError::option(path, *n, "a finite number")),
+        v => Err(ModelError::option(path, v.describe(), "a number")),
+    }
+}
+
+/// A list of numbers (an array or a `Float64Array`) of at most `max` entries. Non-numbers are
+/// refused here; the ranges are the analysis' to check.
+fn numbers(value: &Value, path: &str, max: usize, what: &str) -> Result<Vec<f64>, ModelError> {
+    let out: Vec<f64> = match value {
+        Value::Numbers(n) => n.clone(),
+        Value::List(items) => items
+            .iter()
+            .enumerate()
+            .map(|(i, v)| match v {
+                Value::Number(n) => Ok(*n),
+                v => Err(ModelError::option(format!("{path}[{i}]"), v.describe(), "a number")),
+            })
+            .collect::<Result<_, _>>()?,
+        v => return Err(ModelError::option(path, v.describe(), "an array of numbers or a Float64Array")),
+    };
+    if out.len() > max {
+        return Err(ModelError::option(path, format!("{} values", out.len()), format!("at most {max} {what}")));
+    }
+    Ok(out)
+}
+
+/// The car's 16 parameters from an object with exactly the paper's names, validated.
+pub fn parameters(value: &Value) -> Result<Parameters, ModelError> {
+    let Value::Record(entries) = value else {
+        return Err(ModelError::option("params", value.describe(), "an object"));
+    };
+    if let Some((key, _)) = entries.iter().find(|(k, _)| !PARAMETER_NAMES.contains(&k.as_str())) {
+        let short: String = key.chars().take(40).collect();
+        return Err(ModelError::UnknownField { field: short, expected: PARAMETER_NAMES.join(", "), parameter: true });
+    }
+    let mut values = [0.0; PARAMETER_COUNT];
+    for (i, name) in PARAMETER_NAMES.iter().enumerate() {
+        let invalid = |value: String| ModelError::InvalidParameter { field: name.to_string(), value, expected: "a number".into() };
+        values[i] = match entries.iter().find(|(k, _)| k == name).map(|(_, v)| v) {
+            None | Some(Value::Undefined) => return Err(invalid("missing".into())),
+            Some(Value::Number(n)) => *n,
+            Some(other) => return Err(invalid(other.describe())),
+        };
+    }
+    Parameters::from_values(values)
+}
+
+/// `{ tolerance?, maxIterations? }` of the matrix iteration; absent options take the defaults.
+pub fn iteration(value: &Value) -> Result<IterationSettings, ModelError> {
+    if value.is_absent() {
+        return Ok(IterationSettings::default());
+    }
+    let f = Fields::new(value, "", &["tolerance", "maxIterations"])?;
+    IterationSettings::from_options(f.optional_number("tolerance")?, f.optional_number("maxIterations")?)
+}
+
+/// `{ y1: { amplitude, phaseDeg? }, … }` at `path`.
+fn harmonic_wheels(value: &Value, path: &str) -> Result<WheelHarmonics, ModelError> {
+    let f = Fields::new(value, path, &INPUT_NAMES)?;
+    let mut wheels: WheelHarmonics = [None; 4];
+    for (r, name) in INPUT_NAMES.iter().enumerate() {
+        let w = f.get(name);
+        if w.is_absent() {
+            continue;
+        }
+        let h = Fields::new(w, &f.path(name), &["amplitude", "phaseDeg"])?;
+        wheels[r] = Some(Harmonic { amplitude: h.number("amplitude")?, phase_deg: h.optional_number("phaseDeg")?.unwrap_or(0.0) });
+    }
+    Ok(wheels)
+}
+
+/// `{ frequenciesHz, wheels }` of `frequencyResponse` and its RK4 cross-check.
+pub fn frequency_response(value: &Value) -> Result<(Vec<f64>, WheelHarmonics), ModelError> {
+    let f = Fields::new(value, "", &["frequenciesHz", "wheels"])?;
+    let list = f.get("frequenciesHz");
+    if matches!(list, Value::Undefined) {
+        return Err(ModelError::option("frequenciesHz", "missing", "an array of frequencies in Hz"));
+    }
+    let frequencies = numbers(list, "frequenciesHz", frf::MAX_FREQUENCIES, "frequencies")?;
+    let wheels = f.get("wheels");
+    if matches!(wheels, Value::Undefined) {
+        return Err(ModelError::option("wheels", "missing", "an object such as { y1: { amplitude: 0.01, phaseDeg: 0 } }"));
+    }
+    Ok((frequencies, harmonic_wheels(wheels, "wheels")?))
+}
+
+/// `{ frequencyHz, wheels }` of `forcedShape`.
+pub fn forced_shape(value: &Value) -> Result<(f64, WheelHarmonics), ModelError> {
+    let f = Fields::new(value, "", &["frequencyHz", "wheels"])?;
+    Ok((f.number("frequencyHz")?, harmonic_wheels(f.get("wheels"), "wheels")?))
+}
+
+/// `{ wavelength, speedsMps, amplitude?, tracks? }` of `roadSpeedResponse`.
+pub fn road_speed(value: &Value) -> Result<RoadSpeedOptions, ModelError> {
+    let f = Fields::new(value, "", &["wavelength", "speedsMps", "amplitude", "tracks"])?;
+    let wavelength = f.number("wavelength")?;
+    let amplitude = f.optional_number("amplitude")?.unwrap_or(0.01);
+    let tracks = [Tracks::InPhase, Tracks::AntiPhase, Tracks::RightOnly][f.choice("tracks", &["inPhase", "antiPhase", "rightOnly"])?.unwrap_or(0)];
+    let speeds_mps = numbers(f.get("speedsMps"), "speedsMps", frf::MAX_FREQUENCIES, "speeds")?;
+    Ok(RoadSpeedOptions { wavelength, speeds_mps, amplitude, tracks })
+}
+
+const SIGNAL_KINDS: &str = "one of step, pulse, halfSine, harmonic, impulse";
+
+/// One signal object at `path`, by its `kind`, validated.
+fn signal(value: &Value, path: &str) -> Result<Signal, ModelError> {
+    let kind = match value {
+        Value::Record(entries) => entries.iter().find(|(k, _)| k == "kind").map_or(&UNDEFINED, |(_, v)| v),
+        v => return Err(ModelError::option(path, v.describe(), "an object")),
+    };
+    let kind = match kind {
+        Value::Text(s) => s.as_str(),
+        v if v.is_absent() => return Err(ModelError::option(join(path, "kind"), "missing", SIGNAL_KINDS)),
+        v => return Err(ModelError::option(join(path, "kind"), v.describe(), "a string")),
+    };
+    let keys: &[&str] = match kind {
+        "step" => &["kind", "height", "delay"],
+        "pulse" | "halfSine" => &["kind", "height", "duration", "delay"],
+        "harmonic" => &["kind", "amplitude", "frequencyHz", "phaseDeg", "delay"],
+        "impulse" => &["kind", "velocity", "width", "delay"],
+        other => {
+            let short: String = other.chars().take(40).collect();
+            return Err(ModelError::option(join(path, "kind"), format!("{short:?}"), SIGNAL_KINDS));
+        }
+    };
+    let f = Fields::new(value, path, keys)?;
+    let delay = f.optional_number("delay")?.unwrap_or(0.0);
+    let signal = match kind {
+        "step" => Signal::Step { height: f.number("height")?, delay },
+        "pulse" => Signal::Pulse { height: f.number("height")?, duration: f.number("duration")?, delay },
+        "halfSine" => Signal::HalfSine { height: f.number("height")?, duration: f.number("duration")?, delay },
+        "harmonic" => Signal::Harmonic {
+            amplitude: f.number("amplitude")?,
+            frequency_hz: f.number("frequencyHz")?,
+            phase_deg: f.optional_number("phaseDeg")?.unwrap_or(0.0),
+            delay,
+        },
+        _ => Signal::Impulse { velocity: f.number("velocity")?, width: f.number("width")?, delay },
+    };
+    signal.validate(path)?;
+    Ok(signal)
+}
+
+/// Most signals per wheel.
+pub const MAX_SIGNALS: usize = 64;
+
+/// `{ y1: Signal | Signal[], … }`, each signal validated under the path the caller wrote.
+fn wheel_signals(value: &Value) -> Result<WheelSignals, ModelError> {
+    let mut wheels = WheelSignals::none();
+    if value.is_absent() {
+        return Ok(wheels);
+    }
+    let f = Fields::new(value, "wheels", &INPUT_NAMES)?;
+    for (r, name) in INPUT_NAMES.iter().enumerate() {
+        let path = f.path(name);
+        match f.get(name) {
+            v if v.is_absent() => {}
+            Value::List(items) if items.len() > MAX_SIGNALS => {
+                return Err(ModelError::option(path, format!("{} signals", items.len()), format!("at most {MAX_SIGNALS} signals per wheel")));
+            }
+            Value::List(items) => {
+                for (i, item) in items.iter().enumerate() {
+                    wheels.0[r].push(signal(item, &format!("{path}[{i}]"))?);
+                }
+            }
+            one => wheels.0[r].push(signal(one, &path)?),
+        }
+    }
+    Ok(wheels)
+}
+
+/// `road: { kind: "bump", … } | { kind: "iso8608", … }`, built into the wheels' signals for this car.
+fn road(value: &Value, system: &System) -> Result<WheelSignals, ModelError> {
+    let kind = match value {
+        Value::Record(entries) => entries.iter().find(|(k, _)| k == "kind").map_or(&UNDEFINED, |(_, v)| v),
+        v => return Err(ModelError::option("road", v.describe(), "an object")),
+    };
+    let wheelbase = system.params.L1 + system.params.L2;
+    match kind {
+        Value::Text(k) if k == "bump" => {
+            let f = Fields::new(value, "road", &["kind", "length", "height", "speed", "sides", "shape", "start"])?;
+            let sides = [Sides::Both, Sides::Right, Sides::Left][f.choice("sides", &["both", "right", "left"])?.unwrap_or(0)];
+            let shape = [BumpShape::HalfSine, BumpShape::Pulse][f.choice("shape", &["halfSine", "pulse"])?.unwrap_or(0)];
+            let start = f.optional_number("start")?.unwrap_or(0.0);
+            crate::inputs::road_events::bump(f.number("length")?, f.number("height")?, f.number("speed")?, sides, shape, start, wheelbase)
+        }
+        Value::Text(k) if k == "iso8608" => {
+            let f = Fields::new(value, "road", &["kind", "roadClass", "speed", "seed"])?;
+            let class = f.text("roadClass")?.ok_or_else(|| ModelError::option("road.roadClass", "missing", "a class letter A..H"))?;
+            crate::inputs::road_events::iso8608(class, f.number("speed")?, f.optional_number("seed")?.unwrap_or(1.0), wheelbase)
+        }
+        Value::Undefined | Value::Null => Err(ModelError::option("road.kind", "missing", "\"bump\" or \"iso8608\"")),
+        Value::Text(other) => {
+            let short: String = other.chars().take(40).collect();
+            Err(ModelError::option("road.kind", format!("{short:?}"), "\"bump\" or \"iso8608\""))
+        }
+        other => Err(ModelError::option("road.kind", other.describe(), "a string")),
+    }
+}
+
+/// `initial: { displacement?: [7], velocity?: [7] }`.
+fn initial(value: &Value) -> Result<([f64; DOF], [f64; DOF]), ModelError> {
+    let mut state = ([0.0; DOF], [0.0; DOF]);
+    if value.is_absent() {
+        return Ok(state);
+    }
+    let f = Fields::new(value, "initial", &["displacement", "velocity"])?;
+    for (key, target) in [("displacement", &mut state.0), ("velocity", &mut state.1)] {
+        let list = f.get(key);
+        if list.is_absent() {
+            continue;
+        }
+        let path = f.path(key);
+        let given = numbers(list, &path, DOF, "numbers")?;
+        if given.len() != DOF {
+            return Err(ModelError::option(path, format!("{} values", given.len()), format!("7 numbers, one per coordinate ({})", DOF_NAMES.join(", "))));
+        }
+        target.copy_from_slice(&given);
+    }
+    Ok(state)
+}
+
+/// The options of `transientResponse`, the road's signals built for this car.
+pub fn transient(value: &Value, system: &System) -> Result<TransientOptions, ModelError> {
+    let f = Fields::new(value, "", &["duration", "timeStep", "method", "wheels", "road", "initial"])?;
+    let duration = f.number("duration")?;
+    let time_step = f.number("timeStep")?;
+    let method = [Method::Exact, Method::Rk4][f.choice("method", &["exact", "rk4"])?.unwrap_or(0)];
+    let mut wheels = wheel_signals(f.get("wheels"))?;
+    let road_value = f.get("road");
+    if !road_value.is_absent() {
+        wheels.extend(road(road_value, system)?);
+    }
+    let (initial_displacement, initial_velocity) = initial(f.get("initial"))?;
+    Ok(TransientOptions { duration, time_step, method, wheels, initial_displacement, initial_velocity })
+}
+
+/// Shorthand for building values natively (tests, benches): a record from pairs.
+pub fn record(pairs: &[(&str, Value)]) -> Value {
+    Value::Record(pairs.iter().map(|(k, v)| (k.to_string(), v.clone())).collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn n(x: f64) -> Value {
+        Value::Number(x)
+    }
+    fn field_of(e: ModelError) -> String {
+        e.parts().field.to_string()
+    }
+
+    #[test]
+    fn parameters_name_the_field_or_the_unknown_key() {
+        let d = Parameters::default();
+        let entries: Vec<(String, Value)> = PARAMETER_NAMES.iter().zip(d.values()).map(|(k, v)| (k.to_string(), n(v))).collect();
+        assert_eq!(parameters(&Value::Record(entries.clone())).unwrap(), d);
+        let mut bad = entries.clone();
+        bad[2].1 = n(-1.0);
+        assert_eq!(field_of(parameters(&Value::Record(bad)).unwrap_err()), "m3");
+        let mut typo = entries.clone();
+        typo.push(("k_2".into(), n(6e4)));
+        let e = parameters(&Value::Record(typo)).unwrap_err();
+        assert_eq!((e.parts().field, e.parts().kind), ("k_2", "unknownField"));
+        assert!(e.to_string().starts_with("unknown field params.k_2"));
+        let missing: Vec<_> = entries.into_iter().filter(|(k, _)| k != "m2").collect();
+        assert!(parameters(&Value::Record(missing)).unwrap_err().to_string().contains("m2 = missing"));
+    }
+
+    #[test]
+    fn nested_fields_are_named_by_the_path_the_caller_wrote() {
+        let sys = System::new(&Parameters::default()).unwrap();
+        let pulse = |d: f64| record(&[("kind", Value::Text("pulse".into())), ("height", n(0.1)), ("duration", n(d))]);
+        // One signal: its path has no index.
+        let one = record(&[("duration", n(1.0)), ("timeStep", n(1e-3)), ("wheels", record(&[("y2", pulse(-1.0))]))]);
+        assert_eq!(field_of(transient(&one, &sys).unwrap_err()), "wheels.y2.duration");
+        // A list: the index of the bad one.
+        let list = record(&[("duration", n(1.0)), ("timeStep", n(1e-3)), ("wheels", record(&[("y1", Value::List(vec![pulse(0.1), pulse(-1.0)]))]))]);
+        assert_eq!(field_of(transient(&list, &sys).unwrap_err()), "wheels.y1[1].duration");
+        let typo = record(&[("duration", n(1.0)), ("timeStep", n(1e-3)), ("metod", Value::Text("rk4".into()))]);
+        let e = transient(&typo, &sys).unwrap_err();
+        assert_eq!((field_of(e.clone()), e.parts().kind), ("metod".to_string(), "unknownField"));
+        let harmonic = record(&[("frequenciesHz", Value::List(vec![n(1.0)])), ("wheels", record(&[("y1", record(&[("amplitude", Value::Text("big".into()))]))]))]);
+        assert_eq!(field_of(frequency_response(&harmonic).unwrap_err()), "wheels.y1.amplitude");
+        let bad_element = record(&[("frequenciesHz", Value::List(vec![n(1.0), Value::Null])), ("wheels", record(&[]))]);
+        assert_eq!(field_of(frequency_response(&bad_element).unwrap_err()), "frequenciesHz[1]");
+    }
+}

@@ -1,0 +1,356 @@
+//! The analyses' results as trees of named numbers and series, in the names of the JS API. The
+//! boundary converts a tree as it is (records to objects, series to `Float64Array`s), so each
+//! result's layout is written once, here.
+
+use crate::analysis::frf::{ForcedShape, FrequencyResponse, RoadSpeedResponse};
+use crate::analysis::frf_rk4::SteadyStateAmplitudes;
+use crate::measures::record::TransientRecord;
+use crate::model::{DOF_NAMES, INPUT_NAMES};
+use std::borrow::Cow;
+
+/// One node of a result.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Out<'a> {
+    /// A number.
+    Number(f64),
+    /// A number, or `null`.
+    Optional(Option<f64>),
+    /// A boolean.
+    Flag(bool),
+    /// A string.
+    Text(Cow<'a, str>),
+    /// A list of strings.
+    Texts(Vec<Cow<'a, str>>),
+    /// A series of numbers (a `Float64Array`).
+    Series(Cow<'a, [f64]>),
+    /// Named fields (an object).
+    Record(Vec<(Cow<'a, str>, Out<'a>)>),
+    /// A list of results (an array).
+    List(Vec<Out<'a>>),
+}
+
+fn series(values: &[f64]) -> Out<'_> {
+    Out::Series(Cow::Borrowed(values))
+}
+
+fn field<'a>(name: &'static str, value: Out<'a>) -> (Cow<'a, str>, Out<'a>) {
+    (Cow::Borrowed(name), value)
+}
+
+/// Series keyed by coordinate name, `x1` … `gamma`.
+fn by_coordinate(series_list: &[Vec<f64>]) -> Out<'_> {
+    Out::Record(DOF_NAMES.iter().zip(series_list).map(|(name, s)| field(name, series(s))).collect())
+}
+
+/// Series keyed `prefix1` … `prefix4`.
+fn numbered<'a>(prefix: &str, series_list: &'a [Vec<f64>]) -> Out<'a> {
+    Out::Record(series_list.iter().enumerate().map(|(r, s)| (Cow::Owned(format!("{prefix}{}", r + 1)), series(s))).collect())
+}
+
+/// `{ frequencyHz, amplitude, magnitude, phaseDeg, referenceWheel, referenceAmplitude, unbounded }`.
+pub fn frequency_response(r: &FrequencyResponse) -> Vec<(Cow<'_, str>, Out<'_>)> {
+    vec![
+        field("frequencyHz", series(&r.frequency_hz)),
+        field("amplitude", by_coordinate(&r.amplitude)),
+        field("magnitude", by_coordinate(&r.magnitude)),
+        field("phaseDeg", by_coordinate(&r.phase_deg)),
+        field("referenceWheel", Out::Text(Cow::Borrowed(INPUT_NAMES[r.reference_wheel]))),
+        field("referenceAmplitude", Out::Number(r.reference_amplitude)),
+        field("unbounded", series(&r.unbounded)),
+    ]
+}
+
+/// `{ frequencyHz, amplitude, steps }` of the RK4 cross-check.
+pub fn frequency_response_rk4(r: &SteadyStateAmplitudes) -> Out<'_> {
+    let steps: Vec<f64> = r.steps.iter().map(|&s| s as f64).collect();
+    Out::Record(vec![field("frequencyHz", series(&r.frequency_hz)), field("amplitude", by_coordinate(&r.amplitude)), field("steps", Out::Series(Cow::Owned(steps)))])
+}
+
+/// `{ frequencyHz, amplitude, phaseDeg, unbounded }` of one forced shape.
+pub fn forced_shape(r: &ForcedShape) -> Out<'_> {
+    Out::Record(vec![
+        field("frequencyHz", Out::Number(r.frequency_hz)),
+        field("amplitude", series(&r.amplitude)),
+        field("phaseDeg", series(&r.phase_deg)),
+        field("unbounded", Out::Flag(r.unbounded)),
+    ])
+}
+
+/// The frequency response's fields plus `speedMps`, `rearLagDeg` and `criticalSpeeds`.
+pub fn road_speed_response(r: &RoadSpeedResponse) -> Out<'_> {
+    let mut fields = frequency_response(&r.response);
+    fields.push(field("speedMps", series(&r.speed_mps)));
+    fields.push(field("rearLagDeg", Out::Number(r.rear_lag_deg)));
+    let critical = r
+        .critical_speeds
+        .iter()
+        .map(|c| {
+            Out::Record(vec![
+                field("group", Out::Number(c.group as f64)),
+                field("id", Out::Text(Cow::Borrowed(&c.id))),
+                field("label", Out::Text(Cow::Borrowed(&c.label))),
+                field("frequencyHz", Out::Number(c.frequency_hz)),
+                field("speedMps", Out::Number(c.speed_mps)),
+            ])
+        })
+        .collect();
+    fields.push(field("criticalSpeeds", Out::List(critical)));
+    Out::Record(fields)
+}
+
+/// The transient response with its ride measures, statistics and warnings.
+pub fn transient(record: &TransientRecord) -> Out<'_> {
+    let (t, ride) = (&record.trajectory, &record.ride);
+    let s = &ride.summary;
+    let summary = Out::Record(vec![
+        field("weightedRms", Out::Optional(s.weighted_rms)),
+        field("vibrationDoseValue", Out::Optional(s.vibration_dose_value)),
+        field("comfort", Out::Text(Cow::Borrowed(&s.comfort))),
+        field("unweightedRms", Out::Number(s.unweighted_rms)),
+        field("peakAcceleration", Out::Number(s.peak_acceleration)),
+        field("suspensionTravelRms", series(&s.suspension_travel_rms)),
+        field("suspensionTravelPeak", series(&s.suspension_travel_peak)),
+        field("tyreLoadRms", series(&s.tyre_load_rms)),
+        field("tyreLoadRatioPeak", series(&s.tyre_load_ratio_peak)),
+        field("wheelLift", Out::Flag(s.wheel_lift)),
+    ]);
+    let stats = Out::Record(vec![
+        field("steps", Out::Number(t.stats.steps as f64)),
+        field("evaluations", Out::Number(t.stats.evaluations as f64)),
+        field("method", Out::Text(Cow::Borrowed(record.method.name()))),
+        field("stabilityLimit", Out::Number(t.stats.stability_limit)),
+        field("highestFrequencyHz", Out::Number(t.stats.highest_frequency_hz)),
+    ]);
+    Out::Record(vec![
+        field("time", series(&t.time)),
+        field("response", by_coordinate(&t.displacement)),
+        field("road", numbered("y", &t.road)),
+        field("corners", numbered("z", &ride.corners)),
+        field("z2", series(&ride.z2)),
+        field("bodyAcceleration", series(&ride.body_acceleration)),
+        field("weightedAcceleration", series(&ride.weighted_acceleration)),
+        field("suspensionTravel", numbered("s", &ride.suspension_travel)),
+        field("tyreLoad", numbered("f", &ride.tyre_load)),
+        field("staticTyreLoad", series(&ride.static_tyre_load)),
+        field("energy", series(&t.energy)),
+        field("ride", summary),
+        field("stats", stats),
+        field("warnings", Out::Texts(record.warnings.iter().map(|w| Cow::Borrowed(w.as_str())).collect())),
+    ])
+}
+
+// ---------------------------------------------------------------------------------------------
+// The small results, as plain objects through serde.
+
+use crate::analysis::modal::{DampedMode, IdentifiedMode, IteratedMode, ModeTable};
+use crate::analysis::reduced::ReducedModel;
+use crate::model::assembly::System;
+use serde::ser::{Serialize, SerializeMap, Serializer};
+
+fn rows<const R: usize, const C: usize>(m: &nalgebra::SMatrix<f64, R, C>) -> Vec<Vec<f64>> {
+    (0..R).map(|i| (0..C).map(|j| m[(i, j)]).collect()).collect()
+}
+
+/// One group of the assembled matrices.
+#[derive(Debug, serde::Serialize)]
+pub struct MatrixGroup {
+    group: usize,
+    dofs: Vec<&'static str>,
+    indices: Vec<usize>,
+}
+
+/// `systemMatrices()`: M, C, K, Ky, Cy as arrays of rows, with the groups.
+#[derive(Debug, serde::Serialize)]
+#[allow(non_snake_case)]
+pub struct Matrices {
+    dofs: [&'static str; 7],
+    dofsLatex: [&'static str; 7],
+    inputs: [&'static str; 4],
+    M: Vec<Vec<f64>>,
+    C: Vec<Vec<f64>>,
+    K: Vec<Vec<f64>>,
+    Ky: Vec<Vec<f64>>,
+    Cy: Vec<Vec<f64>>,
+    groups: Vec<MatrixGroup>,
+    coupled: bool,
+}
+
+/// The matrices of an assembled car.
+pub fn matrices(sys: &System) -> Matrices {
+    Matrices {
+        dofs: DOF_NAMES,
+        dofsLatex: crate::model::DOF_LATEX,
+        inputs: INPUT_NAMES,
+        M: rows(&sys.mass),
+        C: rows(&sys.damping),
+        K: rows(&sys.stiffness),
+        Ky: rows(&sys.input_stiffness),
+        Cy: rows(&sys.input_damping),
+        groups: sys
+            .groups
+            .iter()
+            .enumerate()
+            .map(|(g, idx)| MatrixGroup { group: g + 1, dofs: idx.iter().map(|&i| DOF_NAMES[i]).collect(), indices: idx.clone() })
+            .collect(),
+        coupled: sys.groups.len() == 1,
+    }
+}
+
+/// A damped mode paired with an undamped one (its group is that mode's).
+#[derive(Debug, serde::Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct Paired {
+    natural_frequency_hz: f64,
+    damped_frequency_hz: f64,
+    damping_ratio: f64,
+    real: f64,
+    imag: f64,
+}
+
+/// One entry of `naturalModes()`.
+#[derive(Debug, serde::Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct Mode<'a> {
+    group: usize,
+    order: usize,
+    id: &'a str,
+    name: &'a str,
+    label: &'a str,
+    frequency_hz: f64,
+    omega: f64,
+    shape: [f64; 7],
+    dominant: &'a str,
+    energy_share: [f64; 7],
+    paper_frequency_hz: Option<f64>,
+    modal_damping_ratio: f64,
+    damped: Option<Paired>,
+}
+
+/// The natural modes with their identities.
+pub fn modes(table: &ModeTable) -> Vec<Mode<'_>> {
+    table
+        .modes
+        .iter()
+        .map(|m: &IdentifiedMode| Mode {
+            group: m.mode.group,
+            order: m.order,
+            id: &m.id,
+            name: &m.name,
+            label: &m.label,
+            frequency_hz: m.mode.frequency_hz,
+            omega: m.mode.omega,
+            shape: m.mode.shape,
+            dominant: m.dominant,
+            energy_share: m.energy_share,
+            paper_frequency_hz: m.paper_frequency_hz,
+            modal_damping_ratio: m.modal_damping_ratio,
+            damped: m.damped.as_ref().map(|d| Paired {
+                natural_frequency_hz: d.natural_frequency_hz,
+                damped_frequency_hz: d.damped_frequency_hz,
+                damping_ratio: d.damping_ratio,
+                real: d.real,
+                imag: d.imag,
+            }),
+        })
+        .collect()
+}
+
+/// One entry of `dampedModes()`.
+#[derive(Debug, serde::Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct Damped<'a> {
+    group: usize,
+    natural_frequency_hz: f64,
+    damped_frequency_hz: f64,
+    damping_ratio: f64,
+    real: f64,
+    imag: f64,
+    oscillatory: bool,
+    mode: Option<&'a str>,
+}
+
+/// The damped modes, each with the id of its undamped mode.
+pub fn damped(table: &ModeTable) -> Vec<Damped<'_>> {
+    table
+        .damped
+        .iter()
+        .map(|(d, id): &(DampedMode, Option<String>)| Damped {
+            group: d.group,
+            natural_frequency_hz: d.natural_frequency_hz,
+            damped_frequency_hz: d.damped_frequency_hz,
+            damping_ratio: d.damping_ratio,
+            real: d.real,
+            imag: d.imag,
+            oscillatory: d.oscillatory,
+            mode: id.as_deref(),
+        })
+        .collect()
+}
+
+/// One point of an iteration's history.
+#[derive(Debug, serde::Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct HistoryPoint {
+    iteration: usize,
+    frequency_hz: f64,
+}
+
+/// One entry of `matrixIteration()`.
+#[derive(Debug, serde::Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct Iterated<'a> {
+    group: usize,
+    order: usize,
+    id: &'a str,
+    label: &'a str,
+    frequency_hz: f64,
+    iterations: usize,
+    converged: bool,
+    shape: [f64; 7],
+    history: Vec<HistoryPoint>,
+}
+
+/// The iterated modes, named as the mode table names the mode of the same group and order.
+pub fn iterated<'a>(modes: &'a [IteratedMode], names: &'a ModeTable) -> Vec<Iterated<'a>> {
+    modes
+        .iter()
+        .map(|m| {
+            let named = names.find(m.group, m.order);
+            Iterated {
+                group: m.group,
+                order: m.order,
+                id: named.map_or("", |n| n.id.as_str()),
+                label: named.map_or("", |n| n.label.as_str()),
+                frequency_hz: m.frequency_hz,
+                iterations: m.iterations,
+                converged: m.converged,
+                shape: m.shape,
+                history: m.history.iter().map(|&(iteration, frequency_hz)| HistoryPoint { iteration, frequency_hz }).collect(),
+            }
+        })
+        .collect()
+}
+
+/// One reduced model.
+#[derive(Debug, serde::Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct Reduced<'a> {
+    id: &'a str,
+    name: &'a str,
+    reduction: &'a str,
+    dofs: &'a [&'static str],
+    frequencies_hz: &'a [f64],
+}
+
+/// `reducedModels()`: an object keyed by each model's id, in the models' order.
+pub struct ReducedSet<'a>(pub &'a [ReducedModel]);
+
+impl Serialize for ReducedSet<'_> {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let mut map = serializer.serialize_map(Some(self.0.len()))?;
+        for m in self.0 {
+            map.serialize_entry(m.id, &Reduced { id: m.id, name: m.name, reduction: m.reduction, dofs: &m.dofs, frequencies_hz: &m.frequencies_hz })?;
+        }
+        map.end()
+    }
+}
