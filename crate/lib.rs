@@ -14,6 +14,7 @@
 pub mod analysis;
 pub mod error;
 pub mod inputs;
+pub mod linalg;
 pub mod measures;
 pub mod model;
 pub mod options;

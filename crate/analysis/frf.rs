@@ -90,53 +90,6 @@ pub fn nondimensional_scale(system: &System) -> [f64; DOF] {
     [1.0, 1.0, 1.0, p.L2, p.B, p.B, p.B]
 }
 
-/// Solves the n×n complex system `a x = b` in place by Gaussian elimination with partial
-/// pivoting. Returns false when a pivot vanishes (the matrix is singular in floating point).
-pub(crate) fn solve_in_place(a: &mut [C64], b: &mut [C64], n: usize) -> bool {
-    // |re| + |im| ranks pivots as well as the modulus and needs no square root.
-    let size = |z: &C64| z.re.abs() + z.im.abs();
-    let scale = a.iter().map(size).fold(0.0, |m, s| if s > m { s } else { m });
-    let tiny = scale * 1e-300;
-    for col in 0..n {
-        let mut pivot = col;
-        for r in col + 1..n {
-            if size(&a[r * n + col]) > size(&a[pivot * n + col]) {
-                pivot = r;
-            }
-        }
-        if size(&a[pivot * n + col]) <= tiny {
-            return false;
-        }
-        if pivot != col {
-            for c in 0..n {
-                a.swap(col * n + c, pivot * n + c);
-            }
-            b.swap(col, pivot);
-        }
-        let inv = C64::new(1.0, 0.0) / a[col * n + col];
-        for r in col + 1..n {
-            let factor = a[r * n + col] * inv;
-            if factor == C64::new(0.0, 0.0) {
-                continue;
-            }
-            for c in col..n {
-                let v = a[col * n + c];
-                a[r * n + c] -= factor * v;
-            }
-            let v = b[col];
-            b[r] -= factor * v;
-        }
-    }
-    for col in (0..n).rev() {
-        let mut s = b[col];
-        for c in col + 1..n {
-            s -= a[col * n + c] * b[c];
-        }
-        b[col] = s / a[col * n + col];
-    }
-    true
-}
-
 /// Complex amplitudes X (physical) of every coordinate at one circular frequency ω;
 /// `None` when the dynamic stiffness is singular (undamped resonance).
 pub fn complex_response(system: &System, omega: f64, wheels: &WheelHarmonics) -> Option<[C64; DOF]> {
@@ -193,7 +146,7 @@ fn solve_group(system: &System, idx: &[usize], omega: f64, y: &[C64; INPUTS], ma
         }
         rhs[r] *= scaling[r];
     }
-    let solved = solve_in_place(&mut matrix[..n * n], &mut rhs[..n], n) && rhs[..n].iter().all(|x| x.re.is_finite() && x.im.is_finite());
+    let solved = crate::linalg::solve_in_place(&mut matrix[..n * n], &mut rhs[..n], n) && rhs[..n].iter().all(|x| x.re.is_finite() && x.im.is_finite());
     for r in 0..n {
         rhs[r] *= scaling[r];
     }

@@ -35,7 +35,7 @@ pub fn iso8608(class: &str, speed: f64, seed: f64, wheelbase: f64) -> Result<Whe
     if !(speed > 0.0 && speed <= 200.0) {
         return Err(ModelError::option("road.speed", speed, "a speed > 0 and ≤ 200 m/s"));
     }
-    if !(seed >= 0.0 && seed <= 9.007_199_254_740_991e15 && seed.fract() == 0.0) {
+    if !((0.0..=9.007_199_254_740_991e15).contains(&seed) && seed.fract() == 0.0) {
         return Err(ModelError::option("road.seed", seed, "a whole number ≥ 0"));
     }
     let (right, left) = track_seeds(seed as u64);

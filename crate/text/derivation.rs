@@ -2,7 +2,7 @@
 //! and the assembled matrices (nothing here is typed-in mathematics except the paper's printed
 //! equations, kept for comparison), with the errata where the print differs from the derivation.
 
-use crate::model::assembly::{full_car_model, full_car_symbolic, PolyMatrix};
+use crate::model::assembly::{full_car_model, full_car_symbolic, PolyMatrix, SymbolicSystem};
 use crate::model::{append_signed_term, ElementKind, LinearForm, Model, DOF, DOF_LATEX, INPUTS, INPUT_LATEX};
 use crate::model::params::Parameters;
 use crate::text::numfmt::fixed;
@@ -309,8 +309,14 @@ fn erratum_note(errata: &[Erratum], label: &str) -> Option<ErratumNote> {
 /// Every difference between the paper's print and the derivation, with the derived fragment
 /// generated from the assembled matrices.
 pub fn errata() -> Vec<Erratum> {
+    let mut all = equation_errata();
+    all.extend(section_errata());
+    all
+}
+
+/// The differences in the printed equations (1)–(19) themselves.
+fn equation_errata() -> Vec<Erratum> {
     let s = full_car_symbolic();
-    let findings = findings();
     let term = |c: &Poly, v: &str| {
         let mut out = String::new();
         append_signed_term(&mut out, c, v);
@@ -393,6 +399,13 @@ pub fn errata() -> Vec<Erratum> {
             kind: "substance",
             note: "The same for the rear axle: the difference y₃ − y₄ drives its roll.".into(),
         },
+    ]
+}
+
+/// The differences in eqs. (22), (23) and in section 4's claims, checked against this model's answers.
+fn section_errata() -> Vec<Erratum> {
+    let findings = findings();
+    vec![
         Erratum {
             equation: "(22), (23)",
             printed: "y_{m_1}\\sin(2\\pi f)t",
@@ -454,27 +467,70 @@ struct Mode {
     numeric: bool,
 }
 
-fn build(p: &Parameters, mode: Mode) -> Derivation {
-    let model: &Model = full_car_model();
-    let s = full_car_symbolic();
-    let values = p.values();
-    let eq = |id: String, label: &str, latex: &dyn Fn() -> String, numeric: &dyn Fn() -> String| Equation {
-        id,
-        label: label.into(),
-        latex: if mode.symbolic { latex() } else { String::new() },
-        numeric: if mode.numeric { numeric() } else { String::new() },
-        printed: None,
-        erratum: None,
-    };
+/// What every step of the derivation is written from: the car, the model, its symbolic matrices
+/// and which halves of the equations to write.
+struct Context<'a> {
+    p: &'a Parameters,
+    values: [f64; 16],
+    mode: Mode,
+    model: &'static Model,
+    s: &'static SymbolicSystem,
+    errata: Vec<Erratum>,
+}
 
-    // 1. Coordinates and assumptions.
-    let mut coordinates = vec![eq("coordinates".into(), "", &|| coordinate_vector(), &|| coordinate_vector())];
-    for c in &model.coordinates {
-        // A rotation says which way is positive ("body pitch, front up").
-        let meaning = if c.motion == crate::model::Motion::Bounce { c.description.to_string() } else { format!("{}, {}", c.description, c.positive) };
-        coordinates.push(eq(format!("coordinate-{}", c.name), "", &|| format!("{} : \\text{{{meaning}}}", c.latex), &|| format!("{} : \\text{{{meaning}}}", c.latex)));
+impl Context<'_> {
+    /// An equation whose symbolic and numeric halves are written only when asked for.
+    fn eq(&self, id: String, label: &str, latex: &dyn Fn() -> String, numeric: &dyn Fn() -> String) -> Equation {
+        Equation {
+            id,
+            label: label.into(),
+            latex: if self.mode.symbolic { latex() } else { String::new() },
+            numeric: if self.mode.numeric { numeric() } else { String::new() },
+            printed: None,
+            erratum: None,
+        }
     }
-    let step1 = Step {
+
+    /// An equation that reads the same in both halves.
+    fn same(&self, id: &str, label: &str, latex: &str) -> Equation {
+        self.eq(id.into(), label, &|| latex.into(), &|| latex.into())
+    }
+
+    /// A matrix of polynomials as a LaTeX bmatrix.
+    fn matrix_latex(&self, m: &PolyMatrix) -> String {
+        let rows: Vec<String> = m.iter().map(|r| r.iter().map(|p| p.latex()).collect::<Vec<_>>().join(" & ")).collect();
+        format!("\\begin{{bmatrix}} {} \\end{{bmatrix}}", rows.join(" \\\\ "))
+    }
+
+    /// The same matrix evaluated for this car.
+    fn numeric_matrix(&self, m: &PolyMatrix) -> String {
+        let rows: Vec<String> = m.iter().map(|r| r.iter().map(|p| latex_number(p.eval_values(&self.values))).collect::<Vec<_>>().join(" & ")).collect();
+        format!("\\begin{{bmatrix}} {} \\end{{bmatrix}}", rows.join(" \\\\ "))
+    }
+
+    /// `name = matrix`, symbolic and numeric.
+    fn matrix_equation(&self, id: String, label: &str, name: &str, m: &PolyMatrix) -> Equation {
+        self.eq(id, label, &|| format!("{name} = {}", self.matrix_latex(m)), &|| format!("{name} = {}", self.numeric_matrix(m)))
+    }
+}
+
+fn build(p: &Parameters, mode: Mode) -> Derivation {
+    let errata = if mode.symbolic { errata() } else { Vec::new() };
+    let c = Context { p, values: p.values(), mode, model: full_car_model(), s: full_car_symbolic(), errata };
+    let steps = vec![coordinates_step(&c), points_step(&c), deflections_step(&c), energies_step(&c), lagrange_step(&c), matrix_step(&c), groups_step(&c), eigenproblem_step(&c)];
+    Derivation { steps, errata: c.errata }
+}
+
+/// 1. Coordinates and assumptions.
+fn coordinates_step(c: &Context) -> Step {
+    let mut equations = vec![c.eq("coordinates".into(), "", &coordinate_vector, &coordinate_vector)];
+    for coordinate in &c.model.coordinates {
+        // A rotation says which way is positive ("body pitch, front up").
+        let meaning = if coordinate.motion == crate::model::Motion::Bounce { coordinate.description.to_string() } else { format!("{}, {}", coordinate.description, coordinate.positive) };
+        let text = format!("{} : \\text{{{meaning}}}", coordinate.latex);
+        equations.push(c.same(&format!("coordinate-{}", coordinate.name), "", &text));
+    }
+    Step {
         id: "coordinates",
         title: "Coordinates and assumptions",
         prose: prose(&[
@@ -483,68 +539,97 @@ fn build(p: &Parameters, mode: Mode) -> Derivation {
             "Springs and dampers are linear and act vertically. Each tyre is a spring k₁ with damper c₁ to the road; each front corner has a spring k₂ and damper c₂, each rear corner k₃ and c₃. Tyres and springs sit at the same track, ±B.",
             "Angles are small, so a point at a lateral distance b and a longitudinal distance a from a centre of mass moves vertically by x + aλ + bγ. Gravity only sets the static equilibrium, about which all coordinates are measured.",
         ]),
-        equations: coordinates,
-    };
-
-    // 2. Positions of the attachment points.
-    let mut positions = Vec::new();
-    for point in model.points.iter().filter(|pt| pt.body.is_some()) {
-        positions.push(eq(format!("point-{}", point.latex.replace(['{', '}', '_'], "")), "", &|| format!("{} = {} \\qquad \\text{{({})}}", point.latex, point.displacement.latex(false), point.name), &|| format!("{} = {}", point.latex, numeric_form(&point.displacement, p, 0))));
+        equations,
     }
-    let step2 = Step {
+}
+
+/// 2. Positions of the attachment points.
+fn points_step(c: &Context) -> Step {
+    let equations = c
+        .model
+        .points
+        .iter()
+        .filter(|pt| pt.body.is_some())
+        .map(|point| {
+            c.eq(
+                format!("point-{}", point.latex.replace(['{', '}', '_'], "")),
+                "",
+                &|| format!("{} = {} \\qquad \\text{{({})}}", point.latex, point.displacement.latex(false), point.name),
+                &|| format!("{} = {}", point.latex, numeric_form(&point.displacement, c.p, 0)),
+            )
+        })
+        .collect();
+    Step {
         id: "points",
         title: "Positions of the attachment points",
         prose: prose(&[
             "The vertical displacement of every point where a spring, damper or tyre is attached, in terms of the coordinates. The front axle is L₁ ahead of the body's centre of mass G₃, the rear axle L₂ behind; the right side (y₁, y₃) is at −B, the left at +B.",
             "u₁…u₄ are the axle ends above the wheels y₁…y₄; z₁…z₄ are the body corners above them. Positive λ raises the front; positive γ, γ₁, γ₂ raise the left side.",
         ]),
-        equations: positions,
-    };
+        equations,
+    }
+}
 
-    // 3. Deflections.
-    let mut deflections = Vec::new();
-    for (k, e) in model.elements.iter().filter(|e| e.kind == ElementKind::Spring).enumerate() {
-        let upper = &model.points[e.upper];
-        let lower = &model.points[e.lower];
-        let delta = e.deflection(model);
+/// 3. Deflections of the springs (and of the dampers beside them).
+fn deflections_step(c: &Context) -> Step {
+    let mut equations = Vec::new();
+    for (k, e) in c.model.elements.iter().filter(|e| e.kind == ElementKind::Spring).enumerate() {
+        let upper = &c.model.points[e.upper];
+        let lower = &c.model.points[e.lower];
+        let delta = e.deflection(c.model);
         let n = k + 1;
         let symbol = crate::model::symbolic::Symbol::named(e.coefficient).map_or("", |s| s.latex());
-        deflections.push(eq(format!("deflection-{n}"), "", &|| format!("\\delta_{{{n}}} = {} - {} = {} \\qquad \\text{{({}, }}{symbol}\\text{{)}}", upper.latex, lower.latex, delta.latex(false), e.name), &|| format!("\\delta_{{{n}}} = {}", numeric_form(&delta, p, 0))));
+        equations.push(c.eq(
+            format!("deflection-{n}"),
+            "",
+            &|| format!("\\delta_{{{n}}} = {} - {} = {} \\qquad \\text{{({}, }}{symbol}\\text{{)}}", upper.latex, lower.latex, delta.latex(false), e.name),
+            &|| format!("\\delta_{{{n}}} = {}", numeric_form(&delta, c.p, 0)),
+        ));
     }
-    let step3 = Step {
+    Step {
         id: "deflections",
         title: "Deflections of the springs and dampers",
         prose: prose(&[
             "Each element's deflection is the displacement of its upper point minus that of its lower point (positive in extension). The damper beside each spring has the same deflection, so its rate is δ̇.",
         ]),
-        equations: deflections,
-    };
+        equations,
+    }
+}
 
-    // 4. Energies.
-    let kinetic = || -> Vec<String> { model
-        .coordinates
-        .iter()
-        .map(|c| format!("{}\\dot{{{}}}^2", crate::model::symbolic::Symbol::named(c.inertia).map_or("", |s| s.latex()), c.latex))
-        .collect() };
-    let kinetic_numeric = || -> Vec<String> { model
-        .coordinates
-        .iter()
-        .map(|c| format!("{}\\,\\dot{{{}}}^2", latex_number(p.get(c.inertia).unwrap_or(0.0)), c.latex))
-        .collect() };
-    let energy = |kind: ElementKind, order: usize, numeric: bool| -> String {
-        let mut terms = Vec::new();
-        for e in model.elements.iter().filter(|e| e.kind == kind) {
-            let delta = e.deflection(model);
-            if numeric {
-                terms.push(format!("{}\\,({})^2", latex_number(p.get(e.coefficient).unwrap_or(0.0)), numeric_form(&delta, p, order)));
-            } else {
-                let symbol = crate::model::symbolic::Symbol::named(e.coefficient).map_or("", |s| s.latex());
-                terms.push(format!("{symbol}({})^2", delta.latex(order == 1)));
-            }
+/// Σ coefficient·(deflection)² over the springs or the dampers (`order` 1: of the rates).
+fn energy_sum(c: &Context, kind: ElementKind, order: usize, numeric: bool) -> String {
+    let mut terms = Vec::new();
+    for e in c.model.elements.iter().filter(|e| e.kind == kind) {
+        let delta = e.deflection(c.model);
+        if numeric {
+            terms.push(format!("{}\\,({})^2", latex_number(c.p.get(e.coefficient).unwrap_or(0.0)), numeric_form(&delta, c.p, order)));
+        } else {
+            let symbol = crate::model::symbolic::Symbol::named(e.coefficient).map_or("", |s| s.latex());
+            terms.push(format!("{symbol}({})^2", delta.latex(order == 1)));
         }
+    }
+    terms.join(" + ")
+}
+
+/// 4. Kinetic energy, potential energy and the dissipation function.
+fn energies_step(c: &Context) -> Step {
+    let kinetic = |numeric: bool| -> String {
+        let terms: Vec<String> = c
+            .model
+            .coordinates
+            .iter()
+            .map(|q| {
+                if numeric {
+                    format!("{}\\,\\dot{{{}}}^2", latex_number(c.p.get(q.inertia).unwrap_or(0.0)), q.latex)
+                } else {
+                    format!("{}\\dot{{{}}}^2", crate::model::symbolic::Symbol::named(q.inertia).map_or("", |s| s.latex()), q.latex)
+                }
+            })
+            .collect();
         terms.join(" + ")
     };
-    let step4 = Step {
+    let energy = |kind: ElementKind, order: usize, numeric: bool| energy_sum(c, kind, order, numeric);
+    Step {
         id: "energies",
         title: "Kinetic energy, potential energy and dissipation function",
         prose: prose(&[
@@ -552,145 +637,161 @@ fn build(p: &Parameters, mode: Mode) -> Derivation {
             "The springs store ½kδ² and the dampers dissipate at the rate 2D, with Rayleigh's dissipation function D = ½Σcδ̇².",
         ]),
         equations: vec![
-            eq("kinetic".into(), "", &|| format!("T = \\tfrac12\\left({}\\right)", kinetic().join(" + ")), &|| format!("T = \\tfrac12\\left({}\\right)", kinetic_numeric().join(" + "))),
-            eq("potential".into(), "", &|| format!("V = \\tfrac12\\left[{}\\right]", energy(ElementKind::Spring, 0, false)), &|| format!("V = \\tfrac12\\left[{}\\right]", energy(ElementKind::Spring, 0, true))),
-            eq("dissipation".into(), "", &|| format!("D = \\tfrac12\\left[{}\\right]", energy(ElementKind::Damper, 1, false)), &|| format!("D = \\tfrac12\\left[{}\\right]", energy(ElementKind::Damper, 1, true))),
+            c.eq("kinetic".into(), "", &|| format!("T = \\tfrac12\\left({}\\right)", kinetic(false)), &|| format!("T = \\tfrac12\\left({}\\right)", kinetic(true))),
+            c.eq("potential".into(), "", &|| format!("V = \\tfrac12\\left[{}\\right]", energy(ElementKind::Spring, 0, false)), &|| format!("V = \\tfrac12\\left[{}\\right]", energy(ElementKind::Spring, 0, true))),
+            c.eq("dissipation".into(), "", &|| format!("D = \\tfrac12\\left[{}\\right]", energy(ElementKind::Damper, 1, false)), &|| format!("D = \\tfrac12\\left[{}\\right]", energy(ElementKind::Damper, 1, true))),
         ],
-    };
+    }
+}
 
-    // 5. Lagrange's equations: (1)–(7).
-    let mut lagrange = vec![eq("lagrange".into(), "", &|| "\\frac{d}{dt}\\frac{\\partial T}{\\partial \\dot{q}_i} - \\frac{\\partial T}{\\partial q_i} + \\frac{\\partial D}{\\partial \\dot{q}_i} + \\frac{\\partial V}{\\partial q_i} = 0, \\qquad \\frac{\\partial V}{\\partial q_i} = \\sum_e k_e\\,\\delta_e\\,\\frac{\\partial \\delta_e}{\\partial q_i}".into(), &|| "\\frac{d}{dt}\\frac{\\partial T}{\\partial \\dot{q}_i} - \\frac{\\partial T}{\\partial q_i} + \\frac{\\partial D}{\\partial \\dot{q}_i} + \\frac{\\partial V}{\\partial q_i} = 0".into())];
-    let errata_list = if mode.symbolic { errata() } else { Vec::new() };
+/// ∂V/∂qᵢ written out element by element, two springs a line in an aligned block, so that the
+/// sum stays readable on a page.
+fn potential_partial(model: &Model, i: usize) -> String {
+    let mut lines: Vec<String> = Vec::new();
+    let mut count = 0;
+    for e in model.elements.iter().filter(|e| e.kind == ElementKind::Spring) {
+        let delta = e.deflection(model);
+        let d = &delta.coordinates[i];
+        if d.is_zero() {
+            continue;
+        }
+        let k = Poly::param(e.coefficient);
+        if count % 2 == 0 {
+            lines.push(String::new());
+        }
+        let Some(line) = lines.last_mut() else { continue };
+        if line.is_empty() && count > 0 {
+            // Continuation lines start with their sign: write after a placeholder term.
+            let mut signed = String::from("_");
+            append_signed_term(&mut signed, &(&k * d), &format!("({})", delta.latex(false)));
+            *line = signed[1..].trim_start().to_string();
+        } else {
+            append_signed_term(line, &(&k * d), &format!("({})", delta.latex(false)));
+        }
+        count += 1;
+    }
+    lines.join(" \\\\ &\\quad ")
+}
+
+/// 5. Lagrange's equation for each coordinate: eqs. (1)–(7), each beside the paper's printed form.
+fn lagrange_step(c: &Context) -> Step {
+    let s = c.s;
+    let mut equations = vec![c.eq(
+        "lagrange".into(),
+        "",
+        &|| "\\frac{d}{dt}\\frac{\\partial T}{\\partial \\dot{q}_i} - \\frac{\\partial T}{\\partial q_i} + \\frac{\\partial D}{\\partial \\dot{q}_i} + \\frac{\\partial V}{\\partial q_i} = 0, \\qquad \\frac{\\partial V}{\\partial q_i} = \\sum_e k_e\\,\\delta_e\\,\\frac{\\partial \\delta_e}{\\partial q_i}".into(),
+        &|| "\\frac{d}{dt}\\frac{\\partial T}{\\partial \\dot{q}_i} - \\frac{\\partial T}{\\partial q_i} + \\frac{\\partial D}{\\partial \\dot{q}_i} + \\frac{\\partial V}{\\partial q_i} = 0".into(),
+    )];
     for (printed_index, &(i, label)) in PAPER_EQUATION.iter().enumerate() {
-        // ∂V/∂qᵢ written out element by element.
-        // Two springs a line, in an aligned block, so that the sum stays readable on a page.
-        let partial = || {
-            let mut lines: Vec<String> = Vec::new();
-            let mut count = 0;
-            for e in model.elements.iter().filter(|e| e.kind == ElementKind::Spring) {
-                let delta = e.deflection(model);
-                let d = &delta.coordinates[i];
-                if d.is_zero() {
-                    continue;
-                }
-                let k = Poly::param(e.coefficient);
-                if count % 2 == 0 {
-                    lines.push(String::new());
-                }
-                let line = lines.last_mut().expect("a line was just pushed");
-                if line.is_empty() && count > 0 {
-                    // Continuation lines start with their sign: write after a placeholder term.
-                    let mut signed = String::from("_");
-                    append_signed_term(&mut signed, &(&k * d), &format!("({})", delta.latex(false)));
-                    *line = signed[1..].trim_start().to_string();
-                } else {
-                    append_signed_term(line, &(&k * d), &format!("({})", delta.latex(false)));
-                }
-                count += 1;
-            }
-            lines.join(" \\\\ &\\quad ")
-        };
-        let erratum = erratum_note(&errata_list, label);
-        lagrange.push(eq(format!("partial-{}", DOF_LATEX[i].replace('\\', "")), "", &|| format!("\\begin{{aligned}} \\frac{{\\partial V}}{{\\partial {}}} ={{}} & {} \\end{{aligned}}", DOF_LATEX[i], partial()), &|| format!("\\frac{{\\partial V}}{{\\partial {}}} = \\ldots", DOF_LATEX[i])));
-        lagrange.push(Equation {
+        equations.push(c.eq(
+            format!("partial-{}", DOF_LATEX[i].replace('\\', "")),
+            "",
+            &|| format!("\\begin{{aligned}} \\frac{{\\partial V}}{{\\partial {}}} ={{}} & {} \\end{{aligned}}", DOF_LATEX[i], potential_partial(c.model, i)),
+            &|| format!("\\frac{{\\partial V}}{{\\partial {}}} = \\ldots", DOF_LATEX[i]),
+        ));
+        equations.push(Equation {
             id: format!("eom-{}", printed_index + 1),
             label: label.into(),
-            latex: if mode.symbolic { equation_of_motion(i, &s.mass, &s.damping, &s.stiffness, &s.input_stiffness, &s.input_damping) } else { String::new() },
-            numeric: if mode.numeric { numeric_equation_of_motion(i, p) } else { String::new() },
+            latex: if c.mode.symbolic { equation_of_motion(i, &s.mass, &s.damping, &s.stiffness, &s.input_stiffness, &s.input_damping) } else { String::new() },
+            numeric: if c.mode.numeric { numeric_equation_of_motion(i, c.p) } else { String::new() },
             printed: Some(PRINTED[printed_index].into()),
-            erratum,
+            erratum: erratum_note(&c.errata, label),
         });
     }
-    let step5 = Step {
+    Step {
         id: "lagrange",
         title: "Lagrange's equation for each coordinate: eqs. (1)–(7)",
         prose: prose(&[
             "For each coordinate qᵢ, Lagrange's equation with the dissipation function gives one equation of motion. T depends only on the velocities, so ∂T/∂qᵢ = 0 and d/dt(∂T/∂q̇ᵢ) is the inertia term. ∂V/∂qᵢ collects, from every spring whose deflection contains qᵢ, its force kδ times the lever ∂δ/∂qᵢ; the dampers do the same with δ̇.",
             "The road displacements appear inside the tyre deflections; moved to the right-hand side they become the excitation. The equations are listed in the paper's order, each beside the paper's printed form.",
         ]),
-        equations: lagrange,
-    };
+        equations,
+    }
+}
 
-    // 6. Matrix form (8).
-    let matrix_latex = |m: &PolyMatrix| {
-        let rows: Vec<String> = m.iter().map(|r| r.iter().map(|p| p.latex()).collect::<Vec<_>>().join(" & ")).collect();
-        format!("\\begin{{bmatrix}} {} \\end{{bmatrix}}", rows.join(" \\\\ "))
-    };
-    let numeric_matrix = |m: &PolyMatrix| {
-        let rows: Vec<String> = m.iter().map(|r| r.iter().map(|p| latex_number(p.eval_values(&values))).collect::<Vec<_>>().join(" & ")).collect();
-        format!("\\begin{{bmatrix}} {} \\end{{bmatrix}}", rows.join(" \\\\ "))
-    };
-    let step6 = Step {
+/// 6. Matrix form: eq. (8).
+fn matrix_step(c: &Context) -> Step {
+    let s = c.s;
+    Step {
         id: "matrix-form",
         title: "Matrix form: eq. (8)",
         prose: prose(&[
             "Collecting the coefficients of the accelerations, velocities and displacements of each equation row by row gives the mass, damping and stiffness matrices; the road terms give the input matrices Ky and Cy, so that F = Ky y + Cy ẏ with y = [y₁ y₂ y₃ y₄]ᵀ. The matrices are symmetric because every entry comes from an energy: Kᵢⱼ = ∂²V/∂qᵢ∂qⱼ.",
         ]),
         equations: vec![
-            eq("eq8".into(), "(8)", &|| "M\\ddot{X} + C\\dot{X} + KX = F = K_y\\,y + C_y\\,\\dot{y}".into(), &|| "M\\ddot{X} + C\\dot{X} + KX = K_y\\,y + C_y\\,\\dot{y}".into()),
-            eq("M".into(), "", &|| format!("M = {}", matrix_latex(&s.mass)), &|| format!("M = {}", numeric_matrix(&s.mass))),
-            eq("K".into(), "", &|| format!("K = {}", matrix_latex(&s.stiffness)), &|| format!("K = {}", numeric_matrix(&s.stiffness))),
-            eq("C".into(), "", &|| format!("C = {}", matrix_latex(&s.damping)), &|| format!("C = {}", numeric_matrix(&s.damping))),
-            eq("Ky".into(), "", &|| format!("K_y = {}", matrix_latex(&s.input_stiffness)), &|| format!("K_y = {}", numeric_matrix(&s.input_stiffness))),
-            eq("Cy".into(), "", &|| format!("C_y = {}", matrix_latex(&s.input_damping)), &|| format!("C_y = {}", numeric_matrix(&s.input_damping))),
+            c.eq("eq8".into(), "(8)", &|| "M\\ddot{X} + C\\dot{X} + KX = F = K_y\\,y + C_y\\,\\dot{y}".into(), &|| "M\\ddot{X} + C\\dot{X} + KX = K_y\\,y + C_y\\,\\dot{y}".into()),
+            c.matrix_equation("M".into(), "", "M", &s.mass),
+            c.matrix_equation("K".into(), "", "K", &s.stiffness),
+            c.matrix_equation("C".into(), "", "C", &s.damping),
+            c.matrix_equation("Ky".into(), "", "K_y", &s.input_stiffness),
+            c.matrix_equation("Cy".into(), "", "C_y", &s.input_damping),
         ],
-    };
+    }
+}
 
-    // 7. The two groups.
-    let block = |m: &PolyMatrix, idx: &[usize], cols: Option<&[usize]>| -> PolyMatrix {
-        idx.iter().map(|&i| match cols {
+/// The rows `idx` of a matrix, and its columns `idx` too unless `cols` are given.
+fn block(m: &PolyMatrix, idx: &[usize], cols: Option<&[usize]>) -> PolyMatrix {
+    idx.iter()
+        .map(|&i| match cols {
             Some(c) => c.iter().map(|&j| m[i][j].clone()).collect(),
             None => idx.iter().map(|&j| m[i][j].clone()).collect(),
-        }).collect()
-    };
-    let mut groups = Vec::new();
+        })
+        .collect()
+}
+
+/// Eqs. (10)–(14) or (15)–(19): one group's M, C, K, coordinates X and forcing F.
+fn group_equations(c: &Context, g: usize, idx: &[usize]) -> Vec<Equation> {
+    let s = c.s;
+    let n = g + 1;
     let labels = [["(10)", "(11)", "(12)", "(13)", "(14)"], ["(15)", "(16)", "(17)", "(18)", "(19)"]];
-    for (g, idx) in s.groups.iter().enumerate() {
-        let n = g + 1;
-        let l = labels.get(g).copied().unwrap_or(["", "", "", "", ""]);
-        let coordinates: Vec<&str> = idx.iter().map(|&i| DOF_LATEX[i]).collect();
-        let forcing: Vec<String> = idx
-            .iter()
-            .map(|&i| {
-                let ky: Vec<(Poly, String)> = (0..INPUTS).map(|r| (s.input_stiffness[i][r].clone(), INPUT_LATEX[r].to_string())).collect();
-                let cy: Vec<(Poly, String)> = (0..INPUTS).map(|r| (s.input_damping[i][r].clone(), dot(INPUT_LATEX[r], 1))).collect();
-                let sum = join_sums(factored_sum(&ky), factored_sum(&cy));
-                if sum.is_empty() {
-                    "0".to_string()
-                } else {
-                    sum
-                }
-            })
-            .collect();
-        let x_eq = eq(format!("X{n}"), l[3], &|| format!("X^{{({n})}} = [{}]^T", coordinates.join("\\ ")), &|| format!("X^{{({n})}} = [{}]^T", coordinates.join("\\ ")));
-        let mut f_eq = eq(format!("F{n}"), l[4], &|| format!("F^{{({n})}} = \\begin{{bmatrix}} {} \\end{{bmatrix}}", forcing.join(" \\\\ ")), &|| format!("F^{{({n})}} = K_y^{{({n})}} y + C_y^{{({n})}}\\dot y"));
-        let mut x_eq = x_eq;
-        if g == 1 && mode.symbolic {
-            x_eq.printed = Some(PRINTED_18.into());
-            x_eq.erratum = erratum_note(&errata_list, "(18)");
-            f_eq.printed = Some(PRINTED_19.into());
-            f_eq.erratum = erratum_note(&errata_list, "(19)");
-        }
-        groups.push(eq(format!("M{n}"), l[0], &|| format!("M^{{({n})}} = {}", matrix_latex(&block(&s.mass, idx, None))), &|| format!("M^{{({n})}} = {}", numeric_matrix(&block(&s.mass, idx, None)))));
-        groups.push(eq(format!("C{n}"), l[1], &|| format!("C^{{({n})}} = {}", matrix_latex(&block(&s.damping, idx, None))), &|| format!("C^{{({n})}} = {}", numeric_matrix(&block(&s.damping, idx, None)))));
-        groups.push(eq(format!("K{n}"), l[2], &|| format!("K^{{({n})}} = {}", matrix_latex(&block(&s.stiffness, idx, None))), &|| format!("K^{{({n})}} = {}", numeric_matrix(&block(&s.stiffness, idx, None)))));
-        groups.push(x_eq);
-        groups.push(f_eq);
-    }
-    let group_eqs = s
-        .groups
+    let l = labels.get(g).copied().unwrap_or(["", "", "", "", ""]);
+    let coordinates: Vec<&str> = idx.iter().map(|&i| DOF_LATEX[i]).collect();
+    let forcing: Vec<String> = idx
         .iter()
-        .enumerate()
-        .map(|(g, _)| {
+        .map(|&i| {
+            let ky: Vec<(Poly, String)> = (0..INPUTS).map(|r| (s.input_stiffness[i][r].clone(), INPUT_LATEX[r].to_string())).collect();
+            let cy: Vec<(Poly, String)> = (0..INPUTS).map(|r| (s.input_damping[i][r].clone(), dot(INPUT_LATEX[r], 1))).collect();
+            let sum = join_sums(factored_sum(&ky), factored_sum(&cy));
+            if sum.is_empty() {
+                "0".to_string()
+            } else {
+                sum
+            }
+        })
+        .collect();
+    let x_text = format!("X^{{({n})}} = [{}]^T", coordinates.join("\\ "));
+    let mut x_eq = c.same(&format!("X{n}"), l[3], &x_text);
+    let mut f_eq = c.eq(format!("F{n}"), l[4], &|| format!("F^{{({n})}} = \\begin{{bmatrix}} {} \\end{{bmatrix}}", forcing.join(" \\\\ ")), &|| format!("F^{{({n})}} = K_y^{{({n})}} y + C_y^{{({n})}}\\dot y"));
+    if g == 1 && c.mode.symbolic {
+        x_eq.printed = Some(PRINTED_18.into());
+        x_eq.erratum = erratum_note(&c.errata, "(18)");
+        f_eq.printed = Some(PRINTED_19.into());
+        f_eq.erratum = erratum_note(&c.errata, "(19)");
+    }
+    vec![
+        c.matrix_equation(format!("M{n}"), l[0], &format!("M^{{({n})}}"), &block(&s.mass, idx, None)),
+        c.matrix_equation(format!("C{n}"), l[1], &format!("C^{{({n})}}"), &block(&s.damping, idx, None)),
+        c.matrix_equation(format!("K{n}"), l[2], &format!("K^{{({n})}}"), &block(&s.stiffness, idx, None)),
+        x_eq,
+        f_eq,
+    ]
+}
+
+/// 7. The two decoupled groups: eqs. (9a), (9b) through (19).
+fn groups_step(c: &Context) -> Step {
+    let groups = &c.s.groups;
+    let mut equations: Vec<Equation> = (0..groups.len())
+        .map(|g| {
             let n = g + 1;
             let label = if g == 0 { "(9a)" } else { "(9b)" };
-            eq(format!("eq9-{n}"), label, &|| format!("M^{{({n})}}\\ddot{{X}}^{{({n})}} + C^{{({n})}}\\dot{{X}}^{{({n})}} + K^{{({n})}}X^{{({n})}} = F^{{({n})}}"), &|| format!("M^{{({n})}}\\ddot{{X}}^{{({n})}} + C^{{({n})}}\\dot{{X}}^{{({n})}} + K^{{({n})}}X^{{({n})}} = F^{{({n})}}"))
+            c.same(&format!("eq9-{n}"), label, &format!("M^{{({n})}}\\ddot{{X}}^{{({n})}} + C^{{({n})}}\\dot{{X}}^{{({n})}} + K^{{({n})}}X^{{({n})}} = F^{{({n})}}"))
         })
-        .collect::<Vec<_>>();
-    let mut step7_eqs = group_eqs;
-    step7_eqs.extend(groups);
-    let coupled = s.groups.len() == 1;
-    let step7 = Step {
+        .collect();
+    for (g, idx) in groups.iter().enumerate() {
+        equations.extend(group_equations(c, g, idx));
+    }
+    let coupled = groups.len() == 1;
+    Step {
         id: "groups",
         title: "Two decoupled groups: eqs. (9a), (9b) through (19)",
         prose: prose(&[
@@ -701,11 +802,13 @@ fn build(p: &Parameters, mode: Mode) -> Derivation {
             },
             "They split because every tyre and spring sits at the same track ±B: bounce and pitch move the left and right points of a pair equally, roll moves them oppositely, and the cross terms cancel between the two sides. Road input still drives both groups: the sum of a pair's inputs drives group 1, their difference group 2.",
         ]),
-        equations: step7_eqs,
-    };
+        equations,
+    }
+}
 
-    // 8. The eigenproblem (20).
-    let step8 = Step {
+/// 8. Free vibration and the eigenproblem: eq. (20).
+fn eigenproblem_step(c: &Context) -> Step {
+    Step {
         id: "eigenproblem",
         title: "Free vibration and the eigenproblem: eq. (20)",
         prose: prose(&[
@@ -713,13 +816,12 @@ fn build(p: &Parameters, mode: Mode) -> Derivation {
             "The paper solves it by matrix iteration with sweeping: iterating φ ← K⁻¹Mφ converges to the lowest mode, and multiplying by the sweeping matrix removes each mode found before the next is sought.",
         ]),
         equations: vec![
-            eq("eq20a".into(), "(20a)", &|| "M^{(1)}\\ddot{X}^{(1)} + K^{(1)}X^{(1)} = 0".into(), &|| "M^{(1)}\\ddot{X}^{(1)} + K^{(1)}X^{(1)} = 0".into()),
-            eq("eq20b".into(), "(20b)", &|| "M^{(2)}\\ddot{X}^{(2)} + K^{(2)}X^{(2)} = 0".into(), &|| "M^{(2)}\\ddot{X}^{(2)} + K^{(2)}X^{(2)} = 0".into()),
-            eq("eigen".into(), "", &|| "\\left(K^{(g)} - \\omega^2 M^{(g)}\\right)\\varphi = 0, \\qquad \\det\\left(K^{(g)} - \\omega^2 M^{(g)}\\right) = 0, \\qquad f = \\frac{\\omega}{2\\pi}".into(), &|| "\\left(K^{(g)} - \\omega^2 M^{(g)}\\right)\\varphi = 0".into()),
-            eq("iteration".into(), "", &|| "\\varphi_{k+1} = \\frac{D\\,\\varphi_k}{\\max|D\\,\\varphi_k|}, \\quad D = K^{-1}M, \\qquad D \\leftarrow D\\left(I - \\frac{\\varphi\\varphi^T M}{\\varphi^T M \\varphi}\\right)".into(), &|| "D = K^{-1}M".into()),
+            c.same("eq20a", "(20a)", "M^{(1)}\\ddot{X}^{(1)} + K^{(1)}X^{(1)} = 0"),
+            c.same("eq20b", "(20b)", "M^{(2)}\\ddot{X}^{(2)} + K^{(2)}X^{(2)} = 0"),
+            c.eq("eigen".into(), "", &|| "\\left(K^{(g)} - \\omega^2 M^{(g)}\\right)\\varphi = 0, \\qquad \\det\\left(K^{(g)} - \\omega^2 M^{(g)}\\right) = 0, \\qquad f = \\frac{\\omega}{2\\pi}".into(), &|| "\\left(K^{(g)} - \\omega^2 M^{(g)}\\right)\\varphi = 0".into()),
+            c.eq("iteration".into(), "", &|| "\\varphi_{k+1} = \\frac{D\\,\\varphi_k}{\\max|D\\,\\varphi_k|}, \\quad D = K^{-1}M, \\qquad D \\leftarrow D\\left(I - \\frac{\\varphi\\varphi^T M}{\\varphi^T M \\varphi}\\right)".into(), &|| "D = K^{-1}M".into()),
         ],
-    };
-    Derivation { steps: vec![step1, step2, step3, step4, step5, step6, step7, step8], errata: errata_list }
+    }
 }
 
 #[cfg(test)]

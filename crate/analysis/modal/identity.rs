@@ -2,7 +2,8 @@
 //! shares mᵢφᵢ²), the paper's tabulated frequency, its modal damping ratio and the damped mode
 //! paired with it. Computed once here so that every panel names the same mode the same way.
 
-use super::{damped_modes, natural_modes, sort_small, DampedMode, NaturalMode};
+use super::{damped_modes, natural_modes, DampedMode, NaturalMode};
+use crate::linalg::sort_small;
 use crate::error::ModelError;
 use crate::model::assembly::{full_car_model, System};
 use crate::model::{paper_frequency, DOF};
