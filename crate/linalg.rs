@@ -53,6 +53,51 @@ pub fn solve_in_place(a: &mut [C64], b: &mut [C64], n: usize) -> bool {
     true
 }
 
+/// Gaussian elimination with partial pivoting on an n×n complex matrix (row-major) with R
+/// right-hand sides (the columns of `b`, one row per equation); the solutions replace `b`. `false`
+/// if the matrix is singular in floating point. `solve_in_place` is the one-column case of the
+/// frequency response's hot loop.
+pub fn solve_columns<const R: usize>(a: &mut [C64], b: &mut [[C64; R]], n: usize) -> bool {
+    let size = |z: &C64| z.re.abs() + z.im.abs();
+    let tiny = a.iter().map(size).fold(0.0, |m, s| if s > m { s } else { m }) * 1e-300;
+    for col in 0..n {
+        let pivot = (col..n).fold(col, |p, r| if size(&a[r * n + col]) > size(&a[p * n + col]) { r } else { p });
+        if !(size(&a[pivot * n + col]) > tiny) {
+            return false;
+        }
+        if pivot != col {
+            for c in 0..n {
+                a.swap(col * n + c, pivot * n + c);
+            }
+            b.swap(col, pivot);
+        }
+        let inv = C64::new(1.0, 0.0) / a[col * n + col];
+        for r in col + 1..n {
+            let factor = a[r * n + col] * inv;
+            for c in col..n {
+                let v = a[col * n + c];
+                a[r * n + c] -= factor * v;
+            }
+            let pivot_row = b[col];
+            for (x, p) in b[r].iter_mut().zip(pivot_row) {
+                *x -= factor * p;
+            }
+        }
+    }
+    for col in (0..n).rev() {
+        let mut s = b[col];
+        for c in col + 1..n {
+            let known = b[c];
+            for (x, k) in s.iter_mut().zip(known) {
+                *x -= a[col * n + c] * k;
+            }
+        }
+        let inv = C64::new(1.0, 0.0) / a[col * n + col];
+        b[col] = s.map(|x| x * inv);
+    }
+    b[..n].iter().flatten().all(|x| x.re.is_finite() && x.im.is_finite())
+}
+
 /// The companion matrix [[0, I], [−N⁻¹S, −N⁻¹D]] of the quadratic N s² + D s + S, given N⁻¹.
 pub fn companion(stiffness: &DMatrix<f64>, damping: &DMatrix<f64>, inertia_inverse: &DMatrix<f64>) -> DMatrix<f64> {
     let n = stiffness.nrows();

@@ -5,6 +5,7 @@
 
 use crate::analysis::frf::{self, Harmonic, RoadSpeedOptions, Tracks, WheelHarmonics};
 use crate::analysis::modal::IterationSettings;
+use crate::analysis::spectral::{self, Band, MapAxis, RoadSpectrum, TrackModel};
 use crate::analysis::transient::{Method, TransientOptions};
 use crate::error::ModelError;
 use crate::inputs::signals::{BumpShape, Sides, Signal, WheelSignals};
@@ -236,6 +237,61 @@ pub fn road_speed(value: &Value) -> Result<RoadSpeedOptions, ModelError> {
     let tracks = [Tracks::InPhase, Tracks::AntiPhase, Tracks::RightOnly][f.choice("tracks", &["inPhase", "antiPhase", "rightOnly"])?.unwrap_or(0)];
     let speeds_mps = numbers(f.get("speedsMps"), "speedsMps", frf::MAX_FREQUENCIES, "speeds")?;
     Ok(RoadSpeedOptions { wavelength, speeds_mps, amplitude, tracks })
+}
+
+/// The road of the ride calls, `roadClass` or `gd0` with `waviness` and `tracks`, at `speed`.
+fn ride_road(f: &Fields, speed: f64) -> Result<RoadSpectrum, ModelError> {
+    let gd0 = match (f.text("roadClass")?, f.optional_number("gd0")?) {
+        (Some(class), None) => spectral::class_roughness(class)?,
+        (None, Some(gd0)) => gd0,
+        (Some(_), Some(_)) => return Err(ModelError::option(f.path("gd0"), "given beside roadClass", "either roadClass or gd0, not both")),
+        (None, None) => return Err(ModelError::option(f.path("roadClass"), "missing", "an ISO 8608 class \"A\" … \"H\" (or gd0, Gd(n0) in m³)")),
+    };
+    let waviness = f.optional_number("waviness")?.unwrap_or(2.0);
+    let tracks = [TrackModel::Independent, TrackModel::Identical][f.choice("tracks", &["independent", "identical"])?.unwrap_or(0)];
+    Ok(RoadSpectrum { gd0, waviness, speed, tracks })
+}
+
+/// `bandHz: [low, high]`, by default 0.5–50 Hz.
+fn band(f: &Fields) -> Result<Band, ModelError> {
+    let v = f.get("bandHz");
+    if v.is_absent() {
+        return Ok(Band::default());
+    }
+    match numbers(v, &f.path("bandHz"), 2, "numbers")?.as_slice() {
+        &[low, high] => Ok(Band { low, high }),
+        _ => Err(ModelError::option(f.path("bandHz"), v.describe(), "[low, high] in Hz")),
+    }
+}
+
+/// `rideSpectrum`'s options: the road at one speed, the band and the PSD grid (if given).
+pub fn ride_spectrum(value: &Value) -> Result<(RoadSpectrum, Band, Option<Vec<f64>>), ModelError> {
+    let f = Fields::new(value, "", &["roadClass", "gd0", "waviness", "speedMps", "bandHz", "frequenciesHz", "tracks"])?;
+    let road = ride_road(&f, f.number("speedMps")?)?;
+    let grid = f.get("frequenciesHz");
+    let grid = if grid.is_absent() { None } else { Some(numbers(grid, "frequenciesHz", frf::MAX_FREQUENCIES, "frequencies")?) };
+    Ok((road, band(&f)?, grid))
+}
+
+/// `rideVsSpeed`'s options: the road (its speed unset), the speeds and the band.
+pub fn ride_vs_speed(value: &Value) -> Result<(RoadSpectrum, Vec<f64>, Band), ModelError> {
+    let f = Fields::new(value, "", &["roadClass", "gd0", "waviness", "speedsMps", "bandHz", "tracks"])?;
+    let speeds = numbers(f.get("speedsMps"), "speedsMps", spectral::MAX_SPEEDS, "speeds")?;
+    Ok((ride_road(&f, speeds.first().copied().unwrap_or(1.0))?, speeds, band(&f)?))
+}
+
+/// One axis of `rideMap`: `{ name, values }`.
+fn map_axis(value: &Value, path: &str) -> Result<MapAxis, ModelError> {
+    let f = Fields::new(value, path, &["name", "values"])?;
+    let name = f.text("name")?.ok_or_else(|| ModelError::option(f.path("name"), "missing", "the name of a car parameter (k2, c2, …)"))?;
+    Ok(MapAxis { name: name.to_string(), values: numbers(f.get("values"), &f.path("values"), spectral::MAX_MAP_CELLS, "values")? })
+}
+
+/// `rideMap`'s options: the road, the two axes and the band.
+pub fn ride_map(value: &Value) -> Result<(RoadSpectrum, MapAxis, MapAxis, Band), ModelError> {
+    let f = Fields::new(value, "", &["roadClass", "gd0", "waviness", "speedMps", "x", "y", "bandHz", "tracks"])?;
+    let road = ride_road(&f, f.number("speedMps")?)?;
+    Ok((road, map_axis(f.get("x"), "x")?, map_axis(f.get("y"), "y")?, band(&f)?))
 }
 
 const SIGNAL_KINDS: &str = "one of step, pulse, halfSine, harmonic, impulse";

@@ -4,6 +4,7 @@
 
 use crate::analysis::frf::{ForcedShape, FrequencyResponse, RoadSpeedResponse};
 use crate::analysis::frf_rk4::SteadyStateAmplitudes;
+use crate::analysis::spectral::{self, Band, RideMap, RideSpectrum, RideSweep, OUTPUTS};
 use crate::measures::record::TransientRecord;
 use crate::model::{DOF_NAMES, INPUT_NAMES};
 use std::borrow::Cow;
@@ -96,6 +97,73 @@ pub fn road_speed_response(r: &RoadSpeedResponse) -> Out<'_> {
         .collect();
     fields.push(field("criticalSpeeds", Out::List(critical)));
     Out::Record(fields)
+}
+
+/// The ride outputs keyed as the JS API names them: `x1` … `gamma`, `bodyAcceleration`,
+/// `weightedBodyAcceleration`, `suspensionTravel: { y1 … y4 }`, `tyreLoad: { y1 … y4 }`.
+fn ride_keys<'a>(values: Vec<Out<'a>>) -> Out<'a> {
+    debug_assert_eq!(values.len(), OUTPUTS);
+    let mut fields = Vec::new();
+    let mut travel = Vec::new();
+    let mut tyre = Vec::new();
+    for (name, value) in spectral::output_names().into_iter().zip(values) {
+        match name.split_once('.') {
+            Some(("suspensionTravel", wheel)) => travel.push(field(wheel, value)),
+            Some((_, wheel)) => tyre.push(field(wheel, value)),
+            None => fields.push(field(name, value)),
+        }
+    }
+    fields.push(field("suspensionTravel", Out::Record(travel)));
+    fields.push(field("tyreLoad", Out::Record(tyre)));
+    Out::Record(fields)
+}
+
+/// Numbers keyed by wheel, `y1` … `y4`.
+fn by_wheel<'a>(values: impl IntoIterator<Item = Out<'a>>) -> Out<'a> {
+    Out::Record(INPUT_NAMES.iter().zip(values).map(|(name, v)| field(name, v)).collect())
+}
+
+fn band(b: &Band) -> Out<'static> {
+    Out::Series(Cow::Owned(vec![b.low, b.high]))
+}
+
+/// `rideSpectrum`'s result.
+pub fn ride_spectrum(r: &RideSpectrum) -> Out<'_> {
+    Out::Record(vec![
+        field("frequencyHz", series(&r.frequency_hz)),
+        field("roadPsd", series(&r.road_psd)),
+        field("psd", ride_keys(r.psd.iter().map(|s| series(s)).collect())),
+        field("rms", ride_keys(r.rms.iter().map(|&v| Out::Number(v)).collect())),
+        field("staticLoad", by_wheel(r.static_load.iter().map(|&v| Out::Number(v)))),
+        field("wheelLiftProbability", by_wheel(r.wheel_lift_probability.iter().map(|&v| Out::Number(v)))),
+        field("comfort", Out::Text(Cow::Borrowed(&r.comfort))),
+        field("band", band(&r.band)),
+        field("generatedRoadBandHz", band(&r.generated_road_band)),
+    ])
+}
+
+/// `rideVsSpeed`'s result.
+pub fn ride_vs_speed(r: &RideSweep) -> Out<'_> {
+    Out::Record(vec![
+        field("speedMps", series(&r.speed_mps)),
+        field("rms", ride_keys(r.rms.iter().map(|s| series(s)).collect())),
+        field("wheelLiftProbability", by_wheel(r.wheel_lift_probability.iter().map(|s| series(s)))),
+        field("tyreLoadRatio", series(&r.tyre_load_ratio)),
+        field("suspensionTravelMax", series(&r.suspension_travel_max)),
+    ])
+}
+
+/// `rideMap`'s result.
+pub fn ride_map(r: &RideMap) -> Out<'_> {
+    let axis = |a: &'_ spectral::MapAxis| Out::Record(vec![field("name", Out::Text(Cow::Owned(a.name.clone()))), field("values", Out::Series(Cow::Owned(a.values.clone())))]);
+    Out::Record(vec![
+        field("x", axis(&r.x)),
+        field("y", axis(&r.y)),
+        field("weightedBodyAcceleration", series(&r.weighted_body_acceleration)),
+        field("tyreLoadRatio", series(&r.tyre_load_ratio)),
+        field("suspensionTravel", series(&r.suspension_travel)),
+        field("wheelLiftProbability", series(&r.wheel_lift_probability)),
+    ])
 }
 
 /// The transient response with its ride measures, statistics and warnings.

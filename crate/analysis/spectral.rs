@@ -178,7 +178,7 @@ impl Outputs {
                     }
                 }
             }
-            if !solve_multiple(&mut a[..n * n], &mut b[..n], n) {
+            if !crate::linalg::solve_columns(&mut a[..n * n], &mut b[..n], n) {
                 return false;
             }
             for (r, &i) in idx.iter().enumerate() {
@@ -250,48 +250,6 @@ impl Outputs {
 }
 
 
-/// Gaussian elimination with partial pivoting on an n×n complex matrix (row-major) with R
-/// right-hand sides; the solutions replace `b`. `false` if the matrix is singular.
-fn solve_multiple<const R: usize>(a: &mut [C64], b: &mut [[C64; R]], n: usize) -> bool {
-    let size = |z: &C64| z.re.abs() + z.im.abs();
-    for col in 0..n {
-        let pivot = (col..n).fold(col, |p, r| if size(&a[r * n + col]) > size(&a[p * n + col]) { r } else { p });
-        if !(size(&a[pivot * n + col]) > 0.0) {
-            return false;
-        }
-        if pivot != col {
-            for c in 0..n {
-                a.swap(col * n + c, pivot * n + c);
-            }
-            b.swap(col, pivot);
-        }
-        let inv = C64::new(1.0, 0.0) / a[col * n + col];
-        for r in col + 1..n {
-            let factor = a[r * n + col] * inv;
-            for c in col..n {
-                let v = a[col * n + c];
-                a[r * n + c] -= factor * v;
-            }
-            let pivot_row = b[col];
-            for (x, p) in b[r].iter_mut().zip(pivot_row) {
-                *x -= factor * p;
-            }
-        }
-    }
-    for col in (0..n).rev() {
-        let mut s = b[col];
-        for c in col + 1..n {
-            let known = b[c];
-            for (x, k) in s.iter_mut().zip(known) {
-                *x -= a[col * n + c] * k;
-            }
-        }
-        let inv = C64::new(1.0, 0.0) / a[col * n + col];
-        b[col] = s.map(|x| x * inv);
-    }
-    b[..n].iter().flatten().all(|x| x.re.is_finite() && x.im.is_finite())
-}
-
 /// Gauss–Kronrod 7–15 nodes on [−1, 1] (the positive half and the centre) and weights.
 const KRONROD_NODES: [f64; 8] = [
     0.991_455_371_120_812_6, 0.949_107_912_342_758_5, 0.864_864_423_359_769_1, 0.741_531_185_599_394_4,
@@ -358,7 +316,7 @@ fn band_integrals(outputs: &Outputs, road: &RoadSpectrum, band: Band, peaks: &[f
     let (u0, u1) = (band.low.ln(), band.high.ln());
     let mut cuts: Vec<f64> = (0..=8).map(|k| u0 + (u1 - u0) * k as f64 / 8.0).collect();
     cuts.extend(peaks.iter().filter(|&&f| f > band.low && f < band.high).map(|f| f.ln()));
-    crate::analysis::modal::sort_small(&mut cuts, &|u: &f64| *u);
+    crate::linalg::sort_small(&mut cuts, &|u: &f64| *u);
     cuts.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
     let mut panels: Vec<Panel> = cuts.windows(2).map(|w| panel(outputs, road, w[0], w[1])).collect();
     loop {
@@ -405,6 +363,11 @@ pub struct RideSpectrum {
     pub wheel_lift_probability: [f64; INPUTS],
     /// ISO 2631-1 annex C band of the weighted RMS body acceleration.
     pub comfort: String,
+    /// The band of the RMS integrals, Hz.
+    pub band: Band,
+    /// The temporal frequencies a generated ISO 8608 road (`inputs::road`) covers at this
+    /// speed, Hz: for comparing a time-domain run with the spectrum over the same band.
+    pub generated_road_band: Band,
 }
 
 /// The ride measures (RMS, loads, comfort) without PSDs: what speed sweeps and maps need.
@@ -499,6 +462,8 @@ pub fn ride_spectrum(system: &System, road: &RoadSpectrum, band: Band, frequenci
         static_load: measures.static_load,
         wheel_lift_probability: measures.wheel_lift_probability,
         comfort: comfort_band(measures.rms[WEIGHTED_BODY_ACCELERATION]),
+        band,
+        generated_road_band: Band { low: crate::inputs::road::BAND.0 * road.speed, high: crate::inputs::road::BAND.1 * road.speed },
     })
 }
 
@@ -507,20 +472,50 @@ pub const MAX_SPEEDS: usize = 1000;
 /// Most cells of a design map.
 pub const MAX_MAP_CELLS: usize = 10_000;
 
-/// The ride measures at each speed, `[output][speed]`, with the wheel-lift probabilities.
-pub fn ride_vs_speed(system: &System, road: &RoadSpectrum, speeds_mps: &[f64], band: Band) -> Result<Vec<RideRms>, ModelError> {
+/// The ride measures against speed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RideSweep {
+    /// The speeds, m/s.
+    pub speed_mps: Vec<f64>,
+    /// `rms[output][speed]`.
+    pub rms: Vec<Vec<f64>>,
+    /// `wheel_lift_probability[wheel][speed]`.
+    pub wheel_lift_probability: Vec<Vec<f64>>,
+    /// The largest RMS tyre load ÷ static load over the wheels, per speed.
+    pub tyre_load_ratio: Vec<f64>,
+    /// The largest RMS suspension travel over the corners, per speed, m.
+    pub suspension_travel_max: Vec<f64>,
+}
+
+/// The ride measures at each speed (the road's own `speed` is not used).
+pub fn ride_vs_speed(system: &System, road: &RoadSpectrum, speeds_mps: &[f64], band: Band) -> Result<RideSweep, ModelError> {
     if speeds_mps.is_empty() || speeds_mps.len() > MAX_SPEEDS {
         return Err(ModelError::option("speedsMps", format!("{} values", speeds_mps.len()), format!("1 to {MAX_SPEEDS} speeds")));
     }
-    speeds_mps
-        .iter()
-        .enumerate()
-        .map(|(i, &v)| {
-            let at = RoadSpectrum { speed: v, ..*road };
-            at.validate().map_err(|_| ModelError::option(format!("speedsMps[{i}]"), v, "a speed > 0 and ≤ 200 m/s"))?;
-            ride_rms(system, &at, band)
-        })
-        .collect()
+    let mut sweep = RideSweep {
+        speed_mps: speeds_mps.to_vec(),
+        rms: vec![Vec::with_capacity(speeds_mps.len()); OUTPUTS],
+        wheel_lift_probability: vec![Vec::with_capacity(speeds_mps.len()); INPUTS],
+        tyre_load_ratio: Vec::with_capacity(speeds_mps.len()),
+        suspension_travel_max: Vec::with_capacity(speeds_mps.len()),
+    };
+    for (i, &v) in speeds_mps.iter().enumerate() {
+        let at = RoadSpectrum { speed: v, ..*road };
+        at.validate().map_err(|e| match e.field() {
+            Some("speedMps") => ModelError::option(format!("speedsMps[{i}]"), v, "a speed > 0 and ≤ 200 m/s"),
+            _ => e,
+        })?;
+        let m = ride_rms(system, &at, band)?;
+        for (series, value) in sweep.rms.iter_mut().zip(m.rms) {
+            series.push(value);
+        }
+        for (series, value) in sweep.wheel_lift_probability.iter_mut().zip(m.wheel_lift_probability) {
+            series.push(value);
+        }
+        sweep.tyre_load_ratio.push(m.tyre_load_ratio());
+        sweep.suspension_travel_max.push(m.suspension_travel());
+    }
+    Ok(sweep)
 }
 
 /// One axis of a design map: a parameter and its values.
@@ -535,6 +530,10 @@ pub struct MapAxis {
 /// A design map over two parameters, row-major with y outer.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RideMap {
+    /// The axes, as asked for.
+    pub x: MapAxis,
+    /// The second axis (outer).
+    pub y: MapAxis,
     /// Wk-weighted RMS body acceleration, m/s².
     pub weighted_body_acceleration: Vec<f64>,
     /// Largest RMS dynamic tyre load / static load over the wheels.
@@ -565,7 +564,7 @@ pub fn ride_map(base: &Parameters, road: &RoadSpectrum, x: &MapAxis, y: &MapAxis
     if cells > MAX_MAP_CELLS {
         return Err(ModelError::option("x.values", format!("{} × {} cells", x.values.len(), y.values.len()), format!("at most {MAX_MAP_CELLS} cells")));
     }
-    let mut map = RideMap { weighted_body_acceleration: Vec::with_capacity(cells), tyre_load_ratio: Vec::with_capacity(cells), suspension_travel: Vec::with_capacity(cells), wheel_lift_probability: Vec::with_capacity(cells) };
+    let mut map = RideMap { x: x.clone(), y: y.clone(), weighted_body_acceleration: Vec::with_capacity(cells), tyre_load_ratio: Vec::with_capacity(cells), suspension_travel: Vec::with_capacity(cells), wheel_lift_probability: Vec::with_capacity(cells) };
     for (j, &vy) in y.values.iter().enumerate() {
         for (i, &vx) in x.values.iter().enumerate() {
             let cell = |axis: &'static str, k: usize| {

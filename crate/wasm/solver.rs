@@ -4,7 +4,7 @@
 
 use super::*;
 use crate::analysis::modal::{self, identity, ModeTable, NaturalMode};
-use crate::analysis::{frf, frf_rk4};
+use crate::analysis::{frf, frf_rk4, spectral};
 use crate::model::assembly::System;
 use crate::{options as read, output};
 use std::cell::OnceCell;
@@ -155,6 +155,31 @@ impl Car {
         let record = crate::measures::record::transient_record(&self.system, &opts).map_err(js_error)?;
         Ok(out_to_js(&output::transient(&record)))
     }
+
+    /// Ride on an ISO 8608 random road in the frequency domain: PSDs, RMS, loads and comfort.
+    #[wasm_bindgen(js_name = rideSpectrum)]
+    pub fn ride_spectrum(&self, options: JsValue) -> JsResult {
+        let (road, band, grid) = read::ride_spectrum(&super::options(&options)?).map_err(js_error)?;
+        let grid = grid.unwrap_or_else(|| spectral::default_grid(band));
+        let r = spectral::ride_spectrum(&self.system, &road, band, &grid).map_err(js_error)?;
+        Ok(out_to_js(&output::ride_spectrum(&r)))
+    }
+
+    /// The spectral ride measures against speed.
+    #[wasm_bindgen(js_name = rideVsSpeed)]
+    pub fn ride_vs_speed(&self, options: JsValue) -> JsResult {
+        let (road, speeds, band) = read::ride_vs_speed(&super::options(&options)?).map_err(js_error)?;
+        let r = spectral::ride_vs_speed(&self.system, &road, &speeds, band).map_err(js_error)?;
+        Ok(out_to_js(&output::ride_vs_speed(&r)))
+    }
+
+    /// A design map: the spectral ride measures over a grid of two parameters.
+    #[wasm_bindgen(js_name = rideMap)]
+    pub fn ride_map(&self, options: JsValue) -> JsResult {
+        let (road, x, y, band) = read::ride_map(&super::options(&options)?).map_err(js_error)?;
+        let r = spectral::ride_map(&self.system.params, &road, &x, &y, band).map_err(js_error)?;
+        Ok(out_to_js(&output::ride_map(&r)))
+    }
 }
 
 /// M, C, K, Ky, Cy of M q̈ + C q̇ + K q = Ky y + Cy ẏ, numeric, with the groups (the symbolic
@@ -216,4 +241,22 @@ pub fn road_speed_response(params: JsValue, options: JsValue) -> JsResult {
 #[wasm_bindgen(js_name = transientResponse)]
 pub fn transient_response(params: JsValue, options: JsValue) -> JsResult {
     Car::new(params)?.transient_response(options)
+}
+
+/// Ride on an ISO 8608 random road in the frequency domain: PSDs, RMS, loads and comfort.
+#[wasm_bindgen(js_name = rideSpectrum)]
+pub fn ride_spectrum(params: JsValue, options: JsValue) -> JsResult {
+    Car::new(params)?.ride_spectrum(options)
+}
+
+/// The spectral ride measures against speed.
+#[wasm_bindgen(js_name = rideVsSpeed)]
+pub fn ride_vs_speed(params: JsValue, options: JsValue) -> JsResult {
+    Car::new(params)?.ride_vs_speed(options)
+}
+
+/// A design map: the spectral ride measures over a grid of two parameters.
+#[wasm_bindgen(js_name = rideMap)]
+pub fn ride_map(params: JsValue, options: JsValue) -> JsResult {
+    Car::new(params)?.ride_map(options)
 }
