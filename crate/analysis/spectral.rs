@@ -75,7 +75,10 @@ pub struct RoadSpectrum {
 impl RoadSpectrum {
     /// The one-sided temporal road PSD G(f) = Gd(f/V)/V, m²/Hz.
     pub fn temporal_psd(&self, f: f64) -> f64 {
-        self.gd0 * (f / (self.speed * N0)).powf(-self.waviness) / self.speed
+        let n = f / (self.speed * N0);
+        // ISO 8608's waviness 2 without a call to powf (the integrand's hottest term).
+        let shape = if self.waviness == 2.0 { 1.0 / (n * n) } else { n.powf(-self.waviness) };
+        self.gd0 * shape / self.speed
     }
 
     /// Checks the road's numbers, naming the field.
@@ -314,7 +317,7 @@ fn panel(outputs: &Outputs, road: &RoadSpectrum, low: f64, high: f64) -> Panel {
 /// is halved until every output meets the tolerance.
 fn band_integrals(outputs: &Outputs, road: &RoadSpectrum, band: Band, peaks: &[f64]) -> [f64; OUTPUTS] {
     let (u0, u1) = (band.low.ln(), band.high.ln());
-    let mut cuts: Vec<f64> = (0..=8).map(|k| u0 + (u1 - u0) * k as f64 / 8.0).collect();
+    let mut cuts: Vec<f64> = (0..=4).map(|k| u0 + (u1 - u0) * k as f64 / 4.0).collect();
     cuts.extend(peaks.iter().filter(|&&f| f > band.low && f < band.high).map(|f| f.ln()));
     crate::linalg::sort_small(&mut cuts, &|u: &f64| *u);
     cuts.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
