@@ -5,6 +5,8 @@ import assert from "node:assert/strict";
 import { parseHash, buildHash } from "../../www/lib/hash.js";
 import { SIGNAL_RULE, BUMP_RULE, ISO_RULE, signalToList, signalFromList, bumpToList, bumpFromList, defaultSignals, defaultBump } from "../../www/lib/signals.js";
 
+// The model's wheels, in its order (the page learns them from modelInfo()).
+const WHEELS = ["y1", "y2", "y3", "y4"];
 const schema = { parameters: ["k2", "m3"], presets: ["paper"], view: { bump: BUMP_RULE, iso: ISO_RULE, y1: SIGNAL_RULE, y2: SIGNAL_RULE, T: { number: true, min: 0.01, max: 120 } } };
 
 test("a composed input is read from its list form", () => {
@@ -41,11 +43,11 @@ test("malformed lists are refused and named, never applied", () => {
 });
 
 test("what the page writes it reads back, and defaults stay out of the link", () => {
-  const signals = defaultSignals();
+  const signals = defaultSignals(WHEELS);
   signals.y2 = { kind: "impulse", velocity: 250, width: 0.002, delay: 1.5 };
   const bump = { ...defaultBump(), height: 0.12 };
   const view = { bump: bumpToList(bump), y1: signalToList(signals.y1), y2: signalToList(signals.y2), T: 4 };
-  const viewDefaults = { bump: bumpToList(defaultBump()), y1: signalToList(defaultSignals().y1), y2: signalToList(defaultSignals().y2), T: 4 };
+  const viewDefaults = { bump: bumpToList(defaultBump()), y1: signalToList(defaultSignals(WHEELS).y1), y2: signalToList(defaultSignals(WHEELS).y2), T: 4 };
   const text = buildHash({ preset: "paper", defaultPreset: "paper", params: { k2: 60000, m3: 1000 }, base: { k2: 50000, m3: 1000 }, view, viewDefaults });
   assert.equal(text, "k2=60000&bump=0.9,0.12,20,both,halfSine&y2=impulse,250,0.002,1.5");
   const parsed = parseHash(`#${text}`, schema);

@@ -4,31 +4,19 @@
 import { el, clear } from "../lib/dom.js";
 import { fixed, percent } from "../lib/format.js";
 
-const GROUP_TITLES = { 1: "Group 1 · bounce and pitch (x₁, x₂, x₃, λ)", 2: "Group 2 · roll (γ₁, γ₂, γ)" };
+export const id = "frequencies";
+export const title = "Natural frequencies";
+export const needs = ["modes", "damped"];
 
-/** Pair each undamped mode with the damped mode of the same group and rank. */
-function pairModes(modes, damped) {
-  const byGroup = (list, key) => {
-    const groups = {};
-    for (const item of list || []) (groups[item.group] ??= []).push(item);
-    for (const g of Object.values(groups)) g.sort((a, b) => a[key] - b[key]);
-    return groups;
-  };
-  const undampedGroups = byGroup(modes, "frequencyHz");
-  const dampedGroups = byGroup((damped || []).filter((d) => d.oscillatory !== false), "naturalFrequencyHz");
-  const overdamped = byGroup((damped || []).filter((d) => d.oscillatory === false), "naturalFrequencyHz");
-  const rows = [];
-  for (const group of Object.keys(undampedGroups).map(Number).sort()) {
-    undampedGroups[group].forEach((mode, order) => {
-      rows.push({ group, order, mode, damped: dampedGroups[group]?.[order] ?? null });
-    });
-    rows.overdamped = (rows.overdamped || 0) + (overdamped[group]?.length || 0);
-  }
-  return rows;
+/** "Group 1 · bounce and pitch (x₁, x₂, x₃, λ)", from the model. */
+function groupTitle(model, number) {
+  const group = model.group(number);
+  return group ? `Group ${number} · ${group.name} (${group.dofs.map((name) => model.dof(name).plain).join(", ")})` : `Group ${number}`;
 }
 
 /** Mount the table. */
-export function mount(container, state) {
+export function mount(container, ctx) {
+  const { model } = ctx;
   const root = el("div", { class: "frequencies" });
   const table = el("table", { class: "data", "aria-describedby": "frequencies-caption" });
   const head = el("thead", {}, el("tr", {},
@@ -49,35 +37,35 @@ export function mount(container, state) {
   root.append(el("div", { class: "table-wrap" }, table), note, caption);
   container.append(root);
 
-  function update(current) {
-    const modes = current.results.modes;
+  function update(results) {
+    const { modes, damped } = results;
     if (!modes) return;
-    const paper = current.info.paperFrequencies || {};
-    const rows = pairModes(modes, current.results.damped);
+    const rows = [...modes].sort((a, b) => a.group - b.group || a.order - b.order);
     clear(body);
     let lastGroup = null;
     let worst = 0;
-    for (const row of rows) {
-      if (row.group !== lastGroup) {
-        lastGroup = row.group;
-        body.append(el("tr", { class: `group-row g${row.group}` }, el("th", { colspan: 6, scope: "rowgroup" }, GROUP_TITLES[row.group] || `Group ${row.group}`)));
+    for (const mode of rows) {
+      if (mode.group !== lastGroup) {
+        lastGroup = mode.group;
+        body.append(el("tr", { class: `group-row g${mode.group}` }, el("th", { colspan: 6, scope: "rowgroup" }, groupTitle(model, mode.group))));
       }
-      const printed = paper[`group${row.group}`]?.[row.order];
-      const difference = Number.isFinite(printed) ? ((row.mode.frequencyHz - printed) / printed) * 100 : NaN;
+      const printed = mode.paperFrequencyHz;
+      const difference = Number.isFinite(printed) ? ((mode.frequencyHz - printed) / printed) * 100 : NaN;
       if (Number.isFinite(difference)) worst = Math.max(worst, Math.abs(difference));
-      const d = row.damped;
-      body.append(el("tr", { dataset: { group: row.group, order: row.order + 1 } },
-        el("td", {}, el("span", { class: `group-chip g${row.group}` }, `${row.group}.${row.order + 1}`)),
-        el("td", { class: "ours", dataset: { hz: row.mode.frequencyHz } }, fixed(row.mode.frequencyHz, 3)),
+      const d = mode.damped;
+      body.append(el("tr", { dataset: { group: mode.group, order: mode.order, mode: mode.id } },
+        el("td", { class: "mode-label" }, el("span", { class: `group-chip g${mode.group}` }, mode.id), ` ${mode.name}`),
+        el("td", { class: "ours", dataset: { hz: mode.frequencyHz } }, fixed(mode.frequencyHz, 3)),
         el("td", { class: "paper" }, Number.isFinite(printed) ? fixed(printed, 3) : "—"),
         el("td", { class: Math.abs(difference) <= 0.2 ? "good" : Math.abs(difference) > 2 ? "far" : "" }, percent(difference, 2)),
         el("td", {}, d ? fixed(d.dampedFrequencyHz, 3) : "—"),
         el("td", {}, d ? fixed(d.dampingRatio, 3) : "—"),
       ));
     }
-    const isPaperCar = current.presetId === current.presets[0]?.id &&
-      Object.keys(current.params).every((name) => current.params[name] === current.base[name]);
-    const overdamped = rows.overdamped ? ` ${rows.overdamped} damped root pair${rows.overdamped > 1 ? "s are" : " is"} overdamped (no oscillation).` : "";
+    const car = ctx.car();
+    const isPaperCar = car.presetId === car.presets[0]?.id && !car.modified;
+    const unpaired = (damped || []).filter((root) => root.mode === null).length;
+    const overdamped = unpaired ? ` ${unpaired} damped root${unpaired > 1 ? "s are" : " is"} overdamped (no oscillation).` : "";
     note.className = isPaperCar ? "note" : "note warning";
     note.textContent = isPaperCar
       ? `For the paper's car the computed frequencies agree with the printed ones within ${fixed(worst, 2)} %.${overdamped}`

@@ -6,28 +6,31 @@ import { el, uid } from "../lib/dom.js";
 import { createPlot } from "../lib/plot.js";
 import { fixed, sig, symbol } from "../lib/format.js";
 import { toCsv, download, parameterComment } from "../lib/csv.js";
-import { seriesVariable } from "../lib/theme.js";
-import { WHEELS, defaultHarmonics } from "../lib/signals.js";
+import { defaultHarmonics } from "../lib/signals.js";
 
-const GROUP1 = ["x1", "x2", "x3", "lambda"];
-const GROUP2 = ["gamma1", "gamma2", "gamma"];
-const TILDE = { x1: "x̃₁", x2: "x̃₂", x3: "x̃₃", lambda: "λ̃", gamma1: "γ̃₁", gamma2: "γ̃₂", gamma: "γ̃" };
-const PLAIN = { x1: "x₁", x2: "x₂", x3: "x₃", lambda: "λ", gamma1: "γ₁", gamma2: "γ₂", gamma: "γ" };
-const PHYSICAL_UNIT = { x1: "m/m", x2: "m/m", x3: "m/m", lambda: "rad/m", gamma1: "rad/m", gamma2: "rad/m", gamma: "rad/m" };
+export const id = "frf";
+export const title = "Frequency response";
+export const needs = ["modes", "damped", "frf", "frfRk4"];
 
-const PATTERNS = [
-  { id: "paper", label: "Front right only (paper)", wheels: { y1: 0 } },
-  { id: "frontIn", label: "Both fronts in phase", wheels: { y1: 0, y2: 0 } },
-  { id: "frontAnti", label: "Fronts opposite", wheels: { y1: 0, y2: 180 } },
-  { id: "all", label: "All four in phase", wheels: { y1: 0, y2: 0, y3: 0, y4: 0 } },
-  { id: "right", label: "Right side", wheels: { y1: 0, y3: 0 } },
-];
+/** The quick choices of driven wheels, each wheel with its phase (°), from the model's axles and sides. */
+function patterns(model) {
+  const at = (names, phase = () => 0) => Object.fromEntries(names.map((name, i) => [name, phase(name, i)]));
+  const front = model.wheelsWhere({ axle: "front" });
+  const frontRight = model.wheelsWhere({ axle: "front", side: "right" });
+  return [
+    { id: "paper", label: "Front right only (paper)", wheels: at(frontRight) },
+    { id: "frontIn", label: "Both fronts in phase", wheels: at(front) },
+    { id: "frontAnti", label: "Fronts opposite", wheels: at(front, (name) => (model.wheel(name).side === "right" ? 0 : 180)) },
+    { id: "all", label: "All four in phase", wheels: at(model.wheelNames) },
+    { id: "right", label: "Right side", wheels: at(model.wheelsWhere({ side: "right" })) },
+  ];
+}
 
 const RK4_POINTS = 30;
 
-function defaults(ui) {
-  ui.drive ??= ["y1"];
-  ui.wheels ??= defaultHarmonics();
+function defaults(ui, model) {
+  ui.drive ??= [model.wheelNames[0]];
+  ui.wheels ??= defaultHarmonics(model.wheelNames);
   ui.xLog ??= false;
   ui.yLog ??= false;
   ui.showPhase ??= true;
@@ -56,53 +59,82 @@ function frequencyGrid(fMax, modes) {
   return unique;
 }
 
-function wheelOptions(ui) {
+function wheelOptions(ui, model) {
   const wheels = {};
-  for (const wheel of WHEELS) if (ui.drive.includes(wheel)) wheels[wheel] = { amplitude: ui.wheels[wheel].amplitude, phaseDeg: ui.wheels[wheel].phaseDeg };
+  for (const wheel of model.wheelNames) if (ui.drive.includes(wheel)) wheels[wheel] = { amplitude: ui.wheels[wheel].amplitude, phaseDeg: ui.wheels[wheel].phaseDeg };
   return wheels;
 }
 
-/** Results this figure adds to state.results. */
+/** This figure's own results: the exact response on a dense grid, and the paper's RK4 at a few points (slow). */
 export const computations = {
-  frf(state) {
-    if (typeof state.fc.frequencyResponse !== "function") return null;
-    const ui = defaults(state.ui.frf);
+  frf({ car, view, model, get }) {
+    const ui = defaults(view, model);
     if (!ui.drive.length) return null;
-    const frequenciesHz = frequencyGrid(ui.fMax, state.results.modes ?? state.fc.naturalModes(state.params));
-    return state.fc.frequencyResponse(state.params, { frequenciesHz, wheels: wheelOptions(ui) });
+    return car.frequencyResponse({ frequenciesHz: frequencyGrid(ui.fMax, get("modes")), wheels: wheelOptions(ui, model) });
   },
-  frfRk4: Object.assign((state) => {
-    const ui = defaults(state.ui.frf);
-    if (!ui.rk4 || !ui.drive.length || typeof state.fc.frequencyResponseRk4 !== "function") return null;
+  frfRk4: Object.assign(({ car, view, model, params }) => {
+    const ui = defaults(view, model);
+    if (!ui.rk4 || !ui.drive.length) return null;
     const fMin = Math.max(0.3, ui.fMax / 60);
     const frequenciesHz = Array.from({ length: RK4_POINTS }, (_, i) => (ui.xLog ? fMin * (ui.fMax / fMin) ** (i / (RK4_POINTS - 1)) : fMin + ((ui.fMax - fMin) * i) / (RK4_POINTS - 1)));
-    return { ...state.fc.frequencyResponseRk4(state.params, { frequenciesHz, wheels: wheelOptions(ui) }), key: rk4Key(state) };
+    return { ...car.frequencyResponseRk4({ frequenciesHz, wheels: wheelOptions(ui, model) }), key: rk4Key(params, ui, model) };
   }, { deferred: true }),
 };
 
-function rk4Key(state) {
-  const ui = state.ui.frf;
-  return JSON.stringify([state.params, wheelOptions(ui), ui.fMax, ui.xLog]);
+/** What an RK4 result was computed for: it is shown only while these stay the same. */
+function rk4Key(params, ui, model) {
+  return JSON.stringify([params, wheelOptions(ui, model), ui.fMax, ui.xLog]);
+}
+
+/** The link keys this figure owns: the driven wheels, each wheel's amplitude (mm) and phase (°), the range and the axes. */
+export function viewKeys(model) {
+  const wheels = model.wheelNames;
+  const harmonics = (view) => (view.wheels ??= defaultHarmonics(wheels));
+  const choice = (key, values, fallback) => ({ rule: { values }, get: (view) => view[key], set: (view, v) => { view[key] = v; }, fallback });
+  const scale = (key, fallback) => ({ rule: { values: ["lin", "log"] }, get: (view) => (view[key] === undefined ? undefined : view[key] ? "log" : "lin"), set: (view, v) => { view[key] = v === "log"; }, fallback });
+  return {
+    drive: { rule: { list: wheels }, get: (view) => view.drive, set: (view, v) => { view.drive = v; }, fallback: [wheels[0]] },
+    // Each wheel's sine: an anti-phase pair excites roll; without its phases a link would show bounce.
+    amp: {
+      rule: { tuple: wheels.map(() => ({ number: true, min: 0, max: 10000 })) },
+      get: (view) => view.wheels && wheels.map((w) => Number((view.wheels[w].amplitude * 1000).toPrecision(12))),
+      set: (view, v) => { wheels.forEach((w, i) => { harmonics(view)[w].amplitude = v[i] / 1000; }); },
+      fallback: wheels.map(() => 10),
+    },
+    phase: {
+      rule: { tuple: wheels.map(() => ({ number: true, min: -1e6, max: 1e6 })) },
+      get: (view) => view.wheels && wheels.map((w) => view.wheels[w].phaseDeg),
+      set: (view, v) => { wheels.forEach((w, i) => { harmonics(view)[w].phaseDeg = v[i]; }); },
+      fallback: wheels.map(() => 0),
+    },
+    fmax: { rule: { number: true, min: 1, max: 200 }, get: (view) => view.fMax, set: (view, v) => { view.fMax = v; }, fallback: 25 },
+    frfq: choice("quantity", ["amplitude", "magnitude"], "amplitude"),
+    frfx: scale("xLog", "lin"),
+    frfy: scale("yLog", "lin"),
+  };
 }
 
 /** Mount the figure. */
-export function mount(container, state) {
-  const ui = defaults(state.ui.frf);
+export function mount(container, ctx) {
+  const { model } = ctx;
+  const ui = defaults(ctx.view, model);
   const root = el("div", { class: "frf" });
-  const invalidate = () => state.app.invalidate(["frf", "frfRk4"], "frf");
+  const invalidate = () => ctx.setView({});
+  const dofNames = model.dofNames;
+  let last = null; // the last response drawn (for the CSV)
 
   // Driven wheels.
   const wheelRows = {};
   const wheelBody = el("tbody");
-  for (const wheel of WHEELS) {
-    const info = state.info.inputs.find((i) => i.name === wheel);
+  for (const wheel of model.wheelNames) {
+    const info = model.wheel(wheel);
     const checkId = uid(`drive-${wheel}`);
     const check = el("input", { type: "checkbox", id: checkId });
     const amplitude = el("input", { type: "number", step: "any", min: 0, "aria-label": `${wheel} amplitude in millimetres`, inputmode: "decimal" });
     const phase = el("input", { type: "number", step: "any", "aria-label": `${wheel} phase in degrees`, inputmode: "decimal" });
     const error = el("span", { class: "field-error", role: "alert" });
     check.addEventListener("change", () => {
-      ui.drive = WHEELS.filter((w) => wheelRows[w].check.checked);
+      ui.drive = model.wheelNames.filter((w) => wheelRows[w].check.checked);
       invalidate();
     });
     amplitude.addEventListener("input", () => {
@@ -114,7 +146,7 @@ export function mount(container, state) {
         ui.wheels[wheel].amplitude = value / 1000;
         invalidate();
       }
-      state.app.redraw("frf");
+      ctx.requestUpdate();
     });
     phase.addEventListener("input", () => {
       const value = Number(phase.value);
@@ -125,12 +157,12 @@ export function mount(container, state) {
         ui.wheels[wheel].phaseDeg = value;
         invalidate();
       }
-      state.app.redraw("frf");
+      ctx.requestUpdate();
     });
     wheelRows[wheel] = { check, amplitude, phase, error };
     wheelBody.append(el("tr", {},
       el("td", {}, check),
-      el("th", { scope: "row" }, el("label", { for: checkId }, symbol(info?.latex || wheel), " ", info?.corner || "")),
+      el("th", { scope: "row" }, el("label", { for: checkId }, symbol(info.latex), " ", info.corner)),
       el("td", {}, amplitude),
       el("td", {}, phase),
       el("td", {}, error),
@@ -141,7 +173,7 @@ export function mount(container, state) {
     el("thead", {}, el("tr", {}, el("th", { scope: "col" }, el("span", { class: "visually-hidden" }, "Driven")), el("th", { scope: "col" }, "Wheel"), el("th", { scope: "col" }, "Amplitude (mm)"), el("th", { scope: "col" }, "Phase (°)"), el("th"))),
     wheelBody);
 
-  const patternButtons = PATTERNS.map((pattern) => {
+  const patternButtons = patterns(model).map((pattern) => {
     const button = el("button", { type: "button", "aria-pressed": "false" }, pattern.label);
     button.pattern = pattern;
     button.addEventListener("click", () => {
@@ -178,16 +210,20 @@ export function mount(container, state) {
       ui.fMax = value;
       invalidate();
     }
-    state.app.redraw("frf");
+    ctx.requestUpdate();
   });
-  const check = (label, key, results) => {
+  const check = (label, key, recompute) => {
     const id = uid("frf-check");
     const input = el("input", { type: "checkbox", id, checked: ui[key] });
-    input.addEventListener("change", () => { ui[key] = input.checked; state.app.invalidate(results, "frf"); });
+    input.addEventListener("change", () => {
+      ui[key] = input.checked;
+      if (recompute) ctx.setView({});
+      else ctx.requestUpdate();
+    });
     return { node: el("label", { class: "inline-check", for: id }, input, label), input };
   };
-  const phaseCheck = check("Phase plots", "showPhase", []);
-  const rk4Check = check(`RK4 cross-check (${RK4_POINTS} points, the paper's method)`, "rk4", ["frfRk4"]);
+  const phaseCheck = check("Phase plots", "showPhase", false);
+  const rk4Check = check(`RK4 cross-check (${RK4_POINTS} points, the paper's method)`, "rk4", true);
   const csvButton = el("button", { type: "button" }, "⬇ CSV");
   const rk4Status = el("span", { class: "note", "aria-live": "polite" });
 
@@ -205,18 +241,16 @@ export function mount(container, state) {
 
   const message = el("p", { class: "figure-error", role: "alert" });
   const grid = el("div", { class: "plot-grid" });
-  const cards = {};
-  const makeCard = (key, title, sub) => {
-    const heading = el("h3", {}, title, el("span", { class: "sub" }, sub));
+  const makeCard = (group, sub) => {
+    const heading = el("h3", {}, el("span", { class: `group-chip g${group.group}` }, `Group ${group.group}`), el("span", { class: "sub" }, sub));
     const quiet = el("p", { class: "card-note" });
     const card = el("div", { class: "plot-card" }, heading, quiet);
     grid.append(card);
     return { card, heading, quiet, plot: null };
   };
-  cards.amp1 = makeCard("amp1", el("span", { class: "group-chip g1" }, "Group 1"), "bounce and pitch — amplitude");
-  cards.amp2 = makeCard("amp2", el("span", { class: "group-chip g2" }, "Group 2"), "roll — amplitude");
-  cards.ph1 = makeCard("ph1", el("span", { class: "group-chip g1" }, "Group 1"), "phase relative to the reference wheel (°)");
-  cards.ph2 = makeCard("ph2", el("span", { class: "group-chip g2" }, "Group 2"), "phase relative to the reference wheel (°)");
+  // Per group: an amplitude card, then (after all of them) a phase card.
+  const amplitudeCards = model.groups.map((group) => ({ group, ...makeCard(group, `${group.name} — amplitude`) }));
+  const phaseCards = model.groups.map((group) => ({ group, ...makeCard(group, "phase relative to the reference wheel (°)") }));
   const notes = el("div", { class: "note" });
   const peaks = el("div", { class: "table-wrap" });
   root.append(message, grid, el("div", { class: "toolbar" }, csvButton, rk4Status), notes, peaks);
@@ -224,8 +258,8 @@ export function mount(container, state) {
 
   const seriesFor = (keys, nondimensional) => keys.map((key) => ({
     key,
-    label: nondimensional ? TILDE[key] : `${PLAIN[key]} (${PHYSICAL_UNIT[key]})`,
-    color: seriesVariable[key],
+    label: nondimensional ? model.dof(key).nondimensional : `${model.dof(key).plain} (${model.dof(key).unit}/m)`,
+    color: model.colour(key),
   }));
 
   function ensurePlot(card, options) {
@@ -234,25 +268,25 @@ export function mount(container, state) {
   }
 
   csvButton.addEventListener("click", () => {
-    const result = state.results.frf;
+    const result = last;
     if (!result) return;
     const columns = [{ name: "frequency_Hz", values: result.frequencyHz }];
-    for (const key of [...GROUP1, ...GROUP2]) {
+    for (const key of dofNames) {
       columns.push({ name: `${key}_amplitude_nondim`, values: result.amplitude[key] });
       columns.push({ name: `${key}_phase_deg`, values: result.phaseDeg[key] });
       columns.push({ name: `${key}_magnitude_per_m`, values: result.magnitude[key] });
     }
-    const wheels = Object.entries(wheelOptions(ui)).map(([w, o]) => `${w}: ${o.amplitude} m at ${o.phaseDeg} deg`).join("; ");
+    const wheels = Object.entries(wheelOptions(ui, model)).map(([w, o]) => `${w}: ${o.amplitude} m at ${o.phaseDeg} deg`).join("; ");
     download("fullcar-frequency-response.csv", toCsv(columns, [
       "Full-car model, steady-state frequency response (nondimensional per eq. 24: x/ym, lambda*L2/ym, B*gamma/ym)",
       `driven wheels: ${wheels}; reference ${result.referenceWheel}, ym = ${result.referenceAmplitude} m`,
-      parameterComment(state.params),
+      parameterComment(ctx.params()),
     ]));
   });
 
-  function update(current) {
-    const result = current.results.frf;
-    for (const wheel of WHEELS) {
+  function update(results) {
+    const result = results.frf;
+    for (const wheel of model.wheelNames) {
       const row = wheelRows[wheel];
       row.check.checked = ui.drive.includes(wheel);
       if (document.activeElement !== row.amplitude && !ui.errors[`${wheel}.amplitude`]) row.amplitude.value = String(Number((ui.wheels[wheel].amplitude * 1000).toPrecision(6)));
@@ -274,84 +308,96 @@ export function mount(container, state) {
       button.setAttribute("aria-pressed", String(same));
     }
 
-    if (typeof current.fc.frequencyResponse !== "function") {
-      message.textContent = "The frequency response needs a newer solver build (frequencyResponse is not in this wasm module yet).";
-      return;
-    }
     if (!ui.drive.length) {
       message.textContent = "Choose at least one driven wheel.";
       return;
     }
-    message.textContent = current.errors.frf ? `The solver refused these settings: ${current.errors.frf}. The plot shows the last good response.` : "";
+    message.textContent = results.errors.frf ? `The solver refused these settings: ${results.errors.frf}. The plot shows the last good response.` : "";
     if (!result) return;
+    last = result;
+    drawPlots(results, result);
+    rk4Status.textContent = rk4Summary(results, result);
+    notes.textContent = responseNotes(result);
+    drawPeaks(result);
+  }
 
+  /** The amplitude plots of each group, and (when shown) their phase plots. */
+  function drawPlots(results, result) {
     const nondimensional = ui.quantity === "amplitude";
     const source = nondimensional ? result.amplitude : result.magnitude;
-    const modes = current.results.modes || [];
+    const modes = results.modes || [];
     const markersFor = (group) => modes.filter((m) => m.group === group).map((m) => ({ x: m.frequencyHz, label: `${fixed(m.frequencyHz, 2)} Hz`, color: `--group${group}` }));
-    const rk4 = current.results.frfRk4;
-    const rk4Fresh = rk4 && rk4.key === rk4Key(current);
-    const overlaysFor = (keys) => (nondimensional && ui.rk4 && rk4Fresh ? keys.map((key) => ({ x: rk4.frequencyHz, y: rk4.amplitude[key], color: seriesVariable[key] })) : []);
+    const rk4 = results.frfRk4;
+    const rk4Fresh = rk4 && rk4.key === rk4Key(ctx.params(), ui, model);
+    const overlaysFor = (keys) => (nondimensional && ui.rk4 && rk4Fresh ? keys.map((key) => ({ x: rk4.frequencyHz, y: rk4.amplitude[key], color: model.colour(key) })) : []);
     const yLabel = nondimensional ? "amplitude ÷ ym" : "amplitude per metre of input";
-
-    ensurePlot(cards.amp1, { xLabel: "frequency (Hz)", yLabel }).update({
-      xLog: ui.xLog, yLog: ui.yLog, xLabel: "frequency (Hz)", yLabel, yZero: true,
-      series: seriesFor(GROUP1, nondimensional), markers: markersFor(1), overlays: overlaysFor(GROUP1),
-      ariaLabel: "Group 1 amplitudes against frequency",
-      data: [result.frequencyHz, ...GROUP1.map((k) => source[k])],
-    });
-    ensurePlot(cards.amp2, { xLabel: "frequency (Hz)", yLabel }).update({
-      xLog: ui.xLog, yLog: ui.yLog, xLabel: "frequency (Hz)", yLabel, yZero: true,
-      series: seriesFor(GROUP2, nondimensional), markers: markersFor(2), overlays: overlaysFor(GROUP2),
-      ariaLabel: "Group 2 amplitudes against frequency",
-      data: [result.frequencyHz, ...GROUP2.map((k) => source[k])],
-    });
-    for (const [key, keys, group] of [["ph1", GROUP1, 1], ["ph2", GROUP2, 2]]) {
-      const card = cards[key];
+    for (const card of amplitudeCards) {
+      const { group, dofs } = { group: card.group.group, dofs: card.group.dofs };
+      ensurePlot(card, { xLabel: "frequency (Hz)", yLabel }).update({
+        xLog: ui.xLog, yLog: ui.yLog, xLabel: "frequency (Hz)", yLabel, yZero: true,
+        series: seriesFor(dofs, nondimensional), markers: markersFor(group), overlays: overlaysFor(dofs),
+        ariaLabel: `Group ${group} amplitudes against frequency`,
+        data: [result.frequencyHz, ...dofs.map((k) => source[k])],
+      });
+    }
+    for (const card of phaseCards) {
+      const { group, dofs } = { group: card.group.group, dofs: card.group.dofs };
       card.card.hidden = !ui.showPhase;
       if (!ui.showPhase) continue;
       ensurePlot(card, { xLabel: "frequency (Hz)", yLabel: "phase (°)", height: 170 }).update({
         xLog: ui.xLog, yLog: false, yRange: () => [-180, 180], ySplits: [-180, -90, 0, 90, 180], height: 170,
-        series: keys.map((k) => ({ key: k, label: PLAIN[k], color: seriesVariable[k], format: (v) => `${fixed(v, 1)}°` })),
+        series: dofs.map((k) => ({ key: k, label: model.dof(k).plain, color: model.colour(k), format: (v) => `${fixed(v, 1)}°` })),
         markers: markersFor(group),
         ariaLabel: `Group ${group} phase against frequency`,
-        data: [result.frequencyHz, ...keys.map((k) => result.phaseDeg[k])],
+        data: [result.frequencyHz, ...dofs.map((k) => result.phaseDeg[k])],
       });
     }
+    // Groups that the chosen inputs cannot excite.
+    const peaks = amplitudeCards.map((card) => Math.max(...card.group.dofs.map((k) => maxOf(source[k]))));
+    amplitudeCards.forEach((card, i) => {
+      const others = Math.max(1, ...peaks.filter((_, j) => j !== i));
+      const other = amplitudeCards.find((c) => c !== card)?.group.group;
+      const [inputs, part] = i === 0 ? ["opposite inputs on left and right", "sum"] : ["inputs equal on left and right", "difference"];
+      card.quiet.textContent = peaks[i] < 1e-9 * others ? `Not excited: ${inputs} drive only group ${other} (their ${part} drives group ${card.group.group}).` : "";
+    });
+  }
 
-    if (!ui.rk4) rk4Status.textContent = "";
-    else if (current.errors.frfRk4 && !current.pending.frfRk4) rk4Status.textContent = "The RK4 cross-check cannot run for this car (see the message above).";
-    else if (current.pending.frfRk4 || !rk4Fresh) rk4Status.textContent = "Integrating the RK4 cross-check…";
-    else if (rk4) {
-      let worst = 0;
-      for (const k of [...GROUP1, ...GROUP2]) {
-        const peak = maxOf(result.amplitude[k]);
-        if (!(peak > 1e-9)) continue;
-        for (let i = 0; i < rk4.frequencyHz.length; i += 1) {
-          const exact = interpolate(result.frequencyHz, result.amplitude[k], rk4.frequencyHz[i]);
-          worst = Math.max(worst, Math.abs(rk4.amplitude[k][i] - exact) / peak);
-        }
+  /** How far the paper's RK4, integrated to steady state, lies from the exact response. */
+  function rk4Summary(results, result) {
+    const rk4 = results.frfRk4;
+    const rk4Fresh = rk4 && rk4.key === rk4Key(ctx.params(), ui, model);
+    if (!ui.rk4) return "";
+    if (results.errors.frfRk4 && !results.pending.frfRk4) return "The RK4 cross-check cannot run for this car (see the message above).";
+    if (results.pending.frfRk4 || !rk4Fresh) return "Integrating the RK4 cross-check…";
+    let worst = 0;
+    for (const k of dofNames) {
+      const peak = maxOf(result.amplitude[k]);
+      if (!(peak > 1e-9)) continue;
+      for (let i = 0; i < rk4.frequencyHz.length; i += 1) {
+        const exact = interpolate(result.frequencyHz, result.amplitude[k], rk4.frequencyHz[i]);
+        worst = Math.max(worst, Math.abs(rk4.amplitude[k][i] - exact) / peak);
       }
-      rk4Status.textContent = `○ RK4 to steady state (the paper's method) at ${rk4.frequencyHz.length} frequencies: largest deviation from the exact solution ${fixed(worst * 100, 2)} % of each curve's peak.`;
     }
+    return `○ RK4 to steady state (the paper's method) at ${rk4.frequencyHz.length} frequencies: largest deviation from the exact solution ${fixed(worst * 100, 2)} % of each curve's peak.`;
+  }
 
-    // Notes: unbounded resonances and groups that the chosen inputs cannot excite.
+  /** Unbounded resonances and the reference amplitude. */
+  function responseNotes(result) {
     const lines = [];
     if (result.unbounded?.length) lines.push(`Without damping the response is unbounded at ${Array.from(result.unbounded, (f) => `${fixed(f, 3)} Hz`).join(", ")}.`);
-    const max = (keys) => Math.max(...keys.map((k) => maxOf(source[k])));
-    const quiet2 = max(GROUP2) < 1e-9 * Math.max(1, max(GROUP1));
-    const quiet1 = max(GROUP1) < 1e-9 * Math.max(1, max(GROUP2));
-    cards.amp2.quiet.textContent = quiet2 ? "Not excited: inputs equal on left and right drive only group 1 (their difference drives group 2)." : "";
-    cards.amp1.quiet.textContent = quiet1 ? "Not excited: opposite inputs on left and right drive only group 2 (their sum drives group 1)." : "";
     lines.push(`Reference amplitude ym = ${sig(result.referenceAmplitude * 1000, 3)} mm at ${result.referenceWheel}. Hover a plot to read values; drag across one to zoom, double-click to zoom out.`);
-    notes.textContent = lines.join(" ");
+    return lines.join(" ");
+  }
 
-    // Peak table: where each coordinate peaks, the paper's section-4 observations in numbers.
-    const rows = [...GROUP1, ...GROUP2].map((k) => {
+  /** Peak table: where each coordinate peaks, the paper's section-4 observations in numbers. */
+  function drawPeaks(result) {
+    const nondimensional = ui.quantity === "amplitude";
+    const source = nondimensional ? result.amplitude : result.magnitude;
+    const rows = dofNames.map((k) => {
       const values = source[k];
       let best = 0;
       for (let i = 1; i < values.length; i += 1) if (values[i] > values[best]) best = i;
-      return el("tr", {}, el("th", { scope: "row" }, nondimensional ? TILDE[k] : PLAIN[k]), el("td", {}, sig(values[best], 4)), el("td", {}, `${fixed(result.frequencyHz[best], 3)} Hz`));
+      return el("tr", {}, el("th", { scope: "row" }, nondimensional ? model.dof(k).nondimensional : model.dof(k).plain), el("td", {}, sig(values[best], 4)), el("td", {}, `${fixed(result.frequencyHz[best], 3)} Hz`));
     });
     peaks.replaceChildren(el("table", { class: "data", style: { "max-width": "28rem" } },
       el("caption", { class: "caption", style: { "text-align": "left" } }, "Largest amplitude of each coordinate in the range shown"),
@@ -362,7 +408,7 @@ export function mount(container, state) {
   return {
     update,
     destroy() {
-      for (const card of Object.values(cards)) card.plot?.destroy();
+      for (const card of [...amplitudeCards, ...phaseCards]) card.plot?.destroy();
       root.remove();
     },
   };

@@ -5,6 +5,10 @@
 import { el, uid } from "../lib/dom.js";
 import { symbol, inputValue, sig } from "../lib/format.js";
 
+export const id = "parameters";
+export const title = "The car's parameters";
+export const needs = [];
+
 const GROUPS = [
   { kind: "mass", title: "Masses" },
   { kind: "inertia", title: "Inertias" },
@@ -37,19 +41,20 @@ function fromSlider(position, range) {
 }
 
 /** Mount the panel. */
-export function mount(container, state) {
+export function mount(container, ctx) {
+  const { model } = ctx;
   const root = el("div", { class: "parameters" });
   const rows = new Map();
 
   // Preset menu and reset.
   const presetId = uid("preset");
   const presetSelect = el("select", { id: presetId, "aria-describedby": `${presetId}-description` },
-    state.presets.map((preset) => el("option", { value: preset.id }, preset.name)));
-  presetSelect.addEventListener("change", () => state.app.selectPreset(presetSelect.value));
+    model.presets.map((preset) => el("option", { value: preset.id }, preset.name)));
+  presetSelect.addEventListener("change", () => ctx.selectPreset(presetSelect.value));
   const reset = el("button", { type: "button", title: "Set every parameter back to the preset's value" }, "Reset");
   reset.addEventListener("click", () => {
     for (const row of rows.values()) row.input.dataset.userText = "";
-    state.app.resetParameters();
+    ctx.selectPreset(ctx.car().presetId);
   });
   const presetDescription = el("p", { class: "preset-description", id: `${presetId}-description` });
   root.append(
@@ -63,7 +68,7 @@ export function mount(container, state) {
   root.append(el("div", { class: "sliders-toggle" }, slidersToggle, el("label", { for: slidersId }, "Show sliders")));
 
   for (const group of GROUPS) {
-    const parameters = state.info.parameters.filter((p) => p.kind === group.kind);
+    const parameters = model.parameters.filter((p) => p.kind === group.kind);
     if (!parameters.length) continue;
     const fieldset = el("fieldset", { class: "param-group" }, el("legend", {}, group.title));
     for (const parameter of parameters) {
@@ -93,48 +98,49 @@ export function mount(container, state) {
         input.dataset.userText = "1";
         const value = text === "" ? NaN : Number(text);
         if (!Number.isFinite(value)) {
-          const last = state.params[parameter.name];
+          const last = ctx.params()[parameter.name];
           const reason = text === "" || input.validity.badInput ? "is empty or not a number" : `= “${text}” is not a number`;
-          state.app.setParameterError(parameter.name,
+          ctx.setParamError(parameter.name,
             `${parameter.name} ${reason}; enter a value in ${parameter.unit}. The figures still show ${parameter.name} = ${sig(last, 6)} ${parameter.unit}.`);
           return;
         }
-        state.app.setParameter(parameter.name, value);
+        ctx.setParams({ [parameter.name]: value });
       });
       input.addEventListener("change", () => {
         // On leaving a field with a refused value, keep the text so the reader can correct it.
-        if (!state.paramErrors[parameter.name]) input.dataset.userText = "";
+        if (!ctx.car().errors[parameter.name]) input.dataset.userText = "";
       });
       slider.addEventListener("input", () => {
         const value = fromSlider(Number(slider.value), rows.get(parameter.name).range);
         input.value = inputValue(value);
         input.dataset.userText = "";
-        state.app.setParameter(parameter.name, value);
+        ctx.setParams({ [parameter.name]: value });
       });
       rows.set(parameter.name, { row, input, slider, error, parameter, range: null });
     }
-    if (group.kind === "damping" && state.info.dampingSource) {
-      fieldset.append(el("p", { class: "damping-source" }, el("strong", {}, "Assumed damping. "), state.info.dampingSource));
+    if (group.kind === "damping" && model.dampingSource) {
+      fieldset.append(el("p", { class: "damping-source" }, el("strong", {}, "Assumed damping. "), model.dampingSource));
     }
     root.append(fieldset);
   }
   container.append(root);
 
   let lastBase = null;
-  function update(current) {
+  function update() {
+    const current = ctx.car();
     const preset = current.presets.find((p) => p.id === current.presetId);
     if (presetSelect.value !== current.presetId) presetSelect.value = current.presetId;
-    const modified = Object.keys(current.params).some((name) => current.params[name] !== current.base[name]);
+    const { modified } = current;
     presetDescription.textContent = preset
       ? `${preset.description || ""}${preset.source ? ` Source: ${preset.source.replace(/\.+$/, "")}.` : ""}${modified ? " (Modified: the dot marks changed values.)" : ""}`
       : "";
-    reset.disabled = !modified && !Object.keys(current.paramErrors).length;
+    reset.disabled = !modified && !Object.keys(current.errors).length;
     const baseChanged = lastBase !== current.base;
     lastBase = current.base;
     for (const [name, entry] of rows) {
       const value = current.params[name];
       if (baseChanged || !entry.range) entry.range = sliderRange(entry.parameter.kind, current.base[name]);
-      const message = current.paramErrors[name] || "";
+      const message = current.errors[name] || "";
       entry.error.textContent = message;
       entry.input.setAttribute("aria-invalid", message ? "true" : "false");
       entry.row.classList.toggle("changed", value !== current.base[name]);

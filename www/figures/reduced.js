@@ -4,6 +4,10 @@
 import { el } from "../lib/dom.js";
 import { fixed, percent } from "../lib/format.js";
 
+export const id = "reduced";
+export const title = "Simpler models: quarter car and half car";
+export const needs = ["reduced", "modes"];
+
 const SVG = "http://www.w3.org/2000/svg";
 function svg(tag, attributes = {}, ...children) {
   const node = document.createElementNS(SVG, tag);
@@ -27,7 +31,8 @@ function nearest(frequency, candidates) {
 }
 
 /** Mount the figure. */
-export function mount(container, state) {
+export function mount(container, ctx) {
+  const { model } = ctx;
   const root = el("div", { class: "reduced" });
   const ladderHost = el("div", { class: "ladder-host" });
   const message = el("p", { class: "figure-error", role: "alert" });
@@ -84,26 +89,20 @@ export function mount(container, state) {
     ladderHost.replaceChildren(chart);
   }
 
-  function update(current) {
-    if (typeof current.fc.reducedModels !== "function") {
-      message.textContent = "The simpler models need a newer solver build (reducedModels is not in this wasm module yet).";
-      return;
-    }
-    const reduced = current.results.reduced;
-    const modes = current.results.modes;
-    message.textContent = current.errors.reduced ? `The solver refused: ${current.errors.reduced}` : "";
+  function update(results) {
+    const { reduced, modes } = results;
+    message.textContent = results.errors.reduced ? `The solver refused: ${results.errors.reduced}` : "";
     if (!reduced || !modes) return;
-    const group = (g) => modes.filter((m) => m.group === g).map((m) => m.frequencyHz);
+    const group = (g) => modes.filter((m) => m.group === g).sort((a, b) => a.order - b.order).map((m) => m.frequencyHz);
     const rows = [
-      { title: "Full car: group 1 (bounce, pitch)", frequencies: group(1), color: "var(--group1)", full: true },
-      { title: "Full car: group 2 (roll)", frequencies: group(2), color: "var(--group2)", full: true },
+      ...model.groups.map((g) => ({ title: `Full car: group ${g.group} (${g.name})`, frequencies: group(g.group), color: `var(--group${g.group})`, full: true })),
       ...MODELS.filter((m) => reduced[m.key]).map((m) => ({ title: m.title, frequencies: reduced[m.key].frequenciesHz, color: "var(--fg-muted)", model: m })),
     ];
     drawLadder(rows);
 
     const body = el("tbody");
     const matches = {};
-    for (const row of rows.slice(2)) {
+    for (const row of rows.filter((r) => !r.full)) {
       const model = reduced[row.model.key];
       const full = group(row.model.compare);
       const comparisons = row.frequencies.map((f) => nearest(f, row.model.key === "halfRoll" ? [...group(1), ...group(2)] : full));

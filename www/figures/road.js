@@ -6,11 +6,11 @@ import { el, uid } from "../lib/dom.js";
 import { createPlot } from "../lib/plot.js";
 import { fixed, sig, kmhPerMps } from "../lib/format.js";
 import { toCsv, download, parameterComment } from "../lib/csv.js";
-import { seriesVariable } from "../lib/theme.js";
 
-const GROUP1 = ["x1", "x2", "x3", "lambda"];
-const GROUP2 = ["gamma1", "gamma2", "gamma"];
-const TILDE = { x1: "x̃₁", x2: "x̃₂", x3: "x̃₃", lambda: "λ̃", gamma1: "γ̃₁", gamma2: "γ̃₂", gamma: "γ̃" };
+export const id = "road";
+export const title = "Driving over a wavy road";
+export const needs = ["road", "modes"];
+
 const TRACKS = [
   ["inPhase", "Both tracks in phase", "Left and right wheels meet the same crests: only bounce and pitch (group 1) are excited."],
   ["antiPhase", "Tracks in anti-phase", "Left crests meet right troughs: only roll (group 2) is excited."],
@@ -39,22 +39,28 @@ function speedGrid(maxKmh, criticalMps) {
   return Array.from(sorted).filter((v, i, a) => i === 0 || v - a[i - 1] > 1e-9);
 }
 
-/** Results this figure adds to state.results. */
+/** This figure's own result: the response over a grid of speeds, dense near the critical ones. */
 export const computations = {
-  road(state) {
-    if (typeof state.fc.roadSpeedResponse !== "function") return null;
-    const ui = defaults(state.ui.road);
-    const modes = state.results.modes ?? state.fc.naturalModes(state.params);
-    const critical = modes.map((m) => m.frequencyHz * ui.wavelength);
-    return state.fc.roadSpeedResponse(state.params, { wavelength: ui.wavelength, speedsMps: speedGrid(ui.maxKmh, critical), amplitude: ui.amplitude, tracks: ui.tracks });
+  road({ car, view, get }) {
+    const ui = defaults(view);
+    const critical = get("modes").map((m) => m.frequencyHz * ui.wavelength);
+    return car.roadSpeedResponse({ wavelength: ui.wavelength, speedsMps: speedGrid(ui.maxKmh, critical), amplitude: ui.amplitude, tracks: ui.tracks });
   },
 };
 
+/** The link keys this figure owns. */
+export const viewKeys = {
+  wavelength: { rule: { number: true, min: 0.01, max: 1000 }, get: (view) => view.wavelength, set: (view, v) => { view.wavelength = v; }, fallback: 10 },
+  tracks: { rule: { values: TRACKS.map(([value]) => value) }, get: (view) => view.tracks, set: (view, v) => { view.tracks = v; }, fallback: "inPhase" },
+};
+
 /** Mount the figure. */
-export function mount(container, state) {
-  const ui = defaults(state.ui.road);
+export function mount(container, ctx) {
+  const { model } = ctx;
+  const ui = defaults(ctx.view);
   const root = el("div", { class: "road" });
-  const invalidate = () => state.app.invalidate(["road"], "road");
+  const invalidate = () => ctx.setView({});
+  let last = null; // the last results drawn (for the CSV)
 
   const wavelengthId = uid("wavelength");
   const wavelength = el("input", { type: "number", id: wavelengthId, min: 0.1, max: 1000, step: "any", "aria-describedby": `${wavelengthId}-error` });
@@ -71,7 +77,7 @@ export function mount(container, state) {
       if (!fromText) wavelength.value = String(value);
       invalidate();
     }
-    state.app.redraw("road");
+    ctx.requestUpdate();
   };
   wavelength.addEventListener("input", () => setWavelength(wavelength.value.trim() === "" ? NaN : Number(wavelength.value), true));
   wavelengthSlider.addEventListener("input", () => setWavelength(fromSlider(Number(wavelengthSlider.value)), false));
@@ -87,7 +93,7 @@ export function mount(container, state) {
       ui.maxKmh = value;
       invalidate();
     }
-    state.app.redraw("road");
+    ctx.requestUpdate();
   });
 
   const trackButtons = TRACKS.map(([value, label]) => {
@@ -105,34 +111,33 @@ export function mount(container, state) {
   const trackNote = el("p", { class: "note" });
   const message = el("p", { class: "figure-error", role: "alert" });
   const grid = el("div", { class: "plot-grid" });
-  const card1 = el("div", { class: "plot-card" }, el("h3", {}, el("span", { class: "group-chip g1" }, "Group 1"), el("span", { class: "sub" }, "bounce and pitch against speed")));
-  const card2 = el("div", { class: "plot-card" }, el("h3", {}, el("span", { class: "group-chip g2" }, "Group 2"), el("span", { class: "sub" }, "roll against speed")));
-  const quiet1 = el("p", { class: "card-note" });
-  const quiet2 = el("p", { class: "card-note" });
-  card1.append(quiet1);
-  card2.append(quiet2);
-  grid.append(card1, card2);
   const tableHost = el("div", { class: "table-wrap" });
   root.append(trackNote, message, grid, el("div", { class: "toolbar" }, csvButton), tableHost);
   container.append(root);
 
+  // One plot per group of coordinates (the groups never exchange energy).
   const common = { syncKey: "road", height: 240, xLabel: "speed (km/h)", yLabel: "amplitude ÷ road amplitude", xName: "V (km/h)", xFormat: (v) => `${fixed(v, 1)} km/h`, yZero: true };
-  const plot1 = createPlot(card1, { ...common, series: GROUP1.map((k) => ({ key: k, label: TILDE[k], color: seriesVariable[k] })) });
-  const plot2 = createPlot(card2, { ...common, series: GROUP2.map((k) => ({ key: k, label: TILDE[k], color: seriesVariable[k] })) });
+  const cards = model.groups.map((group) => {
+    const quiet = el("p", { class: "card-note" });
+    const card = el("div", { class: "plot-card" }, el("h3", {}, el("span", { class: `group-chip g${group.group}` }, `Group ${group.group}`), el("span", { class: "sub" }, `${group.name} against speed`)), quiet);
+    grid.append(card);
+    const series = group.dofs.map((k) => ({ key: k, label: model.dof(k).nondimensional, color: model.colour(k) }));
+    return { group, quiet, plot: createPlot(card, { ...common, series }) };
+  });
 
   csvButton.addEventListener("click", () => {
-    const result = state.results.road;
+    const result = last;
     if (!result) return;
     const columns = [
       { name: "speed_kmh", values: Array.from(result.speedMps, (v) => v * kmhPerMps) },
       { name: "speed_mps", values: result.speedMps },
       { name: "frequency_Hz", values: result.frequencyHz },
-      ...[...GROUP1, ...GROUP2].map((k) => ({ name: `${k}_amplitude_nondim`, values: result.amplitude[k] })),
+      ...model.dofNames.map((k) => ({ name: `${k}_amplitude_nondim`, values: result.amplitude[k] })),
     ];
-    download("fullcar-road-speed.csv", toCsv(columns, [`Full-car model on a sinusoidal road: wavelength ${ui.wavelength} m, tracks ${ui.tracks}`, parameterComment(state.params)]));
+    download("fullcar-road-speed.csv", toCsv(columns, [`Full-car model on a sinusoidal road: wavelength ${ui.wavelength} m, tracks ${ui.tracks}`, parameterComment(ctx.params())]));
   });
 
-  function update(current) {
+  function update(results) {
     if (document.activeElement !== wavelength && !ui.errors.wavelength) wavelength.value = String(ui.wavelength);
     if (document.activeElement !== wavelengthSlider) wavelengthSlider.value = String(toSlider(ui.wavelength));
     wavelengthError.textContent = ui.errors.wavelength || "";
@@ -140,23 +145,20 @@ export function mount(container, state) {
     maxError.textContent = ui.errors.maxKmh || "";
     maxSpeed.setAttribute("aria-invalid", String(Boolean(ui.errors.maxKmh)));
     for (const [value, button] of trackButtons) button.setAttribute("aria-pressed", String(ui.tracks === value));
-    if (typeof current.fc.roadSpeedResponse !== "function") {
-      message.textContent = "The road-speed view needs a newer solver build (roadSpeedResponse is not in this wasm module yet).";
-      return;
-    }
-    message.textContent = current.errors.road ? `The solver refused these settings: ${current.errors.road}. The plot shows the last good response.` : "";
-    const result = current.results.road;
+    message.textContent = results.errors.road ? `The solver refused these settings: ${results.errors.road}. The plot shows the last good response.` : "";
+    const result = results.road;
     if (!result) return;
+    last = result;
     const kmh = Array.from(result.speedMps, (v) => v * kmhPerMps);
     const inRange = result.criticalSpeeds.filter((c) => c.speedMps * kmhPerMps <= ui.maxKmh);
     const markers = (group) => inRange.filter((c) => c.group === group).map((c) => ({ x: c.speedMps * kmhPerMps, label: `${fixed(c.speedMps * kmhPerMps, 0)} km/h`, color: `--group${group}` }));
-    plot1.update({ data: [kmh, ...GROUP1.map((k) => result.amplitude[k])], markers: markers(1), ariaLabel: "Group 1 amplitudes against speed" });
-    plot2.update({ data: [kmh, ...GROUP2.map((k) => result.amplitude[k])], markers: markers(2), ariaLabel: "Group 2 amplitudes against speed" });
     const peak = (keys) => Math.max(0, ...keys.map((k) => Math.max(...result.amplitude[k])));
-    const p1 = peak(GROUP1);
-    const p2 = peak(GROUP2);
-    quiet1.textContent = p1 < 1e-9 * Math.max(1, p2) ? "Not excited: opposite inputs on the two tracks cancel in bounce and pitch." : "";
-    quiet2.textContent = p2 < 1e-9 * Math.max(1, p1) ? "Not excited: equal inputs on the two tracks cannot roll the car." : "";
+    const peaks = cards.map(({ group }) => peak(group.dofs));
+    cards.forEach(({ group, plot, quiet }, i) => {
+      plot.update({ data: [kmh, ...group.dofs.map((k) => result.amplitude[k])], markers: markers(group.group), ariaLabel: `Group ${group.group} amplitudes against speed` });
+      const others = Math.max(1, ...peaks.filter((_, j) => j !== i));
+      quiet.textContent = peaks[i] < 1e-9 * others ? `Not excited: ${i === 0 ? "opposite inputs on the two tracks cancel in" : "equal inputs on the two tracks cannot drive"} ${group.name}.` : "";
+    });
     const lag = Number.isFinite(result.rearLagDeg) ? ` The rear wheels meet each crest (L₁ + L₂)/V later, a phase lag of ${fixed(result.rearLagDeg, 0)}° at this wavelength — the same at every speed, so some modes are excited more than others.` : "";
     trackNote.textContent = `${TRACKS.find(([v]) => v === ui.tracks)?.[2] ?? ""}${lag}`;
 
@@ -164,7 +166,7 @@ export function mount(container, state) {
     for (const c of result.criticalSpeeds) {
       const speed = c.speedMps * kmhPerMps;
       body.append(el("tr", { class: speed > ui.maxKmh ? "muted" : "" },
-        el("td", {}, el("span", { class: `group-chip g${c.group}` }, `group ${c.group}`)),
+        el("td", {}, el("span", { class: `group-chip g${c.group}` }, c.id), ` ${c.label.slice(c.id.length + 1)}`),
         el("td", {}, `${fixed(c.frequencyHz, 3)} Hz`),
         el("td", {}, `${sig(speed, 3)} km/h`),
         el("td", {}, `${sig(c.speedMps, 3)} m/s`)));
@@ -178,8 +180,7 @@ export function mount(container, state) {
   return {
     update,
     destroy() {
-      plot1.destroy();
-      plot2.destroy();
+      for (const { plot } of cards) plot.destroy();
       root.remove();
     },
   };

@@ -7,16 +7,19 @@ import { el, uid } from "../lib/dom.js";
 import { createPlot } from "../lib/plot.js";
 import { fixed, sig, kmhPerMps } from "../lib/format.js";
 import { toCsv, download, parameterComment } from "../lib/csv.js";
-import { seriesVariable } from "../lib/theme.js";
-import { WHEELS, SIGNAL_FIELDS, ROAD_CLASSES, defaultSignals, defaultBump, defaultIso } from "../lib/signals.js";
+import {
+  SIGNAL_FIELDS, ROAD_CLASSES, SIGNAL_RULE, BUMP_RULE, ISO_RULE, defaultSignals, defaultBump, defaultIso,
+  signalToList, signalFromList, bumpToList, bumpFromList, isoToList, isoFromList,
+} from "../lib/signals.js";
 
-const PLAIN = { x1: "x₁", x2: "x₂", x3: "x₃", lambda: "λ", gamma1: "γ₁", gamma2: "γ₂", gamma: "γ" };
-const CORNERS = ["front right", "front left", "rear right", "rear left"];
+export const id = "transient";
+export const title = "Transient response and ride comfort";
+export const needs = ["transient"];
 
 const SIGNAL_NAMES = { none: "none", step: "step", pulse: "rectangular pulse", halfSine: "half-sine bump", harmonic: "harmonic", impulse: "velocity impulse" };
 
-function defaults(ui, state) {
-  const presets = state.transientPresets || [];
+function defaults(ui, model) {
+  const presets = model.transientPresets;
   ui.caseId ??= presets[0]?.id ?? "custom";
   if (ui.caseId !== "custom" && !presets.some((p) => p.id === ui.caseId)) ui.caseId = presets[0]?.id ?? "custom";
   const preset = presets.find((p) => p.id === ui.caseId);
@@ -24,7 +27,7 @@ function defaults(ui, state) {
   ui.duration ??= preset?.options.duration ?? 4;
   ui.timeStep ??= preset?.options.timeStep ?? 0.001;
   ui.source ??= "wheels";
-  ui.signals ??= defaultSignals();
+  ui.signals ??= defaultSignals(model.wheelNames);
   ui.bump ??= defaultBump();
   ui.iso ??= defaultIso();
   ui.errors ??= {};
@@ -32,11 +35,11 @@ function defaults(ui, state) {
 }
 
 /** The options passed to transientResponse for the current settings. */
-export function transientOptions(state) {
-  const ui = defaults(state.ui.transient, state);
+export function transientOptions(view, model) {
+  const ui = defaults(view, model);
   const common = { duration: ui.duration, timeStep: ui.timeStep, method: ui.method };
   if (ui.caseId !== "custom") {
-    const preset = (state.transientPresets || []).find((p) => p.id === ui.caseId);
+    const preset = model.transientPresets.find((p) => p.id === ui.caseId);
     return { ...structuredClone(preset.options), ...common };
   }
   if (ui.source === "bump") {
@@ -47,7 +50,7 @@ export function transientOptions(state) {
     return { ...common, wheels: {}, road: { kind: "iso8608", roadClass: ui.iso.roadClass, speed: ui.iso.speedKmh / kmhPerMps, seed: ui.iso.seed } };
   }
   const wheels = {};
-  for (const wheel of WHEELS) {
+  for (const wheel of model.wheelNames) {
     const { kind, ...rest } = ui.signals[wheel];
     if (kind === "none") continue;
     const signal = { kind };
@@ -57,16 +60,41 @@ export function transientOptions(state) {
   return { ...common, wheels };
 }
 
-/** Results this figure adds to state.results. */
+/** This figure's own result: the run for the chosen input. */
 export const computations = {
-  transient(state) {
-    if (typeof state.fc.transientResponse !== "function") return null;
-    return state.fc.transientResponse(state.params, transientOptions(state));
-  },
+  transient: ({ car, view, model }) => car.transientResponse(transientOptions(view, model)),
 };
 
+/**
+ * The link keys this figure owns: the case, the method, the run's duration and step (left out when
+ * they are the case's own), and a composed input ("Compose your own…"): its kind, then the bump,
+ * the random road or each wheel's signal (one key per wheel, named after it).
+ */
+export function viewKeys(model) {
+  const caseOf = (view) => model.transientPresets.find((p) => p.id === view.caseId);
+  const composed = (view, source) => view.caseId === "custom" && (source === undefined || (view.source ?? "wheels") === source);
+  return {
+    case: { rule: { values: [...model.transientPresets.map((p) => p.id), "custom"] }, get: (view) => view.caseId, set: (view, v) => { view.caseId = v; }, fallback: model.transientPresets[0]?.id ?? null },
+    method: { rule: { values: ["rk4", "exact"] }, get: (view) => view.method, set: (view, v) => { view.method = v; }, fallback: "exact" },
+    T: { rule: { number: true, min: 0.01, max: 120 }, get: (view) => view.duration, set: (view, v) => { view.duration = v; }, fallback: (view) => caseOf(view)?.options.duration ?? 4 },
+    dt: { rule: { number: true, min: 1e-5, max: 1 }, get: (view) => view.timeStep, set: (view, v) => { view.timeStep = v; }, fallback: (view) => caseOf(view)?.options.timeStep ?? 0.001 },
+    input: { rule: { values: ["wheels", "bump", "iso"] }, get: (view) => (composed(view) ? view.source : undefined), set: (view, v) => { view.source = v; }, fallback: "wheels" },
+    bump: { rule: BUMP_RULE, get: (view) => (composed(view, "bump") && view.bump ? bumpToList(view.bump) : undefined), set: (view, v) => { view.bump = bumpFromList(v); }, fallback: bumpToList(defaultBump()) },
+    iso: { rule: ISO_RULE, get: (view) => (composed(view, "iso") && view.iso ? isoToList(view.iso) : undefined), set: (view, v) => { view.iso = isoFromList(v); }, fallback: isoToList(defaultIso()) },
+    ...Object.fromEntries(model.wheelNames.map((wheel) => [wheel, {
+      rule: SIGNAL_RULE,
+      get: (view) => (composed(view, "wheels") && view.signals ? signalToList(view.signals[wheel]) : undefined),
+      set: (view, v) => {
+        view.signals ??= defaultSignals(model.wheelNames);
+        view.signals[wheel] = signalFromList(v);
+      },
+      fallback: signalToList(defaultSignals(model.wheelNames)[wheel]),
+    }])),
+  };
+}
+
 /** Copy a preset's input into the composer, so "custom" starts from what was shown. */
-function loadComposerFrom(ui, options) {
+function loadComposerFrom(ui, options, model) {
   if (options.road?.kind === "bump") {
     ui.source = "bump";
     const { speed, kind, ...rest } = options.road;
@@ -76,7 +104,7 @@ function loadComposerFrom(ui, options) {
     ui.iso = { roadClass: options.road.roadClass, speedKmh: Number((options.road.speed * kmhPerMps).toPrecision(4)), seed: options.road.seed };
   } else {
     ui.source = "wheels";
-    for (const wheel of WHEELS) {
+    for (const wheel of model.wheelNames) {
       const signal = options.wheels?.[wheel];
       const first = Array.isArray(signal) ? signal[0] : signal;
       ui.signals[wheel] = first ? { ...first } : { kind: "none" };
@@ -85,11 +113,14 @@ function loadComposerFrom(ui, options) {
 }
 
 /** Mount the figure. */
-export function mount(container, state) {
-  const ui = defaults(state.ui.transient, state);
-  const presets = state.transientPresets || [];
+export function mount(container, ctx) {
+  const { model } = ctx;
+  const ui = defaults(ctx.view, model);
+  const presets = model.transientPresets;
   const root = el("div", { class: "transient" });
-  const invalidate = () => state.app.invalidate(["transient"], "transient");
+  const invalidate = () => ctx.setView({});
+  const corners = model.wheels.map((w) => w.corner);
+  let last = null; // the last run drawn (for the CSV)
   const fieldInputs = new Map(); // solver field path → input, for placing solver errors at their field
 
   // Case menu.
@@ -107,7 +138,7 @@ export function mount(container, state) {
       ui.duration = preset.options.duration ?? ui.duration;
       ui.timeStep = preset.options.timeStep ?? ui.timeStep;
     } else if (previous) {
-      loadComposerFrom(ui, previous.options);
+      loadComposerFrom(ui, previous.options, model);
     }
     rebuildComposer();
     invalidate();
@@ -134,7 +165,7 @@ export function mount(container, state) {
         set(value);
         invalidate();
       }
-      state.app.redraw("transient");
+      ctx.requestUpdate();
     });
     fieldInputs.set(path, { input, error, get });
     return { input, error, node: el("label", { class: "control", for: id }, el("span", {}, `${label}${unit ? ` (${unit})` : ""}`), input, error) };
@@ -155,7 +186,7 @@ export function mount(container, state) {
   );
 
   // What the composer's controls depend on; a link can change it behind the figure's back.
-  const composerShape = () => [ui.caseId, ui.source, ...WHEELS.map((w) => ui.signals[w].kind)].join(" ");
+  const composerShape = () => [ui.caseId, ui.source, ...model.wheelNames.map((w) => ui.signals[w].kind)].join(" ");
   let builtShape = null;
   const menus = []; // [select, () => the value it shows], kept in step in update()
 
@@ -173,7 +204,7 @@ export function mount(container, state) {
     composer.append(el("div", { class: "controls" }, el("div", { class: "control" }, el("span", {}, "Input"), el("div", { class: "segmented", role: "group", "aria-label": "Input" }, sourceButtons))));
     if (ui.source === "wheels") {
       const gridNode = el("div", { class: "signal-grid" });
-      WHEELS.forEach((wheel, index) => {
+      model.wheelNames.forEach((wheel, index) => {
         const signal = ui.signals[wheel];
         const kindId = uid(`kind-${wheel}`);
         const kind = el("select", { id: kindId }, Object.entries(SIGNAL_NAMES).map(([value, label]) => el("option", { value, selected: signal.kind === value }, label)));
@@ -192,7 +223,7 @@ export function mount(container, state) {
           field.error.style.gridColumn = "1 / -1";
         }
         gridNode.append(el("div", { class: "signal-card" },
-          el("h4", {}, el("span", { class: "swatch", style: { background: `var(${seriesVariable[wheel]})` } }), el("label", { for: kindId }, `${wheel} · ${CORNERS[index]}`)),
+          el("h4", {}, el("span", { class: "swatch", style: { background: `var(${model.colour(wheel)})` } }), el("label", { for: kindId }, `${wheel} · ${corners[index]}`)),
           el("div", { class: "fields" }, el("span", {}, "signal"), kind), fields));
       });
       composer.append(gridNode);
@@ -231,15 +262,20 @@ export function mount(container, state) {
   root.append(rideHost);
   container.append(root);
 
-  const cornerLabel = (prefix, i) => `${prefix}${i + 1} ${CORNERS[i]}`;
+  const cornerLabel = (prefix, i) => `${prefix}${i + 1} ${corners[i]}`;
+  const coordinates = (unit) => model.dofs.filter((d) => d.unit === unit).map((d) => d.name);
+  const coordinateSeries = (names) => names.map((k) => ({ key: k, label: model.dof(k).plain, color: model.colour(k) }));
+  const cornerSeries = (prefix) => model.wheels.map((w, i) => ({ key: `${prefix}${i + 1}`, label: cornerLabel(prefix, i), color: model.cornerColour(i) }));
+  const bounce = coordinates("m");
+  const rotation = coordinates("rad");
   const PLOTS = [
-    { id: "bounce", title: "Bounce", sub: "axles and body (m)", yLabel: "m", series: ["x1", "x2", "x3"].map((k) => ({ key: k, label: PLAIN[k], color: seriesVariable[k] })), data: (r) => ["x1", "x2", "x3"].map((k) => r.response[k]) },
-    { id: "rotation", title: "Pitch and roll", sub: "(rad)", yLabel: "rad", series: ["lambda", "gamma1", "gamma2", "gamma"].map((k) => ({ key: k, label: PLAIN[k], color: seriesVariable[k] })), data: (r) => ["lambda", "gamma1", "gamma2", "gamma"].map((k) => r.response[k]) },
-    { id: "road", title: "Road input", sub: "under each wheel (m)", yLabel: "m", series: WHEELS.map((w, i) => ({ key: w, label: cornerLabel("y", i), color: seriesVariable[w] })), data: (r) => WHEELS.map((w) => r.road[w]) },
+    { id: "bounce", title: "Bounce", sub: "axles and body (m)", yLabel: "m", series: coordinateSeries(bounce), data: (r) => bounce.map((k) => r.response[k]) },
+    { id: "rotation", title: "Pitch and roll", sub: "(rad)", yLabel: "rad", series: coordinateSeries(rotation), data: (r) => rotation.map((k) => r.response[k]) },
+    { id: "road", title: "Road input", sub: "under each wheel (m)", yLabel: "m", series: model.wheelNames.map((w, i) => ({ key: w, label: cornerLabel("y", i), color: model.colour(w) })), data: (r) => model.wheelNames.map((w) => r.road[w]) },
     { id: "z2", title: "Comfort quantity z²", sub: "sum of squared body-corner displacements, the paper's measure (m²)", yLabel: "m²", series: [{ key: "z2", label: "z²", color: "--c-body" }], data: (r) => [r.z2] },
     { id: "accel", title: "Body acceleration", sub: "vertical, at the centre of mass (m/s²)", yLabel: "m/s²", series: [{ key: "a", label: "ẍ₃", color: "--c-body" }, { key: "aw", label: "Wk-weighted", color: "--c-pitch" }], data: (r) => [r.bodyAcceleration, r.weightedAcceleration ?? new Float64Array(r.time.length).fill(NaN)] },
-    { id: "travel", title: "Suspension travel", sub: "body corner minus axle end (m)", yLabel: "m", series: WHEELS.map((w, i) => ({ key: `s${i + 1}`, label: cornerLabel("s", i), color: seriesVariable[`s${i + 1}`] })), data: (r) => [1, 2, 3, 4].map((i) => r.suspensionTravel[`s${i}`]) },
-    { id: "tyre", title: "Dynamic tyre load", sub: "k₁·(road − axle end); positive adds load (N)", yLabel: "N", series: WHEELS.map((w, i) => ({ key: `f${i + 1}`, label: cornerLabel("f", i), color: seriesVariable[`f${i + 1}`] })), data: (r) => [1, 2, 3, 4].map((i) => r.tyreLoad[`f${i}`]) },
+    { id: "travel", title: "Suspension travel", sub: "body corner minus axle end (m)", yLabel: "m", series: cornerSeries("s"), data: (r) => model.wheels.map((w, i) => r.suspensionTravel[`s${i + 1}`]) },
+    { id: "tyre", title: "Dynamic tyre load", sub: "k₁·(road − axle end); positive adds load (N)", yLabel: "N", series: cornerSeries("f"), data: (r) => model.wheels.map((w, i) => r.tyreLoad[`f${i + 1}`]) },
     { id: "energy", title: "Energy in the car", sub: "½q̇ᵀMq̇ + ½Σkδ² (J)", yLabel: "J", series: [{ key: "E", label: "energy", color: "--c-front" }], data: (r) => [r.energy] },
   ];
   const plots = PLOTS.map((spec) => {
@@ -249,22 +285,22 @@ export function mount(container, state) {
   });
 
   csvButton.addEventListener("click", () => {
-    const r = state.results.transient;
+    const r = last;
     if (!r) return;
     const columns = [{ name: "time_s", values: r.time }];
-    for (const k of Object.keys(PLAIN)) columns.push({ name: `${k}${k.startsWith("x") ? "_m" : "_rad"}`, values: r.response[k] });
-    for (const w of WHEELS) columns.push({ name: `${w}_road_m`, values: r.road[w] });
+    for (const dof of model.dofs) columns.push({ name: `${dof.name}_${dof.unit}`, values: r.response[dof.name] });
+    for (const w of model.wheelNames) columns.push({ name: `${w}_road_m`, values: r.road[w] });
     for (const z of Object.keys(r.corners || {})) columns.push({ name: `${z}_corner_m`, values: r.corners[z] });
     columns.push({ name: "z2_m2", values: r.z2 }, { name: "body_acceleration_mps2", values: r.bodyAcceleration });
     if (r.weightedAcceleration) columns.push({ name: "weighted_acceleration_mps2", values: r.weightedAcceleration });
     for (const s of Object.keys(r.suspensionTravel)) columns.push({ name: `${s}_travel_m`, values: r.suspensionTravel[s] });
     for (const f of Object.keys(r.tyreLoad)) columns.push({ name: `${f}_tyre_load_N`, values: r.tyreLoad[f] });
     columns.push({ name: "energy_J", values: r.energy });
-    const options = transientOptions(state);
-    download("fullcar-transient.csv", toCsv(columns, [`Full-car model, transient response: ${JSON.stringify(options)}`, parameterComment(state.params)]));
+    const options = transientOptions(ctx.view, model);
+    download("fullcar-transient.csv", toCsv(columns, [`Full-car model, transient response: ${JSON.stringify(options)}`, parameterComment(ctx.params())]));
   });
 
-  function update(current) {
+  function update(results) {
     const preset = presets.find((p) => p.id === ui.caseId);
     if (caseSelect.value !== ui.caseId) caseSelect.value = ui.caseId;
     if (builtShape !== composerShape()) rebuildComposer();
@@ -276,31 +312,28 @@ export function mount(container, state) {
       error.textContent = ui.errors[path] || "";
       input.setAttribute("aria-invalid", String(Boolean(ui.errors[path])));
     }
-    if (typeof current.fc.transientResponse !== "function") {
-      message.textContent = "The transient response needs a newer solver build (transientResponse is not in this wasm module yet).";
-      return;
-    }
-    // A solver error names its field ("wheels.y1.height = …", "timeStep = …"): show it there too.
-    const solverError = current.errors.transient;
+    // A solver error names its field (err.field: "wheels.y1.height", "timeStep"): show it there too.
+    const solverError = results.errors.transient;
     message.textContent = solverError ? `The solver refused these settings: ${solverError}. The plots show the last good run.` : "";
     if (solverError) {
-      const path = /^([\w.[\]]+) = /.exec(solverError)?.[1];
+      const path = results.errorInfo.transient?.field;
       const target = path && fieldInputs.get(path.replace(/\[\d+\]/g, ""));
       if (target) {
         target.error.textContent = solverError;
         target.input.setAttribute("aria-invalid", "true");
       }
     }
-    const r = current.results.transient;
+    const r = results.transient;
     if (!r) return;
+    last = r;
     for (const { spec, plot } of plots) plot.update({ data: [r.time, ...spec.data(r)], ariaLabel: `${spec.title} against time` });
     warnings.replaceChildren(...(r.warnings || []).map((w) => el("li", {}, `⚠ ${w}`)));
     const s = r.stats || {};
     stats.textContent = `${s.steps ?? r.time.length - 1} steps of ${sig(ui.timeStep * 1000, 3)} ms, ${s.method === "rk4" ? "RK4" : "exact discretisation"}${Number.isFinite(s.stabilityLimit) ? `; RK4 is stable below a step of ${sig(s.stabilityLimit * 1000, 3)} ms (highest mode ${fixed(s.highestFrequencyHz, 2)} Hz)` : ""}.`;
-    renderRide(current, r);
+    renderRide(r);
   }
 
-  function renderRide(current, r) {
+  function renderRide(r) {
     const ride = r.ride || {};
     const at = (value, i) => (value == null ? undefined : Array.isArray(value) ? value[i] : value[i] ?? value[String(i)]);
     const summary = el("table", { class: "data ride-table", style: { "max-width": "40rem" } },
@@ -318,7 +351,7 @@ export function mount(container, state) {
         el("th", { scope: "col" }, "Travel peak (mm)"),
         el("th", { scope: "col" }, "Dynamic tyre load RMS (N)"),
         el("th", { scope: "col" }, "Peak ÷ static load"))),
-      el("tbody", {}, CORNERS.map((corner, i) => {
+      el("tbody", {}, corners.map((corner, i) => {
         const ratio = at(ride.tyreLoadRatioPeak, i);
         return el("tr", {},
           el("th", { scope: "row" }, `${i + 1} · ${corner}`),
@@ -327,7 +360,7 @@ export function mount(container, state) {
           el("td", {}, sig(at(ride.tyreLoadRms, i), 3)),
           el("td", { class: ratio >= 1 ? "far" : "" }, `${fixed(ratio, 2)}${ratio >= 1 ? " — wheel lifts" : ""}`));
       })));
-    const staticLoads = r.staticTyreLoad ? el("p", { class: "caption" }, `Static tyre loads: ${Array.from(r.staticTyreLoad, (v) => `${sig(v, 4)} N`).join(", ")} (front right, front left, rear right, rear left).`) : null;
+    const staticLoads = r.staticTyreLoad ? el("p", { class: "caption" }, `Static tyre loads: ${Array.from(r.staticTyreLoad, (v) => `${sig(v, 4)} N`).join(", ")} (${corners.join(", ")}).`) : null;
     rideHost.replaceChildren(el("div", { class: "table-wrap" }, summary), el("div", { class: "table-wrap" }, corners), staticLoads);
   }
 

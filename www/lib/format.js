@@ -1,4 +1,4 @@
-// Number and symbol formatting shared by the figures.
+// Every number the page writes (one exponent rule, one superscript table) and simple symbols.
 
 const GREEK = {
   "\\lambda": "λ", "\\gamma": "γ", "\\omega": "ω", "\\zeta": "ζ", "\\phi": "φ", "\\varphi": "φ",
@@ -41,12 +41,17 @@ export function fixed(value, digits = 3) {
   return text.startsWith("-") && Number(text) !== 0 ? "−" + text.slice(1) : text.replace(/^-/, "");
 }
 
-/** About `significant` significant figures, switching to exponent form for very large or small values. */
+/** Whether a magnitude is written with a power of ten: the one rule for every number on the page. */
+function exponential(magnitude) {
+  return magnitude >= 1e6 || magnitude < 1e-3;
+}
+
+/** About `significant` significant figures as fixed decimals, ×10ⁿ for very large or small values. */
 export function sig(value, significant = 4) {
   if (value === null || value === undefined || !Number.isFinite(value)) return "—";
   if (value === 0) return "0";
   const magnitude = Math.abs(value);
-  if (magnitude >= 1e6 || magnitude < 1e-3) {
+  if (exponential(magnitude)) {
     const [mantissa, exponent] = value.toExponential(significant - 1).split("e");
     return `${mantissa.replace("-", "−")}×10${superscript(Number(exponent))}`;
   }
@@ -58,6 +63,51 @@ const SUPERSCRIPTS = { "-": "⁻", 0: "⁰", 1: "¹", 2: "²", 3: "³", 4: "⁴"
 /** An integer in Unicode superscript digits. */
 export function superscript(integer) {
   return String(integer).split("").map((c) => SUPERSCRIPTS[c] ?? c).join("");
+}
+
+/** Mantissa (shortest text within `digits` significant figures) and exponent of x. */
+function splitExponent(x, digits) {
+  const [mantissa, exponent] = x.toExponential(digits - 1).split("e");
+  return { mantissa: String(Number(mantissa)), exponent: Number(exponent) };
+}
+
+const groupedFormatters = new Map(); // Intl.NumberFormat is slow to create: one per digit count
+
+function grouped(x, digits) {
+  let formatter = groupedFormatters.get(digits);
+  if (!formatter) {
+    formatter = new Intl.NumberFormat("en-US", { maximumSignificantDigits: digits });
+    groupedFormatters.set(digits, formatter);
+  }
+  return formatter.format(x).replace(/,/g, "\u2009").replace("-", "−");
+}
+
+/** A table entry: at most `digits` significant figures, thin-space thousands, ×10ⁿ when large or small. */
+export function formatNumber(x, digits = 4) {
+  if (!Number.isFinite(x)) return String(x);
+  if (x === 0) return "0";
+  if (exponential(Math.abs(x))) {
+    const { mantissa, exponent } = splitExponent(x, digits);
+    return `${mantissa.replace("-", "−")}×10${superscript(exponent)}`;
+  }
+  return grouped(x, digits);
+}
+
+/** The same number as LaTeX, e.g. 5\times10^{6} or 2\,362.5. */
+export function latexNumber(x, digits = 4) {
+  if (!Number.isFinite(x)) return `\\text{${String(x)}}`;
+  if (x === 0) return "0";
+  if (exponential(Math.abs(x))) {
+    const { mantissa, exponent } = splitExponent(x, digits);
+    return `${mantissa}\\times10^{${exponent}}`;
+  }
+  return grouped(x, digits).replace(/\u2009/g, "\\,").replace("−", "-");
+}
+
+/** A relative difference: "< 10⁻¹⁵" at round-off, else two significant figures. */
+export function relative(value) {
+  if (!Number.isFinite(value)) return "—";
+  return Math.abs(value) < 1e-15 ? "< 10⁻¹⁵" : formatNumber(value, 2);
 }
 
 /** A signed percentage with `digits` decimals, e.g. "+0.04 %". */

@@ -38,10 +38,12 @@ function shown(value) {
  * { values: [words] }, { list: [words] } (any of them, comma-separated), { number: true, min?, max?, integer? },
  * { tuple: [rules] } (comma-separated, one item per rule) or { variant: { word: [rules] } } (a
  * word, then one item per rule of that word).
- * Returns { preset, params: {name: number}, view: {key: value}, problems: [message] }.
+ * With `schema.keepUnknown`, a key that is neither a parameter nor a view setting goes to `unknown`
+ * ([[key, value]]) instead of `problems` (its owner may not be loaded yet).
+ * Returns { preset, params: {name: number}, view: {key: value}, unknown, problems: [message] }.
  */
 export function parseHash(hash, schema) {
-  const result = { preset: null, params: {}, view: {}, problems: [] };
+  const result = { preset: null, params: {}, view: {}, unknown: [], problems: [] };
   const parameterNames = new Set(schema.parameters);
   for (const [key, value] of splitHash(hash)) {
     if (key === "preset") {
@@ -54,13 +56,30 @@ export function parseHash(hash, schema) {
     } else if (schema.view && Object.hasOwn(schema.view, key)) {
       const rule = schema.view[key];
       const parsed = parseViewValue(value, rule);
-      if (parsed === undefined) result.problems.push(`view setting ${key} = “${shown(value)}” is not valid; it was ignored.`);
+      if (parsed === undefined) result.problems.push(invalidViewProblem(key, value));
       else result.view[key] = parsed;
+    } else if (schema.keepUnknown) {
+      result.unknown.push([key, value]);
     } else {
-      result.problems.push(`“${shown(key)}” in the link is not a parameter of the model (${schema.parameters.join(", ")}); it was ignored.`);
+      result.problems.push(unknownKeyProblem(key, schema.parameters));
     }
   }
   return result;
+}
+
+/** The banner's line for a link key that nothing on the page reads. */
+export function unknownKeyProblem(key, parameters) {
+  return `“${shown(key)}” in the link is not a parameter of the model (${parameters.join(", ")}); it was ignored.`;
+}
+
+/** The banner's line for a view setting whose text its rule refuses. */
+export function invalidViewProblem(key, value) {
+  return `view setting ${key} = “${shown(value)}” is not valid; it was ignored.`;
+}
+
+/** One view setting's text read by its rule (see parseHash); undefined when the text breaks the rule. */
+export function parseViewSetting(value, rule) {
+  return parseViewValue(value, rule);
 }
 
 function parseViewValue(value, rule) {

@@ -10,7 +10,7 @@ import { enableStylesheet } from "./dom.js";
 // matrices, the modes, the matrix iteration; 15 KiB) are not part of the first view: index.html
 // carries them disabled, and the first such figure switches them on.
 enableStylesheet("katex");
-enableStylesheet("figures-b");
+enableStylesheet("figures");
 
 const KATEX_OPTIONS = { output: "htmlAndMathml", throwOnError: false, trust: false, strict: "ignore" };
 const CACHE_LIMIT = 1500;
@@ -24,7 +24,7 @@ export function renderMath(latex, { display = false } = {}) {
     renderCache.delete(key); // least recently used goes first when the cache is full
   } else {
     cached = document.createElement("span");
-    cached.className = display ? "fb-math fb-math-display" : "fb-math";
+    cached.className = display ? "fig-math fig-math-display" : "fig-math";
     katex.render(latex, cached, { ...KATEX_OPTIONS, displayMode: display });
     if (renderCache.size >= CACHE_LIMIT) renderCache.delete(renderCache.keys().next().value);
   }
@@ -58,7 +58,7 @@ let statusRegion = null;
 export function announce(message) {
   if (!statusRegion || !statusRegion.isConnected) {
     statusRegion = document.createElement("div");
-    statusRegion.className = "fb-sr-only";
+    statusRegion.className = "fig-sr-only";
     statusRegion.setAttribute("role", "status");
     statusRegion.setAttribute("aria-live", "polite");
     document.body.append(statusRegion);
@@ -100,7 +100,7 @@ export async function copyText(text) {
 export function copyButton(getText, { label = "Copy LaTeX", what = "LaTeX" } = {}) {
   const button = document.createElement("button");
   button.type = "button";
-  button.className = "fb-copy";
+  button.className = "fig-copy";
   button.textContent = label;
   button.title = `Copy the ${what} source to the clipboard`;
   let timer = 0;
@@ -120,14 +120,14 @@ export function copyButton(getText, { label = "Copy LaTeX", what = "LaTeX" } = {
  */
 export function equationBlock(latex, { label = "", copyLabel = "Copy LaTeX", className = "" } = {}) {
   const element = document.createElement("div");
-  element.className = `fb-equation ${className}`.trim();
+  element.className = `fig-equation ${className}`.trim();
   const math = document.createElement("div");
-  math.className = "fb-equation-math";
+  math.className = "fig-equation-math";
   const side = document.createElement("div");
-  side.className = "fb-equation-side";
+  side.className = "fig-equation-side";
   if (label) {
     const number = document.createElement("span");
-    number.className = "fb-equation-label";
+    number.className = "fig-equation-label";
     number.textContent = label;
     side.append(number);
   }
@@ -143,50 +143,6 @@ export function equationBlock(latex, { label = "", copyLabel = "Copy LaTeX", cla
       return setMath(math, next, { display: true });
     },
   };
-}
-
-const SUPERSCRIPT = { "-": "⁻", "0": "⁰", "1": "¹", "2": "²", "3": "³", "4": "⁴", "5": "⁵", "6": "⁶", "7": "⁷", "8": "⁸", "9": "⁹" };
-
-function splitExponent(x, digits) {
-  const [mantissa, exponent] = x.toExponential(digits - 1).split("e");
-  return { mantissa: String(Number(mantissa)), exponent: Number(exponent) };
-}
-
-const formatters = new Map(); // Intl.NumberFormat is slow to create; one per digit count
-
-function grouped(x, digits) {
-  let formatter = formatters.get(digits);
-  if (!formatter) {
-    formatter = new Intl.NumberFormat("en-US", { maximumSignificantDigits: digits });
-    formatters.set(digits, formatter);
-  }
-  const text = formatter.format(x);
-  return text.replace(/,/g, "\u2009").replace("-", "−");
-}
-
-/** Plain-text number for tables: `digits` significant digits, thin-space thousands, ×10ⁿ when large or small. */
-export function formatNumber(x, digits = 4) {
-  if (!Number.isFinite(x)) return String(x);
-  if (x === 0) return "0";
-  const magnitude = Math.abs(x);
-  if (magnitude >= 1e7 || magnitude < 1e-3) {
-    const { mantissa, exponent } = splitExponent(x, digits);
-    const power = String(exponent).split("").map((c) => SUPERSCRIPT[c]).join("");
-    return `${mantissa.replace("-", "−")}×10${power}`;
-  }
-  return grouped(x, digits);
-}
-
-/** The same number as LaTeX, e.g. 5\times10^{5} or 2\,362.5. */
-export function latexNumber(x, digits = 4) {
-  if (!Number.isFinite(x)) return "\\text{" + String(x) + "}";
-  if (x === 0) return "0";
-  const magnitude = Math.abs(x);
-  if (magnitude >= 1e7 || magnitude < 1e-3) {
-    const { mantissa, exponent } = splitExponent(x, digits);
-    return `${mantissa}\\times10^{${exponent}}`;
-  }
-  return grouped(x, digits).replace(/\u2009/g, "\\,").replace("−", "-");
 }
 
 /** The LaTeX of a matrix given as rows of LaTeX strings. */

@@ -1,9 +1,7 @@
 // The road inputs' vocabulary, shared by the figures that edit them and the page's link (which
 // carries them, so a link reproduces a view): the transient composer's signal kinds with their
 // fields, its starting values and the list form a link writes, and the frequency response's
-// harmonic input per wheel.
-
-export const WHEELS = ["y1", "y2", "y3", "y4"];
+// harmonic input per wheel. The wheels are the model's (lib/model.js's `wheelNames`), in its order.
 
 /** Fields of each signal kind, in the order a link lists them: [key, label, unit, default]. */
 export const SIGNAL_FIELDS = {
@@ -18,9 +16,9 @@ export const BUMP_SIDES = ["both", "right", "left"];
 export const BUMP_SHAPES = ["halfSine", "pulse"];
 export const ROAD_CLASSES = ["A", "B", "C", "D", "E", "F", "G", "H"];
 
-/** The composer's starting input: the paper's pulse under the front right wheel. */
-export function defaultSignals() {
-  return { y1: { kind: "pulse", height: 0.1, duration: 0.05, delay: 0 }, y2: { kind: "none" }, y3: { kind: "none" }, y4: { kind: "none" } };
+/** The composer's starting input: the paper's pulse under the first wheel (the front right), nothing under the others. */
+export function defaultSignals(wheels) {
+  return Object.fromEntries(wheels.map((w, i) => [w, i === 0 ? { kind: "pulse", height: 0.1, duration: 0.05, delay: 0 } : { kind: "none" }]));
 }
 export function defaultBump() {
   return { length: 0.9, height: 0.07, speedKmh: 20, sides: "both", shape: "halfSine" };
@@ -30,8 +28,8 @@ export function defaultIso() {
 }
 
 /** The frequency response's input per wheel: a 1 cm sine at phase 0 (the paper's eq. 22). */
-export function defaultHarmonics() {
-  return Object.fromEntries(WHEELS.map((w) => [w, { amplitude: 0.01, phaseDeg: 0 }]));
+export function defaultHarmonics(wheels) {
+  return Object.fromEntries(wheels.map((w) => [w, { amplitude: 0.01, phaseDeg: 0 }]));
 }
 
 const number = { number: true };

@@ -1,0 +1,55 @@
+// The car as the page knows it: every coordinate, wheel, group and parameter fact, learnt once from
+// the solver's modelInfo() (and its presets) after the solver loads. This is the only JavaScript
+// that knows the car's vocabulary; figures ask it for names, symbols, groups and wheel patterns,
+// so a model that grows (another coordinate, another wheel) changes no figure.
+
+/** The line colour of a part of the car, by the body it belongs to (style.css defines these). */
+function colourOfCoordinate(dof) {
+  if (dof.motion === "pitch") return "--c-pitch";
+  if (/^front\b/.test(dof.description)) return "--c-front";
+  if (/^rear\b/.test(dof.description)) return "--c-rear";
+  return "--c-body";
+}
+
+/**
+ * Build the model object from the solver's answers:
+ * `info` = modelInfo(), `presets` = presets(), `transientPresets` = transientPresets(),
+ * `defaults` = defaultParameters().
+ */
+export function createModel({ info, presets = [], transientPresets = [], defaults = null }) {
+  const dofs = info.dofs.map((dof, index) => ({ ...dof, index }));
+  const byName = new Map(dofs.map((dof) => [dof.name, dof]));
+  const groups = info.groups.map((group) => ({ ...group, indices: group.dofs.map((name) => byName.get(name).index) }));
+  const wheels = info.inputs.map((input, index) => ({ ...input, index }));
+  const wheelByName = new Map(wheels.map((wheel) => [wheel.name, wheel]));
+  const colours = new Map([
+    ...dofs.map((dof) => [dof.name, colourOfCoordinate(dof)]),
+    ...wheels.map((wheel) => [wheel.name, `--c-w${wheel.index + 1}`]),
+  ]);
+  return {
+    info,
+    parameters: info.parameters,
+    dampingSource: info.dampingSource,
+    paperTable: info.paperTable,
+    presets,
+    transientPresets,
+    defaults,
+    dofs,
+    dofNames: dofs.map((dof) => dof.name),
+    /** One coordinate's facts by name. */
+    dof: (name) => byName.get(name),
+    groups,
+    /** One group by number (1, 2, …). */
+    group: (number) => groups.find((g) => g.group === number),
+    wheels,
+    wheelNames: wheels.map((wheel) => wheel.name),
+    /** One wheel's facts by name. */
+    wheel: (name) => wheelByName.get(name),
+    /** The names of the wheels on an axle and/or side, e.g. { axle: "front" } or { side: "right" }. */
+    wheelsWhere: ({ axle, side } = {}) => wheels.filter((w) => (!axle || w.axle === axle) && (!side || w.side === side)).map((w) => w.name),
+    /** The CSS custom property of a coordinate's or wheel's line colour (or of the i-th corner). */
+    colour: (name) => colours.get(name) ?? "--fg-muted",
+    /** The colour of the i-th corner's quantities (suspension travel, tyre load): its wheel's. */
+    cornerColour: (index) => `--c-w${index + 1}`,
+  };
+}
