@@ -6,17 +6,20 @@
 // one with the erratum. Equations are rendered lazily, when they come near the viewport.
 
 import { setMath, setProse, copyButton, equationBlock } from "../lib/math.js";
-import { el as h } from "../lib/dom.js";
+import { el } from "../lib/dom.js";
+
+export const id = "derivation";
+export const title = "The derivation, step by step";
+export const needs = ["derivation"];
 
 let mountCount = 0;
-
 
 const KIND_TEXT = { typesetting: "typesetting", substance: "error in substance" };
 
 function badge(kind, equationLabel) {
   const text = KIND_TEXT[kind] ?? kind ?? "difference";
-  return h("span", {
-    class: `fb-badge fb-badge-${kind === "substance" ? "substance" : "typesetting"}`,
+  return el("span", {
+    class: `fig-badge fig-badge-${kind === "substance" ? "substance" : "typesetting"}`,
     title: kind === "substance" ? "The printed equation is wrong, not just misprinted" : "A misprint or OCR damage; the meaning is recoverable",
     text: equationLabel ? `${/^\(/.test(equationLabel) ? "eq. " : ""}${equationLabel}: ${text}` : text,
   });
@@ -28,25 +31,25 @@ function structureKey(derivation) {
 }
 
 /** Mounts the derivation figure into `container`. */
-export function mount(container, state) {
-  const id = `fb-derivation-${++mountCount}`;
-  let numeric = false;
+export function mount(container, ctx) {
+  const id = `fig-derivation-${++mountCount}`;
+  let numeric = Boolean(ctx.view.numbers);
   let showPrinted = true;
   let derivation = null;
   let key = "";
   const equations = []; // { block, symbolic, numeric, near, onScreen }
   const proseNodes = []; // { element, text }
 
-  const figure = h("figure", { class: "fb-figure fb-derivation", "aria-labelledby": `${id}-title` });
-  const title = h("figcaption", { class: "fb-title", id: `${id}-title` },
+  const figure = el("figure", { class: "fig-figure fig-derivation", "aria-labelledby": `${id}-title` });
+  const title = el("figcaption", { class: "fig-title", id: `${id}-title` },
     "Deriving the equations of motion, step by step (section 2, eqs. 1–20)");
-  const numericButton = h("button", { type: "button", class: "fb-toggle", "aria-pressed": "false", text: "Substitute numbers" });
-  const printedButton = h("button", { type: "button", class: "fb-toggle", "aria-pressed": "true", text: "Show the paper's printed forms" });
-  const toolbar = h("div", { class: "fb-toolbar" }, numericButton, printedButton);
-  const contents = h("nav", { class: "fb-contents", "aria-label": "Steps of the derivation" });
-  const stepsHolder = h("div", { class: "fb-steps" });
-  const errataHolder = h("section", { class: "fb-errata", "aria-labelledby": `${id}-errata` });
-  const unavailable = h("p", { class: "fb-note fb-unavailable", text: "The step-by-step derivation is not available in this build of the solver." });
+  const numericButton = el("button", { type: "button", class: "fig-toggle", "aria-pressed": "false", text: "Substitute numbers" });
+  const printedButton = el("button", { type: "button", class: "fig-toggle", "aria-pressed": "true", text: "Show the paper's printed forms" });
+  const toolbar = el("div", { class: "fig-toolbar" }, numericButton, printedButton);
+  const contents = el("nav", { class: "fig-contents", "aria-label": "Steps of the derivation" });
+  const stepsHolder = el("div", { class: "fig-steps" });
+  const errataHolder = el("section", { class: "fig-errata", "aria-labelledby": `${id}-errata` });
+  const unavailable = el("p", { class: "fig-note fig-unavailable", text: "Loading the derivation…" });
   figure.append(title, toolbar, contents, stepsHolder, errataHolder, unavailable);
   container.append(figure);
 
@@ -110,20 +113,9 @@ export function mount(container, state) {
 
   function apply(item) {
     item.block.set(wanted(item));
-    item.block.element.classList.toggle("fb-is-numeric", numeric && Boolean(item.numeric));
+    item.block.element.classList.toggle("fig-is-numeric", numeric && Boolean(item.numeric));
   }
 
-  function fetchDerivation() {
-    if (state.results?.derivation) return state.results.derivation;
-    if (typeof state.text?.derivation === "function") {
-      try {
-        return state.text.derivation(state.params);
-      } catch (error) {
-        return { error: String(error?.message ?? error) };
-      }
-    }
-    return null;
-  }
 
   function build() {
     for (const item of equations) {
@@ -137,21 +129,21 @@ export function mount(container, state) {
     contents.replaceChildren();
     errataHolder.replaceChildren();
     const steps = derivation?.steps ?? [];
-    const list = h("ol");
+    const list = el("ol");
     steps.forEach((step, k) => {
       const stepId = `${id}-step-${k + 1}`;
-      const link = h("a", { href: `#${stepId}`, text: step.title });
+      const link = el("a", { href: `#${stepId}`, text: step.title });
       link.addEventListener("click", (event) => {
         event.preventDefault();
         const target = document.getElementById(stepId);
         target?.scrollIntoView({ behavior: "smooth", block: "start" });
         target?.focus({ preventScroll: true });
       });
-      list.append(h("li", {}, link));
-      const section = h("section", { class: "fb-step", id: stepId, tabindex: "-1", "aria-labelledby": `${stepId}-h` },
-        h("h3", { id: `${stepId}-h` }, h("span", { class: "fb-step-number", text: `Step ${k + 1}` }), " ", step.title));
+      list.append(el("li", {}, link));
+      const section = el("section", { class: "fig-step", id: stepId, tabindex: "-1", "aria-labelledby": `${stepId}-h` },
+        el("h3", { id: `${stepId}-h` }, el("span", { class: "fig-step-number", text: `Step ${k + 1}` }), " ", step.title));
       for (const paragraph of step.prose ?? []) {
-        const p = h("p");
+        const p = el("p");
         setProse(p, paragraph);
         section.append(p);
         proseNodes.push({ element: p, text: paragraph });
@@ -159,13 +151,13 @@ export function mount(container, state) {
       for (const equation of step.equations ?? []) section.append(buildEquation(equation));
       stepsHolder.append(section);
     });
-    contents.append(h("span", { class: "fb-note", text: "Steps: " }), list);
+    contents.append(el("span", { class: "fig-note", text: "Steps: " }), list);
     buildErrata();
   }
 
   function buildEquation(equation) {
-    const row = h("div", { class: "fb-eq-row" });
-    const derived = h("div", { class: "fb-eq-derived" });
+    const row = el("div", { class: "fig-eq-row" });
+    const derived = el("div", { class: "fig-eq-derived" });
     // Rendered for real when it nears the viewport (see nearViewport); empty until then.
     const block = equationBlock("", { label: equation.label ?? "" });
     block.element.setAttribute("aria-label", `Equation ${equation.label || equation.id}`);
@@ -177,17 +169,17 @@ export function mount(container, state) {
     nearViewport.observe(block.element);
     onScreen.observe(block.element);
     if (equation.printed || equation.erratum) {
-      row.classList.add("fb-has-printed");
-      derived.prepend(h("div", { class: "fb-eq-caption", text: "Derived" }));
-      const printed = h("div", { class: "fb-eq-printed" });
-      const head = h("div", { class: "fb-eq-caption" }, `As printed in the paper${equation.label ? `, eq. ${equation.label}` : ""} `);
+      row.classList.add("fig-has-printed");
+      derived.prepend(el("div", { class: "fig-eq-caption", text: "Derived" }));
+      const printed = el("div", { class: "fig-eq-printed" });
+      const head = el("div", { class: "fig-eq-caption" }, `As printed in the paper${equation.label ? `, eq. ${equation.label}` : ""} `);
       if (equation.erratum) head.append(badge(equation.erratum.kind));
       printed.append(head);
       if (equation.printed) {
-        const math = h("div", { class: "fb-equation-math" });
+        const math = el("div", { class: "fig-equation-math" });
         setMath(math, equation.printed, { display: true });
-        printed.append(h("div", { class: "fb-equation" }, math,
-          h("div", { class: "fb-equation-side" }, copyButton(() => equation.printed, { label: "Copy LaTeX" }))));
+        printed.append(el("div", { class: "fig-equation" }, math,
+          el("div", { class: "fig-equation-side" }, copyButton(() => equation.printed, { label: "Copy LaTeX" }))));
       }
       // The errata list holds each difference with its printed and derived pieces as LaTeX;
       // show those for this equation number, else the equation's own note.
@@ -195,7 +187,7 @@ export function mount(container, state) {
       if (listed.length) {
         for (const erratum of listed) printed.append(erratumDetail(erratum));
       } else if (equation.erratum?.note) {
-        printed.append(h("p", { class: "fb-erratum-note", text: equation.erratum.note }));
+        printed.append(el("p", { class: "fig-erratum-note", text: equation.erratum.note }));
       }
       row.append(printed);
     }
@@ -203,10 +195,10 @@ export function mount(container, state) {
   }
 
   function erratumDetail(erratum) {
-    const p = h("p", { class: "fb-erratum-note" });
+    const p = el("p", { class: "fig-erratum-note" });
     if (erratum.printed && erratum.derived) {
-      const printedMath = h("span");
-      const derivedMath = h("span");
+      const printedMath = el("span");
+      const derivedMath = el("span");
       setMath(printedMath, erratum.printed);
       setMath(derivedMath, erratum.derived);
       p.append("Printed ", printedMath, ", derived ", derivedMath, erratum.note ? `: ${erratum.note}` : ".");
@@ -219,23 +211,23 @@ export function mount(container, state) {
   function buildErrata() {
     const errata = derivation?.errata ?? [];
     if (!errata.length) return;
-    const heading = h("h3", { id: `${id}-errata`, text: "Errata: where the printed equations differ from the derivation" });
+    const heading = el("h3", { id: `${id}-errata`, text: "Errata: where the printed equations differ from the derivation" });
     const counts = errata.reduce((c, e) => ({ ...c, [e.kind]: (c[e.kind] ?? 0) + 1 }), {});
-    const summary = h("p", { class: "fb-note", text: `${errata.length} difference${errata.length === 1 ? "" : "s"}: ${counts.substance ?? 0} in substance, ${counts.typesetting ?? 0} typesetting (OCR damage or misprints whose meaning is clear).` });
-    const list = h("ul", { class: "fb-errata-list" });
+    const summary = el("p", { class: "fig-note", text: `${errata.length} difference${errata.length === 1 ? "" : "s"}: ${counts.substance ?? 0} in substance, ${counts.typesetting ?? 0} typesetting (OCR damage or misprints whose meaning is clear).` });
+    const list = el("ul", { class: "fig-errata-list" });
     for (const erratum of errata) {
-      const item = h("li", { class: `fb-erratum fb-erratum-${erratum.kind === "substance" ? "substance" : "typesetting"}` });
-      item.append(h("div", { class: "fb-erratum-head" }, badge(erratum.kind, erratum.equation)), h("p", { text: erratum.note ?? "" }));
-      const pair = h("div", { class: "fb-erratum-pair" });
+      const item = el("li", { class: `fig-erratum fig-erratum-${erratum.kind === "substance" ? "substance" : "typesetting"}` });
+      item.append(el("div", { class: "fig-erratum-head" }, badge(erratum.kind, erratum.equation)), el("p", { text: erratum.note ?? "" }));
+      const pair = el("div", { class: "fig-erratum-pair" });
       if (erratum.printed) {
-        const m = h("div", { class: "fb-equation-math" });
+        const m = el("div", { class: "fig-equation-math" });
         setMath(m, erratum.printed, { display: true });
-        pair.append(h("div", {}, h("div", { class: "fb-eq-caption", text: "printed" }), m));
+        pair.append(el("div", {}, el("div", { class: "fig-eq-caption", text: "printed" }), m));
       }
       if (erratum.derived) {
-        const m = h("div", { class: "fb-equation-math" });
+        const m = el("div", { class: "fig-equation-math" });
         setMath(m, erratum.derived, { display: true });
-        pair.append(h("div", {}, h("div", { class: "fb-eq-caption", text: "derived" }), m));
+        pair.append(el("div", {}, el("div", { class: "fig-eq-caption", text: "derived" }), m));
       }
       item.append(pair);
       list.append(item);
@@ -265,13 +257,12 @@ export function mount(container, state) {
     }
   }
 
-  function refresh() {
-    const next = fetchDerivation();
-    const available = Boolean(next && next.steps);
-    unavailable.hidden = available;
-    unavailable.textContent = next?.error
-      ? `The derivation could not be computed: ${next.error}`
-      : "The step-by-step derivation is not available in this build of the solver.";
+  function refresh(results) {
+    const next = results.derivation;
+    const available = Boolean(next?.steps);
+    const error = results.errors.derivation;
+    unavailable.hidden = available && !error;
+    unavailable.textContent = error ? `The derivation could not be computed: ${error}` : "Loading the derivation…";
     toolbar.hidden = !available;
     contents.hidden = !available;
     derivation = available ? next : null;
@@ -287,31 +278,23 @@ export function mount(container, state) {
   numericButton.addEventListener("click", () => {
     numeric = !numeric;
     numericButton.setAttribute("aria-pressed", String(numeric));
-    figure.classList.toggle("fb-numeric", numeric);
-    if (state.ui) state.ui.derivationNumbers = numeric;
-    if (numeric && typeof state.text?.derivation === "function" && state.results) {
-      // The page skips the numbers while they are hidden: bring them up to date now.
-      try {
-        state.results.derivation = state.text.derivation(state.params);
-      } catch (error) {
-        state.results.derivation = { error: String(error?.message ?? error) };
-      }
-      refresh();
-    }
+    figure.classList.toggle("fig-numeric", numeric);
+    // The scheduler skips the numbers while they are hidden: this brings them up to date.
+    ctx.setView({ numbers: numeric });
     pump();
   });
   printedButton.addEventListener("click", () => {
     showPrinted = !showPrinted;
     printedButton.setAttribute("aria-pressed", String(showPrinted));
-    figure.classList.toggle("fb-hide-printed", !showPrinted);
+    figure.classList.toggle("fig-hide-printed", !showPrinted);
   });
 
-  refresh();
+  numericButton.setAttribute("aria-pressed", String(numeric));
+  figure.classList.toggle("fig-numeric", numeric);
 
   return {
-    update(next) {
-      state = next;
-      refresh();
+    update(results) {
+      refresh(results);
     },
     destroy() {
       if (idleHandle) cancelIdle(idleHandle);

@@ -3,11 +3,15 @@
 // remaining mode; sweeping removes the converged ones. The error shrinks each step by about
 // (f_n / f_{n+1})², so the close pairs (11.29/11.45 and 18.87/18.90 Hz) need many iterations.
 
-import { renderMath, formatNumber } from "../lib/math.js";
-import { el as h } from "../lib/dom.js";
+import { renderMath } from "../lib/math.js";
+import { fixed, relative, formatNumber, superscript } from "../lib/format.js";
+import { el } from "../lib/dom.js";
+
+export const id = "iteration";
+export const title = "Matrix iteration with sweeping";
+export const needs = ["iteration", "modes"];
 
 let mountCount = 0;
-
 
 function niceTicks(min, max, count = 5) {
   const span = max - min || Math.abs(max) || 1;
@@ -20,78 +24,70 @@ function niceTicks(min, max, count = 5) {
 }
 
 /** Mounts the matrix-iteration figure into `container`. */
-export function mount(container, state) {
-  const id = `fb-iteration-${++mountCount}`;
-  let selected = { group: 1, order: 1 };
+export function mount(container, ctx) {
+  const id = `fig-iteration-${++mountCount}`;
+  let selected = null; // the id of the mode plotted ("1.1" first)
   let plotKind = "estimate";
   let rows = [];
   let colours = {};
 
-  const figure = h("figure", { class: "fb-figure fb-iteration", "aria-labelledby": `${id}-title` });
-  const title = h("figcaption", { class: "fb-title", id: `${id}-title` },
+  const figure = el("figure", { class: "fig-figure fig-iteration", "aria-labelledby": `${id}-title` });
+  const title = el("figcaption", { class: "fig-title", id: `${id}-title` },
     "Matrix iteration with sweeping, as in the paper (section 3), against the eigen-solver");
-  const intro = h("p", { class: "fb-note" });
+  const intro = el("p", { class: "fig-note" });
   intro.append("Each step multiplies a trial vector by the dynamical matrix ", renderMath("D = K^{-1}M"),
     " and normalises it; the vector turns towards the mode with the largest ", renderMath("1/\\omega^2"),
     ", the lowest remaining frequency. Sweeping then removes that mode (mass-orthogonally) before the next is sought. Each step shrinks the error of the vector by the eigenvalue ratio ",
     renderMath("r = (f_n/f_{n+1})^2"), " to the next mode up, and that of the frequency by about ", renderMath("r^2"),
     ": a ratio near 1 (a close neighbour) means slow convergence.");
 
-  const table = h("table", { class: "fb-data-table fb-iteration-table" });
-  const caption = h("caption", { class: "fb-left", text: "Choose a mode (first column) to plot its convergence." });
-  const head = h("tr", {},
+  const table = el("table", { class: "fig-data-table fig-iteration-table" });
+  const caption = el("caption", { class: "fig-left", text: "Choose a mode (first column) to plot its convergence." });
+  const head = el("tr", {},
     ...["plot", "mode", "iterations", "converged", "matrix iteration (Hz)", "eigen-solver (Hz)", "relative difference", "paper (Hz)", "ratio (fₙ/fₙ₊₁)²"]
-      .map((label, k) => h("th", { scope: "col", class: k < 2 ? "fb-left" : "", text: label })));
-  const body = h("tbody");
-  table.append(caption, h("thead", {}, head), body);
+      .map((label, k) => el("th", { scope: "col", class: k < 2 ? "fig-left" : "", text: label })));
+  const body = el("tbody");
+  table.append(caption, el("thead", {}, head), body);
 
-  const plotPicker = h("fieldset", { class: "fb-segmented" }, h("legend", { text: "Plot" }));
+  const plotPicker = el("fieldset", { class: "fig-segmented" }, el("legend", { text: "Plot" }));
   for (const [value, label] of [["estimate", "frequency estimate"], ["error", "relative error (log)"]]) {
-    const input = h("input", { type: "radio", name: `${id}-plot`, value });
+    const input = el("input", { type: "radio", name: `${id}-plot`, value });
     input.checked = value === plotKind;
     input.addEventListener("change", () => { if (input.checked) { plotKind = value; draw(); } });
-    plotPicker.append(h("label", {}, input, label));
+    plotPicker.append(el("label", {}, input, label));
   }
-  const canvas = h("canvas", { class: "fb-iteration-plot", role: "img" });
-  const summary = h("p", { class: "fb-caption" });
-  const sampledNote = h("p", { class: "fb-note" });
+  const canvas = el("canvas", { class: "fig-iteration-plot", role: "img" });
+  const summary = el("p", { class: "fig-caption" });
+  const sampledNote = el("p", { class: "fig-note" });
 
-  figure.append(title, intro, h("div", { class: "fb-scroll" }, table),
-    h("div", { class: "fb-toolbar fb-plot-bar" }, plotPicker), canvas, summary, sampledNote);
+  figure.append(title, intro, el("div", { class: "fig-scroll" }, table),
+    el("div", { class: "fig-toolbar fig-plot-bar" }, plotPicker), canvas, summary, sampledNote);
   container.append(figure);
 
   function readColours() {
     const style = getComputedStyle(figure);
     const get = (name, fallback) => style.getPropertyValue(name).trim() || fallback;
     colours = {
-      fg: get("--fb-fg", "#1d2125"),
-      muted: get("--fb-muted", "#5b636b"),
-      faint: get("--fb-faint", "#9aa1a8"),
-      border: get("--fb-border", "#d5d9dd"),
-      g1: get("--fb-g1", "#1f77b4"),
-      g2: get("--fb-g2", "#d95f02"),
-      warn: get("--fb-warn", "#a15c00"),
+      fg: get("--fig-fg", "#1d2125"),
+      muted: get("--fig-muted", "#5b636b"),
+      faint: get("--fig-faint", "#9aa1a8"),
+      border: get("--fig-border", "#d5d9dd"),
+      g1: get("--fig-g1", "#1f77b4"),
+      g2: get("--fig-g2", "#d95f02"),
+      warn: get("--fig-warn", "#a15c00"),
     };
   }
 
-  // Pair each iteration result with the eigen-solver's mode of the same group and order.
-  function pairs() {
-    const byGroup = {};
-    for (const mode of state.results.modes) (byGroup[mode.group] ??= []).push(mode.frequencyHz);
-    for (const list of Object.values(byGroup)) list.sort((a, b) => a - b);
-    const paper = state.info?.paperFrequencies ?? {};
-    return [...state.results.iteration]
+  // Each iteration result beside the eigen-solver's mode of the same id, and the next one up in its group.
+  function pairs(results) {
+    const byId = new Map(results.modes.map((mode) => [mode.id, mode]));
+    return [...results.iteration]
       .sort((a, b) => a.group - b.group || a.order - b.order)
       .map((result) => {
-        const list = byGroup[result.group] ?? [];
-        const exact = list[result.order - 1];
-        const next = list[result.order];
-        return {
-          result,
-          exact,
-          rate: Number.isFinite(next) ? (exact / next) ** 2 : NaN,
-          paper: paper[`group${result.group}`]?.[result.order - 1],
-        };
+        const mode = byId.get(result.id);
+        const next = results.modes.find((m) => m.group === result.group && m.order === result.order + 1);
+        const exact = mode?.frequencyHz;
+        return { result, exact, rate: next ? (exact / next.frequencyHz) ** 2 : NaN, paper: mode?.paperFrequencyHz };
       });
   }
 
@@ -100,17 +96,16 @@ export function mount(container, state) {
     body.replaceChildren();
     rowElements = [];
     for (let k = 0; k < count; k += 1) {
-      const radio = h("input", { type: "radio", name: `${id}-mode` });
+      const radio = el("input", { type: "radio", name: `${id}-mode` });
       radio.addEventListener("change", () => {
         if (!radio.checked) return;
-        const { result } = rows[k];
-        selected = { group: result.group, order: result.order };
+        selected = rows[k].result.id;
         refreshSelection();
         draw();
       });
-      const cells = Array.from({ length: 7 }, () => h("td"));
-      const modeCell = h("td", { class: "fb-left" });
-      const tr = h("tr", {}, h("td", { class: "fb-left" }, radio), modeCell, ...cells);
+      const cells = Array.from({ length: 7 }, () => el("td"));
+      const modeCell = el("td", { class: "fig-left" });
+      const tr = el("tr", {}, el("td", { class: "fig-left" }, radio), modeCell, ...cells);
       tr.addEventListener("click", (event) => {
         if (event.target !== radio) {
           radio.checked = true;
@@ -122,36 +117,36 @@ export function mount(container, state) {
     }
   }
 
-  function refreshTable() {
-    rows = pairs();
+  function refreshTable(results) {
+    rows = pairs(results);
     if (rowElements.length !== rows.length) buildRows(rows.length);
     rows.forEach((row, k) => {
       const { result, exact, rate, paper } = row;
       const e = rowElements[k];
-      const label = `group ${result.group}, mode ${result.order}`;
+      const label = result.label;
       if (e.modeCell.textContent !== label) {
-        e.modeCell.replaceChildren(h("span", { class: `fb-chip fb-group${result.group}`, text: label }));
+        e.modeCell.replaceChildren(el("span", { class: `fig-chip fig-group${result.group}`, text: result.id }), ` ${label.slice(result.id.length + 1)}`);
       }
       e.radio.setAttribute("aria-label", `Plot ${label}`);
       const difference = Number.isFinite(exact) ? (result.frequencyHz - exact) / exact : NaN;
       const values = [
         String(result.iterations),
         result.converged ? "yes" : "no",
-        result.frequencyHz.toFixed(5),
-        Number.isFinite(exact) ? exact.toFixed(5) : "—",
-        Number.isFinite(difference) ? (Math.abs(difference) < 1e-15 ? "< 10⁻¹⁵" : formatNumber(difference, 2)) : "—",
+        fixed(result.frequencyHz, 5),
+        fixed(exact, 5),
+        relative(difference),
         Number.isFinite(paper) ? String(paper) : "—",
-        Number.isFinite(rate) ? rate.toFixed(4) : "— (last)",
+        Number.isFinite(rate) ? fixed(rate, 4) : "— (last)",
       ];
       values.forEach((value, j) => { if (e.cells[j].textContent !== value) e.cells[j].textContent = value; });
-      e.cells[1].className = result.converged ? "" : "fb-not-converged";
-      e.tr.classList.toggle("fb-slow", result.iterations > 100);
+      e.cells[1].className = result.converged ? "" : "fig-not-converged";
+      e.tr.classList.toggle("fig-slow", result.iterations > 100);
     });
     refreshSelection();
   }
 
   function current() {
-    return rows.find((r) => r.result.group === selected.group && r.result.order === selected.order) ?? rows[0];
+    return rows.find((r) => r.result.id === selected) ?? rows[0];
   }
 
   function refreshSelection() {
@@ -159,7 +154,7 @@ export function mount(container, state) {
     rows.forEach((r, k) => {
       const on = r === row;
       rowElements[k].radio.checked = on;
-      rowElements[k].tr.classList.toggle("fb-selected", on);
+      rowElements[k].tr.classList.toggle("fig-selected", on);
     });
   }
 
@@ -172,9 +167,9 @@ export function mount(container, state) {
       canvas.width = width;
       canvas.height = height;
     }
-    const ctx = canvas.getContext("2d");
-    ctx.setTransform(1, 0, 0, 1, 0, 0);
-    ctx.clearRect(0, 0, width, height);
+    const pen = canvas.getContext("2d");
+    pen.setTransform(1, 0, 0, 1, 0, 0);
+    pen.clearRect(0, 0, width, height);
     if (!row) return;
     const { result, exact } = row;
     const history = result.history ?? [];
@@ -199,7 +194,7 @@ export function mount(container, state) {
       lo -= pad;
       hi += pad;
       ys = (v) => bottom - ((v - lo) / (hi - lo)) * (bottom - top);
-      yTicks = niceTicks(lo, hi, 5).map((v) => ({ v, y: ys(v), label: v.toPrecision(Math.max(4, Math.ceil(-Math.log10((hi - lo) / reference)) + 2)) }));
+      yTicks = niceTicks(lo, hi, 5).map((v) => ({ v, y: ys(v), label: formatNumber(v, Math.max(4, Math.ceil(-Math.log10((hi - lo) / reference)) + 2)) }));
       yLabel = "f (Hz)";
     } else {
       values = history.map((p) => Math.max(1e-16, Math.abs(p.frequencyHz - reference) / reference));
@@ -209,86 +204,86 @@ export function mount(container, state) {
       ys = (v) => bottom - ((Math.log10(v) - loExp) / span) * (bottom - top);
       const step = Math.ceil(span / 6);
       yTicks = [];
-      for (let e = loExp; e <= hiExp; e += step) yTicks.push({ v: 10 ** e, y: ys(10 ** e), label: `1e${e}` });
+      for (let e = loExp; e <= hiExp; e += step) yTicks.push({ v: 10 ** e, y: ys(10 ** e), label: `10${superscript(e)}` });
       yLabel = "|f − f_exact| / f_exact";
     }
-    ctx.font = `${11 * ratio}px system-ui, sans-serif`;
-    ctx.lineWidth = 1;
+    pen.font = `${11 * ratio}px system-ui, sans-serif`;
+    pen.lineWidth = 1;
     // grid and axes
-    ctx.strokeStyle = colours.border;
-    ctx.fillStyle = colours.muted;
-    ctx.textAlign = "right";
-    ctx.textBaseline = "middle";
+    pen.strokeStyle = colours.border;
+    pen.fillStyle = colours.muted;
+    pen.textAlign = "right";
+    pen.textBaseline = "middle";
     for (const t of yTicks) {
-      ctx.beginPath();
-      ctx.moveTo(left, t.y);
-      ctx.lineTo(right, t.y);
-      ctx.stroke();
-      ctx.fillText(t.label, left - 6 * ratio, t.y);
+      pen.beginPath();
+      pen.moveTo(left, t.y);
+      pen.lineTo(right, t.y);
+      pen.stroke();
+      pen.fillText(t.label, left - 6 * ratio, t.y);
     }
-    ctx.textAlign = "center";
-    ctx.textBaseline = "top";
+    pen.textAlign = "center";
+    pen.textBaseline = "top";
     for (const t of niceTicks(1, xMax, 6).filter((t) => t >= 1 && Number.isInteger(t))) {
       const x = xs(t);
-      ctx.beginPath();
-      ctx.moveTo(x, bottom);
-      ctx.lineTo(x, bottom + 4 * ratio);
-      ctx.stroke();
-      ctx.fillText(String(t), x, bottom + 6 * ratio);
+      pen.beginPath();
+      pen.moveTo(x, bottom);
+      pen.lineTo(x, bottom + 4 * ratio);
+      pen.stroke();
+      pen.fillText(String(t), x, bottom + 6 * ratio);
     }
-    ctx.strokeStyle = colours.muted;
-    ctx.beginPath();
-    ctx.moveTo(left, top);
-    ctx.lineTo(left, bottom);
-    ctx.lineTo(right, bottom);
-    ctx.stroke();
-    ctx.fillText("iteration", (left + right) / 2, bottom + 21 * ratio);
-    ctx.save();
-    ctx.translate(12 * ratio, (top + bottom) / 2);
-    ctx.rotate(-Math.PI / 2);
-    ctx.textBaseline = "middle";
-    ctx.fillText(yLabel, 0, 0);
-    ctx.restore();
+    pen.strokeStyle = colours.muted;
+    pen.beginPath();
+    pen.moveTo(left, top);
+    pen.lineTo(left, bottom);
+    pen.lineTo(right, bottom);
+    pen.stroke();
+    pen.fillText("iteration", (left + right) / 2, bottom + 21 * ratio);
+    pen.save();
+    pen.translate(12 * ratio, (top + bottom) / 2);
+    pen.rotate(-Math.PI / 2);
+    pen.textBaseline = "middle";
+    pen.fillText(yLabel, 0, 0);
+    pen.restore();
     // the eigen-solver's value
     if (plotKind === "estimate") {
       const y = ys(reference);
-      ctx.setLineDash([5 * ratio, 4 * ratio]);
-      ctx.strokeStyle = colours.fg;
-      ctx.beginPath();
-      ctx.moveTo(left, y);
-      ctx.lineTo(right, y);
-      ctx.stroke();
-      ctx.setLineDash([]);
-      ctx.fillStyle = colours.fg;
-      ctx.textAlign = "right";
-      ctx.textBaseline = "bottom";
-      ctx.fillText(`eigen-solver ${reference.toFixed(5)} Hz`, right, y - 3 * ratio);
+      pen.setLineDash([5 * ratio, 4 * ratio]);
+      pen.strokeStyle = colours.fg;
+      pen.beginPath();
+      pen.moveTo(left, y);
+      pen.lineTo(right, y);
+      pen.stroke();
+      pen.setLineDash([]);
+      pen.fillStyle = colours.fg;
+      pen.textAlign = "right";
+      pen.textBaseline = "bottom";
+      pen.fillText(`eigen-solver ${fixed(reference, 5)} Hz`, right, y - 3 * ratio);
     }
     // the iterates
-    ctx.strokeStyle = colour;
-    ctx.fillStyle = colour;
-    ctx.lineWidth = 2 * ratio;
-    ctx.beginPath();
+    pen.strokeStyle = colour;
+    pen.fillStyle = colour;
+    pen.lineWidth = 2 * ratio;
+    pen.beginPath();
     history.forEach((p, k) => {
       const x = xs(p.iteration);
       const y = ys(values[k]);
-      if (k) ctx.lineTo(x, y);
-      else ctx.moveTo(x, y);
+      if (k) pen.lineTo(x, y);
+      else pen.moveTo(x, y);
     });
-    ctx.stroke();
+    pen.stroke();
     if (history.length <= 60) {
       history.forEach((p, k) => {
-        ctx.beginPath();
-        ctx.arc(xs(p.iteration), ys(values[k]), 3 * ratio, 0, 2 * Math.PI);
-        ctx.fill();
+        pen.beginPath();
+        pen.arc(xs(p.iteration), ys(values[k]), 3 * ratio, 0, 2 * Math.PI);
+        pen.fill();
       });
     }
     const first = history[0];
     const measured = measuredFactor(history, reference);
     summary.textContent = first
-      ? `Group ${result.group}, mode ${result.order}: the first estimate ${first.frequencyHz.toFixed(4)} Hz ${result.converged ? "converges" : "has not converged"} to ${result.frequencyHz.toFixed(6)} Hz after ${result.iterations} iterations; the eigen-solver gives ${reference.toFixed(6)} Hz.`
+      ? `${result.label}: the first estimate ${fixed(first.frequencyHz, 4)} Hz ${result.converged ? "converges" : "has not converged"} to ${fixed(result.frequencyHz, 6)} Hz after ${result.iterations} iterations; the eigen-solver gives ${fixed(reference, 6)} Hz.`
         + (Number.isFinite(row.rate) ? "" : " It is the last mode of its group: once the others are swept out, one step finds it.")
-        + (Number.isFinite(measured) ? ` Measured: the frequency error falls by a factor ${measured.toFixed(4)} per iteration; r² = ${(row.rate ** 2).toFixed(4)}.` : "")
+        + (Number.isFinite(measured) ? ` Measured: the frequency error falls by a factor ${fixed(measured, 4)} per iteration; r² = ${fixed(row.rate ** 2, 4)}.` : "")
       : "No iteration history.";
     canvas.setAttribute("aria-label", `Plot of the ${plotKind === "estimate" ? "frequency estimate" : "relative error"} against iteration. ${summary.textContent}`);
     sampledNote.textContent = history.length && history.length < result.iterations
@@ -319,13 +314,11 @@ export function mount(container, state) {
   themeObserver.observe(document.documentElement, { attributes: true, attributeFilter: ["data-theme", "class"] });
 
   readColours();
-  refreshTable();
-  draw();
 
   return {
-    update(next) {
-      state = next;
-      refreshTable();
+    update(results) {
+      if (!results.iteration || !results.modes) return;
+      refreshTable(results);
       draw();
     },
     destroy() {

@@ -3,8 +3,16 @@
 // and dampers that contribute to it. Symbolic cells are rendered once; update() only rewrites the
 // numbers (and re-renders a symbolic cell only if its LaTeX changed, e.g. a changed model).
 
-import { setMath, renderMath, copyButton, formatNumber, latexNumber, bmatrix } from "../lib/math.js";
-import { el as h } from "../lib/dom.js";
+import { setMath, renderMath, copyButton, bmatrix } from "../lib/math.js";
+import { formatNumber, latexNumber, symbolText } from "../lib/format.js";
+import { el } from "../lib/dom.js";
+
+export const id = "matrices";
+export const title = "Mass, damping and stiffness matrices";
+export const needs = ["matrices", "symbolic"];
+
+/** The paper's equation numbers of each group's equations. */
+const GROUP_EQUATIONS = { 1: "eqs. (10)–(14)", 2: "eqs. (15)–(19)" };
 
 const MATRICES = [
   { key: "M", name: "mass matrix", columns: "dofs", what: "mass" },
@@ -18,12 +26,12 @@ let mountCount = 0;
 
 
 function radioGroup(legend, name, options, checked, onChange) {
-  const fieldset = h("fieldset", { class: "fb-segmented" }, h("legend", { text: legend }));
+  const fieldset = el("fieldset", { class: "fig-segmented" }, el("legend", { text: legend }));
   for (const option of options) {
-    const input = h("input", { type: "radio", name, value: option.value });
+    const input = el("input", { type: "radio", name, value: option.value });
     input.checked = option.value === checked;
     input.addEventListener("change", () => { if (input.checked) onChange(option.value); });
-    const label = h("label", { title: option.title ?? "" }, input);
+    const label = el("label", { title: option.title ?? "" }, input);
     if (option.latex) label.append(renderMath(option.latex));
     else label.append(option.label);
     fieldset.append(label);
@@ -55,23 +63,22 @@ function maxAbs(matrix) {
 }
 
 /** Mounts the matrices figure into `container`. */
-export function mount(container, state) {
-  const id = `fb-matrices-${++mountCount}`;
-  const info = state.info;
-  const dofInfo = info?.dofs ?? [];
+export function mount(container, ctx) {
+  const { model } = ctx;
+  const id = `fig-matrices-${++mountCount}`;
   // The numbers come from the solver, the symbols and contributors from the text module.
-  let result = { ...state.results.matrices, ...state.results.symbolic };
+  let result = null;
   let current = "K";
   let view = "symbolic";
   const tables = new Map(); // matrix key → { table, cells: [[{ cell, sym, num, latex, text }]] }
   let activeCell = null; // { key, i, j } shown in the detail area
   let focusedCell = null;
 
-  const figure = h("figure", { class: "fb-figure fb-matrices", "aria-labelledby": `${id}-title` });
-  const title = h("figcaption", { class: "fb-title", id: `${id}-title` });
+  const figure = el("figure", { class: "fig-figure fig-matrices", "aria-labelledby": `${id}-title` });
+  const title = el("figcaption", { class: "fig-title", id: `${id}-title` });
   title.append("The matrices of ", renderMath("M\\ddot q + C\\dot q + Kq = K_y\\,y + C_y\\,\\dot y"),
-    " (eq. 8), with ", renderMath("q = [x_1, x_2, x_3, \\lambda, \\gamma_1, \\gamma_2, \\gamma]^T"),
-    " and ", renderMath("y = [y_1, y_2, y_3, y_4]^T"));
+    " (eq. 8), with ", renderMath(`q = [${model.dofs.map((d) => d.latex).join(", ")}]^T`),
+    " and ", renderMath(`y = [${model.wheels.map((w) => w.latex).join(", ")}]^T`));
 
   const matrixPicker = radioGroup("Matrix", `${id}-matrix`,
     MATRICES.map((m) => ({ value: m.key, latex: m.key === "Ky" ? "K_y" : m.key === "Cy" ? "C_y" : m.key, title: m.name })),
@@ -79,21 +86,21 @@ export function mount(container, state) {
   const viewPicker = radioGroup("Entries", `${id}-view`, [
     { value: "symbolic", label: "symbolic" },
     { value: "numeric", label: "numeric" },
-  ], view, (value) => { view = value; figure.classList.toggle("fb-show-numeric", view === "numeric"); refreshDetail(); });
+  ], view, (value) => { view = value; figure.classList.toggle("fig-show-numeric", view === "numeric"); refreshDetail(); });
   const copy = copyButton(() => matrixLatex(current, view), { label: "Copy matrix LaTeX" });
-  const toolbar = h("div", { class: "fb-toolbar" }, matrixPicker, viewPicker, copy);
+  const toolbar = el("div", { class: "fig-toolbar" }, matrixPicker, viewPicker, copy);
 
-  const structureNote = h("p", { class: "fb-note", "aria-live": "polite" });
-  const heading = h("p", { class: "fb-matrix-heading" });
-  const tableHolder = h("div", { class: "fb-scroll fb-matrix-holder" });
+  const structureNote = el("p", { class: "fig-note", "aria-live": "polite" });
+  const heading = el("p", { class: "fig-matrix-heading" });
+  const tableHolder = el("div", { class: "fig-scroll fig-matrix-holder" });
   // Not a live region: each cell's aria-label already carries the same facts when focused.
-  const detail = h("div", { class: "fb-matrix-detail", id: `${id}-detail` });
-  const legend = h("p", { class: "fb-caption fb-matrix-legend" },
-    h("span", { class: "fb-swatch fb-swatch-g1", "aria-hidden": "true" }), " group 1: bounce and pitch ",
-    renderMath("(x_1, x_2, x_3, \\lambda)"), ", eqs. (10)–(14)   ",
-    h("span", { class: "fb-swatch fb-swatch-g2", "aria-hidden": "true" }), " group 2: roll ",
-    renderMath("(\\gamma_1, \\gamma_2, \\gamma)"), ", eqs. (15)–(19)   ",
-    h("span", { class: "fb-swatch fb-swatch-zero", "aria-hidden": "true" }), " zero entries");
+  const detail = el("div", { class: "fig-matrix-detail", id: `${id}-detail` });
+  const legend = el("p", { class: "fig-caption fig-matrix-legend" },
+    model.groups.map((group) => [
+      el("span", { class: `fig-swatch fig-swatch-g${group.group}`, "aria-hidden": "true" }), ` group ${group.group}: ${group.name} `,
+      renderMath(`(${group.dofs.map((name) => model.dof(name).latex).join(", ")})`), `, ${GROUP_EQUATIONS[group.group] ?? ""}   `,
+    ]),
+    el("span", { class: "fig-swatch fig-swatch-zero", "aria-hidden": "true" }), " zero entries");
 
   figure.append(title, toolbar, structureNote, heading, tableHolder, detail, legend);
   container.append(figure);
@@ -105,15 +112,12 @@ export function mount(container, state) {
   }
 
   function rotational(index) {
-    const motion = dofInfo[index]?.motion;
-    if (motion) return motion !== "bounce";
-    return !/^x/.test(result.dofs[index]);
+    return model.dofs[index].unit === "rad";
   }
 
   function columnLatex(key) {
     if (MATRICES.find((m) => m.key === key).columns === "dofs") return result.dofsLatex ?? result.dofs;
-    const inputs = info?.inputs;
-    return result.inputs.map((name, j) => inputs?.[j]?.latex ?? name.replace(/^y(\d)$/, "y_$1"));
+    return model.wheels.map((wheel) => wheel.latex);
   }
 
   function matrixSymbol(key) {
@@ -132,24 +136,24 @@ export function mount(container, state) {
     const spec = MATRICES.find((m) => m.key === key);
     const rowsLatex = result.dofsLatex ?? result.dofs;
     const colsLatex = columnLatex(key);
-    const table = h("table", {
-      class: "fb-matrix-table",
+    const table = el("table", {
+      class: "fig-matrix-table",
       role: "grid",
       "aria-label": `${spec.name} ${key}, ${rowsLatex.length} rows by ${colsLatex.length} columns; arrow keys move between entries`,
       "aria-describedby": `${id}-detail`,
     });
-    const head = h("tr", {}, h("th", { scope: "col", class: "fb-corner" }, renderMath(matrixSymbol(key))));
-    colsLatex.forEach((latex) => head.append(h("th", { scope: "col", class: "fb-colhead" }, renderMath(latex))));
-    table.append(h("thead", {}, head));
-    const body = h("tbody");
+    const head = el("tr", {}, el("th", { scope: "col", class: "fig-corner" }, renderMath(matrixSymbol(key))));
+    colsLatex.forEach((latex) => head.append(el("th", { scope: "col", class: "fig-colhead" }, renderMath(latex))));
+    table.append(el("thead", {}, head));
+    const body = el("tbody");
     const cells = [];
     rowsLatex.forEach((latex, i) => {
-      const row = h("tr", {}, h("th", { scope: "row", class: "fb-rowhead" }, renderMath(latex)));
+      const row = el("tr", {}, el("th", { scope: "row", class: "fig-rowhead" }, renderMath(latex)));
       const rowCells = [];
       colsLatex.forEach((_, j) => {
-        const sym = h("span", { class: "fb-sym" });
-        const num = h("span", { class: "fb-num" });
-        const cell = h("td", { role: "gridcell", tabindex: "-1", "data-i": i, "data-j": j }, sym, num);
+        const sym = el("span", { class: "fig-sym" });
+        const num = el("span", { class: "fig-num" });
+        const cell = el("td", { role: "gridcell", tabindex: "-1", "data-i": i, "data-j": j }, sym, num);
         row.append(cell);
         rowCells.push({ cell, sym, num, text: "" });
       });
@@ -214,12 +218,12 @@ export function mount(container, state) {
         const zero = isZero(value, scale);
         let block = "";
         if (square) {
-          if (groupOf[i] === groupOf[j]) block = groupOf[i] === 1 ? "fb-g1" : groupOf[i] === 2 ? "fb-g2" : "fb-gx";
-          else block = zero ? "fb-off" : "fb-off fb-coupling";
+          if (groupOf[i] === groupOf[j]) block = groupOf[i] === 1 ? "fig-g1" : groupOf[i] === 2 ? "fig-g2" : "fig-gx";
+          else block = zero ? "fig-off" : "fig-off fig-coupling";
         } else {
-          block = groupOf[i] === 1 ? "fb-g1 fb-rowtint" : groupOf[i] === 2 ? "fb-g2 fb-rowtint" : "fb-gx";
+          block = groupOf[i] === 1 ? "fig-g1 fig-rowtint" : groupOf[i] === 2 ? "fig-g2 fig-rowtint" : "fig-gx";
         }
-        const className = `${block}${zero ? " fb-zero" : ""}`;
+        const className = `${block}${zero ? " fig-zero" : ""}`;
         if (c.cell.className !== className) c.cell.className = className;
         const contributors = sources?.[i]?.[j] ?? [];
         const label = `${key} row ${result.dofs[i]}, column ${(square ? result.dofs : result.inputs)[j]}: `
@@ -249,7 +253,7 @@ export function mount(container, state) {
   function refreshStructure() {
     const count = offBlockNonzero();
     const coupled = result.coupled || count > 0;
-    structureNote.className = coupled ? "fb-warning" : "fb-note";
+    structureNote.className = coupled ? "fig-warning" : "fig-note";
     const text = coupled && count === 0
       ? "The solver reports that the coordinates no longer split into two independent groups in this model."
       : coupled
@@ -264,7 +268,7 @@ export function mount(container, state) {
     tableHolder.replaceChildren(entry.table);
     heading.replaceChildren(renderMath(matrixSymbol(current)), ` — the ${spec.name}`,
       current === "M" ? " (in coordinate order, so the pitch inertia I₄ comes before the roll inertias I₁, I₂, I₃)" : "",
-      spec.columns === "inputs" ? " (rows: equations; columns: wheels y₁ front right, y₂ front left, y₃ rear right, y₄ rear left)" : "");
+      spec.columns === "inputs" ? ` (rows: equations; columns: wheels ${model.wheels.map((w) => `${symbolText(w.latex)} ${w.corner}`).join(", ")})` : "");
     activeCell = null;
     setDetail(null);
   }
@@ -276,7 +280,7 @@ export function mount(container, state) {
 
   function refreshDetail() {
     if (!activeCell) {
-      detail.replaceChildren(h("span", { class: "fb-hint", text: "Hover over or focus an entry (Tab into the matrix, then arrow keys) to see which springs and dampers make it up." }));
+      detail.replaceChildren(el("span", { class: "fig-hint", text: "Hover over or focus an entry (Tab into the matrix, then arrow keys) to see which springs and dampers make it up." }));
       return;
     }
     const { key, i, j } = activeCell;
@@ -284,40 +288,39 @@ export function mount(container, state) {
     const value = result[key][i][j];
     const zero = isZero(value, maxAbs(result[key]));
     const symbolic = result.symbolic[key].latex[i][j];
-    const rowName = dofInfo[i]?.description ?? result.dofs[i];
-    const colName = square ? (dofInfo[j]?.description ?? result.dofs[j]) : (info?.inputs?.[j]?.corner ? `road at the ${info.inputs[j].corner} wheel` : result.inputs[j]);
+    const rowName = model.dofs[i].description;
+    const colName = square ? model.dofs[j].description : `road at the ${model.wheels[j].corner} wheel`;
     const unit = zero ? "" : `\\ \\text{${unitOf(key, rotational(i), square ? rotational(j) : false)}}`;
     const colsLatex = columnLatex(key);
     const symbol = key.length > 1 ? `(${matrixSymbol(key)})` : key;
     const numeric = `${latexNumber(value, 6)}${unit}`;
     const formula = `${symbol}_{${i + 1}${j + 1}} = ${symbolic === "0" ? "" : symbolic + " = "}${numeric}`;
-    const where = h("div", { class: "fb-detail-where" }, "Row ", renderMath((result.dofsLatex ?? result.dofs)[i]),
+    const where = el("div", { class: "fig-detail-where" }, "Row ", renderMath((result.dofsLatex ?? result.dofs)[i]),
       ` (equation of the ${rowName}), column `, renderMath(colsLatex[j]), ` (${colName}).`);
-    const math = h("div", { class: "fb-detail-formula" });
+    const math = el("div", { class: "fig-detail-formula" });
     setMath(math, formula);
     const contributors = result.sources?.[key]?.[i]?.[j] ?? [];
     let from;
     if (key === "M") {
-      from = h("div", {}, i === j ? `Inertia of the ${rowName.replace(/ (bounce|pitch|roll).*$/, "")} for this coordinate.` : "The mass matrix is diagonal: each coordinate is measured at a centre of mass.");
+      from = el("div", {}, i === j ? `Inertia of the ${rowName.replace(/ (bounce|pitch|roll).*$/, "")} for this coordinate.` : "The mass matrix is diagonal: each coordinate is measured at a centre of mass.");
     } else if (contributors.length === 0) {
-      from = h("div", {}, "No spring or damper links these two coordinates.");
+      from = el("div", {}, "No spring or damper links these two coordinates.");
     } else {
-      from = h("div", {}, zero ? "Contributions from " : "From ");
-      const list = h("ul", { class: "fb-contributors" });
-      for (const name of contributors) list.append(h("li", { class: /damp/.test(name) ? "fb-damper" : "fb-spring", text: name }));
+      from = el("div", {}, zero ? "Contributions from " : "From ");
+      const list = el("ul", { class: "fig-contributors" });
+      for (const name of contributors) list.append(el("li", { class: /damp/.test(name) ? "fig-damper" : "fig-spring", text: name }));
       from.append(list);
       if (zero) from.append(" cancel: the right and left members sit at the same distance B from the centre line, one at −B and one at +B.");
     }
     detail.replaceChildren(where, math, from);
   }
 
-  refreshStructure();
-  show();
-
   return {
-    update(next) {
-      state = next;
-      result = { ...next.results.matrices, ...next.results.symbolic };
+    update(results) {
+      if (!results.matrices || !results.symbolic) return;
+      const first = result === null;
+      result = { ...results.matrices, ...results.symbolic };
+      if (first) show();
       for (const entry of tables.values()) fillTable(entry);
       refreshStructure();
       refreshDetail();

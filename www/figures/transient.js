@@ -344,7 +344,7 @@ export function mount(container, ctx) {
         el("tr", {}, el("th", { scope: "row" }, "Unweighted RMS acceleration"), el("td", {}, `${sig(ride.unweightedRms, 3)} m/s²`), el("td")),
         el("tr", {}, el("th", { scope: "row" }, "Peak acceleration"), el("td", {}, `${sig(ride.peakAcceleration, 3)} m/s²`), el("td")),
       ));
-    const corners = el("table", { class: "data", style: { "max-width": "46rem" } },
+    const cornerTable = el("table", { class: "data", style: { "max-width": "46rem" } },
       el("thead", {}, el("tr", {},
         el("th", { scope: "col" }, "Corner"),
         el("th", { scope: "col" }, "Suspension travel RMS (mm)"),
@@ -361,7 +361,7 @@ export function mount(container, ctx) {
           el("td", { class: ratio >= 1 ? "far" : "" }, `${fixed(ratio, 2)}${ratio >= 1 ? " — wheel lifts" : ""}`));
       })));
     const staticLoads = r.staticTyreLoad ? el("p", { class: "caption" }, `Static tyre loads: ${Array.from(r.staticTyreLoad, (v) => `${sig(v, 4)} N`).join(", ")} (${corners.join(", ")}).`) : null;
-    rideHost.replaceChildren(el("div", { class: "table-wrap" }, summary), el("div", { class: "table-wrap" }, corners), staticLoads);
+    rideHost.replaceChildren(el("div", { class: "table-wrap" }, summary), el("div", { class: "table-wrap" }, cornerTable), staticLoads);
   }
 
   return {
