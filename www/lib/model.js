@@ -42,6 +42,8 @@ export function createModel({ info, presets = [], transientPresets = [], default
     /** One group by number (1, 2, …). */
     group: (number) => groups.find((g) => g.group === number),
     wheels,
+    /** The same list under modelInfo()'s name for it. */
+    inputs: wheels,
     wheelNames: wheels.map((wheel) => wheel.name),
     /** One wheel's facts by name. */
     wheel: (name) => wheelByName.get(name),
