@@ -75,7 +75,7 @@ bench: build
 	done
 	@node tests/bench/summary.mjs tests/bench/out/wasm.json tests/bench/out/scipy.json tests/bench/out/rounds.txt
 	@$(MAKE) --no-print-directory setup-browser
-	@node --test tests/browser/perf.test.mjs 2>&1 | grep -E "^# (recompute|first view)" | sed -E 's/; last frame.*//' | sort -u
+	@node tests/bench/browser.mjs
 
 clean:
 	rm -rf target www/pkg www/vendor dist node_modules

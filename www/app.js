@@ -72,7 +72,7 @@ function applyPendingEdits() {
   const names = Object.keys(edits);
   if (!names.length) return;
   const params = scheduler.params();
-  const { car, rejected } = scheduler.tryCar({ ...params, ...edits }, names, params);
+  const { car, params: next, rejected } = scheduler.tryCar({ ...params, ...edits }, names, params);
   for (const name of names) {
     if (!(name in rejected)) delete state.paramErrors[name];
     else {
@@ -80,9 +80,8 @@ function applyPendingEdits() {
       state.paramErrors[name] = `${rejected[name].message}. The figures keep ${name} = ${params[name]} ${unit}.`.replace(/\.\. /, ". ");
     }
   }
-  const next = car?.params();
-  if (next && Object.keys(next).some((name) => next[name] !== params[name])) {
-    scheduler.useCar(car);
+  if (car && Object.keys(next).some((name) => next[name] !== params[name])) {
+    scheduler.useCar(car, next);
     scheduleHashWrite();
   } else {
     car?.free();
@@ -345,10 +344,8 @@ function nearViewport(section) {
 }
 
 /**
- * Which panels are shown. The observer reports after the frame that moved them, so a panel
- * scrolled into view would be painted once with its old results; the scroll listener (scroll
- * events run before the frame is painted) brings the stale panels that have come into view up
- * to date first.
+ * Which panels are shown. The observer reports after the frame that moved them; the scheduler asks
+ * nearViewport() of a stale panel the observer has not reported, so it is drawn before it is painted.
  */
 function observeVisibility() {
   const observer = new IntersectionObserver((entries) => {
@@ -360,13 +357,6 @@ function observeVisibility() {
     scheduler.schedule();
   }, { rootMargin: `${NEAR_PX}px 0px ${NEAR_PX}px 0px` });
   for (const section of sections.values()) observer.observe(section);
-  addEventListener("scroll", () => {
-    for (const name of scheduler.dirty()) {
-      if (visible.has(name) || !nearViewport(sections.get(name))) continue;
-      visible.add(name);
-      scheduler.refreshNow(name);
-    }
-  }, { passive: true });
 }
 
 /** The rest mount when they come near the viewport, and otherwise one by one when the page is idle. */
@@ -436,7 +426,10 @@ function readPanelQuery(query) {
 /** The solver's answers the page is built on, and the scheduler that calls it. */
 function learnModel() {
   state.model = createModel({ info: fc.modelInfo(), presets: fc.presets(), transientPresets: fc.transientPresets(), defaults: fc.defaultParameters() });
-  scheduler = createScheduler({ solver: fc, model: state.model, loadText, isShown, carInfo, setParams, beforeFrame: applyPendingEdits });
+  scheduler = createScheduler({
+    solver: fc, model: state.model, loadText, isShown, carInfo, setParams, beforeFrame: applyPendingEdits,
+    nearViewport: (name) => !state.embed && nearViewport(sections.get(name)),
+  });
   scheduler.onViewChange(scheduleHashWrite);
   window.fullcarState = { // for the browser tests and for curious readers in the console
     model: state.model,
@@ -444,6 +437,7 @@ function learnModel() {
     ui: new Proxy(state.views, { get: (views, key) => (key === "paused" ? scheduler.paused() : views[key]) }),
     results: new Proxy({}, { get: (_, name) => scheduler.result(name) }),
     carVersion: () => scheduler.carVersion(),
+    scheduler,
   };
 }
 

@@ -6,7 +6,7 @@ import { fixed, percent } from "../lib/format.js";
 
 export const id = "frequencies";
 export const title = "Natural frequencies";
-export const needs = ["modes", "damped"];
+export const needs = ["modes"];
 
 /** "Group 1 · bounce and pitch (x₁, x₂, x₃, λ)", from the model. */
 function groupTitle(model, number) {
@@ -38,7 +38,7 @@ export function mount(container, ctx) {
   container.append(root);
 
   function update(results) {
-    const { modes, damped } = results;
+    const { modes } = results;
     if (!modes) return;
     const rows = [...modes].sort((a, b) => a.group - b.group || a.order - b.order);
     clear(body);
@@ -64,8 +64,9 @@ export function mount(container, ctx) {
     }
     const car = ctx.car();
     const isPaperCar = car.presetId === car.presets[0]?.id && !car.modified;
-    const unpaired = (damped || []).filter((root) => root.mode === null).length;
-    const overdamped = unpaired ? ` ${unpaired} damped root${unpaired > 1 ? "s are" : " is"} overdamped (no oscillation).` : "";
+    // The solver pairs each mode with its damped partner; a mode without one is overdamped.
+    const unpaired = modes.filter((mode) => mode.damped === null).length;
+    const overdamped = unpaired ? ` ${unpaired} mode${unpaired > 1 ? "s are" : " is"} overdamped with this damping (no oscillation).` : "";
     note.className = isPaperCar ? "note" : "note warning";
     note.textContent = isPaperCar
       ? `For the paper's car the computed frequencies agree with the printed ones within ${fixed(worst, 2)} %.${overdamped}`

@@ -10,7 +10,7 @@ import { defaultHarmonics } from "../lib/signals.js";
 
 export const id = "frf";
 export const title = "Frequency response";
-export const needs = ["modes", "damped", "frf", "frfRk4"];
+export const needs = ["modes", "frf", "frfRk4"];
 
 /** The quick choices of driven wheels, each wheel with its phase (°), from the model's axles and sides. */
 function patterns(model) {

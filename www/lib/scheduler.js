@@ -6,8 +6,8 @@
 // callback recomputes what the figures on screen need and redraws them. A computation slower than a
 // frame (or marked `deferred`) waits until the input settles, and its figure keeps the last result.
 // Figures off screen catch up a few milliseconds per frame once the input is quiet, so none stays
-// stale for long even while an animation keeps every frame busy; app.js brings a figure scrolled
-// into view up to date before it is painted (refreshNow).
+// stale for long even while an animation keeps every frame busy; and a stale figure that has just
+// been scrolled into view is redrawn in the frame that first paints it (nearViewport).
 
 /** The results every figure can ask for; figure modules add their own (`export const computations`). */
 export const SHARED = {
@@ -46,17 +46,19 @@ function describeError(error) {
  * Create the scheduler.
  * solver: the solver module (its `Car` class); model: lib/model.js's object; loadText(): starts
  * loading the text module (the scheduler is told through setText); isShown(name): whether a
- * figure is on screen; carInfo(): the snapshot ctx.car() returns; setParams(edits): the parameters
+ * figure is on screen, as last reported (cheap); nearViewport(name): the same asked of the layout
+ * now (asked only of stale figures, before anything is drawn); carInfo(): the snapshot ctx.car()
+ * returns; setParams(edits): the parameters
  * figure's edits (app.js validates and commits them); beforeFrame(): runs first in each frame.
  */
-export function createScheduler({ solver, model, loadText = () => {}, isShown = () => true, carInfo = () => ({}), setParams = () => {}, beforeFrame = () => {} }) {
+export function createScheduler({ solver, model, loadText = () => {}, isShown = () => true, nearViewport = () => false, carInfo = () => ({}), setParams = () => {}, beforeFrame = () => {} }) {
   const computations = { ...SHARED };
   const results = {}; // name → { value, error, info, pending }
   const stale = new Set(Object.keys(computations));
   const durations = {}; // computation name → last duration in ms
   const redrawTimes = {}; // figure name → last update() duration in ms
   const deferredTimers = {};
-  const figures = new Map(); // name → { module, instance, view, needs, own, host, status, dirty, drawnCar }
+  const figures = new Map(); // name → { module, instance, view, needs, own, host, status, dirty, drawn }
   const pauseListeners = new Set();
   let car = null;
   let params = null;
@@ -77,11 +79,11 @@ export function createScheduler({ solver, model, loadText = () => {}, isShown = 
     for (const entry of figures.values()) if (names.some((n) => entry.needs.includes(n))) entry.dirty = true;
   }
 
-  /** Replace the car (already validated); every result that depends on it becomes stale. */
-  function useCar(next) {
+  /** Replace the car (already validated, built from `values`); every result that depends on it becomes stale. */
+  function useCar(next, values = next.params()) {
     car?.free();
     car = next;
-    params = next.params();
+    params = values;
     carVersion += 1;
     lastChange = performance.now();
     markStale(Object.keys(computations).filter((name) => !computations[name].constant));
@@ -91,14 +93,15 @@ export function createScheduler({ solver, model, loadText = () => {}, isShown = 
 
   /**
    * Build the car for `candidate`, refusing the edited parameters the solver names one at a time
-   * (err.parameter) until the rest is a valid car. Returns { car, rejected: { name: Error } }.
+   * (err.parameter) until the rest is a valid car. Returns { car, params (what it was built from),
+   * rejected: { name: Error } }.
    */
   function tryCar(candidate, edited, fallback) {
     const rejected = {};
     let trial = { ...candidate };
     for (let attempt = 0; attempt <= edited.length; attempt += 1) {
       try {
-        return { car: new solver.Car(trial), rejected };
+        return { car: new solver.Car(trial), params: trial, rejected };
       } catch (error) {
         let name = error?.parameter;
         if (!edited.includes(name) || name in rejected) name = edited.find((n) => !(n in rejected));
@@ -107,7 +110,7 @@ export function createScheduler({ solver, model, loadText = () => {}, isShown = 
         trial = { ...trial, [name]: fallback[name] };
       }
     }
-    return { car: null, rejected };
+    return { car: null, params: null, rejected };
   }
 
   /** Ask the solver for one result now, keeping the last good one if it refuses. */
@@ -146,8 +149,9 @@ export function createScheduler({ solver, model, loadText = () => {}, isShown = 
     (results[name] ??= {}).pending = true;
     clearTimeout(deferredTimers[name]);
     deferredTimers[name] = setTimeout(() => {
-      if (!stale.has(name)) return;
-      compute(name, view);
+      // Another figure may have computed it meanwhile; the figures that waited redraw either way.
+      if (stale.has(name)) compute(name, view);
+      else results[name].pending = false;
       for (const entry of figures.values()) if (entry.needs.includes(name)) entry.dirty = true;
       schedule();
     }, SETTLE_MS);
@@ -175,15 +179,22 @@ export function createScheduler({ solver, model, loadText = () => {}, isShown = 
     }).join(" · ");
   }
 
-  /** Bring one figure up to date: compute its stale results (slow ones wait), then redraw it. */
-  function refresh(name) {
+  /**
+   * Bring one figure up to date: compute its stale results, then redraw it. A result marked
+   * `deferred` (a cross-check) always waits for the input to settle, and the figure shows it as
+   * pending; a slow one waits too while the figure is being redrawn for a changing car, but not
+   * when `now` (a figure just scrolled into view, or catching up off screen), which must not be
+   * painted with the old car's results.
+   */
+  function refresh(name, now = false) {
     const entry = figures.get(name);
     if (!entry) return;
     let current = true;
     for (const need of entry.needs) {
       if (!stale.has(need)) continue;
-      const slow = (durations[need] ?? 0) > FRAME_BUDGET_MS && results[need]?.value !== undefined;
-      if (slow || computations[need]?.deferred) {
+      const slow = !now && (durations[need] ?? 0) > FRAME_BUDGET_MS && results[need]?.value !== undefined;
+      if (computations[need]?.deferred) computeDeferred(need, entry.view);
+      else if (slow) {
         computeDeferred(need, entry.view);
         current = false;
       } else {
@@ -201,10 +212,7 @@ export function createScheduler({ solver, model, loadText = () => {}, isShown = 
       console.warn(`figure ${name}:`, error);
     }
     redrawTimes[name] = performance.now() - started;
-    if (current) {
-      entry.drawnCar = carVersion;
-      entry.host.dataset.car = String(carVersion); // which car the figure shows (for tests and curious readers)
-    }
+    if (current) entry.host.dataset.car = String(carVersion); // which car the figure shows (deferred cross-checks may be pending)
     if (!entry.drawn) {
       entry.drawn = true;
       performance.mark(`fullcar-drawn-${name}`); // the first time this figure shows its results
@@ -216,18 +224,27 @@ export function createScheduler({ solver, model, loadText = () => {}, isShown = 
     if (performance.now() - lastChange < QUIET_MS) return;
     for (const [name, entry] of figures) {
       if (!entry.dirty || isShown(name)) continue;
-      refresh(name);
+      refresh(name, true);
       if (performance.now() - frameStart > CATCH_UP_MS) break;
     }
   }
 
   function frame() {
     frameRequested = false;
-    performance.mark("fullcar-frame-start");
+    const start = performance.now();
+    const version = carVersion;
+    // Visibility reports arrive a frame late: a stale figure scrolled into view since the last
+    // report is found by its geometry, read before this frame changes the layout.
+    const arrived = new Set([...figures].filter(([name, entry]) => entry.dirty && !isShown(name) && nearViewport(name)).map(([name]) => name));
     beforeFrame();
-    for (const [name, entry] of figures) if (entry.dirty && isShown(name)) refresh(name);
-    performance.mark("fullcar-frame-end");
-    performance.measure("fullcar-recompute", "fullcar-frame-start", "fullcar-frame-end");
+    let redrawn = 0;
+    for (const [name, entry] of figures) {
+      if (!entry.dirty || !(isShown(name) || arrived.has(name))) continue;
+      refresh(name, arrived.has(name));
+      redrawn += 1;
+    }
+    // The page's own measure of a change's cost (the benchmark reads it): frames that only catch up are left out.
+    if (redrawn || version !== carVersion) performance.measure("fullcar-recompute", { start, end: performance.now() });
     catchUp(performance.now());
     if ([...figures.values()].some((entry) => entry.dirty)) schedule();
   }
@@ -274,7 +291,7 @@ export function createScheduler({ solver, model, loadText = () => {}, isShown = 
     for (const need of needs) if (stale.has(need) && !computations[need]?.deferred) compute(need, view);
     const instance = module.mount(host, ctx);
     if (!instance || typeof instance.update !== "function") throw new Error("mount() returned no update()");
-    figures.set(name, { module, instance, view, needs, own, host, status, dirty: true, drawnCar: 0 });
+    figures.set(name, { module, instance, view, needs, own, host, status, dirty: true });
     schedule();
     return instance;
   }
@@ -300,7 +317,7 @@ export function createScheduler({ solver, model, loadText = () => {}, isShown = 
     /** Validate and use a whole parameter set; returns null or the solver's Error. */
     setCar(candidate) {
       try {
-        useCar(new solver.Car(candidate));
+        useCar(new solver.Car(candidate), { ...candidate });
         return null;
       } catch (error) {
         return error;
@@ -330,10 +347,6 @@ export function createScheduler({ solver, model, loadText = () => {}, isShown = 
     },
     /** The names of the mounted figures that are not up to date. */
     dirty: () => [...figures].filter(([, entry]) => entry.dirty).map(([name]) => name),
-    /** Bring a figure up to date now (e.g. just scrolled into view, before it is painted). */
-    refreshNow(name) {
-      if (figures.get(name)?.dirty) refresh(name);
-    },
     has: (name) => figures.has(name),
     view: (name) => figures.get(name)?.view,
     onViewChange(callback) {
