@@ -100,9 +100,9 @@ async function runExample(name) {
     },
     setParams: (edits) => {
       const params = scheduler.params();
-      const { car, rejected } = scheduler.tryCar({ ...params, ...edits }, Object.keys(edits), params);
+      const { car, params: next, rejected } = scheduler.tryCar({ ...params, ...edits }, Object.keys(edits), params);
       for (const key of Object.keys(edits)) errors[key] = rejected[key]?.message;
-      if (car) scheduler.useCar(car);
+      if (car) scheduler.useCar(car, next);
       scheduler.redraw();
     },
   });
