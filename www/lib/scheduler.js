@@ -42,66 +42,102 @@ function describeError(error) {
   return { message, field: error?.field, value: error?.value, expected: error?.expected, kind: error?.kind, parameter: error?.parameter };
 }
 
+/** The results object update() receives: every need's last good value, with errors and pending flags. */
+function resultsFor(results, needs) {
+  const out = { errors: {}, errorInfo: {}, pending: {} };
+  for (const need of needs) {
+    const slot = results[need];
+    out[need] = slot?.value;
+    if (slot?.error) {
+      out.errors[need] = slot.error;
+      out.errorInfo[need] = slot.info;
+    }
+    if (slot?.pending) out.pending[need] = true;
+  }
+  return out;
+}
+
+/** One line per refused result: what failed, why (the solver's message), and what is shown instead. */
+function errorText(out, needs) {
+  return needs.filter((need) => out.errors[need]).map((need) => {
+    const kept = out[need] !== undefined ? "the last good result is shown" : "nothing to show yet";
+    return `Could not compute ${RESULT_NAMES[need] || need} (${kept}): ${out.errors[need]}`;
+  }).join(" · ");
+}
+
 /**
- * Create the scheduler.
+ * The scheduler.
  * solver: the solver module (its `Car` class); model: lib/model.js's object; loadText(): starts
  * loading the text module (the scheduler is told through setText); isShown(name): whether a
  * figure is on screen, as last reported (cheap); nearViewport(name): the same asked of the layout
  * now (asked only of stale figures, before anything is drawn); carInfo(): the snapshot ctx.car()
- * returns; setParams(edits): the parameters
- * figure's edits (app.js validates and commits them); beforeFrame(): runs first in each frame.
+ * returns; setParams(edits): the parameters figure's edits (app.js validates and commits them);
+ * beforeFrame(): runs first in each frame.
  */
-export function createScheduler({ solver, model, loadText = () => {}, isShown = () => true, nearViewport = () => false, carInfo = () => ({}), setParams = () => {}, beforeFrame = () => {} }) {
-  const computations = { ...SHARED };
-  const results = {}; // name → { value, error, info, pending }
-  const stale = new Set(Object.keys(computations));
-  const durations = {}; // computation name → last duration in ms
-  const redrawTimes = {}; // figure name → last update() duration in ms
-  const deferredTimers = {};
-  const figures = new Map(); // name → { module, instance, view, needs, own, host, status, dirty, drawn }
-  const pauseListeners = new Set();
-  let car = null;
-  let params = null;
-  let carVersion = 0;
-  let text = null;
-  let paused = false;
-  let frameRequested = false;
-  let lastChange = -Infinity;
+export class Scheduler {
+  #hooks;
+  #computations = { ...SHARED };
+  #results = {}; // name → { value, error, info, pending }
+  #stale = new Set(Object.keys(SHARED));
+  #deferredTimers = {};
+  #figures = new Map(); // name → { module, instance, view, needs, own, host, status, dirty, drawn }
+  #pauseListeners = new Set();
+  #car = null;
+  #params = null;
+  #carVersion = 0;
+  #text = null;
+  #paused = false;
+  #frameRequested = false;
+  #lastChange = -Infinity;
+  #onViewChange = () => {};
+  /** Computation name → last duration, figure name → last update() duration (ms). */
+  timings = { compute: {}, redraw: {} };
 
-  function schedule() {
-    if (frameRequested) return;
-    frameRequested = true;
-    requestAnimationFrame(frame);
+  constructor({ solver, model, loadText = () => {}, isShown = () => true, nearViewport = () => false, carInfo = () => ({}), setParams = () => {}, beforeFrame = () => {} }) {
+    this.#hooks = { solver, model, loadText, isShown, nearViewport, carInfo, setParams, beforeFrame };
+    this.frame = this.frame.bind(this);
   }
 
-  function markStale(names) {
-    for (const name of names) stale.add(name);
-    for (const entry of figures.values()) if (names.some((n) => entry.needs.includes(n))) entry.dirty = true;
+  /** Ask for one recompute+redraw on the next animation frame (many calls coalesce into one). */
+  schedule() {
+    if (this.#frameRequested) return;
+    this.#frameRequested = true;
+    requestAnimationFrame(this.frame);
+  }
+
+  /** Recompute and redraw the figures on screen now, without waiting for the next frame. */
+  flush() {
+    this.frame();
+  }
+
+  #markStale(names) {
+    for (const name of names) this.#stale.add(name);
+    for (const entry of this.#figures.values()) if (names.some((n) => entry.needs.includes(n))) entry.dirty = true;
   }
 
   /** Replace the car (already validated, built from `values`); every result that depends on it becomes stale. */
-  function useCar(next, values = next.params()) {
-    car?.free();
-    car = next;
-    params = values;
-    carVersion += 1;
-    lastChange = performance.now();
-    markStale(Object.keys(computations).filter((name) => !computations[name].constant));
-    for (const entry of figures.values()) entry.dirty = true;
-    schedule();
+  useCar(next, values = next.params()) {
+    this.#car?.free();
+    this.#car = next;
+    this.#params = values;
+    this.#carVersion += 1;
+    this.#lastChange = performance.now();
+    this.#markStale(Object.keys(this.#computations).filter((name) => !this.#computations[name].constant));
+    for (const entry of this.#figures.values()) entry.dirty = true;
+    this.schedule();
   }
 
   /**
    * Build the car for `candidate`, refusing the edited parameters the solver names one at a time
-   * (err.parameter) until the rest is a valid car. Returns { car, params (what it was built from),
-   * rejected: { name: Error } }.
+   * (err.parameter) until the rest is a valid car, each refused one set back to `fallback`'s value.
+   * Returns { car, params (what it was built from), rejected: { name: Error } }.
    */
-  function tryCar(candidate, edited, fallback) {
+  tryCar(candidate, edited, fallback) {
     const rejected = {};
     let trial = { ...candidate };
     for (let attempt = 0; attempt <= edited.length; attempt += 1) {
       try {
-        return { car: new solver.Car(trial), params: trial, rejected };
+        return { car: new this.#hooks.solver.Car(trial), params: trial, rejected };
       } catch (error) {
         let name = error?.parameter;
         if (!edited.includes(name) || name in rejected) name = edited.find((n) => !(n in rejected));
@@ -113,18 +149,38 @@ export function createScheduler({ solver, model, loadText = () => {}, isShown = 
     return { car: null, params: null, rejected };
   }
 
+  /** Validate and use a whole parameter set; returns null or the solver's Error. */
+  setCar(candidate) {
+    try {
+      this.useCar(new this.#hooks.solver.Car(candidate), { ...candidate });
+      return null;
+    } catch (error) {
+      return error;
+    }
+  }
+
+  /** The parameters of the car in use. */
+  params() {
+    return this.#params;
+  }
+
+  /** How many cars have been used: a new number for every change. */
+  carVersion() {
+    return this.#carVersion;
+  }
+
   /** Ask the solver for one result now, keeping the last good one if it refuses. */
-  function compute(name, view) {
-    const fn = computations[name];
+  #compute(name, view) {
+    const fn = this.#computations[name];
     if (!fn) return;
-    if (fn.text && !text) {
-      loadText();
+    if (fn.text && !this.#text) {
+      this.#hooks.loadText();
       return; // computed once the text module is there (setText marks it stale again)
     }
-    const slot = (results[name] ??= {});
+    const slot = (this.#results[name] ??= {});
     const start = performance.now();
     try {
-      const value = fn({ car, text, params, view, model, previous: slot.value, get });
+      const value = fn({ car: this.#car, text: this.#text, params: this.#params, view, model: this.#hooks.model, previous: slot.value, get: (other) => this.#get(other) });
       if (value !== undefined) slot.value = value;
       slot.error = null;
       slot.info = null;
@@ -132,51 +188,28 @@ export function createScheduler({ solver, model, loadText = () => {}, isShown = 
       slot.info = describeError(error);
       slot.error = slot.info.message;
     }
-    durations[name] = performance.now() - start;
+    this.timings.compute[name] = performance.now() - start;
     slot.pending = false;
-    slot.car = carVersion;
-    stale.delete(name);
+    this.#stale.delete(name);
   }
 
   /** A result another computation reads (computed first if stale). */
-  function get(name) {
-    if (stale.has(name)) compute(name);
-    return results[name]?.value;
+  #get(name) {
+    if (this.#stale.has(name)) this.#compute(name);
+    return this.#results[name]?.value;
   }
 
   /** Run a slow computation once the input has been quiet for a moment, then redraw its figures. */
-  function computeDeferred(name, view) {
-    (results[name] ??= {}).pending = true;
-    clearTimeout(deferredTimers[name]);
-    deferredTimers[name] = setTimeout(() => {
+  #computeDeferred(name, view) {
+    (this.#results[name] ??= {}).pending = true;
+    clearTimeout(this.#deferredTimers[name]);
+    this.#deferredTimers[name] = setTimeout(() => {
       // Another figure may have computed it meanwhile; the figures that waited redraw either way.
-      if (stale.has(name)) compute(name, view);
-      else results[name].pending = false;
-      for (const entry of figures.values()) if (entry.needs.includes(name)) entry.dirty = true;
-      schedule();
+      if (this.#stale.has(name)) this.#compute(name, view);
+      else this.#results[name].pending = false;
+      for (const entry of this.#figures.values()) if (entry.needs.includes(name)) entry.dirty = true;
+      this.schedule();
     }, SETTLE_MS);
-  }
-
-  /** The results object update() receives: every need's last good value, with errors and pending flags. */
-  function resultsFor(needs) {
-    const out = { errors: {}, errorInfo: {}, pending: {} };
-    for (const need of needs) {
-      const slot = results[need];
-      out[need] = slot?.value;
-      if (slot?.error) {
-        out.errors[need] = slot.error;
-        out.errorInfo[need] = slot.info;
-      }
-      if (slot?.pending) out.pending[need] = true;
-    }
-    return out;
-  }
-
-  function errorText(out, needs) {
-    return needs.filter((need) => out.errors[need]).map((need) => {
-      const kept = out[need] !== undefined ? "the last good result is shown" : "nothing to show yet";
-      return `Could not compute ${RESULT_NAMES[need] || need} (${kept}): ${out.errors[need]}`;
-    }).join(" · ");
   }
 
   /**
@@ -186,23 +219,12 @@ export function createScheduler({ solver, model, loadText = () => {}, isShown = 
    * when `now` (a figure just scrolled into view, or catching up off screen), which must not be
    * painted with the old car's results.
    */
-  function refresh(name, now = false) {
-    const entry = figures.get(name);
+  #refresh(name, now = false) {
+    const entry = this.#figures.get(name);
     if (!entry) return;
-    let current = true;
-    for (const need of entry.needs) {
-      if (!stale.has(need)) continue;
-      const slow = !now && (durations[need] ?? 0) > FRAME_BUDGET_MS && results[need]?.value !== undefined;
-      if (computations[need]?.deferred) computeDeferred(need, entry.view);
-      else if (slow) {
-        computeDeferred(need, entry.view);
-        current = false;
-      } else {
-        compute(need, entry.view);
-      }
-    }
+    const current = this.#computeNeeds(entry, now);
     entry.dirty = false;
-    const out = resultsFor(entry.needs);
+    const out = resultsFor(this.#results, entry.needs);
     const started = performance.now();
     try {
       entry.instance.update(out, entry.view);
@@ -211,42 +233,87 @@ export function createScheduler({ solver, model, loadText = () => {}, isShown = 
       if (entry.status) entry.status.textContent = `This figure could not redraw: ${error?.message || error}`;
       console.warn(`figure ${name}:`, error);
     }
-    redrawTimes[name] = performance.now() - started;
-    if (current) entry.host.dataset.car = String(carVersion); // which car the figure shows (deferred cross-checks may be pending)
+    this.timings.redraw[name] = performance.now() - started;
+    if (current) entry.host.dataset.car = String(this.#carVersion); // which car the figure shows (deferred cross-checks may be pending)
     if (!entry.drawn) {
       entry.drawn = true;
       performance.mark(`fullcar-drawn-${name}`); // the first time this figure shows its results
     }
   }
 
+  /** Compute a figure's stale needs (see #refresh); false if one of them still shows the old car. */
+  #computeNeeds(entry, now) {
+    let current = true;
+    for (const need of entry.needs) {
+      if (!this.#stale.has(need)) continue;
+      const slow = !now && (this.timings.compute[need] ?? 0) > FRAME_BUDGET_MS && this.#results[need]?.value !== undefined;
+      if (this.#computations[need]?.deferred) this.#computeDeferred(need, entry.view);
+      else if (slow) {
+        this.#computeDeferred(need, entry.view);
+        current = false;
+      } else {
+        this.#compute(need, entry.view);
+      }
+    }
+    return current;
+  }
+
   /** Off-screen figures catch up, a few milliseconds per frame, once the car has stopped changing. */
-  function catchUp(frameStart) {
-    if (performance.now() - lastChange < QUIET_MS) return;
-    for (const [name, entry] of figures) {
-      if (!entry.dirty || isShown(name)) continue;
-      refresh(name, true);
+  #catchUp(frameStart) {
+    if (performance.now() - this.#lastChange < QUIET_MS) return;
+    for (const [name, entry] of this.#figures) {
+      if (!entry.dirty || this.#hooks.isShown(name)) continue;
+      this.#refresh(name, true);
       if (performance.now() - frameStart > CATCH_UP_MS) break;
     }
   }
 
-  function frame() {
-    frameRequested = false;
+  /** One animation frame: apply edits, redraw the stale figures on screen, then catch up off screen. */
+  frame() {
+    this.#frameRequested = false;
     const start = performance.now();
-    const version = carVersion;
+    const version = this.#carVersion;
+    const { isShown, nearViewport } = this.#hooks;
     // Visibility reports arrive a frame late: a stale figure scrolled into view since the last
     // report is found by its geometry, read before this frame changes the layout.
-    const arrived = new Set([...figures].filter(([name, entry]) => entry.dirty && !isShown(name) && nearViewport(name)).map(([name]) => name));
-    beforeFrame();
+    const arrived = new Set([...this.#figures].filter(([name, entry]) => entry.dirty && !isShown(name) && nearViewport(name)).map(([name]) => name));
+    this.#hooks.beforeFrame();
     let redrawn = 0;
-    for (const [name, entry] of figures) {
+    for (const [name, entry] of this.#figures) {
       if (!entry.dirty || !(isShown(name) || arrived.has(name))) continue;
-      refresh(name, arrived.has(name));
+      this.#refresh(name, arrived.has(name));
       redrawn += 1;
     }
     // The page's own measure of a change's cost (the benchmark reads it): frames that only catch up are left out.
-    if (redrawn || version !== carVersion) performance.measure("fullcar-recompute", { start, end: performance.now() });
-    catchUp(performance.now());
-    if ([...figures.values()].some((entry) => entry.dirty)) schedule();
+    if (redrawn || version !== this.#carVersion) performance.measure("fullcar-recompute", { start, end: performance.now() });
+    this.#catchUp(performance.now());
+    if ([...this.#figures.values()].some((entry) => entry.dirty)) this.schedule();
+  }
+
+  /** The ctx a figure's mount() receives (see the figure contract in README.md). */
+  #contextFor(name, module, view, extra) {
+    const own = Object.keys(module.computations || {});
+    const needs = module.needs || [];
+    return {
+      model: this.#hooks.model,
+      view,
+      setView: (patch) => {
+        Object.assign(view, patch);
+        this.#markStale([...own, ...needs.filter((n) => this.#computations[n]?.view)]);
+        this.redraw(name);
+        this.#onViewChange(name);
+      },
+      params: () => this.#params,
+      setParams: this.#hooks.setParams,
+      car: this.#hooks.carInfo,
+      paused: () => this.#paused,
+      onPauseChange: (callback) => {
+        this.#pauseListeners.add(callback);
+        return () => this.#pauseListeners.delete(callback);
+      },
+      requestUpdate: () => this.redraw(name),
+      ...extra,
+    };
   }
 
   /**
@@ -254,106 +321,76 @@ export function createScheduler({ solver, model, loadText = () => {}, isShown = 
    * viewKeys), `status` an element for its error line, `extra` more ctx members (the parameters
    * figure's preset controls).
    */
-  function add(name, module, host, { view = {}, status = null, extra = {} } = {}) {
+  add(name, module, host, { view = {}, status = null, extra = {} } = {}) {
     for (const [result, fn] of Object.entries(module.computations || {})) {
-      computations[result] = fn;
-      stale.add(result);
+      this.#computations[result] = fn;
+      this.#stale.add(result);
     }
     const needs = [...(module.needs || [])];
-    const own = Object.keys(module.computations || {});
-    const ctx = {
-      model,
-      view,
-      setView(patch) {
-        Object.assign(view, patch);
-        const entry = figures.get(name);
-        markStale([...own, ...needs.filter((n) => computations[n]?.view)]);
-        if (entry) entry.dirty = true;
-        schedule();
-        onViewChange(name);
-      },
-      params: () => params,
-      setParams,
-      car: carInfo,
-      paused: () => paused,
-      onPauseChange(callback) {
-        pauseListeners.add(callback);
-        return () => pauseListeners.delete(callback);
-      },
-      requestUpdate() {
-        const entry = figures.get(name);
-        if (entry) entry.dirty = true;
-        schedule();
-      },
-      ...extra,
-    };
     // A figure may read its results as it mounts: compute the quick ones first.
-    for (const need of needs) if (stale.has(need) && !computations[need]?.deferred) compute(need, view);
-    const instance = module.mount(host, ctx);
+    for (const need of needs) if (this.#stale.has(need) && !this.#computations[need]?.deferred) this.#compute(need, view);
+    const instance = module.mount(host, this.#contextFor(name, module, view, extra));
     if (!instance || typeof instance.update !== "function") throw new Error("mount() returned no update()");
-    figures.set(name, { module, instance, view, needs, own, host, status, dirty: true });
-    schedule();
+    this.#figures.set(name, { module, instance, view, needs, host, status, dirty: true });
+    this.schedule();
     return instance;
   }
 
   /** Unmount a figure: its destroy() runs and it is no longer updated. */
-  function remove(name) {
-    const entry = figures.get(name);
+  remove(name) {
+    const entry = this.#figures.get(name);
     if (!entry) return;
-    figures.delete(name);
+    this.#figures.delete(name);
     entry.instance.destroy?.();
   }
 
-  let onViewChange = () => {};
+  /** The text module has loaded: compute its results and redraw the figures that need them. */
+  setText(module) {
+    this.#text = module;
+    this.#markStale(Object.keys(this.#computations).filter((name) => this.#computations[name].text));
+    this.schedule();
+  }
 
-  return {
-    schedule,
-    /** Recompute and redraw the figures on screen now, without waiting for the next frame. */
-    flush: frame,
-    add,
-    remove,
-    tryCar,
-    useCar,
-    /** Validate and use a whole parameter set; returns null or the solver's Error. */
-    setCar(candidate) {
-      try {
-        useCar(new solver.Car(candidate), { ...candidate });
-        return null;
-      } catch (error) {
-        return error;
-      }
-    },
-    params: () => params,
-    carVersion: () => carVersion,
-    /** The text module has loaded: compute its results and redraw the figures that need them. */
-    setText(module) {
-      text = module;
-      markStale(Object.keys(computations).filter((name) => computations[name].text));
-      schedule();
-    },
-    setPaused(value) {
-      paused = value;
-      for (const callback of pauseListeners) callback(paused);
-      for (const entry of figures.values()) entry.dirty = true;
-      schedule();
-    },
-    paused: () => paused,
-    /** Whether a figure's needs include a result from the text module. */
-    needsText: (module) => (module.needs || []).some((need) => (module.computations?.[need] ?? computations[need])?.text),
-    /** Redraw one figure (or all) without recomputing anything. */
-    redraw(name) {
-      for (const [figureName, entry] of figures) if (!name || figureName === name) entry.dirty = true;
-      schedule();
-    },
-    /** The names of the mounted figures that are not up to date. */
-    dirty: () => [...figures].filter(([, entry]) => entry.dirty).map(([name]) => name),
-    has: (name) => figures.has(name),
-    view: (name) => figures.get(name)?.view,
-    onViewChange(callback) {
-      onViewChange = callback;
-    },
-    timings: { compute: durations, redraw: redrawTimes },
-    /** The last good value of a result (for the console and the browser tests). */
-    result: (name) => results[name]?.value,
-  };
+  /** Pause or resume every animation (the figures hear it through ctx.onPauseChange). */
+  setPaused(value) {
+    this.#paused = value;
+    for (const callback of this.#pauseListeners) callback(value);
+    this.redraw();
+  }
+
+  /** Whether animations are paused. */
+  paused() {
+    return this.#paused;
+  }
+
+  /** Whether a figure's needs include a result from the text module. */
+  needsText(module) {
+    return (module.needs || []).some((need) => (module.computations?.[need] ?? this.#computations[need])?.text);
+  }
+
+  /** Redraw one figure (or all) without recomputing anything. */
+  redraw(name) {
+    for (const [figureName, entry] of this.#figures) if (!name || figureName === name) entry.dirty = true;
+    this.schedule();
+  }
+
+  /** The names of the mounted figures that are not up to date. */
+  dirty() {
+    return [...this.#figures].filter(([, entry]) => entry.dirty).map(([name]) => name);
+  }
+
+  /** Called with a figure's name whenever it changes its view (the page then rewrites the link). */
+  onViewChange(callback) {
+    this.#onViewChange = callback;
+  }
+
+  /** The last good value of a result (for the console and the browser tests). */
+  result(name) {
+    return this.#results[name]?.value;
+  }
+}
+
+/** Create the scheduler (see Scheduler). */
+export function createScheduler(options) {
+  return new Scheduler(options);
 }
