@@ -114,53 +114,41 @@ export function viewKeys(model) {
   };
 }
 
-/** Mount the figure. */
-export function mount(container, ctx) {
-  const { model } = ctx;
-  const ui = defaults(ctx.view, model);
-  const root = el("div", { class: "frf" });
-  const invalidate = () => ctx.setView({});
-  const dofNames = model.dofNames;
-  let last = null; // the last response drawn (for the CSV)
-
-  // Driven wheels.
-  const wheelRows = {};
-  const wheelBody = el("tbody");
+/**
+ * The driven-wheel table: a check box, an amplitude (mm) and a phase (°) per wheel. `invalidate()`
+ * recomputes, `redraw()` only shows a refused value's message. Returns { node, sync }.
+ */
+function wheelControls(model, ui, invalidate, redraw) {
+  const rows = {};
+  const body = el("tbody");
+  const numberInput = (label) => el("input", { type: "number", step: "any", "aria-label": label, inputmode: "decimal" });
+  /** Read a number field; refused text leaves a message under `key` and the value in effect. */
+  const onNumber = (input, key, accept, message, apply) => input.addEventListener("input", () => {
+    const value = Number(input.value);
+    if (input.value.trim() === "" || !Number.isFinite(value) || !accept(value)) ui.errors[key] = message();
+    else {
+      delete ui.errors[key];
+      apply(value);
+      invalidate();
+    }
+    redraw();
+  });
   for (const wheel of model.wheelNames) {
     const info = model.wheel(wheel);
     const checkId = uid(`drive-${wheel}`);
     const check = el("input", { type: "checkbox", id: checkId });
-    const amplitude = el("input", { type: "number", step: "any", min: 0, "aria-label": `${wheel} amplitude in millimetres`, inputmode: "decimal" });
-    const phase = el("input", { type: "number", step: "any", "aria-label": `${wheel} phase in degrees`, inputmode: "decimal" });
+    const amplitude = numberInput(`${wheel} amplitude in millimetres`);
+    amplitude.min = 0;
+    const phase = numberInput(`${wheel} phase in degrees`);
     const error = el("span", { class: "field-error", role: "alert" });
     check.addEventListener("change", () => {
-      ui.drive = model.wheelNames.filter((w) => wheelRows[w].check.checked);
+      ui.drive = model.wheelNames.filter((w) => rows[w].check.checked);
       invalidate();
     });
-    amplitude.addEventListener("input", () => {
-      const value = Number(amplitude.value);
-      if (amplitude.value.trim() === "" || !Number.isFinite(value) || value < 0) {
-        ui.errors[`${wheel}.amplitude`] = `${wheel} amplitude must be a number ≥ 0 (mm); the plot keeps ${fixed(ui.wheels[wheel].amplitude * 1000, 2)} mm.`;
-      } else {
-        delete ui.errors[`${wheel}.amplitude`];
-        ui.wheels[wheel].amplitude = value / 1000;
-        invalidate();
-      }
-      ctx.requestUpdate();
-    });
-    phase.addEventListener("input", () => {
-      const value = Number(phase.value);
-      if (phase.value.trim() === "" || !Number.isFinite(value)) {
-        ui.errors[`${wheel}.phase`] = `${wheel} phase must be a number of degrees; the plot keeps ${fixed(ui.wheels[wheel].phaseDeg, 1)}°.`;
-      } else {
-        delete ui.errors[`${wheel}.phase`];
-        ui.wheels[wheel].phaseDeg = value;
-        invalidate();
-      }
-      ctx.requestUpdate();
-    });
-    wheelRows[wheel] = { check, amplitude, phase, error };
-    wheelBody.append(el("tr", {},
+    onNumber(amplitude, `${wheel}.amplitude`, (v) => v >= 0, () => `${wheel} amplitude must be a number ≥ 0 (mm); the plot keeps ${fixed(ui.wheels[wheel].amplitude * 1000, 2)} mm.`, (v) => { ui.wheels[wheel].amplitude = v / 1000; });
+    onNumber(phase, `${wheel}.phase`, () => true, () => `${wheel} phase must be a number of degrees; the plot keeps ${fixed(ui.wheels[wheel].phaseDeg, 1)}°.`, (v) => { ui.wheels[wheel].phaseDeg = v; });
+    rows[wheel] = { check, amplitude, phase, error };
+    body.append(el("tr", {},
       el("td", {}, check),
       el("th", { scope: "row" }, el("label", { for: checkId }, symbol(info.latex), " ", info.corner)),
       el("td", {}, amplitude),
@@ -168,24 +156,50 @@ export function mount(container, ctx) {
       el("td", {}, error),
     ));
   }
-  const wheelTable = el("table", { class: "wheel-table" },
+  const node = el("table", { class: "wheel-table" },
     el("caption", { class: "visually-hidden" }, "Driven wheels, amplitude and phase"),
     el("thead", {}, el("tr", {}, el("th", { scope: "col" }, el("span", { class: "visually-hidden" }, "Driven")), el("th", { scope: "col" }, "Wheel"), el("th", { scope: "col" }, "Amplitude (mm)"), el("th", { scope: "col" }, "Phase (°)"), el("th"))),
-    wheelBody);
+    body);
+  const sync = () => {
+    for (const wheel of model.wheelNames) {
+      const row = rows[wheel];
+      const [ampError, phaseError] = [ui.errors[`${wheel}.amplitude`], ui.errors[`${wheel}.phase`]];
+      row.check.checked = ui.drive.includes(wheel);
+      if (document.activeElement !== row.amplitude && !ampError) row.amplitude.value = String(Number((ui.wheels[wheel].amplitude * 1000).toPrecision(6)));
+      if (document.activeElement !== row.phase && !phaseError) row.phase.value = String(ui.wheels[wheel].phaseDeg);
+      row.error.textContent = [ampError, phaseError].filter(Boolean).join(" ");
+      row.amplitude.setAttribute("aria-invalid", String(Boolean(ampError)));
+      row.phase.setAttribute("aria-invalid", String(Boolean(phaseError)));
+    }
+  };
+  return { node, sync };
+}
 
-  const patternButtons = patterns(model).map((pattern) => {
+/** The quick choices of driven wheels (see patterns), each pressed while it is what is driven. */
+function patternControls(model, ui, invalidate) {
+  const buttons = patterns(model).map((pattern) => {
     const button = el("button", { type: "button", "aria-pressed": "false" }, pattern.label);
-    button.pattern = pattern;
     button.addEventListener("click", () => {
       ui.drive = Object.keys(pattern.wheels);
       for (const [wheel, phaseDeg] of Object.entries(pattern.wheels)) ui.wheels[wheel].phaseDeg = phaseDeg;
       ui.errors = {};
       invalidate();
     });
-    return button;
+    return [pattern, button];
   });
+  const sync = () => {
+    for (const [{ wheels }, button] of buttons) {
+      const same = ui.drive.length === Object.keys(wheels).length &&
+        Object.entries(wheels).every(([w, phase]) => ui.drive.includes(w) && ui.wheels[w].phaseDeg === phase) &&
+        new Set(Object.keys(wheels).map((w) => ui.wheels[w].amplitude)).size === 1;
+      button.setAttribute("aria-pressed", String(same));
+    }
+  };
+  return { node: el("div", { class: "toolbar" }, buttons.map(([, b]) => b)), sync };
+}
 
-  // Display options.
+/** The axes, the quantity, the highest frequency and what to show. `show(recompute)` redraws. */
+function displayControls(ui, invalidate, show) {
   const segmented = (label, options, get, set) => {
     const buttons = options.map(([value, text]) => {
       const button = el("button", { type: "button", "aria-pressed": "false" }, text);
@@ -200,43 +214,79 @@ export function mount(container, ctx) {
   const xAxis = segmented("Frequency axis", [[false, "Linear"], [true, "Log"]], () => ui.xLog, (v) => { ui.xLog = v; });
   const yAxis = segmented("Amplitude axis", [[false, "Linear"], [true, "Log"]], () => ui.yLog, (v) => { ui.yLog = v; });
   const quantity = segmented("Quantity", [["amplitude", "Nondimensional (eq. 24)"], ["magnitude", "Per metre of input"]], () => ui.quantity, (v) => { ui.quantity = v; });
-  const fMaxInput = el("input", { type: "number", min: 1, max: 200, step: "any", value: ui.fMax, "aria-describedby": "frf-fmax-error" });
-  const fMaxError = el("span", { class: "field-error", id: "frf-fmax-error", role: "alert" });
+  const errorId = uid("frf-fmax-error");
+  const fMaxInput = el("input", { type: "number", min: 1, max: 200, step: "any", value: ui.fMax, "aria-describedby": errorId });
+  const fMaxError = el("span", { class: "field-error", id: errorId, role: "alert" });
   fMaxInput.addEventListener("input", () => {
     const value = Number(fMaxInput.value);
-    if (!(value >= 1 && value <= 200)) ui.errors.fMax = "Highest frequency must be between 1 and 200 Hz; the plot keeps " + ui.fMax + " Hz.";
+    if (!(value >= 1 && value <= 200)) ui.errors.fMax = `Highest frequency must be between 1 and 200 Hz; the plot keeps ${ui.fMax} Hz.`;
     else {
       delete ui.errors.fMax;
       ui.fMax = value;
       invalidate();
     }
-    ctx.requestUpdate();
+    show(false);
   });
   const check = (label, key, recompute) => {
     const id = uid("frf-check");
     const input = el("input", { type: "checkbox", id, checked: ui[key] });
     input.addEventListener("change", () => {
       ui[key] = input.checked;
-      if (recompute) ctx.setView({});
-      else ctx.requestUpdate();
+      show(recompute);
     });
-    return { node: el("label", { class: "inline-check", for: id }, input, label), input };
+    return el("label", { class: "inline-check", for: id }, input, label);
   };
-  const phaseCheck = check("Phase plots", "showPhase", false);
-  const rk4Check = check(`RK4 cross-check (${RK4_POINTS} points, the paper's method)`, "rk4", true);
+  const node = el("div", { class: "controls" },
+    xAxis.node, yAxis.node, quantity.node,
+    el("label", { class: "control" }, el("span", {}, "Up to (Hz)"), fMaxInput, fMaxError),
+    el("div", { class: "control" }, el("span", {}, "Show"), el("div", { class: "toolbar" },
+      check("Phase plots", "showPhase", false), check(`RK4 cross-check (${RK4_POINTS} points, the paper's method)`, "rk4", true))),
+  );
+  const sync = () => {
+    if (document.activeElement !== fMaxInput && !ui.errors.fMax) fMaxInput.value = String(ui.fMax);
+    fMaxError.textContent = ui.errors.fMax || "";
+    fMaxInput.setAttribute("aria-invalid", String(Boolean(ui.errors.fMax)));
+    for (const control of [xAxis, yAxis, quantity]) control.sync();
+  };
+  return { node, sync };
+}
+
+/** The response as a CSV file: each coordinate's nondimensional amplitude, phase and magnitude. */
+function downloadCsv(result, driven, model, params) {
+  const columns = [{ name: "frequency_Hz", values: result.frequencyHz }];
+  for (const key of model.dofNames) {
+    columns.push({ name: `${key}_amplitude_nondim`, values: result.amplitude[key] });
+    columns.push({ name: `${key}_phase_deg`, values: result.phaseDeg[key] });
+    columns.push({ name: `${key}_magnitude_per_m`, values: result.magnitude[key] });
+  }
+  const wheels = Object.entries(driven).map(([w, o]) => `${w}: ${o.amplitude} m at ${o.phaseDeg} deg`).join("; ");
+  download("fullcar-frequency-response.csv", toCsv(columns, [
+    "Full-car model, steady-state frequency response (nondimensional per eq. 24: x/ym, lambda*L2/ym, B*gamma/ym)",
+    `driven wheels: ${wheels}; reference ${result.referenceWheel}, ym = ${result.referenceAmplitude} m`,
+    parameterComment(params),
+  ]));
+}
+
+/** Mount the figure. */
+export function mount(container, ctx) {
+  const { model } = ctx;
+  const ui = defaults(ctx.view, model);
+  const root = el("div", { class: "frf" });
+  const invalidate = () => ctx.setView({});
+  const dofNames = model.dofNames;
+  let last = null; // the last response drawn (for the CSV)
+
+  const wheels = wheelControls(model, ui, invalidate, () => ctx.requestUpdate());
+  const choices = patternControls(model, ui, invalidate);
+  const display = displayControls(ui, invalidate, (recompute) => (recompute ? ctx.setView({}) : ctx.requestUpdate()));
   const csvButton = el("button", { type: "button" }, "⬇ CSV");
   const rk4Status = el("span", { class: "note", "aria-live": "polite" });
-
   root.append(
     el("div", { class: "controls" },
-      el("div", { class: "control" }, el("span", {}, "Driven wheels"), wheelTable),
-      el("div", { class: "control" }, el("span", {}, "Quick choices"), el("div", { class: "toolbar" }, patternButtons)),
+      el("div", { class: "control" }, el("span", {}, "Driven wheels"), wheels.node),
+      el("div", { class: "control" }, el("span", {}, "Quick choices"), choices.node),
     ),
-    el("div", { class: "controls" },
-      xAxis.node, yAxis.node, quantity.node,
-      el("label", { class: "control" }, el("span", {}, "Up to (Hz)"), fMaxInput, fMaxError),
-      el("div", { class: "control" }, el("span", {}, "Show"), el("div", { class: "toolbar" }, phaseCheck.node, rk4Check.node)),
-    ),
+    display.node,
   );
 
   const message = el("p", { class: "figure-error", role: "alert" });
@@ -268,46 +318,14 @@ export function mount(container, ctx) {
   }
 
   csvButton.addEventListener("click", () => {
-    const result = last;
-    if (!result) return;
-    const columns = [{ name: "frequency_Hz", values: result.frequencyHz }];
-    for (const key of dofNames) {
-      columns.push({ name: `${key}_amplitude_nondim`, values: result.amplitude[key] });
-      columns.push({ name: `${key}_phase_deg`, values: result.phaseDeg[key] });
-      columns.push({ name: `${key}_magnitude_per_m`, values: result.magnitude[key] });
-    }
-    const wheels = Object.entries(wheelOptions(ui, model)).map(([w, o]) => `${w}: ${o.amplitude} m at ${o.phaseDeg} deg`).join("; ");
-    download("fullcar-frequency-response.csv", toCsv(columns, [
-      "Full-car model, steady-state frequency response (nondimensional per eq. 24: x/ym, lambda*L2/ym, B*gamma/ym)",
-      `driven wheels: ${wheels}; reference ${result.referenceWheel}, ym = ${result.referenceAmplitude} m`,
-      parameterComment(ctx.params()),
-    ]));
+    if (last) downloadCsv(last, wheelOptions(ui, model), model, ctx.params());
   });
 
   function update(results) {
     const result = results.frf;
-    for (const wheel of model.wheelNames) {
-      const row = wheelRows[wheel];
-      row.check.checked = ui.drive.includes(wheel);
-      if (document.activeElement !== row.amplitude && !ui.errors[`${wheel}.amplitude`]) row.amplitude.value = String(Number((ui.wheels[wheel].amplitude * 1000).toPrecision(6)));
-      if (document.activeElement !== row.phase && !ui.errors[`${wheel}.phase`]) row.phase.value = String(ui.wheels[wheel].phaseDeg);
-      const errorText = [ui.errors[`${wheel}.amplitude`], ui.errors[`${wheel}.phase`]].filter(Boolean).join(" ");
-      row.error.textContent = errorText;
-      row.amplitude.setAttribute("aria-invalid", String(Boolean(ui.errors[`${wheel}.amplitude`])));
-      row.phase.setAttribute("aria-invalid", String(Boolean(ui.errors[`${wheel}.phase`])));
-    }
-    if (document.activeElement !== fMaxInput && !ui.errors.fMax) fMaxInput.value = String(ui.fMax);
-    fMaxError.textContent = ui.errors.fMax || "";
-    fMaxInput.setAttribute("aria-invalid", String(Boolean(ui.errors.fMax)));
-    for (const control of [xAxis, yAxis, quantity]) control.sync();
-    for (const button of patternButtons) {
-      const wheels = button.pattern.wheels;
-      const same = ui.drive.length === Object.keys(wheels).length &&
-        Object.entries(wheels).every(([w, phase]) => ui.drive.includes(w) && ui.wheels[w].phaseDeg === phase) &&
-        new Set(Object.keys(wheels).map((w) => ui.wheels[w].amplitude)).size === 1;
-      button.setAttribute("aria-pressed", String(same));
-    }
-
+    wheels.sync();
+    choices.sync();
+    display.sync();
     if (!ui.drive.length) {
       message.textContent = "Choose at least one driven wheel.";
       return;

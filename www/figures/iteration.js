@@ -23,14 +23,8 @@ function niceTicks(min, max, count = 5) {
   return ticks;
 }
 
-/** Mounts the matrix-iteration figure into `container`. */
-export function mount(container, ctx) {
-  const id = `fig-iteration-${++mountCount}`;
-  let selected = null; // the id of the mode plotted ("1.1" first)
-  let plotKind = "estimate";
-  let rows = [];
-  let colours = {};
-
+/** The figure's elements: title, explanation, the table (rows added later), the plot and its captions. */
+function buildFigure(id) {
   const figure = el("figure", { class: "fig-figure fig-iteration", "aria-labelledby": `${id}-title` });
   const title = el("figcaption", { class: "fig-title", id: `${id}-title` },
     "Matrix iteration with sweeping, as in the paper (section 3), against the eigen-solver");
@@ -40,7 +34,6 @@ export function mount(container, ctx) {
     ", the lowest remaining frequency. Sweeping then removes that mode (mass-orthogonally) before the next is sought. Each step shrinks the error of the vector by the eigenvalue ratio ",
     renderMath("r = (f_n/f_{n+1})^2"), " to the next mode up, and that of the frequency by about ", renderMath("r^2"),
     ": a ratio near 1 (a close neighbour) means slow convergence.");
-
   const table = el("table", { class: "fig-data-table fig-iteration-table" });
   const caption = el("caption", { class: "fig-left", text: "Choose a mode (first column) to plot its convergence." });
   const head = el("tr", {},
@@ -48,47 +41,63 @@ export function mount(container, ctx) {
       .map((label, k) => el("th", { scope: "col", class: k < 2 ? "fig-left" : "", text: label })));
   const body = el("tbody");
   table.append(caption, el("thead", {}, head), body);
-
-  const plotPicker = el("fieldset", { class: "fig-segmented" }, el("legend", { text: "Plot" }));
-  for (const [value, label] of [["estimate", "frequency estimate"], ["error", "relative error (log)"]]) {
-    const input = el("input", { type: "radio", name: `${id}-plot`, value });
-    input.checked = value === plotKind;
-    input.addEventListener("change", () => { if (input.checked) { plotKind = value; draw(); } });
-    plotPicker.append(el("label", {}, input, label));
-  }
+  const plotPicker = el("fieldset", { class: "fig-segmented" }, el("legend", { text: "Plot" }),
+    [["estimate", "frequency estimate"], ["error", "relative error (log)"]].map(([value, label]) => el("label", {}, el("input", { type: "radio", name: `${id}-plot`, value }), label)));
   const canvas = el("canvas", { class: "fig-iteration-plot", role: "img" });
   const summary = el("p", { class: "fig-caption" });
   const sampledNote = el("p", { class: "fig-note" });
-
   figure.append(title, intro, el("div", { class: "fig-scroll" }, table),
     el("div", { class: "fig-toolbar fig-plot-bar" }, plotPicker), canvas, summary, sampledNote);
+  return { figure, body, plotPicker, canvas, summary, sampledNote };
+}
+
+/** The plot's colours, from the figure stylesheet's custom properties (they follow the theme). */
+function readColours(figure) {
+  const style = getComputedStyle(figure);
+  const get = (name, fallback) => style.getPropertyValue(name).trim() || fallback;
+  return {
+    fg: get("--fig-fg", "#1d2125"),
+    muted: get("--fig-muted", "#5b636b"),
+    border: get("--fig-border", "#d5d9dd"),
+    g1: get("--fig-g1", "#1f77b4"),
+    g2: get("--fig-g2", "#d95f02"),
+  };
+}
+
+/** Each iteration result beside the eigen-solver's mode of the same id, and the next one up in its group. */
+function pairs(results) {
+  const byId = new Map(results.modes.map((mode) => [mode.id, mode]));
+  return [...results.iteration]
+    .sort((a, b) => a.group - b.group || a.order - b.order)
+    .map((result) => {
+      const mode = byId.get(result.id);
+      const next = results.modes.find((m) => m.group === result.group && m.order === result.order + 1);
+      const exact = mode?.frequencyHz;
+      return { result, exact, rate: next ? (exact / next.frequencyHz) ** 2 : NaN, paper: mode?.paperFrequencyHz };
+    });
+}
+
+/** Mounts the matrix-iteration figure into `container`. */
+export function mount(container, ctx) {
+  const id = `fig-iteration-${++mountCount}`;
+  let selected = null; // the id of the mode plotted ("1.1" first)
+  let plotKind = "estimate";
+  let rows = [];
+  let colours = {};
+
+  const { figure, body, plotPicker, canvas, summary, sampledNote } = buildFigure(id);
+  for (const input of plotPicker.querySelectorAll("input")) {
+    input.checked = input.value === plotKind;
+    input.addEventListener("change", () => {
+      if (!input.checked) return;
+      plotKind = input.value;
+      draw();
+    });
+  }
   container.append(figure);
 
-  function readColours() {
-    const style = getComputedStyle(figure);
-    const get = (name, fallback) => style.getPropertyValue(name).trim() || fallback;
-    colours = {
-      fg: get("--fig-fg", "#1d2125"),
-      muted: get("--fig-muted", "#5b636b"),
-      faint: get("--fig-faint", "#9aa1a8"),
-      border: get("--fig-border", "#d5d9dd"),
-      g1: get("--fig-g1", "#1f77b4"),
-      g2: get("--fig-g2", "#d95f02"),
-      warn: get("--fig-warn", "#a15c00"),
-    };
-  }
-
-  // Each iteration result beside the eigen-solver's mode of the same id, and the next one up in its group.
-  function pairs(results) {
-    const byId = new Map(results.modes.map((mode) => [mode.id, mode]));
-    return [...results.iteration]
-      .sort((a, b) => a.group - b.group || a.order - b.order)
-      .map((result) => {
-        const mode = byId.get(result.id);
-        const next = results.modes.find((m) => m.group === result.group && m.order === result.order + 1);
-        const exact = mode?.frequencyHz;
-        return { result, exact, rate: next ? (exact / next.frequencyHz) ** 2 : NaN, paper: mode?.paperFrequencyHz };
-      });
+  function refreshColours() {
+    colours = readColours(figure);
   }
 
   let rowElements = [];
@@ -160,160 +169,34 @@ export function mount(container, ctx) {
 
   function draw() {
     const row = current();
-    const ratio = window.devicePixelRatio || 1;
-    const width = Math.max(100, Math.round(canvas.clientWidth * ratio));
-    const height = Math.max(100, Math.round(canvas.clientHeight * ratio));
-    if (canvas.width !== width || canvas.height !== height) {
-      canvas.width = width;
-      canvas.height = height;
-    }
-    const pen = canvas.getContext("2d");
-    pen.setTransform(1, 0, 0, 1, 0, 0);
-    pen.clearRect(0, 0, width, height);
+    const plot = preparePlot(canvas);
     if (!row) return;
     const { result, exact } = row;
     const history = result.history ?? [];
     const reference = Number.isFinite(exact) ? exact : result.frequencyHz;
-    const colour = result.group === 2 ? colours.g2 : colours.g1;
-    const left = 92 * ratio;
-    const right = width - 16 * ratio;
-    const top = 14 * ratio;
-    const bottom = height - 38 * ratio;
     const xMax = Math.max(2, ...history.map((p) => p.iteration));
-    const xs = (i) => left + ((i - 1) / (xMax - 1 || 1)) * (right - left);
-    let ys;
-    let yTicks;
-    let yLabel;
-    let values;
-    if (plotKind === "estimate") {
-      values = history.map((p) => p.frequencyHz);
-      let lo = Math.min(reference, ...values);
-      let hi = Math.max(reference, ...values);
-      if (hi - lo < 1e-9 * reference) { lo = reference * (1 - 1e-6); hi = reference * (1 + 1e-6); }
-      const pad = 0.08 * (hi - lo);
-      lo -= pad;
-      hi += pad;
-      ys = (v) => bottom - ((v - lo) / (hi - lo)) * (bottom - top);
-      yTicks = niceTicks(lo, hi, 5).map((v) => ({ v, y: ys(v), label: formatNumber(v, Math.max(4, Math.ceil(-Math.log10((hi - lo) / reference)) + 2)) }));
-      yLabel = "f (Hz)";
-    } else {
-      values = history.map((p) => Math.max(1e-16, Math.abs(p.frequencyHz - reference) / reference));
-      const hiExp = Math.ceil(Math.log10(Math.max(...values, 1e-15)));
-      const loExp = Math.max(-16, Math.floor(Math.log10(Math.min(...values))));
-      const span = Math.max(1, hiExp - loExp);
-      ys = (v) => bottom - ((Math.log10(v) - loExp) / span) * (bottom - top);
-      const step = Math.ceil(span / 6);
-      yTicks = [];
-      for (let e = loExp; e <= hiExp; e += step) yTicks.push({ v: 10 ** e, y: ys(10 ** e), label: `10${superscript(e)}` });
-      yLabel = "|f − f_exact| / f_exact";
-    }
-    pen.font = `${11 * ratio}px system-ui, sans-serif`;
-    pen.lineWidth = 1;
-    // grid and axes
-    pen.strokeStyle = colours.border;
-    pen.fillStyle = colours.muted;
-    pen.textAlign = "right";
-    pen.textBaseline = "middle";
-    for (const t of yTicks) {
-      pen.beginPath();
-      pen.moveTo(left, t.y);
-      pen.lineTo(right, t.y);
-      pen.stroke();
-      pen.fillText(t.label, left - 6 * ratio, t.y);
-    }
-    pen.textAlign = "center";
-    pen.textBaseline = "top";
-    for (const t of niceTicks(1, xMax, 6).filter((t) => t >= 1 && Number.isInteger(t))) {
-      const x = xs(t);
-      pen.beginPath();
-      pen.moveTo(x, bottom);
-      pen.lineTo(x, bottom + 4 * ratio);
-      pen.stroke();
-      pen.fillText(String(t), x, bottom + 6 * ratio);
-    }
-    pen.strokeStyle = colours.muted;
-    pen.beginPath();
-    pen.moveTo(left, top);
-    pen.lineTo(left, bottom);
-    pen.lineTo(right, bottom);
-    pen.stroke();
-    pen.fillText("iteration", (left + right) / 2, bottom + 21 * ratio);
-    pen.save();
-    pen.translate(12 * ratio, (top + bottom) / 2);
-    pen.rotate(-Math.PI / 2);
-    pen.textBaseline = "middle";
-    pen.fillText(yLabel, 0, 0);
-    pen.restore();
-    // the eigen-solver's value
-    if (plotKind === "estimate") {
-      const y = ys(reference);
-      pen.setLineDash([5 * ratio, 4 * ratio]);
-      pen.strokeStyle = colours.fg;
-      pen.beginPath();
-      pen.moveTo(left, y);
-      pen.lineTo(right, y);
-      pen.stroke();
-      pen.setLineDash([]);
-      pen.fillStyle = colours.fg;
-      pen.textAlign = "right";
-      pen.textBaseline = "bottom";
-      pen.fillText(`eigen-solver ${fixed(reference, 5)} Hz`, right, y - 3 * ratio);
-    }
-    // the iterates
-    pen.strokeStyle = colour;
-    pen.fillStyle = colour;
-    pen.lineWidth = 2 * ratio;
-    pen.beginPath();
-    history.forEach((p, k) => {
-      const x = xs(p.iteration);
-      const y = ys(values[k]);
-      if (k) pen.lineTo(x, y);
-      else pen.moveTo(x, y);
-    });
-    pen.stroke();
-    if (history.length <= 60) {
-      history.forEach((p, k) => {
-        pen.beginPath();
-        pen.arc(xs(p.iteration), ys(values[k]), 3 * ratio, 0, 2 * Math.PI);
-        pen.fill();
-      });
-    }
-    const first = history[0];
-    const measured = measuredFactor(history, reference);
-    summary.textContent = first
-      ? `${result.label}: the first estimate ${fixed(first.frequencyHz, 4)} Hz ${result.converged ? "converges" : "has not converged"} to ${fixed(result.frequencyHz, 6)} Hz after ${result.iterations} iterations; the eigen-solver gives ${fixed(reference, 6)} Hz.`
-        + (Number.isFinite(row.rate) ? "" : " It is the last mode of its group: once the others are swept out, one step finds it.")
-        + (Number.isFinite(measured) ? ` Measured: the frequency error falls by a factor ${fixed(measured, 4)} per iteration; r² = ${fixed(row.rate ** 2, 4)}.` : "")
-      : "No iteration history.";
+    const xs = (i) => plot.left + ((i - 1) / (xMax - 1 || 1)) * (plot.right - plot.left);
+    const scale = plotKind === "estimate" ? estimateScale(history, reference, plot) : errorScale(history, reference, plot);
+    drawAxes(plot, colours, scale, xs, xMax);
+    if (plotKind === "estimate") drawReference(plot, colours, scale.ys(reference), reference);
+    drawIterates(plot, result.group === 2 ? colours.g2 : colours.g1, history, xs, scale);
+    summary.textContent = summaryText(row, history, reference);
     canvas.setAttribute("aria-label", `Plot of the ${plotKind === "estimate" ? "frequency estimate" : "relative error"} against iteration. ${summary.textContent}`);
     sampledNote.textContent = history.length && history.length < result.iterations
       ? `The history holds ${history.length} of the ${result.iterations} iterations (the solver thins long histories).`
       : "";
   }
 
-  // Geometric factor per iteration of the error, fitted between the first and the last iterate
-  // whose relative error lies in 1e-4 … 1e-12 (away from the start-up and round-off).
-  function measuredFactor(history, reference) {
-    const points = history
-      .map((p) => ({ k: p.iteration, e: Math.abs(p.frequencyHz - reference) / reference }))
-      .filter((p) => p.e < 1e-4 && p.e > 1e-12);
-    if (points.length < 3) return NaN;
-    const a = points[0];
-    const b = points[points.length - 1];
-    if (b.k - a.k < 2) return NaN;
-    return Math.exp(Math.log(b.e / a.e) / (b.k - a.k));
-  }
-
   const resize = new ResizeObserver(() => draw());
   resize.observe(canvas);
-  const onTheme = () => { readColours(); draw(); };
+  const onTheme = () => { refreshColours(); draw(); };
   const darkQuery = window.matchMedia?.("(prefers-color-scheme: dark)");
   darkQuery?.addEventListener?.("change", onTheme);
   document.addEventListener("themechange", onTheme);
   const themeObserver = new MutationObserver(onTheme);
   themeObserver.observe(document.documentElement, { attributes: true, attributeFilter: ["data-theme", "class"] });
 
-  readColours();
+  refreshColours();
 
   return {
     update(results) {
@@ -329,4 +212,147 @@ export function mount(container, ctx) {
       figure.remove();
     },
   };
+}
+
+/** Size the canvas to its box at the device's pixel ratio, clear it, and give the plot area. */
+function preparePlot(canvas) {
+  const ratio = window.devicePixelRatio || 1;
+  const width = Math.max(100, Math.round(canvas.clientWidth * ratio));
+  const height = Math.max(100, Math.round(canvas.clientHeight * ratio));
+  if (canvas.width !== width || canvas.height !== height) {
+    canvas.width = width;
+    canvas.height = height;
+  }
+  const pen = canvas.getContext("2d");
+  pen.setTransform(1, 0, 0, 1, 0, 0);
+  pen.clearRect(0, 0, width, height);
+  return { pen, ratio, left: 92 * ratio, right: width - 16 * ratio, top: 14 * ratio, bottom: height - 38 * ratio };
+}
+
+/** The y axis for the frequency estimates: linear, around the eigen-solver's value. */
+function estimateScale(history, reference, { top, bottom }) {
+  const values = history.map((p) => p.frequencyHz);
+  let lo = Math.min(reference, ...values);
+  let hi = Math.max(reference, ...values);
+  if (hi - lo < 1e-9 * reference) {
+    lo = reference * (1 - 1e-6);
+    hi = reference * (1 + 1e-6);
+  }
+  const pad = 0.08 * (hi - lo);
+  lo -= pad;
+  hi += pad;
+  const ys = (v) => bottom - ((v - lo) / (hi - lo)) * (bottom - top);
+  const digits = Math.max(4, Math.ceil(-Math.log10((hi - lo) / reference)) + 2);
+  return { values, ys, label: "f (Hz)", ticks: niceTicks(lo, hi, 5).map((v) => ({ y: ys(v), label: formatNumber(v, digits) })) };
+}
+
+/** The y axis for the relative error: logarithmic, down to round-off. */
+function errorScale(history, reference, { top, bottom }) {
+  const values = history.map((p) => Math.max(1e-16, Math.abs(p.frequencyHz - reference) / reference));
+  const hiExp = Math.ceil(Math.log10(Math.max(...values, 1e-15)));
+  const loExp = Math.max(-16, Math.floor(Math.log10(Math.min(...values))));
+  const span = Math.max(1, hiExp - loExp);
+  const ys = (v) => bottom - ((Math.log10(v) - loExp) / span) * (bottom - top);
+  const ticks = [];
+  for (let e = loExp; e <= hiExp; e += Math.ceil(span / 6)) ticks.push({ y: ys(10 ** e), label: `10${superscript(e)}` });
+  return { values, ys, label: "|f − f_exact| / f_exact", ticks };
+}
+
+/** Grid lines, tick labels and the axes' names. */
+function drawAxes({ pen, ratio, left, right, top, bottom }, colours, scale, xs, xMax) {
+  pen.font = `${11 * ratio}px system-ui, sans-serif`;
+  pen.lineWidth = 1;
+  pen.strokeStyle = colours.border;
+  pen.fillStyle = colours.muted;
+  pen.textAlign = "right";
+  pen.textBaseline = "middle";
+  for (const t of scale.ticks) {
+    pen.beginPath();
+    pen.moveTo(left, t.y);
+    pen.lineTo(right, t.y);
+    pen.stroke();
+    pen.fillText(t.label, left - 6 * ratio, t.y);
+  }
+  pen.textAlign = "center";
+  pen.textBaseline = "top";
+  for (const t of niceTicks(1, xMax, 6).filter((t) => t >= 1 && Number.isInteger(t))) {
+    pen.beginPath();
+    pen.moveTo(xs(t), bottom);
+    pen.lineTo(xs(t), bottom + 4 * ratio);
+    pen.stroke();
+    pen.fillText(String(t), xs(t), bottom + 6 * ratio);
+  }
+  pen.strokeStyle = colours.muted;
+  pen.beginPath();
+  pen.moveTo(left, top);
+  pen.lineTo(left, bottom);
+  pen.lineTo(right, bottom);
+  pen.stroke();
+  pen.fillText("iteration", (left + right) / 2, bottom + 21 * ratio);
+  pen.save();
+  pen.translate(12 * ratio, (top + bottom) / 2);
+  pen.rotate(-Math.PI / 2);
+  pen.textBaseline = "middle";
+  pen.fillText(scale.label, 0, 0);
+  pen.restore();
+}
+
+/** The eigen-solver's value as a dashed line. */
+function drawReference({ pen, ratio, left, right }, colours, y, reference) {
+  pen.setLineDash([5 * ratio, 4 * ratio]);
+  pen.strokeStyle = colours.fg;
+  pen.beginPath();
+  pen.moveTo(left, y);
+  pen.lineTo(right, y);
+  pen.stroke();
+  pen.setLineDash([]);
+  pen.fillStyle = colours.fg;
+  pen.textAlign = "right";
+  pen.textBaseline = "bottom";
+  pen.fillText(`eigen-solver ${fixed(reference, 5)} Hz`, right, y - 3 * ratio);
+}
+
+/** The iterates as a line, with dots while there are few. */
+function drawIterates({ pen, ratio }, colour, history, xs, { values, ys }) {
+  pen.strokeStyle = colour;
+  pen.fillStyle = colour;
+  pen.lineWidth = 2 * ratio;
+  pen.beginPath();
+  history.forEach((p, k) => {
+    if (k) pen.lineTo(xs(p.iteration), ys(values[k]));
+    else pen.moveTo(xs(p.iteration), ys(values[k]));
+  });
+  pen.stroke();
+  if (history.length > 60) return;
+  for (const [k, p] of history.entries()) {
+    pen.beginPath();
+    pen.arc(xs(p.iteration), ys(values[k]), 3 * ratio, 0, 2 * Math.PI);
+    pen.fill();
+  }
+}
+
+/** What the plot shows, in words: first estimate, convergence, and the measured rate against r². */
+function summaryText(row, history, reference) {
+  const { result } = row;
+  const first = history[0];
+  if (!first) return "No iteration history.";
+  const measured = measuredFactor(history, reference);
+  return `${result.label}: the first estimate ${fixed(first.frequencyHz, 4)} Hz ${result.converged ? "converges" : "has not converged"} to ${fixed(result.frequencyHz, 6)} Hz after ${result.iterations} iterations; the eigen-solver gives ${fixed(reference, 6)} Hz.`
+    + (Number.isFinite(row.rate) ? "" : " It is the last mode of its group: once the others are swept out, one step finds it.")
+    + (Number.isFinite(measured) ? ` Measured: the frequency error falls by a factor ${fixed(measured, 4)} per iteration; r² = ${fixed(row.rate ** 2, 4)}.` : "");
+}
+
+/**
+ * Geometric factor per iteration of the error, fitted between the first and the last iterate
+ * whose relative error lies in 1e-4 … 1e-12 (away from the start-up and round-off).
+ */
+function measuredFactor(history, reference) {
+  const points = history
+    .map((p) => ({ k: p.iteration, e: Math.abs(p.frequencyHz - reference) / reference }))
+    .filter((p) => p.e < 1e-4 && p.e > 1e-12);
+  if (points.length < 3) return NaN;
+  const a = points[0];
+  const b = points[points.length - 1];
+  if (b.k - a.k < 2) return NaN;
+  return Math.exp(Math.log(b.e / a.e) / (b.k - a.k));
 }
