@@ -62,6 +62,138 @@ function maxAbs(matrix) {
   return largest;
 }
 
+/** The group of each coordinate (0 for none), from the solver's matrices. */
+function groupIndex(result) {
+  const groupOf = new Array(result.dofs.length).fill(0);
+  for (const group of result.groups ?? []) for (const index of group.indices) groupOf[index] = group.group;
+  return groupOf;
+}
+
+/** Whether a coordinate is an angle. */
+function rotational(model, index) {
+  return model.dofs[index].unit === "rad";
+}
+
+/** The LaTeX of a matrix's columns: the coordinates, or the wheels for Ky and Cy. */
+function columnLatex(result, model, key) {
+  if (MATRICES.find((m) => m.key === key).columns === "dofs") return result.dofsLatex ?? result.dofs;
+  return model.wheels.map((wheel) => wheel.latex);
+}
+
+/** "K", "K_y", … */
+function matrixSymbol(key) {
+  return key === "Ky" ? "K_y" : key === "Cy" ? "C_y" : key;
+}
+
+/** A whole matrix as LaTeX, symbolic or numeric. */
+function matrixLatex(result, key, form) {
+  const rows = form === "numeric" ? result[key].map((row) => row.map((v) => latexNumber(v, 6))) : result.symbolic[key].latex;
+  return `${matrixSymbol(key)} = ${bmatrix(rows)}`;
+}
+
+/** How many entries of M, C and K couple two groups. */
+function offBlockNonzero(result) {
+  const groupOf = groupIndex(result);
+  let count = 0;
+  for (const key of ["M", "C", "K"]) {
+    const scale = maxAbs(result[key]);
+    result[key].forEach((row, i) => row.forEach((v, j) => {
+      if (groupOf[i] !== groupOf[j] && !isZero(v, scale)) count += 1;
+    }));
+  }
+  return count;
+}
+
+/** Arrow keys, Home and End move the focus between a grid's cells. */
+function moveInGrid(event, cells) {
+  const cell = event.target.closest("td[data-i]");
+  if (!cell) return;
+  let i = Number(cell.dataset.i);
+  let j = Number(cell.dataset.j);
+  const rows = cells.length;
+  const cols = cells[0].length;
+  switch (event.key) {
+    case "ArrowRight": j = Math.min(cols - 1, j + 1); break;
+    case "ArrowLeft": j = Math.max(0, j - 1); break;
+    case "ArrowDown": i = Math.min(rows - 1, i + 1); break;
+    case "ArrowUp": i = Math.max(0, i - 1); break;
+    case "Home": j = 0; if (event.ctrlKey) i = 0; break;
+    case "End": j = cols - 1; if (event.ctrlKey) i = rows - 1; break;
+    default: return;
+  }
+  event.preventDefault();
+  cells[i][j].cell.focus();
+}
+
+/** One matrix as a grid: headers typeset, a symbol and a number per cell (filled by fillTable). */
+function tableFor(key, result, model, detailId) {
+  const spec = MATRICES.find((m) => m.key === key);
+  const rowsLatex = result.dofsLatex ?? result.dofs;
+  const colsLatex = columnLatex(result, model, key);
+  const table = el("table", {
+    class: "fig-matrix-table",
+    role: "grid",
+    "aria-label": `${spec.name} ${key}, ${rowsLatex.length} rows by ${colsLatex.length} columns; arrow keys move between entries`,
+    "aria-describedby": detailId,
+  });
+  const head = el("tr", {}, el("th", { scope: "col", class: "fig-corner" }, renderMath(matrixSymbol(key))));
+  colsLatex.forEach((latex) => head.append(el("th", { scope: "col", class: "fig-colhead" }, renderMath(latex))));
+  table.append(el("thead", {}, head));
+  const body = el("tbody");
+  const cells = rowsLatex.map((latex, i) => {
+    const row = el("tr", {}, el("th", { scope: "row", class: "fig-rowhead" }, renderMath(latex)));
+    body.append(row);
+    return colsLatex.map((_, j) => {
+      const sym = el("span", { class: "fig-sym" });
+      const num = el("span", { class: "fig-num" });
+      const cell = el("td", { role: "gridcell", tabindex: "-1", "data-i": i, "data-j": j }, sym, num);
+      row.append(cell);
+      return { cell, sym, num, text: "" };
+    });
+  });
+  table.append(body);
+  cells[0][0].cell.tabIndex = 0;
+  table.addEventListener("keydown", (event) => moveInGrid(event, cells));
+  return { key, table, cells };
+}
+
+/** The tint of a cell: its group's block, off-block (outlined when it couples), a tinted row for Ky and Cy. */
+function cellClass(square, groupOf, i, j, zero) {
+  let block;
+  if (!square) block = groupOf[i] === 1 ? "fig-g1 fig-rowtint" : groupOf[i] === 2 ? "fig-g2 fig-rowtint" : "fig-gx";
+  else if (groupOf[i] === groupOf[j]) block = groupOf[i] === 1 ? "fig-g1" : groupOf[i] === 2 ? "fig-g2" : "fig-gx";
+  else block = zero ? "fig-off" : "fig-off fig-coupling";
+  return `${block}${zero ? " fig-zero" : ""}`;
+}
+
+/** Writes symbols (only when changed), numbers, classes and labels into one table. */
+function fillTable(entry, result, model) {
+  const { key, cells } = entry;
+  const values = result[key];
+  const symbolic = result.symbolic[key];
+  const sources = result.sources?.[key];
+  const groupOf = groupIndex(result);
+  const square = MATRICES.find((m) => m.key === key).columns === "dofs";
+  const scale = maxAbs(values);
+  cells.forEach((rowCells, i) => rowCells.forEach((c, j) => {
+    const value = values[i][j];
+    setMath(c.sym, symbolic.latex[i][j]);
+    const text = formatNumber(value, 6);
+    if (c.num.textContent !== text) c.num.textContent = text;
+    const zero = isZero(value, scale);
+    const className = cellClass(square, groupOf, i, j, zero);
+    if (c.cell.className !== className) c.cell.className = className;
+    const contributors = sources?.[i]?.[j] ?? [];
+    const label = `${key} row ${result.dofs[i]}, column ${(square ? result.dofs : result.inputs)[j]}: `
+      + `${symbolic.text[i][j]} = ${text}${zero ? "" : " " + unitOf(key, rotational(model, i), square ? rotational(model, j) : false)}`
+      + (contributors.length ? `; from ${contributors.join(", ")}` : "");
+    if (c.text !== label) {
+      c.cell.setAttribute("aria-label", label);
+      c.text = label;
+    }
+  }));
+}
+
 /** Mounts the matrices figure into `container`. */
 export function mount(container, ctx) {
   const { model } = ctx;
@@ -87,7 +219,7 @@ export function mount(container, ctx) {
     { value: "symbolic", label: "symbolic" },
     { value: "numeric", label: "numeric" },
   ], view, (value) => { view = value; figure.classList.toggle("fig-show-numeric", view === "numeric"); refreshDetail(); });
-  const copy = copyButton(() => matrixLatex(current, view), { label: "Copy matrix LaTeX" });
+  const copy = copyButton(() => matrixLatex(result, current, view), { label: "Copy matrix LaTeX" });
   const toolbar = el("div", { class: "fig-toolbar" }, matrixPicker, viewPicker, copy);
 
   const structureNote = el("p", { class: "fig-note", "aria-live": "polite" });
@@ -105,153 +237,29 @@ export function mount(container, ctx) {
   figure.append(title, toolbar, structureNote, heading, tableHolder, detail, legend);
   container.append(figure);
 
-  function groupIndex() {
-    const groupOf = new Array(result.dofs.length).fill(0);
-    for (const group of result.groups ?? []) for (const index of group.indices) groupOf[index] = group.group;
-    return groupOf;
-  }
-
-  function rotational(index) {
-    return model.dofs[index].unit === "rad";
-  }
-
-  function columnLatex(key) {
-    if (MATRICES.find((m) => m.key === key).columns === "dofs") return result.dofsLatex ?? result.dofs;
-    return model.wheels.map((wheel) => wheel.latex);
-  }
-
-  function matrixSymbol(key) {
-    return key === "Ky" ? "K_y" : key === "Cy" ? "C_y" : key;
-  }
-
-  function matrixLatex(key, form) {
-    const values = result[key];
-    const rows = form === "numeric"
-      ? values.map((row) => row.map((v) => latexNumber(v, 6)))
-      : result.symbolic[key].latex;
-    return `${matrixSymbol(key)} = ${bmatrix(rows)}`;
-  }
-
   function buildTable(key) {
-    const spec = MATRICES.find((m) => m.key === key);
-    const rowsLatex = result.dofsLatex ?? result.dofs;
-    const colsLatex = columnLatex(key);
-    const table = el("table", {
-      class: "fig-matrix-table",
-      role: "grid",
-      "aria-label": `${spec.name} ${key}, ${rowsLatex.length} rows by ${colsLatex.length} columns; arrow keys move between entries`,
-      "aria-describedby": `${id}-detail`,
-    });
-    const head = el("tr", {}, el("th", { scope: "col", class: "fig-corner" }, renderMath(matrixSymbol(key))));
-    colsLatex.forEach((latex) => head.append(el("th", { scope: "col", class: "fig-colhead" }, renderMath(latex))));
-    table.append(el("thead", {}, head));
-    const body = el("tbody");
-    const cells = [];
-    rowsLatex.forEach((latex, i) => {
-      const row = el("tr", {}, el("th", { scope: "row", class: "fig-rowhead" }, renderMath(latex)));
-      const rowCells = [];
-      colsLatex.forEach((_, j) => {
-        const sym = el("span", { class: "fig-sym" });
-        const num = el("span", { class: "fig-num" });
-        const cell = el("td", { role: "gridcell", tabindex: "-1", "data-i": i, "data-j": j }, sym, num);
-        row.append(cell);
-        rowCells.push({ cell, sym, num, text: "" });
-      });
-      body.append(row);
-      cells.push(rowCells);
-    });
-    table.append(body);
-    cells[0][0].cell.tabIndex = 0;
-    const entry = { key, table, cells };
-    table.addEventListener("mouseover", (event) => {
+    const entry = tableFor(key, result, model, `${id}-detail`);
+    const at = (cell) => ({ key, i: Number(cell.dataset.i), j: Number(cell.dataset.j) });
+    entry.table.addEventListener("mouseover", (event) => {
       const cell = event.target.closest("td[data-i]");
-      if (cell) setDetail({ key, i: Number(cell.dataset.i), j: Number(cell.dataset.j) });
+      if (cell) setDetail(at(cell));
     });
-    table.addEventListener("mouseleave", () => setDetail(focusedCell));
-    table.addEventListener("focusin", (event) => {
+    entry.table.addEventListener("mouseleave", () => setDetail(focusedCell));
+    entry.table.addEventListener("focusin", (event) => {
       const cell = event.target.closest("td[data-i]");
       if (!cell) return;
-      for (const rowCells of cells) for (const c of rowCells) c.cell.tabIndex = -1;
+      for (const rowCells of entry.cells) for (const c of rowCells) c.cell.tabIndex = -1;
       cell.tabIndex = 0;
-      focusedCell = { key, i: Number(cell.dataset.i), j: Number(cell.dataset.j) };
+      focusedCell = at(cell);
       setDetail(focusedCell);
     });
-    table.addEventListener("keydown", (event) => {
-      const cell = event.target.closest("td[data-i]");
-      if (!cell) return;
-      let i = Number(cell.dataset.i);
-      let j = Number(cell.dataset.j);
-      const rows = cells.length;
-      const cols = cells[0].length;
-      switch (event.key) {
-        case "ArrowRight": j = Math.min(cols - 1, j + 1); break;
-        case "ArrowLeft": j = Math.max(0, j - 1); break;
-        case "ArrowDown": i = Math.min(rows - 1, i + 1); break;
-        case "ArrowUp": i = Math.max(0, i - 1); break;
-        case "Home": j = 0; if (event.ctrlKey) i = 0; break;
-        case "End": j = cols - 1; if (event.ctrlKey) i = rows - 1; break;
-        default: return;
-      }
-      event.preventDefault();
-      cells[i][j].cell.focus();
-    });
     tables.set(key, entry);
-    fillTable(entry);
+    fillTable(entry, result, model);
     return entry;
   }
 
-  // Writes symbols (only when changed), numbers, classes and labels into one table.
-  function fillTable(entry) {
-    const { key, cells } = entry;
-    const values = result[key];
-    const symbolic = result.symbolic[key];
-    const sources = result.sources?.[key];
-    const groupOf = groupIndex();
-    const square = MATRICES.find((m) => m.key === key).columns === "dofs";
-    const scale = maxAbs(values);
-    cells.forEach((rowCells, i) => {
-      rowCells.forEach((c, j) => {
-        const value = values[i][j];
-        setMath(c.sym, symbolic.latex[i][j]);
-        const text = formatNumber(value, 6);
-        if (c.num.textContent !== text) c.num.textContent = text;
-        const zero = isZero(value, scale);
-        let block = "";
-        if (square) {
-          if (groupOf[i] === groupOf[j]) block = groupOf[i] === 1 ? "fig-g1" : groupOf[i] === 2 ? "fig-g2" : "fig-gx";
-          else block = zero ? "fig-off" : "fig-off fig-coupling";
-        } else {
-          block = groupOf[i] === 1 ? "fig-g1 fig-rowtint" : groupOf[i] === 2 ? "fig-g2 fig-rowtint" : "fig-gx";
-        }
-        const className = `${block}${zero ? " fig-zero" : ""}`;
-        if (c.cell.className !== className) c.cell.className = className;
-        const contributors = sources?.[i]?.[j] ?? [];
-        const label = `${key} row ${result.dofs[i]}, column ${(square ? result.dofs : result.inputs)[j]}: `
-          + `${symbolic.text[i][j]} = ${text}${zero ? "" : " " + unitOf(key, rotational(i), square ? rotational(j) : false)}`
-          + (contributors.length ? `; from ${contributors.join(", ")}` : "");
-        if (c.text !== label) {
-          c.cell.setAttribute("aria-label", label);
-          c.text = label;
-        }
-      });
-    });
-  }
-
-  function offBlockNonzero() {
-    const groupOf = groupIndex();
-    let count = 0;
-    for (const key of ["M", "C", "K"]) {
-      const values = result[key];
-      const scale = maxAbs(values);
-      values.forEach((row, i) => row.forEach((v, j) => {
-        if (groupOf[i] !== groupOf[j] && !isZero(v, scale)) count += 1;
-      }));
-    }
-    return count;
-  }
-
   function refreshStructure() {
-    const count = offBlockNonzero();
+    const count = offBlockNonzero(result);
     const coupled = result.coupled || count > 0;
     structureNote.className = coupled ? "fig-warning" : "fig-note";
     const text = coupled && count === 0
@@ -290,8 +298,8 @@ export function mount(container, ctx) {
     const symbolic = result.symbolic[key].latex[i][j];
     const rowName = model.dofs[i].description;
     const colName = square ? model.dofs[j].description : `road at the ${model.wheels[j].corner} wheel`;
-    const unit = zero ? "" : `\\ \\text{${unitOf(key, rotational(i), square ? rotational(j) : false)}}`;
-    const colsLatex = columnLatex(key);
+    const unit = zero ? "" : `\\ \\text{${unitOf(key, rotational(model, i), square ? rotational(model, j) : false)}}`;
+    const colsLatex = columnLatex(result, model, key);
     const symbol = key.length > 1 ? `(${matrixSymbol(key)})` : key;
     const numeric = `${latexNumber(value, 6)}${unit}`;
     const formula = `${symbol}_{${i + 1}${j + 1}} = ${symbolic === "0" ? "" : symbolic + " = "}${numeric}`;
@@ -321,7 +329,7 @@ export function mount(container, ctx) {
       const first = result === null;
       result = { ...results.matrices, ...results.symbolic };
       if (first) show();
-      for (const entry of tables.values()) fillTable(entry);
+      for (const entry of tables.values()) fillTable(entry, result, model);
       refreshStructure();
       refreshDetail();
     },
