@@ -112,6 +112,76 @@ function loadComposerFrom(ui, options, model) {
   }
 }
 
+/** The plots of a run: what each shows, its series (from the model) and how to read them from the result. */
+function plotSpecs(model) {
+  const corners = model.wheels.map((w) => w.corner);
+  const cornerLabel = (prefix, i) => `${prefix}${i + 1} ${corners[i]}`;
+  const coordinates = (unit) => model.dofs.filter((d) => d.unit === unit).map((d) => d.name);
+  const coordinateSeries = (names) => names.map((k) => ({ key: k, label: model.dof(k).plain, color: model.colour(k) }));
+  const cornerSeries = (prefix) => model.wheels.map((w, i) => ({ key: `${prefix}${i + 1}`, label: cornerLabel(prefix, i), color: model.cornerColour(i) }));
+  const bounce = coordinates("m");
+  const rotation = coordinates("rad");
+  // The body's bounce: the bounce coordinate of neither axle; its acceleration is written with two dots.
+  const body = model.dofs.find((d) => d.unit === "m" && !/^(front|rear)\b/.test(d.description));
+  const accelerationSymbol = `${body.plain[0]}\u0308${body.plain.slice(1)}`;
+  return [
+    { id: "bounce", title: "Bounce", sub: "axles and body (m)", yLabel: "m", series: coordinateSeries(bounce), data: (r) => bounce.map((k) => r.response[k]) },
+    { id: "rotation", title: "Pitch and roll", sub: "(rad)", yLabel: "rad", series: coordinateSeries(rotation), data: (r) => rotation.map((k) => r.response[k]) },
+    { id: "road", title: "Road input", sub: "under each wheel (m)", yLabel: "m", series: model.wheelNames.map((w, i) => ({ key: w, label: cornerLabel("y", i), color: model.colour(w) })), data: (r) => model.wheelNames.map((w) => r.road[w]) },
+    { id: "z2", title: "Comfort quantity z²", sub: "sum of squared body-corner displacements, the paper's measure (m²)", yLabel: "m²", series: [{ key: "z2", label: "z²", color: "--c-body" }], data: (r) => [r.z2] },
+    { id: "accel", title: "Body acceleration", sub: "vertical, at the centre of mass (m/s²)", yLabel: "m/s²", series: [{ key: "a", label: accelerationSymbol, color: "--c-body" }, { key: "aw", label: "Wk-weighted", color: "--c-pitch" }], data: (r) => [r.bodyAcceleration, r.weightedAcceleration ?? new Float64Array(r.time.length).fill(NaN)] },
+    { id: "travel", title: "Suspension travel", sub: "body corner minus axle end (m)", yLabel: "m", series: cornerSeries("s"), data: (r) => model.wheels.map((w, i) => r.suspensionTravel[`s${i + 1}`]) },
+    { id: "tyre", title: "Dynamic tyre load", sub: "k₁·(road − axle end); positive adds load (N)", yLabel: "N", series: cornerSeries("f"), data: (r) => model.wheels.map((w, i) => r.tyreLoad[`f${i + 1}`]) },
+    { id: "energy", title: "Energy in the car", sub: "½q̇ᵀMq̇ + ½Σkδ² (J)", yLabel: "J", series: [{ key: "E", label: "energy", color: "--c-front" }], data: (r) => [r.energy] },
+  ];
+}
+
+/** A run as a CSV file: every series of the result, with the options and the parameters in the header. */
+function downloadCsv(r, model, options, params) {
+  const columns = [{ name: "time_s", values: r.time }];
+  for (const dof of model.dofs) columns.push({ name: `${dof.name}_${dof.unit}`, values: r.response[dof.name] });
+  for (const w of model.wheelNames) columns.push({ name: `${w}_road_m`, values: r.road[w] });
+  for (const z of Object.keys(r.corners || {})) columns.push({ name: `${z}_corner_m`, values: r.corners[z] });
+  columns.push({ name: "z2_m2", values: r.z2 }, { name: "body_acceleration_mps2", values: r.bodyAcceleration });
+  if (r.weightedAcceleration) columns.push({ name: "weighted_acceleration_mps2", values: r.weightedAcceleration });
+  for (const s of Object.keys(r.suspensionTravel)) columns.push({ name: `${s}_travel_m`, values: r.suspensionTravel[s] });
+  for (const f of Object.keys(r.tyreLoad)) columns.push({ name: `${f}_tyre_load_N`, values: r.tyreLoad[f] });
+  columns.push({ name: "energy_J", values: r.energy });
+  download("fullcar-transient.csv", toCsv(columns, [`Full-car model, transient response: ${JSON.stringify(options)}`, parameterComment(params)]));
+}
+
+/** The ride measures of a run (ISO 2631-1) and each corner's travel and tyre load, as tables. */
+function rideTables(r, corners) {
+  const ride = r.ride || {};
+  const at = (value, i) => (value == null ? undefined : Array.isArray(value) ? value[i] : value[i] ?? value[String(i)]);
+  const summary = el("table", { class: "data ride-table", style: { "max-width": "40rem" } },
+    el("caption", { class: "caption", style: { "text-align": "left" } }, "Ride measures over the whole run (ISO 2631-1, vertical, seated)"),
+    el("tbody", {},
+      el("tr", {}, el("th", { scope: "row" }, "Weighted RMS acceleration a", el("sub", {}, "w"), " (Wk)"), el("td", {}, ride.weightedRms == null ? "—" : `${sig(ride.weightedRms, 3)} m/s²`), el("td", { class: "band" }, el("span", { class: "comfort-band" }, ride.comfort || "—"))),
+      ride.vibrationDoseValue != null ? el("tr", {}, el("th", { scope: "row" }, "Vibration dose value"), el("td", {}, `${sig(ride.vibrationDoseValue, 3)} m/s¹·⁷⁵`), el("td")) : null,
+      el("tr", {}, el("th", { scope: "row" }, "Unweighted RMS acceleration"), el("td", {}, `${sig(ride.unweightedRms, 3)} m/s²`), el("td")),
+      el("tr", {}, el("th", { scope: "row" }, "Peak acceleration"), el("td", {}, `${sig(ride.peakAcceleration, 3)} m/s²`), el("td")),
+    ));
+  const cornerTable = el("table", { class: "data", style: { "max-width": "46rem" } },
+    el("thead", {}, el("tr", {},
+      el("th", { scope: "col" }, "Corner"),
+      el("th", { scope: "col" }, "Suspension travel RMS (mm)"),
+      el("th", { scope: "col" }, "Travel peak (mm)"),
+      el("th", { scope: "col" }, "Dynamic tyre load RMS (N)"),
+      el("th", { scope: "col" }, "Peak ÷ static load"))),
+    el("tbody", {}, corners.map((corner, i) => {
+      const ratio = at(ride.tyreLoadRatioPeak, i);
+      return el("tr", {},
+        el("th", { scope: "row" }, `${i + 1} · ${corner}`),
+        el("td", {}, fixed(at(ride.suspensionTravelRms, i) * 1000, 2)),
+        el("td", {}, fixed(at(ride.suspensionTravelPeak, i) * 1000, 2)),
+        el("td", {}, sig(at(ride.tyreLoadRms, i), 3)),
+        el("td", { class: ratio >= 1 ? "far" : "" }, `${fixed(ratio, 2)}${ratio >= 1 ? " — wheel lifts" : ""}`));
+    })));
+  const staticLoads = r.staticTyreLoad ? el("p", { class: "caption" }, `Static tyre loads: ${Array.from(r.staticTyreLoad, (v) => `${sig(v, 4)} N`).join(", ")} (${corners.join(", ")}).`) : null;
+  return [el("div", { class: "table-wrap" }, summary), el("div", { class: "table-wrap" }, cornerTable), staticLoads].filter(Boolean);
+}
+
 /** Mount the figure. */
 export function mount(container, ctx) {
   const { model } = ctx;
@@ -262,42 +332,14 @@ export function mount(container, ctx) {
   root.append(rideHost);
   container.append(root);
 
-  const cornerLabel = (prefix, i) => `${prefix}${i + 1} ${corners[i]}`;
-  const coordinates = (unit) => model.dofs.filter((d) => d.unit === unit).map((d) => d.name);
-  const coordinateSeries = (names) => names.map((k) => ({ key: k, label: model.dof(k).plain, color: model.colour(k) }));
-  const cornerSeries = (prefix) => model.wheels.map((w, i) => ({ key: `${prefix}${i + 1}`, label: cornerLabel(prefix, i), color: model.cornerColour(i) }));
-  const bounce = coordinates("m");
-  const rotation = coordinates("rad");
-  const PLOTS = [
-    { id: "bounce", title: "Bounce", sub: "axles and body (m)", yLabel: "m", series: coordinateSeries(bounce), data: (r) => bounce.map((k) => r.response[k]) },
-    { id: "rotation", title: "Pitch and roll", sub: "(rad)", yLabel: "rad", series: coordinateSeries(rotation), data: (r) => rotation.map((k) => r.response[k]) },
-    { id: "road", title: "Road input", sub: "under each wheel (m)", yLabel: "m", series: model.wheelNames.map((w, i) => ({ key: w, label: cornerLabel("y", i), color: model.colour(w) })), data: (r) => model.wheelNames.map((w) => r.road[w]) },
-    { id: "z2", title: "Comfort quantity z²", sub: "sum of squared body-corner displacements, the paper's measure (m²)", yLabel: "m²", series: [{ key: "z2", label: "z²", color: "--c-body" }], data: (r) => [r.z2] },
-    { id: "accel", title: "Body acceleration", sub: "vertical, at the centre of mass (m/s²)", yLabel: "m/s²", series: [{ key: "a", label: "ẍ₃", color: "--c-body" }, { key: "aw", label: "Wk-weighted", color: "--c-pitch" }], data: (r) => [r.bodyAcceleration, r.weightedAcceleration ?? new Float64Array(r.time.length).fill(NaN)] },
-    { id: "travel", title: "Suspension travel", sub: "body corner minus axle end (m)", yLabel: "m", series: cornerSeries("s"), data: (r) => model.wheels.map((w, i) => r.suspensionTravel[`s${i + 1}`]) },
-    { id: "tyre", title: "Dynamic tyre load", sub: "k₁·(road − axle end); positive adds load (N)", yLabel: "N", series: cornerSeries("f"), data: (r) => model.wheels.map((w, i) => r.tyreLoad[`f${i + 1}`]) },
-    { id: "energy", title: "Energy in the car", sub: "½q̇ᵀMq̇ + ½Σkδ² (J)", yLabel: "J", series: [{ key: "E", label: "energy", color: "--c-front" }], data: (r) => [r.energy] },
-  ];
-  const plots = PLOTS.map((spec) => {
+  const plots = plotSpecs(model).map((spec) => {
     const card = el("div", { class: "plot-card" }, el("h3", {}, spec.title, el("span", { class: "sub" }, spec.sub)));
     grid.append(card);
     return { spec, card, plot: createPlot(card, { syncKey: "transient", height: 200, xLabel: "time (s)", yLabel: spec.yLabel, xName: "t (s)", xFormat: (v) => `${fixed(v, 3)} s`, series: spec.series }) };
   });
 
   csvButton.addEventListener("click", () => {
-    const r = last;
-    if (!r) return;
-    const columns = [{ name: "time_s", values: r.time }];
-    for (const dof of model.dofs) columns.push({ name: `${dof.name}_${dof.unit}`, values: r.response[dof.name] });
-    for (const w of model.wheelNames) columns.push({ name: `${w}_road_m`, values: r.road[w] });
-    for (const z of Object.keys(r.corners || {})) columns.push({ name: `${z}_corner_m`, values: r.corners[z] });
-    columns.push({ name: "z2_m2", values: r.z2 }, { name: "body_acceleration_mps2", values: r.bodyAcceleration });
-    if (r.weightedAcceleration) columns.push({ name: "weighted_acceleration_mps2", values: r.weightedAcceleration });
-    for (const s of Object.keys(r.suspensionTravel)) columns.push({ name: `${s}_travel_m`, values: r.suspensionTravel[s] });
-    for (const f of Object.keys(r.tyreLoad)) columns.push({ name: `${f}_tyre_load_N`, values: r.tyreLoad[f] });
-    columns.push({ name: "energy_J", values: r.energy });
-    const options = transientOptions(ctx.view, model);
-    download("fullcar-transient.csv", toCsv(columns, [`Full-car model, transient response: ${JSON.stringify(options)}`, parameterComment(ctx.params())]));
+    if (last) downloadCsv(last, model, transientOptions(ctx.view, model), ctx.params());
   });
 
   function update(results) {
@@ -330,38 +372,7 @@ export function mount(container, ctx) {
     warnings.replaceChildren(...(r.warnings || []).map((w) => el("li", {}, `⚠ ${w}`)));
     const s = r.stats || {};
     stats.textContent = `${s.steps ?? r.time.length - 1} steps of ${sig(ui.timeStep * 1000, 3)} ms, ${s.method === "rk4" ? "RK4" : "exact discretisation"}${Number.isFinite(s.stabilityLimit) ? `; RK4 is stable below a step of ${sig(s.stabilityLimit * 1000, 3)} ms (highest mode ${fixed(s.highestFrequencyHz, 2)} Hz)` : ""}.`;
-    renderRide(r);
-  }
-
-  function renderRide(r) {
-    const ride = r.ride || {};
-    const at = (value, i) => (value == null ? undefined : Array.isArray(value) ? value[i] : value[i] ?? value[String(i)]);
-    const summary = el("table", { class: "data ride-table", style: { "max-width": "40rem" } },
-      el("caption", { class: "caption", style: { "text-align": "left" } }, "Ride measures over the whole run (ISO 2631-1, vertical, seated)"),
-      el("tbody", {},
-        el("tr", {}, el("th", { scope: "row" }, "Weighted RMS acceleration a", el("sub", {}, "w"), " (Wk)"), el("td", {}, ride.weightedRms == null ? "—" : `${sig(ride.weightedRms, 3)} m/s²`), el("td", { class: "band" }, el("span", { class: "comfort-band" }, ride.comfort || "—"))),
-        ride.vibrationDoseValue != null ? el("tr", {}, el("th", { scope: "row" }, "Vibration dose value"), el("td", {}, `${sig(ride.vibrationDoseValue, 3)} m/s¹·⁷⁵`), el("td")) : null,
-        el("tr", {}, el("th", { scope: "row" }, "Unweighted RMS acceleration"), el("td", {}, `${sig(ride.unweightedRms, 3)} m/s²`), el("td")),
-        el("tr", {}, el("th", { scope: "row" }, "Peak acceleration"), el("td", {}, `${sig(ride.peakAcceleration, 3)} m/s²`), el("td")),
-      ));
-    const cornerTable = el("table", { class: "data", style: { "max-width": "46rem" } },
-      el("thead", {}, el("tr", {},
-        el("th", { scope: "col" }, "Corner"),
-        el("th", { scope: "col" }, "Suspension travel RMS (mm)"),
-        el("th", { scope: "col" }, "Travel peak (mm)"),
-        el("th", { scope: "col" }, "Dynamic tyre load RMS (N)"),
-        el("th", { scope: "col" }, "Peak ÷ static load"))),
-      el("tbody", {}, corners.map((corner, i) => {
-        const ratio = at(ride.tyreLoadRatioPeak, i);
-        return el("tr", {},
-          el("th", { scope: "row" }, `${i + 1} · ${corner}`),
-          el("td", {}, fixed(at(ride.suspensionTravelRms, i) * 1000, 2)),
-          el("td", {}, fixed(at(ride.suspensionTravelPeak, i) * 1000, 2)),
-          el("td", {}, sig(at(ride.tyreLoadRms, i), 3)),
-          el("td", { class: ratio >= 1 ? "far" : "" }, `${fixed(ratio, 2)}${ratio >= 1 ? " — wheel lifts" : ""}`));
-      })));
-    const staticLoads = r.staticTyreLoad ? el("p", { class: "caption" }, `Static tyre loads: ${Array.from(r.staticTyreLoad, (v) => `${sig(v, 4)} N`).join(", ")} (${corners.join(", ")}).`) : null;
-    rideHost.replaceChildren(el("div", { class: "table-wrap" }, summary), el("div", { class: "table-wrap" }, cornerTable), staticLoads);
+    rideHost.replaceChildren(...rideTables(r, corners));
   }
 
   return {
