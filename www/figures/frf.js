@@ -4,7 +4,7 @@
 // marked; the paper's own method, RK4 integrated to steady state, is overlaid as a cross-check.
 import { el, uid } from "../lib/dom.js";
 import { createPlot } from "../lib/plot.js";
-import { fixed, sig, symbol } from "../lib/format.js";
+import { fixed, sig, symbol, inputValue } from "../lib/format.js";
 import { toCsv, download, parameterComment } from "../lib/csv.js";
 import { defaultHarmonics } from "../lib/signals.js";
 
@@ -165,7 +165,7 @@ function wheelControls(model, ui, invalidate, redraw) {
       const row = rows[wheel];
       const [ampError, phaseError] = [ui.errors[`${wheel}.amplitude`], ui.errors[`${wheel}.phase`]];
       row.check.checked = ui.drive.includes(wheel);
-      if (document.activeElement !== row.amplitude && !ampError) row.amplitude.value = String(Number((ui.wheels[wheel].amplitude * 1000).toPrecision(6)));
+      if (document.activeElement !== row.amplitude && !ampError) row.amplitude.value = inputValue(ui.wheels[wheel].amplitude * 1000);
       if (document.activeElement !== row.phase && !phaseError) row.phase.value = String(ui.wheels[wheel].phaseDeg);
       row.error.textContent = [ampError, phaseError].filter(Boolean).join(" ");
       row.amplitude.setAttribute("aria-invalid", String(Boolean(ampError)));

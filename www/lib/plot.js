@@ -4,7 +4,7 @@
 // container. Changing axes or theme rebuilds the chart, which costs a few milliseconds.
 import uPlot from "../vendor/uplot/uPlot.esm.js";
 import { cssColor } from "./theme.js";
-import { sig, superscript } from "./format.js";
+import { sig, superscript, fixed, formatNumber } from "./format.js";
 import { el, enableStylesheet } from "./dom.js";
 
 // uPlot's stylesheet is switched on with the first plot (the first view has none).
@@ -46,7 +46,7 @@ function logTickLabels(u, splits) {
     const exponent = Math.log10(value);
     if (Math.abs(exponent - Math.round(exponent)) > 1e-9) return "";
     const e = Math.round(exponent);
-    if (e >= -1 && e <= 2) return String(Number(value.toPrecision(3)));
+    if (e >= -1 && e <= 2) return formatNumber(value, 3);
     return `10${superscript(e)}`;
   });
 }
@@ -64,7 +64,7 @@ function linearTickLabels(u, splits) {
   const decimals = Math.min(8, Math.max(0, ...splits.map((v) => places(Math.abs(v) < step * 1e-6 ? 0 : v))));
   return splits.map((v) => {
     if (big || small) return Math.abs(v) < step * 1e-6 ? "0" : sig(v, 2);
-    return (Math.abs(v) < step * 1e-6 ? 0 : v).toFixed(decimals).replace("-", "−");
+    return fixed(Math.abs(v) < step * 1e-6 ? 0 : v, decimals);
   });
 }
 
