@@ -3,9 +3,9 @@
 // on the 3-D view. Actions go to the callbacks the figure passes in; nothing here holds state.
 
 import { el as h } from "../../lib/dom.js";
-import { fixed } from "../../lib/format.js";
 import { SPEEDS } from "./geometry.js";
 import { clampElevation } from "./camera.js";
+import { hz as hzText } from "./info.js";
 
 /** The forced response's frequency slider: 0.5–30 Hz on a log scale of 1000 steps. */
 export const F_MIN = 0.5;
@@ -112,9 +112,9 @@ export function showModeButtons(dom, modes, selected, onSelect) {
     button.className = `fig-mode-button fig-group${mode.group}`;
     button.children[0].textContent = mode.id;
     button.children[1].textContent = mode.name;
-    button.children[2].textContent = `${fixed(mode.frequencyHz, 2)} Hz`;
+    button.children[2].textContent = `${hzText(mode.frequencyHz)} Hz`;
     button.setAttribute("aria-pressed", String(selected === k));
-    button.setAttribute("aria-label", `${mode.label}: ${fixed(mode.frequencyHz, 2)} hertz, group ${mode.group}`);
+    button.setAttribute("aria-label", `${mode.label}: ${hzText(mode.frequencyHz)} hertz, group ${mode.group}`);
   });
   forcedButton.setAttribute("aria-pressed", String(selected === "forced"));
 }
@@ -141,10 +141,10 @@ export function showPlaying(dom, playing, globallyPaused) {
 /** The frequency slider and read-out at `hz`, and the ticks at the modes' frequencies. */
 export function showFrequency(dom, hz, modes) {
   if (document.activeElement !== dom.frequencyInput) dom.frequencyInput.value = String(hzToSlider(hz));
-  dom.frequencyOut.textContent = `${fixed(hz, 2)} Hz`;
-  dom.frequencyInput.setAttribute("aria-valuetext", `${fixed(hz, 2)} hertz`);
+  dom.frequencyOut.textContent = `${hzText(hz)} Hz`;
+  dom.frequencyInput.setAttribute("aria-valuetext", `${hzText(hz)} hertz`);
   const inRange = modes.filter((m) => m.frequencyHz >= F_MIN && m.frequencyHz <= F_MAX);
-  dom.ticks.replaceChildren(...inRange.map((m) => h("option", { value: String(hzToSlider(m.frequencyHz)), label: `${fixed(m.frequencyHz, 2)} Hz` })));
+  dom.ticks.replaceChildren(...inRange.map((m) => h("option", { value: String(hzToSlider(m.frequencyHz)), label: `${hzText(m.frequencyHz)} Hz` })));
 }
 
 /** Drag and arrow keys on the 3-D view rotate it (`rotate(dYaw, dElevation)`); R resets; Space plays. */

@@ -16,7 +16,7 @@ import {
 import { DEFAULT_YAW, DEFAULT_ELEVATION } from "./camera.js";
 import { drawView, readColours } from "./render.js";
 import { buildDom, wireControls, showModeButtons, showPhase, showPlaying, showFrequency, rotated } from "./controls.js";
-import { timeScaleText, modeInfo, forcedInfo, scaleText, shapeTable, showModeShape, showForcedShape } from "./info.js";
+import { hz, timeScaleText, modeInfo, forcedInfo, scaleText, shapeTable, showModeShape, showForcedShape } from "./info.js";
 
 /** The panel name used by ?panel= and the page. */
 export const id = "modes";
@@ -184,13 +184,13 @@ function refreshInfo(s) {
   if (mode) {
     const groupName = facts.groups.find((g) => g.group === mode.group)?.name ?? "";
     dom.infoPanel.replaceChildren(...modeInfo(mode, groupName));
-    dom.main.setAttribute("aria-label", `3-D view of the car moving in mode ${mode.label}, ${fixed(mode.frequencyHz, 2)} hertz`);
+    dom.main.setAttribute("aria-label", `3-D view of the car moving in mode ${mode.label}, ${hz(mode.frequencyHz)} hertz`);
     showModeShape(s.table, dom.shapeCaption, mode);
   } else {
     const { result, error } = forcedResult(s);
     const choice = facts.choices.find((c) => c.key === s.drivenKey) ?? facts.choices[0];
     dom.infoPanel.replaceChildren(...forcedInfo(s.forcedHz, choice.label.replace(/ \(.*\)$/, ""), error, modesOf(s)));
-    dom.main.setAttribute("aria-label", `3-D view of the car's steady forced motion at ${fixed(s.forcedHz, 2)} hertz`);
+    dom.main.setAttribute("aria-label", `3-D view of the car's steady forced motion at ${hz(s.forcedHz)} hertz`);
     showForcedShape(s.table, dom.shapeCaption, result, s.ctx.params());
   }
 }
@@ -204,7 +204,7 @@ function selectMode(s, k) {
   refresh(s);
   const mode = modesOf(s)[k];
   if (mode) {
-    announce(`Mode ${mode.label}, group ${mode.group}, ${fixed(mode.frequencyHz, 2)} hertz`
+    announce(`Mode ${mode.label}, group ${mode.group}, ${hz(mode.frequencyHz)} hertz`
       + (mode.damped ? `, damping ratio ${fixed(mode.damped.dampingRatio, 2)}` : ""));
   }
 }
@@ -223,7 +223,7 @@ function actions(s) {
       s.selected = "forced";
       requestForced(s);
       refresh(s);
-      announce(`Forced response at ${fixed(s.forcedHz, 2)} hertz; choose the frequency and the driven wheel below`);
+      announce(`Forced response at ${hz(s.forcedHz)} hertz; choose the frequency and the driven wheel below`);
     },
     togglePlay() {
       s.playing = !s.playing;

@@ -6,11 +6,16 @@ import { el as h } from "../../lib/dom.js";
 import { fixed, sig, symbol } from "../../lib/format.js";
 import { CORNER_DRAWN, FORCED_ROAD } from "./geometry.js";
 
+/** A frequency in Hz with `digits` decimals, in exponent form when too large to read so. */
+export function hz(value, digits = 2) {
+  return Math.abs(value) < 1e4 ? fixed(value, digits) : sig(value, 4);
+}
+
 /** "1/10 speed: 11.29 Hz shown at 1.13 Hz", with a warning when still too fast to follow. */
 export function timeScaleText(frequencyHz, speed) {
   const shown = frequencyHz * speed;
   const name = speed === 1 ? "Real time" : `1/${Math.round(1 / speed)} speed`;
-  return `${name}: ${fixed(frequencyHz, 2)} Hz shown at ${fixed(shown, 2)} Hz` + (shown > 6 ? " — too fast to follow, choose a slower speed" : "");
+  return `${name}: ${hz(frequencyHz)} Hz shown at ${hz(shown)} Hz` + (shown > 6 ? " — too fast to follow, choose a slower speed" : "");
 }
 
 function infoRow(label, value) {
@@ -22,11 +27,11 @@ export function modeInfo(mode, groupName) {
   const chip = h("span", { class: `fig-chip fig-group${mode.group}`, text: `group ${mode.group}${groupName ? `: ${groupName}` : ""}` });
   const rows = [
     h("div", { class: "fig-info-title" }, `${mode.label} `, chip),
-    infoRow("natural frequency (undamped)", `${fixed(mode.frequencyHz, 3)} Hz  (ω = ${fixed(mode.omega, 2)} rad/s)`),
+    infoRow("natural frequency (undamped)", `${hz(mode.frequencyHz, 3)} Hz  (ω = ${hz(mode.omega, 2)} rad/s)`),
   ];
   const d = mode.damped;
   if (d) {
-    rows.push(infoRow("with damping", `${fixed(d.dampedFrequencyHz, 3)} Hz damped, damping ratio ζ = ${fixed(d.dampingRatio, 3)}`));
+    rows.push(infoRow("with damping", `${hz(d.dampedFrequencyHz, 3)} Hz damped, damping ratio ζ = ${fixed(d.dampingRatio, 3)}`));
     rows.push(h("p", { class: "fig-note", text: `From the eigenvalues s = ${fixed(d.real, 2)} ± ${fixed(d.imag, 2)}i of the state matrix, the damped mode the solver pairs with ${mode.id}. Damping is assumed: the paper gives none.` }));
   } else {
     rows.push(infoRow("with damping", "no oscillatory damped mode pairs with this one (overdamped)"));
@@ -38,14 +43,14 @@ export function modeInfo(mode, groupName) {
   return rows;
 }
 
-/** The info panel's rows for the forced response at `hz` with the driven wheels `choiceLabel`. */
-export function forcedInfo(hz, choiceLabel, error, modes) {
-  const rows = [h("div", { class: "fig-info-title", text: `Forced response at ${fixed(hz, 2)} Hz — road input at ${choiceLabel}` })];
+/** The info panel's rows for the forced response at `frequency` (Hz) with the driven wheels `choiceLabel`. */
+export function forcedInfo(frequency, choiceLabel, error, modes) {
+  const rows = [h("div", { class: "fig-info-title", text: `Forced response at ${hz(frequency)} Hz — road input at ${choiceLabel}` })];
   if (error) rows.push(h("p", { class: "fig-warning", text: `No steady state to show: ${error}` }));
-  const distance = (m) => Math.abs(Math.log(m.frequencyHz / hz));
+  const distance = (m) => Math.abs(Math.log(m.frequencyHz / frequency));
   const near = modes.reduce((best, m) => (best && distance(best) <= distance(m) ? best : m), null);
-  if (near && Math.abs(near.frequencyHz - hz) / near.frequencyHz < 0.06) {
-    rows.push(h("p", { class: "fig-note", text: `Close to mode ${near.label} (${fixed(near.frequencyHz, 2)} Hz): resonance.` }));
+  if (near && Math.abs(near.frequencyHz - frequency) / near.frequencyHz < 0.06) {
+    rows.push(h("p", { class: "fig-note", text: `Close to mode ${near.label} (${hz(near.frequencyHz)} Hz): resonance.` }));
   }
   return rows;
 }
