@@ -244,13 +244,13 @@ test("the mode view's phase scrubber pauses the animation and redraws the car at
   const { page, context, record } = await openPage(browser, { allowedOrigin: new URL(server.url).origin });
   await page.goto(`${server.url}#modes`);
   await waitForFrequencies(page);
-  const scrubber = page.locator("#modes .fb-phase input[type=range]");
+  const scrubber = page.locator("#modes .fig-phase input[type=range]");
   await scrubber.waitFor();
   const canvas = page.locator("#modes canvas").first();
   const picture = () => canvas.evaluate((c) => c.toDataURL());
   // Mode 1 at ωt = 0° and 180°: opposite extremes of the shape, so the drawings differ; 0° again
   // gives the first drawing back.
-  await page.locator("#modes .fb-mode-button").first().click();
+  await page.locator("#modes .fig-mode-button").first().click();
   const setPhase = async (degrees) => {
     await scrubber.evaluate((input, value) => {
       input.value = String(value);
@@ -260,9 +260,9 @@ test("the mode view's phase scrubber pauses the animation and redraws the car at
   };
   await setPhase(0);
   const atZero = await picture();
-  assert.match(await page.locator("#modes .fb-play").textContent(), /Play/, "scrubbing pauses the animation");
+  assert.match(await page.locator("#modes .fig-play").textContent(), /Play/, "scrubbing pauses the animation");
   await setPhase(180);
-  assert.equal(await page.locator("#modes .fb-phase-out").textContent(), "180°");
+  assert.equal(await page.locator("#modes .fig-phase-out").textContent(), "180°");
   assert.notEqual(await picture(), atZero, "the car moved");
   await setPhase(0);
   assert.equal(await picture(), atZero, "the same instant draws the same picture");

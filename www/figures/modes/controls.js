@@ -6,6 +6,7 @@ import { el as h } from "../../lib/dom.js";
 import { SPEEDS } from "./geometry.js";
 import { clampElevation } from "./camera.js";
 import { hz as hzText } from "./info.js";
+import { sig } from "../../lib/format.js";
 
 /** The forced response's frequency slider: 0.5–30 Hz on a log scale of 1000 steps. */
 export const F_MIN = 0.5;
@@ -112,7 +113,8 @@ export function showModeButtons(dom, modes, selected, onSelect) {
     button.className = `fig-mode-button fig-group${mode.group}`;
     button.children[0].textContent = mode.id;
     button.children[1].textContent = mode.name;
-    button.children[2].textContent = `${hzText(mode.frequencyHz)} Hz`;
+    // A frequency past 10⁴ Hz (a car of absurd size) is written short, without its unit, to fit.
+    button.children[2].textContent = mode.frequencyHz < 1e4 ? `${hzText(mode.frequencyHz)} Hz` : sig(mode.frequencyHz, 2);
     button.setAttribute("aria-pressed", String(selected === k));
     button.setAttribute("aria-label", `${mode.label}: ${hzText(mode.frequencyHz)} hertz, group ${mode.group}`);
   });

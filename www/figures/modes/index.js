@@ -51,7 +51,7 @@ function plainSymbol(entry) {
 /** The car's coordinates, wheels and driven-wheel choices, all from the model. */
 function modelFacts(model) {
   const dofs = model.dofs;
-  const inputs = model.inputs;
+  const inputs = model.wheels;
   const wheels = wheelLayout(inputs).map((w, k) => {
     const short = inputs[k].short ?? "";
     return { ...w, symbol: plainSymbol(inputs[k]), corner: inputs[k].corner ?? "", label: `${plainSymbol(inputs[k])} ${short}`.trim() };

@@ -62,6 +62,11 @@ export function scaleText(forced, scale) {
   return `Drawn ×${fixed(scale, scale < 10 ? 1 : 0)}: the road moves ${FORCED_ROAD * 100} cm, drawn as ${fixed(FORCED_ROAD * scale * 100, 0)} cm, so that the largest corner or road motion is ${cm} cm on screen.`;
 }
 
+/** A coordinate's wording, with the sense of a rotation ("body pitch, front up"). */
+function describe(dof) {
+  return dof.unit === "rad" && dof.positive ? `${dof.description}, ${dof.positive}` : dof.description;
+}
+
 /** A table of one row per coordinate (symbol, description, three value cells, a bar), built once per model. */
 export function shapeTable(head, body, dofs) {
   const rows = dofs.map((dof) => {
@@ -69,7 +74,7 @@ export function shapeTable(head, body, dofs) {
     const bar = h("span", { class: "fig-bar" });
     const barCell = h("td", { class: "fig-left" }, bar);
     const row = h("tr", {}, h("th", { scope: "row", class: "fig-left" }, symbol(dof.latex)),
-      h("td", { class: "fig-left fig-dof-name", text: dof.description }), ...cells, barCell);
+      h("td", { class: "fig-left fig-dof-name", text: describe(dof) }), ...cells, barCell);
     return { row, cells, bar, barCell, dof };
   });
   body.replaceChildren(...rows.map((r) => r.row));
