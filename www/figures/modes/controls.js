@@ -97,6 +97,7 @@ export function buildDom(id, choices) {
  * and its frequency, then the forced-response button. `onSelect(k)` gets the mode's index.
  */
 export function showModeButtons(dom, modes, selected, onSelect) {
+  // `selected` is the index of the mode shown, or "forced".
   const { modeButtons, forcedButton } = dom;
   if (modeButtons.childElementCount !== modes.length + 1) {
     modeButtons.replaceChildren();

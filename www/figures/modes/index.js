@@ -28,6 +28,8 @@ export const needs = ["modes", "forced"];
 export const viewKeys = {};
 
 const DEFAULT_FORCED_HZ = 1.8;
+/** The selection that shows the forced response rather than a mode. */
+const FORCED = "forced";
 
 /**
  * The forced response at the chosen frequency and driven wheels (view.forced, view.forcedHz,
@@ -110,7 +112,7 @@ function createState(el, ctx) {
     ctx, dom, facts,
     table: shapeTable(dom.shapeHead, dom.shapeBody, facts.dofs),
     results: {}, view,
-    selected: 0, // a mode's index, or "forced"
+    selected: null, // the id of the mode shown (null: the first), or FORCED
     forcedHz: view.forcedHz ?? DEFAULT_FORCED_HZ,
     drivenKey: view.driven ?? facts.choices[0].key,
     speedChoice: "auto",
@@ -134,9 +136,9 @@ function modesOf(s) {
 
 /** The mode shown, or null when the forced response is. */
 function selectedMode(s) {
-  if (s.selected === "forced") return null;
+  if (s.selected === FORCED) return null;
   const modes = modesOf(s);
-  return modes[s.selected] ?? modes[0] ?? null;
+  return modes.find((m) => m.id === s.selected) ?? modes[0] ?? null;
 }
 
 /** The forced response's result and error for the frequency asked, if any. */
@@ -166,7 +168,7 @@ function refreshMotion(s) {
 function refresh(s) {
   refreshMotion(s);
   const modes = modesOf(s);
-  showModeButtons(s.dom, modes, s.selected === "forced" ? "forced" : modes.indexOf(selectedMode(s)), (k) => selectMode(s, k));
+  showModeButtons(s.dom, modes, s.selected === FORCED ? FORCED : modes.indexOf(selectedMode(s)), (k) => selectMode(s, modesOf(s)[k]));
   showFrequency(s.dom, s.forcedHz, modes);
   refreshInfo(s);
   syncAnimation(s);
@@ -179,7 +181,7 @@ function refreshInfo(s) {
   const mode = selectedMode(s);
   const speed = speedFor(s.motion.frequencyHz, s.speedChoice);
   dom.timeScale.textContent = timeScaleText(s.motion.frequencyHz, speed);
-  dom.forcedControls.hidden = s.selected !== "forced";
+  dom.forcedControls.hidden = s.selected !== FORCED;
   dom.scaleNote.textContent = scaleText(!mode, s.scale);
   if (mode) {
     const groupName = facts.groups.find((g) => g.group === mode.group)?.name ?? "";
@@ -195,18 +197,16 @@ function refreshInfo(s) {
   }
 }
 
-/** Shows mode k, from its first instant, and says so. */
-function selectMode(s, k) {
-  s.selected = k;
+/** Shows a mode, from its first instant, and says so. */
+function selectMode(s, mode) {
+  if (!mode) return;
+  s.selected = mode.id;
   s.phase = 0;
   showPhase(s.dom, s.phase);
   if (s.view.forced) s.ctx.setView({ forced: false });
   refresh(s);
-  const mode = modesOf(s)[k];
-  if (mode) {
-    announce(`Mode ${mode.label}, group ${mode.group}, ${hz(mode.frequencyHz)} hertz`
-      + (mode.damped ? `, damping ratio ${fixed(mode.damped.dampingRatio, 2)}` : ""));
-  }
+  announce(`Mode ${mode.label}, group ${mode.group}, ${hz(mode.frequencyHz)} hertz`
+    + (mode.damped ? `, damping ratio ${fixed(mode.damped.dampingRatio, 2)}` : ""));
 }
 
 /** Asks the scheduler for the forced response at the current frequency and driven wheels. */
@@ -220,7 +220,7 @@ function requestForced(s) {
 function actions(s) {
   return {
     selectForced() {
-      s.selected = "forced";
+      s.selected = FORCED;
       requestForced(s);
       refresh(s);
       announce(`Forced response at ${hz(s.forcedHz)} hertz; choose the frequency and the driven wheel below`);
@@ -266,7 +266,7 @@ function actions(s) {
 function frameOf(s) {
   const { facts } = s;
   const mode = selectedMode(s);
-  const drivenIndices = new Set(s.selected === "forced"
+  const drivenIndices = new Set(s.selected === FORCED
     ? (facts.choices.find((c) => c.key === s.drivenKey)?.wheels ?? []).map((w) => w.index) : []);
   const bodyColour = mode ? (mode.group === 2 ? s.colours.g2 : s.colours.g1) : s.colours.accent;
   return {
