@@ -5,7 +5,7 @@
 // counted over two seconds of requestAnimationFrame-driven drawing, not a benchmark.
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
-import { launch, serve, openPage, screenshot } from "./harness.mjs";
+import { launch, serve, openPage, screenshot, parameterInput } from "./harness.mjs";
 
 let browser;
 let server;
@@ -93,6 +93,30 @@ test("the mode view on a phone: no horizontal overflow", async () => {
   const width = await page.evaluate(() => document.documentElement.scrollWidth);
   assert.ok(width <= 390, `no horizontal overflow (${width}px)`);
   await screenshot(page, "modes-phone", { fullPage: true });
+  assertClean(record);
+  await context.close();
+});
+
+test("the mode shown stays the same mode when a parameter change reorders the modes", async () => {
+  const { page, context, record } = await openPage(browser, { allowedOrigin: new URL(server.url).origin });
+  await page.goto(`${server.url}#modes`);
+  await page.waitForFunction(() => document.documentElement.dataset.ready === "true", null, { timeout: 20000 });
+  const buttons = page.locator("#modes .fig-mode-button:not(.fig-forced-button)");
+  await buttons.first().waitFor();
+  const ids = () => buttons.evaluateAll((list) => list.map((b) => b.querySelector(".fig-mode-number").textContent));
+  const before = await ids();
+  const pitch = before.indexOf("1.2");
+  assert.ok(pitch > 0, `the paper's car has mode 1.2 (${before})`);
+  await buttons.nth(pitch).click();
+  // A body ten times lighter in roll: its roll mode (2.1, at 2.13 Hz) rises past the pitch mode (3.87 Hz).
+  await parameterInput(page, "I3").fill("50");
+  await page.locator("#modes canvas.fig-canvas-main").scrollIntoViewIfNeeded();
+  await page.waitForFunction((old) => [...document.querySelectorAll("#modes .fig-mode-button:not(.fig-forced-button) .fig-mode-number")].map((n) => n.textContent).join() !== old, before.join(), { timeout: 10000 });
+  const after = await ids();
+  assert.ok(after.indexOf("1.2") !== pitch, `the buttons were reordered (${before} → ${after})`);
+  const pressed = await page.locator("#modes .fig-mode-button[aria-pressed=true] .fig-mode-number").textContent();
+  assert.equal(pressed, "1.2", "the same mode stays chosen");
+  assert.match(await page.locator("#modes .fig-info-title").textContent(), /^1\.2 /);
   assertClean(record);
   await context.close();
 });
