@@ -8,6 +8,8 @@
 // kind of motion the model lists the front axle, the rear axle, then the body (the paper's order
 // X1..X7), so the bounces are front axle, rear axle, body, the one pitch is the body's and the
 // rolls are front axle, rear axle, body. Wheels are placed from their axle and side.
+// Also here, as pure functions: a mode's or a forced response's complex amplitudes, the drawing
+// scale, the forced response's driven-wheel patterns and the slow-motion factor.
 
 /** The largest corner displacement as drawn, m: mode shapes have no absolute size. */
 export const CORNER_DRAWN = 0.15;
@@ -40,17 +42,11 @@ export function coordinateRoles(dofs) {
 }
 
 /**
- * The wheels from the model's road inputs ([{ name, axle, side }]), in input order:
- * [{ index, name, front: bool, right: bool }]. `axle` is "front"/"rear", `side` "right"/"left";
- * a model without them gives its `corner` text ("front right").
+ * The wheels from the model's road inputs ([{ name, axle, side }], axle "front"/"rear", side
+ * "right"/"left"), in input order: [{ index, name, front: bool, right: bool }].
  */
 export function wheelLayout(inputs) {
-  return inputs.map((input, index) => {
-    const corner = String(input.corner ?? "");
-    const axle = input.axle ?? (corner.includes("front") ? "front" : "rear");
-    const side = input.side ?? (corner.includes("right") ? "right" : "left");
-    return { index, name: input.name, front: axle === "front", right: side === "right" };
-  });
+  return inputs.map((input, index) => ({ index, name: input.name, front: input.axle === "front", right: input.side === "right" }));
 }
 
 /** A wheel's place in the plane: [x forward of G3, y to the left], m. */

@@ -43,20 +43,13 @@ function forced({ car, view }) {
 /** The figure's own computations, run by the page's scheduler. */
 export const computations = { forced };
 
-/** A subscript form of a simple LaTeX symbol: "y_1" → "y₁". */
-function plainSymbol(entry) {
-  if (entry.plain) return entry.plain;
-  const digits = "₀₁₂₃₄₅₆₇₈₉";
-  return String(entry.latex ?? entry.name).replace(/_\{?(\d+)\}?/g, (_, d) => [...d].map((c) => digits[Number(c)]).join(""));
-}
-
 /** The car's coordinates, wheels and driven-wheel choices, all from the model. */
 function modelFacts(model) {
   const dofs = model.dofs;
   const inputs = model.wheels;
   const wheels = wheelLayout(inputs).map((w, k) => {
-    const short = inputs[k].short ?? "";
-    return { ...w, symbol: plainSymbol(inputs[k]), corner: inputs[k].corner ?? "", label: `${plainSymbol(inputs[k])} ${short}`.trim() };
+    const { plain, corner, short } = inputs[k];
+    return { ...w, symbol: plain, corner, label: `${plain} ${short}` };
   });
   const choices = drivenChoices(wheels).map((choice) => ({ ...choice, label: choiceLabel(choice) }));
   const rightFront = wheels.find((w) => w.front && w.right);
