@@ -21,6 +21,8 @@ const FIGURES = {
   frf: () => import("./figures/frf.js"),
   road: () => import("./figures/road.js"),
   transient: () => import("./figures/transient.js"),
+  ride: () => import("./figures/ride.js"),
+  design: () => import("./figures/design.js"),
 };
 
 /** The panels drawn before any other: the car's parameters and its natural frequencies. */

@@ -5,7 +5,7 @@ import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import { launch, serve, openPage, waitForFrequencies, parameterInput } from "./harness.mjs";
 
-const PANELS = ["frequencies", "derivation", "matrices", "modes", "iteration", "reduced", "frf", "road", "transient"];
+const PANELS = ["frequencies", "derivation", "matrices", "modes", "iteration", "reduced", "frf", "road", "transient", "ride", "design"];
 
 let browser;
 let server;

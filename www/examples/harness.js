@@ -10,7 +10,7 @@ import { createScheduler } from "../lib/scheduler.js";
 import { el } from "../lib/dom.js";
 import { inputValue, sig, fixed } from "../lib/format.js";
 
-/** The ten figures, by the id their module exports. */
+/** The figures, by the id their module exports. */
 const FIGURES = {
   parameters: () => import("../figures/parameters.js"),
   frequencies: () => import("../figures/frequencies.js"),
@@ -22,6 +22,8 @@ const FIGURES = {
   frf: () => import("../figures/frf.js"),
   road: () => import("../figures/road.js"),
   transient: () => import("../figures/transient.js"),
+  ride: () => import("../figures/ride.js"),
+  design: () => import("../figures/design.js"),
 };
 
 /** The parameter kinds that get a slider, and each slider's range around the preset's value. */

@@ -27,6 +27,8 @@ const RESULT_NAMES = {
   matrices: "the matrices", modes: "the natural modes", damped: "the damped modes", iteration: "the matrix iteration",
   derivation: "the derivation", symbolic: "the symbolic matrices", reduced: "the simpler models", frf: "the frequency response",
   frfRk4: "the RK4 cross-check", road: "the road-speed response", transient: "the transient response",
+  ride: "the ride spectrum", rideSpeed: "the ride against speed", rideCheck: "the time-domain cross-check",
+  designCoarse: "the design map", designMap: "the design map",
 };
 
 /** A computation slower than this (ms) waits until the input settles instead of running every frame. */
