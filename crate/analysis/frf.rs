@@ -14,6 +14,11 @@ pub const MAX_FREQUENCIES: usize = 100_000;
 /// Highest frequency accepted, Hz: far above the model's range, still finite in ω².
 pub const MAX_FREQUENCY_HZ: f64 = 1.0e4;
 
+/// Smallest amplitude of a driven wheel, m (a nanometre; 0 leaves a wheel undriven). The
+/// nondimensional amplitude divides by the reference wheel's amplitude (eq. 24), so with every
+/// amplitude at most 10 m the ratio stays within 1e10 and finite: 5e-324 m would give ∞.
+pub const MIN_WHEEL_AMPLITUDE: f64 = 1e-9;
+
 /// One wheel's harmonic input y = a·sin(2πft + φ) (eq. 22 with a phase).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Harmonic {
@@ -50,8 +55,8 @@ pub struct FrequencyResponse {
 pub fn validate_wheels(wheels: &WheelHarmonics) -> Result<(usize, f64), ModelError> {
     for (r, w) in wheels.iter().enumerate() {
         if let Some(h) = w {
-            if !(h.amplitude.is_finite() && h.amplitude >= 0.0 && h.amplitude <= 10.0) {
-                return Err(ModelError::option(format!("wheels.{}.amplitude", INPUT_NAMES[r]), h.amplitude, "a number from 0 to 10 m"));
+            if !(h.amplitude == 0.0 || (h.amplitude >= MIN_WHEEL_AMPLITUDE && h.amplitude <= 10.0)) {
+                return Err(ModelError::option(format!("wheels.{}.amplitude", INPUT_NAMES[r]), h.amplitude, "0 (undriven) or a number from 1e-9 to 10 m"));
             }
             if !(h.phase_deg.is_finite() && h.phase_deg.abs() <= 1e6) {
                 return Err(ModelError::option(format!("wheels.{}.phaseDeg", INPUT_NAMES[r]), h.phase_deg, "a finite number of degrees, |φ| ≤ 1e6"));
@@ -234,7 +239,8 @@ pub fn frequency_response(system: &System, frequencies_hz: &[f64], wheels: &Whee
             if !at_resonance && solve_group(system, idx, omega, &y, &mut matrix, &mut rhs) {
                 for (r, &i) in idx.iter().enumerate() {
                     let x = rhs[r];
-                    let m = (x.re * x.re + x.im * x.im).sqrt();
+                    // hypot: a response of 1e-170 m must not square to 0.
+                    let m = x.norm();
                     magnitude[i][k] = m;
                     amplitude[i][k] = m * scale[i] / reference_amplitude;
                     phase_deg[i][k] = if m > 0.0 { x.arg().to_degrees() } else { 0.0 };
@@ -272,8 +278,8 @@ pub fn road_wheels(system: &System, wavelength: f64, amplitude: f64, tracks: Tra
     if !(wavelength.is_finite() && wavelength >= 0.01 && wavelength <= 1e4) {
         return Err(ModelError::option("wavelength", wavelength, "a wavelength from 0.01 to 10000 m"));
     }
-    if !(amplitude.is_finite() && amplitude > 0.0 && amplitude <= 10.0) {
-        return Err(ModelError::option("amplitude", amplitude, "an amplitude > 0 and ≤ 10 m"));
+    if !(amplitude >= MIN_WHEEL_AMPLITUDE && amplitude <= 10.0) {
+        return Err(ModelError::option("amplitude", amplitude, "an amplitude from 1e-9 to 10 m"));
     }
     let wheelbase = system.params.L1 + system.params.L2;
     let rear_lag = -360.0 * wheelbase / wavelength;
@@ -433,6 +439,30 @@ mod tests {
         assert!(e.to_string().contains("wheels"));
         let e = frequency_response(&sys, &[], &front_right(0.01)).unwrap_err();
         assert!(e.to_string().contains("frequenciesHz"));
+    }
+
+    #[test]
+    fn a_reference_amplitude_below_a_nanometre_is_refused_by_name_and_one_above_answers_finitely() {
+        let sys = System::new(&Parameters::default()).unwrap();
+        // 5e-324 m on the reference wheel and 1 cm on another made x/ym overflow to ∞ (eq. 24).
+        let mut wheels = front_right(5e-324);
+        wheels[1] = Some(Harmonic { amplitude: 0.01, phase_deg: 0.0 });
+        let e = frequency_response(&sys, &[1.0], &wheels).unwrap_err();
+        assert_eq!(e.field(), Some("wheels.y1.amplitude"), "{e}");
+        assert!(e.to_string().contains("1e-9"), "{e}");
+        assert_eq!(road_wheels(&sys, 10.0, 5e-324, Tracks::InPhase).unwrap_err().field(), Some("amplitude"));
+        // At the bound the response is linear in the input: a nanometre alone gives the same
+        // nondimensional amplitude as a centimetre alone, and 10 m beside it stays finite.
+        let frequencies = [0.5, 1.8, 11.0];
+        let small = frequency_response(&sys, &frequencies, &front_right(MIN_WHEEL_AMPLITUDE)).unwrap();
+        let large = frequency_response(&sys, &frequencies, &front_right(0.01)).unwrap();
+        for (a, b) in small.amplitude.iter().flatten().zip(large.amplitude.iter().flatten()) {
+            assert!((a - b).abs() <= 1e-9 * b.abs().max(1e-300), "{a} against {b}");
+        }
+        let mut mixed = front_right(MIN_WHEEL_AMPLITUDE);
+        mixed[3] = Some(Harmonic { amplitude: 10.0, phase_deg: 0.0 });
+        let r = frequency_response(&sys, &frequencies, &mixed).unwrap();
+        assert!(r.amplitude.iter().flatten().all(|a| a.is_finite()) && r.unbounded.is_empty());
     }
 
     #[test]

@@ -282,9 +282,12 @@ mod tests {
         }
     }
 
+    /// A reduced model written out: masses, springs (k, deflection row) and |det D|.
+    type Network = (Vec<f64>, Vec<(f64, Vec<f64>)>, f64);
+
     /// Masses, springs and |det D| of the four reduced models of `p`, written out from their
     /// definitions (the deflection matrices' determinants by hand: 1, 1, L1 + L2 and 2B).
-    fn networks(p: &Parameters) -> Vec<(Vec<f64>, Vec<(f64, Vec<f64>)>, f64)> {
+    fn networks(p: &Parameters) -> Vec<Network> {
         let wheelbase = p.L1 + p.L2;
         let wheel = (p.m1 + p.m2) / 2.0;
         vec![
