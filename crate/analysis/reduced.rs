@@ -3,7 +3,6 @@
 
 use crate::error::ModelError;
 use crate::model::params::Parameters;
-use nalgebra::DMatrix;
 use std::f64::consts::PI;
 
 /// One reduced model's frequencies and what its coordinates are.
@@ -39,70 +38,73 @@ type Springs<'a> = &'a [(f64, Vec<f64>)];
 /// relative to itself, whatever the scalings, so no mode is clamped to zero or lost.
 fn squared_frequencies(masses: &[f64], springs: Springs) -> Result<Vec<f64>, ModelError> {
     let n = masses.len();
-    let mut g = DMatrix::from_fn(n, n, |r, c| springs[r].0.sqrt() * springs[r].1[c] / masses[c].sqrt());
+    // Plain n×n arrays, row-major (n ≤ 4): the kernels below need no matrix library.
+    let mut g: Vec<f64> = (0..n * n).map(|i| springs[i / n].0.sqrt() * springs[i / n].1[i % n] / masses[i % n].sqrt()).collect();
     if !g.iter().all(|x| x.is_finite()) {
         return Err(ModelError::numerical("reduced models", "a scaled spring row is not finite"));
     }
     // Rows by decreasing norm, so that Householder QR is row-wise backward stable (Cox & Higham).
+    let row_norm = |g: &[f64], r: usize| g[r * n..(r + 1) * n].iter().map(|x| x * x).sum::<f64>();
     let mut rows: Vec<usize> = (0..n).collect();
-    crate::analysis::modal::sort_small(&mut rows, &|&r| -g.row(r).norm());
-    g = DMatrix::from_fn(n, n, |r, c| g[(rows[r], c)]);
-    let r = pivoted_qr_r(g);
-    let mut sigma = one_sided_jacobi(r.transpose())?;
+    crate::analysis::modal::sort_small(&mut rows, &|&r| -row_norm(&g, r));
+    g = rows.iter().flat_map(|&r| g[r * n..(r + 1) * n].to_vec()).collect();
+    pivoted_qr_r(&mut g, n);
+    // Jacobi on Rᵀ: the columns of Rᵀ are the rows of R.
+    let mut x: Vec<f64> = (0..n * n).map(|i| g[(i % n) * n + i / n]).collect();
+    let mut sigma = one_sided_jacobi(&mut x, n)?;
     crate::analysis::modal::sort_small(&mut sigma, &|v| *v);
     let values: Vec<f64> = sigma.iter().map(|s| s * s).collect();
     match values.iter().position(|w2| !(w2.is_finite() && *w2 > 0.0)) {
         // D is invertible and every k > 0, so G is nonsingular: a zero here is a numerical failure.
-        Some(c) => Err(ModelError::numerical("reduced models", format!("mode {} came out as ω² = {}", c + 1, values[c]))),
+        Some(c) => Err(ModelError::numerical("reduced models", format!("mode {} came out as ω² = {}", c + 1, crate::text::numfmt::number(values[c])))),
         None => Ok(values),
     }
 }
 
-/// The triangular factor R of Householder QR with column pivoting (largest remaining column first).
-fn pivoted_qr_r(mut a: DMatrix<f64>) -> DMatrix<f64> {
-    let n = a.nrows();
+/// Householder QR with column pivoting (largest remaining column first) of a row-major n×n
+/// matrix, in place: R is left in the upper triangle, zeros below.
+fn pivoted_qr_r(a: &mut [f64], n: usize) {
     for k in 0..n {
-        // Pivot: the remaining column of largest norm below row k.
-        let norm = |a: &DMatrix<f64>, c: usize| a.view((k, c), (n - k, 1)).norm();
-        let best = (k..n).fold(k, |best, c| if norm(&a, c) > norm(&a, best) { c } else { best });
-        a.swap_columns(k, best);
-        let x = a.view((k, k), (n - k, 1)).into_owned();
-        let alpha = x.norm();
+        let norm = |a: &[f64], c: usize| (k..n).map(|r| a[r * n + c] * a[r * n + c]).sum::<f64>().sqrt();
+        let best = (k..n).fold(k, |best, c| if norm(a, c) > norm(a, best) { c } else { best });
+        for r in 0..n {
+            a.swap(r * n + k, r * n + best);
+        }
+        let alpha = norm(a, k);
         if alpha == 0.0 {
             continue;
         }
-        // Reflector v = x + sign(x₀)‖x‖e₀, applied as I − 2vvᵀ/vᵀv (no cancellation in v₀).
-        let mut v = x;
-        let beta = if v[0] >= 0.0 { -alpha } else { alpha };
+        // Reflector v = x − βe₀ with β = −sign(x₀)‖x‖, applied as I − 2vvᵀ/vᵀv (no cancellation in v₀).
+        let beta = if a[k * n + k] >= 0.0 { -alpha } else { alpha };
+        let mut v: Vec<f64> = (k..n).map(|r| a[r * n + k]).collect();
         v[0] -= beta;
-        let vv = v.norm_squared();
-        for c in k..n {
-            let mut col = a.view_mut((k, c), (n - k, 1));
-            let f = 2.0 * v.dot(&col) / vv;
-            col -= &v * f;
+        let vv: f64 = v.iter().map(|x| x * x).sum();
+        for c in k + 1..n {
+            let f = 2.0 * (k..n).map(|r| v[r - k] * a[r * n + c]).sum::<f64>() / vv;
+            for r in k..n {
+                a[r * n + c] -= f * v[r - k];
+            }
         }
-        a[(k, k)] = beta;
+        a[k * n + k] = beta;
         for r in k + 1..n {
-            a[(r, k)] = 0.0;
+            a[r * n + k] = 0.0;
         }
     }
-    a
 }
 
-/// Singular values of a square matrix by one-sided (Hestenes) Jacobi: rotate pairs of columns
-/// until every pair is orthogonal to rounding relative to their norms (n·ε); the column norms are then
-/// the singular values.
-fn one_sided_jacobi(mut x: DMatrix<f64>) -> Result<Vec<f64>, ModelError> {
-    let n = x.ncols();
+/// Singular values of a row-major n×n matrix by one-sided (Hestenes) Jacobi: rotate pairs of
+/// columns until every pair is orthogonal to rounding relative to their norms (n·ε); the column
+/// norms are then the singular values.
+fn one_sided_jacobi(x: &mut [f64], n: usize) -> Result<Vec<f64>, ModelError> {
     // n·ε, not ε: the computed cosine of two orthogonal columns wanders by a few ε from rotation
     // to rotation (LAPACK's dgesvj uses √m·ε).
     let tolerance = n as f64 * f64::EPSILON;
+    let dot = |x: &[f64], p: usize, q: usize| (0..n).map(|r| x[r * n + p] * x[r * n + q]).sum::<f64>();
     for _sweep in 0..60 {
         let mut rotated = false;
         for p in 0..n {
             for q in p + 1..n {
-                let (alpha, beta) = (x.column(p).norm(), x.column(q).norm());
-                let gamma = x.column(p).dot(&x.column(q));
+                let (alpha, beta, gamma) = (dot(x, p, p).sqrt(), dot(x, q, q).sqrt(), dot(x, p, q));
                 if gamma == 0.0 || gamma.abs() <= tolerance * alpha * beta {
                     continue;
                 }
@@ -113,14 +115,14 @@ fn one_sided_jacobi(mut x: DMatrix<f64>) -> Result<Vec<f64>, ModelError> {
                 let c = 1.0 / (1.0 + t * t).sqrt();
                 let s = c * t;
                 for r in 0..n {
-                    let (xp, xq) = (x[(r, p)], x[(r, q)]);
-                    x[(r, p)] = c * xp - s * xq;
-                    x[(r, q)] = s * xp + c * xq;
+                    let (xp, xq) = (x[r * n + p], x[r * n + q]);
+                    x[r * n + p] = c * xp - s * xq;
+                    x[r * n + q] = s * xp + c * xq;
                 }
             }
         }
         if !rotated {
-            return Ok((0..n).map(|c| x.column(c).norm()).collect());
+            return Ok((0..n).map(|c| dot(x, c, c).sqrt()).collect());
         }
     }
     Err(ModelError::numerical("reduced models", "the Jacobi singular value iteration did not converge in 60 sweeps"))
