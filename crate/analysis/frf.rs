@@ -278,7 +278,7 @@ pub fn road_wheels(system: &System, wavelength: f64, amplitude: f64, tracks: Tra
     if !(wavelength.is_finite() && wavelength >= 0.01 && wavelength <= 1e4) {
         return Err(ModelError::option("wavelength", wavelength, "a wavelength from 0.01 to 10000 m"));
     }
-    if !(amplitude >= MIN_WHEEL_AMPLITUDE && amplitude <= 10.0) {
+    if !(MIN_WHEEL_AMPLITUDE..=10.0).contains(&amplitude) {
         return Err(ModelError::option("amplitude", amplitude, "an amplitude from 1e-9 to 10 m"));
     }
     let wheelbase = system.params.L1 + system.params.L2;
