@@ -55,7 +55,7 @@ pub struct FrequencyResponse {
 pub fn validate_wheels(wheels: &WheelHarmonics) -> Result<(usize, f64), ModelError> {
     for (r, w) in wheels.iter().enumerate() {
         if let Some(h) = w {
-            if !(h.amplitude == 0.0 || (h.amplitude >= MIN_WHEEL_AMPLITUDE && h.amplitude <= 10.0)) {
+            if !(h.amplitude == 0.0 || (MIN_WHEEL_AMPLITUDE..=10.0).contains(&h.amplitude)) {
                 return Err(ModelError::option(format!("wheels.{}.amplitude", INPUT_NAMES[r]), h.amplitude, "0 (undriven) or a number from 1e-9 to 10 m"));
             }
             if !(h.phase_deg.is_finite() && h.phase_deg.abs() <= 1e6) {
