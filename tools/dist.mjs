@@ -198,8 +198,8 @@ if (!scriptTag.test(page)) fail("index.html no longer loads app.js the way dist.
 page = page.replace(scriptTag, () =>
   blocks.map((block) => `<script type="application/wasm;base64" id="${block.id}">${block.base64}</script>\n  `).join("")
   + `<script type="module">${script}</script>\n  ${guardStyle}`);
-if (!/<body>/.test(page)) fail("index.html no longer has a plain <body> tag for the start-up message");
-page = page.replace("<body>", () => `<body>\n  ${guardHtml}`);
+if (!/<body\b[^>]*>/.test(page)) fail("index.html has no <body> tag for the start-up message");
+page = page.replace(/<body\b[^>]*>/, (tag) => `${tag}\n  ${guardHtml}`);
 page = page.replace("<html lang=\"en\">", "<html lang=\"en\" data-build=\"single-file\">");
 // The single file's policy: its one inline module by hash, wasm compiled from bytes, no network at all.
 const scriptHash = crypto.createHash("sha256").update(script, "utf8").digest("base64");
