@@ -4,7 +4,8 @@
 //! With v = q̇ − M⁻¹Cy·y the equations M q̈ + C q̇ + K q = Ky y + Cy ẏ become
 //!   q̇ = v + M⁻¹Cy y,   v̇ = −M⁻¹K q − M⁻¹C v + (M⁻¹Ky − M⁻¹C M⁻¹Cy) y,
 //! so a step in y needs no Dirac impulse in ẏ: the velocity jump M⁻¹Cy·Δy comes out of the
-//! output equation, exactly as the impulsive damper force of a step would give.
+//! output equation, exactly as the impulsive damper force of a step would give. A road velocity
+//! u fed to the tyre dampers alone (an impulse, y = 0) is the force Cy·u: v̇ gains M⁻¹Cy·u.
 
 use crate::model::assembly::System;
 use crate::error::ModelError;
@@ -20,8 +21,10 @@ pub struct GroupModel {
     pub a: DMatrix<f64>,
     /// B, 2n×4.
     pub b: DMatrix<f64>,
-    /// M⁻¹Cy, n×4: q̇ = v + (M⁻¹Cy) y, and the velocity jump of an impulse.
+    /// M⁻¹Cy, n×4: q̇ = v + (M⁻¹Cy) y.
     pub velocity_feedthrough: DMatrix<f64>,
+    /// B_u = [0; M⁻¹Cy], 2n×4: how a road velocity fed to the tyre dampers alone enters ż.
+    pub velocity_input: DMatrix<f64>,
 }
 
 impl GroupModel {
@@ -40,7 +43,9 @@ impl GroupModel {
         let mut b = DMatrix::zeros(2 * n, INPUTS);
         b.view_mut((0, 0), (n, INPUTS)).copy_from(&minv_cy);
         b.view_mut((n, 0), (n, INPUTS)).copy_from(&(&m_inv * &ky - &minv_c * &minv_cy));
-        Ok(GroupModel { coordinates: coordinates.to_vec(), a, b, velocity_feedthrough: minv_cy })
+        let mut velocity_input = DMatrix::zeros(2 * n, INPUTS);
+        velocity_input.view_mut((n, 0), (n, INPUTS)).copy_from(&minv_cy);
+        Ok(GroupModel { coordinates: coordinates.to_vec(), a, b, velocity_feedthrough: minv_cy, velocity_input })
     }
 
     /// Number of coordinates n (the state has 2n).
@@ -50,7 +55,8 @@ impl GroupModel {
 }
 
 /// The exact discrete-time map of one group over a step h with a first-order (linear) hold of
-/// the input between samples: z₊ = Φ z + Γ0 y_k + Γ1 y_{k+1}.
+/// the input between samples and a constant damper-only road velocity u over the step:
+/// z₊ = Φ z + Γ0 y_k + Γ1 y_{k+1} + Γu u.
 #[derive(Debug, Clone)]
 pub struct Discretised {
     /// Φ = e^{Ah}.
@@ -59,25 +65,29 @@ pub struct Discretised {
     pub gamma0: DMatrix<f64>,
     /// Γ1 = (1/h)∫₀ʰ e^{Aτ}B (h − τ) dτ.
     pub gamma1: DMatrix<f64>,
+    /// Γu = ∫₀ʰ e^{Aτ} dτ B_u.
+    pub gamma_velocity: DMatrix<f64>,
 }
 
 /// Discretises a group exactly, from one exponential of the augmented matrix
-/// [[A h, B h, 0], [0, 0, I], [0, 0, 0]] (Van Loan's block method): its first block row holds
-/// Φ, ∫e^{Aτ}dτ·B and the first-order-hold term.
+/// [[A h, B h, B_u h, 0], [0, 0, 0, I], [0, 0, 0, 0], [0, 0, 0, 0]] (Van Loan's block method):
+/// its first block row holds Φ, ∫e^{Aτ}dτ·B, ∫e^{Aτ}dτ·B_u and the first-order-hold term.
 pub fn discretise(model: &GroupModel, h: f64) -> Result<Discretised, ModelError> {
     let s = 2 * model.size();
-    let total = s + 2 * INPUTS;
+    let total = s + 3 * INPUTS;
     let mut e = DMatrix::zeros(total, total);
     e.view_mut((0, 0), (s, s)).copy_from(&(&model.a * h));
     e.view_mut((0, s), (s, INPUTS)).copy_from(&(&model.b * h));
+    e.view_mut((0, s + INPUTS), (s, INPUTS)).copy_from(&(&model.velocity_input * h));
     for i in 0..INPUTS {
-        e[(s + i, s + INPUTS + i)] = 1.0;
+        e[(s + i, s + 2 * INPUTS + i)] = 1.0;
     }
     let x = expm(&e)?;
     let phi = x.view((0, 0), (s, s)).into_owned();
     let integral = x.view((0, s), (s, INPUTS)).into_owned();
-    let gamma1 = x.view((0, s + INPUTS), (s, INPUTS)).into_owned();
-    Ok(Discretised { phi, gamma0: integral - &gamma1, gamma1 })
+    let gamma_velocity = x.view((0, s + INPUTS), (s, INPUTS)).into_owned();
+    let gamma1 = x.view((0, s + 2 * INPUTS), (s, INPUTS)).into_owned();
+    Ok(Discretised { phi, gamma0: integral - &gamma1, gamma1, gamma_velocity })
 }
 
 /// The matrix exponential by scaling and squaring with a degree-18 Taylor polynomial after

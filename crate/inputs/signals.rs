@@ -25,7 +25,7 @@ pub enum Signal {
     Harmonic { amplitude: f64, frequency_hz: f64, phase_deg: f64, delay: f64 },
     /// The paper's ẏ1(0) = 500 m/s case: a road velocity v fed to the tyre damper for `width`
     /// seconds while y stays 0. No road moves like that (ẏ would make y change); what it does is
-    /// a force impulse c1·v·width on the axle end, spread over the `width`.
+    /// the force c1·v on the axle end over delay ≤ t < delay + width, an impulse c1·v·width.
     Impulse { velocity: f64, width: f64, delay: f64 },
     /// A road profile z(x) crossed at speed V, with this wheel `offset` metres behind the front.
     Road { profile: Arc<RoadProfile>, speed: f64, offset: f64 },
@@ -74,6 +74,64 @@ impl Signal {
         match *self {
             Signal::Impulse { velocity, width, delay } => Some((velocity * width, delay, width)),
             _ => None,
+        }
+    }
+
+    /// The times where y or ẏ is not smooth (a jump or a kink), or where an impulse's road
+    /// velocity starts or stops; a road profile has none.
+    pub fn breakpoints(&self) -> Vec<f64> {
+        match *self {
+            Signal::Step { delay, .. } | Signal::Harmonic { delay, .. } => vec![delay],
+            Signal::Pulse { duration, delay, .. } | Signal::HalfSine { duration, delay, .. } => vec![delay, delay + duration],
+            Signal::Impulse { width, delay, .. } => vec![delay, delay + width],
+            Signal::Road { .. } => Vec::new(),
+        }
+    }
+
+    /// The value at t of the smooth piece of y that contains the time `inside`: between two
+    /// breakpoints a and b, with a < inside < b, this is y(a⁺) at t = a and y(b⁻) at t = b, the
+    /// one-sided limits an integrator needs on each side of a jump.
+    pub fn value_on_piece(&self, t: f64, inside: f64) -> f64 {
+        match *self {
+            Signal::Step { height, delay } => {
+                if inside >= delay {
+                    height
+                } else {
+                    0.0
+                }
+            }
+            Signal::Pulse { height, duration, delay } => {
+                if inside >= delay && inside < delay + duration {
+                    height
+                } else {
+                    0.0
+                }
+            }
+            Signal::HalfSine { height, duration, delay } => {
+                if inside >= delay && inside <= delay + duration {
+                    height * (PI * (t - delay) / duration).sin()
+                } else {
+                    0.0
+                }
+            }
+            Signal::Harmonic { amplitude, frequency_hz, phase_deg, delay } => {
+                if inside >= delay {
+                    amplitude * (2.0 * PI * frequency_hz * (t - delay) + phase_deg.to_radians()).sin()
+                } else {
+                    0.0
+                }
+            }
+            Signal::Impulse { .. } => 0.0,
+            Signal::Road { .. } => self.value(t),
+        }
+    }
+
+    /// The road velocity fed to the tyre damper alone (an impulse's v on delay ≤ t < delay +
+    /// width), m/s; every other signal's ẏ comes from its y and gives 0 here.
+    pub fn damper_velocity(&self, t: f64) -> f64 {
+        match *self {
+            Signal::Impulse { velocity, width, delay } if t >= delay && t < delay + width => velocity,
+            _ => 0.0,
         }
     }
 

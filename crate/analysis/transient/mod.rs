@@ -1,14 +1,22 @@
 //! Transient response (paper, section 5) by two integrators behind one interface: the paper's
-//! classical RK4, and the exact discretisation of the linear model with a first-order hold.
+//! classical RK4 (`rk4`), and the exact discretisation of the linear model (`exact`). Both step
+//! exactly onto every breakpoint of the inputs (`schedule`), so a jump is treated exactly at any
+//! time; `grid` samples the inputs, `group` steps one decoupled group and records its outputs.
 
-use crate::model::assembly::System;
+mod exact;
+mod grid;
+mod group;
+mod rk4;
+mod schedule;
+
+use crate::analysis::statespace::{rk4_step_limit, GroupModel};
 use crate::error::ModelError;
-use crate::model::{ElementKind, DOF, INPUTS};
 use crate::inputs::signals::{Signal, WheelSignals};
-use crate::analysis::statespace::{discretise, rk4_step_limit, GroupModel};
-use crate::inputs::road::RoadProfile;
+use crate::model::assembly::System;
+use crate::model::{ElementKind, DOF, INPUTS};
+use grid::input_grid;
+use schedule::Schedule;
 use std::f64::consts::PI;
-use std::sync::Arc;
 
 /// Most time steps in one call; the output holds about 30 series of this length.
 pub const MAX_STEPS: usize = 200_000;
@@ -22,7 +30,8 @@ pub const MIN_TIME_STEP: f64 = 1e-7;
 pub enum Method {
     /// Classical fourth-order Runge–Kutta, the paper's method.
     Rk4,
-    /// The matrix exponential with a first-order input hold: exact for inputs linear between samples.
+    /// The matrix exponential, stepping onto every breakpoint: exact for inputs linear between
+    /// breakpoints, a first-order hold of smooth ones.
     Exact,
 }
 
@@ -62,8 +71,11 @@ pub struct Stats {
     pub evaluations: usize,
     /// The RK4 stability limit for this car, s.
     pub stability_limit: f64,
-    /// The highest natural frequency |s|/2π of the damped system, Hz.
+    /// The car's highest undamped natural frequency, Hz.
     pub highest_frequency_hz: f64,
+    /// The fastest eigenvalue of the damped system as max|s|/2π, Hz: what RK4's stability limit
+    /// and the aliasing warning follow.
+    pub fastest_eigenvalue_hz: f64,
 }
 
 /// The integrated motion.
@@ -106,103 +118,6 @@ pub fn step_count(duration: f64, time_step: f64) -> Result<usize, ModelError> {
     Ok(steps as usize)
 }
 
-/// The inputs on the half-step grid t = j·h/2, j = 0..2N, for every wheel. RK4 reads the
-/// midpoints (odd j); the exact method reads only the sample times (even j), so with
-/// `midpoints` false the odd entries are left at zero and cost nothing.
-fn input_grid(wheels: &WheelSignals, h: f64, steps: usize, midpoints: bool) -> Vec<[f64; INPUTS]> {
-    let count = 2 * steps + 1;
-    let stride = if midpoints { 1 } else { 2 };
-    let samples = (count - 1) / stride + 1;
-    let mut grid = vec![[0.0; INPUTS]; count];
-    // Road distance between two entries read, for a wheel moving at `speed`.
-    let spacing = |speed: f64| speed * h / 2.0 * stride as f64;
-    let tracks = shared_tracks(wheels, spacing, samples);
-    for (r, list) in wheels.0.iter().enumerate() {
-        for s in list {
-            match s {
-                Signal::Road { profile, speed, offset } => {
-                    let dx = spacing(*speed);
-                    let shared = tracks.iter().find_map(|t| t.slice(profile, dx, -offset, samples));
-                    let own;
-                    let heights = match shared {
-                        Some(heights) => heights,
-                        None => {
-                            own = profile.heights(-offset, dx, samples);
-                            &own[..]
-                        }
-                    };
-                    for (j, z) in heights.iter().enumerate() {
-                        grid[j * stride][r] += z;
-                    }
-                }
-                Signal::Impulse { .. } => {}
-                other => {
-                    for (j, row) in grid.iter_mut().enumerate().step_by(stride) {
-                        row[r] += other.value(j as f64 * h / 2.0);
-                    }
-                }
-            }
-        }
-    }
-    grid
-}
-
-/// One road profile sampled once for every wheel that runs over it at the same spacing.
-struct SharedTrack {
-    profile: Arc<RoadProfile>,
-    dx: f64,
-    start: f64,
-    heights: Vec<f64>,
-}
-
-impl SharedTrack {
-    /// The `samples` heights from x0 on, if this track holds them.
-    fn slice(&self, profile: &Arc<RoadProfile>, dx: f64, x0: f64, samples: usize) -> Option<&[f64]> {
-        if !Arc::ptr_eq(&self.profile, profile) || self.dx != dx {
-            return None;
-        }
-        let lead = whole_samples(x0 - self.start, dx)?;
-        self.heights.get(lead..lead + samples)
-    }
-}
-
-/// `distance / dx` if it is a whole number of samples (to rounding), else None.
-fn whole_samples(distance: f64, dx: f64) -> Option<usize> {
-    let n = distance / dx;
-    let whole = n.round();
-    ((0.0..=1e7).contains(&whole) && (n - whole).abs() <= 1e-9 * whole.max(1.0)).then_some(whole as usize)
-}
-
-/// The front and rear wheels of a track meet the same profile a wheelbase apart. When that delay
-/// is a whole number of samples, the profile is evaluated once, from the earliest point any wheel
-/// needs, and each wheel reads its stretch of it (the heights are a sum of 200 sinusoids per
-/// sample, the costly part of a random-road run).
-fn shared_tracks(wheels: &WheelSignals, dx_of: impl Fn(f64) -> f64, samples: usize) -> Vec<SharedTrack> {
-    let mut groups: Vec<(&Arc<RoadProfile>, f64, Vec<f64>)> = Vec::new();
-    for s in wheels.0.iter().flatten() {
-        if let Signal::Road { profile, speed, offset } = s {
-            let dx = dx_of(*speed);
-            match groups.iter_mut().find(|(p, d, _)| Arc::ptr_eq(p, profile) && *d == dx) {
-                Some((_, _, starts)) => starts.push(-offset),
-                None => groups.push((profile, dx, vec![-offset])),
-            }
-        }
-    }
-    groups
-        .into_iter()
-        .filter(|(_, _, starts)| starts.len() > 1)
-        .filter_map(|(profile, dx, starts)| {
-            let start = starts.iter().copied().fold(f64::INFINITY, f64::min);
-            let leads: Option<Vec<usize>> = starts.iter().map(|&x0| whole_samples(x0 - start, dx)).collect();
-            let longest = leads?.into_iter().max()? + samples;
-            // Only when the wheels' stretches overlap: at a crawl or a tiny step the delay can be
-            // many runs long, and one long evaluation would cost more than one per wheel.
-            (longest < starts.len() * samples)
-                .then(|| SharedTrack { profile: profile.clone(), dx, start, heights: profile.heights(start, dx, longest) })
-        })
-        .collect()
-}
-
 /// Numeric deflection rows (d over q, e over y) and coefficient of every spring, for the energy.
 fn spring_rows(system: &System) -> Vec<(f64, [f64; DOF], [f64; INPUTS])> {
     let model = crate::model::assembly::full_car_model();
@@ -227,14 +142,17 @@ fn spring_rows(system: &System) -> Vec<(f64, [f64; DOF], [f64; INPUTS])> {
         .collect()
 }
 
-/// The eigenvalues (re, im) of every group's state matrix, and the highest |s|.
+/// What the car's spectrum sets for a run: the eigenvalues (re, im) of every group's state
+/// matrix, the fastest of them as max|s|/2π (Hz; RK4's stability limit follows from them), and the
+/// highest undamped natural frequency (Hz).
 /// A passive car has no growing root, so a slightly positive real part (rounding on a slow root)
 /// is taken as zero rather than as a reason to refuse every step.
-pub(crate) fn spectrum(system: &System) -> Result<(Vec<(f64, f64)>, f64), ModelError> {
+pub(crate) fn spectrum(system: &System) -> Result<(Vec<(f64, f64)>, f64, f64), ModelError> {
     let roots = crate::analysis::modal::state_eigenvalues(system)?;
     let eig: Vec<(f64, f64)> = roots.iter().map(|s| (s.re.min(0.0), s.im)).collect();
-    let top = roots.iter().map(|s| s.norm()).fold(0.0, |a: f64, b| if b > a { b } else { a }) / (2.0 * PI);
-    Ok((eig, top))
+    let fastest = roots.iter().map(|s| s.norm()).fold(0.0, |a: f64, b| if b > a { b } else { a }) / (2.0 * PI);
+    let highest = crate::analysis::modal::natural_modes(system)?.iter().map(|m| m.frequency_hz).fold(0.0, |a: f64, b| if b > a { b } else { a });
+    Ok((eig, fastest, highest))
 }
 
 /// Integrates the motion.
@@ -242,11 +160,8 @@ pub fn integrate(system: &System, options: &TransientOptions) -> Result<Trajecto
     integrate_with_spectrum(system, options, &spectrum(system)?)
 }
 
-/// Integrates the motion with the car's spectrum already known, for callers that integrate the
-/// same car many times.
-pub(crate) fn integrate_with_spectrum(system: &System, options: &TransientOptions, spectrum: &(Vec<(f64, f64)>, f64)) -> Result<Trajectory, ModelError> {
-    let steps = step_count(options.duration, options.time_step)?;
-    options.wheels.validate()?;
+/// Checks the initial state: finite and at most 1000 in each entry.
+fn validate_initial(options: &TransientOptions) -> Result<(), ModelError> {
     for i in 0..DOF {
         for (name, v) in [("initial.displacement", options.initial_displacement[i]), ("initial.velocity", options.initial_velocity[i])] {
             if !(v.is_finite() && v.abs() <= 1e3) {
@@ -254,50 +169,57 @@ pub(crate) fn integrate_with_spectrum(system: &System, options: &TransientOption
             }
         }
     }
+    Ok(())
+}
+
+/// Refuses an RK4 step beyond the stability limit and warns when the step aliases the fastest mode.
+fn check_step(options: &TransientOptions, limit: f64, fastest: f64, highest: f64) -> Result<Vec<String>, ModelError> {
     let h = options.time_step;
-    let (eigenvalues, highest) = (&spectrum.0, spectrum.1);
-    let limit = rk4_step_limit(eigenvalues);
-    let mut warnings = Vec::new();
     if options.method == Method::Rk4 && h > limit {
         return Err(ModelError::option(
             "timeStep",
             h,
             format!(
-                "a step within RK4's stability limit {limit} s for this car (highest natural frequency {} Hz); use timeStep ≤ {limit} s or method \"exact\"",
+                "a step within RK4's stability limit {limit} s for this car, set by its fastest eigenvalue (|s|/2π = {} Hz; highest undamped natural frequency {} Hz); use timeStep ≤ {limit} s or method \"exact\"",
+                crate::text::numfmt::fixed(fastest, 3),
                 crate::text::numfmt::fixed(highest, 3),
                 limit = crate::text::numfmt::exponential(limit, 5),
             ),
         ));
     }
-    if h * highest * 2.0 > 1.0 {
+    let mut warnings = Vec::new();
+    if h * fastest * 2.0 > 1.0 {
         warnings.push(format!(
-            "timeStep {} s samples the highest mode ({} Hz) fewer than twice per period: the samples alias it; use timeStep ≤ {} s to resolve it",
+            "timeStep {} s samples the fastest mode (|s|/2π = {} Hz) fewer than twice per period: the samples alias it; use timeStep ≤ {} s to resolve it",
             crate::text::numfmt::number(h),
-            crate::text::numfmt::fixed(highest, 2),
-            crate::text::numfmt::exponential(0.5 / highest, 3)
+            crate::text::numfmt::fixed(fastest, 2),
+            crate::text::numfmt::exponential(0.5 / fastest, 3)
         ));
     }
-    let grid = input_grid(&options.wheels, h, steps, options.method == Method::Rk4);
-    // Road-velocity impulses, as the ∫ẏ dt each sample receives: spread evenly over the steps
-    // that their width covers (at least one), so a wide one acts as the force it is.
-    let mut impulses: Vec<[f64; INPUTS]> = Vec::new();
-    for (r, list) in options.wheels.0.iter().enumerate() {
-        for s in list {
-            if let Some((strength, delay, width)) = s.impulse() {
-                let first = (delay / h - 1e-9).ceil().max(0.0) as usize;
-                let count = ((width / h).round() as usize).max(1);
-                if impulses.is_empty() {
-                    impulses = vec![[0.0; INPUTS]; steps + 1];
-                }
-                for k in first..(first + count).min(steps + 1) {
-                    impulses[k][r] += strength / count as f64;
-                }
-            }
-        }
-    }
-    if !impulses.is_empty() && system.params.c1 == 0.0 {
+    Ok(warnings)
+}
+
+/// The road profile already under each wheel at t = 0⁻ (signals start from a flat road).
+fn road_before_start(wheels: &WheelSignals) -> [f64; INPUTS] {
+    std::array::from_fn(|r| wheels.0[r].iter().filter(|s| matches!(s, Signal::Road { .. })).map(|s| s.value(0.0)).sum())
+}
+
+/// Integrates the motion with the car's spectrum already known, for callers that integrate the
+/// same car many times.
+pub(crate) fn integrate_with_spectrum(system: &System, options: &TransientOptions, spectrum: &(Vec<(f64, f64)>, f64, f64)) -> Result<Trajectory, ModelError> {
+    let steps = step_count(options.duration, options.time_step)?;
+    options.wheels.validate()?;
+    validate_initial(options)?;
+    let h = options.time_step;
+    let (eigenvalues, fastest, highest) = (&spectrum.0, spectrum.1, spectrum.2);
+    let limit = rk4_step_limit(eigenvalues);
+    let mut warnings = check_step(options, limit, fastest, highest)?;
+    let has_impulse = options.wheels.0.iter().flatten().any(|s| s.impulse().is_some());
+    if has_impulse && system.params.c1 == 0.0 {
         warnings.push("an impulse in road velocity acts only through the tyre damping c1, which is 0: it has no effect".into());
     }
+    let grid = input_grid(&options.wheels, h, steps, options.method == Method::Rk4);
+    let schedule = Schedule::new(&options.wheels, h, steps);
     let count = steps + 1;
     let mut out = Trajectory {
         time: (0..count).map(|k| k as f64 * h).collect(),
@@ -306,12 +228,12 @@ pub(crate) fn integrate_with_spectrum(system: &System, options: &TransientOption
         body_acceleration: vec![0.0; count],
         road: (0..INPUTS).map(|r| (0..count).map(|k| grid[2 * k][r]).collect()).collect(),
         energy: vec![0.0; count],
-        stats: Stats { steps, evaluations: 0, stability_limit: limit, highest_frequency_hz: highest },
+        stats: Stats { steps, evaluations: 0, stability_limit: limit, highest_frequency_hz: highest, fastest_eigenvalue_hz: fastest },
         warnings,
     };
     // A road profile is not flat before t = 0: start on it in static equilibrium,
     // q(0) = q0 + K⁻¹Ky·y(0), instead of dropping the car onto it with a step at t = 0.
-    let pre_road: [f64; INPUTS] = std::array::from_fn(|r| options.wheels.0[r].iter().filter(|s| matches!(s, Signal::Road { .. })).map(|s| s.value(0.0)).sum());
+    let pre_road = road_before_start(&options.wheels);
     let mut start = options.clone();
     if pre_road.iter().any(|&y| y != 0.0) {
         let y = nalgebra::SVector::<f64, INPUTS>::from_row_slice(&pre_road);
@@ -326,10 +248,10 @@ pub(crate) fn integrate_with_spectrum(system: &System, options: &TransientOption
     }
     for idx in &system.groups {
         let model = GroupModel::new(system, idx)?;
-        integrate_group(system, &model, &start, &grid, &impulses, &pre_road, steps, &mut out)?;
+        integrate_group(system, &model, &start, &schedule, &grid, &pre_road, steps, &mut out)?;
     }
     road_energy(system, &mut out);
-    if out.displacement.iter().flatten().any(|v| !v.is_finite()) {
+    if out.displacement.iter().chain(&out.velocity).flatten().chain(&out.energy).chain(&out.body_acceleration).any(|v| !v.is_finite()) {
         return Err(ModelError::numerical("transient response", "the solution overflowed; check the inputs and the step"));
     }
     Ok(out)
@@ -359,33 +281,13 @@ fn road_energy(system: &System, out: &mut Trajectory) {
     }
 }
 
-/// Fixed-size, row-major copy of a matrix, so the step loops unroll.
-fn fixed<const R: usize, const C: usize>(m: &nalgebra::DMatrix<f64>) -> [[f64; C]; R] {
-    let mut out = [[0.0; C]; R];
-    for (r, row) in out.iter_mut().enumerate() {
-        for (c, v) in row.iter_mut().enumerate() {
-            *v = m[(r, c)];
-        }
-    }
-    out
-}
-
-#[inline(always)]
-fn dot<const C: usize>(row: &[f64; C], x: &[f64; C]) -> f64 {
-    let mut s = 0.0;
-    for c in 0..C {
-        s += row[c] * x[c];
-    }
-    s
-}
-
 #[allow(clippy::too_many_arguments)]
 fn integrate_group(
     system: &System,
     model: &GroupModel,
     options: &TransientOptions,
+    schedule: &Schedule,
     grid: &[[f64; INPUTS]],
-    impulses: &[[f64; INPUTS]],
     pre_road: &[f64; INPUTS],
     steps: usize,
     out: &mut Trajectory,
@@ -393,7 +295,7 @@ fn integrate_group(
     macro_rules! sized {
         ($($n:literal => $s:literal),*) => {
             match model.size() {
-                $($n => run_group::<$n, $s>(system, model, options, grid, impulses, pre_road, steps, out),)*
+                $($n => run_group::<$n, $s>(system, model, options, schedule, grid, pre_road, steps, out),)*
                 other => Err(ModelError::numerical("transient response", format!("a group of {other} coordinates is not supported"))),
             }
         };
@@ -403,115 +305,27 @@ fn integrate_group(
     sized!(3 => 6, 4 => 8)
 }
 
-/// Integrates one group of N coordinates (state size S = 2N) and records its outputs and its
-/// share of the energy, ½q̇ᵀMq̇ + ½qᵀKq − qᵀKy·y (exact because K and M are block diagonal).
+/// Integrates one group of N coordinates (state size S = 2N) with the chosen integrator.
+#[allow(clippy::too_many_arguments)]
 fn run_group<const N: usize, const S: usize>(
     system: &System,
     model: &GroupModel,
     options: &TransientOptions,
+    schedule: &Schedule,
     grid: &[[f64; INPUTS]],
-    impulses: &[[f64; INPUTS]],
     pre_road: &[f64; INPUTS],
     steps: usize,
     out: &mut Trajectory,
 ) -> Result<(), ModelError> {
-    let h = options.time_step;
-    let idx = &model.coordinates;
-    let a: [[f64; S]; S] = fixed(&model.a);
-    let b: [[f64; INPUTS]; S] = fixed(&model.b);
-    let feed: [[f64; INPUTS]; N] = fixed(&model.velocity_feedthrough);
-    let half_m: [[f64; N]; N] = fixed(&(System::block(&system.mass, idx) * 0.5));
-    let half_k: [[f64; N]; N] = fixed(&(System::block(&system.stiffness, idx) * 0.5));
-    let ky: [[f64; INPUTS]; N] = fixed(&System::input_block(&system.input_stiffness, idx));
-    // The body's bounce x3 has no road feed-through, so ẍ3 is its v̇ row of A z + B y.
-    let bounce_row = idx.iter().position(|&i| i == 2).filter(|&r| feed[r].iter().all(|&f| f == 0.0));
-    let mut z = [0.0; S];
-    // v = q̇ − M⁻¹Cy·y is continuous across a jump of y, so z(0) = [q0; q̇(0⁻) − M⁻¹Cy·y(0⁻)],
-    // with y(0⁻) the road that was already there (a profile; signals start from a flat road).
-    // A signal's jump at t = 0 then gives q̇(0⁺) = v + M⁻¹Cy·y(0⁺): the damper's impulse.
-    for (r, &i) in idx.iter().enumerate() {
-        z[r] = options.initial_displacement[i];
-        z[N + r] = options.initial_velocity[i] - dot(&feed[r], pre_road);
-    }
-    let record = |z: &[f64; S], k: usize, out: &mut Trajectory| {
-        let y = &grid[2 * k];
-        // Most samples of a pulse or a bump have the road flat: skip its terms there.
-        let flat = y.iter().all(|&w| w == 0.0);
-        let mut q = [0.0; N];
-        let mut v = [0.0; N];
-        for r in 0..N {
-            q[r] = z[r];
-            v[r] = if flat { z[N + r] } else { z[N + r] + dot(&feed[r], y) };
-        }
-        let mut e = 0.0;
-        for r in 0..N {
-            let spring = if flat { dot(&half_k[r], &q) } else { dot(&half_k[r], &q) - dot(&ky[r], y) };
-            e += v[r] * dot(&half_m[r], &v) + q[r] * spring;
-        }
-        out.energy[k] += e;
-        for (r, &i) in idx.iter().enumerate() {
-            out.displacement[i][k] = q[r];
-            out.velocity[i][k] = v[r];
-        }
-        if let Some(r) = bounce_row {
-            out.body_acceleration[k] = if flat { dot(&a[N + r], z) } else { dot(&a[N + r], z) + dot(&b[N + r], y) };
-        }
-    };
-    let apply_impulses = |k: usize, z: &mut [f64; S]| {
-        if let Some(kick) = impulses.get(k) {
-            for r in 0..N {
-                z[N + r] += dot(&feed[r], kick);
-            }
-        }
-    };
-    apply_impulses(0, &mut z);
-    record(&z, 0, out);
-    let active: [bool; INPUTS] = std::array::from_fn(|w| grid.iter().any(|y| y[w] != 0.0));
+    let group = group::Group::<N, S>::new(system, model);
     match options.method {
         Method::Exact => {
-            let d = discretise(model, h)?;
-            let phi: [[f64; S]; S] = fixed(&d.phi);
-            let g0: [[f64; INPUTS]; S] = fixed(&d.gamma0);
-            let g1: [[f64; INPUTS]; S] = fixed(&d.gamma1);
-            for k in 0..steps {
-                let (y0, y1) = (&grid[2 * k], &grid[2 * k + 2]);
-                let quiet = y0.iter().chain(y1.iter()).all(|&v| v == 0.0);
-                let mut next = [0.0; S];
-                for r in 0..S {
-                    let mut v = dot(&phi[r], &z);
-                    if !quiet {
-                        for w in 0..INPUTS {
-                            if active[w] {
-                                v += g0[r][w] * y0[w] + g1[r][w] * y1[w];
-                            }
-                        }
-                    }
-                    next[r] = v;
-                }
-                z = next;
-                apply_impulses(k + 1, &mut z);
-                record(&z, k + 1, out);
-            }
-            out.stats.evaluations += steps;
+            // Wheels with no displacement signal contribute nothing: their columns are skipped.
+            let active: [bool; INPUTS] = std::array::from_fn(|w| options.wheels.0[w].iter().any(|s| s.impulse().is_none()));
+            group.drive(options, schedule, grid, pre_road, steps, out, exact::stepper(&group, options.time_step, active)?)
         }
-        Method::Rk4 => {
-            let derivative = |z: &[f64; S], y: &[f64; INPUTS]| -> [f64; S] { std::array::from_fn(|r| dot(&a[r], z) + dot(&b[r], y)) };
-            for k in 0..steps {
-                let (y0, ym, y1) = (&grid[2 * k], &grid[2 * k + 1], &grid[2 * k + 2]);
-                let k1 = derivative(&z, y0);
-                let k2 = derivative(&std::array::from_fn(|r| z[r] + 0.5 * h * k1[r]), ym);
-                let k3 = derivative(&std::array::from_fn(|r| z[r] + 0.5 * h * k2[r]), ym);
-                let k4 = derivative(&std::array::from_fn(|r| z[r] + h * k3[r]), y1);
-                for r in 0..S {
-                    z[r] += h / 6.0 * (k1[r] + 2.0 * k2[r] + 2.0 * k3[r] + k4[r]);
-                }
-                apply_impulses(k + 1, &mut z);
-                record(&z, k + 1, out);
-            }
-            out.stats.evaluations += 4 * steps;
-        }
+        Method::Rk4 => group.drive(options, schedule, grid, pre_road, steps, out, rk4::stepper(&group)),
     }
-    Ok(())
 }
 
 /// Free vibration from an initial state, with no road input.
@@ -665,30 +479,6 @@ mod tests {
         assert!(t.body_acceleration[0].abs() < 0.1 * rms, "{} vs rms {rms}", t.body_acceleration[0]);
         // The start is on the road: the body's static offset is the road's mean under its corners.
         assert!(t.displacement[2][0] != 0.0);
-    }
-
-    #[test]
-    fn the_road_grid_equals_each_wheels_direct_sum() {
-        // The grid shares one evaluation of a track between its front and rear wheels when the
-        // wheelbase delay is a whole number of samples (3.5 m at 20 m/s and 1 ms: 175) and not
-        // otherwise (21.3 m/s); either way each entry must equal the wheel's own direct sum of
-        // cosines, Signal::value.
-        let right = std::sync::Arc::new(crate::inputs::road::RoadProfile::iso8608(crate::inputs::road::class_gd0('C').unwrap(), 3));
-        let left = std::sync::Arc::new(crate::inputs::road::RoadProfile::iso8608(crate::inputs::road::class_gd0('C').unwrap(), 4));
-        // 0.01 m/s: a delay of 350 s, far longer than the run, so nothing is shared.
-        for speed in [20.0, 21.3, 0.01] {
-            let wheels = crate::inputs::signals::road_profile_wheels(right.clone(), left.clone(), speed, 3.5);
-            for midpoints in [false, true] {
-                let (h, steps) = (1e-3, 1200);
-                let grid = input_grid(&wheels, h, steps, midpoints);
-                for j in (0..grid.len()).step_by(if midpoints { 7 } else { 14 }) {
-                    for r in 0..INPUTS {
-                        let direct: f64 = wheels.0[r].iter().map(|s| s.value(j as f64 * h / 2.0)).sum();
-                        assert!((grid[j][r] - direct).abs() < 1e-12, "speed {speed}, sample {j}, wheel {r}");
-                    }
-                }
-            }
-        }
     }
 
     #[test]
