@@ -1,5 +1,7 @@
 //! ISO 8608 random road profiles: displacement PSD Gd(n) = Gd(n0)·(n/n0)^−2 with n0 = 0.1
-//! cycles/m, built as a sum of sinusoids with seeded random phases (reproducible).
+//! cycles/m, built as a sum of sinusoids with seeded random frequencies and phases
+//! (reproducible). Each track draws its own frequencies, so two tracks share no spectral line and
+//! are independent, and the lines are not on a common grid, so the profile has no period.
 
 use crate::error::ModelError;
 use std::f64::consts::PI;
@@ -8,9 +10,11 @@ use std::f64::consts::PI;
 pub const N0: f64 = 0.1;
 /// Waviness exponent w.
 pub const WAVINESS: f64 = 2.0;
-/// The spatial-frequency band generated, cycles/m (ISO 8608's range for classification).
-pub const BAND: (f64, f64) = (0.011, 2.83);
-/// Number of sinusoids per track.
+/// The spatial-frequency band generated, cycles/m: ISO 8608's eight octave bands centred on
+/// 2^k cycles/m, k = −6…1, from 2^−6.5 ≈ 0.011 to 2^1.5 ≈ 2.83.
+pub const BAND: (f64, f64) = (0.011_048_543_456_039_806, 2.828_427_124_746_190_3);
+/// Number of sinusoids per track, one per log-spaced band: 25 per octave, so the bands nest in
+/// ISO 8608's octave bands and each octave holds exactly its share of the variance.
 pub const COMPONENTS: usize = 200;
 
 /// Geometric mean Gd(n0) of each class A..H, m³ (ISO 8608; 10⁻⁶ m³ × 16·4^k).
@@ -58,8 +62,12 @@ impl SplitMix64 {
 }
 
 impl RoadProfile {
-    /// One track of class Gd(n0), seeded: log-spaced bands over `BAND`, one sinusoid at each
-    /// band's geometric centre carrying the band's variance ∫Gd dn.
+    /// One track of class Gd(n0), seeded: log-spaced bands over `BAND`, each carried by one
+    /// sinusoid with the band's variance ∫Gd dn, at a frequency drawn uniformly within the band
+    /// and a uniform random phase (random-frequency harmonic superposition, after Shinozuka and
+    /// Deodatis, Appl. Mech. Rev. 44 (1991): the drawn frequencies make the sum aperiodic and,
+    /// drawn per track, make two tracks incoherent). The spectrum is kept band by band: the
+    /// variance in each band is exact whatever the draw.
     pub fn iso8608(gd0: f64, seed: u64) -> RoadProfile {
         let mut rng = SplitMix64::new(seed);
         let (lo, hi) = BAND;
@@ -72,7 +80,7 @@ impl RoadProfile {
             let b = a * ratio;
             // ∫_a^b Gd0 (n/n0)^−2 dn = Gd0 n0² (1/a − 1/b)
             let variance = gd0 * N0 * N0 * (1.0 / a - 1.0 / b);
-            frequencies.push((a * b).sqrt());
+            frequencies.push(a + (b - a) * rng.next_f64());
             amplitudes.push((2.0 * variance).sqrt());
             phases.push(2.0 * PI * rng.next_f64());
         }
@@ -214,6 +222,106 @@ mod tests {
         let a = RoadProfile::iso8608(1e-4, 42);
         assert_eq!(a, RoadProfile::iso8608(1e-4, 42));
         assert_ne!(a, RoadProfile::iso8608(1e-4, 43));
+    }
+
+    /// Hann-windowed FFT of one stretch, returning (re, im).
+    fn windowed_spectrum(x: &[f64]) -> (Vec<f64>, Vec<f64>) {
+        let n = x.len();
+        let mut re: Vec<f64> = x.iter().enumerate().map(|(i, v)| v * 0.5 * (1.0 - (2.0 * PI * i as f64 / n as f64).cos())).collect();
+        let mut im = vec![0.0; n];
+        fft(&mut re, &mut im);
+        (re, im)
+    }
+
+    /// Welch's magnitude-squared coherence of two series: Hann segments of `segment` samples
+    /// overlapping by half, |⟨X Y*⟩|² / (⟨|X|²⟩⟨|Y|²⟩) per frequency bin.
+    fn welch_coherence(x: &[f64], y: &[f64], segment: usize) -> Vec<f64> {
+        let (mut sxx, mut syy) = (vec![0.0; segment / 2], vec![0.0; segment / 2]);
+        let (mut sxy_re, mut sxy_im) = (vec![0.0; segment / 2], vec![0.0; segment / 2]);
+        let mut start = 0;
+        while start + segment <= x.len() {
+            let (xr, xi) = windowed_spectrum(&x[start..start + segment]);
+            let (yr, yi) = windowed_spectrum(&y[start..start + segment]);
+            for k in 0..segment / 2 {
+                sxx[k] += xr[k] * xr[k] + xi[k] * xi[k];
+                syy[k] += yr[k] * yr[k] + yi[k] * yi[k];
+                // X·conj(Y)
+                sxy_re[k] += xr[k] * yr[k] + xi[k] * yi[k];
+                sxy_im[k] += xi[k] * yr[k] - xr[k] * yi[k];
+            }
+            start += segment / 2;
+        }
+        (0..segment / 2).map(|k| (sxy_re[k] * sxy_re[k] + sxy_im[k] * sxy_im[k]) / (sxx[k] * syy[k])).collect()
+    }
+
+    #[test]
+    fn the_two_tracks_of_a_road_are_incoherent() {
+        // Independent tracks have zero coherence; Welch's estimate over K segments has a bias of
+        // about 1/K (here 38 segments of 102.4 m over 2 km), so its mean stays well below 0.1. Two
+        // tracks built on the same spectral lines would read ≈ 1.
+        let dx = 0.1;
+        let samples = 20_000; // 2 km
+        let segment = 1024;
+        for seed in [1u64, 2, 3, 4, 5] {
+            let (right, left) = track_seeds(seed);
+            let gd0 = class_gd0('C').unwrap();
+            let zr = RoadProfile::iso8608(gd0, right).heights(0.0, dx, samples);
+            let zl = RoadProfile::iso8608(gd0, left).heights(0.0, dx, samples);
+            let coherence = welch_coherence(&zr, &zl, segment);
+            let resolution = 1.0 / (segment as f64 * dx);
+            let band: Vec<f64> = (0..segment / 2).filter(|&k| (0.05..=2.0).contains(&(k as f64 * resolution))).map(|k| coherence[k]).collect();
+            let mean = band.iter().sum::<f64>() / band.len() as f64;
+            eprintln!("seed {seed}: mean left–right coherence over 0.05–2 cycles/m {mean:.3}");
+            assert!(mean < 0.1, "seed {seed}: mean coherence {mean}");
+        }
+    }
+
+    #[test]
+    fn a_road_does_not_repeat_within_a_run() {
+        // A sum of lines on a common grid of spacing Δn repeats every 1/Δn metres; drawn
+        // frequencies do not. The profile's correlation with itself shifted by any lag from 200 m
+        // to 2 km stays far from the 1 of a repeat.
+        let p = RoadProfile::iso8608(class_gd0('C').unwrap(), 11);
+        let dx = 0.5;
+        let z = p.heights(0.0, dx, 16_000); // 8 km
+        let variance = p.variance();
+        let window = 8000; // 4 km
+        let mut worst = 0.0f64;
+        for lag in (400..=4000).step_by(10) {
+            let c = (0..window).map(|i| z[i] * z[i + lag]).sum::<f64>() / window as f64 / variance;
+            worst = worst.max(c);
+        }
+        assert!(worst < 0.6, "largest correlation at a lag of 200 m–2 km: {worst}");
+    }
+
+    #[test]
+    fn generated_band_is_iso_8608s_eight_octaves() {
+        assert!((BAND.0 - 2f64.powf(-6.5)).abs() < 1e-17 && (BAND.1 - 2f64.powf(1.5)).abs() < 1e-15);
+    }
+
+    #[test]
+    fn octave_band_power_matches_the_class_within_ten_percent() {
+        // Hann-windowed periodogram of 19.7 km, summed over ISO 8608's octave bands (centred on
+        // 2^k cycles/m, edges 2^(k ± 1/2)), against ∫Gd dn.
+        for (class, seed) in [('A', 5u64), ('C', 6), ('E', 7)] {
+            let gd0 = class_gd0(class).unwrap();
+            let (right, _) = track_seeds(seed);
+            let profile = RoadProfile::iso8608(gd0, right);
+            let n = 1 << 17;
+            let dx = 0.15; // Nyquist 3.3 cycles/m, above the band's top 2.83
+            let heights = profile.heights(0.0, dx, n);
+            let window_power: f64 = (0..n).map(|i| (0.5 * (1.0 - (2.0 * PI * i as f64 / n as f64).cos())).powi(2)).sum();
+            let (re, im) = windowed_spectrum(&heights);
+            let length = n as f64 * dx;
+            for k in -6..=1 {
+                let (lo, hi) = (2f64.powf(k as f64 - 0.5), 2f64.powf(k as f64 + 0.5));
+                let measured: f64 = (1..n / 2).filter(|&k| (lo..hi).contains(&(k as f64 / length))).map(|k| 2.0 * (re[k] * re[k] + im[k] * im[k]) / (n as f64 * window_power)).sum();
+                let expected = gd0 * N0 * N0 * (1.0 / lo - 1.0 / hi);
+                let ratio = measured / expected;
+                eprintln!("class {class}, {lo:.4}–{hi:.4} cycles/m: {ratio:.4}");
+                assert!((0.9..=1.1).contains(&ratio), "class {class}, band {lo}–{hi}: measured/expected = {ratio}");
+            }
+        }
     }
 
     #[test]

@@ -4,7 +4,7 @@
 use crate::model::assembly::{full_car_model, System};
 use crate::model::{points, DOF, INPUTS};
 use crate::analysis::transient::Trajectory;
-use nalgebra::Complex;
+use nalgebra::{Complex, DMatrix, DVector};
 use std::f64::consts::PI;
 
 /// Standard gravity, m/s².
@@ -81,75 +81,138 @@ pub fn comfort_band(a: f64) -> String {
 }
 
 /// The Wk weighting's analog sections (ISO 2631-1): (numerator, denominator) coefficients of
-/// s², s, 1, with the frequency at which the bilinear transform is prewarped.
-fn wk_sections(include_low_pass: bool) -> Vec<([f64; 3], [f64; 3], f64)> {
+/// s², s, 1.
+fn wk_sections(include_low_pass: bool) -> Vec<([f64; 3], [f64; 3])> {
     let w = |f: f64| 2.0 * PI * f;
     let q1 = std::f64::consts::FRAC_1_SQRT_2;
     let (w1, w2, w3, w4, w5, w6) = (w(0.4), w(100.0), w(12.5), w(12.5), w(2.37), w(3.35));
     let (q4, q5, q6) = (0.63, 0.91, 0.91);
     let mut s = vec![
         // High-pass band limit: s² / (s² + ω1 s/Q1 + ω1²).
-        ([1.0, 0.0, 0.0], [1.0, w1 / q1, w1 * w1], w1),
+        ([1.0, 0.0, 0.0], [1.0, w1 / q1, w1 * w1]),
         // Acceleration–velocity transition: (1 + s/ω3) / (1 + s/(Q4ω4) + s²/ω4²).
-        ([0.0, 1.0 / w3, 1.0], [1.0 / (w4 * w4), 1.0 / (q4 * w4), 1.0], w4),
+        ([0.0, 1.0 / w3, 1.0], [1.0 / (w4 * w4), 1.0 / (q4 * w4), 1.0]),
         // Upward step: (s² + ω5 s/Q5 + ω5²) / (s² + ω6 s/Q6 + ω6²).
-        ([1.0, w5 / q5, w5 * w5], [1.0, w6 / q6, w6 * w6], (w5 * w6).sqrt()),
+        ([1.0, w5 / q5, w5 * w5], [1.0, w6 / q6, w6 * w6]),
     ];
     if include_low_pass {
         // Low-pass band limit: ω2² / (s² + ω2 s/Q1 + ω2²).
-        s.push(([0.0, 0.0, w2 * w2], [1.0, w2 / q1, w2 * w2], w2));
+        s.push(([0.0, 0.0, w2 * w2], [1.0, w2 / q1, w2 * w2]));
     }
     s
 }
 
-/// Largest ω0·dt/2 for which a section is transformed: 0.9 of π/2.
-const WK_PREWARP_LIMIT: f64 = 0.9 * std::f64::consts::FRAC_PI_2;
+/// The sampling must put the 12.5 Hz corner at no more than 0.9 of the Nyquist frequency.
+const WK_CORNER_OF_NYQUIST: f64 = 0.9;
 
-/// The longest time step the Wk weighting accepts, s: its 12.5 Hz sections set it.
+/// The longest time step the Wk weighting accepts, s (0.036 s): its 12.5 Hz sections set it.
 pub fn wk_longest_step() -> f64 {
-    2.0 * WK_PREWARP_LIMIT / (2.0 * PI * 12.5)
+    WK_CORNER_OF_NYQUIST / (2.0 * 12.5)
 }
 
 /// |Wk(f)| of the analog weighting.
 pub fn wk_magnitude(f: f64) -> f64 {
     let s = Complex::new(0.0, 2.0 * PI * f);
-    wk_sections(true)
-        .iter()
-        .map(|(b, a, _)| ((b[0] * s * s + b[1] * s + b[2]) / (a[0] * s * s + a[1] * s + a[2])).norm())
-        .product()
+    wk_sections(true).iter().map(|(b, a)| ((b[0] * s * s + b[1] * s + b[2]) / (a[0] * s * s + a[1] * s + a[2])).norm()).product()
 }
 
-/// Applies the Wk weighting to a signal sampled every `dt` seconds: one bilinear-transformed
-/// biquad per section, prewarped at the section's frequency. The 100 Hz band limit is kept only
-/// when it lies below 0.45 of the sampling rate. Returns the weighted signal and whether the
-/// band limit was applied, or `None` when the samples are too coarse for the other sections
-/// (ω0·dt/2 near π/2, where the prewarped transform's poles would leave the unit circle).
+/// The cascade of sections as one state-space system (A, B, C, D), each section realised with
+/// its states scaled by its own ω0 = √a2 so that every entry is of the order of ω0:
+///   x1' = ω0 x2,  x2' = −ω0 x1 − a1 x2 + ω0 u,
+///   y = (b2 − b0 a2)/ω0² x1 + (b1 − b0 a1)/ω0 x2 + b0 u   (after dividing by a0).
+fn wk_state_space(sections: &[([f64; 3], [f64; 3])]) -> (DMatrix<f64>, DVector<f64>, DVector<f64>, f64) {
+    let n = 2 * sections.len();
+    let mut a = DMatrix::zeros(n, n);
+    let mut b = DVector::zeros(n);
+    let mut c = DVector::zeros(n);
+    let mut d = 1.0;
+    for (i, (num, den)) in sections.iter().enumerate() {
+        let (b0, b1, b2) = (num[0] / den[0], num[1] / den[0], num[2] / den[0]);
+        let (a1, a2) = (den[1] / den[0], den[2] / den[0]);
+        let w0 = a2.sqrt();
+        let (ci, di) = ([(b2 - b0 * a2) / (w0 * w0), (b1 - b0 * a1) / w0], b0);
+        let j = 2 * i;
+        a[(j, j + 1)] = w0;
+        a[(j + 1, j)] = -w0;
+        a[(j + 1, j + 1)] = -a1;
+        // The section's input is the previous sections' output y = C x + D u: its ω0 column
+        // takes C's row into A and D into B.
+        for k in 0..j {
+            a[(j + 1, k)] += w0 * c[k];
+        }
+        b[j + 1] = w0 * d;
+        // This section's output over the cascade so far.
+        for k in 0..j {
+            c[k] *= di;
+        }
+        c[j] = ci[0];
+        c[j + 1] = ci[1];
+        d *= di;
+    }
+    (a, b, c, d)
+}
+
+/// Applies the Wk weighting to a signal sampled every `dt` seconds. The analog cascade is
+/// discretised exactly (matrix exponential) for the signal's linear interpolation between
+/// samples, whose response is sinc²(ωdt/2); the samples are first corrected by −δ²/12 (their
+/// second difference), which flattens that to 1 − O((ωdt)⁴), so the complex response follows the
+/// analog Wk to about 1e-5 up to 20 Hz at 1 ms, with no phase lead. The 100 Hz band limit is kept
+/// only when it lies below 0.45 of the sampling rate. Returns the weighted signal and whether the
+/// band limit was applied, or `None` when the step is longer than `wk_longest_step`.
 pub fn wk_filter(signal: &[f64], dt: f64) -> Option<(Vec<f64>, bool)> {
-    let include_low_pass = 100.0 < 0.45 / dt;
-    let sections = wk_sections(include_low_pass);
-    if !(dt > 0.0) || sections.iter().any(|(_, _, w0)| w0 * dt / 2.0 >= WK_PREWARP_LIMIT) {
+    if !(dt > 0.0 && dt <= wk_longest_step()) {
         return None;
     }
-    let mut y = signal.to_vec();
-    for (b, a, w0) in sections {
-        // Prewarped bilinear: s = K(1 − z⁻¹)/(1 + z⁻¹), K = ω0 / tan(ω0 dt/2).
-        let k = w0 / (w0 * dt / 2.0).tan();
-        let k2 = k * k;
-        let (b0, b1, b2) = (b[0] * k2 + b[1] * k + b[2], 2.0 * (b[2] - b[0] * k2), b[0] * k2 - b[1] * k + b[2]);
-        let (a0, a1, a2) = (a[0] * k2 + a[1] * k + a[2], 2.0 * (a[2] - a[0] * k2), a[0] * k2 - a[1] * k + a[2]);
-        let (b0, b1, b2, a1, a2) = (b0 / a0, b1 / a0, b2 / a0, a1 / a0, a2 / a0);
-        let (mut x1, mut x2, mut y1, mut y2) = (0.0, 0.0, 0.0, 0.0);
-        for v in y.iter_mut() {
-            let x0 = *v;
-            let out = b0 * x0 + b1 * x1 + b2 * x2 - a1 * y1 - a2 * y2;
-            x2 = x1;
-            x1 = x0;
-            y2 = y1;
-            y1 = out;
-            *v = out;
+    let include_low_pass = 100.0 < 0.45 / dt;
+    let (a, b, c, d) = wk_state_space(&wk_sections(include_low_pass));
+    let n = a.nrows();
+    // Van Loan: exp([[A dt, B dt, 0], [0, 0, 1], [0, 0, 0]]) holds Φ, ∫e^{Aτ}dτ B and the hold term.
+    let mut e = DMatrix::zeros(n + 2, n + 2);
+    e.view_mut((0, 0), (n, n)).copy_from(&(&a * dt));
+    e.view_mut((0, n), (n, 1)).copy_from(&(&b * dt));
+    e[(n, n + 1)] = 1.0;
+    let x = crate::analysis::statespace::expm(&e).ok()?;
+    let phi = x.view((0, 0), (n, n)).into_owned();
+    let gamma1 = x.view((0, n + 1), (n, 1)).into_owned();
+    let gamma0 = x.view((0, n), (n, 1)).into_owned() - &gamma1;
+    // The correction u_k − (u_{k−1} − 2u_k + u_{k+1})/12, with the signal zero before its start
+    // (the car is at rest before t = 0) and continued linearly past its end.
+    let len = signal.len();
+    let at = |k: isize| -> f64 {
+        if k < 0 {
+            0.0
+        } else if (k as usize) < len {
+            signal[k as usize]
+        } else if len >= 2 {
+            2.0 * signal[len - 1] - signal[len - 2]
+        } else {
+            signal.last().copied().unwrap_or(0.0)
+        }
+    };
+    let corrected: Vec<f64> = (0..len as isize).map(|k| at(k) - (at(k - 1) - 2.0 * at(k) + at(k + 1)) / 12.0).collect();
+    // Fixed-size copies (at most four sections, eight states; unused ones stay zero), so the
+    // per-sample loop allocates nothing.
+    const MAX: usize = 8;
+    let mut p = [[0.0; MAX]; MAX];
+    let (mut g0, mut g1, mut cc) = ([0.0; MAX], [0.0; MAX], [0.0; MAX]);
+    for r in 0..n {
+        for k in 0..n {
+            p[r][k] = phi[(r, k)];
+        }
+        g0[r] = gamma0[r];
+        g1[r] = gamma1[r];
+        cc[r] = c[r];
+    }
+    let mut state = [0.0; MAX];
+    let mut out = Vec::with_capacity(len);
+    for k in 0..len {
+        let u = corrected[k];
+        out.push((0..MAX).map(|r| cc[r] * state[r]).sum::<f64>() + d * u);
+        if let Some(&next) = corrected.get(k + 1) {
+            state = std::array::from_fn(|r| (0..MAX).map(|j| p[r][j] * state[j]).sum::<f64>() + g0[r] * u + g1[r] * next);
         }
     }
-    Some((y, include_low_pass))
+    Some((out, include_low_pass))
 }
 
 fn rms(v: &[f64]) -> f64 {
@@ -276,6 +339,65 @@ mod tests {
             let amplitude = rms(tail) * 2f64.sqrt();
             assert!((amplitude / wk_magnitude(f) - 1.0).abs() < 0.02, "f={f}: {amplitude} vs {}", wk_magnitude(f));
         }
+    }
+
+    /// The analog Wk of ISO 2631-1 from the standard's parameters, written out here on its own:
+    /// H = Hh·Hl·Ht·Hs with Hh = s²/(s² + ω1 s/Q1 + ω1²), Hl = ω2²/(s² + ω2 s/Q2 + ω2²),
+    /// Ht = (1 + s/ω3)/(1 + s/(Q4 ω4) + s²/ω4²), Hs = (1 + s/(Q5 ω5) + s²/ω5²)·(ω5/ω6)²/(1 + s/(Q6 ω6) + s²/ω6²).
+    fn analog_wk(f: f64) -> Complex<f64> {
+        let s = Complex::new(0.0, 2.0 * PI * f);
+        let w = |f: f64| 2.0 * PI * f;
+        let (w1, w2, w3, w4, w5, w6) = (w(0.4), w(100.0), w(12.5), w(12.5), w(2.37), w(3.35));
+        let (q1, q2, q4, q5, q6) = (1.0 / 2f64.sqrt(), 1.0 / 2f64.sqrt(), 0.63, 0.91, 0.91);
+        let hh = s * s / (s * s + s * w1 / q1 + w1 * w1);
+        let hl = w2 * w2 / (s * s + s * w2 / q2 + w2 * w2);
+        let ht = (1.0 + s / w3) / (1.0 + s / (q4 * w4) + s * s / (w4 * w4));
+        let hs = (1.0 + s / (q5 * w5) + s * s / (w5 * w5)) * (w5 / w6).powi(2) / (1.0 + s / (q6 * w6) + s * s / (w6 * w6));
+        hh * hl * ht * hs
+    }
+
+    #[test]
+    fn digital_weighting_has_the_analog_complex_response_from_half_a_hertz_to_twenty() {
+        // Filter cos and sin at f, let the start die away (40 s: the 0.4 Hz band limit decays as
+        // e^{−1.8 t}), and read the complex response over the last 20 s, a whole number of
+        // periods for f a multiple of 0.05 Hz, where the samples of cos and sin are orthogonal.
+        // The formula first, against ISO 2631-1:1997 Table 3 (×1000): 1 Hz 482, 8 Hz 1036, 16 Hz 768.
+        for (f, table) in [(1.0, 0.482), (8.0, 1.036), (16.0, 0.768)] {
+            assert!((analog_wk(f).norm() / table - 1.0).abs() < 0.01, "analog Wk({f} Hz) = {}", analog_wk(f).norm());
+        }
+        let dt = 1e-3;
+        let (settle, window) = (40_000usize, 20_000usize);
+        let mut worst = 0.0f64;
+        for i in 0..=40 {
+            let f = (0.5 * 40f64.powf(i as f64 / 40.0) / 0.05).round() * 0.05;
+            let w = 2.0 * PI * f;
+            let n = settle + window;
+            let c: Vec<f64> = (0..n).map(|k| (w * k as f64 * dt).cos()).collect();
+            let (y, limited) = wk_filter(&c, dt).unwrap();
+            assert!(limited);
+            // y ≈ Re(H e^{iωt}) = Hr cos ωt − Hi sin ωt.
+            let (mut re, mut im) = (0.0, 0.0);
+            for k in settle..n {
+                let t = k as f64 * dt;
+                re += y[k] * (w * t).cos();
+                im -= y[k] * (w * t).sin();
+            }
+            let measured = Complex::new(re, im) * (2.0 / window as f64);
+            let expected = analog_wk(f);
+            let error = (measured - expected).norm() / expected.norm();
+            worst = worst.max(error);
+            assert!(error < 1e-3, "f = {f} Hz: measured {measured}, analog {expected}, relative error {error:e}");
+        }
+        eprintln!("Wk complex response, 0.5–20 Hz at 1 ms: largest relative error {worst:.2e}");
+    }
+
+    #[test]
+    fn weighted_measures_are_given_up_to_the_stated_longest_step() {
+        // The README: null only when the step is longer than 0.036 s.
+        let x: Vec<f64> = (0..400).map(|k| (k as f64 * 0.3).sin()).collect();
+        assert!((wk_longest_step() - 0.036).abs() < 1e-15);
+        assert!(wk_filter(&x, 0.036).is_some());
+        assert!(wk_filter(&x, 0.036 * (1.0 + 1e-12)).is_none());
     }
 
     #[test]
