@@ -119,6 +119,80 @@ pub fn expm(a: &DMatrix<f64>) -> Result<DMatrix<f64>, ModelError> {
     }
 }
 
+/// How much one step z₊ = Φ z can raise the free system's energy E = ½qᵀKq + ½vᵀMv (v = q̇ with
+/// the road flat): max E(Φz)/E(z), as ‖LᵀΦL⁻ᵀ‖₂² with P = blockdiag(K, M) = LLᵀ, by power
+/// iteration. A passive car gives at most 1; more means the matrix exponential has lost its
+/// accuracy (a car whose time scales span too many orders for the step), and `None` that the
+/// energy norm itself cannot be formed.
+pub fn energy_gain(phi: &DMatrix<f64>, stiffness: &DMatrix<f64>, mass: &DMatrix<f64>) -> Option<f64> {
+    let n = stiffness.nrows();
+    let mut p = DMatrix::zeros(2 * n, 2 * n);
+    p.view_mut((0, 0), (n, n)).copy_from(stiffness);
+    p.view_mut((n, n), (n, n)).copy_from(mass);
+    let l = p.cholesky()?.unpack();
+    let lt = l.transpose();
+    // G = Lᵀ Φ L⁻ᵀ, with L⁻ᵀ applied as a triangular solve on Φᵀ's side: G = Lᵀ (L⁻¹ Φᵀ)ᵀ.
+    let right = l.solve_lower_triangular(&phi.transpose())?.transpose();
+    let g = &lt * right;
+    if !g.iter().all(|v| v.is_finite()) {
+        return None;
+    }
+    let gtg = g.transpose() * &g;
+    let mut x = nalgebra::DVector::from_fn(2 * n, |i, _| 1.0 + 0.37 * i as f64);
+    let mut estimate = 0.0;
+    for _ in 0..60 {
+        let y = &gtg * &x;
+        let norm = y.norm();
+        if !(norm.is_finite() && norm > 0.0) {
+            return if norm == 0.0 { Some(0.0) } else { None };
+        }
+        estimate = norm / x.norm();
+        x = y / norm;
+    }
+    Some(estimate)
+}
+
+/// How far a discretised step misses the static equilibrium it must keep: under a constant y the
+/// exact map holds z = [K⁻¹Ky y; −M⁻¹Cy y] fixed, and under a constant damper-only velocity u it
+/// holds [K⁻¹Cy u; 0]. Returns the largest residual (Φ − I)z + Γ·input over the wheels, in the
+/// energy norm relative to the equilibrium's own spring energy (an amplitude ratio): rounding
+/// gives about 1e-15; a large value means the input terms have lost their accuracy. `None`
+/// when K is not positive definite.
+pub fn equilibrium_residual(model: &GroupModel, d: &Discretised, stiffness: &DMatrix<f64>, mass: &DMatrix<f64>, input_stiffness: &DMatrix<f64>) -> Option<f64> {
+    let n = model.size();
+    let k = stiffness.clone().cholesky()?;
+    let energy = |q: &nalgebra::DVector<f64>, v: &nalgebra::DVector<f64>| (q.dot(&(stiffness * q)) + v.dot(&(mass * v))).max(0.0).sqrt();
+    let mut worst: f64 = 0.0;
+    let identity = DMatrix::<f64>::identity(2 * n, 2 * n);
+    let step = &d.phi - identity;
+    let cy = mass * &model.velocity_feedthrough;
+    for w in 0..INPUTS {
+        // Displacement input: q = K⁻¹Ky e_w, v = −M⁻¹Cy e_w, driven through Γ0 + Γ1.
+        let q = k.solve(&input_stiffness.column(w).into_owned());
+        let v = -model.velocity_feedthrough.column(w).into_owned();
+        // Damper-only velocity: q = K⁻¹Cy e_w, v = 0, driven through Γu.
+        let qu = k.solve(&cy.column(w).into_owned());
+        let vu = nalgebra::DVector::zeros(n);
+        let cases = [(q, v, &d.gamma0 + &d.gamma1), (qu, vu, d.gamma_velocity.clone())];
+        for (q, v, gamma) in cases {
+            let scale = energy(&q, &nalgebra::DVector::zeros(n));
+            if !(scale > 0.0) {
+                continue;
+            }
+            let mut z = nalgebra::DVector::zeros(2 * n);
+            z.rows_mut(0, n).copy_from(&q);
+            z.rows_mut(n, n).copy_from(&v);
+            let r = &step * z + gamma.column(w);
+            let error = energy(&r.rows(0, n).into_owned(), &r.rows(n, n).into_owned()) / scale;
+            if !error.is_finite() {
+                return Some(f64::INFINITY);
+            }
+            worst = worst.max(error);
+        }
+    }
+    Some(worst)
+}
+
 /// |R(z)| of the classical RK4 stability function R(z) = 1 + z + z²/2 + z³/6 + z⁴/24.
 pub fn rk4_amplification(re: f64, im: f64) -> f64 {
     let z = nalgebra::Complex::new(re, im);
@@ -177,6 +251,27 @@ mod tests {
         // Closed form: |R(iy)|² = 1 − y⁶/72 + y⁸/576, which is 1 at y = √8.
         let h = rk4_step_limit(&[(0.0, 1.0)]);
         assert!((h - 8f64.sqrt()).abs() < 1e-9, "{h}");
+    }
+
+    #[test]
+    fn a_step_of_the_papers_car_keeps_its_equilibrium_and_does_not_raise_its_energy() {
+        // Closed forms: a passive free system loses energy, so every step's gain is at most 1
+        // (exactly 1 with the dampers removed); a constant input's static equilibrium is a fixed
+        // point of the step.
+        for p in [Parameters::default(), Parameters::default().undamped()] {
+            let sys = System::new(&p).unwrap();
+            for idx in &sys.groups {
+                let g = GroupModel::new(&sys, idx).unwrap();
+                let d = discretise(&g, 1e-3).unwrap();
+                let gain = energy_gain(&d.phi, &System::block(&sys.stiffness, idx), &System::block(&sys.mass, idx)).unwrap();
+                assert!(gain <= 1.0 + 1e-12, "{gain}");
+                if p.c1 == 0.0 {
+                    assert!((gain - 1.0).abs() < 1e-10, "{gain}");
+                }
+                let residual = equilibrium_residual(&g, &d, &System::block(&sys.stiffness, idx), &System::block(&sys.mass, idx), &System::input_block(&sys.input_stiffness, idx)).unwrap();
+                assert!(residual < 1e-12, "{residual}");
+            }
+        }
     }
 
     #[test]

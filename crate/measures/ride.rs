@@ -215,11 +215,23 @@ pub fn wk_filter(signal: &[f64], dt: f64) -> Option<(Vec<f64>, bool)> {
     Some((out, include_low_pass))
 }
 
+/// The root mean square, scaled by the peak so that squares of large values cannot overflow.
 fn rms(v: &[f64]) -> f64 {
-    if v.is_empty() {
-        return 0.0;
+    let top = peak(v);
+    if v.is_empty() || top == 0.0 || !top.is_finite() {
+        return if v.is_empty() { 0.0 } else { top };
     }
-    (v.iter().map(|x| x * x).sum::<f64>() / v.len() as f64).sqrt()
+    top * (v.iter().map(|x| (x / top) * (x / top)).sum::<f64>() / v.len() as f64).sqrt()
+}
+
+/// The vibration dose value (Σ a⁴ dt)^¼ (ISO 2631-1), scaled by the peak so that fourth powers
+/// cannot overflow (a⁴ does above 1e77 m/s²).
+fn vibration_dose_value(a: &[f64], dt: f64) -> f64 {
+    let top = peak(a);
+    if top == 0.0 || !top.is_finite() {
+        return top;
+    }
+    top * (a.iter().map(|x| (x / top).powi(4)).sum::<f64>() * dt).powf(0.25)
 }
 
 fn peak(v: &[f64]) -> f64 {
@@ -281,7 +293,7 @@ pub fn ride_measures(system: &System, t: &Trajectory) -> (RideMeasures, Vec<Stri
     let (weighted_rms, vdv) = if weighted.is_empty() {
         (None, None)
     } else {
-        (Some(rms(&weighted)), Some((weighted.iter().map(|a| a.powi(4)).sum::<f64>() * dt).powf(0.25)))
+        (Some(rms(&weighted)), Some(vibration_dose_value(&weighted, dt)))
     };
     let mut summary = RideSummary {
         weighted_rms,
@@ -405,6 +417,17 @@ mod tests {
         assert!(wk_filter(&[1.0, 0.0, 0.0], 0.05).is_none());
         let (y, limited) = wk_filter(&vec![1.0; 200], 0.02).unwrap();
         assert!(!limited && y.iter().all(|v| v.is_finite() && v.abs() < 10.0));
+    }
+
+    #[test]
+    fn rms_and_dose_stay_finite_for_huge_accelerations() {
+        // Closed forms on a constant a over T = n·dt: RMS = a, VDV = a·T^¼; a⁴ alone would
+        // overflow at a = 1e100.
+        let a = vec![1e100; 1000];
+        assert!((rms(&a) / 1e100 - 1.0).abs() < 1e-12);
+        assert!((vibration_dose_value(&a, 1e-3) / 1e100 - 1.0).abs() < 1e-12);
+        let b = vec![2.0; 16];
+        assert!((vibration_dose_value(&b, 0.0625) - 2.0).abs() < 1e-12);
     }
 
     #[test]

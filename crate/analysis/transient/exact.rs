@@ -6,7 +6,8 @@
 
 use super::group::{dot, fixed, Group};
 use super::schedule::Span;
-use crate::analysis::statespace::{discretise, Discretised};
+use crate::analysis::statespace::{discretise, energy_gain, equilibrium_residual, Discretised};
+use nalgebra::DMatrix;
 use crate::error::ModelError;
 use crate::model::INPUTS;
 
@@ -48,18 +49,49 @@ impl<const S: usize> Map<S> {
 
 /// The exact integrator for a group: the step h's map once, a span's own map at each breakpoint.
 /// `active` marks the wheels with a displacement signal; the others' columns are skipped.
+/// `stiffness`, `mass` and `input_stiffness` are the group's K, M and Ky, against which each map
+/// is checked.
 pub(super) fn stepper<'g, const N: usize, const S: usize>(
     group: &'g Group<N, S>,
     h: f64,
     active: [bool; INPUTS],
+    stiffness: DMatrix<f64>,
+    mass: DMatrix<f64>,
+    input_stiffness: DMatrix<f64>,
 ) -> Result<impl FnMut(&mut [f64; S], &Span) -> Result<(), ModelError> + 'g, ModelError> {
-    let whole = Map::<S>::new(&discretise(group.model, h)?);
+    let map = move |length: f64| -> Result<Map<S>, ModelError> {
+        let d = discretise(group.model, length).map_err(|e| refusal(h, &e.to_string()))?;
+        let span = crate::text::numfmt::exponential(length, 3);
+        // The free car is passive, and a constant road holds it in its static equilibrium: a
+        // step that raises its energy or drifts from that equilibrium is the exponential's
+        // rounding at work (time scales many orders apart), not the car, and would answer noise.
+        match energy_gain(&d.phi, &stiffness, &mass) {
+            Some(gain) if gain <= 1.0 + 1e-8 => {}
+            Some(gain) => return Err(refusal(h, &format!("a step of {span} s would raise the free car's energy by a factor {}, which a passive car cannot do", crate::text::numfmt::exponential(gain, 3)))),
+            None => return Err(refusal(h, "its energy norm cannot be formed in floating point")),
+        }
+        match equilibrium_residual(group.model, &d, &stiffness, &mass, &input_stiffness) {
+            Some(r) if r <= 1e-6 => Ok(Map::new(&d)),
+            Some(r) => Err(refusal(h, &format!("a step of {span} s would drift from the static equilibrium under a constant road by {} of it", crate::text::numfmt::exponential(r, 3)))),
+            None => Err(refusal(h, "its stiffness matrix is not positive definite")),
+        }
+    };
+    let whole = map(h)?;
     Ok(move |z: &mut [f64; S], span: &Span| {
         if span.whole_step {
             whole.apply(z, span, &active);
         } else {
-            Map::<S>::new(&discretise(group.model, span.length)?).apply(z, span, &active);
+            map(span.length)?.apply(z, span, &active);
         }
         Ok(())
     })
+}
+
+/// The refusal of a car the matrix exponential cannot represent, with the reason.
+fn refusal(h: f64, reason: &str) -> ModelError {
+    ModelError::option(
+        "timeStep",
+        h,
+        format!("a car whose matrix exponential over the step can be computed accurately; for this car's parameters, whose time scales lie too many orders apart, {reason}: check the parameters"),
+    )
 }

@@ -322,7 +322,9 @@ fn run_group<const N: usize, const S: usize>(
         Method::Exact => {
             // Wheels with no displacement signal contribute nothing: their columns are skipped.
             let active: [bool; INPUTS] = std::array::from_fn(|w| options.wheels.0[w].iter().any(|s| s.impulse().is_none()));
-            group.drive(options, schedule, grid, pre_road, steps, out, exact::stepper(&group, options.time_step, active)?)
+            let idx = &model.coordinates;
+            let (stiffness, mass, input_stiffness) = (System::block(&system.stiffness, idx), System::block(&system.mass, idx), System::input_block(&system.input_stiffness, idx));
+            group.drive(options, schedule, grid, pre_road, steps, out, exact::stepper(&group, options.time_step, active, stiffness, mass, input_stiffness)?)
         }
         Method::Rk4 => group.drive(options, schedule, grid, pre_road, steps, out, rk4::stepper(&group)),
     }
@@ -479,6 +481,32 @@ mod tests {
         assert!(t.body_acceleration[0].abs() < 0.1 * rms, "{} vs rms {rms}", t.body_acceleration[0]);
         // The start is on the road: the body's static offset is the road's mean under its corners.
         assert!(t.displacement[2][0] != 0.0);
+    }
+
+    #[test]
+    fn a_car_the_exponential_cannot_represent_is_refused_not_answered_with_noise() {
+        // Valid but extreme: a 29 g axle on a tyre damper of 2.6e11 N·s/m (a time scale m1/c1 of
+        // 1e-13 s against a 1 ms step). A 0.6 m pulse gives it at most the damper's kick energy
+        // ½Δyᵀ Cyᵀ M⁻¹ Cy Δy plus the tyre spring's ½k1Δy² (closed form, passive car between the
+        // edges); an answer above that is noise, and the step must be refused instead, naming it.
+        let p = Parameters {
+            m1: 0.029_391_106_174_802_53, m2: 89.598_560_416_081_57, m3: 76.755_184_696_095_82, I1: 0.254_068_611_304_934_24, I2: 0.000_349_228_954_718_611_06,
+            I3: 1.0, I4: 5.393_855_672_178_224, k1: 1e12, k2: 1.0, k3: 1e-9, c1: 255_376_205_430.106_78, c2: 9.765_117_057_394_52e-8,
+            c3: 0.000_165_357_952_858_572_25, L1: 0.000_913_590_403_869_992, L2: 1.0, B: 1.0,
+        };
+        let s = sys(p);
+        let mut w = WheelSignals::none();
+        w.0[0].push(Signal::Pulse { height: 0.6, duration: 0.05, delay: 0.0 });
+        let options = TransientOptions { duration: 1.0, time_step: 1e-3, method: Method::Exact, wheels: w, initial_displacement: [0.0; DOF], initial_velocity: [0.0; DOF] };
+        let kick = 0.5 * 0.36 * p.c1 * p.c1 * (1.0 / p.m1 + p.B * p.B / p.I1);
+        let bound = 2.0 * (kick + 0.5 * p.k1 * 0.36);
+        match integrate(&s, &options) {
+            Ok(t) => assert!(t.energy.iter().all(|&e| e <= bound), "energy {:e} J above the bound {bound:e} J", t.energy.iter().fold(0.0f64, |m, &e| m.max(e))),
+            Err(e) => {
+                let message = e.to_string();
+                assert!(message.contains("timeStep") && message.contains("time scales"), "{message}");
+            }
+        }
     }
 
     #[test]
