@@ -205,11 +205,13 @@ pub fn wk_filter(signal: &[f64], dt: f64) -> Option<(Vec<f64>, bool)> {
     }
     let mut state = [0.0; MAX];
     let mut out = Vec::with_capacity(len);
+    // A cascade is block lower triangular: section i's states depend on sections 0..=i only.
+    let reach: [usize; MAX] = std::array::from_fn(|r| (2 * (r / 2 + 1)).min(MAX));
     for k in 0..len {
         let u = corrected[k];
         out.push((0..MAX).map(|r| cc[r] * state[r]).sum::<f64>() + d * u);
         if let Some(&next) = corrected.get(k + 1) {
-            state = std::array::from_fn(|r| (0..MAX).map(|j| p[r][j] * state[j]).sum::<f64>() + g0[r] * u + g1[r] * next);
+            state = std::array::from_fn(|r| (0..reach[r]).map(|j| p[r][j] * state[j]).sum::<f64>() + g0[r] * u + g1[r] * next);
         }
     }
     Some((out, include_low_pass))
