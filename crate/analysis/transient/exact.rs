@@ -59,29 +59,29 @@ pub(super) fn stepper<'g, const N: usize, const S: usize>(
     mass: DMatrix<f64>,
     input_stiffness: DMatrix<f64>,
 ) -> Result<impl FnMut(&mut [f64; S], &Span) -> Result<(), ModelError> + 'g, ModelError> {
-    let map = move |length: f64| -> Result<Map<S>, ModelError> {
-        let d = discretise(group.model, length).map_err(|e| refusal(h, &e.to_string()))?;
-        let span = crate::text::numfmt::exponential(length, 3);
-        // The free car is passive, and a constant road holds it in its static equilibrium: a
-        // step that raises its energy or drifts from that equilibrium is the exponential's
-        // rounding at work (time scales many orders apart), not the car, and would answer noise.
-        match energy_gain(&d.phi, &stiffness, &mass) {
-            Some(gain) if gain <= 1.0 + 1e-8 => {}
-            Some(gain) => return Err(refusal(h, &format!("a step of {span} s would raise the free car's energy by a factor {}, which a passive car cannot do", crate::text::numfmt::exponential(gain, 3)))),
-            None => return Err(refusal(h, "its energy norm cannot be formed in floating point")),
-        }
-        match equilibrium_residual(group.model, &d, &stiffness, &mass, &input_stiffness) {
-            Some(r) if r <= 1e-6 => Ok(Map::new(&d)),
-            Some(r) => Err(refusal(h, &format!("a step of {span} s would drift from the static equilibrium under a constant road by {} of it", crate::text::numfmt::exponential(r, 3)))),
-            None => Err(refusal(h, "its stiffness matrix is not positive definite")),
-        }
-    };
-    let whole = map(h)?;
+    let discretised = move |length: f64| discretise(group.model, length).map_err(|e| refusal(h, &e.to_string()));
+    let d = discretised(h)?;
+    // The free car is passive, and a constant road holds it in its static equilibrium: a step
+    // that raises its energy or drifts from that equilibrium is the exponential's rounding at
+    // work (time scales many orders apart), not the car, and would answer noise. The spans cut
+    // at breakpoints are shorter than h, where the exponential needs fewer squarings and is
+    // more accurate still, so the whole step's map is the one checked.
+    match energy_gain(&d.phi, &stiffness, &mass) {
+        Some(gain) if gain <= 1.0 + 1e-8 => {}
+        Some(gain) => return Err(refusal(h, &format!("a step would raise the free car's energy by a factor {}, which a passive car cannot do", crate::text::numfmt::exponential(gain, 3)))),
+        None => return Err(refusal(h, "its energy norm cannot be formed in floating point")),
+    }
+    match equilibrium_residual(group.model, &d, &stiffness, &mass, &input_stiffness) {
+        Some(r) if r <= 1e-6 => {}
+        Some(r) => return Err(refusal(h, &format!("a step would drift from the static equilibrium under a constant road by {} of it", crate::text::numfmt::exponential(r, 3)))),
+        None => return Err(refusal(h, "its stiffness matrix is not positive definite")),
+    }
+    let whole = Map::<S>::new(&d);
     Ok(move |z: &mut [f64; S], span: &Span| {
         if span.whole_step {
             whole.apply(z, span, &active);
         } else {
-            map(span.length)?.apply(z, span, &active);
+            Map::<S>::new(&discretised(span.length)?).apply(z, span, &active);
         }
         Ok(())
     })

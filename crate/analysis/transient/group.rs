@@ -33,9 +33,11 @@ pub(super) fn dot<const C: usize>(row: &[f64; C], x: &[f64; C]) -> f64 {
 pub(super) struct Group<'m, const N: usize, const S: usize> {
     /// The continuous model, for spans of other lengths than h.
     pub model: &'m GroupModel,
-    /// ż = A z + B y + B_u u.
+    /// A of ż = A z + B y + B_u u.
     pub a: [[f64; S]; S],
+    /// B, the road displacements' input matrix.
     pub b: [[f64; INPUTS]; S],
+    /// B_u, the damper-only road velocities' input matrix.
     pub bu: [[f64; INPUTS]; S],
     /// q̇ = v + feed·y.
     feed: [[f64; INPUTS]; N],
@@ -111,6 +113,7 @@ impl<'m, const N: usize, const S: usize> Group<'m, N, S> {
 
     /// Integrates the group from t = 0 over `steps` steps: each step whole when no breakpoint
     /// falls inside it, else span by span, cut at its breakpoints. `advance` is the integrator.
+    #[allow(clippy::too_many_arguments)]
     pub fn drive(
         &self,
         options: &TransientOptions,
@@ -125,6 +128,7 @@ impl<'m, const N: usize, const S: usize> Group<'m, N, S> {
         let mut z = self.initial_state(options, pre_road);
         self.record(&z, &grid[0], &schedule.velocity(0.0), 0, out);
         let mut irregular = schedule.irregular_steps().iter().peekable();
+        let mut spans = 0;
         for k in 0..steps {
             match irregular.next_if(|(step, _)| *step == k) {
                 None => {
@@ -137,16 +141,18 @@ impl<'m, const N: usize, const S: usize> Group<'m, N, S> {
                         velocity: schedule.velocity((k as f64 + 0.5) * h),
                     };
                     advance(&mut z, &span)?;
+                    spans += 1;
                 }
                 Some((_, points)) => {
                     for span in schedule.spans(k, points) {
                         advance(&mut z, &span)?;
+                        spans += 1;
                     }
                 }
             }
             self.record(&z, &grid[2 * k + 2], &schedule.velocity((k + 1) as f64 * h), k + 1, out);
         }
-        out.stats.evaluations += steps * if options.method == Method::Rk4 { 4 } else { 1 };
+        out.stats.evaluations += spans * if options.method == Method::Rk4 { 4 } else { 1 };
         Ok(())
     }
 }

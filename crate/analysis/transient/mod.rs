@@ -142,12 +142,15 @@ fn spring_rows(system: &System) -> Vec<(f64, [f64; DOF], [f64; INPUTS])> {
         .collect()
 }
 
+/// The eigenvalues (re, im), the fastest |s|/2π and the highest undamped natural frequency, Hz.
+pub(crate) type Spectrum = (Vec<(f64, f64)>, f64, f64);
+
 /// What the car's spectrum sets for a run: the eigenvalues (re, im) of every group's state
 /// matrix, the fastest of them as max|s|/2π (Hz; RK4's stability limit follows from them), and the
 /// highest undamped natural frequency (Hz).
 /// A passive car has no growing root, so a slightly positive real part (rounding on a slow root)
 /// is taken as zero rather than as a reason to refuse every step.
-pub(crate) fn spectrum(system: &System) -> Result<(Vec<(f64, f64)>, f64, f64), ModelError> {
+pub(crate) fn spectrum(system: &System) -> Result<Spectrum, ModelError> {
     let roots = crate::analysis::modal::state_eigenvalues(system)?;
     let eig: Vec<(f64, f64)> = roots.iter().map(|s| (s.re.min(0.0), s.im)).collect();
     let fastest = roots.iter().map(|s| s.norm()).fold(0.0, |a: f64, b| if b > a { b } else { a }) / (2.0 * PI);
@@ -206,7 +209,7 @@ fn road_before_start(wheels: &WheelSignals) -> [f64; INPUTS] {
 
 /// Integrates the motion with the car's spectrum already known, for callers that integrate the
 /// same car many times.
-pub(crate) fn integrate_with_spectrum(system: &System, options: &TransientOptions, spectrum: &(Vec<(f64, f64)>, f64, f64)) -> Result<Trajectory, ModelError> {
+pub(crate) fn integrate_with_spectrum(system: &System, options: &TransientOptions, spectrum: &Spectrum) -> Result<Trajectory, ModelError> {
     let steps = step_count(options.duration, options.time_step)?;
     options.wheels.validate()?;
     validate_initial(options)?;

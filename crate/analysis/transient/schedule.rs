@@ -14,9 +14,11 @@ pub(super) struct Span {
     pub length: f64,
     /// True for a whole step h with no breakpoint inside (the precomputed step applies).
     pub whole_step: bool,
-    /// y at its start (the right-hand limit), middle and end (the left-hand limit).
+    /// y at its start (the right-hand limit).
     pub start: [f64; INPUTS],
+    /// y at its middle (RK4's middle stages).
     pub middle: [f64; INPUTS],
+    /// y at its end (the left-hand limit).
     pub end: [f64; INPUTS],
     /// The damper-only road velocity u (impulses), constant over the span, m/s.
     pub velocity: [f64; INPUTS],
@@ -43,7 +45,7 @@ impl<'a> Schedule<'a> {
         let mut irregular: Vec<(usize, Vec<f64>)> = Vec::new();
         for b in times {
             // The step k with t_k < b ≤ t_{k+1}, with t_k computed as the samples are.
-            let mut k = ((b / h).ceil() as usize).saturating_sub(1).min(steps - 1);
+            let mut k = ((b / h).ceil() as usize).saturating_sub(1).min(steps.saturating_sub(1));
             while k + 1 < steps && ((k + 1) as f64) * h < b {
                 k += 1;
             }
@@ -102,5 +104,35 @@ impl<'a> Schedule<'a> {
             return [0.0; INPUTS];
         }
         std::array::from_fn(|r| self.wheels.0[r].iter().map(|s| s.damper_velocity(t)).sum())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::inputs::signals::Signal;
+
+    #[test]
+    fn steps_are_cut_at_each_breakpoint_and_read_on_each_side() {
+        // A pulse from 0.0125 s to 0.05 s (the end on a sample) and an impulse of 0.3 ms inside
+        // one step, at h = 5 ms: the jumps sit in steps 2 and 9 (0.05 s is step 9's right end),
+        // the impulse's two edges in step 4.
+        let mut w = WheelSignals::none();
+        w.0[0].push(Signal::Pulse { height: 0.1, duration: 0.0375, delay: 0.0125 });
+        w.0[1].push(Signal::Impulse { velocity: 2.0, width: 3e-4, delay: 0.0201 });
+        let s = Schedule::new(&w, 5e-3, 20);
+        let steps: Vec<usize> = s.irregular_steps().iter().map(|(k, _)| *k).collect();
+        assert_eq!(steps, vec![2, 4, 9]);
+        let rising = s.spans(2, &s.irregular_steps()[0].1);
+        assert_eq!(rising.len(), 2);
+        assert!((rising[0].length - 2.5e-3).abs() < 1e-15 && rising[0].end[0] == 0.0 && rising[1].start[0] == 0.1);
+        let impulse = s.spans(4, &s.irregular_steps()[1].1);
+        assert_eq!(impulse.len(), 3);
+        assert!((impulse[1].length - 3e-4).abs() < 1e-15);
+        assert_eq!([impulse[0].velocity[1], impulse[1].velocity[1], impulse[2].velocity[1]], [0.0, 2.0, 0.0]);
+        // The step that ends on the falling edge reads the pulse's top up to its end.
+        let falling = s.spans(9, &s.irregular_steps()[2].1);
+        assert_eq!(falling.len(), 1);
+        assert_eq!((falling[0].start[0], falling[0].end[0]), (0.1, 0.1));
     }
 }
