@@ -47,13 +47,15 @@ impl<const S: usize> Map<S> {
     }
 }
 
-/// The exact integrator for a group: the step h's map once, a span's own map at each breakpoint.
+/// The exact integrator for a group over `steps` steps: the step h's map once, a span's own map
+/// at each breakpoint.
 /// `active` marks the wheels with a displacement signal; the others' columns are skipped.
 /// `stiffness`, `mass` and `input_stiffness` are the group's K, M and Ky, against which each map
 /// is checked.
 pub(super) fn stepper<'g, const N: usize, const S: usize>(
     group: &'g Group<N, S>,
     h: f64,
+    steps: usize,
     active: [bool; INPUTS],
     stiffness: DMatrix<f64>,
     mass: DMatrix<f64>,
@@ -72,8 +74,9 @@ pub(super) fn stepper<'g, const N: usize, const S: usize>(
         None => return Err(refusal(h, "its energy norm cannot be formed in floating point")),
     }
     match equilibrium_residual(group.model, &d, &stiffness, &mass, &input_stiffness) {
-        Some(r) if r <= 1e-6 => {}
-        Some(r) => return Err(refusal(h, &format!("a step would drift from the static equilibrium under a constant road by {} of it", crate::text::numfmt::exponential(r, 3)))),
+        // Each step may drift by r; over the run that must stay below 1e-5 of the equilibrium.
+        Some(r) if r * steps as f64 <= 1e-5 => {}
+        Some(r) => return Err(refusal(h, &format!("a step would drift from the static equilibrium under a constant road by {} of it, {} over the {steps} steps", crate::text::numfmt::exponential(r, 3), crate::text::numfmt::exponential(r * steps as f64, 3)))),
         None => return Err(refusal(h, "its stiffness matrix is not positive definite")),
     }
     let whole = Map::<S>::new(&d);

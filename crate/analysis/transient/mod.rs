@@ -257,7 +257,42 @@ pub(crate) fn integrate_with_spectrum(system: &System, options: &TransientOption
     if out.displacement.iter().chain(&out.velocity).flatten().chain(&out.energy).chain(&out.body_acceleration).any(|v| !v.is_finite()) {
         return Err(ModelError::numerical("transient response", "the solution overflowed; check the inputs and the step"));
     }
+    if options.method == Method::Exact {
+        check_passive(&out, &options.wheels, &schedule, h)?;
+    }
     Ok(out)
+}
+
+/// With inputs that are constant between breakpoints (steps, pulses, potholes, impulses) a
+/// passive car cannot gain energy between them: the exact method's answer is refused when its
+/// energy rises by more than 1e-6 of its peak over the steps where the road holds still, the
+/// sign of a car whose time scales lie too many orders apart for the matrix exponential.
+fn check_passive(out: &Trajectory, wheels: &WheelSignals, schedule: &Schedule, h: f64) -> Result<(), ModelError> {
+    let constant_between_breakpoints = wheels.0.iter().flatten().all(|s| matches!(s, Signal::Step { .. } | Signal::Pulse { .. } | Signal::Impulse { .. }));
+    if !constant_between_breakpoints {
+        return Ok(());
+    }
+    let mut irregular = schedule.irregular_steps().iter().map(|(k, _)| *k).peekable();
+    let mut gained = 0.0;
+    for k in 0..out.energy.len() - 1 {
+        if irregular.next_if_eq(&k).is_some() || schedule.velocity((k as f64 + 0.5) * h).iter().any(|&u| u != 0.0) {
+            continue;
+        }
+        gained += (out.energy[k + 1] - out.energy[k]).max(0.0);
+    }
+    let peak = out.energy.iter().fold(0.0f64, |m, e| m.max(e.abs()));
+    if gained > 1e-6 * peak {
+        return Err(ModelError::option(
+            "timeStep",
+            h,
+            format!(
+                "a car whose matrix exponential over the step can be computed accurately; for this car's parameters, whose time scales lie too many orders apart, the answer gains {} J of energy while the road holds still (peak {} J), which a passive car cannot do: check the parameters",
+                crate::text::numfmt::exponential(gained, 3),
+                crate::text::numfmt::exponential(peak, 3)
+            ),
+        ));
+    }
+    Ok(())
 }
 
 /// ½yᵀK_yy y: the part of the springs' energy that depends on the road alone (K_yy = Σ k·e·eᵀ),
@@ -327,7 +362,7 @@ fn run_group<const N: usize, const S: usize>(
             let active: [bool; INPUTS] = std::array::from_fn(|w| options.wheels.0[w].iter().any(|s| s.impulse().is_none()));
             let idx = &model.coordinates;
             let (stiffness, mass, input_stiffness) = (System::block(&system.stiffness, idx), System::block(&system.mass, idx), System::input_block(&system.input_stiffness, idx));
-            group.drive(options, schedule, grid, pre_road, steps, out, exact::stepper(&group, options.time_step, active, stiffness, mass, input_stiffness)?)
+            group.drive(options, schedule, grid, pre_road, steps, out, exact::stepper(&group, options.time_step, steps, active, stiffness, mass, input_stiffness)?)
         }
         Method::Rk4 => group.drive(options, schedule, grid, pre_road, steps, out, rk4::stepper(&group)),
     }
@@ -510,6 +545,47 @@ mod tests {
                 assert!(message.contains("timeStep") && message.contains("time scales"), "{message}");
             }
         }
+    }
+
+    #[test]
+    fn extreme_valid_cars_are_answered_within_the_energy_bound_or_refused() {
+        // Cars drawn log-uniformly over the accepted ranges (1e-9 to 1e12, lengths to 1e3 m;
+        // every other car over 1e-2 to 1e7, lengths 1e-2 to 10 m, odd but nearer a car),
+        // each hit by a 0.6 m step under y1 at t = 0. From then on the road is constant and the
+        // car passive, so its energy never exceeds what the step gave it at t = 0⁺ (closed form:
+        // the tyre damper's kick ½Δy²c1²(1/m1 + B²/I1) and the tyre spring's ½k1Δy²). Every answer
+        // must be finite and within that; a car that cannot be computed must be refused, naming
+        // a field.
+        let mut rng = crate::inputs::road::SplitMix64::new(17);
+        let mut draw = |lo: f64, hi: f64| (lo.ln() + (hi.ln() - lo.ln()) * rng.next_f64()).exp();
+        let (mut answered, mut refused) = (0, 0);
+        for trial in 0..300 {
+            let (lengths, others) = if trial % 2 == 0 { ((1e-9, 1e3), (1e-9, 1e12)) } else { ((1e-2, 10.0), (1e-2, 1e7)) };
+            let v: Vec<f64> = (0..16).map(|i| if i >= 13 { draw(lengths.0, lengths.1) } else { draw(others.0, others.1) }).collect();
+            let p = Parameters { m1: v[0], m2: v[1], m3: v[2], I1: v[3], I2: v[4], I3: v[5], I4: v[6], k1: v[7], k2: v[8], k3: v[9], c1: v[10], c2: v[11], c3: v[12], L1: v[13], L2: v[14], B: v[15] };
+            let Ok(s) = System::new(&p) else { continue };
+            let mut w = WheelSignals::none();
+            w.0[0].push(Signal::Step { height: 0.6, delay: 0.0 });
+            let options = TransientOptions { duration: 0.5, time_step: 1e-3, method: Method::Exact, wheels: w, initial_displacement: [0.0; DOF], initial_velocity: [0.0; DOF] };
+            match integrate(&s, &options) {
+                Ok(t) => {
+                    answered += 1;
+                    let given = 0.5 * 0.36 * (p.c1 * p.c1 * (1.0 / p.m1 + p.B * p.B / p.I1) + p.k1);
+                    let most = t.energy.iter().fold(0.0f64, |m, &e| m.max(e));
+                    // The exact method's promise for the car it accepts: a drift from the
+                    // equilibrium below 1e-5 of it over the run, so the energy within 1e-4.
+                    assert!(most <= given * (1.0 + 1e-4), "{p:?}: energy {most:e} J above the {given:e} J the step gave");
+                    let (ride, _) = crate::measures::ride::ride_measures(&s, &t);
+                    assert!(ride.summary.vibration_dose_value.is_some_and(f64::is_finite) && ride.summary.weighted_rms.is_some_and(f64::is_finite), "{p:?}");
+                }
+                Err(e) => {
+                    refused += 1;
+                    assert!(e.field().is_some() || e.to_string().contains("failed"), "{e}");
+                }
+            }
+        }
+        eprintln!("answered {answered}, refused {refused}");
+        assert!(answered > 20 && refused > 20, "answered {answered}, refused {refused}");
     }
 
     #[test]
