@@ -4,7 +4,8 @@
 //! With v = q̇ − M⁻¹Cy·y the equations M q̈ + C q̇ + K q = Ky y + Cy ẏ become
 //!   q̇ = v + M⁻¹Cy y,   v̇ = −M⁻¹K q − M⁻¹C v + (M⁻¹Ky − M⁻¹C M⁻¹Cy) y,
 //! so a step in y needs no Dirac impulse in ẏ: the velocity jump M⁻¹Cy·Δy comes out of the
-//! output equation, exactly as the impulsive damper force of a step would give.
+//! output equation, exactly as the impulsive damper force of a step would give. A road velocity
+//! u fed to the tyre dampers alone (an impulse, y = 0) is the force Cy·u: v̇ gains M⁻¹Cy·u.
 
 use crate::model::assembly::System;
 use crate::error::ModelError;
@@ -20,8 +21,10 @@ pub struct GroupModel {
     pub a: DMatrix<f64>,
     /// B, 2n×4.
     pub b: DMatrix<f64>,
-    /// M⁻¹Cy, n×4: q̇ = v + (M⁻¹Cy) y, and the velocity jump of an impulse.
+    /// M⁻¹Cy, n×4: q̇ = v + (M⁻¹Cy) y.
     pub velocity_feedthrough: DMatrix<f64>,
+    /// B_u = [0; M⁻¹Cy], 2n×4: how a road velocity fed to the tyre dampers alone enters ż.
+    pub velocity_input: DMatrix<f64>,
 }
 
 impl GroupModel {
@@ -40,7 +43,9 @@ impl GroupModel {
         let mut b = DMatrix::zeros(2 * n, INPUTS);
         b.view_mut((0, 0), (n, INPUTS)).copy_from(&minv_cy);
         b.view_mut((n, 0), (n, INPUTS)).copy_from(&(&m_inv * &ky - &minv_c * &minv_cy));
-        Ok(GroupModel { coordinates: coordinates.to_vec(), a, b, velocity_feedthrough: minv_cy })
+        let mut velocity_input = DMatrix::zeros(2 * n, INPUTS);
+        velocity_input.view_mut((n, 0), (n, INPUTS)).copy_from(&minv_cy);
+        Ok(GroupModel { coordinates: coordinates.to_vec(), a, b, velocity_feedthrough: minv_cy, velocity_input })
     }
 
     /// Number of coordinates n (the state has 2n).
@@ -50,7 +55,8 @@ impl GroupModel {
 }
 
 /// The exact discrete-time map of one group over a step h with a first-order (linear) hold of
-/// the input between samples: z₊ = Φ z + Γ0 y_k + Γ1 y_{k+1}.
+/// the input between samples and a constant damper-only road velocity u over the step:
+/// z₊ = Φ z + Γ0 y_k + Γ1 y_{k+1} + Γu u.
 #[derive(Debug, Clone)]
 pub struct Discretised {
     /// Φ = e^{Ah}.
@@ -59,25 +65,29 @@ pub struct Discretised {
     pub gamma0: DMatrix<f64>,
     /// Γ1 = (1/h)∫₀ʰ e^{Aτ}B (h − τ) dτ.
     pub gamma1: DMatrix<f64>,
+    /// Γu = ∫₀ʰ e^{Aτ} dτ B_u.
+    pub gamma_velocity: DMatrix<f64>,
 }
 
 /// Discretises a group exactly, from one exponential of the augmented matrix
-/// [[A h, B h, 0], [0, 0, I], [0, 0, 0]] (Van Loan's block method): its first block row holds
-/// Φ, ∫e^{Aτ}dτ·B and the first-order-hold term.
+/// [[A h, B h, B_u h, 0], [0, 0, 0, I], [0, 0, 0, 0], [0, 0, 0, 0]] (Van Loan's block method):
+/// its first block row holds Φ, ∫e^{Aτ}dτ·B, ∫e^{Aτ}dτ·B_u and the first-order-hold term.
 pub fn discretise(model: &GroupModel, h: f64) -> Result<Discretised, ModelError> {
     let s = 2 * model.size();
-    let total = s + 2 * INPUTS;
+    let total = s + 3 * INPUTS;
     let mut e = DMatrix::zeros(total, total);
     e.view_mut((0, 0), (s, s)).copy_from(&(&model.a * h));
     e.view_mut((0, s), (s, INPUTS)).copy_from(&(&model.b * h));
+    e.view_mut((0, s + INPUTS), (s, INPUTS)).copy_from(&(&model.velocity_input * h));
     for i in 0..INPUTS {
-        e[(s + i, s + INPUTS + i)] = 1.0;
+        e[(s + i, s + 2 * INPUTS + i)] = 1.0;
     }
     let x = expm(&e)?;
     let phi = x.view((0, 0), (s, s)).into_owned();
     let integral = x.view((0, s), (s, INPUTS)).into_owned();
-    let gamma1 = x.view((0, s + INPUTS), (s, INPUTS)).into_owned();
-    Ok(Discretised { phi, gamma0: integral - &gamma1, gamma1 })
+    let gamma_velocity = x.view((0, s + INPUTS), (s, INPUTS)).into_owned();
+    let gamma1 = x.view((0, s + 2 * INPUTS), (s, INPUTS)).into_owned();
+    Ok(Discretised { phi, gamma0: integral - &gamma1, gamma1, gamma_velocity })
 }
 
 /// The matrix exponential by scaling and squaring with a degree-18 Taylor polynomial after
@@ -107,6 +117,80 @@ pub fn expm(a: &DMatrix<f64>) -> Result<DMatrix<f64>, ModelError> {
     } else {
         Err(ModelError::numerical("matrix exponential", "the result overflowed"))
     }
+}
+
+/// How much one step z₊ = Φ z can raise the free system's energy E = ½qᵀKq + ½vᵀMv (v = q̇ with
+/// the road flat): max E(Φz)/E(z), as ‖LᵀΦL⁻ᵀ‖₂² with P = blockdiag(K, M) = LLᵀ, by power
+/// iteration. A passive car gives at most 1; more means the matrix exponential has lost its
+/// accuracy (a car whose time scales span too many orders for the step), and `None` that the
+/// energy norm itself cannot be formed.
+pub fn energy_gain(phi: &DMatrix<f64>, stiffness: &DMatrix<f64>, mass: &DMatrix<f64>) -> Option<f64> {
+    let n = stiffness.nrows();
+    let mut p = DMatrix::zeros(2 * n, 2 * n);
+    p.view_mut((0, 0), (n, n)).copy_from(stiffness);
+    p.view_mut((n, n), (n, n)).copy_from(mass);
+    let l = p.cholesky()?.unpack();
+    let lt = l.transpose();
+    // G = Lᵀ Φ L⁻ᵀ, with L⁻ᵀ applied as a triangular solve on Φᵀ's side: G = Lᵀ (L⁻¹ Φᵀ)ᵀ.
+    let right = l.solve_lower_triangular(&phi.transpose())?.transpose();
+    let g = &lt * right;
+    if !g.iter().all(|v| v.is_finite()) {
+        return None;
+    }
+    let gtg = g.transpose() * &g;
+    let mut x = nalgebra::DVector::from_fn(2 * n, |i, _| 1.0 + 0.37 * i as f64);
+    let mut estimate = 0.0;
+    for _ in 0..60 {
+        let y = &gtg * &x;
+        let norm = y.norm();
+        if !(norm.is_finite() && norm > 0.0) {
+            return if norm == 0.0 { Some(0.0) } else { None };
+        }
+        estimate = norm / x.norm();
+        x = y / norm;
+    }
+    Some(estimate)
+}
+
+/// How far a discretised step misses the static equilibrium it must keep: under a constant y the
+/// exact map holds z = [K⁻¹Ky y; −M⁻¹Cy y] fixed, and under a constant damper-only velocity u it
+/// holds [K⁻¹Cy u; 0]. Returns the largest residual (Φ − I)z + Γ·input over the wheels, in the
+/// energy norm relative to the equilibrium's own spring energy (an amplitude ratio): rounding
+/// gives about 1e-15; a large value means the input terms have lost their accuracy. `None`
+/// when K is not positive definite.
+pub fn equilibrium_residual(model: &GroupModel, d: &Discretised, stiffness: &DMatrix<f64>, mass: &DMatrix<f64>, input_stiffness: &DMatrix<f64>) -> Option<f64> {
+    let n = model.size();
+    let k = stiffness.clone().cholesky()?;
+    let energy = |q: &nalgebra::DVector<f64>, v: &nalgebra::DVector<f64>| (q.dot(&(stiffness * q)) + v.dot(&(mass * v))).max(0.0).sqrt();
+    let mut worst: f64 = 0.0;
+    let identity = DMatrix::<f64>::identity(2 * n, 2 * n);
+    let step = &d.phi - identity;
+    let cy = mass * &model.velocity_feedthrough;
+    for w in 0..INPUTS {
+        // Displacement input: q = K⁻¹Ky e_w, v = −M⁻¹Cy e_w, driven through Γ0 + Γ1.
+        let q = k.solve(&input_stiffness.column(w).into_owned());
+        let v = -model.velocity_feedthrough.column(w).into_owned();
+        // Damper-only velocity: q = K⁻¹Cy e_w, v = 0, driven through Γu.
+        let qu = k.solve(&cy.column(w).into_owned());
+        let vu = nalgebra::DVector::zeros(n);
+        let cases = [(q, v, &d.gamma0 + &d.gamma1), (qu, vu, d.gamma_velocity.clone())];
+        for (q, v, gamma) in cases {
+            let scale = energy(&q, &nalgebra::DVector::zeros(n));
+            if !(scale > 0.0) {
+                continue;
+            }
+            let mut z = nalgebra::DVector::zeros(2 * n);
+            z.rows_mut(0, n).copy_from(&q);
+            z.rows_mut(n, n).copy_from(&v);
+            let r = &step * z + gamma.column(w);
+            let error = energy(&r.rows(0, n).into_owned(), &r.rows(n, n).into_owned()) / scale;
+            if !error.is_finite() {
+                return Some(f64::INFINITY);
+            }
+            worst = worst.max(error);
+        }
+    }
+    Some(worst)
 }
 
 /// |R(z)| of the classical RK4 stability function R(z) = 1 + z + z²/2 + z³/6 + z⁴/24.
@@ -167,6 +251,27 @@ mod tests {
         // Closed form: |R(iy)|² = 1 − y⁶/72 + y⁸/576, which is 1 at y = √8.
         let h = rk4_step_limit(&[(0.0, 1.0)]);
         assert!((h - 8f64.sqrt()).abs() < 1e-9, "{h}");
+    }
+
+    #[test]
+    fn a_step_of_the_papers_car_keeps_its_equilibrium_and_does_not_raise_its_energy() {
+        // Closed forms: a passive free system loses energy, so every step's gain is at most 1
+        // (exactly 1 with the dampers removed); a constant input's static equilibrium is a fixed
+        // point of the step.
+        for p in [Parameters::default(), Parameters::default().undamped()] {
+            let sys = System::new(&p).unwrap();
+            for idx in &sys.groups {
+                let g = GroupModel::new(&sys, idx).unwrap();
+                let d = discretise(&g, 1e-3).unwrap();
+                let gain = energy_gain(&d.phi, &System::block(&sys.stiffness, idx), &System::block(&sys.mass, idx)).unwrap();
+                assert!(gain <= 1.0 + 1e-12, "{gain}");
+                if p.c1 == 0.0 {
+                    assert!((gain - 1.0).abs() < 1e-10, "{gain}");
+                }
+                let residual = equilibrium_residual(&g, &d, &System::block(&sys.stiffness, idx), &System::block(&sys.mass, idx), &System::input_block(&sys.input_stiffness, idx)).unwrap();
+                assert!(residual < 1e-12, "{residual}");
+            }
+        }
     }
 
     #[test]
