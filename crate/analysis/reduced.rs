@@ -46,13 +46,13 @@ fn squared_frequencies(masses: &[f64], springs: Springs) -> Result<Vec<f64>, Mod
     // Rows by decreasing norm, so that Householder QR is row-wise backward stable (Cox & Higham).
     let row_norm = |g: &[f64], r: usize| g[r * n..(r + 1) * n].iter().map(|x| x * x).sum::<f64>();
     let mut rows: Vec<usize> = (0..n).collect();
-    crate::analysis::modal::sort_small(&mut rows, &|&r| -row_norm(&g, r));
+    crate::linalg::sort_small(&mut rows, &|&r| -row_norm(&g, r));
     g = rows.iter().flat_map(|&r| g[r * n..(r + 1) * n].to_vec()).collect();
     pivoted_qr_r(&mut g, n);
     // Jacobi on Rᵀ: the columns of Rᵀ are the rows of R.
     let mut x: Vec<f64> = (0..n * n).map(|i| g[(i % n) * n + i / n]).collect();
     let mut sigma = one_sided_jacobi(&mut x, n)?;
-    crate::analysis::modal::sort_small(&mut sigma, &|v| *v);
+    crate::linalg::sort_small(&mut sigma, &|v| *v);
     let values: Vec<f64> = sigma.iter().map(|s| s * s).collect();
     match values.iter().position(|w2| !(w2.is_finite() && *w2 > 0.0)) {
         // D is invertible and every k > 0, so G is nonsingular: a zero here is a numerical failure.
