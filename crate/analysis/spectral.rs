@@ -682,6 +682,58 @@ mod tests {
         eprintln!("worst relative difference from the NumPy reference: {worst:e}");
     }
 
+    /// σ(RMS)/RMS expected of a record of `duration` s of a Gaussian process with PSD S(f):
+    /// var(mean square) ≈ (1/T)·∫S² df for a record much longer than the process' memory
+    /// (Bendat & Piersol, *Random Data*, §8.2), so σ(RMS)/RMS ≈ ½·√(∫S² df / T) / ∫S df.
+    fn rms_scatter(outputs: &Outputs, road: &RoadSpectrum, band: Band, duration: f64) -> [f64; OUTPUTS] {
+        let n = 20_000;
+        let (u0, u1) = (band.low.ln(), band.high.ln());
+        let (mut mean, mut square) = ([0.0; OUTPUTS], [0.0; OUTPUTS]);
+        let mut s = [0.0; OUTPUTS];
+        for k in 0..=n {
+            let f = (u0 + (u1 - u0) * k as f64 / n as f64).exp();
+            outputs.psd(road, f, &mut s);
+            let w = if k == 0 || k == n { 0.5 } else { 1.0 } * (u1 - u0) / n as f64 * f;
+            for o in 0..OUTPUTS {
+                mean[o] += w * s[o];
+                square[o] += w * s[o] * s[o];
+            }
+        }
+        std::array::from_fn(|o| 0.5 * (square[o] / duration).sqrt() / mean[o])
+    }
+
+    #[test]
+    fn a_long_random_road_in_the_time_domain_agrees_within_its_statistical_scatter() {
+        use crate::analysis::transient::{Method, TransientOptions};
+        // The transient solver on a generated ISO 8608 class C road (independent tracks, the
+        // band inputs::road::BAND) at 20 m/s for 120 s, against the spectrum over the same band.
+        let system = paper();
+        let speed = 20.0;
+        let duration = 120.0;
+        let wheels = crate::inputs::road_events::iso8608("C", speed, 7.0, system.params.L1 + system.params.L2).unwrap();
+        let options = TransientOptions { duration, time_step: 2e-3, method: Method::Exact, wheels, initial_displacement: [0.0; DOF], initial_velocity: [0.0; DOF] };
+        let record = crate::measures::record::transient_record(&system, &options).unwrap();
+        let ride = &record.ride.summary;
+        let road = road("C", speed, TrackModel::Independent);
+        let band = Band { low: crate::inputs::road::BAND.0 * speed, high: crate::inputs::road::BAND.1 * speed };
+        let spectral = ride_rms(&system, &road, band).unwrap();
+        let scatter = rms_scatter(&Outputs::new(system.clone()), &road, band, duration);
+        let mut pairs = vec![(WEIGHTED_BODY_ACCELERATION, ride.weighted_rms.unwrap()), (BODY_ACCELERATION, ride.unweighted_rms)];
+        for r in 0..INPUTS {
+            pairs.push((SUSPENSION_TRAVEL + r, ride.suspension_travel_rms[r]));
+            pairs.push((TYRE_LOAD + r, ride.tyre_load_rms[r]));
+        }
+        for (k, time_domain) in pairs {
+            let relative = time_domain / spectral.rms[k] - 1.0;
+            // Four standard deviations of one record's scatter, plus 0.5 % for what the time
+            // domain leaves out: the tyre damper's share of the tyre load (c1·ω/k1 ≤ 3 % below
+            // 10 Hz, squared) and the start from rest.
+            let bound = 4.0 * scatter[k] + 0.005;
+            eprintln!("{:28} time {time_domain:.5e} spectral {:.5e} difference {relative:+.4} (1σ {:.4})", output_names()[k], spectral.rms[k], scatter[k]);
+            assert!(relative.abs() <= bound, "{}: time domain {time_domain}, spectral {}, difference {relative:+.4} beyond ±{bound:.4}", output_names()[k], spectral.rms[k]);
+        }
+    }
+
     #[test]
     fn normal_tail_matches_known_values() {
         // Standard normal upper tail: P(Z > 1) = 0.158655254, P(Z > 2) = 0.022750132, P(Z > 3) = 0.001349898.
