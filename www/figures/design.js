@@ -5,7 +5,7 @@
 // comfort against road holding beside it. The spectra are exact, so the map has no random noise.
 import { el, uid } from "../lib/dom.js";
 import { createPlot } from "../lib/plot.js";
-import { sig, percent, kmhPerMps } from "../lib/format.js";
+import { sig, fixed, formatNumber, kmhPerMps } from "../lib/format.js";
 import { cssColor } from "../lib/theme.js";
 import { toCsv, download, parameterComment } from "../lib/csv.js";
 import { ROAD_CLASSES } from "../lib/signals.js";
@@ -162,7 +162,7 @@ export function mount(container, ctx) {
   const best = el("div", { class: "design-best", "aria-live": "polite" });
   const applyButton = el("button", { type: "button" }, "Use the best setting");
   const csvButton = el("button", { type: "button" }, "⬇ CSV");
-  const paretoCard = el("div", { class: "plot-card" }, el("h3", {}, "Trade-off", el("span", { class: "sub" }, "comfort a_w against road holding; the Pareto front in colour")));
+  const paretoCard = el("div", { class: "plot-card" }, el("h3", {}, "Trade-off", el("span", { class: "sub" }, "comfort a_w against road holding: every setting (grey), this car (red) and the Pareto front")));
   const grid = el("div", { class: "plot-grid" }, el("div", { class: "plot-card" }, el("h3", {}, "Comfort map", el("span", { class: "sub" }, "Wk-weighted RMS body acceleration")), canvas, legend), paretoCard);
   root.append(message, grid, best, el("div", { class: "toolbar" }, applyButton, csvButton),
     el("p", { class: "note" }, "Softer springs and dampers isolate the body but let the wheels bounce: the tyre load varies more and the wheel lifts more often. ",
@@ -199,7 +199,7 @@ export function mount(container, ctx) {
     canvas.style.height = `${height}px`;
     const g = canvas.getContext("2d");
     g.setTransform(ratio, 0, 0, ratio, 0, 0);
-    const pad = { left: 56, bottom: 40, top: 8, right: 8 };
+    const pad = { left: 56, bottom: 40, top: 8, right: 32 };
     const w = width - pad.left - pad.right;
     const h = height - pad.top - pad.bottom;
     const values = map.weightedBodyAcceleration.filter(Number.isFinite);
@@ -265,13 +265,17 @@ export function mount(container, ctx) {
   }
 
   function drawPareto() {
-    const { map, front } = shown;
-    const centre = Math.floor(shown.ny / 2) * shown.nx + Math.floor(shown.nx / 2);
+    const { map, front, nx, ny } = shown;
+    const centre = Math.floor(ny / 2) * nx + Math.floor(nx / 2);
+    const percentOf = (k) => map.tyreLoadRatio[k] * 100;
+    const all = Array.from(map.tyreLoadRatio.keys()).filter((k) => k % 5 === 0); // a sample, so the front stays visible
+    const comfort = map.weightedBodyAcceleration.filter(Number.isFinite);
     pareto.update({
-      data: [front.map((k) => map.tyreLoadRatio[k] * 100), front.map((k) => map.weightedBodyAcceleration[k])],
+      data: [front.map(percentOf), front.map((k) => map.weightedBodyAcceleration[k])],
+      yRange: [Math.min(...comfort) * 0.95, Math.max(...comfort) * 1.02],
       overlays: [
-        ...Array.from(map.tyreLoadRatio, (r, k) => ({ x: r * 100, y: map.weightedBodyAcceleration[k], color: "--fg-muted", label: "setting" })).filter((_, k) => k % 3 === 0),
-        { x: map.tyreLoadRatio[centre] * 100, y: map.weightedBodyAcceleration[centre], color: "--c-body", label: "near this car" },
+        { x: all.map(percentOf), y: all.map((k) => map.weightedBodyAcceleration[k]), color: "--fg-muted", label: "every setting on the map" },
+        { x: [percentOf(centre)], y: [map.weightedBodyAcceleration[centre]], color: "--c-body", label: "this car" },
       ],
     });
   }
@@ -287,7 +291,7 @@ export function mount(container, ctx) {
     const x = options.x.values[k % nx];
     const y = options.y.values[Math.floor(k / nx)];
     best.replaceChildren(el("p", {}, `Best within the limits: ${options.x.name} = ${sig(x, 4)}, ${options.y.name} = ${sig(y, 4)}, giving a_w = ${sig(map.weightedBodyAcceleration[k], 3)} m/s², `,
-      `tyre load ${percent(map.tyreLoadRatio[k] * 100, 1)} RMS of static, wheel lift ${percent(map.wheelLiftProbability[k] * 100, 2)} of the time, RMS travel ${sig(map.suspensionTravel[k] * 1000, 3)} mm.`));
+      `RMS tyre load ${fixed(map.tyreLoadRatio[k] * 100, 1)} % of static, wheel lift ${formatNumber(map.wheelLiftProbability[k] * 100, 2)} % of the time, RMS travel ${sig(map.suspensionTravel[k] * 1000, 3)} mm.`));
   }
 
   function update(results) {

@@ -5,7 +5,7 @@
 // same measures against speed, and a time-domain run on the same road class as a cross-check.
 import { el, uid } from "../lib/dom.js";
 import { createPlot } from "../lib/plot.js";
-import { fixed, sig, percent, kmhPerMps } from "../lib/format.js";
+import { fixed, sig, percent, formatNumber, kmhPerMps } from "../lib/format.js";
 import { toCsv, download, parameterComment } from "../lib/csv.js";
 import { ROAD_CLASSES } from "../lib/signals.js";
 
@@ -202,8 +202,8 @@ export function mount(container, ctx) {
       ...model.wheels.map((w) => row(`Suspension travel, ${w.corner}`, `${sig(rms.suspensionTravel[w.name] * 1000, 3)} mm`)),
       ...model.wheels.map((w) => {
         const ratio = rms.tyreLoad[w.name] / result.staticLoad[w.name];
-        return row(`Dynamic tyre load, ${w.corner}`, `${sig(rms.tyreLoad[w.name], 3)} N (${percent(ratio * 100, 1)} of ${sig(result.staticLoad[w.name], 4)} N static)`,
-          `wheel lifts ${percent(result.wheelLiftProbability[w.name] * 100, 2)} of the time`);
+        return row(`Dynamic tyre load, ${w.corner}`, `${sig(rms.tyreLoad[w.name], 3)} N (${fixed(ratio * 100, 1)} % of ${sig(result.staticLoad[w.name], 4)} N static)`,
+          `the wheel lifts ${formatNumber(result.wheelLiftProbability[w.name] * 100, 2)} % of the time`);
       }),
     ];
     return el("table", { class: "data" },
@@ -245,7 +245,7 @@ export function mount(container, ctx) {
         el("td", {}, `${sig(time * scale, 3)} ${unit}`),
         el("td", {}, `${sig(spectral * scale, 3)} ${unit}`),
         el("td", {}, percent(((time - spectral) / spectral) * 100, 1)),
-        el("td", {}, `±${percent(sigma * 100, 1)}`))))));
+        el("td", {}, `±${fixed(sigma * 100, 1)} %`))))));
     checkNote.textContent = "Both describe the same car on the same kind of road: the spectrum gives the exact mean square of the stationary random response, "
       + "while the time-domain run measures one finite record of one random road, so its RMS scatters around the spectral value. "
       + "The scatter shrinks as 1/√T; narrow resonant peaks (slow decay, long memory) make it larger, which is why displacements scatter more than accelerations.";

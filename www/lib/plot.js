@@ -43,6 +43,8 @@ const resolveColor = (color) => (typeof color === "string" && color.startsWith("
 /** Tick labels for a log axis: label only the powers of ten, as 10ⁿ (1, 10 and 0.1 written plainly). */
 function logTickLabels(u, splits) {
   return splits.map((value) => {
+    // uPlot's log-axis filter hands over null for the ticks it leaves unlabelled.
+    if (!(value > 0)) return "";
     const exponent = Math.log10(value);
     if (Math.abs(exponent - Math.round(exponent)) > 1e-9) return "";
     const e = Math.round(exponent);
