@@ -9,7 +9,7 @@
 use crate::analysis::frf::{MAX_FREQUENCIES, MAX_FREQUENCY_HZ};
 use crate::error::ModelError;
 use crate::inputs::road::N0;
-use crate::measures::ride::{comfort_band, static_tyre_loads, wk_magnitude};
+use crate::measures::ride::{comfort_band, static_tyre_loads, wk_gain_squared};
 use crate::model::assembly::{full_car_model, System};
 use crate::model::params::Parameters;
 use crate::model::{points, DOF, DOF_NAMES, INPUTS};
@@ -192,13 +192,13 @@ impl Outputs {
     }
 
     /// Adds |o|²·g of every output of one road input column to `out`.
-    fn add_outputs(&self, omega: f64, weight: f64, g: f64, u: &[C64; INPUTS], q: &[C64; DOF], out: &mut [f64; OUTPUTS]) {
+    fn add_outputs(&self, omega: f64, weight_squared: f64, g: f64, u: &[C64; INPUTS], q: &[C64; DOF], out: &mut [f64; OUTPUTS]) {
         for i in 0..DOF {
             out[i] += g * q[i].norm_sqr();
         }
         let acceleration = q[BODY_BOUNCE] * (-omega * omega);
         out[BODY_ACCELERATION] += g * acceleration.norm_sqr();
-        out[WEIGHTED_BODY_ACCELERATION] += g * weight * weight * acceleration.norm_sqr();
+        out[WEIGHTED_BODY_ACCELERATION] += g * weight_squared * acceleration.norm_sqr();
         let p = &self.system.params;
         let tyre = C64::new(p.k1, omega * p.c1);
         for wheel in 0..INPUTS {
@@ -227,14 +227,14 @@ impl Outputs {
             column[rear] = lag;
         }
         let g = road.temporal_psd(f);
-        let weight = wk_magnitude(f);
+        let weight_squared = wk_gain_squared(f);
         out.fill(0.0);
         let solved = match road.tracks {
             TrackModel::Independent => {
                 let mut q = [[C64::new(0.0, 0.0); 2]; DOF];
                 let ok = self.coordinate_response(omega, &columns, &mut q);
                 for (t, column) in columns.iter().enumerate() {
-                    self.add_outputs(omega, weight, g, column, &q.map(|row| row[t]), out);
+                    self.add_outputs(omega, weight_squared, g, column, &q.map(|row| row[t]), out);
                 }
                 ok
             }
@@ -242,7 +242,7 @@ impl Outputs {
                 let both = [std::array::from_fn(|k| columns[0][k] + columns[1][k])];
                 let mut q = [[C64::new(0.0, 0.0); 1]; DOF];
                 let ok = self.coordinate_response(omega, &both, &mut q);
-                self.add_outputs(omega, weight, g, &both[0], &q.map(|row| row[0]), out);
+                self.add_outputs(omega, weight_squared, g, &both[0], &q.map(|row| row[0]), out);
                 ok
             }
         };
@@ -315,7 +315,7 @@ fn panel(outputs: &Outputs, road: &RoadSpectrum, low: f64, high: f64) -> Panel {
 /// ∫ S_o(f) df over the band for every output, adaptively in ln f: the band is first cut at the
 /// car's natural frequencies (the PSD's peaks), then the panel with the largest relative error
 /// is halved until every output meets the tolerance.
-fn band_integrals(outputs: &Outputs, road: &RoadSpectrum, band: Band, peaks: &[f64]) -> [f64; OUTPUTS] {
+fn band_integrals(outputs: &Outputs, road: &RoadSpectrum, band: Band, peaks: &[f64], wanted: &[bool; OUTPUTS]) -> [f64; OUTPUTS] {
     let (u0, u1) = (band.low.ln(), band.high.ln());
     let mut cuts: Vec<f64> = (0..=4).map(|k| u0 + (u1 - u0) * k as f64 / 4.0).collect();
     cuts.extend(peaks.iter().filter(|&&f| f > band.low && f < band.high).map(|f| f.ln()));
@@ -331,13 +331,13 @@ fn band_integrals(outputs: &Outputs, road: &RoadSpectrum, band: Band, peaks: &[f
                 error[k] += p.error[k];
             }
         }
-        let converged = (0..OUTPUTS).all(|k| !(error[k] > RELATIVE_TOLERANCE * total[k].abs()) || !total[k].is_finite());
+        let converged = (0..OUTPUTS).all(|k| !wanted[k] || !(error[k] > RELATIVE_TOLERANCE * total[k].abs()) || !total[k].is_finite());
         if converged || panels.len() >= MAX_PANELS {
             return total;
         }
         // Halve the panel that contributes most to the worst output's relative error.
         let worst = (0..OUTPUTS)
-            .filter(|&k| total[k] > 0.0 && total[k].is_finite())
+            .filter(|&k| wanted[k] && total[k] > 0.0 && total[k].is_finite())
             .fold((0, 0.0), |(wk, we), k| if error[k] / total[k] > we { (k, error[k] / total[k]) } else { (wk, we) })
             .0;
         let i = (0..panels.len()).fold(0, |best, i| if panels[i].error[worst] > panels[best].error[worst] { i } else { best });
@@ -413,11 +413,22 @@ pub fn normal_tail(x: f64) -> f64 {
 
 /// The ride measures of a car on a road over a band.
 pub fn ride_rms(system: &System, road: &RoadSpectrum, band: Band) -> Result<RideRms, ModelError> {
+    ride_rms_of(system, road, band, &[true; OUTPUTS])
+}
+
+/// The outputs a design map reports: the weighted acceleration, suspension travel and tyre load.
+fn map_outputs() -> [bool; OUTPUTS] {
+    std::array::from_fn(|k| k == WEIGHTED_BODY_ACCELERATION || k >= SUSPENSION_TRAVEL)
+}
+
+/// The ride measures, integrated to the tolerance for the `wanted` outputs (the others are
+/// computed on the same panels, to whatever accuracy those give).
+fn ride_rms_of(system: &System, road: &RoadSpectrum, band: Band, wanted: &[bool; OUTPUTS]) -> Result<RideRms, ModelError> {
     road.validate()?;
     band.validate()?;
     let peaks: Vec<f64> = crate::analysis::modal::natural_modes(system)?.iter().map(|m| m.frequency_hz).collect();
     let outputs = Outputs::new(system.clone());
-    let squares = band_integrals(&outputs, road, band, &peaks);
+    let squares = band_integrals(&outputs, road, band, &peaks, wanted);
     let rms = squares.map(|s| s.max(0.0).sqrt());
     let static_load = static_tyre_loads(system);
     let wheel_lift_probability = std::array::from_fn(|r| {
@@ -578,7 +589,7 @@ pub fn ride_map(base: &Parameters, road: &RoadSpectrum, x: &MapAxis, y: &MapAxis
             };
             let p = base.with(&x.name, vx).map_err(cell("x", i))?.with(&y.name, vy).map_err(cell("y", j))?;
             let system = System::new(&p)?;
-            let m = ride_rms(&system, road, band)?;
+            let m = ride_rms_of(&system, road, band, &map_outputs())?;
             map.weighted_body_acceleration.push(m.rms[WEIGHTED_BODY_ACCELERATION]);
             map.tyre_load_ratio.push(m.tyre_load_ratio());
             map.suspension_travel.push(m.suspension_travel());
@@ -751,8 +762,10 @@ mod tests {
         let map = ride_map(&base, &rd, &x, &y, Band::default()).unwrap();
         let p = base.with("k2", 60_000.0).unwrap().with("c2", 1000.0).unwrap();
         let single = ride_rms(&System::new(&p).unwrap(), &rd, Band::default()).unwrap();
-        assert_eq!(map.weighted_body_acceleration[1], single.rms[WEIGHTED_BODY_ACCELERATION]);
-        assert_eq!(map.tyre_load_ratio[1], single.tyre_load_ratio());
+        // The map integrates only what it reports, to the same tolerance.
+        assert!((map.weighted_body_acceleration[1] / single.rms[WEIGHTED_BODY_ACCELERATION] - 1.0).abs() < 1e-6);
+        assert!((map.tyre_load_ratio[1] / single.tyre_load_ratio() - 1.0).abs() < 1e-6);
+        assert!((map.suspension_travel[1] / single.suspension_travel() - 1.0).abs() < 1e-6);
     }
 
     #[test]

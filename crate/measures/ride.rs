@@ -4,7 +4,7 @@
 use crate::model::assembly::{full_car_model, System};
 use crate::model::{points, DOF, INPUTS};
 use crate::analysis::transient::Trajectory;
-use nalgebra::{Complex, DMatrix, DVector};
+use nalgebra::{DMatrix, DVector};
 use std::f64::consts::PI;
 
 /// Standard gravity, m/s².
@@ -82,24 +82,33 @@ pub fn comfort_band(a: f64) -> String {
 
 /// The Wk weighting's analog sections (ISO 2631-1): (numerator, denominator) coefficients of
 /// s², s, 1.
-fn wk_sections(include_low_pass: bool) -> Vec<([f64; 3], [f64; 3])> {
+/// The low-pass band limit is the last; the sampled weighting leaves it out when the sampling is
+/// too coarse for it (`include_low_pass` false gives the first three).
+fn wk_sections(include_low_pass: bool) -> &'static [([f64; 3], [f64; 3])] {
+    static SECTIONS: std::sync::OnceLock<[([f64; 3], [f64; 3]); 4]> = std::sync::OnceLock::new();
+    let all = SECTIONS.get_or_init(wk_all_sections);
+    if include_low_pass {
+        all
+    } else {
+        &all[..3]
+    }
+}
+
+fn wk_all_sections() -> [([f64; 3], [f64; 3]); 4] {
     let w = |f: f64| 2.0 * PI * f;
     let q1 = std::f64::consts::FRAC_1_SQRT_2;
     let (w1, w2, w3, w4, w5, w6) = (w(0.4), w(100.0), w(12.5), w(12.5), w(2.37), w(3.35));
     let (q4, q5, q6) = (0.63, 0.91, 0.91);
-    let mut s = vec![
+    [
         // High-pass band limit: s² / (s² + ω1 s/Q1 + ω1²).
         ([1.0, 0.0, 0.0], [1.0, w1 / q1, w1 * w1]),
         // Acceleration–velocity transition: (1 + s/ω3) / (1 + s/(Q4ω4) + s²/ω4²).
         ([0.0, 1.0 / w3, 1.0], [1.0 / (w4 * w4), 1.0 / (q4 * w4), 1.0]),
         // Upward step: (s² + ω5 s/Q5 + ω5²) / (s² + ω6 s/Q6 + ω6²).
         ([1.0, w5 / q5, w5 * w5], [1.0, w6 / q6, w6 * w6]),
-    ];
-    if include_low_pass {
         // Low-pass band limit: ω2² / (s² + ω2 s/Q1 + ω2²).
-        s.push(([0.0, 0.0, w2 * w2], [1.0, w2 / q1, w2 * w2]));
-    }
-    s
+        ([0.0, 0.0, w2 * w2], [1.0, w2 / q1, w2 * w2]),
+    ]
 }
 
 /// The sampling must put the 12.5 Hz corner at no more than 0.9 of the Nyquist frequency.
@@ -112,8 +121,16 @@ pub fn wk_longest_step() -> f64 {
 
 /// |Wk(f)| of the analog weighting.
 pub fn wk_magnitude(f: f64) -> f64 {
-    let s = Complex::new(0.0, 2.0 * PI * f);
-    wk_sections(true).iter().map(|(b, a)| ((b[0] * s * s + b[1] * s + b[2]) / (a[0] * s * s + a[1] * s + a[2])).norm()).product()
+    wk_gain_squared(f).sqrt()
+}
+
+/// |Wk(f)|² of the analog weighting, in real arithmetic: at s = iω a section's numerator is
+/// (b2 − b0ω²) + i·b1ω, and likewise its denominator (the spectral ride measures' hot loop).
+pub fn wk_gain_squared(f: f64) -> f64 {
+    let w = 2.0 * PI * f;
+    let w2 = w * w;
+    let square = |c: &[f64; 3]| (c[2] - c[0] * w2) * (c[2] - c[0] * w2) + c[1] * c[1] * w2;
+    wk_sections(true).iter().map(|(b, a)| square(b) / square(a)).product()
 }
 
 /// The cascade of sections as one state-space system (A, B, C, D), each section realised with
@@ -164,7 +181,7 @@ pub fn wk_filter(signal: &[f64], dt: f64) -> Option<(Vec<f64>, bool)> {
         return None;
     }
     let include_low_pass = 100.0 < 0.45 / dt;
-    let (a, b, c, d) = wk_state_space(&wk_sections(include_low_pass));
+    let (a, b, c, d) = wk_state_space(wk_sections(include_low_pass));
     let n = a.nrows();
     // Van Loan: exp([[A dt, B dt, 0], [0, 0, 1], [0, 0, 0]]) holds Φ, ∫e^{Aτ}dτ B and the hold term.
     let mut e = DMatrix::zeros(n + 2, n + 2);
@@ -331,6 +348,7 @@ pub fn ride_measures(system: &System, t: &Trajectory) -> (RideMeasures, Vec<Stri
 #[cfg(test)]
 mod tests {
     use super::*;
+    use nalgebra::Complex;
 
     #[test]
     fn wk_matches_the_iso_2631_table() {

@@ -10,7 +10,6 @@ pub mod iteration;
 
 pub use damped::{damped_modes, state_eigenvalues, state_matrix, DampedMode};
 pub use eigen::natural_modes;
-pub(crate) use eigen::generalized_symmetric_eigen;
 pub use identity::{mode_table, IdentifiedMode, ModeTable};
 pub use iteration::{matrix_iteration, IteratedMode, IterationSettings, HISTORY_LIMIT, MAX_ITERATIONS};
 // The state space builds its matrix with the companion form too.
