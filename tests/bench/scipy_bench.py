@@ -75,6 +75,41 @@ def workload():
         scipy.signal.lsim(s, u, t, interp=True)
 
 
+def ride_map_workload(n=40, grid=400):
+    """The design map's work in NumPy: for each of n × n cars (k2 and c2 varied), the transfer of
+    both tracks on a 400-point log grid (one batched 7x7 solve), the PSDs of the Wk-weighted body
+    acceleration, the four suspension travels and tyre loads, and their integrals (trapezoid)."""
+    import sys
+    sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "reference"))
+    from ride_spectrum import PAPER, matrices, wk
+    f = np.geomspace(0.5, 50.0, grid)
+    w = 2 * np.pi * f
+    weight = np.array([wk(x) for x in f]) ** 2
+    speed, gd0 = 20.0, 256e-6
+    g = gd0 * (f / (speed * 0.1)) ** -2.0 / speed
+    out = []
+    for k2 in np.linspace(15000, 120000, n):
+        for c2 in np.linspace(300, 6000, n):
+            p = {**PAPER, "k2": k2, "c2": c2}
+            M, C, K, Ky, Cy, axle, corner = matrices(p)
+            lag = np.exp(-1j * w * (p["L1"] + p["L2"]) / speed)
+            U = np.zeros((grid, 4, 2), dtype=complex)
+            U[:, 0, 0] = 1
+            U[:, 2, 0] = lag
+            U[:, 1, 1] = 1
+            U[:, 3, 1] = lag
+            Z = K[None] - (w**2)[:, None, None] * M[None] + 1j * w[:, None, None] * C[None]
+            F = (Ky[None] + 1j * w[:, None, None] * Cy[None]) @ U
+            Q = np.linalg.solve(Z, F)  # grid x 7 x 2
+            acc = np.abs(-(w**2)[:, None] * Q[:, 2, :]) ** 2
+            travel = np.abs(np.einsum("rk,fkt->frt", corner - axle, Q)) ** 2
+            tyre = np.abs((p["k1"] + 1j * w * p["c1"])[:, None, None] * (U - np.einsum("rk,fkt->frt", axle, Q))) ** 2
+            aw = np.sqrt(np.trapezoid(g * weight * acc.sum(axis=1), f))
+            out.append((aw, np.sqrt(np.trapezoid(g[:, None] * travel.sum(axis=2), f, axis=0)).max(),
+                        np.sqrt(np.trapezoid(g[:, None] * tyre.sum(axis=2), f, axis=0)).max()))
+    return out
+
+
 def main():
     workload()
     times = []
@@ -84,9 +119,17 @@ def main():
         times.append((time.perf_counter() - start) * 1e3)
     median = float(np.median(times))
     print(f"SciPy {scipy.__version__}, numpy {np.__version__}: full recompute median {median:.3f} ms")
+    ride_map_workload(4)
+    map_times = []
+    for _ in range(3):
+        start = time.perf_counter()
+        ride_map_workload()
+        map_times.append((time.perf_counter() - start) * 1e3)
+    map_median = float(np.median(map_times))
+    print(f"NumPy design map, 40 x 40 cars on 400 frequencies: median {map_median:.1f} ms")
     if os.environ.get("BENCH_JSON"):
         with open(os.environ["BENCH_JSON"], "w") as f:
-            json.dump({"full": median}, f)
+            json.dump({"full": median, "rideMap": map_median}, f)
 
 
 if __name__ == "__main__":

@@ -61,3 +61,11 @@ for (const [label, file, budget] of [["solver module (first view)", "fullcar_bg.
   const brotli = zlib.brotliCompressSync(bytes).length;
   row(`${label}, as sent gzip / brotli`, `${kib(gzip)} / ${kib(brotli)}`, budget ? `≤ ${budget} KiB` : "-", budget ? gzip <= budget * 1024 : null);
 }
+
+// Ride on a random road in the frequency domain (the spectral calls of the ride panels).
+if (wasm.rideSpectrum !== undefined) {
+  row("rideSpectrum, 400 frequencies + RMS, wasm", `${wasm.rideSpectrum.toFixed(3)} ms`, "≤ 0.3 ms", wasm.rideSpectrum <= 0.3);
+  row("rideVsSpeed, 30 speeds, wasm", `${wasm.rideVsSpeed.toFixed(2)} ms`, "≤ 5 ms", wasm.rideVsSpeed <= 5);
+  row("rideMap, 40 × 40, wasm", `${wasm.rideMap.toFixed(1)} ms`, "≤ 150 ms", wasm.rideMap <= 150);
+  if (scipy?.rideMap) row("NumPy design map / wasm rideMap", `${(scipy.rideMap / wasm.rideMap).toFixed(1)}×`, "≥ 20×", scipy.rideMap / wasm.rideMap >= 20);
+}

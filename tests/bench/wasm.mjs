@@ -30,6 +30,8 @@ const f1000 = grid(1000);
 const pulse = { y1: { kind: "pulse", height: 0.1, duration: 0.05, delay: 0 } };
 const transient = (duration, method) => fc.transientResponse(params, { duration, timeStep: 1e-3, method, wheels: pulse });
 
+const mapAxis = (name, low, high) => ({ name, values: Array.from({ length: 40 }, (_, i) => low + (high - low) * i / 39) });
+
 const full = () => {
   fc.naturalModes(params);
   fc.frequencyResponse(params, { frequenciesHz: f1000, wheels });
@@ -48,6 +50,9 @@ const results = {
   exact: median(30, () => transient(10, "exact")),
   rk4: median(30, () => transient(10, "rk4")),
   full: median(50, full),
+  rideSpectrum: median(100, () => fc.rideSpectrum(params, { roadClass: "C", speedMps: 20 })),
+  rideVsSpeed: median(20, () => fc.rideVsSpeed(params, { roadClass: "C", speedsMps: Array.from({ length: 30 }, (_, i) => 2.8 + 1.3 * i) })),
+  rideMap: median(3, () => fc.rideMap(params, { roadClass: "C", speedMps: 20, x: mapAxis("k2", 15000, 120000), y: mapAxis("c2", 300, 6000) })),
 };
 const line = (label, ms) => console.log(`  ${label.padEnd(40)} ${ms.toFixed(4).padStart(9)}`);
 console.log("wasm in Node (median ms)");
@@ -57,6 +62,9 @@ line("FRF, 1000 frequencies", results.frf);
 line("transient 10 s at 1 ms, exact", results.exact);
 line("transient 10 s at 1 ms, rk4", results.rk4);
 line("full recompute (modes+FRF+exact)", results.full);
+line("rideSpectrum, 400 frequencies + RMS", results.rideSpectrum);
+line("rideVsSpeed, 30 speeds", results.rideVsSpeed);
+line("rideMap, 40 × 40", results.rideMap);
 console.log("growth (median ms)");
 for (const n of [250, 500, 1000, 2000, 4000]) {
   const f = grid(n);
