@@ -58,6 +58,9 @@ const withParams = {
   forcedShape: (p) => fc.forcedShape(p, { frequencyHz: 2, wheels }),
   roadSpeedResponse: (p) => fc.roadSpeedResponse(p, { wavelength: 5, speedsMps: [10] }),
   transientResponse: (p) => fc.transientResponse(p, { duration: 0.05, timeStep: 1e-3 }),
+  rideSpectrum: (p) => fc.rideSpectrum(p, { roadClass: "C", speedMps: 20 }),
+  rideVsSpeed: (p) => fc.rideVsSpeed(p, { roadClass: "C", speedsMps: [20] }),
+  rideMap: (p) => fc.rideMap(p, { roadClass: "C", speedMps: 20, x: { name: "k2", values: [5e4] }, y: { name: "c2", values: [2000] } }),
 };
 
 const car = new fc.Car(d);
@@ -109,6 +112,32 @@ const withOptions = {
     [{ duration: 1, timeStep: 1e-3, initial: { velocity: [0, 0, 0, 0, 0, 0, 1e9] } }, "initial.velocity[6]"],
     [Object.assign(Object.create(null), { duration: 1, timeStep: 1e-3, metod: "rk4" }), "metod", "unknownField"],
     [{ duration: 1, timeStep: 0.05, method: "rk4", wheels: { y1: { kind: "step", height: 0.01 } } }, "timeStep"],
+  ],
+  rideSpectrum: [
+    [{ roadClass: "Z", speedMps: 20 }, "roadClass"],
+    [{ speedMps: 20 }, "roadClass"],
+    [{ roadClass: "C", gd0: 1e-4, speedMps: 20 }, "gd0"],
+    [{ gd0: -1, speedMps: 20 }, "gd0"],
+    [{ roadClass: "C", speedMps: 0 }, "speedMps"],
+    [{ roadClass: "C", speedMps: 20, waviness: 9 }, "waviness"],
+    [{ roadClass: "C", speedMps: 20, bandHz: [50, 1] }, "bandHz"],
+    [{ roadClass: "C", speedMps: 20, bandHz: [1] }, "bandHz"],
+    [{ roadClass: "C", speedMps: 20, frequenciesHz: [1, -2] }, "frequenciesHz[1]"],
+    [{ roadClass: "C", speedMps: 20, tracks: "crossed" }, "tracks"],
+    [{ roadClass: "C", speedMps: 20, speed: 3 }, "speed", "unknownField"],
+  ],
+  rideVsSpeed: [
+    [{ roadClass: "C", speedsMps: [] }, "speedsMps"],
+    [{ roadClass: "C", speedsMps: [10, 300] }, "speedsMps[1]"],
+    [{ roadClass: "C", speedsMps: [10, "fast"] }, "speedsMps[1]"],
+  ],
+  rideMap: [
+    [{ roadClass: "C", speedMps: 20, x: { name: "k9", values: [1] }, y: { name: "c2", values: [1] } }, "x.name"],
+    [{ roadClass: "C", speedMps: 20, x: { name: "k2", values: [1] }, y: { name: "k2", values: [1] } }, "y.name"],
+    [{ roadClass: "C", speedMps: 20, x: { name: "k2", values: [5e4, -1] }, y: { name: "c2", values: [1] } }, "x.values[1]"],
+    [{ roadClass: "C", speedMps: 20, x: { name: "k2", values: [5e4] }, y: { name: "c2", values: [] } }, "y.values"],
+    [{ roadClass: "C", speedMps: 20, x: { name: "k2", values: [5e4] } }, "y"],
+    [{ roadClass: "C", speedMps: 20, x: { name: "k2", values: [5e4], step: 1 }, y: { name: "c2", values: [1] } }, "x.step", "unknownField"],
   ],
 };
 
@@ -174,6 +203,9 @@ test("a Car's methods answer what the functional exports answer", () => {
     ["forcedShape", { frequencyHz: 2.1, wheels }],
     ["roadSpeedResponse", { wavelength: 6, speedsMps: [5, 10, 20], tracks: "antiPhase" }],
     ["transientResponse", { duration: 0.5, timeStep: 2e-3, wheels: { y1: { kind: "halfSine", height: 0.05, duration: 0.1 } }, road: { kind: "iso8608", roadClass: "B", speed: 15, seed: 4 } }],
+    ["rideSpectrum", { roadClass: "D", speedMps: 25, frequenciesHz: [1, 2, 10] }],
+    ["rideVsSpeed", { gd0: 5e-5, speedsMps: [10, 30], tracks: "identical" }],
+    ["rideMap", { roadClass: "B", speedMps: 15, x: { name: "k3", values: [4e4, 6e4] }, y: { name: "c3", values: [1500] } }],
   ];
   for (const [name, options] of calls) {
     const functional = options === undefined ? fc[name](p) : fc[name](p, options);
