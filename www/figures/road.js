@@ -166,7 +166,7 @@ export function mount(container, ctx) {
     for (const c of result.criticalSpeeds) {
       const speed = c.speedMps * kmhPerMps;
       body.append(el("tr", { class: speed > ui.maxKmh ? "muted" : "" },
-        el("td", {}, el("span", { class: `group-chip g${c.group}` }, c.id), ` ${c.label.slice(c.id.length + 1)}`),
+        el("td", { class: "mode-label" }, el("span", { class: `group-chip g${c.group}` }, c.id), ` ${c.label.slice(c.id.length + 1)}`),
         el("td", {}, `${fixed(c.frequencyHz, 3)} Hz`),
         el("td", {}, `${sig(speed, 3)} km/h`),
         el("td", {}, `${sig(c.speedMps, 3)} m/s`)));
