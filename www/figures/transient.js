@@ -182,6 +182,86 @@ function rideTables(r, corners) {
   return [el("div", { class: "table-wrap" }, summary), el("div", { class: "table-wrap" }, cornerTable), staticLoads].filter(Boolean);
 }
 
+/**
+ * A factory of labelled number fields that check their range, keep a refused value's message under
+ * the solver's field path (ui.errors) and register in `fieldInputs` (so a solver error finds its field).
+ */
+function numberFields(ui, fieldInputs, invalidate, redraw) {
+  return (path, label, unit, get, set, { min = -Infinity, max = Infinity, integer = false } = {}) => {
+    const id = uid("tr");
+    const input = el("input", { type: "number", id, step: "any", inputmode: "decimal", "aria-describedby": `${id}-error` });
+    const error = el("span", { class: "field-error", id: `${id}-error`, role: "alert" });
+    input.value = String(get());
+    input.addEventListener("input", () => {
+      const value = input.value.trim() === "" ? NaN : Number(input.value);
+      if (!Number.isFinite(value) || value < min || value > max || (integer && !Number.isInteger(value))) {
+        ui.errors[path] = `${label} must be ${integer ? "an integer" : "a number"}${Number.isFinite(min) ? ` ≥ ${min}` : ""}${Number.isFinite(max) ? ` and ≤ ${max}` : ""}${unit ? ` (${unit})` : ""}; the plots keep ${get()}.`;
+      } else {
+        delete ui.errors[path];
+        set(value);
+        invalidate();
+      }
+      redraw();
+    });
+    fieldInputs.set(path, { input, error, get });
+    return { input, error, node: el("label", { class: "control", for: id }, el("span", {}, `${label}${unit ? ` (${unit})` : ""}`), input, error) };
+  };
+}
+
+/** One card per wheel: its signal's kind and that kind's fields. `rebuild()` after a change of kind. */
+function wheelSignals(model, ui, numberField, rebuild) {
+  const grid = el("div", { class: "signal-grid" });
+  for (const wheel of model.wheels) {
+    const signal = ui.signals[wheel.name];
+    const kindId = uid(`kind-${wheel.name}`);
+    const kind = el("select", { id: kindId }, Object.entries(SIGNAL_NAMES).map(([value, label]) => el("option", { value, selected: signal.kind === value }, label)));
+    kind.addEventListener("change", () => {
+      const next = { kind: kind.value };
+      for (const [key, , , fallback] of SIGNAL_FIELDS[kind.value] || []) next[key] = signal[key] ?? fallback;
+      ui.signals[wheel.name] = next;
+      rebuild();
+    });
+    const fields = el("div", { class: "fields" });
+    for (const [key, label, unit, fallback] of SIGNAL_FIELDS[signal.kind] || []) {
+      signal[key] ??= fallback;
+      const field = numberField(`wheels.${wheel.name}.${key}`, `${wheel.name} ${label}`, unit, () => ui.signals[wheel.name][key], (v) => { ui.signals[wheel.name][key] = v; });
+      fields.append(el("label", { for: field.input.id }, `${label}${unit ? ` (${unit})` : ""}`), field.input, field.error);
+      field.error.style.gridColumn = "1 / -1";
+    }
+    grid.append(el("div", { class: "signal-card" },
+      el("h4", {}, el("span", { class: "swatch", style: { background: `var(${model.colour(wheel.name)})` } }), el("label", { for: kindId }, `${wheel.name} · ${wheel.corner}`)),
+      el("div", { class: "fields" }, el("span", {}, "signal"), kind), fields));
+  }
+  return grid;
+}
+
+/** A menu of choices kept in step with `get()` by update() (through `menus`). */
+function menu(label, options, get, set, menus, invalidate) {
+  const select = el("select", { "aria-label": label }, options.map(([v, l]) => el("option", { value: v, selected: get() === v }, l)));
+  select.addEventListener("change", () => { set(select.value); invalidate(); });
+  menus.push([select, get]);
+  return el("label", { class: "control" }, el("span", {}, label), select);
+}
+
+/** A bump or pothole driven over: its length, height, speed, sides and shape. */
+function bumpControls(ui, numberField, menus, invalidate) {
+  return el("div", { class: "controls" },
+    numberField("road.length", "Length", "m", () => ui.bump.length, (v) => { ui.bump.length = v; }, { min: 0.01 }).node,
+    numberField("road.height", "Height (negative: a hole)", "m", () => ui.bump.height, (v) => { ui.bump.height = v; }).node,
+    numberField("road.speed", "Speed", "km/h", () => ui.bump.speedKmh, (v) => { ui.bump.speedKmh = v; }, { min: 0.1 }).node,
+    menu("Sides", [["both", "both sides"], ["right", "right side"], ["left", "left side"]], () => ui.bump.sides, (v) => { ui.bump.sides = v; }, menus, invalidate),
+    menu("Shape", [["halfSine", "half-sine hump"], ["pulse", "sharp-edged block"]], () => ui.bump.shape, (v) => { ui.bump.shape = v; }, menus, invalidate));
+}
+
+/** A random road (ISO 8608): its class, speed and seed. */
+function isoControls(ui, numberField, menus, invalidate) {
+  const classes = ROAD_CLASSES.map((c) => [c, `class ${c}${c === "A" ? " (very good)" : c === "C" ? " (average)" : c === "E" ? " (very poor)" : ""}`]);
+  return el("div", { class: "controls" },
+    menu("Road class", classes, () => ui.iso.roadClass, (v) => { ui.iso.roadClass = v; }, menus, invalidate),
+    numberField("road.speed", "Speed", "km/h", () => ui.iso.speedKmh, (v) => { ui.iso.speedKmh = v; }, { min: 0.1 }).node,
+    numberField("road.seed", "Random seed", "", () => ui.iso.seed, (v) => { ui.iso.seed = v; }, { min: 0, integer: true }).node);
+}
+
 /** Mount the figure. */
 export function mount(container, ctx) {
   const { model } = ctx;
@@ -221,25 +301,7 @@ export function mount(container, ctx) {
     button.addEventListener("click", () => { ui.method = value; invalidate(); });
     return [value, button];
   });
-  const numberField = (path, label, unit, get, set, { min = -Infinity, max = Infinity, integer = false } = {}) => {
-    const id = uid("tr");
-    const input = el("input", { type: "number", id, step: "any", inputmode: "decimal", "aria-describedby": `${id}-error` });
-    const error = el("span", { class: "field-error", id: `${id}-error`, role: "alert" });
-    input.value = String(get());
-    input.addEventListener("input", () => {
-      const value = input.value.trim() === "" ? NaN : Number(input.value);
-      if (!Number.isFinite(value) || value < min || value > max || (integer && !Number.isInteger(value))) {
-        ui.errors[path] = `${label} must be ${integer ? "an integer" : "a number"}${Number.isFinite(min) ? ` ≥ ${min}` : ""}${Number.isFinite(max) ? ` and ≤ ${max}` : ""}${unit ? ` (${unit})` : ""}; the plots keep ${get()}.`;
-      } else {
-        delete ui.errors[path];
-        set(value);
-        invalidate();
-      }
-      ctx.requestUpdate();
-    });
-    fieldInputs.set(path, { input, error, get });
-    return { input, error, node: el("label", { class: "control", for: id }, el("span", {}, `${label}${unit ? ` (${unit})` : ""}`), input, error) };
-  };
+  const numberField = numberFields(ui, fieldInputs, invalidate, () => ctx.requestUpdate());
   const duration = numberField("duration", "Duration", "s", () => ui.duration, (v) => { ui.duration = v; }, { min: 0.01, max: 120 });
   const timeStep = numberField("timeStep", "Time step", "s", () => ui.timeStep, (v) => { ui.timeStep = v; }, { min: 1e-5, max: 1 });
 
@@ -272,53 +334,13 @@ export function mount(container, ctx) {
       return button;
     });
     composer.append(el("div", { class: "controls" }, el("div", { class: "control" }, el("span", {}, "Input"), el("div", { class: "segmented", role: "group", "aria-label": "Input" }, sourceButtons))));
-    if (ui.source === "wheels") {
-      const gridNode = el("div", { class: "signal-grid" });
-      model.wheelNames.forEach((wheel, index) => {
-        const signal = ui.signals[wheel];
-        const kindId = uid(`kind-${wheel}`);
-        const kind = el("select", { id: kindId }, Object.entries(SIGNAL_NAMES).map(([value, label]) => el("option", { value, selected: signal.kind === value }, label)));
-        kind.addEventListener("change", () => {
-          const next = { kind: kind.value };
-          for (const [key, , , fallback] of SIGNAL_FIELDS[kind.value] || []) next[key] = signal[key] ?? fallback;
-          ui.signals[wheel] = next;
-          rebuildComposer();
-          invalidate();
-        });
-        const fields = el("div", { class: "fields" });
-        for (const [key, label, unit, fallback] of SIGNAL_FIELDS[signal.kind] || []) {
-          signal[key] ??= fallback;
-          const field = numberField(`wheels.${wheel}.${key}`, `${wheel} ${label}`, unit, () => ui.signals[wheel][key], (v) => { ui.signals[wheel][key] = v; });
-          fields.append(el("label", { for: field.input.id }, `${label}${unit ? ` (${unit})` : ""}`), field.input, field.error);
-          field.error.style.gridColumn = "1 / -1";
-        }
-        gridNode.append(el("div", { class: "signal-card" },
-          el("h4", {}, el("span", { class: "swatch", style: { background: `var(${model.colour(wheel)})` } }), el("label", { for: kindId }, `${wheel} · ${corners[index]}`)),
-          el("div", { class: "fields" }, el("span", {}, "signal"), kind), fields));
-      });
-      composer.append(gridNode);
-    } else if (ui.source === "bump") {
-      const sides = el("select", { "aria-label": "Sides" }, [["both", "both sides"], ["right", "right side"], ["left", "left side"]].map(([v, l]) => el("option", { value: v, selected: ui.bump.sides === v }, l)));
-      sides.addEventListener("change", () => { ui.bump.sides = sides.value; invalidate(); });
-      menus.push([sides, () => ui.bump.sides]);
-      const shape = el("select", { "aria-label": "Shape" }, [["halfSine", "half-sine hump"], ["pulse", "sharp-edged block"]].map(([v, l]) => el("option", { value: v, selected: ui.bump.shape === v }, l)));
-      shape.addEventListener("change", () => { ui.bump.shape = shape.value; invalidate(); });
-      menus.push([shape, () => ui.bump.shape]);
-      composer.append(el("div", { class: "controls" },
-        numberField("road.length", "Length", "m", () => ui.bump.length, (v) => { ui.bump.length = v; }, { min: 0.01 }).node,
-        numberField("road.height", "Height (negative: a hole)", "m", () => ui.bump.height, (v) => { ui.bump.height = v; }).node,
-        numberField("road.speed", "Speed", "km/h", () => ui.bump.speedKmh, (v) => { ui.bump.speedKmh = v; }, { min: 0.1 }).node,
-        el("label", { class: "control" }, el("span", {}, "Sides"), sides),
-        el("label", { class: "control" }, el("span", {}, "Shape"), shape)));
-    } else {
-      const roadClass = el("select", { "aria-label": "Road class" }, ROAD_CLASSES.map((c) => el("option", { value: c, selected: ui.iso.roadClass === c }, `class ${c}${c === "A" ? " (very good)" : c === "C" ? " (average)" : c === "E" ? " (very poor)" : ""}`)));
-      roadClass.addEventListener("change", () => { ui.iso.roadClass = roadClass.value; invalidate(); });
-      menus.push([roadClass, () => ui.iso.roadClass]);
-      composer.append(el("div", { class: "controls" },
-        el("label", { class: "control" }, el("span", {}, "Road class"), roadClass),
-        numberField("road.speed", "Speed", "km/h", () => ui.iso.speedKmh, (v) => { ui.iso.speedKmh = v; }, { min: 0.1 }).node,
-        numberField("road.seed", "Random seed", "", () => ui.iso.seed, (v) => { ui.iso.seed = v; }, { min: 0, integer: true }).node));
-    }
+    const rebuild = () => {
+      rebuildComposer();
+      invalidate();
+    };
+    if (ui.source === "wheels") composer.append(wheelSignals(model, ui, numberField, rebuild));
+    else if (ui.source === "bump") composer.append(bumpControls(ui, numberField, menus, invalidate));
+    else composer.append(isoControls(ui, numberField, menus, invalidate));
   }
   rebuildComposer();
 
