@@ -81,6 +81,127 @@ function axisSize(self, values, axisIndex, cycle) {
   return Math.ceil(size) + 4;
 }
 
+/** Vertical marker lines (e.g. the natural frequencies) with labels that skip when they would overlap. */
+function drawMarkers(u, markers) {
+  const { ctx } = u;
+  const { left, top, width, height } = u.bbox;
+  const ratio = devicePixelRatio || 1;
+  let lastLabelRight = -Infinity;
+  for (const marker of [...markers].sort((a, b) => a.x - b.x)) {
+    if (!Number.isFinite(marker.x) || marker.x < u.scales.x.min || marker.x > u.scales.x.max) continue;
+    const px = Math.round(u.valToPos(marker.x, "x", true)) + 0.5;
+    const color = resolveColor(marker.color) || cssColor("--fg-muted");
+    ctx.strokeStyle = color;
+    ctx.lineWidth = 1.25 * ratio;
+    ctx.setLineDash([4 * ratio, 3 * ratio]);
+    ctx.globalAlpha = 0.85;
+    ctx.beginPath();
+    ctx.moveTo(px, top);
+    ctx.lineTo(px, top + height);
+    ctx.stroke();
+    if (!marker.label) continue;
+    ctx.setLineDash([]);
+    ctx.globalAlpha = 1;
+    ctx.font = `${11 * ratio}px system-ui, sans-serif`;
+    const textWidth = ctx.measureText(marker.label).width;
+    const tx = px + 3 * ratio;
+    if (tx <= lastLabelRight + 4 * ratio || tx + textWidth >= left + width) continue;
+    ctx.fillStyle = cssColor("--plot-bg", "#fff");
+    ctx.globalAlpha = 0.8;
+    ctx.fillRect(tx - 1 * ratio, top + 2 * ratio, textWidth + 2 * ratio, 13 * ratio);
+    ctx.globalAlpha = 1;
+    ctx.fillStyle = color;
+    ctx.textBaseline = "top";
+    ctx.textAlign = "left";
+    ctx.fillText(marker.label, tx, top + 3 * ratio);
+    lastLabelRight = tx + textWidth;
+  }
+}
+
+/** Overlay points: an independent computation drawn as open circles over the lines. */
+function drawOverlays(u, config) {
+  const { ctx } = u;
+  const ratio = devicePixelRatio || 1;
+  ctx.setLineDash([]);
+  ctx.globalAlpha = 1;
+  for (const overlay of config.overlays || []) {
+    ctx.strokeStyle = resolveColor(overlay.color);
+    ctx.fillStyle = cssColor("--plot-bg", "#fff");
+    ctx.lineWidth = 1.5 * ratio;
+    for (let i = 0; i < overlay.x.length; i += 1) {
+      const xv = overlay.x[i];
+      const yv = overlay.y[i];
+      if (!Number.isFinite(xv) || !Number.isFinite(yv) || (config.xLog && xv <= 0) || (config.yLog && yv <= 0)) continue;
+      ctx.beginPath();
+      ctx.arc(u.valToPos(xv, "x", true), u.valToPos(yv, "y", true), 3.2 * ratio, 0, 2 * Math.PI);
+      ctx.fill();
+      ctx.stroke();
+    }
+  }
+}
+
+/** The y scale: logarithmic, a fixed range, or padded around the data (from zero with yZero). */
+function yScale(config) {
+  if (config.yLog) return { distr: 3, log: 10 };
+  if (config.yRange) return { range: config.yRange };
+  return {
+    range: (u, min, max) => {
+      if (min === null || max === null || !Number.isFinite(min) || !Number.isFinite(max)) return [0, 1];
+      const lo = config.yZero ? Math.min(0, min) : min;
+      const hi = config.yZero ? Math.max(0, max) : max;
+      if (hi - lo < 1e-300) return [lo - 1, hi + 1];
+      return uPlot.rangeNum(lo, hi, 0.08, true);
+    },
+  };
+}
+
+/** uPlot's options for a plot's config: scales, axes in the theme's colours, series, cursor sync, hooks. */
+function chartOptions(config, width, drawDecorations) {
+  const fg = cssColor("--fg-muted", "#555");
+  const grid = cssColor("--grid", "#ddd");
+  const axisCommon = {
+    stroke: fg,
+    grid: { stroke: grid, width: 1 },
+    ticks: { stroke: grid, width: 1, size: 4 },
+    font: "12px system-ui, sans-serif",
+    labelFont: "12px system-ui, sans-serif",
+  };
+  const shown = (format) => (u, v) => (v === null || v === undefined ? "—" : (format || ((n) => sig(n, 4)))(v));
+  return {
+    width,
+    height: config.height,
+    pxAlign: false,
+    scales: { x: config.xLog ? { time: false, distr: 3, log: 10 } : { time: false }, y: yScale(config) },
+    axes: [
+      { ...axisCommon, label: config.xLabel, values: config.xLog ? logTickLabels : linearTickLabels, size: 40, labelSize: 20 },
+      { ...axisCommon, label: config.yLabel, values: config.yLog ? logTickLabels : linearTickLabels, size: axisSize, labelSize: 20, ...(config.ySplits ? { splits: () => config.ySplits } : {}) },
+    ],
+    series: [
+      { label: config.xName || config.xLabel || "x", value: shown(config.xFormat) },
+      ...config.series.map((s) => ({
+        label: s.label,
+        stroke: resolveColor(s.color),
+        width: s.width ?? 1.75,
+        dash: s.dash,
+        spanGaps: true,
+        points: { show: false },
+        value: shown(s.format),
+      })),
+    ],
+    cursor: {
+      sync: config.syncKey ? { key: config.syncKey } : undefined,
+      points: { size: 7 },
+      focus: { prox: 24 },
+    },
+    focus: { alpha: 0.35 },
+    legend: { live: true },
+    hooks: {
+      draw: [drawDecorations],
+      setScale: [(u, key) => propagateZoom(u, key, config.syncKey)],
+    },
+  };
+}
+
 /**
  * Create a plot in `host`.
  * options: { xLabel, yLabel, height, xLog, yLog, series: [{ key, label, color, width, dash, format }],
@@ -106,74 +227,15 @@ export function createPlot(host, options) {
     return [config.xLog ? drawable(x, true) : x, ...ys.map((y) => drawable(y, config.yLog))];
   }
 
-  function drawDecorations(u) {
-    const { ctx } = u;
-    const { left, top, width, height } = u.bbox;
-    const ratio = devicePixelRatio || 1;
-    ctx.save();
-    ctx.beginPath();
-    ctx.rect(left, top, width, height);
-    ctx.clip();
-    // Vertical marker lines with labels that skip when they would overlap.
-    let lastLabelRight = -Infinity;
-    const markers = [...(config.markers || [])].sort((a, b) => a.x - b.x);
-    for (const marker of markers) {
-      if (!Number.isFinite(marker.x)) continue;
-      const scale = u.scales.x;
-      if (marker.x < scale.min || marker.x > scale.max) continue;
-      const px = Math.round(u.valToPos(marker.x, "x", true)) + 0.5;
-      const color = resolveColor(marker.color) || cssColor("--fg-muted");
-      ctx.strokeStyle = color;
-      ctx.lineWidth = 1.25 * ratio;
-      ctx.setLineDash([4 * ratio, 3 * ratio]);
-      ctx.globalAlpha = 0.85;
-      ctx.beginPath();
-      ctx.moveTo(px, top);
-      ctx.lineTo(px, top + height);
-      ctx.stroke();
-      if (marker.label) {
-        ctx.setLineDash([]);
-        ctx.globalAlpha = 1;
-        ctx.font = `${11 * ratio}px system-ui, sans-serif`;
-        const textWidth = ctx.measureText(marker.label).width;
-        const tx = px + 3 * ratio;
-        if (tx > lastLabelRight + 4 * ratio && tx + textWidth < left + width) {
-          ctx.fillStyle = cssColor("--plot-bg", "#fff");
-          ctx.globalAlpha = 0.8;
-          ctx.fillRect(tx - 1 * ratio, top + 2 * ratio, textWidth + 2 * ratio, 13 * ratio);
-          ctx.globalAlpha = 1;
-          ctx.fillStyle = color;
-          ctx.textBaseline = "top";
-          ctx.textAlign = "left";
-          ctx.fillText(marker.label, tx, top + 3 * ratio);
-          lastLabelRight = tx + textWidth;
-        }
-      }
-    }
-    // Overlay points: an independent computation drawn as open circles over the lines.
-    ctx.setLineDash([]);
-    ctx.globalAlpha = 1;
-    for (const overlay of config.overlays || []) {
-      const color = resolveColor(overlay.color);
-      ctx.strokeStyle = color;
-      ctx.fillStyle = cssColor("--plot-bg", "#fff");
-      ctx.lineWidth = 1.5 * ratio;
-      for (let i = 0; i < overlay.x.length; i += 1) {
-        const xv = overlay.x[i];
-        const yv = overlay.y[i];
-        if (!Number.isFinite(xv) || !Number.isFinite(yv)) continue;
-        if (config.xLog && xv <= 0) continue;
-        if (config.yLog && yv <= 0) continue;
-        const px = u.valToPos(xv, "x", true);
-        const py = u.valToPos(yv, "y", true);
-        ctx.beginPath();
-        ctx.arc(px, py, 3.2 * ratio, 0, 2 * Math.PI);
-        ctx.fill();
-        ctx.stroke();
-      }
-    }
-    ctx.restore();
-  }
+  const drawDecorations = (u) => {
+    u.ctx.save();
+    u.ctx.beginPath();
+    u.ctx.rect(u.bbox.left, u.bbox.top, u.bbox.width, u.bbox.height);
+    u.ctx.clip();
+    drawMarkers(u, config.markers || []);
+    drawOverlays(u, config);
+    u.ctx.restore();
+  };
 
   function build() {
     if (chart) zoomGroups.get(config.syncKey)?.delete(chart);
@@ -181,63 +243,7 @@ export function createPlot(host, options) {
     chart = null;
     const values = prepared();
     if (!values) return;
-    const fg = cssColor("--fg-muted", "#555");
-    const grid = cssColor("--grid", "#ddd");
-    const axisCommon = {
-      stroke: fg,
-      grid: { stroke: grid, width: 1 },
-      ticks: { stroke: grid, width: 1, size: 4 },
-      font: "12px system-ui, sans-serif",
-      labelFont: "12px system-ui, sans-serif",
-    };
-    const opts = {
-      width: Math.max(200, canvasHost.clientWidth || wrapper.clientWidth || 600),
-      height: config.height,
-      pxAlign: false,
-      scales: {
-        x: config.xLog ? { time: false, distr: 3, log: 10 } : { time: false },
-        y: config.yLog
-          ? { distr: 3, log: 10 }
-          : config.yRange
-            ? { range: config.yRange }
-            : {
-              range: (u, min, max) => {
-                if (min === null || max === null || !Number.isFinite(min) || !Number.isFinite(max)) return [0, 1];
-                const lo = config.yZero ? Math.min(0, min) : min;
-                const hi = config.yZero ? Math.max(0, max) : max;
-                if (hi - lo < 1e-300) return [lo - 1, hi + 1];
-                return uPlot.rangeNum(lo, hi, 0.08, true);
-              },
-            },
-      },
-      axes: [
-        { ...axisCommon, label: config.xLabel, values: config.xLog ? logTickLabels : linearTickLabels, size: 40, labelSize: 20 },
-        { ...axisCommon, label: config.yLabel, values: config.yLog ? logTickLabels : linearTickLabels, size: axisSize, labelSize: 20, ...(config.ySplits ? { splits: () => config.ySplits } : {}) },
-      ],
-      series: [
-        { label: config.xName || config.xLabel || "x", value: (u, v) => (v === null || v === undefined ? "—" : (config.xFormat || ((n) => sig(n, 4)))(v)) },
-        ...config.series.map((s) => ({
-          label: s.label,
-          stroke: resolveColor(s.color),
-          width: s.width ?? 1.75,
-          dash: s.dash,
-          spanGaps: true,
-          points: { show: false },
-          value: (u, v) => (v === null || v === undefined ? "—" : (s.format || ((n) => sig(n, 4)))(v)),
-        })),
-      ],
-      cursor: {
-        sync: config.syncKey ? { key: config.syncKey } : undefined,
-        points: { size: 7 },
-        focus: { prox: 24 },
-      },
-      focus: { alpha: 0.35 },
-      legend: { live: true },
-      hooks: {
-        draw: [drawDecorations],
-        setScale: [(u, key) => propagateZoom(u, key, config.syncKey)],
-      },
-    };
+    const opts = chartOptions(config, Math.max(200, canvasHost.clientWidth || wrapper.clientWidth || 600), drawDecorations);
     if (chart) zoomGroups.get(config.syncKey)?.delete(chart);
     chart = new uPlot(opts, values, canvasHost);
     if (config.syncKey) {
