@@ -273,7 +273,6 @@ export function mount(container, ctx) {
   const ui = defaults(ctx.view, model);
   const root = el("div", { class: "frf" });
   const invalidate = () => ctx.setView({});
-  const dofNames = model.dofNames;
   let last = null; // the last response drawn (for the CSV)
 
   const wheels = wheelControls(model, ui, invalidate, () => ctx.requestUpdate());
@@ -334,9 +333,9 @@ export function mount(container, ctx) {
     if (!result) return;
     last = result;
     drawPlots(results, result);
-    rk4Status.textContent = rk4Summary(results, result);
+    rk4Status.textContent = rk4Summary(results, result, ui, model, ctx.params());
     notes.textContent = responseNotes(result);
-    drawPeaks(result);
+    peaks.replaceChildren(peakTable(result, ui, model));
   }
 
   /** The amplitude plots of each group, and (when shown) their phase plots. */
@@ -380,49 +379,6 @@ export function mount(container, ctx) {
     });
   }
 
-  /** How far the paper's RK4, integrated to steady state, lies from the exact response. */
-  function rk4Summary(results, result) {
-    const rk4 = results.frfRk4;
-    const rk4Fresh = rk4 && rk4.key === rk4Key(ctx.params(), ui, model);
-    if (!ui.rk4) return "";
-    if (results.errors.frfRk4 && !results.pending.frfRk4) return "The RK4 cross-check cannot run for this car (see the message above).";
-    if (results.pending.frfRk4 || !rk4Fresh) return "Integrating the RK4 cross-check…";
-    let worst = 0;
-    for (const k of dofNames) {
-      const peak = maxOf(result.amplitude[k]);
-      if (!(peak > 1e-9)) continue;
-      for (let i = 0; i < rk4.frequencyHz.length; i += 1) {
-        const exact = interpolate(result.frequencyHz, result.amplitude[k], rk4.frequencyHz[i]);
-        worst = Math.max(worst, Math.abs(rk4.amplitude[k][i] - exact) / peak);
-      }
-    }
-    return `○ RK4 to steady state (the paper's method) at ${rk4.frequencyHz.length} frequencies: largest deviation from the exact solution ${fixed(worst * 100, 2)} % of each curve's peak.`;
-  }
-
-  /** Unbounded resonances and the reference amplitude. */
-  function responseNotes(result) {
-    const lines = [];
-    if (result.unbounded?.length) lines.push(`Without damping the response is unbounded at ${Array.from(result.unbounded, (f) => `${fixed(f, 3)} Hz`).join(", ")}.`);
-    lines.push(`Reference amplitude ym = ${sig(result.referenceAmplitude * 1000, 3)} mm at ${result.referenceWheel}. Hover a plot to read values; drag across one to zoom, double-click to zoom out.`);
-    return lines.join(" ");
-  }
-
-  /** Peak table: where each coordinate peaks, the paper's section-4 observations in numbers. */
-  function drawPeaks(result) {
-    const nondimensional = ui.quantity === "amplitude";
-    const source = nondimensional ? result.amplitude : result.magnitude;
-    const rows = dofNames.map((k) => {
-      const values = source[k];
-      let best = 0;
-      for (let i = 1; i < values.length; i += 1) if (values[i] > values[best]) best = i;
-      return el("tr", {}, el("th", { scope: "row" }, nondimensional ? model.dof(k).nondimensional : model.dof(k).plain), el("td", {}, sig(values[best], 4)), el("td", {}, `${fixed(result.frequencyHz[best], 3)} Hz`));
-    });
-    peaks.replaceChildren(el("table", { class: "data", style: { "max-width": "28rem" } },
-      el("caption", { class: "caption", style: { "text-align": "left" } }, "Largest amplitude of each coordinate in the range shown"),
-      el("thead", {}, el("tr", {}, el("th", { scope: "col" }, "Coordinate"), el("th", { scope: "col" }, "Peak"), el("th", { scope: "col" }, "at"))),
-      el("tbody", {}, rows)));
-  }
-
   return {
     update,
     destroy() {
@@ -431,6 +387,50 @@ export function mount(container, ctx) {
     },
   };
 }
+
+/** How far the paper's RK4, integrated to steady state, lies from the exact response. */
+function rk4Summary(results, result, ui, model, params) {
+  const rk4 = results.frfRk4;
+  const rk4Fresh = rk4 && rk4.key === rk4Key(params, ui, model);
+  if (!ui.rk4) return "";
+  if (results.errors.frfRk4 && !results.pending.frfRk4) return "The RK4 cross-check cannot run for this car (see the message above).";
+  if (results.pending.frfRk4 || !rk4Fresh) return "Integrating the RK4 cross-check…";
+  let worst = 0;
+  for (const k of model.dofNames) {
+    const peak = maxOf(result.amplitude[k]);
+    if (!(peak > 1e-9)) continue;
+    for (let i = 0; i < rk4.frequencyHz.length; i += 1) {
+      const exact = interpolate(result.frequencyHz, result.amplitude[k], rk4.frequencyHz[i]);
+      worst = Math.max(worst, Math.abs(rk4.amplitude[k][i] - exact) / peak);
+    }
+  }
+  return `○ RK4 to steady state (the paper's method) at ${rk4.frequencyHz.length} frequencies: largest deviation from the exact solution ${fixed(worst * 100, 2)} % of each curve's peak.`;
+}
+
+/** Unbounded resonances and the reference amplitude. */
+function responseNotes(result) {
+  const lines = [];
+  if (result.unbounded?.length) lines.push(`Without damping the response is unbounded at ${Array.from(result.unbounded, (f) => `${fixed(f, 3)} Hz`).join(", ")}.`);
+  lines.push(`Reference amplitude ym = ${sig(result.referenceAmplitude * 1000, 3)} mm at ${result.referenceWheel}. Hover a plot to read values; drag across one to zoom, double-click to zoom out.`);
+  return lines.join(" ");
+}
+
+/** Peak table: where each coordinate peaks, the paper's section-4 observations in numbers. */
+function peakTable(result, ui, model) {
+  const nondimensional = ui.quantity === "amplitude";
+  const source = nondimensional ? result.amplitude : result.magnitude;
+  const rows = model.dofNames.map((k) => {
+    const values = source[k];
+    let best = 0;
+    for (let i = 1; i < values.length; i += 1) if (values[i] > values[best]) best = i;
+    return el("tr", {}, el("th", { scope: "row" }, nondimensional ? model.dof(k).nondimensional : model.dof(k).plain), el("td", {}, sig(values[best], 4)), el("td", {}, `${fixed(result.frequencyHz[best], 3)} Hz`));
+  });
+  return el("table", { class: "data", style: { "max-width": "28rem" } },
+    el("caption", { class: "caption", style: { "text-align": "left" } }, "Largest amplitude of each coordinate in the range shown"),
+    el("thead", {}, el("tr", {}, el("th", { scope: "col" }, "Coordinate"), el("th", { scope: "col" }, "Peak"), el("th", { scope: "col" }, "at"))),
+    el("tbody", {}, rows));
+}
+
 
 /** The largest value of an array (without spreading a long array into arguments). */
 function maxOf(values) {
