@@ -208,7 +208,9 @@ function generate() {
     const call = name === "newCar" ? () => new fc.Car(value).free() : () => fc[name](value);
     return { name, call, paths, leaves };
   }
-  const name = pick(withOptions);
+  // The RK4 cross-check runs to steady state, milliseconds per answer: a third as often as the rest.
+  let name = pick(withOptions);
+  if (name === "frequencyResponseRk4" && random() < 2 / 3) name = pick(withOptions.filter((n) => n !== name));
   const onCar = random() < 0.4;
   if (!onCar && random() < 0.25) {
     const { value, paths, leaves } = strike({ ...d }, "params");
