@@ -1,0 +1,100 @@
+//! The exact discretisation: over each span the state moves by the matrix exponential, with a
+//! first-order hold of y between the span's ends and the impulses' road velocity constant. For
+//! inputs that are linear between breakpoints (steps, pulses, potholes, impulses) this is the
+//! solution to rounding; for smooth ones (a half-sine, a sampled random road) the hold is
+//! second order.
+
+use super::group::{dot, fixed, Group};
+use super::schedule::Span;
+use crate::analysis::statespace::{discretise, energy_gain, equilibrium_residual, Discretised};
+use nalgebra::DMatrix;
+use crate::error::ModelError;
+use crate::model::INPUTS;
+
+/// One discretised span length in fixed-size form.
+struct Map<const S: usize> {
+    phi: [[f64; S]; S],
+    g0: [[f64; INPUTS]; S],
+    g1: [[f64; INPUTS]; S],
+    gu: [[f64; INPUTS]; S],
+}
+
+impl<const S: usize> Map<S> {
+    fn new(d: &Discretised) -> Self {
+        Map { phi: fixed(&d.phi), g0: fixed(&d.gamma0), g1: fixed(&d.gamma1), gu: fixed(&d.gamma_velocity) }
+    }
+
+    /// z₊ = Φ z + Γ0 y_start + Γ1 y_end + Γu u, skipping the input terms where they are zero.
+    fn apply(&self, z: &mut [f64; S], span: &Span, active: &[bool; INPUTS]) {
+        let quiet = span.start.iter().chain(span.end.iter()).all(|&v| v == 0.0);
+        let pushed = span.velocity.iter().any(|&v| v != 0.0);
+        let mut next = [0.0; S];
+        for r in 0..S {
+            let mut v = dot(&self.phi[r], z);
+            if !quiet {
+                for w in 0..INPUTS {
+                    if active[w] {
+                        v += self.g0[r][w] * span.start[w] + self.g1[r][w] * span.end[w];
+                    }
+                }
+            }
+            if pushed {
+                v += dot(&self.gu[r], &span.velocity);
+            }
+            next[r] = v;
+        }
+        *z = next;
+    }
+}
+
+/// The exact integrator for a group over `steps` steps: the step h's map once, a span's own map
+/// at each breakpoint.
+/// `active` marks the wheels with a displacement signal; the others' columns are skipped.
+/// `stiffness`, `mass` and `input_stiffness` are the group's K, M and Ky, against which each map
+/// is checked.
+pub(super) fn stepper<'g, const N: usize, const S: usize>(
+    group: &'g Group<N, S>,
+    h: f64,
+    steps: usize,
+    active: [bool; INPUTS],
+    stiffness: DMatrix<f64>,
+    mass: DMatrix<f64>,
+    input_stiffness: DMatrix<f64>,
+) -> Result<impl FnMut(&mut [f64; S], &Span) -> Result<(), ModelError> + 'g, ModelError> {
+    let discretised = move |length: f64| discretise(group.model, length).map_err(|e| refusal(h, &e.to_string()));
+    let d = discretised(h)?;
+    // The free car is passive, and a constant road holds it in its static equilibrium: a step
+    // that raises its energy or drifts from that equilibrium is the exponential's rounding at
+    // work (time scales many orders apart), not the car, and would answer noise. The spans cut
+    // at breakpoints are shorter than h, where the exponential needs fewer squarings and is
+    // more accurate still, so the whole step's map is the one checked.
+    match energy_gain(&d.phi, &stiffness, &mass) {
+        Some(gain) if gain <= 1.0 + 1e-8 => {}
+        Some(gain) => return Err(refusal(h, &format!("a step would raise the free car's energy by a factor {}, which a passive car cannot do", crate::text::numfmt::exponential(gain, 3)))),
+        None => return Err(refusal(h, "its energy norm cannot be formed in floating point")),
+    }
+    match equilibrium_residual(group.model, &d, &stiffness, &mass, &input_stiffness) {
+        // Each step may drift by r; over the run that must stay below 1e-5 of the equilibrium.
+        Some(r) if r * steps as f64 <= 1e-5 => {}
+        Some(r) => return Err(refusal(h, &format!("a step would drift from the static equilibrium under a constant road by {} of it, {} over the {steps} steps", crate::text::numfmt::exponential(r, 3), crate::text::numfmt::exponential(r * steps as f64, 3)))),
+        None => return Err(refusal(h, "its stiffness matrix is not positive definite")),
+    }
+    let whole = Map::<S>::new(&d);
+    Ok(move |z: &mut [f64; S], span: &Span| {
+        if span.whole_step {
+            whole.apply(z, span, &active);
+        } else {
+            Map::<S>::new(&discretised(span.length)?).apply(z, span, &active);
+        }
+        Ok(())
+    })
+}
+
+/// The refusal of a car the matrix exponential cannot represent, with the reason.
+fn refusal(h: f64, reason: &str) -> ModelError {
+    ModelError::option(
+        "timeStep",
+        h,
+        format!("a car whose matrix exponential over the step can be computed accurately; for this car's parameters, whose time scales lie too many orders apart, {reason}: check the parameters"),
+    )
+}
