@@ -17,8 +17,13 @@ use wasm_bindgen::JsCast;
 // never returned). So the two reads that return values put them into a holder array and return
 // nothing; the holder is read afterwards, which cannot throw.
 #[wasm_bindgen(inline_js = "export function getInto(holder, target, key) { holder[0] = Reflect.get(target, key); }
-export function ownKeysInto(holder, target) { holder[0] = Reflect.ownKeys(target); }")]
+export function ownKeysInto(holder, target) { holder[0] = Reflect.ownKeys(target); }
+export function numbersInto(out, target) { for (let i = 0; i < out.length; i++) { const v = Reflect.get(target, i); if (typeof v !== 'number') return false; out[i] = v; } return true; }")]
 extern "C" {
+    /// Copies `target[0 .. out.length]` into `out` while every element is a number; `false` at
+    /// the first one that is not (the array is then read element by element, to say which).
+    #[wasm_bindgen(catch, js_name = numbersInto)]
+    fn numbers_into(out: &Float64Array, target: &JsValue) -> Result<bool, JsValue>;
     /// `holder[0] = Reflect.get(target, key)`.
     #[wasm_bindgen(catch, js_name = getInto)]
     fn get_into(holder: &Array, target: &JsValue, key: &JsValue) -> Result<(), JsValue>;
@@ -172,6 +177,14 @@ impl Reader {
         };
         if length > MAX_ENTRIES as f64 || length as usize > self.budget {
             return Err(self.refuse(path, format!("{} values", crate::text::numfmt::number(length)), format!("at most {MAX_ENTRIES} values")));
+        }
+        // An array of numbers, the usual case, crosses into JS once instead of once per element.
+        if length > 0.0 {
+            let numbers = Float64Array::new_with_length(length as u32);
+            if numbers_into(&numbers, value) == Ok(true) {
+                self.budget = self.budget.saturating_sub(length as usize);
+                return Ok(Value::List(numbers.to_vec().into_iter().map(Value::Number).collect()));
+            }
         }
         let mut items = Vec::with_capacity(length as usize);
         for i in 0..length as u32 {
