@@ -39,7 +39,7 @@ impl GroupModel {
         let m_inv = m.try_inverse().ok_or_else(|| ModelError::numerical("state-space model", "the mass matrix is singular"))?;
         let minv_c = &m_inv * &c;
         let minv_cy = &m_inv * &cy;
-        let a = crate::analysis::modal::companion(&k, &c, &m_inv);
+        let a = crate::linalg::companion(&k, &c, &m_inv);
         let mut b = DMatrix::zeros(2 * n, INPUTS);
         b.view_mut((0, 0), (n, INPUTS)).copy_from(&minv_cy);
         b.view_mut((n, 0), (n, INPUTS)).copy_from(&(&m_inv * &ky - &minv_c * &minv_cy));

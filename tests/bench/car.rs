@@ -25,7 +25,7 @@ fn main() {
     let value = Value::Record(names.iter().zip(p.values()).map(|(k, v)| (k.to_string(), Value::Number(v))).collect());
     let sys = System::new(&p).unwrap();
     let rows = [
-        ("parameters from the value tree, validated", median_us(2000, || drop(options::parameters(&value).unwrap()))),
+        ("parameters from the value tree, validated", median_us(2000, || { std::hint::black_box(options::parameters(&value).unwrap()); })),
         ("assembly (System::new, validates again)", median_us(2000, || drop(System::new(&p).unwrap()))),
         ("a car: parameters + assembly", median_us(2000, || drop(System::new(&options::parameters(&value).unwrap()).unwrap()))),
         ("natural modes", median_us(2000, || drop(natural_modes(&sys).unwrap()))),

@@ -14,7 +14,6 @@ pub use identity::{mode_table, IdentifiedMode, ModeTable};
 pub use iteration::{matrix_iteration, IteratedMode, IterationSettings, HISTORY_LIMIT, MAX_ITERATIONS};
 // The state space builds its matrix with the companion form, and the reduced models sort with the
 // small sort; both live in `linalg` now and are named here for those callers.
-pub(crate) use crate::linalg::{companion, sort_small};
 
 use crate::model::DOF;
 
