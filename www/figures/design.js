@@ -14,9 +14,11 @@ export const id = "design";
 export const title = "Design map: comfort against road holding";
 export const needs = ["designCoarse", "designMap"];
 
-/** Cells per axis: a quick coarse map first, the fine one once the input settles. */
-const COARSE = 12;
+/** Cells per axis: a coarse map within the frame, the fine one once the input settles, drawn as
+ * it comes in, a band of rows at a time, so that no frame waits for the whole map. */
+const COARSE = 6;
 const FINE = 40;
+const BAND_ROWS = 2;
 /** The map spans the current value divided and multiplied by this factor, log-spaced. */
 const SPAN = 4;
 
@@ -46,9 +48,24 @@ function mapOptions(view, params, count) {
   };
 }
 
+const MEASURES = ["weightedBodyAcceleration", "tyreLoadRatio", "suspensionTravel", "wheelLiftProbability"];
+
+/** The fine map, yielded as it grows: each part the rows computed so far (`rows` of them). */
+function* fineMap({ car, view, params }) {
+  const options = mapOptions(view, params, FINE);
+  const rows = options.y.values;
+  const map = { x: options.x, y: options.y, rows: 0, ...Object.fromEntries(MEASURES.map((m) => [m, new Float64Array(rows.length * options.x.values.length)])) };
+  for (let j = 0; j < rows.length; j += BAND_ROWS) {
+    const band = car.rideMap({ ...options, y: { name: options.y.name, values: rows.slice(j, j + BAND_ROWS) } });
+    for (const m of MEASURES) map[m].set(band[m], j * options.x.values.length);
+    map.rows = Math.min(rows.length, j + BAND_ROWS);
+    yield { ...map };
+  }
+}
+
 export const computations = {
   designCoarse: ({ car, view, params }) => car.rideMap(mapOptions(view, params, COARSE)),
-  designMap: Object.assign(({ car, view, params }) => car.rideMap(mapOptions(view, params, FINE)), { deferred: true }),
+  designMap: Object.assign(fineMap, { deferred: true }),
 };
 
 export const viewKeys = {
@@ -188,7 +205,7 @@ export function mount(container, ctx) {
     ], [`Design map on an ISO 8608 class ${options.roadClass} road at ${view.speedKmh} km/h`, parameterComment(ctx.params())]));
   });
 
-  function drawCarpet() {
+  function drawCarpet(growing) {
     const { map, nx, ny, options, best: k } = shown;
     const width = Math.max(240, canvas.parentElement.clientWidth - 24);
     const height = Math.round(width * 0.75);
@@ -207,12 +224,16 @@ export function mount(container, ctx) {
     const high = Math.max(...values);
     const cx = (i) => pad.left + ((i + 0.5) / nx) * w;
     const cy = (j) => pad.top + h - ((j + 0.5) / ny) * h;
-    for (let j = 0; j < ny; j += 1) {
-      for (let i = 0; i < nx; i += 1) {
-        g.fillStyle = rampColour((Math.log(map.weightedBodyAcceleration[j * nx + i]) - Math.log(low)) / (Math.log(high / low) || 1));
-        g.fillRect(pad.left + (i / nx) * w, pad.top + h - ((j + 1) / ny) * h, w / nx + 0.5, h / ny + 0.5);
+    const cells = (m, columns, rows, count) => {
+      for (let j = 0; j < count; j += 1) {
+        for (let i = 0; i < columns; i += 1) {
+          g.fillStyle = rampColour((Math.log(m.weightedBodyAcceleration[j * columns + i]) - Math.log(low)) / (Math.log(high / low) || 1));
+          g.fillRect(pad.left + (i / columns) * w, pad.top + h - ((j + 1) / rows) * h, w / columns + 0.5, h / rows + 0.5);
+        }
       }
-    }
+    };
+    cells(map, nx, ny, ny);
+    if (growing) cells(growing, growing.x.values.length, growing.y.values.length, growing.rows);
     const line = (field, level, colour, dash) => {
       g.strokeStyle = colour;
       g.lineWidth = 2;
@@ -260,7 +281,8 @@ export function mount(container, ctx) {
       g.fill();
       g.stroke();
     }
-    legend.textContent = `Light is comfortable: a_w from ${sig(low, 3)} to ${sig(high, 3)} m/s². Solid line: wheel lift ${view.maxLift} % of the time; dashed: RMS suspension travel ${view.maxTravel} mm. Circle: this car; star: the most comfortable setting within both limits.`;
+    const progress = growing ? `Refining: ${growing.rows} of ${growing.y.values.length} rows of the ${growing.x.values.length} × ${growing.y.values.length} map. ` : "";
+    legend.textContent = `${progress}Light is comfortable: a_w from ${sig(low, 3)} to ${sig(high, 3)} m/s². Solid line: wheel lift ${view.maxLift} % of the time; dashed: RMS suspension travel ${view.maxTravel} mm. Circle: this car; star: the most comfortable setting within both limits.`;
     canvas.setAttribute("aria-label", `Map of a_w over ${options.x.name} and ${options.y.name}, ${nx} by ${ny} settings`);
   }
 
@@ -299,15 +321,18 @@ export function mount(container, ctx) {
     yChoice.select.value = view.y;
     classSelect.value = view.roadClass;
     for (const [{ input }, key] of [[speed, "speedKmh"], [maxLift, "maxLift"], [maxTravel, "maxTravel"]]) if (document.activeElement !== input) input.value = String(view[key]);
-    const fine = results.designMap && !results.pending?.designMap ? results.designMap : null;
-    const map = fine ?? results.designCoarse;
+    const fine = results.designMap;
+    const complete = fine && fine.rows === fine.y.values.length && !results.pending?.designMap;
+    const map = complete ? fine : results.designCoarse;
     const refused = results.errors.designCoarse || results.errors.designMap;
     message.textContent = refused ? `The solver refused these settings: ${refused}. The map shows the last good result.` : "";
     if (!map) return;
     const nx = map.x.values.length;
     const ny = map.y.values.length;
     shown = { map, nx, ny, options: { x: map.x, y: map.y, roadClass: view.roadClass }, best: bestCell(map, view.maxLift / 100, view.maxTravel / 1000), front: paretoFront(map) };
-    drawCarpet();
+    // While the fine map comes in, its rows are drawn over the coarse one.
+    const growing = !complete && fine && fine.x.name === map.x.name && fine.y.name === map.y.name ? fine : null;
+    drawCarpet(growing);
     drawPareto();
     describeBest();
   }

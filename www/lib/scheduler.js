@@ -36,6 +36,8 @@ const FRAME_BUDGET_MS = 14;
 const SETTLE_MS = 160;
 /** Off-screen catch-up: at most this long per frame, once the car has not changed for QUIET_MS. */
 const CATCH_UP_MS = 4;
+/** A progressive computation (a generator) advances at most this long per frame. */
+const PROGRESS_MS = 8;
 const QUIET_MS = 120;
 
 /** The message of a thrown value, and the solver's structured fields when it has them. */
@@ -92,6 +94,7 @@ export class Scheduler {
   #frameRequested = false;
   #lastChange = -Infinity;
   #onViewChange = () => {};
+  #progressing = new Map(); // name → the iterator of a progressive computation still running
   /** Computation name → last duration, figure name → last update() duration (ms). */
   timings = { compute: {}, redraw: {} };
 
@@ -113,7 +116,10 @@ export class Scheduler {
   }
 
   #markStale(names) {
-    for (const name of names) this.#stale.add(name);
+    for (const name of names) {
+      this.#stale.add(name);
+      this.#progressing.delete(name); // it was working on the old car or view
+    }
     for (const entry of this.#figures.values()) if (names.some((n) => entry.needs.includes(n))) entry.dirty = true;
   }
 
@@ -181,8 +187,17 @@ export class Scheduler {
     }
     const slot = (this.#results[name] ??= {});
     const start = performance.now();
+    let progressive = false;
     try {
-      const value = fn({ car: this.#car, text: this.#text, params: this.#params, view, model: this.#hooks.model, previous: slot.value, get: (other) => this.#get(other) });
+      let value = fn({ car: this.#car, text: this.#text, params: this.#params, view, model: this.#hooks.model, previous: slot.value, get: (other) => this.#get(other) });
+      // A generator yields its result in parts (a design map, a band of rows at a time): the
+      // first part now, the rest a few milliseconds per frame (#progress), so input is never held up.
+      if (typeof value?.next === "function" && typeof value[Symbol.iterator] === "function") {
+        const step = value.next();
+        if (!step.done) this.#progressing.set(name, value);
+        progressive = !step.done;
+        value = step.value;
+      }
       if (value !== undefined) slot.value = value;
       slot.error = null;
       slot.info = null;
@@ -191,8 +206,34 @@ export class Scheduler {
       slot.error = slot.info.message;
     }
     this.timings.compute[name] = performance.now() - start;
-    slot.pending = false;
+    slot.pending = progressive;
     this.#stale.delete(name);
+    if (progressive) this.schedule();
+  }
+
+  /** Advance the progressive computations, PROGRESS_MS per frame, redrawing the figures that read them. */
+  #progress() {
+    const start = performance.now();
+    for (const [name, iterator] of this.#progressing) {
+      const slot = this.#results[name];
+      try {
+        let step;
+        do step = iterator.next();
+        while (!step.done && performance.now() - start < PROGRESS_MS);
+        if (step.value !== undefined) slot.value = step.value;
+        if (step.done) {
+          this.#progressing.delete(name);
+          slot.pending = false;
+        }
+      } catch (error) {
+        this.#progressing.delete(name);
+        slot.info = describeError(error);
+        slot.error = slot.info.message;
+        slot.pending = false;
+      }
+      for (const entry of this.#figures.values()) if (entry.needs.includes(name)) entry.dirty = true;
+      if (performance.now() - start >= PROGRESS_MS) break;
+    }
   }
 
   /** A result another computation reads (computed first if stale). */
@@ -289,7 +330,8 @@ export class Scheduler {
     // The page's own measure of a change's cost (the benchmark reads it): frames that only catch up are left out.
     if (redrawn || version !== this.#carVersion) performance.measure("fullcar-recompute", { start, end: performance.now() });
     this.#catchUp(performance.now());
-    if ([...this.#figures.values()].some((entry) => entry.dirty)) this.schedule();
+    this.#progress();
+    if (this.#progressing.size || [...this.#figures.values()].some((entry) => entry.dirty)) this.schedule();
   }
 
   /** The ctx a figure's mount() receives (see the figure contract in README.md). */
