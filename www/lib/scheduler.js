@@ -29,9 +29,14 @@ const RESULT_NAMES = {
   frfRk4: "the RK4 cross-check", road: "the road-speed response", transient: "the transient response",
 };
 
-/** A computation slower than this (ms) waits until the input settles instead of running every frame. */
+/**
+ * A computation slower than this (ms) waits until the input settles instead of running every frame;
+ * while the input keeps changing it still runs every SLOW_EVERY_MS, so its figure is never far
+ * behind and one slow run (a pause of the machine) does not hold it back for the whole drag.
+ */
 const FRAME_BUDGET_MS = 14;
 const SETTLE_MS = 160;
+const SLOW_EVERY_MS = 250;
 /** Off-screen catch-up: at most this long per frame, once the car has not changed for QUIET_MS. */
 const CATCH_UP_MS = 4;
 const QUIET_MS = 120;
@@ -80,6 +85,7 @@ export class Scheduler {
   #results = {}; // name → { value, error, info, pending }
   #stale = new Set(Object.keys(SHARED));
   #deferredTimers = {};
+  #lastRun = {}; // computation name → when it last ran (performance.now())
   #figures = new Map(); // name → { module, instance, view, needs, own, host, status, dirty, drawn }
   #pauseListeners = new Set();
   #car = null;
@@ -189,6 +195,7 @@ export class Scheduler {
       slot.error = slot.info.message;
     }
     this.timings.compute[name] = performance.now() - start;
+    this.#lastRun[name] = start;
     slot.pending = false;
     this.#stale.delete(name);
   }
@@ -246,7 +253,8 @@ export class Scheduler {
     let current = true;
     for (const need of entry.needs) {
       if (!this.#stale.has(need)) continue;
-      const slow = !now && (this.timings.compute[need] ?? 0) > FRAME_BUDGET_MS && this.#results[need]?.value !== undefined;
+      const slow = !now && (this.timings.compute[need] ?? 0) > FRAME_BUDGET_MS && this.#results[need]?.value !== undefined
+        && performance.now() - (this.#lastRun[need] ?? -Infinity) < SLOW_EVERY_MS;
       if (this.#computations[need]?.deferred) this.#computeDeferred(need, entry.view);
       else if (slow) {
         this.#computeDeferred(need, entry.view);
