@@ -4,7 +4,8 @@
 //
 // Recomputation is lazy and coalesced: a change only marks results stale; one requestAnimationFrame
 // callback recomputes what the figures on screen need and redraws them. A computation slower than a
-// frame (or marked `deferred`) waits until the input settles, and its figure keeps the last result.
+// frame (or marked `deferred`) waits until the input settles (a slow one still runs every 250 ms
+// meanwhile), and its figure keeps the last result.
 // Figures off screen catch up a few milliseconds per frame once the input is quiet, so none stays
 // stale for long even while an animation keeps every frame busy; and a stale figure that has just
 // been scrolled into view is redrawn in the frame that first paints it (nearViewport).
