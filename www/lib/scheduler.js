@@ -4,7 +4,8 @@
 //
 // Recomputation is lazy and coalesced: a change only marks results stale; one requestAnimationFrame
 // callback recomputes what the figures on screen need and redraws them. A computation slower than a
-// frame (or marked `deferred`) waits until the input settles, and its figure keeps the last result.
+// frame (or marked `deferred`) waits until the input settles (a slow one still runs every 250 ms
+// meanwhile), and its figure keeps the last result.
 // Figures off screen catch up a few milliseconds per frame once the input is quiet, so none stays
 // stale for long even while an animation keeps every frame busy; and a stale figure that has just
 // been scrolled into view is redrawn in the frame that first paints it (nearViewport).
@@ -31,9 +32,14 @@ const RESULT_NAMES = {
   designCoarse: "the design map", designMap: "the design map",
 };
 
-/** A computation slower than this (ms) waits until the input settles instead of running every frame. */
+/**
+ * A computation slower than this (ms) waits until the input settles instead of running every frame;
+ * while the input keeps changing it still runs every SLOW_EVERY_MS, so its figure is never far
+ * behind and one slow run (a pause of the machine) does not hold it back for the whole drag.
+ */
 const FRAME_BUDGET_MS = 14;
 const SETTLE_MS = 160;
+const SLOW_EVERY_MS = 250;
 /** Off-screen catch-up: at most this long per frame, once the car has not changed for QUIET_MS. */
 const CATCH_UP_MS = 4;
 /** A progressive computation (a generator) advances at most this long per frame. */
@@ -84,6 +90,7 @@ export class Scheduler {
   #results = {}; // name → { value, error, info, pending }
   #stale = new Set(Object.keys(SHARED));
   #deferredTimers = {};
+  #lastRun = {}; // computation name → when it last ran (performance.now())
   #figures = new Map(); // name → { module, instance, view, needs, own, host, status, dirty, drawn }
   #pauseListeners = new Set();
   #car = null;
@@ -206,6 +213,7 @@ export class Scheduler {
       slot.error = slot.info.message;
     }
     this.timings.compute[name] = performance.now() - start;
+    this.#lastRun[name] = start;
     slot.pending = progressive;
     this.#stale.delete(name);
     if (progressive) this.schedule();
@@ -289,7 +297,8 @@ export class Scheduler {
     let current = true;
     for (const need of entry.needs) {
       if (!this.#stale.has(need)) continue;
-      const slow = !now && (this.timings.compute[need] ?? 0) > FRAME_BUDGET_MS && this.#results[need]?.value !== undefined;
+      const slow = !now && (this.timings.compute[need] ?? 0) > FRAME_BUDGET_MS && this.#results[need]?.value !== undefined
+        && performance.now() - (this.#lastRun[need] ?? -Infinity) < SLOW_EVERY_MS;
       if (this.#computations[need]?.deferred) this.#computeDeferred(need, entry.view);
       else if (slow) {
         this.#computeDeferred(need, entry.view);
