@@ -53,7 +53,32 @@ pub struct ParameterInfo {
     pub description: &'static str,
     /// True where the paper gives no value and the default is an assumption of this project.
     pub assumed: bool,
+    /// The values a road car can have, [low, high] in the SI unit: outside them the solver still
+    /// answers (it accepts far wider values, see `validate_value`), but no car is built so.
+    pub physical_range: [f64; 2],
 }
+
+/// The range of each parameter that road cars span, from a small passenger car to a laden light
+/// truck, per axle or per corner as the parameter is defined; chosen by this project to bracket its
+/// presets and the usual textbook values. The page warns outside them.
+const PHYSICAL_RANGES: [[f64; 2]; PARAMETER_COUNT] = [
+    [20.0, 400.0],      // m1: front axle with its tyres
+    [20.0, 400.0],      // m2
+    [300.0, 5000.0],    // m3: the body
+    [1.0, 500.0],       // I1: axle roll inertia
+    [1.0, 500.0],       // I2
+    [50.0, 5000.0],     // I3: body roll inertia
+    [200.0, 10_000.0],  // I4: body pitch inertia
+    [50_000.0, 1.0e6],  // k1: tyre
+    [5_000.0, 300_000.0], // k2: front spring
+    [5_000.0, 300_000.0], // k3: rear spring
+    [0.0, 2_000.0],     // c1: tyre damping
+    [0.0, 20_000.0],    // c2: front damper
+    [0.0, 20_000.0],    // c3: rear damper
+    [0.3, 4.0],         // L1
+    [0.3, 4.0],         // L2
+    [0.4, 1.2],         // B: half the track
+];
 
 /// The number of parameters.
 pub const PARAMETER_COUNT: usize = 16;
@@ -85,13 +110,15 @@ const INFO: [(&str, &str, ParameterKind, &str, bool); PARAMETER_COUNT] = [
 /// Descriptions of all parameters, in order.
 pub fn parameter_info() -> Vec<ParameterInfo> {
     INFO.iter()
-        .map(|&(name, latex, kind, description, assumed)| ParameterInfo {
+        .zip(PHYSICAL_RANGES)
+        .map(|(&(name, latex, kind, description, assumed), physical_range)| ParameterInfo {
             name,
             latex,
             kind,
             unit: kind.unit(),
             description,
             assumed,
+            physical_range,
         })
         .collect()
 }
@@ -260,6 +287,21 @@ pub fn validate_value(index: usize, value: f64) -> Result<(), ModelError> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn every_preset_lies_within_the_physical_ranges_which_lie_within_the_accepted_ones() {
+        for preset in crate::model::presets::presets() {
+            for (info, value) in parameter_info().iter().zip(preset.params.values()) {
+                let [low, high] = info.physical_range;
+                assert!((low..=high).contains(&value), "{} preset: {} = {value} outside [{low}, {high}]", preset.id, info.name);
+            }
+        }
+        for (i, info) in parameter_info().iter().enumerate() {
+            for bound in info.physical_range {
+                assert!(validate_value(i, bound).is_ok(), "{}: the physical bound {bound} is not accepted", info.name);
+            }
+        }
+    }
 
     #[test]
     fn defaults_are_the_papers_car() {

@@ -3,7 +3,7 @@
 // Typing updates the figures live; a value the solver refuses is reported at its field and the
 // figures keep the last good car.
 import { el, uid } from "../lib/dom.js";
-import { symbol, inputValue, sig } from "../lib/format.js";
+import { symbol, inputValue, sig, formatNumber } from "../lib/format.js";
 
 export const id = "parameters";
 export const title = "The car's parameters";
@@ -77,7 +77,7 @@ export function mount(container, ctx) {
       const errorId = `${id}-error`;
       const input = el("input", {
         type: "number", id, name: parameter.name, step: "any", inputmode: "decimal",
-        "aria-describedby": `${descriptionId} ${errorId}`, autocomplete: "off", spellcheck: "false",
+        "aria-describedby": `${descriptionId} ${errorId} ${errorId}-physical`, autocomplete: "off", spellcheck: "false",
         dataset: { parameter: parameter.name },
       });
       const slider = el("input", {
@@ -88,9 +88,10 @@ export function mount(container, ctx) {
       const label = el("label", { class: "symbol", for: id, title: parameter.description }, symbol(parameter.latex),
         el("span", { class: "visually-hidden" }, ` (${parameter.name}), ${parameter.unit}`));
       const error = el("p", { class: "field-error", id: errorId, role: "alert", "aria-live": "polite" });
+      const warning = el("p", { class: "field-warning", id: `${errorId}-physical`, "aria-live": "polite" });
       const description = el("p", { class: "description", id: descriptionId }, parameter.description,
         parameter.assumed ? el("span", { class: "assumed-tag", title: "The paper gives no value; this one is assumed (see below)" }, "assumed") : null);
-      const row = el("div", { class: "param-row", dataset: { parameter: parameter.name } }, label, slider, input, el("span", { class: "unit" }, parameter.unit), description, error);
+      const row = el("div", { class: "param-row", dataset: { parameter: parameter.name } }, label, slider, input, el("span", { class: "unit" }, parameter.unit), description, error, warning);
       fieldset.append(row);
 
       input.addEventListener("input", () => {
@@ -116,7 +117,7 @@ export function mount(container, ctx) {
         input.dataset.userText = "";
         ctx.setParams({ [parameter.name]: value });
       });
-      rows.set(parameter.name, { row, input, slider, error, parameter, range: null });
+      rows.set(parameter.name, { row, input, slider, error, warning, parameter, range: null });
     }
     if (group.kind === "damping" && model.dampingSource) {
       fieldset.append(el("p", { class: "damping-source" }, el("strong", {}, "Assumed damping. "), model.dampingSource));
@@ -143,6 +144,11 @@ export function mount(container, ctx) {
       const message = current.errors[name] || "";
       entry.error.textContent = message;
       entry.input.setAttribute("aria-invalid", message ? "true" : "false");
+      // Accepted but beyond every road car: said beside the field, the figures follow it anyway.
+      const [low, high] = entry.parameter.physicalRange;
+      entry.warning.textContent = !message && (value < low || value > high)
+        ? `Beyond road cars (${formatNumber(low, 3)} to ${formatNumber(high, 3)} ${entry.parameter.unit}): the model still computes, but no car is built like this.`
+        : "";
       entry.row.classList.toggle("changed", value !== current.base[name]);
       // Keep what the reader is typing; otherwise show the value in effect.
       const editing = document.activeElement === entry.input || (message && entry.input.dataset.userText === "1");
