@@ -9,17 +9,10 @@ type C64 = Complex<f64>;
 /// Solves the n×n complex system `a x = b` in place by Gaussian elimination with partial
 /// pivoting. Returns false when a pivot vanishes (the matrix is singular in floating point).
 pub fn solve_in_place(a: &mut [C64], b: &mut [C64], n: usize) -> bool {
-    solve_columns(a, b.as_chunks_mut::<1>().0, n)
-}
-
-/// Gaussian elimination with partial pivoting on an n×n complex matrix (row-major) with R
-/// right-hand sides (the columns of `b`, one row per equation); the solutions replace `b`.
-/// Returns false when a pivot vanishes (the matrix is singular in floating point); the callers
-/// check the solution for overflow.
-pub fn solve_columns<const R: usize>(a: &mut [C64], b: &mut [[C64; R]], n: usize) -> bool {
     // |re| + |im| ranks pivots as well as the modulus and needs no square root.
     let size = |z: &C64| z.re.abs() + z.im.abs();
-    let tiny = a.iter().map(size).fold(0.0, |m, s| if s > m { s } else { m }) * 1e-300;
+    let scale = a.iter().map(size).fold(0.0, |m, s| if s > m { s } else { m });
+    let tiny = scale * 1e-300;
     for col in 0..n {
         let mut pivot = col;
         for r in col + 1..n {
@@ -27,7 +20,7 @@ pub fn solve_columns<const R: usize>(a: &mut [C64], b: &mut [[C64; R]], n: usize
                 pivot = r;
             }
         }
-        if !(size(&a[pivot * n + col]) > tiny) {
+        if size(&a[pivot * n + col]) <= tiny {
             return false;
         }
         if pivot != col {
@@ -46,6 +39,45 @@ pub fn solve_columns<const R: usize>(a: &mut [C64], b: &mut [[C64; R]], n: usize
                 let v = a[col * n + c];
                 a[r * n + c] -= factor * v;
             }
+            let v = b[col];
+            b[r] -= factor * v;
+        }
+    }
+    for col in (0..n).rev() {
+        let mut s = b[col];
+        for c in col + 1..n {
+            s -= a[col * n + c] * b[c];
+        }
+        b[col] = s / a[col * n + col];
+    }
+    true
+}
+
+/// Gaussian elimination with partial pivoting on an n×n complex matrix (row-major) with R
+/// right-hand sides (the columns of `b`, one row per equation); the solutions replace `b`. `false`
+/// if the matrix is singular in floating point. `solve_in_place` is the one-column case of the
+/// frequency response's hot loop.
+pub fn solve_columns<const R: usize>(a: &mut [C64], b: &mut [[C64; R]], n: usize) -> bool {
+    let size = |z: &C64| z.re.abs() + z.im.abs();
+    let tiny = a.iter().map(size).fold(0.0, |m, s| if s > m { s } else { m }) * 1e-300;
+    for col in 0..n {
+        let pivot = (col..n).fold(col, |p, r| if size(&a[r * n + col]) > size(&a[p * n + col]) { r } else { p });
+        if !(size(&a[pivot * n + col]) > tiny) {
+            return false;
+        }
+        if pivot != col {
+            for c in 0..n {
+                a.swap(col * n + c, pivot * n + c);
+            }
+            b.swap(col, pivot);
+        }
+        let inv = C64::new(1.0, 0.0) / a[col * n + col];
+        for r in col + 1..n {
+            let factor = a[r * n + col] * inv;
+            for c in col..n {
+                let v = a[col * n + c];
+                a[r * n + c] -= factor * v;
+            }
             let pivot_row = b[col];
             for (x, p) in b[r].iter_mut().zip(pivot_row) {
                 *x -= factor * p;
@@ -60,9 +92,10 @@ pub fn solve_columns<const R: usize>(a: &mut [C64], b: &mut [[C64; R]], n: usize
                 *x -= a[col * n + c] * k;
             }
         }
-        b[col] = s.map(|x| x / a[col * n + col]);
+        let inv = C64::new(1.0, 0.0) / a[col * n + col];
+        b[col] = s.map(|x| x * inv);
     }
-    true
+    b[..n].iter().flatten().all(|x| x.re.is_finite() && x.im.is_finite())
 }
 
 /// The companion matrix [[0, I], [−N⁻¹S, −N⁻¹D]] of the quadratic N s² + D s + S, given N⁻¹.

@@ -181,7 +181,7 @@ impl Outputs {
                     }
                 }
             }
-            if !crate::linalg::solve_columns(&mut a[..n * n], &mut b[..n], n) || !b[..n].iter().flatten().all(|x| x.re.is_finite() && x.im.is_finite()) {
+            if !crate::linalg::solve_columns(&mut a[..n * n], &mut b[..n], n) {
                 return false;
             }
             for (r, &i) in idx.iter().enumerate() {
