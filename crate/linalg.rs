@@ -55,8 +55,9 @@ pub fn solve_in_place(a: &mut [C64], b: &mut [C64], n: usize) -> bool {
 
 /// Gaussian elimination with partial pivoting on an n×n complex matrix (row-major) with R
 /// right-hand sides (the columns of `b`, one row per equation); the solutions replace `b`. `false`
-/// if the matrix is singular in floating point. `solve_in_place` is the one-column case of the
-/// frequency response's hot loop.
+/// if the matrix is singular in floating point. `solve_in_place` is the one-column case, kept
+/// apart for the frequency response's hot loop: written through this generic one it measured
+/// twice as slow (0.45 → 0.8 ms for 1000 frequencies natively).
 pub fn solve_columns<const R: usize>(a: &mut [C64], b: &mut [[C64; R]], n: usize) -> bool {
     let size = |z: &C64| z.re.abs() + z.im.abs();
     let tiny = a.iter().map(size).fold(0.0, |m, s| if s > m { s } else { m }) * 1e-300;
