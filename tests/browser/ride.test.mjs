@@ -27,7 +27,7 @@ test("the ride panel shows the spectral RMS of the road in the link and a time-d
     const fc = await import("./pkg/fullcar.js");
     return fc.rideSpectrum(fc.defaultParameters(), { roadClass: "D", speedMps: 25 }).rms.weightedBodyAcceleration;
   });
-  const shown = Number((await table.locator("tbody tr").first().locator("td").first().textContent()).replace(/[^0-9.]/g, ""));
+  const shown = Number((await table.locator("tbody tr").first().locator(".ride-value").textContent()).replace(/ m\/s²$/, ""));
   assert.ok(Math.abs(shown / expected - 1) < 5e-3, `a_w shown ${shown}, solver ${expected}`);
   // The cross-check runs once the input settles; each measure within five of its expected scatter.
   const check = page.locator("#ride table.ride-check");

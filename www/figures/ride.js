@@ -194,7 +194,8 @@ export function mount(container, ctx) {
 
   function rmsTable(result) {
     const { rms } = result;
-    const row = (label, value, extra = "") => el("tr", {}, el("th", { scope: "row" }, label), el("td", {}, value), el("td", {}, extra));
+    // Two columns, the remark under the value, so that a phone shows the table whole.
+    const row = (label, value, extra = "") => el("tr", {}, el("th", { scope: "row" }, label), el("td", {}, el("span", { class: "ride-value" }, value), extra ? el("span", { class: "ride-remark" }, extra) : null));
     const rows = [
       row("Wk-weighted body acceleration a_w", `${sig(rms.weightedBodyAcceleration, 3)} m/s²`, `ISO 2631-1: ${result.comfort}`),
       row("Body acceleration ẍ₃ (unweighted)", `${sig(rms.bodyAcceleration, 3)} m/s²`),
@@ -206,9 +207,9 @@ export function mount(container, ctx) {
           `the wheel lifts ${formatNumber(result.wheelLiftProbability[w.name] * 100, 2)} % of the time`);
       }),
     ];
-    return el("table", { class: "data ride-rms" },
+    return el("table", { class: "data wrap ride-rms" },
       el("caption", { class: "caption", style: { "text-align": "left" } }, `RMS over ${sig(result.band[0], 3)}–${sig(result.band[1], 3)} Hz, class ${view.roadClass} at ${fixed(view.speedKmh, 0)} km/h`),
-      el("thead", {}, el("tr", {}, el("th", { scope: "col" }, "Measure"), el("th", { scope: "col" }, "RMS"), el("th", { scope: "col" }, ""))),
+      el("thead", {}, el("tr", {}, el("th", { scope: "col" }, "Measure"), el("th", { scope: "col" }, "RMS"))),
       el("tbody", {}, rows));
   }
 
@@ -237,7 +238,7 @@ export function mount(container, ctx) {
     model.wheels.forEach((w, i) => {
       lines.push([`Suspension travel, ${w.short}`, ride.suspensionTravelRms[i], spectrum.rms.suspensionTravel[w.name], scatter(spectrum.psd.suspensionTravel[w.name]), "mm", 1000]);
     });
-    checkHost.replaceChildren(el("table", { class: "data ride-check" },
+    checkHost.replaceChildren(el("table", { class: "data wrap ride-check" },
       el("caption", { class: "caption", style: { "text-align": "left" } }, `A ${CHECK_DURATION} s run of the transient solver on a class ${check.roadClass} road at ${fixed(check.speed * kmhPerMps, 0)} km/h (exact method, ${CHECK_STEP * 1000} ms step), beside the spectrum of independent tracks over the band the generated road covers (${sig(spectrum.band[0], 3)}–${sig(spectrum.band[1], 3)} Hz)`),
       el("thead", {}, el("tr", {}, ...["Measure", "Time domain", "Spectral", "Difference", "Expected scatter (1σ)"].map((h) => el("th", { scope: "col" }, h)))),
       el("tbody", {}, lines.map(([label, time, spectral, sigma, unit, scale]) => el("tr", {},
