@@ -16,9 +16,9 @@ export const needs = ["designCoarse", "designMap"];
 
 /** Cells per axis: a coarse map within the frame, the fine one once the input settles, drawn as
  * it comes in, a band of rows at a time, so that no frame waits for the whole map. */
-const COARSE = 6;
+const COARSE = 3;
 const FINE = 40;
-const BAND_ROWS = 2;
+const BAND_ROWS = 1;
 /** The map spans the current value divided and multiplied by this factor, log-spaced. */
 const SPAN = 4;
 

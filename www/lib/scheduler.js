@@ -226,9 +226,10 @@ export class Scheduler {
       const slot = this.#results[name];
       try {
         let step;
-        do step = iterator.next();
-        while (!step.done && performance.now() - start < PROGRESS_MS);
-        if (step.value !== undefined) slot.value = step.value;
+        do {
+          step = iterator.next();
+          if (step.value !== undefined) slot.value = step.value; // the last part, not the `done` after it
+        } while (!step.done && performance.now() - start < PROGRESS_MS);
         if (step.done) {
           this.#progressing.delete(name);
           slot.pending = false;

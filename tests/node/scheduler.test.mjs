@@ -1,0 +1,83 @@
+// The scheduler's progressive computations (a generator yields its result in parts): parts that
+// each take longer than a frame's share reach the figure one frame at a time, in order, the last
+// one included, and a change of car drops the old run, so no
+// part computed from a freed car is ever shown. Run in Node with a stand-in solver and frames
+// driven by hand.
+import { test } from "node:test";
+import assert from "node:assert/strict";
+
+let frames = [];
+globalThis.requestAnimationFrame = (callback) => frames.push(callback);
+const { Scheduler } = await import("../../www/lib/scheduler.js");
+
+/** Runs the frames requested so far (and those they request), at most `limit` of them. */
+function runFrames(limit = 50) {
+  for (let i = 0; i < limit && frames.length; i += 1) {
+    const due = frames;
+    frames = [];
+    for (const callback of due) callback(performance.now());
+  }
+}
+
+class StandInCar {
+  static built = 0;
+  constructor(params) {
+    this.id = ++StandInCar.built;
+    this.freed = false;
+    this.values = params;
+  }
+  params() { return this.values; }
+  free() { this.freed = true; }
+}
+
+test("a generator's parts reach the figure in order, the last included, and a new car drops the old run", () => {
+  const scheduler = new Scheduler({ solver: { Car: StandInCar }, model: {} });
+  const seen = [];
+  const figure = {
+    needs: ["grow"],
+    computations: {
+      *grow({ car }) {
+        for (let part = 1; part <= 5; part += 1) {
+          assert.equal(car.freed, false, "a part is never computed from a freed car");
+          // Each part costs more than a frame's share (PROGRESS_MS), so a frame advances one part.
+          const until = performance.now() + 10;
+          while (performance.now() < until);
+          yield { car: car.id, part };
+        }
+      },
+    },
+    mount: () => ({ update: (results) => { if (results.grow) seen.push({ ...results.grow, pending: Boolean(results.pending.grow) }); } }),
+  };
+  scheduler.useCar(new StandInCar({ k2: 1 }));
+  scheduler.add("figure", figure, { dataset: {} });
+  runFrames();
+  const first = seen.filter((s) => s.car === 1).map((s) => s.part);
+  assert.deepEqual([...new Set(first)], [1, 2, 3, 4, 5], "every part, in order");
+  assert.equal(seen.at(-1).part, 5, "the figure ends on the last part");
+  assert.equal(seen.at(-1).pending, false, "and no longer pending");
+
+  // A new car while the old run is under way: the old run stops, the new one runs to its end.
+  seen.length = 0;
+  scheduler.useCar(new StandInCar({ k2: 2 }));
+  runFrames(1);
+  scheduler.useCar(new StandInCar({ k2: 3 }));
+  runFrames();
+  assert.ok(seen.every((s) => s.car !== 2 || s.part <= 2), "the second car's run was dropped early");
+  assert.equal(seen.at(-1).car, 3);
+  assert.equal(seen.at(-1).part, 5);
+});
+
+test("quick parts within one frame end on the last part, not on one before it", () => {
+  const scheduler = new Scheduler({ solver: { Car: StandInCar }, model: {} });
+  let last = null;
+  const figure = {
+    needs: ["quick"],
+    computations: { *quick() { for (let part = 1; part <= 40; part += 1) yield { part }; } },
+    mount: () => ({ update: (results) => { last = results; } }),
+  };
+  scheduler.useCar(new StandInCar({ k2: 1 }));
+  scheduler.add("figure", figure, { dataset: {} });
+  runFrames();
+  assert.equal(last.quick.part, 40);
+  assert.equal(Boolean(last.pending.quick), false);
+});
