@@ -278,6 +278,9 @@ function setupCopyLink() {
   }, "Link copied");
 }
 
+/** The lines an embedding page adds once so that each panel's frame takes the height the panel posts. */
+const RESIZE_SNIPPET = `<script>addEventListener("message", (e) => { if (e.data?.type !== "fullcar:height") return; for (const f of document.querySelectorAll("iframe")) if (f.contentWindow === e.source) f.style.height = e.data.height + "px"; });</script>`;
+
 /** A small "Embed" button in each panel's header that copies an iframe snippet for that panel. */
 function addEmbedButtons() {
   for (const [name, section] of sections) {
@@ -286,7 +289,7 @@ function addEmbedButtons() {
     const button = el("button", { type: "button", class: "embed-button", title: "Copy an <iframe> that shows only this panel, with this car", dataset: { label: "Embed" } }, "Embed");
     copyOnClick(button, button, () => {
       const hash = currentHash();
-      return `<iframe src="${pageAddress()}?panel=${name}${hash ? `#${hash}` : ""}" title="${section.querySelector("h2")?.textContent ?? name}" width="100%" height="640" style="border:0" loading="lazy"></iframe>`;
+      return `<iframe src="${pageAddress()}?panel=${name}${hash ? `#${hash}` : ""}" title="${section.querySelector("h2")?.textContent ?? name}" width="100%" height="640" style="border:0" loading="lazy"></iframe>\n${RESIZE_SNIPPET}`;
     }, "Snippet copied");
     header.prepend(button);
   }
@@ -423,6 +426,24 @@ function readPanelQuery(query) {
   document.body.classList.add("embed");
   sections.get(panel)?.classList.add("embedded-panel");
   document.querySelector(".embed-link")?.removeAttribute("hidden");
+  postHeightToParent(panel);
+}
+
+/**
+ * In a frame, tell the embedding page how tall the panel is whenever that changes, so that its
+ * iframe can fit it (the README's snippet listens). Only a height leaves the page.
+ */
+function postHeightToParent(panel) {
+  if (window.parent === window) return;
+  let last = 0;
+  const post = () => {
+    const style = getComputedStyle(document.body);
+    const height = Math.ceil(document.body.getBoundingClientRect().height + parseFloat(style.marginTop) + parseFloat(style.marginBottom));
+    if (height === last) return;
+    last = height;
+    window.parent.postMessage({ type: "fullcar:height", panel, height }, "*");
+  };
+  new ResizeObserver(post).observe(document.body);
 }
 
 /** The solver's answers the page is built on, and the scheduler that calls it. */
