@@ -184,7 +184,8 @@ function applyHash(hash) {
       problems.push(`${name} = ${value} from the link was not applied: ${error?.message || error}`);
     }
   }
-  state.linkPairs = new Map(parsed.unknown);
+  // A bare panel id ("#ride", from the section links) is a place on the page, not a setting.
+  state.linkPairs = new Map(parsed.unknown.filter(([key, value]) => !(value === "" && sections.has(key))));
   for (const [name, keys] of loadedKeys) claimLinkPairs(name, keys);
   state.paramErrors = {};
   pendingEdits = {};

@@ -61,3 +61,16 @@ test("the design map's best setting within the limits becomes the car", async ()
   await screenshot(page, "design-panel", { fullPage: true });
   assert.deepEqual([...record.consoleErrors, ...record.pageErrors], [], "no console or page error");
 });
+
+test("a section link (#ride) is a place on the page, not a setting the banner reports", async () => {
+  const { page, record } = await openPage(browser);
+  await page.goto(server.url);
+  await page.waitForFunction(() => document.querySelectorAll("#frequencies td.ours").length === 7);
+  await page.locator(".site-nav a[href='#ride']").click();
+  await page.locator("#ride table.ride-rms").waitFor({ timeout: 20000 });
+  await page.waitForTimeout(1500); // the figures' modules load, and the link's unclaimed keys are reported then
+  assert.equal(await page.evaluate(() => location.hash), "#ride");
+  const banner = await page.evaluate(() => { const b = document.getElementById("banner"); return b && !b.hidden ? b.textContent : ""; });
+  assert.equal(banner, "", "no banner");
+  assert.deepEqual([...record.consoleErrors, ...record.pageErrors], []);
+});
