@@ -9,8 +9,8 @@
 use crate::analysis::frf::{MAX_FREQUENCIES, MAX_FREQUENCY_HZ};
 use crate::error::ModelError;
 use crate::inputs::road::N0;
-use crate::measures::ride::{comfort_band, static_tyre_loads, wk_gain_squared};
-use crate::model::assembly::{full_car_model, System};
+use crate::measures::ride::{comfort_band, point_row, static_tyre_loads, wk_gain_squared};
+use crate::model::assembly::System;
 use crate::model::params::Parameters;
 use crate::model::{points, DOF, DOF_NAMES, INPUTS};
 use nalgebra::Complex;
@@ -146,17 +146,8 @@ struct Outputs {
 
 impl Outputs {
     fn new(system: System) -> Outputs {
-        let model = full_car_model();
-        let values = system.params.values();
-        let row = |point: usize| -> [f64; DOF] {
-            let mut row = [0.0; DOF];
-            for (i, c) in model.points[point].displacement.coordinates.iter().enumerate() {
-                row[i] = c.eval_values(&values);
-            }
-            row
-        };
-        let corner = std::array::from_fn(|r| row(points::body_corner(r)));
-        let axle = std::array::from_fn(|r| row(points::axle_end(r)));
+        let corner = std::array::from_fn(|r| point_row(&system, points::body_corner(r)));
+        let axle = std::array::from_fn(|r| point_row(&system, points::axle_end(r)));
         Outputs { system, corner, axle }
     }
 

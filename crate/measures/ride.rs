@@ -259,7 +259,7 @@ fn peak(v: &[f64]) -> f64 {
 }
 
 /// Numeric rows of a point's displacement over the coordinates.
-fn point_row(system: &System, point: usize) -> [f64; DOF] {
+pub(crate) fn point_row(system: &System, point: usize) -> [f64; DOF] {
     let model = full_car_model();
     let values = system.params.values();
     let mut row = [0.0; DOF];
