@@ -8,22 +8,7 @@ import { parseHash, buildHash, parseViewSetting, unknownKeyProblem, invalidViewP
 import { el, clear } from "./lib/dom.js";
 import { createModel } from "./lib/model.js";
 import { createScheduler } from "./lib/scheduler.js";
-
-/** Every panel of the page and the module that draws it. */
-const FIGURES = {
-  parameters: () => import("./figures/parameters.js"),
-  derivation: () => import("./figures/derivation.js"),
-  matrices: () => import("./figures/matrices.js"),
-  frequencies: () => import("./figures/frequencies.js"),
-  modes: () => import("./figures/modes/index.js"),
-  iteration: () => import("./figures/iteration.js"),
-  reduced: () => import("./figures/reduced.js"),
-  frf: () => import("./figures/frf.js"),
-  road: () => import("./figures/road.js"),
-  transient: () => import("./figures/transient.js"),
-  ride: () => import("./figures/ride.js"),
-  design: () => import("./figures/design.js"),
-};
+import { FIGURES } from "./figures/index.js";
 
 /** The panels drawn before any other: the car's parameters and its natural frequencies. */
 const FIRST_PANELS = ["parameters", "frequencies"];

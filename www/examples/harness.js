@@ -7,24 +7,9 @@
 import init, * as fc from "../pkg/fullcar.js";
 import { createModel } from "../lib/model.js";
 import { createScheduler } from "../lib/scheduler.js";
+import { FIGURES } from "../figures/index.js";
 import { el } from "../lib/dom.js";
 import { inputValue, sig, fixed } from "../lib/format.js";
-
-/** The figures, by the id their module exports. */
-const FIGURES = {
-  parameters: () => import("../figures/parameters.js"),
-  frequencies: () => import("../figures/frequencies.js"),
-  derivation: () => import("../figures/derivation.js"),
-  matrices: () => import("../figures/matrices.js"),
-  modes: () => import("../figures/modes/index.js"),
-  iteration: () => import("../figures/iteration.js"),
-  reduced: () => import("../figures/reduced.js"),
-  frf: () => import("../figures/frf.js"),
-  road: () => import("../figures/road.js"),
-  transient: () => import("../figures/transient.js"),
-  ride: () => import("../figures/ride.js"),
-  design: () => import("../figures/design.js"),
-};
 
 /** The parameter kinds that get a slider, and each slider's range around the preset's value. */
 const SLIDER_RANGE = {
