@@ -68,12 +68,16 @@ export const computations = {
   designMap: Object.assign(fineMap, { deferred: true }),
 };
 
-export const viewKeys = {
-  mapx: { rule: { values: ["k1", "k2", "k3", "c1", "c2", "c3"] }, get: (view) => view.x, set: (view, v) => { view.x = v; }, fallback: "k2" },
-  mapy: { rule: { values: ["k1", "k2", "k3", "c1", "c2", "c3"] }, get: (view) => view.y, set: (view, v) => { view.y = v; }, fallback: "c2" },
+/** The parameters a map can span: the springs and dampers, as the model lists them. */
+const mapChoices = (model) => model.parameters.filter((p) => p.kind === "stiffness" || p.kind === "damping");
+
+/** The link keys this figure owns (the axes' choices come from the model). */
+export const viewKeys = (model) => ({
+  mapx: { rule: { values: mapChoices(model).map((p) => p.name) }, get: (view) => view.x, set: (view, v) => { view.x = v; }, fallback: "k2" },
+  mapy: { rule: { values: mapChoices(model).map((p) => p.name) }, get: (view) => view.y, set: (view, v) => { view.y = v; }, fallback: "c2" },
   mapclass: { rule: { values: ROAD_CLASSES }, get: (view) => view.roadClass, set: (view, v) => { view.roadClass = v; }, fallback: "C" },
   mapkmh: { rule: { number: true, min: 1, max: 700 }, get: (view) => view.speedKmh, set: (view, v) => { view.speedKmh = v; }, fallback: 72 },
-};
+});
 
 /** The cells that meet both limits, and the one of them with the least a_w. */
 function bestCell(map, maxLift, maxTravel) {
@@ -138,7 +142,7 @@ export function mount(container, ctx) {
   const root = el("div", { class: "design" });
   let shown = null; // { map, nx, ny, options, best, front }
 
-  const choices = model.parameters.filter((p) => p.kind === "stiffness" || p.kind === "damping");
+  const choices = mapChoices(model);
   const paramSelect = (key, label) => {
     const selectId = uid(`map${key}`);
     const select = el("select", { id: selectId }, choices.map((p) => el("option", { value: p.name }, `${p.name} — ${p.description}`)));
