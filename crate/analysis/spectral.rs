@@ -404,7 +404,9 @@ pub fn normal_tail(x: f64) -> f64 {
 
 /// The ride measures of a car on a road over a band.
 pub fn ride_rms(system: &System, road: &RoadSpectrum, band: Band) -> Result<RideRms, ModelError> {
-    ride_rms_of(system, road, band, &[true; OUTPUTS])
+    road.validate()?;
+    band.validate()?;
+    ride_rms_of(system, road, band, &[true; OUTPUTS], &natural_frequencies(system)?)
 }
 
 /// The outputs a design map reports: the weighted acceleration, suspension travel and tyre load.
@@ -414,12 +416,16 @@ fn map_outputs() -> [bool; OUTPUTS] {
 
 /// The ride measures, integrated to the tolerance for the `wanted` outputs (the others are
 /// computed on the same panels, to whatever accuracy those give).
-fn ride_rms_of(system: &System, road: &RoadSpectrum, band: Band, wanted: &[bool; OUTPUTS]) -> Result<RideRms, ModelError> {
+/// The car's natural frequencies, Hz: the PSDs' peaks, where the quadrature cuts its panels.
+fn natural_frequencies(system: &System) -> Result<Vec<f64>, ModelError> {
+    Ok(crate::analysis::modal::natural_modes(system)?.iter().map(|m| m.frequency_hz).collect())
+}
+
+fn ride_rms_of(system: &System, road: &RoadSpectrum, band: Band, wanted: &[bool; OUTPUTS], peaks: &[f64]) -> Result<RideRms, ModelError> {
     road.validate()?;
     band.validate()?;
-    let peaks: Vec<f64> = crate::analysis::modal::natural_modes(system)?.iter().map(|m| m.frequency_hz).collect();
     let outputs = Outputs::new(system.clone());
-    let squares = band_integrals(&outputs, road, band, &peaks, wanted);
+    let squares = band_integrals(&outputs, road, band, peaks, wanted);
     let rms = squares.map(|s| s.max(0.0).sqrt());
     let static_load = static_tyre_loads(system);
     let wheel_lift_probability = std::array::from_fn(|r| {
@@ -497,6 +503,7 @@ pub fn ride_vs_speed(system: &System, road: &RoadSpectrum, speeds_mps: &[f64], b
     if speeds_mps.is_empty() || speeds_mps.len() > MAX_SPEEDS {
         return Err(ModelError::option("speedsMps", format!("{} values", speeds_mps.len()), format!("1 to {MAX_SPEEDS} speeds")));
     }
+    let mut peaks: Option<Vec<f64>> = None;
     let mut sweep = RideSweep {
         speed_mps: speeds_mps.to_vec(),
         rms: vec![Vec::with_capacity(speeds_mps.len()); OUTPUTS],
@@ -510,7 +517,12 @@ pub fn ride_vs_speed(system: &System, road: &RoadSpectrum, speeds_mps: &[f64], b
             Some("speedMps") => ModelError::option(format!("speedsMps[{i}]"), v, "a speed > 0 and ≤ 200 m/s"),
             _ => e,
         })?;
-        let m = ride_rms(system, &at, band)?;
+        band.validate()?;
+        // The car is the same at every speed: its natural frequencies are found once.
+        if peaks.is_none() {
+            peaks = Some(natural_frequencies(system)?);
+        }
+        let m = ride_rms_of(system, &at, band, &[true; OUTPUTS], peaks.as_deref().unwrap_or_default())?;
         for (series, value) in sweep.rms.iter_mut().zip(m.rms) {
             series.push(value);
         }
@@ -580,7 +592,7 @@ pub fn ride_map(base: &Parameters, road: &RoadSpectrum, x: &MapAxis, y: &MapAxis
             };
             let p = base.with(&x.name, vx).map_err(cell("x", i))?.with(&y.name, vy).map_err(cell("y", j))?;
             let system = System::new(&p)?;
-            let m = ride_rms_of(&system, road, band, &map_outputs())?;
+            let m = ride_rms_of(&system, road, band, &map_outputs(), &natural_frequencies(&system)?)?;
             map.weighted_body_acceleration.push(m.rms[WEIGHTED_BODY_ACCELERATION]);
             map.tyre_load_ratio.push(m.tyre_load_ratio());
             map.suspension_travel.push(m.suspension_travel());
