@@ -9,11 +9,15 @@ import { el, clear } from "./lib/dom.js";
 import { createModel } from "./lib/model.js";
 import { createScheduler } from "./lib/scheduler.js";
 import { FIGURES } from "./figures/index.js";
+import { decodeExercise } from "./lib/exercise.js";
+import { setupExports } from "./lib/export.js";
 
 /** The panels drawn before any other: the car's parameters and its natural frequencies. */
 const FIRST_PANELS = ["parameters", "frequencies"];
 /** A panel this close to the viewport (px) counts as shown. */
 const NEAR_PX = 150;
+/** Figures the page mounts besides those of FIGURES: the exercise panel, only for an exercise link. */
+const LOADERS = { ...FIGURES, exercise: () => import("./figures/exercise.js") };
 
 const state = {
   model: null,
@@ -22,6 +26,7 @@ const state = {
   paramErrors: {},
   embed: false,
   panel: null,
+  exercise: null, // the exercise of an ?exercise= link (lib/exercise.js), or null
   views: {}, // figure name → its view object (persisted through its viewKeys)
   linkPairs: new Map(), // link keys no loaded figure has claimed yet: key → raw value
 };
@@ -49,13 +54,22 @@ function carInfo() {
     presets: state.model.presets,
     modified: Object.keys(params).some((name) => params[name] !== state.base[name]),
     errors: state.paramErrors,
+    locked: lockedParameters(),
   };
+}
+
+/** The parameters an exercise locks (all of them for `lock: true`). */
+function lockedParameters() {
+  const lock = state.exercise?.lock;
+  if (lock === true) return state.model.parameters.map((p) => p.name);
+  return Array.isArray(lock) ? lock : [];
 }
 
 /** Validate pending parameter edits (one Car); commit the valid ones, report the refused ones at their fields. */
 function applyPendingEdits() {
   const edits = pendingEdits;
   pendingEdits = {};
+  for (const name of lockedParameters()) delete edits[name]; // an exercise's locked values stay
   const names = Object.keys(edits);
   if (!names.length) return;
   const params = scheduler.params();
@@ -79,6 +93,7 @@ function applyPendingEdits() {
 /** The parameters figure's controls beside setParams (see the figure contract). */
 const parameterControls = {
   selectPreset(id) {
+    if (state.exercise?.lock === true) return;
     const preset = state.model.presets.find((p) => p.id === id);
     if (!preset) return;
     state.presetId = id;
@@ -174,6 +189,14 @@ function applyHash(hash) {
   for (const [name, keys] of loadedKeys) claimLinkPairs(name, keys);
   state.paramErrors = {};
   pendingEdits = {};
+  if (state.exercise) {
+    // An exercise's car is the exercise's: the link's parameters do not change it.
+    if (Object.keys(parsed.params).length) problems.push("This is an exercise: its car comes from the exercise, so the link's parameters were not applied.");
+    const base = exercisePreset();
+    state.presetId = (state.model.presets.find((p) => p.id === state.exercise.preset) ?? state.model.presets[0]).id;
+    state.base = { ...base, ...state.exercise.params };
+    params = { ...state.base };
+  }
   scheduler.setCar(params);
   scheduler.redraw();
   showBanner(problems);
@@ -293,7 +316,7 @@ function updateEmbedLink() {
 /** A figure's module, imported once; its link keys are claimed as soon as it has loaded. */
 function loadFigure(name) {
   if (!figureModules[name]) {
-    figureModules[name] = FIGURES[name]().then((module) => {
+    figureModules[name] = LOADERS[name]().then((module) => {
       if (state.model && !loadedKeys.has(name)) {
         const keys = viewKeysOf(module);
         loadedKeys.set(name, keys);
@@ -321,7 +344,8 @@ async function mountFigure(name) {
     const module = await loadFigure(name);
     if (scheduler.needsText(module)) await loadText();
     clear(host);
-    scheduler.add(name, module, host, { view: viewOf(name), status, extra: name === "parameters" ? parameterControls : {} });
+    const extra = name === "parameters" ? parameterControls : name === "exercise" ? exerciseControls : {};
+    scheduler.add(name, module, host, { view: viewOf(name), status, extra });
   } catch (error) {
     unavailable(host, name, error);
     console.warn(`figure ${name} failed to mount:`, error);
@@ -338,8 +362,9 @@ function nearViewport(section) {
  * Which panels are shown. The observer reports after the frame that moved them; the scheduler asks
  * nearViewport() of a stale panel the observer has not reported, so it is drawn before it is painted.
  */
+let visibilityObserver = null;
 function observeVisibility() {
-  const observer = new IntersectionObserver((entries) => {
+  const observer = visibilityObserver = new IntersectionObserver((entries) => {
     for (const entry of entries) {
       const name = entry.target.dataset.panel;
       if (entry.isIntersecting) visible.add(name);
@@ -370,6 +395,88 @@ function mountTheRest(pending) {
   };
   setTimeout(() => idle(mountNextWhenIdle), 1000);
   return Promise.resolve();
+}
+
+// ---------------------------------------------------------------- exercises
+
+/** The parameters of the exercise's preset (the paper's car unless it names another). */
+function exercisePreset() {
+  const preset = state.model.presets.find((p) => p.id === state.exercise?.preset) ?? state.model.presets[0];
+  return { ...preset.params };
+}
+
+/** What the exercise panel gets beside the figure contract's ctx. */
+const exerciseControls = {
+  get exercise() {
+    return state.exercise;
+  },
+  exercisePreset,
+  /** Answers are computed on request with a Car of their own (lib/scheduler.js solveWith). */
+  solveWith: (params, fn) => scheduler.solveWith(params, fn),
+  loadText: () => loadText(),
+  /** The student's car becomes the base: the figures show it and Reset returns to it. */
+  setExerciseCar(params) {
+    state.base = { ...params };
+    state.paramErrors = {};
+    pendingEdits = {};
+    const error = scheduler.setCar(params);
+    if (error) showBanner([`The exercise's car was refused by the solver: ${error.message}`]);
+  },
+  revealPanel,
+};
+
+/**
+ * `?exercise=` shows the exercise and only the panels it names; the others are hidden and never
+ * mounted, so what they would show (a frequency, a matrix) is not on the page. A damaged or
+ * unreadable link is reported and the whole page is shown.
+ */
+function readExerciseQuery(query) {
+  if (!query.has("exercise")) return;
+  const matrices = { M: "dofs", C: "dofs", K: "dofs", Ky: "inputs", Cy: "inputs" };
+  const decoded = decodeExercise(query.get("exercise"), {
+    parameters: state.model.parameters.map((p) => p.name), panels: Object.keys(FIGURES), dofs: state.model.dofNames, matrices,
+  });
+  if (decoded.error) {
+    document.body.classList.remove("exercise-mode");
+    showBanner([`${decoded.error} Showing the whole page.`], { append: true });
+    return;
+  }
+  state.exercise = decoded.spec;
+  const main = document.getElementById("main");
+  const section = el("section", { id: "exercise", class: "panel exercise-shown", dataset: { panel: "exercise" }, "aria-labelledby": "exercise-heading" },
+    el("header", { class: "panel-header" }, el("h2", { id: "exercise-heading" }, "Exercise"),
+      el("p", { class: "lede" }, "Answer each question and check it: the page computes the answer for your car when you check, and says what went wrong.")),
+    el("div", { class: "figure-host", dataset: { figure: "exercise" } }));
+  main.prepend(section);
+  for (const [name, panel] of sections) {
+    if (state.exercise.panels.includes(name)) panel.classList.add("exercise-shown");
+    else sections.delete(name);
+  }
+  sections.set("exercise", section);
+  if (!state.exercise.panels.includes("parameters")) document.body.classList.add("exercise-no-sidebar");
+  document.title = `${state.exercise.title} — full-car exercise`;
+  postHeightToParent("exercise");
+}
+
+/** A hint opens a panel the exercise hides (and, in the derivation, scrolls to its step). */
+async function revealPanel(name, step) {
+  let section = sections.get(name);
+  if (!section) {
+    section = document.querySelector(`section.panel[data-panel="${name}"]`);
+    if (!section || !LOADERS[name]) return;
+    section.classList.add("exercise-shown");
+    if (name === "parameters") document.body.classList.remove("exercise-no-sidebar");
+    sections.set(name, section);
+    visibilityObserver?.observe(section);
+    visible.add(name);
+    await mountFigure(name);
+  }
+  const deadline = performance.now() + 8000;
+  const target = () => (step ? section.querySelector(`[data-step="${step}"]`) : null) ?? section;
+  while (step && !section.querySelector(`[data-step="${step}"]`) && performance.now() < deadline) await new Promise((resolve) => setTimeout(resolve, 50));
+  const where = target();
+  where.scrollIntoView({ block: "start" });
+  if (where.tabIndex >= 0 || where.hasAttribute("tabindex")) where.focus({ preventScroll: true });
 }
 
 // ---------------------------------------------------------------- start
@@ -456,6 +563,7 @@ async function start() {
   setupCopyLink();
   for (const section of document.querySelectorAll("section.panel[data-panel]")) if (FIGURES[section.dataset.panel]) sections.set(section.dataset.panel, section);
   const query = new URLSearchParams(location.search);
+  if (query.has("exercise")) document.body.classList.add("exercise-mode"); // hides the panels before the solver loads
   for (const name of query.has("panel") ? [query.get("panel")] : FIRST_PANELS) if (Object.hasOwn(FIGURES, name)) FIGURES[name]().catch(() => {}); // fetch while the solver compiles
   try {
     await instantiate(init, "fullcar-wasm");
@@ -466,8 +574,9 @@ async function start() {
   performance.mark("fullcar-solver-loaded");
   learnModel();
   setupPause();
+  readExerciseQuery(query);
   applyHash(location.hash);
-  readPanelQuery(query);
+  if (!state.exercise) readPanelQuery(query);
   addEventListener("hashchange", () => {
     if (location.hash.replace(/^#/, "") !== lastWrittenHash) applyHash(location.hash);
   });
@@ -476,8 +585,11 @@ async function start() {
   });
   const wanted = [...sections.values()].filter((s) => !state.embed || s.dataset.panel === state.panel);
   observeVisibility();
-  if (!state.embed) addEmbedButtons();
-  const first = wanted.filter((section) => FIRST_PANELS.includes(section.dataset.panel));
+  if (!state.embed && !state.exercise) {
+    addEmbedButtons();
+    setupExports({ sections, scheduler, model: state.model, loadText, carInfo, pageAddress });
+  }
+  const first = wanted.filter((section) => FIRST_PANELS.includes(section.dataset.panel) || section.dataset.panel === "exercise");
   await Promise.all(first.map((section) => mountFigure(section.dataset.panel)));
   performance.mark("fullcar-first-mounted");
   // The first panels are taken as visible here (the observer reports only after the next frame),

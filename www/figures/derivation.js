@@ -206,7 +206,7 @@ export function mount(container, ctx) {
     (derivation?.steps ?? []).forEach((step, k) => {
       const stepId = `${id}-step-${k + 1}`;
       list.append(stepLink(stepId, step.title));
-      const section = el("section", { class: "fig-step", id: stepId, tabindex: "-1", "aria-labelledby": `${stepId}-h` },
+      const section = el("section", { class: "fig-step", id: stepId, tabindex: "-1", "aria-labelledby": `${stepId}-h`, dataset: { step: step.id } },
         el("h3", { id: `${stepId}-h` }, el("span", { class: "fig-step-number", text: `Step ${k + 1}` }), " ", step.title));
       for (const paragraph of step.prose ?? []) {
         const p = el("p");

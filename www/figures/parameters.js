@@ -136,6 +136,9 @@ export function mount(container, ctx) {
       ? `${preset.description || ""}${preset.source ? ` Source: ${preset.source.replace(/\.+$/, "")}.` : ""}${modified ? " (Modified: the dot marks changed values.)" : ""}`
       : "";
     reset.disabled = !modified && !Object.keys(current.errors).length;
+    // An exercise may lock the car (or some of its values): those fields are shown but not editable.
+    const locked = new Set(current.locked ?? []);
+    presetSelect.disabled = locked.size === rows.size;
     const baseChanged = lastBase !== current.base;
     lastBase = current.base;
     for (const [name, entry] of rows) {
@@ -150,6 +153,7 @@ export function mount(container, ctx) {
         ? `Beyond road cars (${formatNumber(low, 3)} to ${formatNumber(high, 3)} ${entry.parameter.unit}): the model still computes, but no car is built like this.`
         : "";
       entry.row.classList.toggle("changed", value !== current.base[name]);
+      entry.input.disabled = entry.slider.disabled = locked.has(name);
       // Keep what the reader is typing; otherwise show the value in effect.
       const editing = document.activeElement === entry.input || (message && entry.input.dataset.userText === "1");
       if (!editing && Number(entry.input.value) !== value) entry.input.value = inputValue(value);

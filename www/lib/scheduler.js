@@ -438,6 +438,19 @@ export class Scheduler {
     this.#onViewChange = callback;
   }
 
+  /**
+   * Build a Car from `params` for one question, call fn(car) and free the car: for answers computed
+   * on request (an exercise's check), apart from the car the figures show.
+   */
+  solveWith(params, fn) {
+    const car = new this.#hooks.solver.Car(params);
+    try {
+      return fn(car);
+    } finally {
+      car.free();
+    }
+  }
+
   /** The last good value of a result (for the console and the browser tests). */
   result(name) {
     return this.#results[name]?.value;

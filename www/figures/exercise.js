@@ -1,0 +1,254 @@
+// The exercise panel (shown when the address carries ?exercise=): the exercise's car (a student's
+// own when the exercise draws it from a student id), its questions with an answer field each, and
+// for each a check, feedback that names the classic slips (another unit, a factor 2π, the sign),
+// hints that open the derivation step or panel behind it, and the worked solution on request or
+// after the exercise's number of tries. Every answer is computed with the solver when the student
+// checks (lib/exercise.js answerOf), for the exercise's car, whatever the student has changed since;
+// nothing of an answer is in the page before that. Inside an LMS the score goes to it (lib/scorm.js).
+import { el, clear } from "../lib/dom.js";
+import { symbol, formatNumber } from "../lib/format.js";
+import { KINDS, questionText, unitOf, answerOf, checkNumber, checkExpression, probeCars, scoreOf, exerciseCar } from "../lib/exercise.js";
+import { connectScorm } from "../lib/scorm.js";
+
+export const id = "exercise";
+export const title = "Exercise";
+export const needs = [];
+
+/** What each kind's hint says; the button beside it opens the step or panel named in KINDS. */
+const HINTS = {
+  frequency: "Split the equations into their groups, then solve det(K − ω²M) = 0 for the group's ω² (eq. 20). Remember f = ω/2π.",
+  dominant: "Find the mode's shape φ and compare the kinetic-energy shares mᵢφᵢ² of the coordinates.",
+  matrix: "Write the energies in the coordinates and differentiate (Lagrange's equation); an entry is the coefficient that ties the row's equation to the column's coordinate.",
+  criticalSpeed: "A road of wavelength L at speed V shakes the car at f = V/L (eq. 21). Which natural frequency belongs to the mode?",
+  amplitudeRatio: "Solve (K − ω²M + iωC) X = (Ky + iωCy) Y at the given ω, then divide the amplitude by ym (eq. 24).",
+  transient: "Run the case in the transient panel and read the measure from its ride table.",
+  ride: "The ride panel integrates the response PSD over the band; read the RMS value there.",
+};
+
+/** Where a hint leads, by the panel it opens. */
+const HINT_TARGET = { derivation: "Open the derivation step", road: "Open the road-speed panel", frf: "Open the frequency response", transient: "Open the transient panel", ride: "Open the ride panel" };
+
+/** Mount the exercise panel. ctx.exercise holds the exercise; ctx.solveWith, ctx.setExerciseCar, ctx.revealPanel and ctx.loadText come from the page. */
+export function mount(container, ctx) {
+  const { model } = ctx;
+  const spec = ctx.exercise;
+  const root = el("div", { class: "exercise" });
+  container.append(root);
+  const scorm = connectScorm();
+  const drawn = Object.keys(spec.random).length > 0;
+  let student = drawn ? storedStudent() : "";
+  const states = spec.questions.map(() => ({ right: false, revealed: false, revealedFirst: false, tries: 0 }));
+
+  function storedStudent() {
+    try {
+      return sessionStorage.getItem(`fullcar-student:${spec.seed}`) ?? "";
+    } catch {
+      return "";
+    }
+  }
+
+  root.append(el("h3", { class: "exercise-title" }, spec.title));
+  if (spec.intro) root.append(el("p", { class: "exercise-intro" }, spec.intro));
+
+  // The student id that picks this student's car.
+  const idForm = el("form", { class: "exercise-student" });
+  const idInput = el("input", { type: "text", name: "student", autocomplete: "off", spellcheck: "false", "aria-describedby": "exercise-student-note", value: student, maxlength: "60" });
+  idForm.append(el("label", {}, "Your student id ", idInput), el("button", { type: "submit" }, "Get my car"),
+    el("p", { class: "note", id: "exercise-student-note" }, "Each student id gives its own car, the same every time: type yours as your instructor asked."));
+  idForm.addEventListener("submit", (event) => {
+    event.preventDefault();
+    const typed = idInput.value.trim();
+    if (!typed) {
+      idInput.focus();
+      return;
+    }
+    student = typed;
+    try {
+      sessionStorage.setItem(`fullcar-student:${spec.seed}`, student);
+    } catch {
+      // no storage (a sandboxed frame): the id lasts as long as the page
+    }
+    for (const state of states) Object.assign(state, { right: false, revealed: false, revealedFirst: false, tries: 0 });
+    useCar();
+    renderQuestions();
+  });
+  if (drawn) root.append(idForm);
+
+  const carBox = el("div", { class: "exercise-car" });
+  const list = el("ol", { class: "exercise-questions" });
+  const score = el("p", { class: "exercise-score", role: "status", "aria-live": "polite" });
+  root.append(carBox, list, score);
+
+  /** The exercise's car for this student, from the preset and the exercise's values. */
+  function theCar() {
+    return exerciseCar(spec, ctx.exercisePreset(), student);
+  }
+
+  function useCar() {
+    const params = theCar();
+    ctx.setExerciseCar(params);
+    renderCar(params);
+  }
+
+  function renderCar(params) {
+    clear(carBox);
+    if (drawn && !student) {
+      carBox.append(el("p", { class: "note" }, "Type your student id to get your car and the questions."));
+      return;
+    }
+    const own = new Set([...Object.keys(spec.random), ...Object.keys(spec.params)]);
+    const table = el("table", { class: "data exercise-parameters" },
+      el("caption", {}, drawn ? `The car for student ${student}` : "The car"),
+      el("thead", {}, el("tr", {}, el("th", { scope: "col" }, "Parameter"), el("th", { scope: "col" }, "Value"), el("th", { scope: "col" }, "Unit"), el("th", { scope: "col" }, "What"))),
+      el("tbody", {}, model.parameters.map((p) => el("tr", { class: own.has(p.name) ? "exercise-own" : "", dataset: { parameter: p.name } },
+        el("td", {}, symbol(p.latex)), el("td", { class: "value" }, formatNumber(params[p.name], 6)), el("td", {}, p.unit), el("td", {}, p.description)))));
+    carBox.append(el("div", { class: "table-wrap" }, table));
+  }
+
+  function report() {
+    const result = scoreOf(states, spec.pass);
+    score.textContent = `Score: ${result.right} of ${result.total} right (${result.score} %)${result.done ? ` — finished, ${result.status === "passed" ? "passed" : "not passed"}` : ""}.`;
+    scorm.report({ score: result.score, status: result.status });
+  }
+
+  /** The answer now, from the solver, for the exercise's car (never kept in the page). */
+  function answer(question) {
+    return answerOf(question, { params: theCar(), model, solve: ctx.solveWith });
+  }
+
+  function renderQuestions() {
+    clear(list);
+    if (drawn && !student) {
+      score.textContent = "";
+      return;
+    }
+    spec.questions.forEach((question, index) => list.append(questionItem(question, index)));
+    report();
+  }
+
+  function questionItem(question, index) {
+    const state = states[index];
+    const itemId = `exercise-q${index + 1}`;
+    const item = el("li", { class: "exercise-question", id: itemId, dataset: { kind: question.kind } });
+    item.append(el("p", { class: "exercise-prompt", id: `${itemId}-prompt` }, questionText(question, model)));
+    const feedback = el("p", { class: "exercise-feedback", role: "status", "aria-live": "polite" });
+    const solution = el("div", { class: "exercise-solution", hidden: true });
+    const tries = el("span", { class: "exercise-tries" });
+    let field;
+    if (question.kind === "dominant") {
+      field = el("select", { "aria-labelledby": `${itemId}-prompt`, name: `answer-${index + 1}` },
+        el("option", { value: "" }, "choose a coordinate"), model.dofs.map((d) => el("option", { value: d.name }, `${d.plain} ${d.description}`)));
+    } else {
+      field = el("input", { type: "text", inputmode: question.form === "symbolic" ? "text" : "decimal", autocomplete: "off", spellcheck: "false", "aria-labelledby": `${itemId}-prompt`, name: `answer-${index + 1}`, class: question.form === "symbolic" ? "exercise-expression" : "" });
+    }
+    const unit = unitOf(question);
+    const check = el("button", { type: "button", class: "exercise-check" }, "Check");
+    const form = el("div", { class: "exercise-answer" }, field, unit && unit !== "SI" ? el("span", { class: "unit" }, unit) : null, check, tries);
+    const hint = el("div", { class: "exercise-hint", hidden: true }, el("p", {}, HINTS[question.kind]));
+    const target = KINDS[question.kind].hint;
+    if (target?.panel) {
+      const open = el("button", { type: "button", class: "link-button" }, HINT_TARGET[target.panel] ?? `Open ${target.panel}`);
+      open.addEventListener("click", () => ctx.revealPanel(target.panel, target.step));
+      hint.append(open);
+    }
+    const hintButton = el("button", { type: "button", class: "exercise-hint-button", "aria-expanded": "false" }, "Hint");
+    hintButton.addEventListener("click", () => {
+      hint.hidden = !hint.hidden;
+      hintButton.setAttribute("aria-expanded", String(!hint.hidden));
+    });
+    const solutionButton = spec.solution ? el("button", { type: "button", class: "exercise-solution-button" }, "Show the worked solution") : null;
+    solutionButton?.addEventListener("click", () => showSolution());
+    item.append(form, feedback, el("div", { class: "exercise-help" }, hintButton, solutionButton), hint, solution);
+
+    function showSolution() {
+      if (!state.right && !state.revealed) state.revealedFirst = true;
+      state.revealed = true;
+      let worked;
+      try {
+        worked = answer(question);
+      } catch (error) {
+        feedback.textContent = `The solver could not compute this question for the car: ${error.message}`;
+        return;
+      }
+      clear(solution);
+      solution.append(el("h4", {}, "Worked solution"), el("ol", {}, worked.steps.map((line) => el("li", {}, line))),
+        el("p", { class: "exercise-result" }, "Answer: ", answerText(worked, question)));
+      solution.hidden = false;
+      if (solutionButton) solutionButton.disabled = true;
+      if (question.kind === "matrix" && question.form === "symbolic" && !worked.expression) {
+        ctx.loadText().then((text) => {
+          const symbolic = text.symbolicMatrices().symbolic[question.matrix].text[worked.index[0]][worked.index[1]];
+          solution.querySelector(".exercise-result").append(` = ${symbolic}`);
+        }).catch(() => {});
+      }
+      report();
+    }
+
+    check.addEventListener("click", () => {
+      let verdict;
+      try {
+        verdict = judge(question, field.value);
+      } catch (error) {
+        feedback.textContent = `The solver could not compute this question for the car: ${error.message}`;
+        feedback.dataset.verdict = "error";
+        return;
+      }
+      if (verdict.verdict !== "invalid") state.tries += 1;
+      if (verdict.verdict === "right") state.right = true;
+      feedback.textContent = verdict.message;
+      feedback.dataset.verdict = verdict.verdict;
+      item.dataset.verdict = verdict.verdict;
+      tries.textContent = state.tries ? `${state.tries} ${state.tries === 1 ? "try" : "tries"}` : "";
+      if (!state.right && spec.tries > 0 && state.tries >= spec.tries && !state.revealed) {
+        feedback.textContent += ` After ${spec.tries} tries, here is the worked solution.`;
+        showSolution();
+      }
+      report();
+    });
+    field.addEventListener("keydown", (event) => {
+      if (event.key === "Enter") check.click();
+    });
+    return item;
+  }
+
+  /** Judge an answer with the solver, now. */
+  function judge(question, input) {
+    if (question.kind === "dominant") {
+      if (!input) return { verdict: "invalid", message: "Choose a coordinate." };
+      const { choice } = answer(question);
+      return input === choice ? { verdict: "right", message: "Right." } : { verdict: "wrong", message: "Not that one: compare the energy shares of the coordinates in this mode." };
+    }
+    if (question.kind === "matrix" && question.form === "symbolic") {
+      const params = theCar();
+      const names = model.parameters.map((p) => p.name);
+      const [i, j] = answer(question).index;
+      return checkExpression(input, { names, cars: probeCars(params), entryAt: (car) => ctx.solveWith(car, (c) => c.systemMatrices()[question.matrix][i][j]) });
+    }
+    const { value } = answer(question);
+    return checkNumber(input, value, { tol: question.tol, unit: unitOf(question) === "SI" ? "" : unitOf(question) });
+  }
+
+  function answerText(worked, question) {
+    if (question.kind === "dominant") {
+      const dof = model.dof(worked.choice);
+      return `${dof.plain}, the ${dof.description}`;
+    }
+    const unit = worked.unit && worked.unit !== "SI" ? ` ${worked.unit}` : "";
+    return `${formatNumber(worked.value, 5)}${unit}${worked.expression ? ` = ${worked.expression}` : ""}`;
+  }
+
+  const onLeave = () => scorm.finish();
+  addEventListener("pagehide", onLeave);
+  if (!drawn || student) useCar();
+  else renderCar(null);
+  renderQuestions();
+
+  return {
+    update() {},
+    destroy() {
+      removeEventListener("pagehide", onLeave);
+      scorm.finish();
+      root.remove();
+    },
+  };
+}

@@ -1,0 +1,2 @@
+/** Placeholder: figure exports are set up here. */
+export function setupExports() {}

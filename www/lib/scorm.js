@@ -1,0 +1,73 @@
+// SCORM 1.2 reporting: inside a learning-management system the page finds the LMS's `API` object
+// in a parent frame (or the opener's) and reports the exercise's score and status through it;
+// outside one there is no API and every call does nothing, so the same file works everywhere.
+// The calls and the data model elements are those of SCORM 1.2's run-time environment
+// (ADL, SCORM 1.2 RTE: LMSInitialize, LMSSetValue, LMSCommit, LMSFinish; cmi.core.score.raw,
+// cmi.core.score.min/max, cmi.core.lesson_status).
+
+/** The SCORM 1.2 API of the LMS around this window, or null: searched up the frames, then the opener's. */
+export function findScormApi(start = window) {
+  const search = (win) => {
+    for (let depth = 0; win && depth < 8; depth += 1) {
+      try {
+        if (win.API && typeof win.API.LMSInitialize === "function") return win.API;
+      } catch {
+        return null; // a frame of another origin: no LMS of ours there
+      }
+      if (win.parent === win) break;
+      win = win.parent;
+    }
+    return null;
+  };
+  let api = search(start);
+  try {
+    if (!api && start.opener) api = search(start.opener);
+  } catch {
+    api = null;
+  }
+  return api;
+}
+
+/**
+ * A reporter for one attempt: report({ score, status }) sends the score (0–100) and the lesson
+ * status ("incomplete", "passed", "failed", "completed") and commits; finish() ends the session.
+ * Without an LMS, `connected` is false and the calls do nothing.
+ */
+export function connectScorm(start = window) {
+  const api = findScormApi(start);
+  let open = false;
+  if (api) {
+    try {
+      open = String(api.LMSInitialize("")) === "true";
+    } catch {
+      open = false;
+    }
+  }
+  const call = (name, ...args) => {
+    if (!open) return false;
+    try {
+      return String(api[name](...args)) === "true";
+    } catch {
+      return false;
+    }
+  };
+  return {
+    connected: open,
+    report({ score, status }) {
+      if (!open) return false;
+      if (Number.isFinite(score)) {
+        call("LMSSetValue", "cmi.core.score.min", "0");
+        call("LMSSetValue", "cmi.core.score.max", "100");
+        call("LMSSetValue", "cmi.core.score.raw", String(Math.round(score)));
+      }
+      if (status) call("LMSSetValue", "cmi.core.lesson_status", status);
+      return call("LMSCommit", "");
+    },
+    finish() {
+      if (!open) return false;
+      const done = call("LMSFinish", "");
+      open = false;
+      return done;
+    },
+  };
+}
