@@ -428,7 +428,7 @@ const exerciseControls = {
 /**
  * `?exercise=` shows the exercise and only the panels it names; the others are hidden and never
  * mounted, so what they would show (a frequency, a matrix) is not on the page. A damaged or
- * unreadable link is reported and the whole page is shown.
+ * unreadable link shows the whole page; the returned message says why.
  */
 function readExerciseQuery(query) {
   if (!query.has("exercise")) return;
@@ -438,8 +438,7 @@ function readExerciseQuery(query) {
   });
   if (decoded.error) {
     document.body.classList.remove("exercise-mode");
-    showBanner([`${decoded.error} Showing the whole page.`], { append: true });
-    return;
+    return `${decoded.error} Showing the whole page.`;
   }
   state.exercise = decoded.spec;
   const main = document.getElementById("main");
@@ -476,6 +475,7 @@ async function revealPanel(name, step) {
   while (step && !section.querySelector(`[data-step="${step}"]`) && performance.now() < deadline) await new Promise((resolve) => setTimeout(resolve, 50));
   const where = target();
   where.scrollIntoView({ block: "start" });
+  setTimeout(() => where.scrollIntoView({ block: "start" }), 400); // again, once the equations above it are typeset
   if (where.tabIndex >= 0 || where.hasAttribute("tabindex")) where.focus({ preventScroll: true });
 }
 
@@ -574,8 +574,9 @@ async function start() {
   performance.mark("fullcar-solver-loaded");
   learnModel();
   setupPause();
-  readExerciseQuery(query);
+  const exerciseProblem = readExerciseQuery(query);
   applyHash(location.hash);
+  if (exerciseProblem) showBanner([exerciseProblem], { append: true });
   if (!state.exercise) readPanelQuery(query);
   addEventListener("hashchange", () => {
     if (location.hash.replace(/^#/, "") !== lastWrittenHash) applyHash(location.hash);

@@ -5,7 +5,7 @@ import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import { launch, serve, openPage, screenshot } from "./harness.mjs";
 
-const FIGURES = ["parameters", "frequencies", "derivation", "matrices", "modes", "iteration", "reduced", "frf", "road", "transient", "ride", "design"];
+const FIGURES = ["parameters", "frequencies", "derivation", "matrices", "modes", "iteration", "reduced", "frf", "road", "transient", "ride", "design", "builder"];
 
 let browser;
 let server;

@@ -13,4 +13,5 @@ export const FIGURES = {
   transient: () => import("./transient.js"),
   ride: () => import("./ride.js"),
   design: () => import("./design.js"),
+  builder: () => import("./builder.js"),
 };
