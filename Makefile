@@ -56,6 +56,7 @@ test: setup test-native test-wasm test-node test-browser
 
 dist: build
 	node tools/dist.mjs
+	node tools/scorm.mjs
 
 bench: build
 	@mkdir -p tests/bench/out

@@ -11,6 +11,7 @@ import { createScheduler } from "./lib/scheduler.js";
 import { FIGURES } from "./figures/index.js";
 import { decodeExercise } from "./lib/exercise.js";
 import { setupExports } from "./lib/export.js";
+import { reportVisit } from "./lib/scorm.js";
 
 /** The panels drawn before any other: the car's parameters and its natural frequencies. */
 const FIRST_PANELS = ["parameters", "frequencies"];
@@ -601,6 +602,7 @@ async function start() {
   await mountTheRest(new Set(wanted.filter((section) => !first.includes(section))));
   updateEmbedLink();
   scheduler.schedule();
+  if (!state.exercise) reportVisit(); // inside an LMS, the page itself as a lesson: seen is completed
   document.documentElement.dataset.ready = "true";
   window.fullcarTimings = scheduler.timings;
 }

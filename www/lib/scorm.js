@@ -71,3 +71,11 @@ export function connectScorm(start = window) {
     },
   };
 }
+
+/** The whole page launched as a SCO (no exercise): visiting it completes it. */
+export function reportVisit(start = window) {
+  const scorm = connectScorm(start);
+  if (!scorm.connected) return;
+  scorm.report({ status: "completed" });
+  addEventListener("pagehide", () => scorm.finish(), { once: true });
+}
