@@ -204,6 +204,14 @@ function chartOptions(config, width, drawDecorations) {
   };
 }
 
+/** Each plot's chart and options by its element, for the figure exports (lib/export.js). */
+const plots = new WeakMap();
+
+/** The { chart, config } of the plot drawn in `element` (a `.plot`), or undefined. */
+export function plotOf(element) {
+  return plots.get(element);
+}
+
 /**
  * Create a plot in `host`.
  * options: { xLabel, yLabel, height, xLog, yLog, series: [{ key, label, color, width, dash, format }],
@@ -219,6 +227,7 @@ export function createPlot(host, options) {
   const canvasHost = el("div", { class: "plot-canvas" });
   wrapper.append(canvasHost);
   host.append(wrapper);
+  plots.set(wrapper, { get chart() { return chart; }, get config() { return config; } });
 
   // uPlot draws a gap at null. A series with nothing to hide is handed over as it is (a
   // Float64Array from the solver); only one with a value that cannot be drawn (non-finite, or not
