@@ -299,7 +299,10 @@ function addEmbedButtons() {
     const button = el("button", { type: "button", class: "embed-button", title: "Copy an <iframe> that shows only this panel, with this car", dataset: { label: "Embed" } }, "Embed");
     copyOnClick(button, button, () => {
       const hash = currentHash();
-      return `<iframe src="${pageAddress()}?panel=${name}${hash ? `#${hash}` : ""}" title="${section.querySelector("h2")?.textContent ?? name}" width="100%" height="640" style="border:0" loading="lazy"></iframe>\n${RESIZE_SNIPPET}`;
+      // The frame starts as tall as the panel is here (its figure, not only its controls); the
+      // posted height then fits it to the embedding page's width.
+      const height = Math.max(320, Math.ceil(section.getBoundingClientRect().height));
+      return `<iframe src="${pageAddress()}?panel=${name}${hash ? `#${hash}` : ""}" title="${section.querySelector("h2")?.textContent ?? name}" width="100%" height="${height}" style="border:0" loading="lazy"></iframe>\n${RESIZE_SNIPPET}`;
     }, "Snippet copied");
     header.prepend(button);
   }
@@ -521,6 +524,30 @@ function readPanelQuery(query) {
   sections.get(panel)?.classList.add("embedded-panel");
   document.querySelector(".embed-link")?.removeAttribute("hidden");
   postHeightToParent(panel);
+  if (query.has("print")) startHandout(panel);
+}
+
+/**
+ * `?panel=name&print`: a handout of that panel, laid out for one or two printed pages: its title,
+ * the car's parameters as a table (the values in effect, from the link), the live link, and a
+ * Print button that the print itself leaves out (style.css, @media print).
+ */
+function startHandout(panel) {
+  document.body.classList.add("handout");
+  const section = sections.get(panel);
+  const params = scheduler.params();
+  const info = carInfo();
+  const preset = state.model.presets.find((p) => p.id === state.presetId);
+  const rows = state.model.parameters.map((p) => el("tr", { class: params[p.name] !== info.base[p.name] ? "changed" : "" },
+    el("th", { scope: "row" }, p.name), el("td", {}, String(params[p.name])), el("td", {}, p.unit), el("td", {}, p.description)));
+  const print = el("button", { type: "button", class: "handout-print" }, "Print this handout");
+  print.addEventListener("click", () => window.print());
+  const text = currentHash();
+  const header = el("section", { class: "handout-header", "aria-label": "Handout" },
+    el("p", { class: "handout-car" }, `${preset?.name ?? "The car"}${info.modified ? ", changed where marked" : ""}. Live version: ${pageAddress()}?panel=${panel}${text ? `#${text}` : ""}`),
+    el("table", { class: "data handout-parameters" }, el("caption", {}, "The car's parameters (SI units)"), el("tbody", {}, rows)),
+    print);
+  section?.after(header);
 }
 
 /**

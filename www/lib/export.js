@@ -167,10 +167,13 @@ function plotGroup({ chart, config }, title) {
     const spec = config.series[index - 1] ?? {};
     lines.append(svg("path", { d: parts.join(""), fill: "none", stroke: colour(spec.color), "stroke-width": spec.width ?? 1.75, "stroke-dasharray": spec.dash?.join(" ") }));
   });
-  for (const marker of config.markers ?? []) {
+  let labelRight = -Infinity; // labels that would overlap the one before are left out, as on the page
+  for (const marker of [...(config.markers ?? [])].sort((a, b) => a.x - b.x)) {
     if (!Number.isFinite(marker.x) || marker.x < chart.scales.x.min || marker.x > chart.scales.x.max) continue;
     const x = left + chart.valToPos(marker.x, "x");
     lines.append(svg("line", { x1: x, x2: x, y1: top, y2: top + height, stroke: colour(marker.color, muted), "stroke-dasharray": "4 3" }));
+    if (!marker.label || x + 3 <= labelRight + 4) continue;
+    labelRight = x + 3 + 5.6 * marker.label.length;
     if (marker.label) lines.append(svg("text", { x: x + 3, y: top + 12, "font-size": 10, fill: colour(marker.color, muted), "font-family": FONT }, marker.label));
   }
   plot.append(lines);
