@@ -9,9 +9,7 @@ import { el, clear } from "./lib/dom.js";
 import { createModel } from "./lib/model.js";
 import { createScheduler } from "./lib/scheduler.js";
 import { FIGURES } from "./figures/index.js";
-import { decodeExercise } from "./lib/exercise.js";
-import { setupExports } from "./lib/export.js";
-import { reportVisit } from "./lib/scorm.js";
+// lib/exercise.js, lib/export.js and lib/scorm.js are imported when they are needed, not in the first view.
 
 /** The panels drawn before any other: the car's parameters and its natural frequencies. */
 const FIRST_PANELS = ["parameters", "frequencies"];
@@ -434,8 +432,9 @@ const exerciseControls = {
  * mounted, so what they would show (a frequency, a matrix) is not on the page. A damaged or
  * unreadable link shows the whole page; the returned message says why.
  */
-function readExerciseQuery(query) {
+async function readExerciseQuery(query) {
   if (!query.has("exercise")) return;
+  const { decodeExercise } = await import("./lib/exercise.js");
   const matrices = { M: "dofs", C: "dofs", K: "dofs", Ky: "inputs", Cy: "inputs" };
   const decoded = decodeExercise(query.get("exercise"), {
     parameters: state.model.parameters.map((p) => p.name), panels: Object.keys(FIGURES), dofs: state.model.dofNames, matrices,
@@ -602,7 +601,7 @@ async function start() {
   performance.mark("fullcar-solver-loaded");
   learnModel();
   setupPause();
-  const exerciseProblem = readExerciseQuery(query);
+  const exerciseProblem = await readExerciseQuery(query);
   applyHash(location.hash);
   if (exerciseProblem) showBanner([exerciseProblem], { append: true });
   if (!state.exercise) readPanelQuery(query);
@@ -616,7 +615,7 @@ async function start() {
   observeVisibility();
   if (!state.embed && !state.exercise) {
     addEmbedButtons();
-    setupExports({ sections, scheduler, model: state.model, loadText, carInfo, pageAddress });
+    import("./lib/export.js").then(({ setupExports }) => setupExports({ sections, scheduler, model: state.model, loadText, carInfo, pageAddress }));
   }
   const first = wanted.filter((section) => FIRST_PANELS.includes(section.dataset.panel) || section.dataset.panel === "exercise");
   await Promise.all(first.map((section) => mountFigure(section.dataset.panel)));
@@ -629,7 +628,8 @@ async function start() {
   await mountTheRest(new Set(wanted.filter((section) => !first.includes(section))));
   updateEmbedLink();
   scheduler.schedule();
-  if (!state.exercise) reportVisit(); // inside an LMS, the page itself as a lesson: seen is completed
+  // Inside an LMS, the page itself as a lesson: seen is completed (an exercise reports its own score).
+  if (!state.exercise && window.parent !== window) import("./lib/scorm.js").then(({ reportVisit }) => reportVisit());
   document.documentElement.dataset.ready = "true";
   window.fullcarTimings = scheduler.timings;
 }
