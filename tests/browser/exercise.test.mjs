@@ -156,3 +156,22 @@ test("after the exercise's number of wrong tries the worked solution appears; a 
   assert.ok(await broken.page.locator("#frequencies").isVisible(), "the whole page is shown");
   await broken.context.close();
 });
+
+test("the builder gives the link of the exercise it shows, and that link opens it for a student", async () => {
+  const { page, context, record } = await openPage(browser, { allowedOrigin: new URL(server.url).origin });
+  await page.goto(`${server.url}?panel=builder`);
+  await page.waitForFunction(() => document.documentElement.dataset.ready === "true", null, { timeout: 20000 });
+  await page.selectOption(".builder-start select", "1");
+  await page.locator(".builder-question").nth(1).locator("button", { hasText: "Remove" }).click();
+  const link = await page.locator(".builder-link").inputValue();
+  const snippet = await page.locator(".builder-snippet").inputValue();
+  assert.ok(snippet.includes(`src="${link}"`) && snippet.includes("fullcar:height"), "the snippet frames the link and resizes it");
+  const spec = JSON.parse(Buffer.from(new URL(link).searchParams.get("exercise"), "base64url").toString("utf8"));
+  assert.equal(spec.title, READY_EXERCISES[1].title);
+  assert.deepEqual(spec.questions.map((q) => q.kind), ["criticalSpeed"], "one question left");
+  await page.goto(link);
+  await page.waitForFunction(() => document.documentElement.dataset.ready === "true", null, { timeout: 20000 });
+  assert.equal(await page.locator(".exercise-question").count(), 1);
+  assert.deepEqual([...record.consoleErrors, ...record.pageErrors], []);
+  await context.close();
+});

@@ -154,9 +154,10 @@ export function mount(container, ctx) {
       else if (type === "number") box.append(input(label, String(q[key]), (v) => { q[key] = Number(v); }, { type: "number", step: "any" }));
       else box.append(input(label, (q[key] ?? []).join(","), (v) => { q[key] = v.split(",").map((w) => w.trim()).filter(Boolean); }));
     }
-    const tolKind = q.tol?.sig ? "sig" : "rel";
-    box.append(select("Tolerance", [["rel", "relative (%)"], ["sig", "significant figures"]], tolKind, (v) => { q.tol = v === "sig" ? { sig: 3 } : { rel: 0.01 }; }));
-    box.append(input(tolKind === "sig" ? "Significant figures" : "Relative tolerance (%)", String(tolKind === "sig" ? q.tol.sig : q.tol.rel * 100),
+    q.tol ??= { rel: 0.01 };
+    const tolKind = q.tol.sig ? "sig" : "rel";
+    if (q.kind !== "dominant") box.append(select("Tolerance", [["rel", "relative (%)"], ["sig", "significant figures"]], tolKind, (v) => { q.tol = v === "sig" ? { sig: 3 } : { rel: 0.01 }; }));
+    if (q.kind !== "dominant") box.append(input(tolKind === "sig" ? "Significant figures" : "Relative tolerance (%)", String(tolKind === "sig" ? q.tol.sig : q.tol.rel * 100),
       (v) => { q.tol = tolKind === "sig" ? { sig: Math.round(Number(v)) } : { rel: Number(v) / 100 }; }, { type: "number", step: "any", min: "0" }));
     box.append(input("For a changed car only (e.g. c1=0 c2=0)", Object.entries(q.car ?? {}).map(([k, v]) => `${k}=${v}`).join(" "), (v) => {
       const pairs = v.split(/[\s,]+/).filter(Boolean).map((pair) => pair.split("="));
