@@ -9,6 +9,7 @@ import { el, clear } from "./lib/dom.js";
 import { createModel } from "./lib/model.js";
 import { createScheduler } from "./lib/scheduler.js";
 import { FIGURES } from "./figures/index.js";
+import { parameterRefused } from "./lib/messages.js";
 
 /** The panels drawn before any other: the car's parameters and its natural frequencies. */
 const FIRST_PANELS = ["parameters", "frequencies"];
@@ -63,8 +64,8 @@ function applyPendingEdits() {
   for (const name of names) {
     if (!(name in rejected)) delete state.paramErrors[name];
     else {
-      const unit = state.model.parameters.find((p) => p.name === name)?.unit ?? "";
-      state.paramErrors[name] = `${rejected[name].message}. The figures keep ${name} = ${params[name]} ${unit}.`.replace(/\.\. /, ". ");
+      const parameter = state.model.parameters.find((p) => p.name === name) ?? { name, unit: "", description: name };
+      state.paramErrors[name] = parameterRefused(parameter, rejected[name], params[name]);
     }
   }
   if (car && Object.keys(next).some((name) => next[name] !== params[name])) {

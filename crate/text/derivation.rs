@@ -63,7 +63,8 @@ pub struct Erratum {
     pub printed: &'static str,
     /// What the derivation gives, LaTeX (generated from the matrices where it is an entry).
     pub derived: String,
-    /// "typesetting" or "substance".
+    /// "typesetting", "substance" or "notReproduced" (a claim about a result that this model does not
+    /// confirm but that cannot be checked either: it rests on an assumed damping or a missing figure).
     pub kind: &'static str,
     /// Explanation.
     pub note: String,
@@ -379,6 +380,13 @@ fn equation_errata() -> Vec<Erratum> {
             note: "The coupling of body bounce rate into pitch has the wrong sign and a misplaced factor 2; the damping matrix would not be symmetric. Eq. (11) prints it correctly.".into(),
         },
         Erratum {
+            equation: "(9b)",
+            printed: "M^{(2)}\\overline{X}^{(2)} + C^{(2)}\\overline{X}^{(2)} + K^{(2)}\\overline{X}^{(2)} = F^{(2)}",
+            derived: "M^{(2)}\\ddot{X}^{(2)} + C^{(2)}\\dot{X}^{(2)} + K^{(2)}X^{(2)} = F^{(2)}".into(),
+            kind: "typesetting",
+            note: "The roll group's equation has lost its derivative marks (the slip of eq. 6): the mass acts on the accelerations Ẍ⁽²⁾ and the damping on the velocities Ẋ⁽²⁾, as in eq. (9a).".into(),
+        },
+        Erratum {
             equation: "(18)",
             printed: PRINTED_18,
             derived: format!("X^{{(2)}} = [{}\\ {}\\ {}]^T", DOF_LATEX[4], DOF_LATEX[5], DOF_LATEX[6]),
@@ -417,14 +425,14 @@ fn section_errata() -> Vec<Erratum> {
             equation: "Section 4, Fig. 4(e)",
             printed: "\\tilde{x}_1 \\approx \\tilde{x}_3 \\text{ at resonance}",
             derived: format!("\\tilde{{x}}_1 \\approx {}\\,\\tilde{{x}}_3 \\text{{ in the fundamental mode}}", fixed(findings.mode_axle_to_body, 2)),
-            kind: "substance",
+            kind: "notReproduced",
             note: format!("Not reproduced. With the paper's own matrices the fundamental mode moves the front axle {} times as much as the body (the tyre, {} times stiffer than the spring, compresses little), and the computed frequency response to the front right wheel gives a peak x̃₁ of {} times the peak x̃₃ with this project's damping. The figure is missing from the text, so the claim cannot be checked against it.", fixed(findings.mode_axle_to_body, 2), fixed(findings.tyre_to_spring, 0), fixed(findings.peak_axle_to_body, 2)),
         },
         Erratum {
             equation: "Section 4, Fig. 4(e)",
             printed: "\\tilde{\\lambda} \\text{ very small}",
             derived: format!("\\tilde{{\\lambda}} = \\lambda L_2/y_{{m_1}} \\approx {}\\,\\tilde{{x}}_3 \\text{{ at the peak}}", fixed(findings.peak_pitch_to_body, 2)),
-            kind: "substance",
+            kind: "notReproduced",
             note: format!("Not reproduced: made nondimensional with L₂ as in eq. (24), the pitch response to front-wheel input peaks at {} times the bounce (the front corner sits L₁ ahead of G₃ and the rear L₂ behind). Perhaps the paper plotted λ in radians, which is L₂ times smaller.", fixed(findings.peak_pitch_to_body, 2)),
         },
         Erratum {
@@ -856,9 +864,13 @@ mod tests {
         assert_eq!(lost_lambda.derived, "-2k_2L_1\\lambda");
         let roll_drive = list.iter().find(|e| e.equation == "(19)").unwrap();
         assert_eq!(roll_drive.derived, "-k_1B(y_1 - y_2) - c_1B(\\dot{y}_1 - \\dot{y}_2)");
-        for key in ["(1)", "(2)", "(4)", "(6)", "(7)", "(18)", "(19)", "Section 4"] {
+        for key in ["(1)", "(2)", "(4)", "(6)", "(7)", "(9b)", "(18)", "(19)", "Section 4"] {
             assert!(list.iter().any(|e| e.equation == key), "{key}");
         }
+        // The paper's Fig. 4(e) is missing from its text and its claims rest on assumed damping:
+        // they are not reproduced, which is weaker than an error shown in a printed equation.
+        let figure = list.iter().filter(|e| e.equation == "Section 4, Fig. 4(e)").map(|e| e.kind).collect::<Vec<_>>();
+        assert_eq!(figure, ["notReproduced", "notReproduced"]);
     }
 
     #[test]

@@ -6,7 +6,9 @@
 // one with the erratum. Equations are rendered lazily, when they come near the viewport.
 
 import { setMath, setProse, copyButton, equationBlock } from "../lib/math.js";
+import { fitDisplayMath } from "../lib/fit-math.js";
 import { el } from "../lib/dom.js";
+import { carSketch } from "./car-sketch.js";
 
 export const id = "derivation";
 export const title = "The derivation, step by step";
@@ -14,14 +16,20 @@ export const needs = ["derivation"];
 
 let mountCount = 0;
 
-const KIND_TEXT = { typesetting: "typesetting", substance: "error in substance" };
+/** Each kind of erratum: its badge's words, its class and what it means. */
+const KINDS = {
+  typesetting: { text: "typesetting", className: "typesetting", title: "A misprint or OCR damage; the meaning is recoverable" },
+  substance: { text: "error in substance", className: "substance", title: "The printed equation is wrong, not just misprinted" },
+  notReproduced: { text: "not reproduced", className: "unverified", title: "A claim this model does not reproduce but cannot refute: it rests on assumed damping or on a figure missing from the text" },
+};
+const kindOf = (kind) => KINDS[kind] ?? KINDS.typesetting;
 
 function badge(kind, equationLabel) {
-  const text = KIND_TEXT[kind] ?? kind ?? "difference";
+  const k = kindOf(kind);
   return el("span", {
-    class: `fig-badge fig-badge-${kind === "substance" ? "substance" : "typesetting"}`,
-    title: kind === "substance" ? "The printed equation is wrong, not just misprinted" : "A misprint or OCR damage; the meaning is recoverable",
-    text: equationLabel ? `${/^\(/.test(equationLabel) ? "eq. " : ""}${equationLabel}: ${text}` : text,
+    class: `fig-badge fig-badge-${k.className}`,
+    title: k.title,
+    text: equationLabel ? `${/^\(/.test(equationLabel) ? "eq. " : ""}${equationLabel}: ${k.text}` : k.text,
   });
 }
 
@@ -138,10 +146,10 @@ function printedColumn(equation, errata) {
 function errataSection(errata, headingId) {
   const heading = el("h3", { id: headingId, text: "Errata: where the printed equations differ from the derivation" });
   const counts = errata.reduce((c, e) => ({ ...c, [e.kind]: (c[e.kind] ?? 0) + 1 }), {});
-  const summary = el("p", { class: "fig-note", text: `${errata.length} difference${errata.length === 1 ? "" : "s"}: ${counts.substance ?? 0} in substance, ${counts.typesetting ?? 0} typesetting (OCR damage or misprints whose meaning is clear).` });
+  const summary = el("p", { class: "fig-note", text: `${errata.length} difference${errata.length === 1 ? "" : "s"}: ${counts.substance ?? 0} in substance, ${counts.typesetting ?? 0} typesetting (OCR damage or misprints whose meaning is clear)${counts.notReproduced ? `, ${counts.notReproduced} not reproduced (claims about a figure the text lacks, resting on assumed damping)` : ""}.` });
   const list = el("ul", { class: "fig-errata-list" });
   for (const erratum of errata) {
-    const item = el("li", { class: `fig-erratum fig-erratum-${erratum.kind === "substance" ? "substance" : "typesetting"}` });
+    const item = el("li", { class: `fig-erratum fig-erratum-${kindOf(erratum.kind).className}` });
     item.append(el("div", { class: "fig-erratum-head" }, badge(erratum.kind, erratum.equation)), el("p", { text: erratum.note ?? "" }));
     const pair = el("div", { class: "fig-erratum-pair" });
     if (erratum.printed) pair.append(el("div", {}, el("div", { class: "fig-eq-caption", text: "printed" }), displayMath(erratum.printed)));
@@ -168,7 +176,7 @@ function stepLink(stepId, title) {
 function buildFigure(id) {
   const figure = el("figure", { class: "fig-figure fig-derivation", "aria-labelledby": `${id}-title` });
   const title = el("figcaption", { class: "fig-title", id: `${id}-title` },
-    "Deriving the equations of motion, step by step (section 2, eqs. 1–20)");
+    "Lagrange's equations, step by step: from the car's energies to its equations of motion (section 2, eqs. 1–20)");
   const numericButton = el("button", { type: "button", class: "fig-toggle", "aria-pressed": "false", text: "Substitute numbers" });
   const printedButton = el("button", { type: "button", class: "fig-toggle", "aria-pressed": "true", text: "Show the paper's printed forms" });
   const toolbar = el("div", { class: "fig-toolbar" }, numericButton, printedButton);
@@ -176,8 +184,11 @@ function buildFigure(id) {
   const stepsHolder = el("div", { class: "fig-steps" });
   const errataHolder = el("section", { class: "fig-errata", "aria-labelledby": `${id}-errata` });
   const unavailable = el("p", { class: "fig-note fig-unavailable", text: "Loading the derivation…" });
-  figure.append(title, toolbar, contents, stepsHolder, errataHolder, unavailable);
-  return { figure, numericButton, printedButton, toolbar, contents, stepsHolder, errataHolder, unavailable };
+  const sketchHolder = el("div", { class: "fig-sketch-holder" });
+  // The Copy LaTeX buttons are one stop per step for Tab; the arrow keys move between a step's.
+  const keysHint = el("p", { class: "fig-note", id: `${id}-copy-keys`, text: "Each step's Copy LaTeX buttons are one stop for the Tab key: the up and down arrow keys move between them." });
+  figure.append(title, sketchHolder, toolbar, keysHint, contents, stepsHolder, errataHolder, unavailable);
+  return { figure, numericButton, printedButton, toolbar, contents, stepsHolder, errataHolder, unavailable, sketchHolder, keysHint };
 }
 
 /** Mounts the derivation figure into `container`. */
@@ -191,10 +202,31 @@ export function mount(container, ctx) {
   const dom = buildFigure(id);
   container.append(dom.figure);
   const wanted = (item) => (numeric && item.numeric ? item.numeric : item.symbolic);
+  const fit = (item) => fitDisplayMath(item.block.math, wanted(item), { label: `Equation ${item.label || ""}`.trim() });
   const queue = createRenderQueue(wanted, (item) => {
     item.block.set(wanted(item));
+    fit(item);
     item.block.element.classList.toggle("fig-is-numeric", numeric && Boolean(item.numeric));
   });
+  // A new width fits every typeset equation again (after the resize settles).
+  let lastWidth = 0;
+  let refitTimer = 0;
+  const resize = new ResizeObserver(() => {
+    const width = dom.stepsHolder.clientWidth;
+    if (Math.abs(width - lastWidth) < 2) return;
+    lastWidth = width;
+    refitSoon();
+  });
+  function refitSoon() {
+    clearTimeout(refitTimer);
+    refitTimer = setTimeout(() => {
+      for (const item of queue.items) if (item.block.math.dataset.latex) fit(item);
+      for (const math of dom.figure.querySelectorAll(".fig-eq-printed .fig-equation-math, .fig-erratum-pair .fig-equation-math")) {
+        if (math.dataset.latex) fitDisplayMath(math, math.dataset.latex, { label: "Printed equation" });
+      }
+    }, 120);
+  }
+  resize.observe(dom.stepsHolder);
 
   function build() {
     queue.clear();
@@ -218,6 +250,7 @@ export function mount(container, ctx) {
       dom.stepsHolder.append(section);
     });
     dom.contents.append(el("span", { class: "fig-note", text: "Steps: " }), list);
+    rovingCopyButtons(dom.stepsHolder, dom.keysHint.id);
     const errata = derivation?.errata ?? [];
     if (errata.length) dom.errataHolder.append(...errataSection(errata, `${id}-errata`));
   }
@@ -230,7 +263,7 @@ export function mount(container, ctx) {
     block.element.setAttribute("aria-label", `Equation ${equation.label || equation.id}`);
     derived.append(block.element);
     row.append(derived);
-    queue.add({ block, symbolic: equation.latex, numeric: equation.numeric ?? "", near: false, onScreen: false, id: equation.id });
+    queue.add({ block, symbolic: equation.latex, numeric: equation.numeric ?? "", near: false, onScreen: false, id: equation.id, label: equation.label || "" });
     if (equation.printed || equation.erratum) {
       row.classList.add("fig-has-printed");
       derived.prepend(el("div", { class: "fig-eq-caption", text: "Derived" }));
@@ -270,6 +303,7 @@ export function mount(container, ctx) {
     if (nextKey !== key) {
       key = nextKey;
       build();
+      refitSoon();
     }
     refreshContent();
     queue.pump();
@@ -293,11 +327,53 @@ export function mount(container, ctx) {
   });
   showNumeric();
 
+  dom.stepsHolder.addEventListener("keydown", (event) => moveBetweenCopyButtons(event));
+
   return {
-    update: refresh,
+    update(results) {
+      refresh(results);
+      drawSketch();
+    },
     destroy() {
       queue.destroy();
+      resize.disconnect();
+      clearTimeout(refitTimer);
       dom.figure.remove();
     },
   };
+
+  /** The labelled sketch of the car, drawn from the model and this car's L1, L2 and B. */
+  function drawSketch() {
+    const params = ctx.params?.();
+    if (!params) return;
+    const key = ["L1", "L2", "B"].map((name) => params[name]).join(",");
+    if (dom.sketchHolder.dataset.key === key) return;
+    dom.sketchHolder.dataset.key = key;
+    dom.sketchHolder.replaceChildren(carSketch(ctx.model, params));
+  }
+}
+
+/** In each step only the first Copy LaTeX button is in the Tab order (see moveBetweenCopyButtons). */
+function rovingCopyButtons(holder, hintId) {
+  for (const step of holder.querySelectorAll(".fig-step")) {
+    step.querySelectorAll(".fig-copy").forEach((button, k) => {
+      button.tabIndex = k === 0 ? 0 : -1;
+      button.setAttribute("aria-describedby", hintId);
+    });
+  }
+}
+
+/** Up and down arrows (and Home, End) move the focus, and the Tab stop, among a step's Copy buttons. */
+function moveBetweenCopyButtons(event) {
+  const button = event.target.closest?.(".fig-copy");
+  if (!button || !["ArrowDown", "ArrowUp", "Home", "End"].includes(event.key)) return;
+  const step = button.closest(".fig-step");
+  const buttons = [...(step ?? document).querySelectorAll(".fig-copy")].filter((b) => b.offsetParent !== null);
+  const k = buttons.indexOf(button);
+  const next = event.key === "Home" ? 0 : event.key === "End" ? buttons.length - 1 : k + (event.key === "ArrowDown" ? 1 : -1);
+  if (next < 0 || next >= buttons.length || next === k) return;
+  event.preventDefault();
+  button.tabIndex = -1;
+  buttons[next].tabIndex = 0;
+  buttons[next].focus();
 }

@@ -14,7 +14,7 @@ function groupTitle(model, number) {
   return group ? `Group ${number} · ${group.name} (${group.dofs.map((name) => model.dof(name).plain).join(", ")})` : `Group ${number}`;
 }
 
-/** Mount the table. */
+/** Mount the tables. */
 export function mount(container, ctx) {
   const { model } = ctx;
   const root = el("div", { class: "frequencies" });
@@ -24,17 +24,35 @@ export function mount(container, ctx) {
     el("th", { scope: "col" }, "This page, undamped ", el("var", {}, "f"), el("sub", {}, "n"), " (Hz)"),
     el("th", { scope: "col" }, "Paper, printed (Hz)"),
     el("th", { scope: "col" }, "Difference"),
-    el("th", { scope: "col", title: "Imaginary part of the state-matrix eigenvalue over 2π" }, "Damped ", el("var", {}, "f"), el("sub", {}, "d"), " (Hz)"),
-    el("th", { scope: "col", title: "ζ = −Re(s)/|s|" }, "Damping ratio ", el("var", {}, "ζ")),
   ));
   const body = el("tbody");
   table.append(head, body);
   const note = el("p", { class: "note" });
   const caption = el("p", { class: "caption", id: "frequencies-caption" },
-    "Undamped frequencies solve det(K − ω²M) = 0 for each group (eq. 20); the paper found them by matrix iteration with sweeping. ",
-    "Damped values come from the eigenvalues s of the first-order system with the assumed damping; ",
-    "because the damping is not proportional to M or K, each damped mode is complex and its frequency shifts a little.");
-  root.append(el("div", { class: "table-wrap" }, table), note, caption);
+    "Undamped frequencies solve det(K − ω²M) = 0 for each group (eq. 20); the paper found them by matrix iteration with sweeping.");
+
+  // What damping does: the damped modes beside the undamped ones, and why they differ.
+  const dampedTable = el("table", { class: "data damped-table", "aria-labelledby": "frequencies-damped-title", "aria-describedby": "frequencies-damped-caption" });
+  const dampedHead = el("thead", {}, el("tr", {},
+    el("th", { scope: "col" }, "Mode"),
+    el("th", { scope: "col", title: "the magnitude of the eigenvalue s over 2π" }, "|", el("var", {}, "s"), "|/2π (Hz)"),
+    el("th", { scope: "col", title: "the imaginary part of s over 2π: how fast the damped mode oscillates" }, "Damped ", el("var", {}, "f"), el("sub", {}, "d"), " (Hz)"),
+    el("th", { scope: "col", title: "ζ = −Re(s)/|s|, from the damped mode's eigenvalue" }, el("var", {}, "ζ"), " of the eigenvalue"),
+    el("th", { scope: "col", title: "ζ = φᵀCφ/(2ω), from the undamped mode shape φ" }, "Modal ", el("var", {}, "ζ"), " = φ", el("sup", {}, "T"), "Cφ/2ω"),
+  ));
+  const dampedBody = el("tbody");
+  dampedTable.append(dampedHead, dampedBody);
+  const dampedTitle = el("h3", { class: "subhead", id: "frequencies-damped-title" }, "What damping does to each mode");
+  const dampedCaption = el("div", { class: "caption damped-explanation", id: "frequencies-damped-caption" },
+    el("p", {}, "With damping, each mode's motion is e", el("sup", {}, "st"), " with a complex eigenvalue ", el("var", {}, "s"), " = −ζ|", el("var", {}, "s"), "| ± i·2π", el("var", {}, "f"), el("sub", {}, "d"),
+      " of the first-order (state-space) system. Its magnitude |", el("var", {}, "s"), "| plays the part of the natural frequency and ", el("var", {}, "f"), el("sub", {}, "d"), " = |", el("var", {}, "s"), "|√(1 − ζ²)/2π is how fast the mode oscillates as it decays."),
+    el("p", {}, "Why |", el("var", {}, "s"), "|/2π is not the undamped ", el("var", {}, "f"), el("sub", {}, "n"),
+      ": the assumed damping is not proportional to M or K (the tyres damp little, the dampers much), so C does not diagonalise with the undamped mode shapes: φ", el("sub", {}, "i"), el("sup", {}, "T"), "Cφ", el("sub", {}, "j"),
+      " ≠ 0 for two different modes. Damping then couples the modes and changes their shapes, and |", el("var", {}, "s"), "| moves away from ω", el("sub", {}, "n"), ", up or down."),
+    el("p", {}, "For the same reason the two damping ratios differ: the modal ζ = φ", el("sup", {}, "T"), "Cφ/2ω uses the undamped shape and ignores the coupling; the eigenvalue's ζ = −Re(", el("var", {}, "s"), ")/|", el("var", {}, "s"), "| is the decay the car really shows. Where they agree the damping is nearly proportional for that mode."));
+  root.append(el("div", { class: "table-wrap" }, table), note, caption,
+    dampedTitle, el("div", { class: "table-wrap" }, dampedTable), el("p", { class: "note damped-summary" }), dampedCaption);
+  const dampedSummary = root.querySelector(".damped-summary");
   container.append(root);
 
   function update(results) {
@@ -42,24 +60,34 @@ export function mount(container, ctx) {
     if (!modes) return;
     const rows = [...modes].sort((a, b) => a.group - b.group || a.order - b.order);
     clear(body);
+    clear(dampedBody);
     let lastGroup = null;
     let worst = 0;
+    let higher = [];
     for (const mode of rows) {
       if (mode.group !== lastGroup) {
         lastGroup = mode.group;
-        body.append(el("tr", { class: `group-row g${mode.group}` }, el("th", { colspan: 6, scope: "rowgroup" }, groupTitle(model, mode.group))));
+        body.append(el("tr", { class: `group-row g${mode.group}` }, el("th", { colspan: 4, scope: "rowgroup" }, groupTitle(model, mode.group))));
+        dampedBody.append(el("tr", { class: `group-row g${mode.group}` }, el("th", { colspan: 5, scope: "rowgroup" }, groupTitle(model, mode.group))));
       }
       const printed = mode.paperFrequencyHz;
       const difference = Number.isFinite(printed) ? ((mode.frequencyHz - printed) / printed) * 100 : NaN;
       if (Number.isFinite(difference)) worst = Math.max(worst, Math.abs(difference));
       const d = mode.damped;
+      const label = () => el("td", { class: "mode-label" }, el("span", { class: `group-chip g${mode.group}` }, mode.id), ` ${mode.name}`);
       body.append(el("tr", { dataset: { group: mode.group, order: mode.order, mode: mode.id } },
-        el("td", { class: "mode-label" }, el("span", { class: `group-chip g${mode.group}` }, mode.id), ` ${mode.name}`),
+        label(),
         el("td", { class: "ours", dataset: { hz: mode.frequencyHz } }, fixed(mode.frequencyHz, 3)),
         el("td", { class: "paper" }, Number.isFinite(printed) ? fixed(printed, 3) : "—"),
         el("td", { class: Math.abs(difference) <= 0.2 ? "good" : Math.abs(difference) > 2 ? "far" : "" }, percent(difference, 2)),
-        el("td", {}, d ? fixed(d.dampedFrequencyHz, 3) : "—"),
-        el("td", {}, d ? fixed(d.dampingRatio, 3) : "—"),
+      ));
+      if (d && d.naturalFrequencyHz > mode.frequencyHz) higher.push(mode.id);
+      dampedBody.append(el("tr", { dataset: { dampedMode: mode.id } },
+        label(),
+        el("td", { class: "magnitude" }, d ? fixed(d.naturalFrequencyHz, 3) : "—"),
+        el("td", { class: "damped" }, d ? fixed(d.dampedFrequencyHz, 3) : "—"),
+        el("td", { class: "zeta-eigen" }, d ? fixed(d.dampingRatio, 3) : "—"),
+        el("td", { class: "zeta-modal" }, Number.isFinite(mode.modalDampingRatio) ? fixed(mode.modalDampingRatio, 3) : "—"),
       ));
     }
     const car = ctx.car();
@@ -71,6 +99,9 @@ export function mount(container, ctx) {
     note.textContent = isPaperCar
       ? `For the paper's car the computed frequencies agree with the printed ones within ${fixed(worst, 2)} %.${overdamped}`
       : `The printed values belong to the paper's car; this car differs, so the difference column shows how far the change has moved each frequency.${overdamped}`;
+    dampedSummary.textContent = higher.length
+      ? `For mode${higher.length > 1 ? "s" : ""} ${higher.join(", ")} the damped |s|/2π is higher than the undamped frequency: damping that couples the modes can raise a mode's frequency as well as lower it.`
+      : "Every damped |s|/2π here is at or below its undamped frequency.";
   }
 
   return { update, destroy: () => root.remove() };

@@ -4,6 +4,7 @@
 // figures keep the last good car.
 import { el, uid } from "../lib/dom.js";
 import { symbol, inputValue, sig, formatNumber } from "../lib/format.js";
+import { notANumber } from "../lib/messages.js";
 
 export const id = "parameters";
 export const title = "The car's parameters";
@@ -18,6 +19,11 @@ const GROUPS = [
 ];
 
 const SLIDER_STEPS = 1000;
+/**
+ * A typed value is applied after this pause in typing (ms), or at once on Enter or on leaving the
+ * field: never while it is being typed, so that "1e-12" is never applied as "1e-1" on its way.
+ */
+export const TYPING_PAUSE_MS = 900;
 
 /** Slider range for a parameter around the preset's value: log for wide positive ranges. */
 function sliderRange(kind, base) {
@@ -94,22 +100,34 @@ export function mount(container, ctx) {
       const row = el("div", { class: "param-row", dataset: { parameter: parameter.name } }, label, slider, input, el("span", { class: "unit" }, parameter.unit), description, error, warning);
       fieldset.append(row);
 
-      input.addEventListener("input", () => {
+      // Apply what is typed on a pause, on Enter or on leaving the field (see TYPING_PAUSE_MS).
+      let pause = 0;
+      let applied = null; // the text last applied, so a pause and a blur do not apply it twice
+      const apply = () => {
+        clearTimeout(pause);
+        pause = 0;
         const text = input.value.trim();
-        input.dataset.userText = "1";
-        const value = text === "" ? NaN : Number(text);
+        if (text === applied && !input.validity.badInput) return;
+        applied = text;
+        const value = text === "" || input.validity.badInput ? NaN : Number(text);
         if (!Number.isFinite(value)) {
-          const last = ctx.params()[parameter.name];
-          const reason = text === "" || input.validity.badInput ? "is empty or not a number" : `= “${text}” is not a number`;
-          ctx.setParamError(parameter.name,
-            `${parameter.name} ${reason}; enter a value in ${parameter.unit}. The figures still show ${parameter.name} = ${sig(last, 6)} ${parameter.unit}.`);
+          ctx.setParamError(parameter.name, notANumber(parameter, input.validity.badInput ? input.value || "?" : text, ctx.params()[parameter.name]));
           return;
         }
         ctx.setParams({ [parameter.name]: value });
+      };
+      input.addEventListener("input", () => {
+        input.dataset.userText = "1";
+        applied = null;
+        clearTimeout(pause);
+        pause = setTimeout(apply, TYPING_PAUSE_MS);
       });
-      input.addEventListener("change", () => {
-        // On leaving a field with a refused value, keep the text so the reader can correct it.
-        if (!ctx.car().errors[parameter.name]) input.dataset.userText = "";
+      input.addEventListener("keydown", (event) => {
+        if (event.key === "Enter") apply();
+      });
+      input.addEventListener("blur", () => {
+        // A refused value's text stays in the field (update() keeps it) so the reader can correct it.
+        if (pause || input.dataset.userText === "1") apply();
       });
       slider.addEventListener("input", () => {
         const value = fromSlider(Number(slider.value), rows.get(parameter.name).range);

@@ -75,8 +75,10 @@ export function buildDom(id, choices) {
     "Natural modes and forced response — the car moving in each of its seven modes (eq. 20)");
   const views = buildViews(id);
   const modeButtons = h("div", { class: "fig-mode-buttons", role: "group", "aria-label": "Mode to animate" });
-  const forcedButton = h("button", { type: "button", class: "fig-mode-button fig-forced-button", "aria-pressed": "false", "aria-label": "Forced response to a sinusoidal road" },
-    h("span", { class: "fig-mode-number", text: "forced" }), h("span", { class: "fig-mode-f", text: "response" }));
+  // Buttons are named by their visible text (with a hidden tail), so speech input finds them by what they show.
+  const forcedButton = h("button", { type: "button", class: "fig-mode-button fig-forced-button", "aria-pressed": "false", title: "Forced response to a sinusoidal road" },
+    h("span", { class: "fig-mode-number", text: "forced" }), h("span", { class: "fig-mode-f", text: "response" }),
+    h("span", { class: "fig-sr-only", text: " to a sinusoidal road" }));
   const playbar = buildPlaybar(id);
   const forced = buildForcedControls(id, choices);
   // Not live: it is rewritten on every parameter change; a choice of mode is announced instead.
@@ -103,7 +105,7 @@ export function showModeButtons(dom, modes, selected, onSelect) {
     modeButtons.replaceChildren();
     modes.forEach((_, k) => {
       const button = h("button", { type: "button", class: "fig-mode-button", "aria-pressed": "false" },
-        h("span", { class: "fig-mode-number" }), h("span", { class: "fig-mode-name" }), h("span", { class: "fig-mode-f" }));
+        h("span", { class: "fig-mode-number" }), h("span", { class: "fig-mode-name" }), h("span", { class: "fig-mode-f" }), h("span", { class: "fig-sr-only" }));
       button.addEventListener("click", () => onSelect(k));
       modeButtons.append(button);
     });
@@ -117,7 +119,7 @@ export function showModeButtons(dom, modes, selected, onSelect) {
     // A frequency past 10⁴ Hz (a car of absurd size) is written short, without its unit, to fit.
     button.children[2].textContent = mode.frequencyHz < 1e4 ? `${hzText(mode.frequencyHz)} Hz` : sig(mode.frequencyHz, 2);
     button.setAttribute("aria-pressed", String(selected === k));
-    button.setAttribute("aria-label", `${mode.label}: ${hzText(mode.frequencyHz)} hertz, group ${mode.group}`);
+    button.children[3].textContent = `, group ${mode.group}`;
   });
   forcedButton.setAttribute("aria-pressed", String(selected === "forced"));
 }

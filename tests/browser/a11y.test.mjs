@@ -1,0 +1,80 @@
+// Accessibility in Chromium with axe-core (the standard accessibility engine, from npm): the full
+// page in the light and the dark theme with every panel mounted and scrolled into view, and each
+// panel alone (?panel=), must show no serious or critical violation of WCAG 2.x A/AA.
+import { test, before, after } from "node:test";
+import assert from "node:assert/strict";
+import path from "node:path";
+import { launch, serve, waitForFrequencies, root } from "./harness.mjs";
+import { FIGURES } from "../../www/figures/index.js";
+
+const FIGURE_NAMES = Object.keys(FIGURES);
+
+const AXE = path.join(root, "node_modules", "axe-core", "axe.min.js");
+
+let browser;
+let server;
+before(async () => {
+  browser = await launch();
+  server = await serve();
+});
+after(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+/** Open `url` with axe injected (the page's CSP would refuse it: the context bypasses CSP). */
+async function open(url, colorScheme, viewport = { width: 1400, height: 900 }) {
+  const context = await browser.newContext({ viewport, colorScheme, bypassCSP: true });
+  const page = await context.newPage();
+  await page.goto(url);
+  return { page, context };
+}
+
+/** Scroll every panel into view and wait until each has drawn (its host carries the car it shows). */
+async function mountEverything(page) {
+  await page.waitForFunction(() => document.documentElement.dataset.ready === "true", null, { timeout: 30000 });
+  for (const name of await page.$$eval("section.panel[data-panel]", (s) => s.map((x) => x.dataset.panel))) {
+    await page.locator(`section[data-panel="${name}"]`).scrollIntoViewIfNeeded();
+    await page.waitForTimeout(200);
+  }
+  await page.waitForFunction(() => [...document.querySelectorAll(".figure-host[data-figure]")].every((h) => h.dataset.car), null, { timeout: 30000 });
+  // The derivation typesets its equations a few milliseconds per frame: wait until all are done.
+  await page.waitForFunction(() => [...document.querySelectorAll("#derivation .fig-equation-math")].every((m) => m.dataset.latex), null, { timeout: 60000 });
+  await page.waitForTimeout(600);
+}
+
+/** axe's serious and critical violations, as "rule: target — summary" lines. */
+async function seriousViolations(page) {
+  await page.addScriptTag({ path: AXE });
+  const result = await page.evaluate(async () => window.axe.run(document, {
+    // Experimental rules included: label-content-name-mismatch (WCAG 2.5.3) is one of them.
+    runOnly: { type: "tag", values: ["wcag2a", "wcag2aa", "wcag21a", "wcag21aa", "wcag22aa", "best-practice", "experimental"] },
+    resultTypes: ["violations"],
+  }));
+  return result.violations
+    .filter((v) => v.impact === "serious" || v.impact === "critical")
+    .flatMap((v) => v.nodes.map((n) => `${v.id} (${v.impact}): ${n.target.join(" ")} — ${n.failureSummary?.split("\n")[1]?.trim() ?? ""}`));
+}
+
+for (const colorScheme of ["light", "dark"]) {
+  test(`the full page in the ${colorScheme} theme, every panel mounted: no serious or critical axe violation`, { timeout: 240000 }, async () => {
+    const { page, context } = await open(server.url, colorScheme);
+    await waitForFrequencies(page);
+    await mountEverything(page);
+    const violations = await seriousViolations(page);
+    assert.deepEqual(violations, [], violations.join("\n"));
+    await context.close();
+  });
+}
+
+test("each panel alone (?panel=): no serious or critical axe violation", { timeout: 400000 }, async () => {
+  const problems = [];
+  for (const name of FIGURE_NAMES) {
+    const { page, context } = await open(`${server.url}?panel=${name}`, "light");
+    await page.waitForFunction((n) => document.querySelector(`.figure-host[data-figure="${n}"]`)?.dataset.car, name, { timeout: 30000 });
+    await page.waitForTimeout(800);
+    problems.push(...(await seriousViolations(page)).map((line) => `${name}: ${line}`));
+    await context.close();
+  }
+  assert.deepEqual(problems, [], problems.join("\n"));
+});
