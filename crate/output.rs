@@ -408,6 +408,7 @@ pub struct Reduced<'a> {
     reduction: &'a str,
     dofs: &'a [&'static str],
     frequencies_hz: &'a [f64],
+    motions: &'a [Vec<&'static str>],
 }
 
 /// `reducedModels()`: an object keyed by each model's id, in the models' order.
@@ -417,7 +418,7 @@ impl Serialize for ReducedSet<'_> {
     fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
         let mut map = serializer.serialize_map(Some(self.0.len()))?;
         for m in self.0 {
-            map.serialize_entry(m.id, &Reduced { id: m.id, name: m.name, reduction: m.reduction, dofs: &m.dofs, frequencies_hz: &m.frequencies_hz })?;
+            map.serialize_entry(m.id, &Reduced { id: m.id, name: m.name, reduction: m.reduction, dofs: &m.dofs, frequencies_hz: &m.frequencies_hz, motions: &m.motions })?;
         }
         map.end()
     }

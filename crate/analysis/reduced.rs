@@ -18,6 +18,11 @@ pub struct ReducedModel {
     pub dofs: Vec<&'static str>,
     /// Natural frequencies, Hz, ascending.
     pub frequencies_hz: Vec<f64>,
+    /// For each frequency, the full car's coordinates whose motion that mode describes (the body
+    /// corner's bounce is the body's `x3`, a wheel's hop its axle's bounce, a half car's wheels
+    /// in opposition the axles' roll), so that the page can set it beside the full-car mode that
+    /// moves those coordinates most, rather than beside the nearest frequency. Empty if unknown.
+    pub motions: Vec<Vec<&'static str>>,
 }
 
 /// A chain of springs over n coordinates: spring i has stiffness `k` and stretches by `d · x`.
@@ -128,6 +133,46 @@ fn one_sided_jacobi(x: &mut [f64], n: usize) -> Result<Vec<f64>, ModelError> {
     Err(ModelError::numerical("reduced models", "the Jacobi singular value iteration did not converge in 60 sweeps"))
 }
 
+/// The mode shapes φ (ascending in frequency) of K φ = ω² M φ with K = Dᵀ diag(k) D, from the
+/// symmetric eigenproblem of M^(−1/2) K M^(−1/2); used only to tell which motion each mode is
+/// (its frequencies come from `squared_frequencies`, which keeps the soft modes exact). None if
+/// the eigenvalues come out non-finite.
+fn shapes(masses: &[f64], springs: Springs) -> Option<Vec<Vec<f64>>> {
+    let n = masses.len();
+    let a = nalgebra::DMatrix::from_fn(n, n, |i, j| {
+        springs.iter().map(|(k, d)| k * d[i] * d[j]).sum::<f64>() / (masses[i] * masses[j]).sqrt()
+    });
+    let scale = a.amax();
+    if !(scale.is_finite() && scale > 0.0) {
+        return None;
+    }
+    let eigen = nalgebra::SymmetricEigen::new(a / scale);
+    let mut order: Vec<usize> = (0..n).collect();
+    crate::linalg::sort_small(&mut order, &|&c| eigen.eigenvalues[c]);
+    let out: Vec<Vec<f64>> = order.iter().map(|&c| (0..n).map(|i| eigen.eigenvectors[(i, c)] / masses[i].sqrt()).collect()).collect();
+    out.iter().flatten().all(|x| x.is_finite()).then_some(out)
+}
+
+/// Kinetic-energy shares mᵢφᵢ² of one mode, summing to 1.
+fn energy_shares(masses: &[f64], shape: &[f64]) -> Vec<f64> {
+    let e: Vec<f64> = masses.iter().zip(shape).map(|(m, x)| m * x * x).collect();
+    let total: f64 = e.iter().sum();
+    e.iter().map(|x| x / total).collect()
+}
+
+/// The index of the largest of a few numbers.
+fn largest(values: &[f64]) -> usize {
+    (0..values.len()).fold(0, |best, i| if values[i] > values[best] { i } else { best })
+}
+
+/// A quarter car's modes: the body corner's bounce is the body's, the wheel's hop is its axle's.
+fn quarter_motions(masses: [f64; 2], ks: f64, kt: f64, axle: &'static str) -> Vec<Vec<&'static str>> {
+    let springs: [(f64, Vec<f64>); 2] = [(ks, vec![1.0, -1.0]), (kt, vec![0.0, 1.0])];
+    shapes(&masses, &springs).map_or_else(Vec::new, |modes| {
+        modes.iter().map(|phi| if largest(&energy_shares(&masses, phi)) == 0 { vec!["x3"] } else { vec![axle] }).collect()
+    })
+}
+
 fn frequencies(masses: &[f64], springs: Springs) -> Result<Vec<f64>, ModelError> {
     Ok(squared_frequencies(masses, springs)?.iter().map(|w2| w2.sqrt() / (2.0 * PI)).collect())
 }
@@ -159,6 +204,20 @@ pub fn reduced_models(p: &Parameters) -> Result<Vec<ReducedModel>, ModelError> {
     // Quarter car: [body corner zs, wheel zu]; spring zs − zu, tyre zu.
     let quarter = |ms: f64, mu: f64, ks: f64| quarter_car(ms, mu, ks, p.k1);
     let b = p.B;
+    let pitch_masses = [p.m1, p.m2, p.m3, p.I4];
+    let pitch_springs = [
+        (2.0 * p.k1, vec![1.0, 0.0, 0.0, 0.0]),
+        (2.0 * p.k1, vec![0.0, 1.0, 0.0, 0.0]),
+        (2.0 * p.k2, vec![-1.0, 0.0, 1.0, p.L1]),
+        (2.0 * p.k3, vec![0.0, -1.0, 1.0, -p.L2]),
+    ];
+    let roll_masses = [p.m3, p.I3, (p.m1 + p.m2) / 2.0, (p.m1 + p.m2) / 2.0];
+    let roll_springs = [
+        (p.k2 + p.k3, vec![1.0, -b, -1.0, 0.0]),
+        (p.k2 + p.k3, vec![1.0, b, 0.0, -1.0]),
+        (2.0 * p.k1, vec![0.0, 0.0, 1.0, 0.0]),
+        (2.0 * p.k1, vec![0.0, 0.0, 0.0, 1.0]),
+    ];
     Ok(vec![
         ReducedModel {
             id: "quarterFront",
@@ -166,6 +225,7 @@ pub fn reduced_models(p: &Parameters) -> Result<Vec<ReducedModel>, ModelError> {
             reduction: "sprung mass m3·L2/(2(L1 + L2)), unsprung m1/2, spring k2, tyre k1",
             dofs: vec!["body corner", "wheel"],
             frequencies_hz: quarter(front_share, p.m1 / 2.0, p.k2),
+            motions: quarter_motions([front_share, p.m1 / 2.0], p.k2, p.k1, "x1"),
         },
         ReducedModel {
             id: "quarterRear",
@@ -173,36 +233,41 @@ pub fn reduced_models(p: &Parameters) -> Result<Vec<ReducedModel>, ModelError> {
             reduction: "sprung mass m3·L1/(2(L1 + L2)), unsprung m2/2, spring k3, tyre k1",
             dofs: vec!["body corner", "wheel"],
             frequencies_hz: quarter(rear_share, p.m2 / 2.0, p.k3),
+            motions: quarter_motions([rear_share, p.m2 / 2.0], p.k3, p.k1, "x2"),
         },
         ReducedModel {
             id: "halfPitch",
             name: "half car, bounce and pitch",
             reduction: "body m3, I4; axles m1, m2; springs 2k2, 2k3; tyres 2k1 per axle",
             dofs: vec!["x1", "x2", "x3", "lambda"],
-            frequencies_hz: frequencies(
-                &[p.m1, p.m2, p.m3, p.I4],
-                &[
-                    (2.0 * p.k1, vec![1.0, 0.0, 0.0, 0.0]),
-                    (2.0 * p.k1, vec![0.0, 1.0, 0.0, 0.0]),
-                    (2.0 * p.k2, vec![-1.0, 0.0, 1.0, p.L1]),
-                    (2.0 * p.k3, vec![0.0, -1.0, 1.0, -p.L2]),
-                ],
-            )?,
+            frequencies_hz: frequencies(&pitch_masses, &pitch_springs)?,
+            // Its coordinates are the full car's: each mode is the motion of its largest share.
+            motions: shapes(&pitch_masses, &pitch_springs).map_or_else(Vec::new, |modes| {
+                modes.iter().map(|phi| vec![["x1", "x2", "x3", "lambda"][largest(&energy_shares(&pitch_masses, phi))]]).collect()
+            }),
         },
         ReducedModel {
             id: "halfRoll",
             name: "half car, bounce and roll",
             reduction: "body m3, I3; one wheel mass (m1 + m2)/2 per side; spring k2 + k3 and tyre 2k1 per side",
             dofs: vec!["x3", "gamma", "right wheel", "left wheel"],
-            frequencies_hz: frequencies(
-                &[p.m3, p.I3, (p.m1 + p.m2) / 2.0, (p.m1 + p.m2) / 2.0],
-                &[
-                    (p.k2 + p.k3, vec![1.0, -b, -1.0, 0.0]),
-                    (p.k2 + p.k3, vec![1.0, b, 0.0, -1.0]),
-                    (2.0 * p.k1, vec![0.0, 0.0, 1.0, 0.0]),
-                    (2.0 * p.k1, vec![0.0, 0.0, 0.0, 1.0]),
-                ],
-            )?,
+            frequencies_hz: frequencies(&roll_masses, &roll_springs)?,
+            // Body bounce, body roll, or the wheels: in phase they are the axles' bounce, in
+            // opposition the axles' roll.
+            motions: shapes(&roll_masses, &roll_springs).map_or_else(Vec::new, |modes| {
+                modes
+                    .iter()
+                    .map(|phi| {
+                        let e = energy_shares(&roll_masses, phi);
+                        match largest(&[e[0], e[1], e[2] + e[3]]) {
+                            0 => vec!["x3"],
+                            1 => vec!["gamma"],
+                            _ if phi[2] * phi[3] >= 0.0 => vec!["x1", "x2"],
+                            _ => vec!["gamma1", "gamma2"],
+                        }
+                    })
+                    .collect()
+            }),
         },
     ])
 }
@@ -212,6 +277,22 @@ mod tests {
     use super::*;
     use crate::model::assembly::System;
     use crate::analysis::modal::natural_modes;
+
+    #[test]
+    fn each_reduced_mode_names_the_motion_it_describes() {
+        // The paper's car: a heavy body on soft springs over light axles on stiff tyres, so each
+        // simpler model's slow modes move the body and its fast ones the wheels (the physics of a
+        // quarter car: ms ≫ mu and ks ≪ kt), and a half car's wheels hop together or in opposition.
+        let models = reduced_models(&Parameters::default()).unwrap();
+        let by = |id: &str| models.iter().find(|m| m.id == id).unwrap().motions.clone();
+        assert_eq!(by("quarterFront"), [vec!["x3"], vec!["x1"]]);
+        assert_eq!(by("quarterRear"), [vec!["x3"], vec!["x2"]]);
+        assert_eq!(by("halfPitch"), [vec!["x3"], vec!["lambda"], vec!["x1"], vec!["x2"]]);
+        let roll = by("halfRoll");
+        assert_eq!(roll.len(), 4);
+        assert!(roll[..2].contains(&vec!["x3"]) && roll[..2].contains(&vec!["gamma"]), "{roll:?}");
+        assert!(roll[2..].contains(&vec!["x1", "x2"]) && roll[2..].contains(&vec!["gamma1", "gamma2"]), "{roll:?}");
+    }
 
     #[test]
     fn quarter_car_matches_its_closed_form() {

@@ -23,11 +23,34 @@ const MODELS = [
   { key: "quarterRear", title: "Quarter car: rear corner", compare: 1 },
 ];
 
-/** For each frequency, the nearest full-car frequency of the compared group and the relative difference. */
-function nearest(frequency, candidates) {
+/**
+ * The full-car mode that moves most in `coordinates` (the solver's motion of a reduced mode), by
+ * the solver's kinetic-energy shares of each full-car mode; `taken` holds the modes already paired
+ * within this model, so two reduced modes never claim the same one.
+ */
+function pairByMotion(model, modes, coordinates, taken) {
+  const indices = coordinates.map((name) => model.dof(name)?.index).filter((i) => i !== undefined);
+  if (!indices.length) return null;
   let best = null;
-  for (const f of candidates) if (best === null || Math.abs(Math.log(f / frequency)) < Math.abs(Math.log(best / frequency))) best = f;
-  return best === null ? null : { full: best, difference: ((frequency - best) / best) * 100 };
+  let bestShare = 0.2; // less than this in those coordinates is not the same motion
+  for (const mode of modes) {
+    if (taken.has(mode.id)) continue;
+    const share = indices.reduce((sum, i) => sum + (mode.energyShare?.[i] ?? 0), 0);
+    if (share > bestShare) {
+      best = mode;
+      bestShare = share;
+    }
+  }
+  if (best) taken.add(best.id);
+  return best;
+}
+
+/** What a reduced mode's motion is called: the coordinates' one wording, from the model. */
+function motionName(model, coordinates) {
+  const names = coordinates.map((name) => model.dof(name)?.description).filter(Boolean);
+  if (names.length === 2 && coordinates.every((c) => model.dof(c)?.motion === "bounce")) return "wheel hop, in phase (axle bounce)";
+  if (names.length === 2) return "wheel hop, in opposition (axle roll)";
+  return names.join(" and ") || "—";
 }
 
 /** Mount the figure. */
@@ -41,18 +64,28 @@ export function mount(container, ctx) {
   root.append(message, ladderHost, lesson, tableHost);
   container.append(root);
 
+  // Drawn at the width it is shown, so that its text keeps its size (12 px) on a phone: a narrow
+  // ladder puts each model's name above its line instead of beside it.
+  let lastRows = null;
+  const resize = new ResizeObserver(() => {
+    if (lastRows && Math.abs(ladderHost.clientWidth - (ladderHost.dataset.width ?? 0)) > 2) drawLadder(lastRows);
+  });
+  resize.observe(ladderHost);
   function drawLadder(rows) {
+    lastRows = rows;
     const all = rows.flatMap((r) => r.frequencies).filter((f) => f > 0);
     const lo = Math.max(0.1, Math.min(...all) / 1.6);
     const hi = Math.max(...all) * 1.5;
-    const width = 760;
-    const left = 230;
+    const width = Math.max(280, Math.round(ladderHost.clientWidth || 760));
+    ladderHost.dataset.width = String(width);
+    const stacked = width < 600;
+    const left = stacked ? 12 : 230;
     const right = 16;
-    const rowHeight = 34;
+    const rowHeight = stacked ? 46 : 34;
     const top = 10;
     const height = top + rows.length * rowHeight + 34;
     const x = (f) => left + ((Math.log(f) - Math.log(lo)) / (Math.log(hi) - Math.log(lo))) * (width - left - right);
-    const chart = svg("svg", { class: "ladder", viewBox: `0 0 ${width} ${height}`, role: "img", "aria-label": "Natural frequencies of each model on a logarithmic frequency axis" });
+    const chart = svg("svg", { class: "ladder", viewBox: `0 0 ${width} ${height}`, width, height, role: "img", "aria-label": "Natural frequencies of each model on a logarithmic frequency axis; the table below gives the same numbers" });
     const ticks = [0.1, 0.2, 0.5, 1, 2, 5, 10, 20, 50, 100, 200].filter((t) => t >= lo && t <= hi);
     for (const t of ticks) {
       chart.append(svg("line", { class: "tick", x1: x(t), x2: x(t), y1: top - 4, y2: top + rows.length * rowHeight, "stroke-width": 1 }));
@@ -64,9 +97,9 @@ export function mount(container, ctx) {
     axisLabel.textContent = "natural frequency (Hz, logarithmic)";
     chart.append(axisLabel);
     rows.forEach((row, index) => {
-      const y = top + index * rowHeight + rowHeight / 2;
-      if (index % 2 === 0) chart.append(svg("rect", { x: 0, y: y - rowHeight / 2, width, height: rowHeight, fill: "var(--panel-2)", opacity: 0.7 }));
-      const name = svg("text", { x: 8, y: y + 4, "font-weight": row.full ? 650 : 400 });
+      const y = top + index * rowHeight + rowHeight / 2 + (stacked ? 8 : 0);
+      if (index % 2 === 0) chart.append(svg("rect", { x: 0, y: top + index * rowHeight, width, height: rowHeight, fill: "var(--panel-2)", opacity: 0.7 }));
+      const name = svg("text", { x: 8, y: stacked ? y - 12 : y + 4, "font-weight": row.full ? 650 : 400 });
       name.textContent = row.title;
       chart.append(name);
       chart.append(svg("line", { class: "axis", x1: left, x2: width - right, y1: y, y2: y, "stroke-width": 1 }));
@@ -79,7 +112,7 @@ export function mount(container, ctx) {
           svg("title", {}, document.createTextNode(`${row.title}: ${fixed(f, 3)} Hz`)));
         chart.append(mark);
         if (px - lastLabel > 44) {
-          const label = svg("text", { x: px + 4, y: y - 6, fill: color, "font-size": 11 });
+          const label = svg("text", { x: px + 4, y: stacked ? y + 16 : y - 6, fill: color, "font-size": 12 });
           label.textContent = fixed(f, f < 10 ? 2 : 1);
           chart.append(label);
           lastLabel = px;
@@ -100,33 +133,45 @@ export function mount(container, ctx) {
     ];
     drawLadder(rows);
 
+    // Each reduced mode beside the full-car mode of the same motion (the solver names both).
     const body = el("tbody");
     const matches = {};
     for (const row of rows.filter((r) => !r.full)) {
-      const model = reduced[row.model.key];
-      const full = group(row.model.compare);
-      const comparisons = row.frequencies.map((f) => nearest(f, row.model.key === "halfRoll" ? [...group(1), ...group(2)] : full));
+      const reducedModel = reduced[row.model.key];
+      const taken = new Set();
+      const comparisons = row.frequencies.map((f, k) => {
+        const coordinates = reducedModel.motions?.[k] ?? [];
+        const mode = pairByMotion(model, modes, coordinates, taken);
+        return { frequency: f, motion: motionName(model, coordinates), mode, difference: mode ? ((f - mode.frequencyHz) / mode.frequencyHz) * 100 : NaN };
+      });
       matches[row.model.key] = comparisons;
-      body.append(el("tr", {},
-        el("th", { scope: "row" }, row.title, el("div", { class: "caption" }, model.reduction || "")),
-        el("td", {}, String(model.dofs?.length ?? row.frequencies.length)),
-        el("td", {}, row.frequencies.map((f) => fixed(f, 3)).join(", ")),
-        el("td", {}, comparisons.map((c) => (c ? `${fixed(c.full, 3)} (${percent(c.difference, 1)})` : "—")).join(", ")),
-      ));
+      comparisons.forEach((c, k) => {
+        body.append(el("tr", { dataset: { model: row.model.key, order: k + 1, pairs: c.mode?.id ?? "" } },
+          k === 0 ? el("th", { scope: "rowgroup", rowspan: comparisons.length }, row.title, el("div", { class: "caption" }, reducedModel.reduction || "")) : null,
+          el("td", { class: "motion" }, c.motion),
+          el("td", { class: "reduced-f" }, fixed(c.frequency, 3)),
+          el("td", { class: "mode-label" }, c.mode ? [el("span", { class: `group-chip g${c.mode.group}` }, c.mode.id), ` ${c.mode.name}`] : "no full-car mode moves so"),
+          el("td", { class: "full-f" }, c.mode ? fixed(c.mode.frequencyHz, 3) : "—"),
+          el("td", {}, c.mode ? percent(c.difference, 1) : "—"),
+        ));
+      });
     }
-    tableHost.replaceChildren(el("table", { class: "data wrap" },
+    tableHost.replaceChildren(el("table", { class: "data wrap reduced-table" },
+      el("caption", { class: "caption" }, "Each mode of a simpler model beside the full-car mode that makes the same motion (the largest share of its kinetic energy in the same coordinates), not beside the nearest frequency."),
       el("thead", {}, el("tr", {},
         el("th", { scope: "col" }, "Model and how it is built from the car"),
-        el("th", { scope: "col" }, "DOF"),
-        el("th", { scope: "col" }, "Natural frequencies (Hz)"),
-        el("th", { scope: "col" }, "Nearest full-car frequency (Hz) and difference"))),
+        el("th", { scope: "col" }, "Its mode: what moves"),
+        el("th", { scope: "col" }, "Frequency (Hz)"),
+        el("th", { scope: "col" }, "Full-car mode of that motion"),
+        el("th", { scope: "col" }, "Full car (Hz)"),
+        el("th", { scope: "col" }, "Difference"))),
       body));
 
     // The lesson, stated from the numbers rather than assumed.
     const sentences = [];
     const pitch = matches.halfPitch;
     if (pitch) {
-      const worst = Math.max(...pitch.map((c) => Math.abs(c?.difference ?? Infinity)));
+      const worst = Math.max(...pitch.map((c) => Math.abs(Number.isFinite(c.difference) ? c.difference : Infinity)));
       sentences.push(worst < 0.01
         ? "The bounce–pitch half car reproduces group 1 exactly: because tyres and springs share the track ±B, the full car's bounce–pitch motion is that half car, so nothing is lost for inputs equal on both sides."
         : `The bounce–pitch half car differs from group 1 by up to ${fixed(worst, 2)} %: this car couples roll with bounce and pitch.`);
@@ -141,5 +186,5 @@ export function mount(container, ctx) {
     lesson.textContent = sentences.join(" ");
   }
 
-  return { update, destroy: () => root.remove() };
+  return { update, destroy: () => { resize.disconnect(); root.remove(); } };
 }

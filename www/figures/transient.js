@@ -6,6 +6,7 @@
 import { el, uid } from "../lib/dom.js";
 import { createPlot } from "../lib/plot.js";
 import { fixed, sig, kmhPerMps } from "../lib/format.js";
+import { numberAfter } from "../lib/messages.js";
 import { toCsv, download, parameterComment } from "../lib/csv.js";
 import {
   SIGNAL_FIELDS, ROAD_CLASSES, SIGNAL_RULE, BUMP_RULE, ISO_RULE, defaultSignals, defaultBump, defaultIso,
@@ -13,6 +14,8 @@ import {
 } from "../lib/signals.js";
 
 export const id = "transient";
+/** It reports its own refusals at their fields, so the page's status line does not repeat them. */
+export const reportsErrors = ["transient"];
 export const title = "Transient response and ride comfort";
 export const needs = ["transient"];
 
@@ -180,6 +183,15 @@ function rideTables(r, corners) {
     })));
   const staticLoads = r.staticTyreLoad ? el("p", { class: "caption" }, `Static tyre loads: ${Array.from(r.staticTyreLoad, (v) => `${sig(v, 4)} N`).join(", ")} (${corners.join(", ")}).`) : null;
   return [el("div", { class: "table-wrap" }, summary), el("div", { class: "table-wrap" }, cornerTable), staticLoads].filter(Boolean);
+}
+
+/** A refusal of the transient's options said as a student would read it; the solver's limits quoted. */
+function studentWords(info, fallback) {
+  if (info?.field === "timeStep" && /RK4/.test(info.expected ?? "")) {
+    const limit = numberAfter(info.expected, "limit");
+    return `Time step ${info.value} s is too long for RK4 on this car${Number.isFinite(limit) ? ` (it must be below ${sig(limit, 3)} s)` : ""}: use a shorter step or the exact method.`;
+  }
+  return info?.expected ? `${info.field} = ${info.value} is refused: it must be ${info.expected}.` : `${fallback}.`;
 }
 
 /**
@@ -377,15 +389,15 @@ export function mount(container, ctx) {
       input.setAttribute("aria-invalid", String(Boolean(ui.errors[path])));
     }
     // A solver error names its field (err.field: "wheels.y1.height", "timeStep"): show it there too.
+    // One message per refusal: at its field when the solver names one, else above the plots.
     const solverError = results.errors.transient;
-    message.textContent = solverError ? `The solver refused these settings: ${solverError}. The plots show the last good run.` : "";
-    if (solverError) {
-      const path = results.errorInfo.transient?.field;
-      const target = path && fieldInputs.get(path.replace(/\[\d+\]/g, ""));
-      if (target) {
-        target.error.textContent = solverError;
-        target.input.setAttribute("aria-invalid", "true");
-      }
+    const info = results.errorInfo.transient;
+    const path = solverError ? info?.field : null;
+    const target = path && fieldInputs.get(path.replace(/\[\d+\]/g, ""));
+    message.textContent = solverError && !target ? `The solver refused these settings: ${solverError}. The plots show the last good run.` : "";
+    if (target) {
+      target.error.textContent = `${studentWords(info, solverError)} The plots show the last good run.`;
+      target.input.setAttribute("aria-invalid", "true");
     }
     const r = results.transient;
     if (!r) return;

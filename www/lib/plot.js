@@ -204,6 +204,8 @@ function chartOptions(config, width, drawDecorations) {
   };
 }
 
+let plotCount = 0;
+
 /**
  * Create a plot in `host`.
  * options: { xLabel, yLabel, height, xLog, yLog, series: [{ key, label, color, width, dash, format }],
@@ -215,10 +217,43 @@ export function createPlot(host, options) {
   let config = { height: 260, width: 2, series: [], markers: [], overlays: [], ...options };
   let data = null;
   let chart = null;
-  const wrapper = el("div", { class: "plot", role: "img", "aria-label": config.ariaLabel || config.yLabel || "plot" });
+  // The keyboard's way into the data: the plot takes the focus, the arrow keys move the cursor
+  // along the curves and a read-out under the plot says the values there (see readAt).
+  const readoutId = `plot-readout-${++plotCount}`;
+  const wrapper = el("div", { class: "plot", role: "img", tabindex: "0", "aria-label": `${config.ariaLabel || config.yLabel || "plot"}; arrow keys read the values`, "aria-describedby": readoutId });
   const canvasHost = el("div", { class: "plot-canvas" });
+  const readout = el("p", { class: "plot-readout", id: readoutId, "aria-live": "polite" });
   wrapper.append(canvasHost);
-  host.append(wrapper);
+  host.append(wrapper, readout);
+  let cursorIndex = -1;
+
+  /** Put the cursor on data point `index` and say every series' value there. */
+  function readAt(index) {
+    if (!chart || !data || !data[0]?.length) return;
+    const x = data[0];
+    cursorIndex = Math.max(0, Math.min(x.length - 1, index));
+    const xv = x[cursorIndex];
+    const first = data.slice(1).map((ys) => ys[cursorIndex]).find((v) => Number.isFinite(v));
+    if (Number.isFinite(xv) && chart.scales.x && (!config.xLog || xv > 0)) {
+      chart.setCursor({ left: chart.valToPos(xv, "x"), top: Number.isFinite(first) && (!config.yLog || first > 0) ? chart.valToPos(first, "y") : 0 });
+    }
+    const fmt = (format, v) => (Number.isFinite(v) ? (format || ((n) => sig(n, 4)))(v) : "—");
+    const values = config.series.map((s, k) => `${s.label} ${fmt(s.format, data[k + 1]?.[cursorIndex])}`);
+    readout.textContent = `${config.xName || config.xLabel || "x"} ${fmt(config.xFormat, xv)}: ${values.join("; ")}`;
+  }
+  wrapper.addEventListener("keydown", (event) => {
+    if (!data?.[0]?.length) return;
+    const n = data[0].length;
+    const step = Math.max(1, Math.round(n / (event.shiftKey ? 10 : 100)));
+    const start = cursorIndex < 0 ? 0 : cursorIndex;
+    const moves = { ArrowRight: start + step, ArrowUp: start + step, ArrowLeft: start - step, ArrowDown: start - step, PageUp: start + Math.round(n / 10), PageDown: start - Math.round(n / 10), Home: 0, End: n - 1 };
+    if (!(event.key in moves)) return;
+    event.preventDefault();
+    readAt(cursorIndex < 0 && !["Home", "End"].includes(event.key) ? 0 : moves[event.key]);
+  });
+  wrapper.addEventListener("focus", () => {
+    if (!readout.textContent) readout.textContent = "Left and right arrow keys move along the curves (Shift: faster; Home, End: the ends) and read the values here.";
+  });
 
   // uPlot draws a gap at null. A series with nothing to hide is handed over as it is (a
   // Float64Array from the solver); only one with a value that cannot be drawn (non-finite, or not
@@ -281,6 +316,8 @@ export function createPlot(host, options) {
       } else {
         chart.redraw(false);
       }
+      // The read-out follows new data at the same point, for a reader who is on it.
+      if (newData && cursorIndex >= 0 && document.activeElement === wrapper) readAt(cursorIndex);
     },
     /** The uPlot instance (for tests and diagnostics). */
     get chart() {
@@ -292,6 +329,7 @@ export function createPlot(host, options) {
       if (chart) zoomGroups.get(config.syncKey)?.delete(chart);
       chart?.destroy();
       wrapper.remove();
+      readout.remove();
     },
   };
 }

@@ -280,7 +280,7 @@ export class Scheduler {
     const started = performance.now();
     try {
       entry.instance.update(out, entry.view);
-      if (entry.status) entry.status.textContent = errorText(out, entry.needs);
+      if (entry.status) entry.status.textContent = errorText(out, entry.needs.filter((need) => !entry.module.reportsErrors?.includes(need)));
     } catch (error) {
       if (entry.status) entry.status.textContent = `This figure could not redraw: ${error?.message || error}`;
       console.warn(`figure ${name}:`, error);
