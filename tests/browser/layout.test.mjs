@@ -58,7 +58,7 @@ function layoutProblems() {
       if (!box) wide.push(`${describe(node)} reaches ${Math.round(rect.right)} px of ${width}`);
       else if (box.scrollWidth > box.clientWidth + 1 && !says(box)) wide.push(`${describe(box)} scrolls without saying so`);
     }
-    const ownText = [...node.childNodes].some((c) => c.nodeType === 3 && c.textContent.trim());
+    const ownText = [...node.childNodes].some((c) => c.nodeType === 3 && c.textContent.replace(/[\u200b\s]/g, ""));
     if (!ownText) continue;
     let size = parseFloat(getComputedStyle(node).fontSize);
     if (node instanceof SVGElement && node.ownerSVGElement) size *= node.ownerSVGElement.getScreenCTM()?.a ?? 1;

@@ -9,9 +9,11 @@ import { renderMath } from "./math.js";
 const MAX_LINES = 14;
 
 /**
- * The top-level pieces of `latex`: { lhs, terms } where `lhs` is what stands before the first
- * top-level "=" ("" if none) and `terms` the right-hand side cut before each top-level + or −
- * (each term keeps its sign) and before each later top-level "=" or \qquad.
+ * The top-level pieces of `latex`: { lhs, terms }. With a short left-hand side, `lhs` is what
+ * stands before the first top-level "=" and `terms` the right-hand side cut before each top-level
+ * + or − (each term keeps its sign) and each later "=" or \qquad; otherwise (a long sum "= 0")
+ * `lhs` is "" and the whole equation is cut so. A single bracketed sum, \left[ … \right], is cut
+ * inside its brackets, which become \Big[ and \Big] so that they can span lines.
  */
 export function topLevelTerms(latex) {
   const text = String(latex);
@@ -25,7 +27,7 @@ export function topLevelTerms(latex) {
       const command = /^\\([a-zA-Z]+|.)/.exec(text.slice(i))[0];
       if (command === "\\left" || command === "\\begin") depth += 1;
       else if (command === "\\right" || command === "\\end") depth -= 1;
-      if (depth === 0 && command === "\\qquad" && equals >= 0) cuts.push(i);
+      if (depth === 0 && command === "\\qquad") cuts.push(i);
       if (command === "\\left" || command === "\\right") i += 1; // the delimiter that follows
       i += command.length - 1;
       last = "x";
@@ -36,21 +38,35 @@ export function topLevelTerms(latex) {
     else if (depth === 0 && c === "=") {
       if (equals < 0) equals = i;
       else cuts.push(i);
-    } else if (depth === 0 && (c === "+" || c === "-") && equals >= 0 && last !== "" && !"=+-,(&".includes(last)) {
+    } else if (depth === 0 && (c === "+" || c === "-") && last !== "" && !"=+-,(&".includes(last)) {
       cuts.push(i);
     }
     if (c.trim() && depth === 0) last = c;
-    if (depth === 0 && c === "=") last = "=";
   }
-  if (equals < 0) return { lhs: "", terms: [text] };
-  const rhs = text.slice(equals + 1);
-  const points = [0, ...cuts.map((k) => k - equals - 1), rhs.length];
-  const terms = [];
-  for (let k = 0; k + 1 < points.length; k += 1) {
-    const piece = rhs.slice(points[k], points[k + 1]).trim();
-    if (piece) terms.push(piece);
+  const piecesOf = (from, to) => {
+    const points = [from, ...cuts.filter((k) => k > from && k < to), to];
+    const out = [];
+    for (let k = 0; k + 1 < points.length; k += 1) {
+      const piece = text.slice(points[k], points[k + 1]).trim();
+      if (piece) out.push(piece);
+    }
+    return out;
+  };
+  const lhs = equals < 0 ? "" : text.slice(0, equals).trim();
+  if (equals >= 0 && lhs.length < 0.4 * text.length && !cuts.some((k) => k < equals)) {
+    const terms = piecesOf(equals + 1, text.length);
+    const bracket = terms.length === 1 ? /^(.*?)\\left\[(.*)\\right\](.*)$/s.exec(terms[0]) : null;
+    if (bracket) {
+      const inner = topLevelTerms(`x=${bracket[2]}`).terms;
+      if (inner.length > 1) {
+        inner[0] = `${bracket[1]}\\Big[${inner[0]}`;
+        inner[inner.length - 1] = `${inner[inner.length - 1]}\\Big]${bracket[3]}`;
+        return { lhs, terms: inner };
+      }
+    }
+    return { lhs, terms };
   }
-  return { lhs: text.slice(0, equals).trim(), terms };
+  return { lhs: "", terms: piecesOf(0, text.length) };
 }
 
 /** A rough printed width of a piece of LaTeX: its characters less the command names and braces. */
