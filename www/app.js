@@ -10,6 +10,7 @@ import { createModel } from "./lib/model.js";
 import { createScheduler } from "./lib/scheduler.js";
 import { FIGURES } from "./figures/index.js";
 // lib/exercise.js, lib/export.js and lib/scorm.js are imported when they are needed, not in the first view.
+import { parameterRefused } from "./lib/messages.js";
 
 /** The panels drawn before any other: the car's parameters and its natural frequencies. */
 const FIRST_PANELS = ["parameters", "frequencies"];
@@ -76,8 +77,8 @@ function applyPendingEdits() {
   for (const name of names) {
     if (!(name in rejected)) delete state.paramErrors[name];
     else {
-      const unit = state.model.parameters.find((p) => p.name === name)?.unit ?? "";
-      state.paramErrors[name] = `${rejected[name].message}. The figures keep ${name} = ${params[name]} ${unit}.`.replace(/\.\. /, ". ");
+      const parameter = state.model.parameters.find((p) => p.name === name) ?? { name, unit: "", description: name };
+      state.paramErrors[name] = parameterRefused(parameter, rejected[name], params[name]);
     }
   }
   if (car && Object.keys(next).some((name) => next[name] !== params[name])) {
