@@ -59,6 +59,7 @@ dist: build
 
 bench: build
 	@mkdir -p tests/bench/out
+	@rm -f tests/bench/out/browser.json
 	cargo bench --bench native | tee tests/bench/out/native.txt
 	BENCH_JSON=tests/bench/out/wasm.json node tests/bench/wasm.mjs
 	@if [ ! -x tests/bench/.venv/bin/python ]; then python3 -m venv tests/bench/.venv && tests/bench/.venv/bin/pip install -q numpy scipy || echo "bench: numpy/SciPy could not be installed; skipping the comparison"; fi
@@ -73,9 +74,9 @@ bench: build
 	  $(KEEP_MEMORY) cargo bench -q --bench native -- --full-only 2>/dev/null | sed 's/^native/native-kept/' >> tests/bench/out/rounds.txt; \
 	  node tests/bench/wasm.mjs --full-only >> tests/bench/out/rounds.txt; \
 	done
-	@node tests/bench/summary.mjs tests/bench/out/wasm.json tests/bench/out/scipy.json tests/bench/out/rounds.txt
 	@$(MAKE) --no-print-directory setup-browser
-	@node tests/bench/browser.mjs
+	-BENCH_JSON=tests/bench/out/browser.json node tests/bench/browser.mjs
+	@node tests/bench/summary.mjs tests/bench/out/wasm.json tests/bench/out/scipy.json tests/bench/out/rounds.txt tests/bench/out/browser.json | tee tests/bench/out/summary.txt
 
 clean:
 	rm -rf target www/pkg www/vendor dist node_modules

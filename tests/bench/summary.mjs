@@ -1,26 +1,28 @@
-// Prints the benchmark figures side by side with the targets of the performance work: the ratio
-// to SciPy, wasm against native, the modules' sizes. A report, never a pass/fail test.
+// Prints the one table of the performance targets, each with its figure from this run and "met" or
+// "NOT met", then the other figures of the run. A report, never a pass/fail test: the machine is
+// shared and noisy, so only figures from one run are compared with each other.
 //
-//   node tests/bench/summary.mjs WASM.json SCIPY.json ROUNDS.txt
+//   node tests/bench/summary.mjs WASM.json SCIPY.json ROUNDS.txt BROWSER.json
 //
 // ROUNDS.txt holds interleaved "native full T", "native-kept full T" (glibc keeping freed memory)
 // and "wasm full T" lines: the builds measured in turn, so that all see the same state of a noisy
-// machine; each ratio is the median of the rounds'.
+// machine; each ratio is the median of the rounds'. BROWSER.json is tests/bench/browser.mjs's report.
 import fs from "node:fs";
 import zlib from "node:zlib";
 import { fileURLToPath } from "node:url";
 
 const root = fileURLToPath(new URL("../../", import.meta.url));
-const [wasmFile, scipyFile, roundsFile] = process.argv.slice(2);
-const wasm = JSON.parse(fs.readFileSync(wasmFile, "utf8"));
-const scipy = fs.existsSync(scipyFile) ? JSON.parse(fs.readFileSync(scipyFile, "utf8")) : null;
+const [wasmFile, scipyFile, roundsFile, browserFile] = process.argv.slice(2);
+const readJson = (file) => (file && fs.existsSync(file) ? JSON.parse(fs.readFileSync(file, "utf8")) : null);
+const wasm = readJson(wasmFile);
+const scipy = readJson(scipyFile);
+const browser = readJson(browserFile);
 const median = (values) => [...values].sort((a, b) => a - b)[Math.floor(values.length / 2)];
-
-const row = (label, value, target, ok) => console.log(`  ${label.padEnd(48)} ${value.padStart(12)}   target ${target.padEnd(10)} ${ok === null ? "" : ok ? "met" : "NOT met"}`);
+const kib = (n) => `${(n / 1024).toFixed(1)} KiB`;
 
 // One record per "round N" line, so a round whose run failed leaves a gap instead of shifting the
 // pairs after it.
-const rounds = (fs.existsSync(roundsFile) ? fs.readFileSync(roundsFile, "utf8") : "").split(/^round \d+$/m).slice(1).map((text) => {
+const rounds = (roundsFile && fs.existsSync(roundsFile) ? fs.readFileSync(roundsFile, "utf8") : "").split(/^round \d+$/m).slice(1).map((text) => {
   const record = {};
   for (const line of text.split("\n")) {
     const [kind, what, value] = line.trim().split(" ");
@@ -28,44 +30,70 @@ const rounds = (fs.existsSync(roundsFile) ? fs.readFileSync(roundsFile, "utf8") 
   }
   return record;
 });
-
-// The full recompute in wasm: the median of the rounds' medians when there are rounds (each in its
-// own process, so one slow spell of the machine moves one of them, not the verdict), else the
-// main run's median.
 const roundWasm = rounds.map((r) => r.wasm).filter((t) => t > 0);
-const wasmFull = roundWasm.length ? median(roundWasm) : wasm.full;
-const fullLabel = roundWasm.length ? `full recompute in wasm (median of ${roundWasm.length} rounds)` : "full recompute in wasm (median)";
-console.log("summary");
-row(fullLabel, `${wasmFull.toFixed(3)} ms`, "≤ 3 ms", wasmFull <= 3);
-if (roundWasm.length) console.log(`    main run: ${wasm.full.toFixed(3)} ms`);
-if (scipy) row("SciPy / wasm", `${(scipy.full / wasmFull).toFixed(1)}×`, "≥ 20×", scipy.full / wasmFull >= 20);
-else console.log("  SciPy / wasm: SciPy was not available");
-
-for (const [kind, label] of [["native", "glibc defaults"], ["native-kept", "memory kept"]]) {
+const wasmFull = roundWasm.length ? median(roundWasm) : wasm?.full;
+const ratioOf = (kind) => {
   const paired = rounds.filter((r) => r.wasm > 0 && r[kind] > 0);
-  const [nativeTimes, wasmTimes] = [paired.map((r) => r[kind]), paired.map((r) => r.wasm)];
-  const ratios = nativeTimes.map((n, i) => wasmTimes[i] / n);
-  if (!ratios.length) continue;
-  const ratio = median(ratios);
-  row(`wasm / native, ${label} (median of ${ratios.length} rounds)`, `${ratio.toFixed(2)}×`, "≤ 1.5×", ratio <= 1.5);
-  console.log(`    rounds (wasm/native ms): ${ratios.map((r, i) => `${wasmTimes[i].toFixed(2)}/${nativeTimes[i].toFixed(2)}`).join(", ")}`);
-}
+  return paired.length ? { ratio: median(paired.map((r) => r.wasm / r[kind])), rounds: paired } : null;
+};
 
-for (const [label, file, budget] of [["solver module (first view)", "fullcar_bg.wasm", 150], ["text module (equation panels, lazy)", "fullcar_text_bg.wasm", null]]) {
-  const path = root + "www/pkg/" + file;
-  if (!fs.existsSync(path)) continue;
-  const bytes = fs.readFileSync(path);
-  const kib = (n) => `${(n / 1024).toFixed(1)} KiB`;
-  row(`${label}, uncompressed`, kib(bytes.length), budget ? `≤ ${budget} KiB` : "-", budget ? bytes.length <= budget * 1024 : null);
-  const gzip = zlib.gzipSync(bytes, { level: 9 }).length;
-  const brotli = zlib.brotliCompressSync(bytes).length;
-  row(`${label}, as sent gzip / brotli`, `${kib(gzip)} / ${kib(brotli)}`, budget ? `≤ ${budget} KiB` : "-", budget ? gzip <= budget * 1024 : null);
-}
+// The wasm modules a visit loads: the first-view module (when the build has one; else the solver
+// is the first view), the solver, the text module.
+const pkg = (file) => `${root}www/pkg/${file}`;
+const moduleSize = (file) => {
+  if (!fs.existsSync(pkg(file))) return null;
+  const bytes = fs.readFileSync(pkg(file));
+  return { raw: bytes.length, gzip: zlib.gzipSync(bytes, { level: 9 }).length, brotli: zlib.brotliCompressSync(bytes).length };
+};
+const modules = [["first-view module", "fullcar_first_bg.wasm"], ["solver module", "fullcar_bg.wasm"], ["text module", "fullcar_text_bg.wasm"]]
+  .map(([label, file]) => ({ label, file, size: moduleSize(file) })).filter((m) => m.size);
+const first = modules[0];
+const allGzip = modules.reduce((sum, m) => sum + m.size.gzip, 0);
 
-// Ride on a random road in the frequency domain (the spectral calls of the ride panels).
-if (wasm.rideSpectrum !== undefined) {
-  row("rideSpectrum, 400 frequencies + RMS, wasm", `${wasm.rideSpectrum.toFixed(3)} ms`, "≤ 0.3 ms", wasm.rideSpectrum <= 0.3);
-  row("rideVsSpeed, 30 speeds, wasm", `${wasm.rideVsSpeed.toFixed(2)} ms`, "≤ 5 ms", wasm.rideVsSpeed <= 5);
-  row("rideMap, 40 × 40, wasm", `${wasm.rideMap.toFixed(1)} ms`, "≤ 150 ms", wasm.rideMap <= 150);
-  if (scipy?.rideMap) row("NumPy design map / wasm rideMap", `${(scipy.rideMap / wasm.rideMap).toFixed(1)}×`, "≥ 20×", scipy.rideMap / wasm.rideMap >= 20);
+const rows = [];
+const target = (measure, value, goal, ok) => rows.push({ measure, value, goal, verdict: ok === null || ok === undefined ? "not measured" : ok ? "met" : "NOT met" });
+const missing = (measure, goal, why) => rows.push({ measure, value: why, goal, verdict: "not measured" });
+
+if (scipy && wasmFull) target("full recompute, SciPy / wasm in the same run", `${(scipy.full / wasmFull).toFixed(1)}× (${scipy.full.toFixed(1)} / ${wasmFull.toFixed(2)} ms)`, "≥ 50×", scipy.full / wasmFull >= 50);
+else missing("full recompute, SciPy / wasm in the same run", "≥ 50×", "SciPy not available");
+const kept = ratioOf("native-kept");
+if (kept) target(`wasm / native, memory kept (median of ${kept.rounds.length} rounds)`, `${kept.ratio.toFixed(2)}×`, "≤ 1.25×", kept.ratio <= 1.25);
+else missing("wasm / native, memory kept", "≤ 1.25×", "no rounds");
+if (wasm) target("modes in wasm (naturalModes(params) via the API)", `${(wasm.modes * 1000).toFixed(1)} µs`, "≤ 8 µs", wasm.modes * 1000 <= 8);
+target(`first-view wasm (${first.file}) as sent, gzip`, kib(first.size.gzip), "≤ 60 KiB", first.size.gzip <= 60 * 1024);
+target(`first-view wasm (${first.file}), raw`, kib(first.size.raw), "≤ 150 KiB", first.size.raw <= 150 * 1024);
+target(`all wasm a full visit loads, gzip (${modules.length} modules)`, kib(allGzip), "≤ 150 KiB", allGzip <= 150 * 1024);
+const local = browser?.firstView?.localhost;
+const slow = browser?.firstView?.fast3g;
+if (local) target("frequencies drawn after navigation, localhost (median of 5)", `${local.ms.toFixed(0)} ms`, "≤ 200 ms", local.ms <= 200);
+else missing("frequencies drawn, localhost", "≤ 200 ms", "browser run missing");
+if (slow) target("frequencies drawn, Fast 3G + 4× CPU (CDP, median of 3)", `${(slow.ms / 1000).toFixed(2)} s`, "≤ 1.3 s", slow.ms <= 1300);
+else missing("frequencies drawn, Fast 3G + 4× CPU", "≤ 1.3 s", "browser run missing");
+if (browser?.ticks?.length) {
+  const worst = browser.ticks.reduce((a, b) => (b.p95 > a.p95 ? b : a));
+  target(`slider recompute+redraw p95, every panel mounted (worst of ${browser.ticks.length} views)`, `${worst.p95.toFixed(1)} ms`, "≤ 16 ms", worst.p95 <= 16);
+} else missing("slider recompute+redraw p95, every panel mounted", "≤ 16 ms", "browser run missing");
+
+const width = (key, min) => Math.max(min, ...rows.map((r) => r[key].length));
+const [wm, wv, wg] = [width("measure", 10), width("value", 8), width("goal", 6)];
+console.log("\nperformance targets (one run; the machine is shared, compare only within a run)");
+console.log(`  ${"measure".padEnd(wm)}  ${"this run".padStart(wv)}  ${"target".padEnd(wg)}  verdict`);
+for (const r of rows) console.log(`  ${r.measure.padEnd(wm)}  ${r.value.padStart(wv)}  ${r.goal.padEnd(wg)}  ${r.verdict}`);
+
+// The figures behind the table and the other measures of the run.
+console.log("\nother figures of this run");
+const info = (label, value) => console.log(`  ${label.padEnd(56)} ${value}`);
+if (wasmFull) info(`full recompute in wasm (median of ${roundWasm.length || 1} ${roundWasm.length ? "rounds" : "run"})`, `${wasmFull.toFixed(3)} ms${wasm ? ` (main run ${wasm.full.toFixed(3)} ms)` : ""}`);
+for (const [kind, label] of [["native", "glibc defaults"], ["native-kept", "memory kept"]]) {
+  const r = ratioOf(kind);
+  if (r) info(`wasm / native, ${label}, rounds (wasm/native ms)`, `${r.ratio.toFixed(2)}×: ${r.rounds.map((x) => `${x.wasm.toFixed(2)}/${x[kind].toFixed(2)}`).join(", ")}`);
+}
+for (const m of modules) info(`${m.label} (${m.file}) raw / gzip / brotli`, `${kib(m.size.raw)} / ${kib(m.size.gzip)} / ${kib(m.size.brotli)}`);
+if (local) info("first view on localhost: loaded by the frequencies, as sent", `${local.sentKib.toFixed(0)} KiB (${local.kib.toFixed(0)} KiB decoded, wasm ${local.wasmSentKib.toFixed(0)} KiB sent)`);
+if (slow) info("first view on Fast 3G + 4× CPU: runs (ms)", slow.runs.map((ms) => ms.toFixed(0)).join(", "));
+for (const t of browser?.ticks ?? []) info(`slider p95 / median, ${t.label}`, `${t.p95.toFixed(1)} / ${t.median.toFixed(1)} ms, ${t.callsPerTick.toFixed(2)} wasm calls per tick`);
+if (wasm?.rideSpectrum !== undefined) {
+  info("rideSpectrum, 400 frequencies + RMS, wasm", `${wasm.rideSpectrum.toFixed(3)} ms`);
+  info("rideVsSpeed, 30 speeds, wasm", `${wasm.rideVsSpeed.toFixed(2)} ms`);
+  info("rideMap, 40 × 40, wasm", `${wasm.rideMap.toFixed(1)} ms${scipy?.rideMap ? ` (NumPy ${scipy.rideMap.toFixed(0)} ms, ${(scipy.rideMap / wasm.rideMap).toFixed(1)}×)` : ""}`);
 }
