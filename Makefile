@@ -3,8 +3,11 @@ SHELL := /bin/bash
 WASM_BINDGEN_VERSION := 0.2.130
 CARGO_BIN := $(HOME)/.cargo/bin
 export PATH := $(CARGO_BIN):$(CURDIR)/node_modules/.bin:$(PATH)
-# Two wasm modules from one crate: the solver (numbers, speed first) and the text module (symbolic
-# matrices, derivation, errata; size first), so the first view downloads only the solver.
+# Three wasm modules from one crate: the first-view module (parameters, matrices, modes: what the
+# opening panels show; size first), the solver (every numeric export; speed first) and the text
+# module (symbolic matrices, derivation, errata; size first). The page's first view downloads only
+# the first-view module; the solver follows once the frequencies are drawn.
+WASM_FIRST := target/wasm32-unknown-unknown/release-first/fullcar.wasm
 WASM_SOLVER := target/wasm32-unknown-unknown/release/fullcar.wasm
 WASM_TEXT := target/wasm32-unknown-unknown/release-text/fullcar.wasm
 PORT ?= 8000
@@ -29,10 +32,13 @@ setup-browser:
 	@command -v chromium >/dev/null || { apt-get update && apt-get install -y chromium; }
 
 build: setup
+	cargo build --profile release-first --target wasm32-unknown-unknown --lib --no-default-features --features first
 	cargo build --release --target wasm32-unknown-unknown --lib --no-default-features --features solver
 	cargo build --profile release-text --target wasm32-unknown-unknown --lib --no-default-features --features text
+	wasm-bindgen --target web --out-dir www/pkg --out-name fullcar_first --no-typescript $(WASM_FIRST)
 	wasm-bindgen --target web --out-dir www/pkg --no-typescript $(WASM_SOLVER)
 	wasm-bindgen --target web --out-dir www/pkg --out-name fullcar_text --no-typescript $(WASM_TEXT)
+	node tools/optimize-wasm.mjs www/pkg/fullcar_first_bg.wasm --size
 	node tools/optimize-wasm.mjs www/pkg/fullcar_bg.wasm
 	node tools/optimize-wasm.mjs www/pkg/fullcar_text_bg.wasm --size
 	node tools/copy-vendor.mjs

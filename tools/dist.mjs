@@ -1,5 +1,5 @@
 // Build the distributable page:
-//   dist/fullcar.html — one self-contained file: the two wasm modules as base64, all JavaScript bundled
+//   dist/fullcar.html — one self-contained file: the three wasm modules as base64, all JavaScript bundled
 //                        by esbuild into one inline module (the figures' dynamic imports included),
 //                        every stylesheet inlined with KaTeX's fonts and the favicon as data: URLs.
 //                        It works opened from file:// and makes no request at all. Its one inline
@@ -26,7 +26,7 @@ function fail(message) {
   process.exit(1);
 }
 
-for (const module of ["fullcar_bg.wasm", "fullcar_text_bg.wasm"]) {
+for (const module of ["fullcar_first_bg.wasm", "fullcar_bg.wasm", "fullcar_text_bg.wasm"]) {
   if (!fs.existsSync(path.join(www, "pkg", module))) fail(`www/pkg/${module} is missing; run \`make build\` first`);
 }
 if (!fs.existsSync(path.join(www, "vendor", "uplot", "uPlot.esm.js")) || !fs.existsSync(path.join(www, "vendor", "katex", "katex.mjs"))) {
@@ -124,6 +124,7 @@ for (const sample of [Buffer.alloc(0), Buffer.from("abc"), crypto.randomBytes(10
 }
 
 const blocks = [
+  { id: "fullcar-first-wasm", file: "fullcar_first_bg.wasm", name: "the first-view module (WebAssembly)" },
   { id: "fullcar-wasm", file: "fullcar_bg.wasm", name: "the solver module (WebAssembly)" },
   { id: "fullcar-text-wasm", file: "fullcar_text_bg.wasm", name: "the text module (WebAssembly)" },
 ].map((block) => {

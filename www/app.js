@@ -1,8 +1,10 @@
-// The page's controller. It loads the wasm solver, learns the model from it (lib/model.js), mounts
-// the figures (each in its own module, imported dynamically so one missing or failing figure cannot
-// break the page) through the scheduler (lib/scheduler.js, which builds one Car per change and hands
-// every figure its results), and keeps the car and each figure's view in the link.
-import init, * as fc from "./pkg/fullcar.js";
+// The page's controller. It loads the small first-view wasm module, learns the model from it
+// (lib/model.js), mounts the figures (each in its own module, imported dynamically so one missing or
+// failing figure cannot break the page) through the scheduler (lib/scheduler.js, which builds one
+// Car per change and hands every figure its results), loads the solver module once the first
+// frequencies are painted (or sooner, when a figure needs a response), and keeps the car and each
+// figure's view in the link.
+import init, * as fc from "./pkg/fullcar_first.js";
 import { initTheme, setTheme, storedTheme, effectiveTheme } from "./lib/theme.js";
 import { parseHash, buildHash, parseViewSetting, unknownKeyProblem, invalidViewProblem } from "./lib/hash.js";
 import { el, clear } from "./lib/dom.js";
@@ -399,6 +401,23 @@ function loadText() {
   return textLoading;
 }
 
+/**
+ * The solver module (every response), loaded once: after the first view is painted, or when a
+ * figure asks for a result the first-view module does not compute, whichever comes first.
+ */
+let solverLoading = null;
+function loadSolver() {
+  solverLoading ??= import("./pkg/fullcar.js").then(async (module) => {
+    await instantiate(module.default, "fullcar-wasm");
+    scheduler.setSolver(module);
+    performance.mark("fullcar-solver-loaded");
+    return module;
+  }).catch((error) => {
+    showBanner([`The solver (WebAssembly) could not be loaded, so only the frequencies and matrices can be shown: ${error?.message || error}`], { append: true });
+  });
+  return solverLoading;
+}
+
 /** `?panel=name` shows that panel alone (for an iframe); anything else is reported. */
 function readPanelQuery(query) {
   const panel = query.get("panel");
@@ -436,7 +455,7 @@ function postHeightToParent(panel) {
 function learnModel() {
   state.model = createModel({ info: fc.modelInfo(), presets: fc.presets(), transientPresets: fc.transientPresets(), defaults: fc.defaultParameters() });
   scheduler = createScheduler({
-    solver: fc, model: state.model, loadText, isShown, carInfo, setParams, beforeFrame: applyPendingEdits,
+    solver: fc, loadSolver, model: state.model, loadText, isShown, carInfo, setParams, beforeFrame: applyPendingEdits,
     nearViewport: (name) => !state.embed && nearViewport(sections.get(name)),
   });
   scheduler.onViewChange(scheduleHashWrite);
@@ -458,12 +477,12 @@ async function start() {
   const query = new URLSearchParams(location.search);
   for (const name of query.has("panel") ? [query.get("panel")] : FIRST_PANELS) if (Object.hasOwn(FIGURES, name)) FIGURES[name]().catch(() => {}); // fetch while the solver compiles
   try {
-    await instantiate(init, "fullcar-wasm");
+    await instantiate(init, "fullcar-first-wasm");
   } catch (error) {
     showBanner([`The solver (WebAssembly) could not be loaded: ${error?.message || error}`]);
     return;
   }
-  performance.mark("fullcar-solver-loaded");
+  performance.mark("fullcar-first-loaded");
   learnModel();
   setupPause();
   applyHash(location.hash);
@@ -485,6 +504,8 @@ async function start() {
   const fragment = location.hash.slice(1); // panel ids are plain words; anything else is state
   if (!(/^[\w-]+$/.test(fragment) && document.getElementById(fragment))) for (const section of first) visible.add(section.dataset.panel);
   scheduler.flush();
+  // The solver module follows once this frame is painted, before the idle mounting of the rest.
+  requestAnimationFrame(() => setTimeout(loadSolver, 0));
   await mountTheRest(new Set(wanted.filter((section) => !first.includes(section))));
   updateEmbedLink();
   scheduler.schedule();

@@ -3,10 +3,11 @@
 //! `field`, `value`, `expected` and `kind` here and only here; all validation is the core's, so no
 //! input can reach a panic.
 //!
-//! The exports come in two modules, built separately so that the page's first view downloads only
-//! the numbers: `solver` (feature "solver": parameters, matrices, modes, responses) and `text`
-//! (feature "text": the symbolic matrices, the derivation and the errata, which only the panels
-//! that typeset equations need). This file holds what both share.
+//! The exports come in three modules, built separately so that the page's first view downloads
+//! only what its opening panels show: `first` (feature "first": parameters, model facts, presets,
+//! matrices, natural and damped modes), `solver` (feature "solver": those and every response) and
+//! `text` (feature "text": the symbolic matrices, the derivation and the errata, which only the
+//! panels that typeset equations need). This file holds what they share.
 #![cfg_attr(not(all(feature = "solver", feature = "text")), allow(dead_code, unused_imports))]
 
 use crate::error::ModelError;
@@ -17,9 +18,9 @@ use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
 mod reader;
-#[cfg(feature = "solver")]
+#[cfg(feature = "first")]
 mod solver;
-#[cfg(feature = "solver")]
+#[cfg(feature = "first")]
 pub use solver::*;
 #[cfg(feature = "text")]
 mod text;
@@ -85,7 +86,8 @@ fn options(options: &JsValue) -> Result<crate::options::Value, JsValue> {
     reader::read(options, "options").map_err(js_error)
 }
 
-/// Installs the panic hook, for diagnosis only: a panic still ends the module.
+/// Installs the panic hook (feature "panic-hook"), for diagnosis only: a panic still ends the module.
+#[cfg(feature = "panic-hook")]
 #[wasm_bindgen(start)]
 pub fn start() {
     console_error_panic_hook::set_once();

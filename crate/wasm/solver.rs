@@ -1,9 +1,12 @@
 //! The numeric exports: the `Car` class, with one method per analysis, and the functional exports,
 //! each of which builds a `Car` for the one call. Every method reads its options once, calls the
-//! core and converts the core's result; nothing here checks a number.
+//! core and converts the core's result; nothing here checks a number. The first-view module
+//! (feature "first" alone) carries the parameters, the model's facts, the matrices and the modes;
+//! the items marked `cfg(feature = "solver")` are the responses, which only the solver module has.
 
 use super::*;
 use crate::analysis::modal::{self, identity, ModeTable, NaturalMode};
+#[cfg(feature = "solver")]
 use crate::analysis::{frf, frf_rk4, spectral};
 use crate::model::assembly::System;
 use crate::{options as read, output};
@@ -101,6 +104,12 @@ impl Car {
         to_js(&output::damped(self.table()?))
     }
 
+}
+
+/// The responses: only in the solver module.
+#[cfg(feature = "solver")]
+#[wasm_bindgen]
+impl Car {
     /// The paper's matrix iteration with sweeping, per group, with its convergence history.
     #[wasm_bindgen(js_name = matrixIteration)]
     pub fn matrix_iteration(&self, options: JsValue) -> JsResult {
@@ -196,6 +205,7 @@ pub fn natural_modes(params: JsValue) -> JsResult {
 }
 
 /// The paper's matrix iteration with sweeping, per group, with its convergence history.
+#[cfg(feature = "solver")]
 #[wasm_bindgen(js_name = matrixIteration)]
 pub fn matrix_iteration(params: JsValue, options: JsValue) -> JsResult {
     Car::new(params)?.matrix_iteration(options)
@@ -208,54 +218,63 @@ pub fn damped_modes(params: JsValue) -> JsResult {
 }
 
 /// Quarter-car and half-car reductions (paper, Figure 1) with their natural frequencies.
+#[cfg(feature = "solver")]
 #[wasm_bindgen(js_name = reducedModels)]
 pub fn reduced_models(params: JsValue) -> JsResult {
     Car::new(params)?.reduced_models()
 }
 
 /// Steady-state response to harmonic road input (section 4), nondimensional as in eq. (24).
+#[cfg(feature = "solver")]
 #[wasm_bindgen(js_name = frequencyResponse)]
 pub fn frequency_response(params: JsValue, options: JsValue) -> JsResult {
     Car::new(params)?.frequency_response(options)
 }
 
 /// The paper's method: RK4 to steady state at each frequency, as a cross-check.
+#[cfg(feature = "solver")]
 #[wasm_bindgen(js_name = frequencyResponseRk4)]
 pub fn frequency_response_rk4(params: JsValue, options: JsValue) -> JsResult {
     Car::new(params)?.frequency_response_rk4(options)
 }
 
 /// Steady-state motion at one frequency, physical units, for animating the forced response.
+#[cfg(feature = "solver")]
 #[wasm_bindgen(js_name = forcedShape)]
 pub fn forced_shape(params: JsValue, options: JsValue) -> JsResult {
     Car::new(params)?.forced_shape(options)
 }
 
 /// The response to a sinusoidal road of one wavelength over a range of speeds (eq. 21: f = V/L).
+#[cfg(feature = "solver")]
 #[wasm_bindgen(js_name = roadSpeedResponse)]
 pub fn road_speed_response(params: JsValue, options: JsValue) -> JsResult {
     Car::new(params)?.road_speed_response(options)
 }
 
 /// Transient response (section 5) to per-wheel signals and/or a road, by RK4 or the exact method.
+#[cfg(feature = "solver")]
 #[wasm_bindgen(js_name = transientResponse)]
 pub fn transient_response(params: JsValue, options: JsValue) -> JsResult {
     Car::new(params)?.transient_response(options)
 }
 
 /// Ride on an ISO 8608 random road in the frequency domain: PSDs, RMS, loads and comfort.
+#[cfg(feature = "solver")]
 #[wasm_bindgen(js_name = rideSpectrum)]
 pub fn ride_spectrum(params: JsValue, options: JsValue) -> JsResult {
     Car::new(params)?.ride_spectrum(options)
 }
 
 /// The spectral ride measures against speed.
+#[cfg(feature = "solver")]
 #[wasm_bindgen(js_name = rideVsSpeed)]
 pub fn ride_vs_speed(params: JsValue, options: JsValue) -> JsResult {
     Car::new(params)?.ride_vs_speed(options)
 }
 
 /// A design map: the spectral ride measures over a grid of two parameters.
+#[cfg(feature = "solver")]
 #[wasm_bindgen(js_name = rideMap)]
 pub fn ride_map(params: JsValue, options: JsValue) -> JsResult {
     Car::new(params)?.ride_map(options)

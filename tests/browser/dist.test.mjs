@@ -64,7 +64,7 @@ test("dist/fullcar.html works from file:// and makes no request", async () => {
 });
 
 test("dist/site is a copy of www for static hosting", () => {
-  for (const file of ["index.html", "app.js", "style.css", "favicon.svg", "pkg/fullcar.js", "pkg/fullcar_bg.wasm", "pkg/fullcar_text.js", "pkg/fullcar_text_bg.wasm", "vendor/uplot/uPlot.esm.js", "vendor/katex/katex.mjs"]) {
+  for (const file of ["index.html", "app.js", "style.css", "favicon.svg", "pkg/fullcar_first.js", "pkg/fullcar_first_bg.wasm", "pkg/fullcar.js", "pkg/fullcar_bg.wasm", "pkg/fullcar_text.js", "pkg/fullcar_text_bg.wasm", "vendor/uplot/uPlot.esm.js", "vendor/katex/katex.mjs"]) {
     assert.ok(fs.existsSync(path.join(root, "dist", "site", file)), `dist/site/${file}`);
   }
 });
@@ -93,7 +93,7 @@ function wasmByte(html, id) {
 /** Whether the page started: the solver's state exists and the frequency table is filled. */
 const started = (page) => page.evaluate(() => Boolean(window.fullcarState) || document.querySelectorAll("#frequencies td.ours").length > 0);
 
-for (const [id, name, withoutSubtle] of [["fullcar-wasm", "the solver module", false], ["fullcar-text-wasm", "the text module", false], ["fullcar-wasm", "the solver module", true]]) {
+for (const [id, name, withoutSubtle] of [["fullcar-first-wasm", "the first-view module", false], ["fullcar-wasm", "the solver module", false], ["fullcar-text-wasm", "the text module", false], ["fullcar-wasm", "the solver module", true]]) {
   test(`a copy with one byte of ${id} changed refuses to run and names it${withoutSubtle ? " (no crypto.subtle: the script's own SHA-256)" : ""}`, async () => {
     const html = fs.readFileSync(single, "latin1");
     const copy = tampered("fullcar.html", html, wasmByte(html, id));

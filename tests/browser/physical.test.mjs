@@ -19,7 +19,7 @@ test("a parameter beyond road cars is applied and named as such at its field", a
   const { page, record } = await openPage(browser);
   await page.goto(`${server.url}#k2=5000000`);
   await waitForFrequencies(page);
-  const range = await page.evaluate(async () => (await import("./pkg/fullcar.js")).modelInfo().parameters.find((p) => p.name === "k2").physicalRange);
+  const range = await page.evaluate(async () => (await import("./pkg/fullcar_first.js")).modelInfo().parameters.find((p) => p.name === "k2").physicalRange);
   const warning = page.locator('#parameters .param-row[data-parameter="k2"] .field-warning');
   const text = await warning.textContent();
   assert.match(text, /Beyond road cars/);

@@ -6,11 +6,13 @@ import fs from "node:fs";
 import { fileURLToPath } from "node:url";
 import * as solver from "../../www/pkg/fullcar.js";
 import * as text from "../../www/pkg/fullcar_text.js";
+import * as first from "../../www/pkg/fullcar_first.js";
 
 const root = fileURLToPath(new URL("../../", import.meta.url));
 const readme = fs.readFileSync(root + "README.md", "utf8");
 solver.initSync({ module: fs.readFileSync(root + "www/pkg/fullcar_bg.wasm") });
 text.initSync({ module: fs.readFileSync(root + "www/pkg/fullcar_text_bg.wasm") });
+first.initSync({ module: fs.readFileSync(root + "www/pkg/fullcar_first_bg.wasm") });
 
 test("every documented call exists and every export is documented", () => {
   const api = readme.slice(readme.indexOf("## JavaScript API"), readme.indexOf("## How it is built"));
@@ -27,6 +29,19 @@ test("every documented call exists and every export is documented", () => {
   const textSection = api.slice(api.indexOf("### The text module"));
   assert.ok(textSection.length < api.length, "the README has a section for the text module");
   for (const name of textExports) assert.ok(textSection.includes(`\`${name}(`), `README lists ${name}() under the text module`);
+});
+
+test("the first-view module is the subset of the numeric module the README lists", () => {
+  const api = readme.slice(readme.indexOf("## JavaScript API"), readme.indexOf("## How it is built"));
+  const intro = api.slice(api.indexOf("the first-view module"), api.indexOf("text module `www/pkg/fullcar_text.js`"));
+  const listed = new Set([...intro.matchAll(/`([a-zA-Z]\w*)`/g)].map((m) => m[1]));
+  const exportsOf = (module) => Object.keys(module).filter((k) => typeof module[k] === "function" && !["default", "initSync", "start"].includes(k));
+  const firstExports = exportsOf(first);
+  assert.deepEqual(firstExports.filter((name) => !Object.keys(solver).includes(name)), [], "every first-view export is a numeric-module export");
+  assert.deepEqual(firstExports.filter((name) => !listed.has(name)), [], "the README lists every first-view export");
+  const methods = Object.getOwnPropertyNames(first.Car.prototype).filter((k) => !["constructor", "free", "__destroy_into_raw"].includes(k) && !k.startsWith("__"));
+  assert.deepEqual(methods.filter((name) => !listed.has(name)), [], "the README lists every first-view Car method");
+  assert.ok(!("frequencyResponse" in first.Car.prototype), "the responses are only in the numeric module");
 });
 
 test("the README's example runs: stiffer front springs raise the fundamental", () => {

@@ -81,3 +81,35 @@ test("quick parts within one frame end on the last part, not on one before it", 
   assert.equal(last.quick.part, 40);
   assert.equal(Boolean(last.pending.quick), false);
 });
+
+test("on the first-view module only its results are computed; the rest wait for the solver, then use its car", () => {
+  const built = [];
+  class FirstCar extends StandInCar { constructor(params) { super(params); built.push("first"); } }
+  class SolverCar extends StandInCar { constructor(params) { super(params); built.push("solver"); } }
+  let asked = 0;
+  const scheduler = new Scheduler({ solver: { Car: FirstCar }, loadSolver: () => { asked += 1; }, model: {} });
+  const seen = [];
+  const figure = {
+    needs: ["modes", "frf"],
+    computations: { frf: ({ car }) => `frf of ${car.constructor.name} ${car.values.k2}` },
+    mount: () => ({ update: (results) => seen.push([results.modes, results.frf]) }),
+  };
+  // The shared "modes" reads car.naturalModes(); the stand-in answers with its class.
+  FirstCar.prototype.naturalModes = function () { return `modes of FirstCar ${this.values.k2}`; };
+  SolverCar.prototype.naturalModes = function () { return `modes of SolverCar ${this.values.k2}`; };
+  assert.equal(scheduler.setCar({ k2: 1 }), null);
+  scheduler.add("panel", figure, { dataset: {} });
+  runFrames();
+  assert.equal(scheduler.full(), false);
+  assert.ok(asked >= 1, "the response asked for the solver module");
+  assert.deepEqual(seen.at(-1), ["modes of FirstCar 1", undefined], "the first view's result is drawn, the response waits");
+  scheduler.setSolver({ Car: SolverCar });
+  runFrames();
+  assert.equal(scheduler.full(), true);
+  assert.deepEqual(seen.at(-1), ["modes of FirstCar 1", "frf of SolverCar 1"], "the response comes from the solver's car, built from the same parameters");
+  // A change of car now builds the solver's Car, and every result comes from it.
+  assert.equal(scheduler.setCar({ k2: 2 }), null);
+  runFrames();
+  assert.deepEqual(seen.at(-1), ["modes of SolverCar 2", "frf of SolverCar 2"]);
+  assert.deepEqual(built, ["first", "solver", "solver"], "no first-view car is built once the solver is there");
+});

@@ -9,6 +9,10 @@
 // Figures off screen catch up a few milliseconds per frame once the input is quiet, so none stays
 // stale for long even while an animation keeps every frame busy; and a stale figure that has just
 // been scrolled into view is redrawn in the frame that first paints it (nearViewport).
+//
+// The page starts on the small first-view module, whose `Car` answers only FIRST_VIEW_RESULTS;
+// every other result waits (and asks for the solver module, loadSolver) until setSolver() hands
+// over the solver, whose `Car` answers everything.
 
 /** The results every figure can ask for; figure modules add their own (`export const computations`). */
 export const SHARED = {
@@ -22,6 +26,9 @@ export const SHARED = {
   // shown (the derivation figure's view.numbers).
   derivation: Object.assign(({ text, params, view, previous }) => (previous && !view?.numbers ? previous : text.derivation(params)), { text: true, view: true }),
 };
+
+/** The results the first-view module's `Car` answers (systemMatrices, naturalModes, dampedModes). */
+export const FIRST_VIEW_RESULTS = new Set(["matrices", "modes", "damped"]);
 
 /** What each result is called in a figure's error line. */
 const RESULT_NAMES = {
@@ -77,7 +84,8 @@ function errorText(out, needs) {
 
 /**
  * The scheduler.
- * solver: the solver module (its `Car` class); model: lib/model.js's object; loadText(): starts
+ * solver: the module whose `Car` it builds; loadSolver(): given when that is the first-view module,
+ * starts loading the solver module (the scheduler is told through setSolver); model: lib/model.js's object; loadText(): starts
  * loading the text module (the scheduler is told through setText); isShown(name): whether a
  * figure is on screen, as last reported (cheap); nearViewport(name): the same asked of the layout
  * now (asked only of stale figures, before anything is drawn); carInfo(): the snapshot ctx.car()
@@ -97,6 +105,7 @@ export class Scheduler {
   #params = null;
   #carVersion = 0;
   #text = null;
+  #full = true; // whether the car answers every result, not only FIRST_VIEW_RESULTS
   #paused = false;
   #frameRequested = false;
   #lastChange = -Infinity;
@@ -105,8 +114,9 @@ export class Scheduler {
   /** Computation name → last duration, figure name → last update() duration (ms). */
   timings = { compute: {}, redraw: {} };
 
-  constructor({ solver, model, loadText = () => {}, isShown = () => true, nearViewport = () => false, carInfo = () => ({}), setParams = () => {}, beforeFrame = () => {} }) {
-    this.#hooks = { solver, model, loadText, isShown, nearViewport, carInfo, setParams, beforeFrame };
+  constructor({ solver, loadSolver = null, model, loadText = () => {}, isShown = () => true, nearViewport = () => false, carInfo = () => ({}), setParams = () => {}, beforeFrame = () => {} }) {
+    this.#hooks = { solver, loadSolver, model, loadText, isShown, nearViewport, carInfo, setParams, beforeFrame };
+    this.#full = !loadSolver;
     this.frame = this.frame.bind(this);
   }
 
@@ -191,6 +201,10 @@ export class Scheduler {
     if (fn.text && !this.#text) {
       this.#hooks.loadText();
       return; // computed once the text module is there (setText marks it stale again)
+    }
+    if (!this.#full && !FIRST_VIEW_RESULTS.has(name)) {
+      this.#hooks.loadSolver();
+      return; // computed once the solver module is there (setSolver redraws what waited)
     }
     const slot = (this.#results[name] ??= {});
     const start = performance.now();
@@ -403,6 +417,29 @@ export class Scheduler {
     this.#text = module;
     this.#markStale(Object.keys(this.#computations).filter((name) => this.#computations[name].text));
     this.schedule();
+  }
+
+  /**
+   * The solver module has loaded: from now on every car is one of its `Car`s (the one in use is
+   * rebuilt from the same parameters, so the results already shown stay valid), and the results
+   * that waited for it are computed and their figures redrawn.
+   */
+  setSolver(module) {
+    if (this.#full) return;
+    if (this.#params) {
+      const next = new module.Car(this.#params); // the parameters were valid for the first-view module's Car
+      this.#car?.free();
+      this.#car = next;
+    }
+    this.#hooks.solver = module;
+    this.#full = true;
+    this.#markStale([...this.#stale].filter((name) => !FIRST_VIEW_RESULTS.has(name)));
+    this.schedule();
+  }
+
+  /** Whether the car answers every result (the solver module is in use), not only the first view's. */
+  full() {
+    return this.#full;
   }
 
   /** Pause or resume every animation (the figures hear it through ctx.onPauseChange). */
