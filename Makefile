@@ -38,6 +38,7 @@ build: setup
 	wasm-bindgen --target web --out-dir www/pkg --out-name fullcar_first --no-typescript $(WASM_FIRST)
 	wasm-bindgen --target web --out-dir www/pkg --no-typescript $(WASM_SOLVER)
 	wasm-bindgen --target web --out-dir www/pkg --out-name fullcar_text --no-typescript $(WASM_TEXT)
+	node tools/inline-snippets.mjs www/pkg/fullcar_first.js www/pkg/fullcar.js www/pkg/fullcar_text.js
 	node tools/optimize-wasm.mjs www/pkg/fullcar_first_bg.wasm --size
 	node tools/optimize-wasm.mjs www/pkg/fullcar_bg.wasm
 	node tools/optimize-wasm.mjs www/pkg/fullcar_text_bg.wasm --size
