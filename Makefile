@@ -32,7 +32,7 @@ setup-browser:
 	@command -v chromium >/dev/null || { apt-get update && apt-get install -y chromium; }
 
 build: setup
-	cargo build --profile release-first --target wasm32-unknown-unknown --lib --no-default-features --features first
+	cargo build --profile release-first --target wasm32-unknown-unknown --lib --no-default-features --features first,small-alloc
 	cargo build --release --target wasm32-unknown-unknown --lib --no-default-features --features solver
 	cargo build --profile release-text --target wasm32-unknown-unknown --lib --no-default-features --features text
 	wasm-bindgen --target web --out-dir www/pkg --out-name fullcar_first --no-typescript $(WASM_FIRST)

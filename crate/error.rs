@@ -130,3 +130,48 @@ impl fmt::Display for ModelError {
 }
 
 impl std::error::Error for ModelError {}
+
+/// A caller's string as a message quotes it: in double quotes, with `"`, `\` and the ASCII control
+/// characters escaped as Rust's `{:?}` escapes them (so a message never carries a raw newline or a
+/// stray quote), every other character as it is. Written out rather than `{:?}` because the Debug
+/// formatting of `str`, with its Unicode tables, costs the first-view wasm module 7 KiB.
+pub fn quoted(s: &str) -> String {
+    const HEX: &[u8; 16] = b"0123456789abcdef";
+    let mut out = String::with_capacity(s.len() + 2);
+    out.push('"');
+    for c in s.chars() {
+        match c {
+            '"' => out.push_str("\\\""),
+            '\\' => out.push_str("\\\\"),
+            '\n' => out.push_str("\\n"),
+            '\r' => out.push_str("\\r"),
+            '\t' => out.push_str("\\t"),
+            '\0' => out.push_str("\\0"),
+            c if (c as u32) < 0x20 || c as u32 == 0x7f => {
+                let n = c as usize;
+                out.push_str("\\u{");
+                if n >= 16 {
+                    out.push(HEX[n >> 4] as char);
+                }
+                out.push(HEX[n & 15] as char);
+                out.push('}');
+            }
+            c => out.push(c),
+        }
+    }
+    out.push('"');
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::quoted;
+
+    #[test]
+    fn quoted_escapes_as_debug_does() {
+        // The reference is the standard library's own Debug formatting of the same strings.
+        for s in ["", "k_2", "say \"hi\"", "back\\slash", "line\nbreak\r\t\0", "\u{1}\u{1f}\u{7f}", "<img src=x>", "é ünïcode ✓"] {
+            assert_eq!(quoted(s), format!("{s:?}"), "{s}");
+        }
+    }
+}

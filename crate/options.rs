@@ -46,7 +46,7 @@ impl Value {
             Value::Number(n) => crate::text::numfmt::number(*n),
             Value::Text(s) => {
                 let short: String = s.chars().take(40).collect();
-                format!("the string {short:?}")
+                format!("the string {}", crate::error::quoted(&short))
             }
             Value::List(_) | Value::Numbers(_) => "an array".into(),
             Value::Record(_) => "an object".into(),
@@ -121,13 +121,13 @@ impl<'a> Fields<'a> {
     fn choice(&self, key: &str, choices: &[&str]) -> Result<Option<usize>, ModelError> {
         let Some(s) = self.text(key)? else { return Ok(None) };
         choices.iter().position(|c| *c == s).map(Some).ok_or_else(|| {
-            let quoted: Vec<String> = choices.iter().map(|c| format!("{c:?}")).collect();
+            let quoted: Vec<String> = choices.iter().map(|c| crate::error::quoted(c)).collect();
             let expected = match quoted.split_last() {
                 Some((last, rest)) if !rest.is_empty() => format!("{} or {last}", rest.join(", ")),
                 _ => quoted.concat(),
             };
             let short: String = s.chars().take(40).collect();
-            ModelError::option(self.path(key), format!("{short:?}"), expected)
+            ModelError::option(self.path(key), crate::error::quoted(&short), expected)
         })
     }
 }
@@ -314,7 +314,7 @@ fn signal(value: &Value, path: &str) -> Result<Signal, ModelError> {
         "impulse" => &["kind", "velocity", "width", "delay"],
         other => {
             let short: String = other.chars().take(40).collect();
-            return Err(ModelError::option(join(path, "kind"), format!("{short:?}"), SIGNAL_KINDS));
+            return Err(ModelError::option(join(path, "kind"), crate::error::quoted(&short), SIGNAL_KINDS));
         }
     };
     let f = Fields::new(value, path, keys)?;
@@ -386,7 +386,7 @@ fn road(value: &Value, system: &System) -> Result<WheelSignals, ModelError> {
         Value::Undefined | Value::Null => Err(ModelError::option("road.kind", "missing", "\"bump\" or \"iso8608\"")),
         Value::Text(other) => {
             let short: String = other.chars().take(40).collect();
-            Err(ModelError::option("road.kind", format!("{short:?}"), "\"bump\" or \"iso8608\""))
+            Err(ModelError::option("road.kind", crate::error::quoted(&short), "\"bump\" or \"iso8608\""))
         }
         other => Err(ModelError::option("road.kind", other.describe(), "a string")),
     }

@@ -101,7 +101,7 @@ pub fn class_roughness(class: &str) -> Result<f64, ModelError> {
     let mut chars = class.chars();
     match (chars.next(), chars.next()) {
         (Some(letter), None) if "ABCDEFGH".contains(letter.to_ascii_uppercase()) => crate::inputs::road::class_gd0(letter),
-        _ => Err(ModelError::option("roadClass", format!("{:?}", class.chars().take(40).collect::<String>()), "one of the ISO 8608 classes \"A\" … \"H\"")),
+        _ => Err(ModelError::option("roadClass", crate::error::quoted(&class.chars().take(40).collect::<String>()), "one of the ISO 8608 classes \"A\" … \"H\"")),
     }
 }
 
@@ -568,14 +568,14 @@ pub fn ride_map(base: &Parameters, road: &RoadSpectrum, x: &MapAxis, y: &MapAxis
     band.validate()?;
     for (axis, field) in [(x, "x"), (y, "y")] {
         if base.get(&axis.name).is_none() {
-            return Err(ModelError::option(format!("{field}.name"), format!("{:?}", axis.name.chars().take(40).collect::<String>()), "the name of a car parameter (k2, c2, …)"));
+            return Err(ModelError::option(format!("{field}.name"), crate::error::quoted(&axis.name.chars().take(40).collect::<String>()), "the name of a car parameter (k2, c2, …)"));
         }
         if axis.values.is_empty() {
             return Err(ModelError::option(format!("{field}.values"), "an empty list", "at least one value"));
         }
     }
     if x.name == y.name {
-        return Err(ModelError::option("y.name", format!("{:?}", y.name), "a parameter other than x.name"));
+        return Err(ModelError::option("y.name", crate::error::quoted(&y.name), "a parameter other than x.name"));
     }
     let cells = x.values.len().saturating_mul(y.values.len());
     if cells > MAX_MAP_CELLS {

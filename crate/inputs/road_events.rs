@@ -29,7 +29,7 @@ pub fn iso8608(class: &str, speed: f64, seed: f64, wheelbase: f64) -> Result<Whe
     let mut chars = class.chars();
     let (Some(letter), None) = (chars.next(), chars.next()) else {
         let short: String = class.chars().take(40).collect();
-        return Err(ModelError::option("road.roadClass", format!("{short:?}"), "one letter A..H"));
+        return Err(ModelError::option("road.roadClass", crate::error::quoted(&short), "one letter A..H"));
     };
     let gd0 = class_gd0(letter)?;
     if !(speed > 0.0 && speed <= 200.0) {

@@ -29,6 +29,13 @@ pub use text::*;
 
 type JsResult = Result<JsValue, JsValue>;
 
+// The first-view module's allocator (feature "small-alloc"): wasm runs one thread, which is what
+// `AssumeSingleThreaded` asserts.
+#[cfg(feature = "small-alloc")]
+#[global_allocator]
+static ALLOCATOR: lol_alloc::AssumeSingleThreaded<lol_alloc::FreeListAllocator> =
+    unsafe { lol_alloc::AssumeSingleThreaded::new(lol_alloc::FreeListAllocator::new()) };
+
 /// The one conversion of a core error: a JS `Error` with the core's message and, as own
 /// properties, `field` (the path the caller passed), `value`, `expected`, `kind` and, for a car
 /// parameter, `parameter`.
