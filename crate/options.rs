@@ -416,7 +416,7 @@ fn initial(value: &Value) -> Result<([f64; DOF], [f64; DOF]), ModelError> {
 
 /// The options of `transientResponse`, the road's signals built for this car.
 pub fn transient(value: &Value, system: &System) -> Result<TransientOptions, ModelError> {
-    let f = Fields::new(value, "", &["duration", "timeStep", "method", "wheels", "road", "initial"])?;
+    let f = Fields::new(value, "", &["duration", "timeStep", "method", "wheels", "road", "initial", "outputs"])?;
     let duration = f.number("duration")?;
     let time_step = f.number("timeStep")?;
     let method = [Method::Exact, Method::Rk4][f.choice("method", &["exact", "rk4"])?.unwrap_or(0)];
@@ -427,6 +427,34 @@ pub fn transient(value: &Value, system: &System) -> Result<TransientOptions, Mod
     }
     let (initial_displacement, initial_velocity) = initial(f.get("initial"))?;
     Ok(TransientOptions { duration, time_step, method, wheels, initial_displacement, initial_velocity })
+}
+
+/// `outputs` of a transient run: which of its series (`names`, in the result's order) the result
+/// carries, as a mask over `names`; `None` (absent) for all of them.
+pub fn outputs(value: &Value, names: &[&str]) -> Result<Option<Vec<bool>>, ModelError> {
+    let outputs = match value {
+        Value::Record(entries) => entries.iter().find(|(k, _)| k == "outputs").map_or(&UNDEFINED, |(_, v)| v),
+        _ => &UNDEFINED,
+    };
+    if outputs.is_absent() {
+        return Ok(None);
+    }
+    let expected = || format!("one of {}", names.iter().map(|n| crate::error::quoted(n)).collect::<Vec<_>>().join(", "));
+    let Value::List(items) = outputs else {
+        return Err(ModelError::option("outputs", outputs.describe(), format!("an array of names, each {}", expected())));
+    };
+    let mut mask = vec![false; names.len()];
+    for (i, item) in items.iter().enumerate() {
+        let position = match item {
+            Value::Text(s) => names.iter().position(|n| n == s),
+            _ => None,
+        };
+        match position {
+            Some(k) => mask[k] = true,
+            None => return Err(ModelError::option(format!("outputs[{i}]"), item.describe(), expected())),
+        }
+    }
+    Ok(Some(mask))
 }
 
 /// Shorthand for building values natively (tests, benches): a record from pairs.
@@ -479,5 +507,19 @@ mod tests {
         assert_eq!(field_of(frequency_response(&harmonic).unwrap_err()), "wheels.y1.amplitude");
         let bad_element = record(&[("frequenciesHz", Value::List(vec![n(1.0), Value::Null])), ("wheels", record(&[]))]);
         assert_eq!(field_of(frequency_response(&bad_element).unwrap_err()), "frequenciesHz[1]");
+    }
+
+    #[test]
+    fn outputs_name_the_series_wanted_and_refuse_unknown_ones_by_index() {
+        let names = ["time", "response", "energy"];
+        let text = |s: &str| Value::Text(s.into());
+        assert_eq!(outputs(&record(&[("duration", n(1.0))]), &names).unwrap(), None);
+        let some = record(&[("outputs", Value::List(vec![text("energy"), text("time")]))]);
+        assert_eq!(outputs(&some, &names).unwrap(), Some(vec![true, false, true]));
+        assert_eq!(outputs(&record(&[("outputs", Value::List(vec![]))]), &names).unwrap(), Some(vec![false; 3]));
+        let e = outputs(&record(&[("outputs", Value::List(vec![text("time"), text("speed")]))]), &names).unwrap_err();
+        assert_eq!(field_of(e.clone()), "outputs[1]");
+        assert!(e.to_string().contains("\"speed\""), "{e}");
+        assert_eq!(field_of(outputs(&record(&[("outputs", text("time"))]), &names).unwrap_err()), "outputs");
     }
 }

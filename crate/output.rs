@@ -166,8 +166,14 @@ pub fn ride_map(r: &RideMap) -> Out<'_> {
     ])
 }
 
-/// The transient response with its ride measures, statistics and warnings.
-pub fn transient(record: &TransientRecord) -> Out<'_> {
+/// The series of a transient result, in its order: the names its `outputs` option takes.
+pub const TRANSIENT_SERIES: [&str; 11] =
+    ["time", "response", "road", "corners", "z2", "bodyAcceleration", "weightedAcceleration", "suspensionTravel", "tyreLoad", "staticTyreLoad", "energy"];
+
+/// The transient response with its ride measures, statistics and warnings; of its series
+/// (`TRANSIENT_SERIES`) only those `outputs` marks, or all without it: a caller that reads the ride
+/// measures alone does not pay for copying 28 series of every step into JS.
+pub fn transient<'a>(record: &'a TransientRecord, outputs: Option<&[bool]>) -> Out<'a> {
     let (t, ride) = (&record.trajectory, &record.ride);
     let s = &ride.summary;
     let summary = Out::Record(vec![
@@ -189,22 +195,31 @@ pub fn transient(record: &TransientRecord) -> Out<'_> {
         field("stabilityLimit", Out::Number(t.stats.stability_limit)),
         field("highestFrequencyHz", Out::Number(t.stats.highest_frequency_hz)),
     ]);
-    Out::Record(vec![
-        field("time", series(&t.time)),
-        field("response", by_coordinate(&t.displacement)),
-        field("road", numbered("y", &t.road)),
-        field("corners", numbered("z", &ride.corners)),
-        field("z2", series(&ride.z2)),
-        field("bodyAcceleration", series(&ride.body_acceleration)),
-        field("weightedAcceleration", series(&ride.weighted_acceleration)),
-        field("suspensionTravel", numbered("s", &ride.suspension_travel)),
-        field("tyreLoad", numbered("f", &ride.tyre_load)),
-        field("staticTyreLoad", series(&ride.static_tyre_load)),
-        field("energy", series(&t.energy)),
-        field("ride", summary),
-        field("stats", stats),
-        field("warnings", Out::Texts(record.warnings.iter().map(|w| Cow::Borrowed(w.as_str())).collect())),
-    ])
+    let wanted = |k: usize| outputs.map_or(true, |mask| mask.get(k).copied().unwrap_or(false));
+    let mut fields = Vec::with_capacity(TRANSIENT_SERIES.len() + 3);
+    for (k, name) in TRANSIENT_SERIES.iter().enumerate() {
+        if !wanted(k) {
+            continue;
+        }
+        let value = match k {
+            0 => series(&t.time),
+            1 => by_coordinate(&t.displacement),
+            2 => numbered("y", &t.road),
+            3 => numbered("z", &ride.corners),
+            4 => series(&ride.z2),
+            5 => series(&ride.body_acceleration),
+            6 => series(&ride.weighted_acceleration),
+            7 => numbered("s", &ride.suspension_travel),
+            8 => numbered("f", &ride.tyre_load),
+            9 => series(&ride.static_tyre_load),
+            _ => series(&t.energy),
+        };
+        fields.push(field(name, value));
+    }
+    fields.push(field("ride", summary));
+    fields.push(field("stats", stats));
+    fields.push(field("warnings", Out::Texts(record.warnings.iter().map(|w| Cow::Borrowed(w.as_str())).collect())));
+    Out::Record(fields)
 }
 
 // ---------------------------------------------------------------------------------------------

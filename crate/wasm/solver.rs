@@ -157,12 +157,15 @@ impl Car {
         Ok(out_to_js(&output::road_speed_response(&r)))
     }
 
-    /// Transient response (section 5) to per-wheel signals and/or a road, by RK4 or the exact method.
+    /// Transient response (section 5) to per-wheel signals and/or a road, by RK4 or the exact
+    /// method; `outputs` names the series to return (all by default).
     #[wasm_bindgen(js_name = transientResponse)]
     pub fn transient_response(&self, options: JsValue) -> JsResult {
-        let opts = read::transient(&super::options(&options)?, &self.system).map_err(js_error)?;
+        let value = super::options(&options)?;
+        let opts = read::transient(&value, &self.system).map_err(js_error)?;
+        let outputs = read::outputs(&value, &output::TRANSIENT_SERIES).map_err(js_error)?;
         let record = crate::measures::record::transient_record(&self.system, &opts).map_err(js_error)?;
-        Ok(out_to_js(&output::transient(&record)))
+        Ok(out_to_js(&output::transient(&record, outputs.as_deref())))
     }
 
     /// Ride on an ISO 8608 random road in the frequency domain: PSDs, RMS, loads and comfort.

@@ -45,7 +45,7 @@ export const computations = {
   rideCheck: Object.assign(({ car, view, get }) => {
     const v = defaults(view);
     const speed = v.speedKmh / kmhPerMps;
-    const run = car.transientResponse({ duration: CHECK_DURATION, timeStep: CHECK_STEP, method: "exact", road: { kind: "iso8608", roadClass: v.roadClass, speed, seed: 1 } });
+    const run = car.transientResponse({ duration: CHECK_DURATION, timeStep: CHECK_STEP, method: "exact", road: { kind: "iso8608", roadClass: v.roadClass, speed, seed: 1 }, outputs: [] }); // the ride measures only
     // The same measures in the frequency domain, on independent tracks (as the generated road has)
     // and over the band of frequencies the generated road covers at this speed.
     const spectrum = car.rideSpectrum({ roadClass: v.roadClass, tracks: "independent", speedMps: speed, bandHz: get("ride").generatedRoadBandHz });
