@@ -292,10 +292,15 @@ function updateEmbedLink() {
 
 // ---------------------------------------------------------------- figures
 
-/** A figure's module, imported once; its link keys are claimed as soon as it has loaded. */
+/**
+ * A figure's module, imported once; its link keys are claimed as soon as it has loaded. Beyond the
+ * first panels, a figure is ready once the solver module is too: it computes responses, and its
+ * link keys may name the solver's transient cases.
+ */
 function loadFigure(name) {
   if (!figureModules[name]) {
-    figureModules[name] = FIGURES[name]().then((module) => {
+    const loaded = FIRST_PANELS.includes(name) ? FIGURES[name]() : Promise.all([FIGURES[name](), loadSolver()]).then(([module]) => module);
+    figureModules[name] = loaded.then((module) => {
       if (state.model && !loadedKeys.has(name)) {
         const keys = viewKeysOf(module);
         loadedKeys.set(name, keys);
@@ -409,6 +414,7 @@ let solverLoading = null;
 function loadSolver() {
   solverLoading ??= import("./pkg/fullcar.js").then(async (module) => {
     await instantiate(module.default, "fullcar-wasm");
+    state.model.transientPresets.push(...module.transientPresets());
     scheduler.setSolver(module);
     performance.mark("fullcar-solver-loaded");
     return module;
@@ -453,7 +459,8 @@ function postHeightToParent(panel) {
 
 /** The solver's answers the page is built on, and the scheduler that calls it. */
 function learnModel() {
-  state.model = createModel({ info: fc.modelInfo(), presets: fc.presets(), transientPresets: fc.transientPresets(), defaults: fc.defaultParameters() });
+  // The transient cases come with the solver module (loadSolver), before any figure that reads them loads.
+  state.model = createModel({ info: fc.modelInfo(), presets: fc.presets(), transientPresets: [], defaults: fc.defaultParameters() });
   scheduler = createScheduler({
     solver: fc, loadSolver, model: state.model, loadText, isShown, carInfo, setParams, beforeFrame: applyPendingEdits,
     nearViewport: (name) => !state.embed && nearViewport(sections.get(name)),

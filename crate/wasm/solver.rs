@@ -37,6 +37,7 @@ pub fn presets() -> JsResult {
 }
 
 /// The paper's transient cases and common road events, as options for `transientResponse`.
+#[cfg(feature = "solver")]
 #[wasm_bindgen(js_name = transientPresets)]
 pub fn transient_presets() -> JsResult {
     to_js(&crate::model::presets::transient_cases())
