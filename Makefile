@@ -71,7 +71,9 @@ bench: build
 	BENCH_JSON=tests/bench/out/wasm.json node tests/bench/wasm.mjs
 	@if [ ! -x tests/bench/.venv/bin/python ]; then python3 -m venv tests/bench/.venv && tests/bench/.venv/bin/pip install -q numpy scipy || echo "bench: numpy/SciPy could not be installed; skipping the comparison"; fi
 	-BENCH_JSON=tests/bench/out/scipy.json tests/bench/.venv/bin/python tests/bench/scipy_bench.py
-	@echo "wasm / native: 5 interleaved rounds of the full recompute; native twice, with glibc's default"
+	@echo "wasm / native: 5 interleaved rounds of the full recompute (natively the same work as the API's"
+	@echo "three calls: parameters read, three cars, the mode table, ride measures, result trees);"
+	@echo "native twice, with glibc's default"
 	@echo "settings and with glibc keeping freed memory (as wasm's linear memory does; by default the native"
 	@echo "run pays fresh page faults for every result)"
 	@rm -f tests/bench/out/rounds.txt

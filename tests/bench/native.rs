@@ -6,7 +6,13 @@ use fullcar::analysis::modal::{matrix_iteration, natural_modes, IterationSetting
 use fullcar::inputs::signals::{Signal, WheelSignals};
 use fullcar::analysis::spectral::{default_grid, ride_map, ride_rms, ride_spectrum, ride_vs_speed, Band, MapAxis, RoadSpectrum, TrackModel};
 use fullcar::analysis::transient::{integrate, Method, TransientOptions};
+use fullcar::analysis::modal::mode_table;
+use fullcar::measures::record::transient_record;
+use fullcar::model::DOF;
+use fullcar::options::{self, Value};
+use fullcar::output;
 use fullcar::{Parameters, System};
+use std::hint::black_box;
 use std::time::Instant;
 
 fn median_ms(runs: usize, mut f: impl FnMut()) -> f64 {
@@ -29,7 +35,7 @@ fn frequencies(n: usize) -> Vec<f64> {
 fn transient(sys: &System, duration: f64, step: f64, method: Method) {
     let mut wheels = WheelSignals::none();
     wheels.0[0].push(Signal::Pulse { height: 0.1, duration: 0.05, delay: 0.0 });
-    let opts = TransientOptions { duration, time_step: step, method, wheels, initial_displacement: [0.0; 7], initial_velocity: [0.0; 7] };
+    let opts = TransientOptions { duration, time_step: step, method, wheels, initial_displacement: [0.0; DOF], initial_velocity: [0.0; DOF] };
     let t = integrate(sys, &opts).expect("transient");
     let _ = fullcar::measures::ride::ride_measures(sys, &t);
 }
@@ -44,9 +50,31 @@ fn main() {
         frequency_response(&sys, &f1000, &wheels).unwrap();
         transient(&sys, 10.0, 1e-3, Method::Exact);
     };
+    // The same work as the wasm benchmark's full recompute through the JS API, less the boundary:
+    // each of its three functional calls reads and validates the parameters and builds its own
+    // car; naturalModes gives the mode table (damped modes and identities included); the
+    // transient run includes its ride measures and warnings; each result is laid out as the API's
+    // tree. What is left between this and the wasm figure is wasm itself and the JS boundary.
+    let names = fullcar::model::params::PARAMETER_NAMES;
+    let value = Value::Record(names.iter().zip(p.values()).map(|(k, v)| (k.to_string(), Value::Number(v))).collect());
+    let mut pulse = WheelSignals::none();
+    pulse.0[0].push(Signal::Pulse { height: 0.1, duration: 0.05, delay: 0.0 });
+    let run = TransientOptions { duration: 10.0, time_step: 1e-3, method: Method::Exact, wheels: pulse, initial_displacement: [0.0; DOF], initial_velocity: [0.0; DOF] };
+    let api_full = || {
+        let car = || System::new(&options::parameters(&value).unwrap()).unwrap();
+        let sys = car();
+        let table = mode_table(&sys).unwrap();
+        black_box(output::modes(&table));
+        let sys = car();
+        let r = frequency_response(&sys, &f1000, &wheels).unwrap();
+        black_box(output::frequency_response(&r));
+        let sys = car();
+        let record = transient_record(&sys, &run).unwrap();
+        black_box(output::transient(&record, None));
+    };
     // `--full-only`: one line, for the interleaved wasm/native rounds of `make bench`.
     if std::env::args().any(|a| a == "--full-only") {
-        println!("native full {:.4}", median_ms(30, full_recompute));
+        println!("native full {:.4}", median_ms(30, api_full));
         return;
     }
     let modes = median_ms(200, || {
@@ -64,6 +92,7 @@ fn main() {
     let exact = median_ms(30, || transient(&sys, 10.0, 1e-3, Method::Exact));
     let rk4 = median_ms(30, || transient(&sys, 10.0, 1e-3, Method::Rk4));
     let full = median_ms(30, full_recompute);
+    let full_api = median_ms(30, api_full);
     let road = RoadSpectrum { gd0: 256e-6, waviness: 2.0, speed: 20.0, tracks: TrackModel::Independent };
     let band = Band::default();
     let grid = default_grid(band);
@@ -89,6 +118,7 @@ fn main() {
     println!("  transient 10 s at 1 ms, exact          {exact:8.4}");
     println!("  transient 10 s at 1 ms, rk4            {rk4:8.4}");
     println!("  full recompute (modes+FRF+exact)       {full:8.4}");
+    println!("  the same as the API does it (3 cars, mode table, ride, result trees) {full_api:8.4}");
     println!("  rideSpectrum, 400 frequencies + RMS     {spectrum:8.4}");
     println!("  ride RMS only (adaptive quadrature)    {rms_only:8.4}");
     println!("  rideVsSpeed, 30 speeds                 {sweep:8.4}");

@@ -57,7 +57,7 @@ const missing = (measure, goal, why) => rows.push({ measure, value: why, goal, v
 if (scipy && wasmFull) target("full recompute, SciPy / wasm in the same run", `${(scipy.full / wasmFull).toFixed(1)}× (${scipy.full.toFixed(1)} / ${wasmFull.toFixed(2)} ms)`, "≥ 50×", scipy.full / wasmFull >= 50);
 else missing("full recompute, SciPy / wasm in the same run", "≥ 50×", "SciPy not available");
 const kept = ratioOf("native-kept");
-if (kept) target(`wasm / native, memory kept (median of ${kept.rounds.length} rounds)`, `${kept.ratio.toFixed(2)}×`, "≤ 1.25×", kept.ratio <= 1.25);
+if (kept) target(`wasm / native, same work, memory kept (median of ${kept.rounds.length} rounds)`, `${kept.ratio.toFixed(2)}×`, "≤ 1.25×", kept.ratio <= 1.25);
 else missing("wasm / native, memory kept", "≤ 1.25×", "no rounds");
 if (wasm) target("modes in wasm (naturalModes(params) via the API)", `${(wasm.modes * 1000).toFixed(1)} µs`, "≤ 8 µs", wasm.modes * 1000 <= 8);
 target(`first-view wasm (${first.file}) as sent, gzip`, kib(first.size.gzip), "≤ 60 KiB", first.size.gzip <= 60 * 1024);
