@@ -3,8 +3,11 @@ SHELL := /bin/bash
 WASM_BINDGEN_VERSION := 0.2.130
 CARGO_BIN := $(HOME)/.cargo/bin
 export PATH := $(CARGO_BIN):$(CURDIR)/node_modules/.bin:$(PATH)
-# Two wasm modules from one crate: the solver (numbers, speed first) and the text module (symbolic
-# matrices, derivation, errata; size first), so the first view downloads only the solver.
+# Three wasm modules from one crate: the first-view module (parameters, matrices, modes: what the
+# opening panels show; size first), the solver (every numeric export; speed first) and the text
+# module (symbolic matrices, derivation, errata; size first). The page's first view downloads only
+# the first-view module; the solver follows once the frequencies are drawn.
+WASM_FIRST := target/wasm32-unknown-unknown/release-first/fullcar.wasm
 WASM_SOLVER := target/wasm32-unknown-unknown/release/fullcar.wasm
 WASM_TEXT := target/wasm32-unknown-unknown/release-text/fullcar.wasm
 PORT ?= 8000
@@ -29,10 +32,14 @@ setup-browser:
 	@command -v chromium >/dev/null || { apt-get update && apt-get install -y chromium; }
 
 build: setup
+	cargo build --profile release-first --target wasm32-unknown-unknown --lib --no-default-features --features first,small-alloc
 	cargo build --release --target wasm32-unknown-unknown --lib --no-default-features --features solver
 	cargo build --profile release-text --target wasm32-unknown-unknown --lib --no-default-features --features text
+	wasm-bindgen --target web --out-dir www/pkg --out-name fullcar_first --no-typescript $(WASM_FIRST)
 	wasm-bindgen --target web --out-dir www/pkg --no-typescript $(WASM_SOLVER)
 	wasm-bindgen --target web --out-dir www/pkg --out-name fullcar_text --no-typescript $(WASM_TEXT)
+	node tools/inline-snippets.mjs www/pkg/fullcar_first.js www/pkg/fullcar.js www/pkg/fullcar_text.js
+	node tools/optimize-wasm.mjs www/pkg/fullcar_first_bg.wasm --size
 	node tools/optimize-wasm.mjs www/pkg/fullcar_bg.wasm
 	node tools/optimize-wasm.mjs www/pkg/fullcar_text_bg.wasm --size
 	node tools/copy-vendor.mjs
@@ -60,11 +67,14 @@ dist: build
 
 bench: build
 	@mkdir -p tests/bench/out
+	@rm -f tests/bench/out/browser.json
 	cargo bench --bench native | tee tests/bench/out/native.txt
 	BENCH_JSON=tests/bench/out/wasm.json node tests/bench/wasm.mjs
 	@if [ ! -x tests/bench/.venv/bin/python ]; then python3 -m venv tests/bench/.venv && tests/bench/.venv/bin/pip install -q numpy scipy || echo "bench: numpy/SciPy could not be installed; skipping the comparison"; fi
 	-BENCH_JSON=tests/bench/out/scipy.json tests/bench/.venv/bin/python tests/bench/scipy_bench.py
-	@echo "wasm / native: 5 interleaved rounds of the full recompute; native twice, with glibc's default"
+	@echo "wasm / native: 5 interleaved rounds of the full recompute (natively the same work as the API's"
+	@echo "three calls: parameters read, three cars, the mode table, ride measures, result trees);"
+	@echo "native twice, with glibc's default"
 	@echo "settings and with glibc keeping freed memory (as wasm's linear memory does; by default the native"
 	@echo "run pays fresh page faults for every result)"
 	@rm -f tests/bench/out/rounds.txt
@@ -74,9 +84,9 @@ bench: build
 	  $(KEEP_MEMORY) cargo bench -q --bench native -- --full-only 2>/dev/null | sed 's/^native/native-kept/' >> tests/bench/out/rounds.txt; \
 	  node tests/bench/wasm.mjs --full-only >> tests/bench/out/rounds.txt; \
 	done
-	@node tests/bench/summary.mjs tests/bench/out/wasm.json tests/bench/out/scipy.json tests/bench/out/rounds.txt
 	@$(MAKE) --no-print-directory setup-browser
-	@node tests/bench/browser.mjs
+	-BENCH_JSON=tests/bench/out/browser.json node tests/bench/browser.mjs
+	@node tests/bench/summary.mjs tests/bench/out/wasm.json tests/bench/out/scipy.json tests/bench/out/rounds.txt tests/bench/out/browser.json | tee tests/bench/out/summary.txt
 
 clean:
 	rm -rf target www/pkg www/vendor dist node_modules

@@ -46,7 +46,7 @@ impl Value {
             Value::Number(n) => crate::text::numfmt::number(*n),
             Value::Text(s) => {
                 let short: String = s.chars().take(40).collect();
-                format!("the string {short:?}")
+                format!("the string {}", crate::error::quoted(&short))
             }
             Value::List(_) | Value::Numbers(_) => "an array".into(),
             Value::Record(_) => "an object".into(),
@@ -121,13 +121,13 @@ impl<'a> Fields<'a> {
     fn choice(&self, key: &str, choices: &[&str]) -> Result<Option<usize>, ModelError> {
         let Some(s) = self.text(key)? else { return Ok(None) };
         choices.iter().position(|c| *c == s).map(Some).ok_or_else(|| {
-            let quoted: Vec<String> = choices.iter().map(|c| format!("{c:?}")).collect();
+            let quoted: Vec<String> = choices.iter().map(|c| crate::error::quoted(c)).collect();
             let expected = match quoted.split_last() {
                 Some((last, rest)) if !rest.is_empty() => format!("{} or {last}", rest.join(", ")),
                 _ => quoted.concat(),
             };
             let short: String = s.chars().take(40).collect();
-            ModelError::option(self.path(key), format!("{short:?}"), expected)
+            ModelError::option(self.path(key), crate::error::quoted(&short), expected)
         })
     }
 }
@@ -314,7 +314,7 @@ fn signal(value: &Value, path: &str) -> Result<Signal, ModelError> {
         "impulse" => &["kind", "velocity", "width", "delay"],
         other => {
             let short: String = other.chars().take(40).collect();
-            return Err(ModelError::option(join(path, "kind"), format!("{short:?}"), SIGNAL_KINDS));
+            return Err(ModelError::option(join(path, "kind"), crate::error::quoted(&short), SIGNAL_KINDS));
         }
     };
     let f = Fields::new(value, path, keys)?;
@@ -386,7 +386,7 @@ fn road(value: &Value, system: &System) -> Result<WheelSignals, ModelError> {
         Value::Undefined | Value::Null => Err(ModelError::option("road.kind", "missing", "\"bump\" or \"iso8608\"")),
         Value::Text(other) => {
             let short: String = other.chars().take(40).collect();
-            Err(ModelError::option("road.kind", format!("{short:?}"), "\"bump\" or \"iso8608\""))
+            Err(ModelError::option("road.kind", crate::error::quoted(&short), "\"bump\" or \"iso8608\""))
         }
         other => Err(ModelError::option("road.kind", other.describe(), "a string")),
     }
@@ -416,7 +416,7 @@ fn initial(value: &Value) -> Result<([f64; DOF], [f64; DOF]), ModelError> {
 
 /// The options of `transientResponse`, the road's signals built for this car.
 pub fn transient(value: &Value, system: &System) -> Result<TransientOptions, ModelError> {
-    let f = Fields::new(value, "", &["duration", "timeStep", "method", "wheels", "road", "initial"])?;
+    let f = Fields::new(value, "", &["duration", "timeStep", "method", "wheels", "road", "initial", "outputs"])?;
     let duration = f.number("duration")?;
     let time_step = f.number("timeStep")?;
     let method = [Method::Exact, Method::Rk4][f.choice("method", &["exact", "rk4"])?.unwrap_or(0)];
@@ -427,6 +427,34 @@ pub fn transient(value: &Value, system: &System) -> Result<TransientOptions, Mod
     }
     let (initial_displacement, initial_velocity) = initial(f.get("initial"))?;
     Ok(TransientOptions { duration, time_step, method, wheels, initial_displacement, initial_velocity })
+}
+
+/// `outputs` of a transient run: which of its series (`names`, in the result's order) the result
+/// carries, as a mask over `names`; `None` (absent) for all of them.
+pub fn outputs(value: &Value, names: &[&str]) -> Result<Option<Vec<bool>>, ModelError> {
+    let outputs = match value {
+        Value::Record(entries) => entries.iter().find(|(k, _)| k == "outputs").map_or(&UNDEFINED, |(_, v)| v),
+        _ => &UNDEFINED,
+    };
+    if outputs.is_absent() {
+        return Ok(None);
+    }
+    let expected = || format!("one of {}", names.iter().map(|n| crate::error::quoted(n)).collect::<Vec<_>>().join(", "));
+    let Value::List(items) = outputs else {
+        return Err(ModelError::option("outputs", outputs.describe(), format!("an array of names, each {}", expected())));
+    };
+    let mut mask = vec![false; names.len()];
+    for (i, item) in items.iter().enumerate() {
+        let position = match item {
+            Value::Text(s) => names.iter().position(|n| n == s),
+            _ => None,
+        };
+        match position {
+            Some(k) => mask[k] = true,
+            None => return Err(ModelError::option(format!("outputs[{i}]"), item.describe(), expected())),
+        }
+    }
+    Ok(Some(mask))
 }
 
 /// Shorthand for building values natively (tests, benches): a record from pairs.
@@ -479,5 +507,19 @@ mod tests {
         assert_eq!(field_of(frequency_response(&harmonic).unwrap_err()), "wheels.y1.amplitude");
         let bad_element = record(&[("frequenciesHz", Value::List(vec![n(1.0), Value::Null])), ("wheels", record(&[]))]);
         assert_eq!(field_of(frequency_response(&bad_element).unwrap_err()), "frequenciesHz[1]");
+    }
+
+    #[test]
+    fn outputs_name_the_series_wanted_and_refuse_unknown_ones_by_index() {
+        let names = ["time", "response", "energy"];
+        let text = |s: &str| Value::Text(s.into());
+        assert_eq!(outputs(&record(&[("duration", n(1.0))]), &names).unwrap(), None);
+        let some = record(&[("outputs", Value::List(vec![text("energy"), text("time")]))]);
+        assert_eq!(outputs(&some, &names).unwrap(), Some(vec![true, false, true]));
+        assert_eq!(outputs(&record(&[("outputs", Value::List(vec![]))]), &names).unwrap(), Some(vec![false; 3]));
+        let e = outputs(&record(&[("outputs", Value::List(vec![text("time"), text("speed")]))]), &names).unwrap_err();
+        assert_eq!(field_of(e.clone()), "outputs[1]");
+        assert!(e.to_string().contains("\"speed\""), "{e}");
+        assert_eq!(field_of(outputs(&record(&[("outputs", text("time"))]), &names).unwrap_err()), "outputs");
     }
 }
