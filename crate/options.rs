@@ -9,7 +9,7 @@ use crate::analysis::spectral::{self, Band, MapAxis, RoadSpectrum, TrackModel};
 use crate::analysis::transient::{Method, TransientOptions};
 use crate::error::ModelError;
 use crate::inputs::signals::{BumpShape, Sides, Signal, WheelSignals};
-use crate::model::params::{Parameters, PARAMETER_COUNT, PARAMETER_NAMES};
+use crate::model::params::{Parameters, PAPER_PARAMETER_COUNT, PARAMETER_NAMES};
 use crate::model::{DOF, DOF_NAMES, INPUT_NAMES};
 use crate::System;
 
@@ -163,7 +163,8 @@ fn numbers(value: &Value, path: &str, max: usize, what: &str) -> Result<Vec<f64>
     Ok(out)
 }
 
-/// The car's 16 parameters from an object with exactly the paper's names, validated.
+/// The car's parameters from an object with the paper's 16 names and any of the extensions'
+/// (absent ones take their defaults, which leave the paper's car unchanged), validated.
 pub fn parameters(value: &Value) -> Result<Parameters, ModelError> {
     let Value::Record(entries) = value else {
         return Err(ModelError::option("params", value.describe(), "an object"));
@@ -172,10 +173,11 @@ pub fn parameters(value: &Value) -> Result<Parameters, ModelError> {
         let short: String = key.chars().take(40).collect();
         return Err(ModelError::UnknownField { field: short, expected: PARAMETER_NAMES.join(", "), parameter: true });
     }
-    let mut values = [0.0; PARAMETER_COUNT];
+    let mut values = Parameters::default().values();
     for (i, name) in PARAMETER_NAMES.iter().enumerate() {
         let invalid = |value: String| ModelError::InvalidParameter { field: name.to_string(), value, expected: "a number".into() };
         values[i] = match entries.iter().find(|(k, _)| k == name).map(|(_, v)| v) {
+            None | Some(Value::Undefined) if i >= PAPER_PARAMETER_COUNT => continue,
             None | Some(Value::Undefined) => return Err(invalid("missing".into())),
             Some(Value::Number(n)) => *n,
             Some(other) => return Err(invalid(other.describe())),

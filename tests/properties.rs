@@ -21,6 +21,7 @@ fn car() -> impl Strategy<Value = Parameters> {
     )
         .prop_map(|((m1, m2, m3), (i1, i2, i3, i4), (k1, k2, k3), (c1, c2, c3), (l1, l2, b))| Parameters {
             m1, m2, m3, I1: i1, I2: i2, I3: i3, I4: i4, k1, k2, k3, c1, c2, c3, L1: l1, L2: l2, B: b,
+            ..Parameters::default()
         })
 }
 

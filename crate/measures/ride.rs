@@ -1,7 +1,7 @@
 //! Ride measures from a trajectory: body-corner displacements and the paper's comfort quantity
 //! z², suspension travel, dynamic tyre load, and the ISO 2631-1 Wk-weighted body acceleration.
 
-use crate::model::assembly::{full_car_model, System};
+use crate::model::assembly::System;
 use crate::model::{points, DOF, INPUTS};
 use crate::analysis::transient::Trajectory;
 use nalgebra::{DMatrix, DVector};
@@ -57,13 +57,38 @@ pub struct RideSummary {
     pub wheel_lift: bool,
 }
 
-/// Static tyre loads: the body's weight split by the lever rule, plus half an axle each.
+/// Static tyre loads: the body's weight split by the lever rule, plus half an axle each. A car
+/// that is not symmetric about its centre line (its body's mass centre off it) shares its weight
+/// between left and right as its springs decide: the loads come from the static deflection.
 pub fn static_tyre_loads(system: &System) -> [f64; INPUTS] {
     let p = &system.params;
+    if system.extensions.offset {
+        if let Some(loads) = static_loads_from_deflection(system) {
+            return loads;
+        }
+    }
     let wheelbase = p.L1 + p.L2;
     let front = GRAVITY * (p.m3 * p.L2 / wheelbase + p.m1) / 2.0;
     let rear = GRAVITY * (p.m3 * p.L1 / wheelbase + p.m2) / 2.0;
     [front, front, rear, rear]
+}
+
+/// The tyre loads at the static deflection q₀ under gravity, K q₀ = −g·m on each bounce
+/// coordinate (its mass centre's weight): each tyre carries k₁ times its compression −u₀ (the
+/// road at rest). `None` if K cannot be factored.
+fn static_loads_from_deflection(system: &System) -> Option<[f64; INPUTS]> {
+    let n = system.model.coordinates.len();
+    let k = nalgebra::DMatrix::from_fn(n, n, |i, j| system.stiffness[(i, j)]);
+    let weight = nalgebra::DVector::from_fn(n, |i, _| {
+        if system.model.coordinates[i].motion == crate::model::Motion::Bounce { -GRAVITY * system.mass[(i, i)] } else { 0.0 }
+    });
+    let q = k.cholesky()?.solve(&weight);
+    let mut loads = [0.0; INPUTS];
+    for (r, load) in loads.iter_mut().enumerate() {
+        let row = point_row(system, points::axle_end(r));
+        *load = -system.params.k1 * (0..n).map(|i| row[i] * q[i]).sum::<f64>();
+    }
+    loads.iter().all(|l| l.is_finite()).then_some(loads)
 }
 
 /// ISO 2631-1 annex C: the comfort band(s) of a weighted RMS acceleration (the bands overlap).
@@ -260,10 +285,9 @@ fn peak(v: &[f64]) -> f64 {
 
 /// Numeric rows of a point's displacement over the coordinates.
 pub(crate) fn point_row(system: &System, point: usize) -> [f64; DOF] {
-    let model = full_car_model();
     let values = system.params.values();
     let mut row = [0.0; DOF];
-    for (i, c) in model.points[point].displacement.coordinates.iter().enumerate() {
+    for (i, c) in system.model.points[point].displacement.coordinates.iter().enumerate() {
         row[i] = c.eval_values(&values);
     }
     row
@@ -455,6 +479,19 @@ mod tests {
         assert_eq!(comfort_band(0.2), "not uncomfortable");
         assert_eq!(comfort_band(0.55), "a little uncomfortable to fairly uncomfortable");
         assert_eq!(comfort_band(3.0), "extremely uncomfortable");
+    }
+
+    #[test]
+    fn static_loads_of_an_asymmetric_body_equal_the_independent_reference() {
+        // tests/reference/fullcar_extended.py solves K q0 = −g m from its own matrices.
+        for (case, p) in [("c", crate::Parameters { e: 0.1, ..Default::default() })] {
+            let loads = static_tyre_loads(&System::new(&p).unwrap());
+            for (ours, reference) in loads.iter().zip(crate::model::reference::case_numbers("static", case)) {
+                assert!((ours - reference).abs() <= 1e-9 * reference, "case {case}: {ours} N against {reference} N");
+            }
+            // The left wheels carry more: G3 is to the left.
+            assert!(loads[1] > loads[0] && loads[3] > loads[2]);
+        }
     }
 
     #[test]

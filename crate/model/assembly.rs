@@ -2,8 +2,8 @@
 //! (paper, eq. 8) from the model's element list, symbolically and numerically, and detection of
 //! the decoupled groups from the matrices' structure.
 
-use crate::model::{ElementKind, Model, DOF, INPUTS};
-use crate::model::params::Parameters;
+use crate::model::{ElementKind, Extensions, Model, DOF, INPUTS};
+use crate::model::params::{Parameters, PARAMETER_COUNT};
 use crate::model::symbolic::Poly;
 use nalgebra::{DMatrix, SMatrix};
 use std::sync::OnceLock;
@@ -151,14 +151,24 @@ pub fn detect_groups(matrices: &[&PolyMatrix]) -> Vec<Vec<usize>> {
 
 /// The paper's model, assembled once.
 pub fn full_car_symbolic() -> &'static SymbolicSystem {
-    static SYSTEM: OnceLock<SymbolicSystem> = OnceLock::new();
-    SYSTEM.get_or_init(|| assemble_symbolic(&full_car_model()))
+    symbolic_for(Extensions::default())
 }
 
 /// The paper's model description, built once.
 pub fn full_car_model() -> &'static Model {
-    static MODEL: OnceLock<Model> = OnceLock::new();
-    MODEL.get_or_init(crate::model::full_car)
+    model_for(Extensions::default())
+}
+
+/// The model with the given extensions, built once for each set.
+pub fn model_for(extensions: Extensions) -> &'static Model {
+    static MODELS: [OnceLock<Model>; Extensions::COUNT] = [const { OnceLock::new() }; Extensions::COUNT];
+    MODELS[extensions.index()].get_or_init(|| crate::model::full_car_with(extensions))
+}
+
+/// The symbolic system of the model with the given extensions, assembled once for each set.
+pub fn symbolic_for(extensions: Extensions) -> &'static SymbolicSystem {
+    static SYSTEMS: [OnceLock<SymbolicSystem>; Extensions::COUNT] = [const { OnceLock::new() }; Extensions::COUNT];
+    SYSTEMS[extensions.index()].get_or_init(|| assemble_symbolic(model_for(extensions)))
 }
 
 /// 7×7 matrix.
@@ -183,17 +193,25 @@ pub struct System {
     pub groups: Vec<Vec<usize>>,
     /// The parameters it was built from.
     pub params: Parameters,
+    /// The extensions its parameters switch on.
+    pub extensions: Extensions,
+    /// Its model description (the paper's car with those extensions).
+    pub model: &'static Model,
+    /// Its symbolic matrices.
+    pub symbolic: &'static SymbolicSystem,
 }
 
-fn evaluate<const R: usize, const C: usize>(m: &PolyMatrix, values: &[f64; 16]) -> SMatrix<f64, R, C> {
+fn evaluate<const R: usize, const C: usize>(m: &PolyMatrix, values: &[f64; PARAMETER_COUNT]) -> SMatrix<f64, R, C> {
     SMatrix::<f64, R, C>::from_fn(|i, j| m[i][j].eval_values(values))
 }
 
 impl System {
-    /// Evaluates the symbolic matrices of the full car for validated parameters.
+    /// Evaluates the symbolic matrices of the full car, with the extensions its parameters switch
+    /// on, for validated parameters.
     pub fn new(params: &Parameters) -> Result<System, crate::ModelError> {
         params.validate()?;
-        let s = full_car_symbolic();
+        let extensions = Extensions::of(params);
+        let s = symbolic_for(extensions);
         let v = params.values();
         Ok(System {
             mass: evaluate(&s.mass, &v),
@@ -203,6 +221,9 @@ impl System {
             input_damping: evaluate(&s.input_damping, &v),
             groups: s.groups.clone(),
             params: *params,
+            extensions,
+            model: model_for(extensions),
+            symbolic: s,
         })
     }
 
@@ -336,6 +357,36 @@ mod tests {
         model.points[corner].displacement.coordinates[6] = Poly::constant(-0.5);
         let sys = assemble_symbolic(&model);
         assert_eq!(sys.groups.len(), 1);
+    }
+
+    #[test]
+    fn extended_matrices_equal_the_independent_sympy_derivation_term_by_term() {
+        // tests/reference/fullcar_extended.py derives M, C, K, Ky, Cy from the energies with every
+        // extension; the terms of extensions this model lacks are left out of the comparison.
+        let all = Extensions { front_bar: true, rear_bar: true, offset: true };
+        let sys = symbolic_for(all);
+        let n = model_for(all).coordinates.len();
+        for (key, matrix, columns) in [("M", &sys.mass, n), ("C", &sys.damping, n), ("K", &sys.stiffness, n), ("Ky", &sys.input_stiffness, INPUTS), ("Cy", &sys.input_damping, INPUTS)] {
+            for i in 0..n {
+                for j in 0..columns {
+                    let (expected, _) = crate::model::reference::term(key, i, j);
+                    assert_eq!(matrix[i][j], expected, "{key}[{i}][{j}]: {} against the reference {}", matrix[i][j].text(), expected.text());
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn bars_keep_the_two_groups_and_the_offset_couples_them() {
+        let groups = |p: Parameters| System::new(&p).unwrap().groups;
+        let paper = groups(Parameters::default());
+        assert_eq!(groups(Parameters { kr1: 20_000.0, kr2: 10_000.0, ..Parameters::default() }), paper);
+        assert_eq!(groups(Parameters { e: 0.1, ..Parameters::default() }), vec![(0..7).collect::<Vec<_>>()]);
+        // The reference finds the same sets from its own matrices.
+        assert_eq!(crate::model::reference::case_groups("a").len(), 2);
+        assert_eq!(crate::model::reference::case_groups("c").len(), 1);
+        // With every extension at zero the model is the paper's, entry by entry.
+        assert_eq!(symbolic_for(Extensions::of(&Parameters::default())).stiffness, full_car_symbolic().stiffness);
     }
 
     #[test]

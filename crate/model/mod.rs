@@ -10,6 +10,8 @@ pub mod assembly;
 pub mod info;
 pub mod params;
 pub mod presets;
+#[cfg(test)]
+pub mod reference;
 pub mod symbolic;
 
 use symbolic::Poly;
@@ -226,16 +228,20 @@ impl LinearForm {
         }
         self.plus(&neg)
     }
-    /// LaTeX, e.g. `x_3 + L_1\lambda - B\gamma`; `dot` puts a dot over every variable.
+    /// LaTeX, e.g. `x_3 + L_1\lambda - B\gamma`; `dot` puts a dot over every variable. A form
+    /// that is a difference, its negative terms all before its positive ones, is written with the
+    /// positive ones first: `\gamma - \gamma_1`, not `-\gamma_1 + \gamma`.
     pub fn latex(&self, dot: bool) -> String {
         let variables = DOF_LATEX.iter().zip(self.coordinates.iter()).chain(INPUT_LATEX.iter().zip(self.inputs.iter()));
+        let mut terms: Vec<(&Poly, String)> = variables.filter(|(_, c)| !c.is_zero()).map(|(symbol, c)| (c, dotted(symbol, if dot { 1 } else { 0 }))).collect();
+        let negative = |c: &Poly| c.latex().starts_with('-');
+        let first_positive = terms.iter().position(|(c, _)| !negative(c)).unwrap_or(terms.len());
+        if first_positive > 0 && terms[first_positive..].iter().all(|(c, _)| !negative(c)) {
+            terms.rotate_left(first_positive);
+        }
         let mut out = String::new();
-        for (symbol, coefficient) in variables {
-            if coefficient.is_zero() {
-                continue;
-            }
-            let variable = dotted(symbol, if dot { 1 } else { 0 });
-            append_signed_term(&mut out, coefficient, &variable);
+        for (coefficient, variable) in &terms {
+            append_signed_term(&mut out, coefficient, variable);
         }
         if out.is_empty() {
             out.push('0');
@@ -272,9 +278,11 @@ pub fn append_signed_term(out: &mut String, coefficient: &Poly, variable: &str) 
         out.push_str(if negative { " - " } else { " + " });
     }
     let single_term = coefficient.terms().count() == 1;
+    // A sum already written in parentheses, as −(B + e) is, needs no second pair.
+    let parenthesised = magnitude.starts_with('(') && magnitude.ends_with(')') && magnitude[1..magnitude.len() - 1].chars().all(|c| c != '(' && c != ')');
     if magnitude == "1" {
         out.push_str(variable);
-    } else if single_term || magnitude.starts_with(|c: char| c.is_ascii_digit()) && magnitude.contains('(') {
+    } else if parenthesised || single_term || magnitude.starts_with(|c: char| c.is_ascii_digit()) && magnitude.contains('(') {
         out.push_str(&magnitude);
         out.push_str(variable);
     } else {
@@ -285,7 +293,8 @@ pub fn append_signed_term(out: &mut String, coefficient: &Poly, variable: &str) 
     }
 }
 
-/// A point of the model whose vertical displacement is a linear form in the coordinates.
+/// A point of the model whose vertical displacement is a linear form in the coordinates; or,
+/// where `rotation` is set, a body's roll angle, where a torsional element (an anti-roll bar) acts.
 #[derive(Debug, Clone)]
 pub struct Point {
     /// Plain name.
@@ -294,6 +303,8 @@ pub struct Point {
     pub latex: &'static str,
     /// Body it is fixed to, or `None` for a road contact point.
     pub body: Option<usize>,
+    /// An angle, not a vertical displacement: the derivation does not list it among the points.
+    pub rotation: bool,
     /// Longitudinal position relative to G3, forward positive (a polynomial in L1, L2).
     pub along: Poly,
     /// Lateral position, left positive (±B).
@@ -362,10 +373,48 @@ fn p(name: &str) -> Poly {
     Poly::param(name)
 }
 
+/// Which of the model's extensions a car has: each is present where its parameter is not zero,
+/// so that with every extension at zero the model is exactly the paper's.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Extensions {
+    /// A front anti-roll bar, kr1 ≠ 0.
+    pub front_bar: bool,
+    /// A rear anti-roll bar, kr2 ≠ 0.
+    pub rear_bar: bool,
+    /// The body's mass centre off the centre line, e ≠ 0.
+    pub offset: bool,
+}
+
+impl Extensions {
+    /// How many different sets of extensions there are (each one's model is built once).
+    pub const COUNT: usize = 8;
+
+    /// The extensions a car's parameters switch on.
+    pub fn of(p: &params::Parameters) -> Self {
+        Extensions { front_bar: p.kr1 != 0.0, rear_bar: p.kr2 != 0.0, offset: p.e != 0.0 }
+    }
+
+    /// A distinct index below `COUNT`, for caching each set's model.
+    pub fn index(self) -> usize {
+        usize::from(self.front_bar) | usize::from(self.rear_bar) << 1 | usize::from(self.offset) << 2
+    }
+
+    /// Whether this is the paper's car, with no extension.
+    pub fn is_none(self) -> bool {
+        self == Extensions::default()
+    }
+}
+
 /// The paper's full car (section 2, with the sign conventions of the project's domain brief):
 /// front body corners x3 + L1·λ ∓ B·γ, rear corners x3 − L2·λ ∓ B·γ, axle ends x1 ∓ B·γ1 and
 /// x2 ∓ B·γ2, minus on the right (y1, y3) side. Positive λ raises the front, positive γ the left.
 pub fn full_car() -> Model {
+    full_car_with(Extensions::default())
+}
+
+/// The full car with the given extensions: the paper's car plus, as a few lines of data each,
+/// anti-roll bars (two torsional springs) and the body's lateral offset (the corners' arms).
+pub fn full_car_with(extensions: Extensions) -> Model {
     use ElementKind::{Damper, Spring};
     let bodies = vec![
         Body { name: "front axle", centre: "G_1" },
@@ -396,7 +445,7 @@ pub fn full_car() -> Model {
     let road_latex = ["y_1", "y_2", "y_3", "y_4"];
     for r in 0..INPUTS {
         let along = if r < 2 { l1.clone() } else { minus_l2.clone() };
-        points.push(Point { name: road_names[r], latex: road_latex[r], body: None, along, lateral: side(r), displacement: LinearForm::input(r) });
+        points.push(Point { name: road_names[r], latex: road_latex[r], body: None, rotation: false, along, lateral: side(r), displacement: LinearForm::input(r) });
     }
     // Axle ends 4..8.
     let axle_names = ["front axle, right end", "front axle, left end", "rear axle, right end", "rear axle, left end"];
@@ -404,15 +453,21 @@ pub fn full_car() -> Model {
     for r in 0..INPUTS {
         let (x, roll, along) = if r < 2 { (0, 4, l1.clone()) } else { (1, 5, minus_l2.clone()) };
         let displacement = bounce(x).plus(&lever(roll, side(r)));
-        points.push(Point { name: axle_names[r], latex: axle_latex[r], body: Some(if r < 2 { 0 } else { 1 }), along, lateral: side(r), displacement });
+        points.push(Point { name: axle_names[r], latex: axle_latex[r], body: Some(if r < 2 { 0 } else { 1 }), rotation: false, along, lateral: side(r), displacement });
     }
     // Body corners 8..12.
     let corner_names = ["body, front right corner", "body, front left corner", "body, rear right corner", "body, rear left corner"];
     let corner_latex = ["z_1", "z_2", "z_3", "z_4"];
     for r in 0..INPUTS {
         let arm = if r < 2 { l1.clone() } else { minus_l2.clone() };
-        let displacement = bounce(2).plus(&lever(3, arm.clone())).plus(&lever(6, side(r)));
-        points.push(Point { name: corner_names[r], latex: corner_latex[r], body: Some(2), along: arm, lateral: side(r), displacement });
+        // The asymmetric body: G3 lies e to the left, so every corner is e further right of it.
+        let lateral = if extensions.offset { &side(r) - &p("e") } else { side(r) };
+        let displacement = bounce(2).plus(&lever(3, arm.clone())).plus(&lever(6, lateral.clone()));
+        points.push(Point { name: corner_names[r], latex: corner_latex[r], body: Some(2), rotation: false, along: arm, lateral, displacement });
+    }
+    // Roll angles 12..15 of the body and the axles, where the anti-roll bars act.
+    for (name, latex, body, coordinate) in [("body roll angle", "\\gamma", 2, 6), ("front axle roll angle", "\\gamma_1", 0, 4), ("rear axle roll angle", "\\gamma_2", 1, 5)] {
+        points.push(Point { name, latex, body: Some(body), rotation: true, along: Poly::zero(), lateral: Poly::zero(), displacement: bounce(coordinate) });
     }
     let tyre_springs = ["front right tyre", "front left tyre", "rear right tyre", "rear left tyre"];
     let tyre_dampers = ["front right tyre damping", "front left tyre damping", "rear right tyre damping", "rear left tyre damping"];
@@ -425,6 +480,13 @@ pub fn full_car() -> Model {
         elements.push(Element { name: tyre_dampers[r], kind: Damper, coefficient: "c1", upper: 4 + r, lower: r });
         elements.push(Element { name: springs[r], kind: Spring, coefficient: k, upper: 8 + r, lower: 4 + r });
         elements.push(Element { name: dampers[r], kind: Damper, coefficient: c, upper: 8 + r, lower: 4 + r });
+    }
+    // Anti-roll bars: ½kr(γ − γi)² between the body's roll and its axle's roll.
+    if extensions.front_bar {
+        elements.push(Element { name: "front anti-roll bar", kind: Spring, coefficient: "kr1", upper: points::roll_angle(0), lower: points::roll_angle(1) });
+    }
+    if extensions.rear_bar {
+        elements.push(Element { name: "rear anti-roll bar", kind: Spring, coefficient: "kr2", upper: points::roll_angle(0), lower: points::roll_angle(2) });
     }
     Model { bodies, coordinates, points, elements }
 }
@@ -442,5 +504,9 @@ pub mod points {
     /// Body corner above wheel r.
     pub const fn body_corner(r: usize) -> usize {
         8 + r
+    }
+    /// Roll angle of the body (0), the front axle (1) or the rear axle (2).
+    pub const fn roll_angle(b: usize) -> usize {
+        12 + b
     }
 }

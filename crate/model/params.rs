@@ -17,6 +17,10 @@ pub enum ParameterKind {
     Damping,
     /// A length in m, > 0.
     Length,
+    /// A torsional stiffness in N·m/rad, ≥ 0 (an anti-roll bar; 0 is no bar).
+    TorsionalStiffness,
+    /// A signed position in m (an offset from G3, either way).
+    Offset,
 }
 
 impl ParameterKind {
@@ -27,13 +31,19 @@ impl ParameterKind {
             ParameterKind::Inertia => "kg·m²",
             ParameterKind::Stiffness => "N/m",
             ParameterKind::Damping => "N·s/m",
-            ParameterKind::Length => "m",
+            ParameterKind::Length | ParameterKind::Offset => "m",
+            ParameterKind::TorsionalStiffness => "N·m/rad",
         }
     }
 
-    /// Whether zero is an admissible value (only damping may vanish).
+    /// Whether zero is an admissible value: damping, an anti-roll bar and an offset may vanish.
     pub fn allows_zero(self) -> bool {
-        matches!(self, ParameterKind::Damping)
+        matches!(self, ParameterKind::Damping | ParameterKind::TorsionalStiffness | ParameterKind::Offset)
+    }
+
+    /// Whether a negative value is admissible (only an offset, which points either way).
+    pub fn allows_negative(self) -> bool {
+        matches!(self, ParameterKind::Offset)
     }
 }
 
@@ -53,6 +63,9 @@ pub struct ParameterInfo {
     pub description: &'static str,
     /// True where the paper gives no value and the default is an assumption of this project.
     pub assumed: bool,
+    /// Present only with the extension it belongs to: absent from a caller's object it takes its
+    /// default, and its default leaves the paper's car unchanged.
+    pub optional: bool,
     /// The values a road car can have, [low, high] in the SI unit: outside them the solver still
     /// answers (it accepts far wider values, see `validate_value`), but no car is built so.
     pub physical_range: [f64; 2],
@@ -78,15 +91,28 @@ const PHYSICAL_RANGES: [[f64; 2]; PARAMETER_COUNT] = [
     [0.3, 4.0],         // L1
     [0.3, 4.0],         // L2
     [0.4, 1.2],         // B: half the track
+    // The extensions, this project's reasoned ranges. Anti-roll bars: up to about three times
+    // the roll stiffness 2k·B² that a firm car's springs give alone (k = 10⁵ N/m, B = 0.8 m:
+    // 1.3×10⁵ N·m/rad); 0 is no bar.
+    [0.0, 200_000.0],   // kr1: front anti-roll bar
+    [0.0, 200_000.0],   // kr2: rear anti-roll bar
+    // A driver alone (75 kg, ISO 2416, 0.35 m off the centre line) moves a 1000 kg car's G3 by
+    // 2.6 cm; a car laden on one side by about 10 cm.
+    [-0.15, 0.15],      // e: lateral offset of G3
 ];
 
 /// The number of parameters.
-pub const PARAMETER_COUNT: usize = 16;
+pub const PARAMETER_COUNT: usize = 19;
 
-/// The parameters in the paper's order. The index of each is its `Symbol` index.
+/// The parameters: the paper's 16 in its order, then the extensions (anti-roll bars and the
+/// body's lateral offset). The index of each is its `Symbol` index.
 pub const PARAMETER_NAMES: [&str; PARAMETER_COUNT] = [
     "m1", "m2", "m3", "I1", "I2", "I3", "I4", "k1", "k2", "k3", "c1", "c2", "c3", "L1", "L2", "B",
+    "kr1", "kr2", "e",
 ];
+
+/// The number of the paper's own parameters, which every caller gives; the rest are optional.
+pub const PAPER_PARAMETER_COUNT: usize = 16;
 
 const INFO: [(&str, &str, ParameterKind, &str, bool); PARAMETER_COUNT] = [
     ("m1", "m_1", ParameterKind::Mass, "front axle mass, tyres included", false),
@@ -105,19 +131,25 @@ const INFO: [(&str, &str, ParameterKind, &str, bool); PARAMETER_COUNT] = [
     ("L1", "L_1", ParameterKind::Length, "distance of G3 behind the front axle", false),
     ("L2", "L_2", ParameterKind::Length, "distance of G3 ahead of the rear axle", false),
     ("B", "B", ParameterKind::Length, "half the track: tyres and springs sit at ±B", false),
+    ("kr1", "k_{r1}", ParameterKind::TorsionalStiffness, "front anti-roll bar: torque per radian of body roll relative to the front axle (0: none)", false),
+    ("kr2", "k_{r2}", ParameterKind::TorsionalStiffness, "rear anti-roll bar: torque per radian of body roll relative to the rear axle (0: none)", false),
+    ("e", "e", ParameterKind::Offset, "lateral offset of G3 to the left: right corners at B + e, left at B − e from G3 (0: symmetric)", false),
 ];
+
 
 /// Descriptions of all parameters, in order.
 pub fn parameter_info() -> Vec<ParameterInfo> {
     INFO.iter()
         .zip(PHYSICAL_RANGES)
-        .map(|(&(name, latex, kind, description, assumed), physical_range)| ParameterInfo {
+        .enumerate()
+        .map(|(i, (&(name, latex, kind, description, assumed), physical_range))| ParameterInfo {
             name,
             latex,
             kind,
             unit: kind.unit(),
             description,
             assumed,
+            optional: i >= PAPER_PARAMETER_COUNT,
             physical_range,
         })
         .collect()
@@ -165,6 +197,12 @@ pub struct Parameters {
     pub L2: f64,
     /// Half track, m.
     pub B: f64,
+    /// Front anti-roll bar, N·m/rad (0: none).
+    pub kr1: f64,
+    /// Rear anti-roll bar, N·m/rad (0: none).
+    pub kr2: f64,
+    /// Lateral offset of G3 to the left, m (0: the paper's symmetric body).
+    pub e: f64,
 }
 
 /// Where the assumed damping defaults come from, shown on the page beside them.
@@ -193,6 +231,9 @@ impl Default for Parameters {
             L1: 1.0,
             L2: 2.5,
             B: 0.75,
+            kr1: 0.0,
+            kr2: 0.0,
+            e: 0.0,
         }
     }
 }
@@ -202,7 +243,7 @@ impl Parameters {
     pub fn values(&self) -> [f64; PARAMETER_COUNT] {
         [
             self.m1, self.m2, self.m3, self.I1, self.I2, self.I3, self.I4, self.k1, self.k2, self.k3,
-            self.c1, self.c2, self.c3, self.L1, self.L2, self.B,
+            self.c1, self.c2, self.c3, self.L1, self.L2, self.B, self.kr1, self.kr2, self.e,
         ]
     }
 
@@ -225,6 +266,9 @@ impl Parameters {
             L1: v[13],
             L2: v[14],
             B: v[15],
+            kr1: v[16],
+            kr2: v[17],
+            e: v[18],
         };
         p.validate()?;
         Ok(p)
@@ -268,15 +312,18 @@ impl Parameters {
 /// Validates one value against the range of parameter `index`.
 pub fn validate_value(index: usize, value: f64) -> Result<(), ModelError> {
     let (name, _, kind, _, _) = INFO[index];
+    let allows_zero = kind.allows_zero();
     let ok = value.is_finite()
-        && value <= MAX_PARAMETER_VALUE
-        && if kind.allows_zero() { value >= 0.0 } else { value >= MIN_POSITIVE_VALUE };
+        && value.abs() <= MAX_PARAMETER_VALUE
+        && if kind.allows_negative() { true } else if allows_zero { value >= 0.0 } else { value >= MIN_POSITIVE_VALUE };
     if ok {
         return Ok(());
     }
     // The message is written only for a value that fails (validation runs on every recompute).
     let unit = kind.unit();
-    let expected = if kind.allows_zero() {
+    let expected = if kind.allows_negative() {
+        format!("a finite number with |value| ≤ {} {unit}", crate::text::numfmt::exponential(MAX_PARAMETER_VALUE, 3))
+    } else if allows_zero {
         format!("a finite number ≥ 0 and ≤ {} {unit}", crate::text::numfmt::exponential(MAX_PARAMETER_VALUE, 3))
     } else {
         format!("a finite number > 0 ({} at least) and ≤ {} {unit}", crate::text::numfmt::exponential(MIN_POSITIVE_VALUE, 3), crate::text::numfmt::exponential(MAX_PARAMETER_VALUE, 3))

@@ -2,9 +2,9 @@
 //! and the assembled matrices (nothing here is typed-in mathematics except the paper's printed
 //! equations, kept for comparison), with the errata where the print differs from the derivation.
 
-use crate::model::assembly::{full_car_model, full_car_symbolic, PolyMatrix, SymbolicSystem};
-use crate::model::{append_signed_term, ElementKind, LinearForm, Model, DOF, DOF_LATEX, INPUTS, INPUT_LATEX};
-use crate::model::params::Parameters;
+use crate::model::assembly::{full_car_symbolic, model_for, symbolic_for, PolyMatrix, SymbolicSystem};
+use crate::model::{append_signed_term, ElementKind, Extensions, LinearForm, Model, DOF, DOF_LATEX, INPUTS, INPUT_LATEX};
+use crate::model::params::{Parameters, PARAMETER_COUNT};
 use crate::text::numfmt::fixed;
 use crate::model::symbolic::Poly;
 use serde::Serialize;
@@ -227,8 +227,7 @@ fn equation_of_motion(i: usize, mass: &PolyMatrix, damping: &PolyMatrix, stiffne
     format!("{lhs} = {rhs}")
 }
 
-fn numeric_equation_of_motion(i: usize, p: &Parameters) -> String {
-    let s = full_car_symbolic();
+fn numeric_equation_of_motion(s: &SymbolicSystem, i: usize, p: &Parameters) -> String {
     let v = p.values();
     let mut lhs = String::new();
     for (matrix, order) in [(&s.mass, 2), (&s.stiffness, 0), (&s.damping, 1)] {
@@ -445,10 +444,12 @@ fn coordinate_vector() -> String {
     format!("X = [{}]^T", DOF_LATEX.join(",\\ "))
 }
 
-/// The derivation for the given parameters (the numbers only enter the numeric forms).
+/// The derivation for the given parameters: the symbolic text is that of the model with the
+/// extensions the parameters switch on, and the numbers enter only the numeric forms.
 pub fn derivation(p: &Parameters) -> Derivation {
-    static TEMPLATE: std::sync::OnceLock<Derivation> = std::sync::OnceLock::new();
-    let template = TEMPLATE.get_or_init(|| build(&Parameters::default(), Mode { symbolic: true, numeric: false }));
+    static TEMPLATES: [std::sync::OnceLock<Derivation>; Extensions::COUNT] = [const { std::sync::OnceLock::new() }; Extensions::COUNT];
+    let extensions = Extensions::of(p);
+    let template = TEMPLATES[extensions.index()].get_or_init(|| build(p, Mode { symbolic: true, numeric: false }));
     let numbers = build(p, Mode { symbolic: false, numeric: true });
     let mut out = template.clone();
     for (step, numeric_step) in out.steps.iter_mut().zip(numbers.steps) {
@@ -471,8 +472,9 @@ struct Mode {
 /// and which halves of the equations to write.
 struct Context<'a> {
     p: &'a Parameters,
-    values: [f64; 16],
+    values: [f64; PARAMETER_COUNT],
     mode: Mode,
+    extensions: Extensions,
     model: &'static Model,
     s: &'static SymbolicSystem,
     errata: Vec<Erratum>,
@@ -516,7 +518,8 @@ impl Context<'_> {
 
 fn build(p: &Parameters, mode: Mode) -> Derivation {
     let errata = if mode.symbolic { errata() } else { Vec::new() };
-    let c = Context { p, values: p.values(), mode, model: full_car_model(), s: full_car_symbolic(), errata };
+    let extensions = Extensions::of(p);
+    let c = Context { p, values: p.values(), mode, extensions, model: model_for(extensions), s: symbolic_for(extensions), errata };
     let steps = vec![coordinates_step(&c), points_step(&c), deflections_step(&c), energies_step(&c), lagrange_step(&c), matrix_step(&c), groups_step(&c), eigenproblem_step(&c)];
     Derivation { steps, errata: c.errata }
 }
@@ -530,17 +533,26 @@ fn coordinates_step(c: &Context) -> Step {
         let text = format!("{} : \\text{{{meaning}}}", coordinate.latex);
         equations.push(c.same(&format!("coordinate-{}", coordinate.name), "", &text));
     }
-    Step {
-        id: "coordinates",
-        title: "Coordinates and assumptions",
-        prose: prose(&[
-            "Three rigid bodies: the body m₃ (chassis, engine, body and passengers) and the front and rear axles m₁ and m₂, whose masses include the tyres.",
-            "Seven coordinates describe small motions about static equilibrium: the bounce and roll of each axle, and the bounce, pitch and roll of the body. Horizontal motion and yaw are left out.",
-            "Springs and dampers are linear and act vertically. Each tyre is a spring k₁ with damper c₁ to the road; each front corner has a spring k₂ and damper c₂, each rear corner k₃ and c₃. Tyres and springs sit at the same track, ±B.",
-            "Angles are small, so a point at a lateral distance b and a longitudinal distance a from a centre of mass moves vertically by x + aλ + bγ. Gravity only sets the static equilibrium, about which all coordinates are measured.",
-        ]),
-        equations,
+    let mut paragraphs = prose(&[
+        "Three rigid bodies: the body m₃ (chassis, engine, body and passengers) and the front and rear axles m₁ and m₂, whose masses include the tyres.",
+        "Seven coordinates describe small motions about static equilibrium: the bounce and roll of each axle, and the bounce, pitch and roll of the body. Horizontal motion and yaw are left out.",
+        "Springs and dampers are linear and act vertically. Each tyre is a spring k₁ with damper c₁ to the road; each front corner has a spring k₂ and damper c₂, each rear corner k₃ and c₃. Tyres and springs sit at the same track, ±B.",
+        "Angles are small, so a point at a lateral distance b and a longitudinal distance a from a centre of mass moves vertically by x + aλ + bγ. Gravity only sets the static equilibrium, about which all coordinates are measured.",
+    ]);
+    paragraphs.extend(extension_prose(c.extensions));
+    Step { id: "coordinates", title: "Coordinates and assumptions", prose: paragraphs, equations }
+}
+
+/// What the car's extensions add to the paper's model, one paragraph each.
+fn extension_prose(extensions: Extensions) -> Vec<String> {
+    let mut out = Vec::new();
+    if extensions.front_bar || extensions.rear_bar {
+        out.push("Beyond the paper: an anti-roll bar is a torsion spring between the body and its axle, twisted by their difference in roll. It stores ½k_r(γ − γᵢ)² (k_r1 at the front, k_r2 at the rear) and leaves bounce and pitch alone.".to_string());
     }
+    if extensions.offset {
+        out.push("Beyond the paper: the body's centre of mass G₃ lies e to the left of the centre line, so the right corners are B + e and the left corners B − e from G₃, while the axles stay symmetric about their own centres.".to_string());
+    }
+    out
 }
 
 /// 2. Positions of the attachment points.
@@ -549,7 +561,7 @@ fn points_step(c: &Context) -> Step {
         .model
         .points
         .iter()
-        .filter(|pt| pt.body.is_some())
+        .filter(|pt| pt.body.is_some() && !pt.rotation)
         .map(|point| {
             c.eq(
                 format!("point-{}", point.latex.replace(['{', '}', '_'], "")),
@@ -682,6 +694,9 @@ fn lagrange_step(c: &Context) -> Step {
         &|| "\\frac{d}{dt}\\frac{\\partial T}{\\partial \\dot{q}_i} - \\frac{\\partial T}{\\partial q_i} + \\frac{\\partial D}{\\partial \\dot{q}_i} + \\frac{\\partial V}{\\partial q_i} = 0, \\qquad \\frac{\\partial V}{\\partial q_i} = \\sum_e k_e\\,\\delta_e\\,\\frac{\\partial \\delta_e}{\\partial q_i}".into(),
         &|| "\\frac{d}{dt}\\frac{\\partial T}{\\partial \\dot{q}_i} - \\frac{\\partial T}{\\partial q_i} + \\frac{\\partial D}{\\partial \\dot{q}_i} + \\frac{\\partial V}{\\partial q_i} = 0".into(),
     )];
+    // The paper prints its own car's equations: beside a car with extensions they would differ by
+    // the new terms, not by misprints, so the printed forms are shown for the paper's car only.
+    let papers_car = c.extensions.is_none();
     for (printed_index, &(i, label)) in PAPER_EQUATION.iter().enumerate() {
         equations.push(c.eq(
             format!("partial-{}", DOF_LATEX[i].replace('\\', "")),
@@ -693,9 +708,9 @@ fn lagrange_step(c: &Context) -> Step {
             id: format!("eom-{}", printed_index + 1),
             label: label.into(),
             latex: if c.mode.symbolic { equation_of_motion(i, &s.mass, &s.damping, &s.stiffness, &s.input_stiffness, &s.input_damping) } else { String::new() },
-            numeric: if c.mode.numeric { numeric_equation_of_motion(i, c.p) } else { String::new() },
-            printed: Some(PRINTED[printed_index].into()),
-            erratum: erratum_note(&c.errata, label),
+            numeric: if c.mode.numeric { numeric_equation_of_motion(s, i, c.p) } else { String::new() },
+            printed: papers_car.then(|| PRINTED[printed_index].into()),
+            erratum: if papers_car { erratum_note(&c.errata, label) } else { None },
         });
     }
     Step {
@@ -703,7 +718,11 @@ fn lagrange_step(c: &Context) -> Step {
         title: "Lagrange's equation for each coordinate: eqs. (1)–(7)",
         prose: prose(&[
             "For each coordinate qᵢ, Lagrange's equation with the dissipation function gives one equation of motion. T depends only on the velocities, so ∂T/∂qᵢ = 0 and d/dt(∂T/∂q̇ᵢ) is the inertia term. ∂V/∂qᵢ collects, from every spring whose deflection contains qᵢ, its force kδ times the lever ∂δ/∂qᵢ; the dampers do the same with δ̇.",
-            "The road displacements appear inside the tyre deflections; moved to the right-hand side they become the excitation. The equations are listed in the paper's order, each beside the paper's printed form.",
+            if papers_car {
+                "The road displacements appear inside the tyre deflections; moved to the right-hand side they become the excitation. The equations are listed in the paper's order, each beside the paper's printed form."
+            } else {
+                "The road displacements appear inside the tyre deflections; moved to the right-hand side they become the excitation. The equations are listed in the paper's order; this car's extensions add terms the paper does not have, so its printed forms are shown only for the paper's car."
+            },
         ]),
         equations,
     }
@@ -744,7 +763,8 @@ fn group_equations(c: &Context, g: usize, idx: &[usize]) -> Vec<Equation> {
     let s = c.s;
     let n = g + 1;
     let labels = [["(10)", "(11)", "(12)", "(13)", "(14)"], ["(15)", "(16)", "(17)", "(18)", "(19)"]];
-    let l = labels.get(g).copied().unwrap_or(["", "", "", "", ""]);
+    // The paper's numbers belong to its two groups; a coupled car's one set has none.
+    let l = if s.groups.len() == 2 { labels.get(g).copied().unwrap_or(["", "", "", "", ""]) } else { ["", "", "", "", ""] };
     let coordinates: Vec<&str> = idx.iter().map(|&i| DOF_LATEX[i]).collect();
     let forcing: Vec<String> = idx
         .iter()
@@ -762,7 +782,7 @@ fn group_equations(c: &Context, g: usize, idx: &[usize]) -> Vec<Equation> {
     let x_text = format!("X^{{({n})}} = [{}]^T", coordinates.join("\\ "));
     let mut x_eq = c.same(&format!("X{n}"), l[3], &x_text);
     let mut f_eq = c.eq(format!("F{n}"), l[4], &|| format!("F^{{({n})}} = \\begin{{bmatrix}} {} \\end{{bmatrix}}", forcing.join(" \\\\ ")), &|| format!("F^{{({n})}} = K_y^{{({n})}} y + C_y^{{({n})}}\\dot y"));
-    if g == 1 && c.mode.symbolic {
+    if g == 1 && c.mode.symbolic && c.extensions.is_none() {
         x_eq.printed = Some(PRINTED_18.into());
         x_eq.erratum = erratum_note(&c.errata, "(18)");
         f_eq.printed = Some(PRINTED_19.into());
@@ -783,7 +803,11 @@ fn groups_step(c: &Context) -> Step {
     let mut equations: Vec<Equation> = (0..groups.len())
         .map(|g| {
             let n = g + 1;
-            let label = if g == 0 { "(9a)" } else { "(9b)" };
+            let label = match (groups.len(), g) {
+                (1, _) => "(9)",
+                (_, 0) => "(9a)",
+                _ => "(9b)",
+            };
             c.same(&format!("eq9-{n}"), label, &format!("M^{{({n})}}\\ddot{{X}}^{{({n})}} + C^{{({n})}}\\dot{{X}}^{{({n})}} + K^{{({n})}}X^{{({n})}} = F^{{({n})}}"))
         })
         .collect();
@@ -791,17 +815,27 @@ fn groups_step(c: &Context) -> Step {
         equations.extend(group_equations(c, g, idx));
     }
     let coupled = groups.len() == 1;
+    let mut paragraphs = vec![if coupled {
+        "Searching the matrices for entries that couple one coordinate to another finds one connected set: the off-diagonal blocks of M, C and K are not all zero, and in this model the coordinates do not split into independent groups.".to_string()
+    } else {
+        let sets: Vec<String> = groups
+            .iter()
+            .map(|g| format!("({}), {}", g.iter().map(|&i| c.model.coordinates[i].plain).collect::<Vec<_>>().join(", "), crate::model::group_name(&c.model.coordinates, g)))
+            .collect();
+        let sizes: Vec<String> = groups.iter().map(|g| format!("a {}-DOF", g.len())).collect();
+        format!("Searching the matrices for entries that couple one coordinate to another finds {} connected sets and no entry between them: {}. Reordered, M, C and K are block diagonal, and the equations split into {} system.", groups.len(), sets.join(" and "), sizes.join(" and "))
+    }];
+    paragraphs.push("Why they split in the paper's car: every tyre and spring sits at the same track ±B about the body's centre of mass, so bounce and pitch move the left and right points of a pair equally and roll moves them oppositely; the cross terms of the right side cancel those of the left. Road input still drives both groups: the sum of a pair's inputs drives group 1, their difference group 2.".to_string());
+    if c.extensions.front_bar || c.extensions.rear_bar {
+        paragraphs.push("The anti-roll bars add stiffness between the rolls only (terms in γ and γᵢ), so they stiffen the roll group and keep the split.".to_string());
+    }
+    if c.extensions.offset {
+        paragraphs.push("What breaks it here: with G₃ off the centre line by e, the right corners are B + e and the left B − e from it, so the two sides no longer cancel, and a body bounce x₃ now rolls the body through the terms in e (K and C gain entries between x₃, λ and γ). That one asymmetry joins bounce, pitch and roll into one set.".to_string());
+    }
     Step {
         id: "groups",
-        title: "Two decoupled groups: eqs. (9a), (9b) through (19)",
-        prose: prose(&[
-            if coupled {
-                "The off-diagonal blocks of M, C and K are not all zero: in this model the coordinates do not split into independent groups."
-            } else {
-                "Searching the matrices for entries that couple one coordinate to another finds two connected sets and no entry between them: (x₁, x₂, x₃, λ), bounce and pitch, and (γ₁, γ₂, γ), roll. Reordered, M, C and K are block diagonal, and the seven equations split into a 4-DOF and a 3-DOF system."
-            },
-            "They split because every tyre and spring sits at the same track ±B: bounce and pitch move the left and right points of a pair equally, roll moves them oppositely, and the cross terms cancel between the two sides. Road input still drives both groups: the sum of a pair's inputs drives group 1, their difference group 2.",
-        ]),
+        title: if coupled { "One coupled set instead of two groups: eq. (9)" } else { "Two decoupled groups: eqs. (9a), (9b) through (19)" },
+        prose: paragraphs,
         equations,
     }
 }
@@ -883,6 +917,29 @@ mod tests {
         assert!(eq1(&b).numeric.contains("1.2\\times 10^{5}\\,x_3"), "{}", eq1(&b).numeric);
         assert!(eq1(&a).numeric.contains("10^{5}\\,x_3"));
         assert!(a.steps.iter().flat_map(|s| &s.equations).all(|e| !e.latex.is_empty() && !e.numeric.is_empty()));
+    }
+
+    #[test]
+    fn equations_of_a_car_with_bars_and_an_offset_equal_the_sympy_derivation_term_by_term() {
+        // tests/reference/fullcar_extended.py derives every coefficient from the energies; each
+        // equation written from those coefficients must read exactly as the derivation's.
+        let p = Parameters { kr1: 20_000.0, kr2: 10_000.0, e: 0.1, ..Parameters::default() };
+        let d = derivation(&p);
+        let lagrange = d.steps.iter().find(|s| s.id == "lagrange").unwrap();
+        let n = 7;
+        let reference = |key: &str, columns: usize| -> PolyMatrix { (0..n).map(|i| (0..columns).map(|j| crate::model::reference::term(key, i, j).0).collect()).collect() };
+        let (m, c, k, ky, cy) = (reference("M", n), reference("C", n), reference("K", n), reference("Ky", INPUTS), reference("Cy", INPUTS));
+        for (number, &(i, _)) in PAPER_EQUATION.iter().enumerate() {
+            let ours = lagrange.equations.iter().find(|e| e.id == format!("eom-{}", number + 1)).unwrap();
+            assert_eq!(ours.latex, equation_of_motion(i, &m, &c, &k, &ky, &cy), "equation of {}", DOF_LATEX[i]);
+            assert!(ours.printed.is_none(), "the paper prints no equation of this car");
+        }
+        let energies = d.steps.iter().find(|s| s.id == "energies").unwrap();
+        let potential = &energies.equations.iter().find(|e| e.id == "potential").unwrap().latex;
+        assert!(potential.contains("k_{r1}(\\gamma - \\gamma_1)^2") && potential.contains("k_{r2}(\\gamma - \\gamma_2)^2"), "{potential}");
+        let groups = d.steps.iter().find(|s| s.id == "groups").unwrap();
+        assert!(groups.prose.iter().any(|p| p.contains("What breaks it")), "the groups step says why the offset couples them");
+        assert!(groups.equations.iter().any(|e| e.label == "(9)"));
     }
 
     #[test]

@@ -1,7 +1,8 @@
 //! The symbolic matrices as text for the page: every entry of M, C, K, Ky, Cy as LaTeX and plain
 //! text, and the springs and dampers behind each entry. None of it depends on the numbers.
 
-use crate::model::assembly::{full_car_model, full_car_symbolic, PolyMatrix};
+use crate::model::assembly::{model_for, symbolic_for, PolyMatrix};
+use crate::model::{Extensions, Model};
 use serde::Serialize;
 
 /// One matrix of polynomials, as LaTeX and as plain text.
@@ -20,8 +21,7 @@ fn symbolic_matrix(m: &PolyMatrix) -> SymbolicMatrix {
     }
 }
 
-fn source_names(sources: &[Vec<Vec<usize>>]) -> Vec<Vec<Vec<&'static str>>> {
-    let model = full_car_model();
+fn source_names(model: &Model, sources: &[Vec<Vec<usize>>]) -> Vec<Vec<Vec<&'static str>>> {
     sources.iter().map(|r| r.iter().map(|c| c.iter().map(|&e| model.elements[e].name).collect()).collect()).collect()
 }
 
@@ -46,11 +46,13 @@ pub struct SourceSet {
     Cy: Vec<Vec<Vec<&'static str>>>,
 }
 
-/// The symbolic strings and contributor names do not depend on the numbers: built once.
-pub fn symbolic_parts() -> &'static (SymbolicSet, SourceSet) {
-    static PARTS: std::sync::OnceLock<(SymbolicSet, SourceSet)> = std::sync::OnceLock::new();
-    PARTS.get_or_init(|| {
-        let s = full_car_symbolic();
+/// The symbolic strings and contributor names depend only on which extensions the car has, not
+/// on its numbers: built once for each set.
+pub fn symbolic_parts(extensions: Extensions) -> &'static (SymbolicSet, SourceSet) {
+    static PARTS: [std::sync::OnceLock<(SymbolicSet, SourceSet)>; Extensions::COUNT] = [const { std::sync::OnceLock::new() }; Extensions::COUNT];
+    PARTS[extensions.index()].get_or_init(|| {
+        let s = symbolic_for(extensions);
+        let model = model_for(extensions);
         (
             SymbolicSet {
                 M: symbolic_matrix(&s.mass),
@@ -60,10 +62,10 @@ pub fn symbolic_parts() -> &'static (SymbolicSet, SourceSet) {
                 Cy: symbolic_matrix(&s.input_damping),
             },
             SourceSet {
-                C: source_names(&s.damping_sources),
-                K: source_names(&s.stiffness_sources),
-                Ky: source_names(&s.input_stiffness_sources),
-                Cy: source_names(&s.input_damping_sources),
+                C: source_names(model, &s.damping_sources),
+                K: source_names(model, &s.stiffness_sources),
+                Ky: source_names(model, &s.input_stiffness_sources),
+                Cy: source_names(model, &s.input_damping_sources),
             },
         )
     })

@@ -3,10 +3,12 @@
 
 use super::*;
 
-/// M, C, K, Ky, Cy as LaTeX and plain text, with the springs and dampers behind each entry.
+/// M, C, K, Ky, Cy as LaTeX and plain text, with the springs and dampers behind each entry, for
+/// the model with the extensions `params` switch on (the paper's car without `params`).
 #[wasm_bindgen(js_name = symbolicMatrices)]
-pub fn symbolic_matrices() -> JsResult {
-    let (symbolic, sources) = crate::text::matrices::symbolic_parts();
+pub fn symbolic_matrices(params: JsValue) -> JsResult {
+    let extensions = if params.is_undefined() || params.is_null() { crate::model::Extensions::default() } else { crate::model::Extensions::of(&parameters(&params)?) };
+    let (symbolic, sources) = crate::text::matrices::symbolic_parts(extensions);
     let o = Object::new();
     set(&o, "symbolic", &to_js(symbolic)?);
     set(&o, "sources", &to_js(sources)?);

@@ -5,8 +5,8 @@
 use super::{damped_modes, natural_modes, DampedMode, NaturalMode};
 use crate::linalg::sort_small;
 use crate::error::ModelError;
-use crate::model::assembly::{full_car_model, System};
-use crate::model::{paper_frequency, DOF};
+use crate::model::assembly::System;
+use crate::model::{paper_frequency, Model, DOF};
 
 /// A second coordinate holding more than this share of the kinetic energy is named beside the first.
 const SECOND_SHARE: f64 = 0.3;
@@ -79,8 +79,7 @@ pub fn energy_shares(system: &System, shape: &[f64; DOF]) -> [f64; DOF] {
 /// What moves in a mode: the dominant coordinate's description, or "A with B, in phase / in
 /// opposition" when the second share exceeds 0.3; two rolls share their common words ("front and
 /// rear axle roll, in phase", "front axle and body roll, …").
-pub fn mode_name(shape: &[f64; DOF], share: &[f64; DOF]) -> (usize, String) {
-    let model = full_car_model();
+pub fn mode_name(model: &Model, shape: &[f64; DOF], share: &[f64; DOF]) -> (usize, String) {
     let mut ranked: Vec<usize> = (0..DOF).collect();
     sort_small(&mut ranked, &|&i| -share[i]);
     let (first, second) = (ranked[0], ranked[1]);
@@ -118,7 +117,10 @@ pub fn mode_table(system: &System) -> Result<ModeTable, ModelError> {
 
 /// [`mode_table`] from modes already computed.
 pub fn identify(system: &System, natural: Vec<NaturalMode>, damped: Vec<DampedMode>) -> ModeTable {
-    let model = full_car_model();
+    let model = system.model;
+    // The paper's table names the modes of its car's groups; a car whose groups differ (a coupled
+    // one) has other modes under the same ids, so none is compared with the table.
+    let papers_groups = system.groups == crate::model::assembly::full_car_symbolic().groups;
     let order = orders(&natural, &|m| m.group, &|m| m.frequency_hz);
     // Overdamped roots rank after every oscillatory one and so pair with nothing.
     let damped_order = orders(&damped, &|d| d.group, &|d| if d.oscillatory { d.natural_frequency_hz } else { f64::INFINITY });
@@ -128,13 +130,13 @@ pub fn identify(system: &System, natural: Vec<NaturalMode>, damped: Vec<DampedMo
         .zip(order)
         .map(|(mode, order)| {
             let energy_share = energy_shares(system, &mode.shape);
-            let (first, name) = mode_name(&mode.shape, &energy_share);
+            let (first, name) = mode_name(model, &mode.shape, &energy_share);
             let id = id(mode.group, order);
             let paired = damped.iter().zip(&damped_order).find(|(d, &o)| d.oscillatory && d.group == mode.group && o == order).map(|(d, _)| d.clone());
             IdentifiedMode {
                 order,
                 label: format!("{id} {name}"),
-                paper_frequency_hz: paper_frequency(&id),
+                paper_frequency_hz: if papers_groups { paper_frequency(&id) } else { None },
                 modal_damping_ratio: modal_damping_ratio(system, &mode),
                 dominant: model.coordinates[first].name,
                 energy_share,

@@ -72,6 +72,24 @@ mod tests {
     }
 
     #[test]
+    fn frequencies_of_the_extended_cars_equal_the_independent_reference() {
+        // tests/reference/fullcar_extended.py: SymPy energies, Lagrange, SciPy's eigh.
+        let cases = [
+            ("paper", Parameters::default()),
+            ("a", Parameters { kr1: 20_000.0, kr2: 10_000.0, ..Parameters::default() }),
+            ("c", Parameters { e: 0.1, ..Parameters::default() }),
+        ];
+        for (case, p) in cases {
+            let expected = crate::model::reference::case_numbers("frequencies", case);
+            let modes = natural_modes(&System::new(&p).unwrap()).unwrap();
+            assert_eq!(modes.len(), expected.len(), "case {case}");
+            for (m, f) in modes.iter().zip(&expected) {
+                assert!((m.frequency_hz - f).abs() <= 1e-9 * f, "case {case}: {} Hz against the reference {f} Hz", m.frequency_hz);
+            }
+        }
+    }
+
+    #[test]
     fn modes_are_mass_orthonormal_with_small_residual() {
         let sys = system();
         let modes = natural_modes(&sys).unwrap();

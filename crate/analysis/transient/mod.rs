@@ -120,7 +120,7 @@ pub fn step_count(duration: f64, time_step: f64) -> Result<usize, ModelError> {
 
 /// Numeric deflection rows (d over q, e over y) and coefficient of every spring, for the energy.
 fn spring_rows(system: &System) -> Vec<(f64, [f64; DOF], [f64; INPUTS])> {
-    let model = crate::model::assembly::full_car_model();
+    let model = system.model;
     let values = system.params.values();
     model
         .elements
@@ -531,6 +531,7 @@ mod tests {
             m1: 0.029_391_106_174_802_53, m2: 89.598_560_416_081_57, m3: 76.755_184_696_095_82, I1: 0.254_068_611_304_934_24, I2: 0.000_349_228_954_718_611_06,
             I3: 1.0, I4: 5.393_855_672_178_224, k1: 1e12, k2: 1.0, k3: 1e-9, c1: 255_376_205_430.106_78, c2: 9.765_117_057_394_52e-8,
             c3: 0.000_165_357_952_858_572_25, L1: 0.000_913_590_403_869_992, L2: 1.0, B: 1.0,
+            ..Parameters::default()
         };
         let s = sys(p);
         let mut w = WheelSignals::none();
@@ -562,7 +563,7 @@ mod tests {
         for trial in 0..300 {
             let (lengths, others) = if trial % 2 == 0 { ((1e-9, 1e3), (1e-9, 1e12)) } else { ((1e-2, 10.0), (1e-2, 1e7)) };
             let v: Vec<f64> = (0..16).map(|i| if i >= 13 { draw(lengths.0, lengths.1) } else { draw(others.0, others.1) }).collect();
-            let p = Parameters { m1: v[0], m2: v[1], m3: v[2], I1: v[3], I2: v[4], I3: v[5], I4: v[6], k1: v[7], k2: v[8], k3: v[9], c1: v[10], c2: v[11], c3: v[12], L1: v[13], L2: v[14], B: v[15] };
+            let p = Parameters { m1: v[0], m2: v[1], m3: v[2], I1: v[3], I2: v[4], I3: v[5], I4: v[6], k1: v[7], k2: v[8], k3: v[9], c1: v[10], c2: v[11], c3: v[12], L1: v[13], L2: v[14], B: v[15], ..Parameters::default() };
             let Ok(s) = System::new(&p) else { continue };
             let mut w = WheelSignals::none();
             w.0[0].push(Signal::Step { height: 0.6, delay: 0.0 });
