@@ -29,8 +29,11 @@ pub struct DofInfo {
     pub positive: &'static str,
     /// "bounce", "pitch" or "roll".
     pub motion: &'static str,
-    /// Its group, 1-based.
+    /// Its group in the paper's car, 1-based (0 for a coordinate the paper's car lacks).
     pub group: usize,
+    /// Present only with its extension (the seat's xs with ms > 0); the car's `structure()` says
+    /// which coordinates it has.
+    pub optional: bool,
 }
 
 /// One wheel (road input).
@@ -124,6 +127,7 @@ pub fn model_info() -> ModelInfo {
             positive: c.positive,
             motion: c.motion.name(),
             group: group_of(i),
+            optional: false,
         })
         .collect();
     let inputs = WHEELS
@@ -147,6 +151,74 @@ pub fn model_info() -> ModelInfo {
     }
 }
 
+/// One car's structure: its coordinates, the groups its matrices split into, and why.
+#[derive(Debug, Clone, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct Structure {
+    /// Its coordinates' names, in matrix order.
+    pub dofs: Vec<&'static str>,
+    /// Its groups, found from its matrices.
+    pub groups: Vec<GroupInfo>,
+    /// True when the paper's two groups no longer split.
+    pub coupled: bool,
+    /// The springs and dampers behind the entries that join the paper's groups (none when split).
+    pub coupled_by: Vec<&'static str>,
+    /// Why the groups split, or what breaks the split, in a sentence or two.
+    pub explanation: String,
+}
+
+/// The structure of an assembled car, from its own matrices.
+pub fn structure(system: &crate::model::assembly::System) -> Structure {
+    let model = system.model;
+    let s = system.symbolic;
+    let paper = &full_car_symbolic().groups;
+    // The paper's group of each coordinate; one the paper lacks counts as a bounce (group 1).
+    let paper_group = |i: usize| paper.iter().position(|g| g.contains(&i)).unwrap_or(0);
+    let mut coupled_by: Vec<&'static str> = Vec::new();
+    for (matrix, sources) in [(&s.stiffness, &s.stiffness_sources), (&s.damping, &s.damping_sources)] {
+        for (i, row) in sources.iter().enumerate() {
+            for (j, elements) in row.iter().enumerate() {
+                // An entry where the sides cancel lists its elements too: only nonzero ones couple.
+                if paper_group(i) == paper_group(j) || matrix[i][j].is_zero() {
+                    continue;
+                }
+                for &e in elements {
+                    if !coupled_by.contains(&model.elements[e].name) {
+                        coupled_by.push(model.elements[e].name);
+                    }
+                }
+            }
+        }
+    }
+    let groups: Vec<GroupInfo> = system
+        .groups
+        .iter()
+        .enumerate()
+        .map(|(g, idx)| GroupInfo { group: g + 1, name: group_name(&model.coordinates, idx), dofs: idx.iter().map(|&i| model.coordinates[i].name).collect() })
+        .collect();
+    let coupled = groups.len() < paper.len();
+    let p = &system.params;
+    let explanation = if coupled {
+        let mut reasons = Vec::new();
+        if system.extensions.offset {
+            let side = if p.e > 0.0 { "left" } else { "right" };
+            reasons.push(format!("the body's mass centre G₃ lies e = {} m to the {side} of the centre line, so its right corners are B + e and its left corners B − e from it", crate::text::numfmt::number(p.e)));
+        }
+        let reasons = if reasons.is_empty() { "the model is not symmetric about the centre line".to_string() } else { reasons.join("; ") };
+        format!(
+            "What breaks the symmetry: {reasons}. The right side's terms no longer cancel the left side's, so entries between bounce–pitch and roll are nonzero ({}), the matrices form one block, and every mode mixes bounce, pitch and roll.",
+            coupled_by.join(", ")
+        )
+    } else {
+        let mut text = "Symmetry splits the equations: every tyre and spring sits at ±B from the centre line through G₃, so bounce and pitch move each left–right pair equally and roll moves it oppositely; in every entry between the groups the right side's term cancels the left's.".to_string();
+        if system.extensions.front_bar || system.extensions.rear_bar {
+            text.push_str(" The anti-roll bars twist only with the difference of the body's and the axles' roll, so they stiffen the roll group and keep the split.");
+        }
+        text
+    };
+    Structure { dofs: model.coordinates.iter().map(|c| c.name).collect(), groups, coupled, coupled_by, explanation }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -164,5 +236,19 @@ mod tests {
         assert_eq!(shorts, ["FR", "FL", "RR", "RL"]);
         assert_eq!(info.dofs[3].unit, "rad");
         assert_eq!(info.dofs[0].unit, "m");
+    }
+
+    #[test]
+    fn an_offset_body_is_one_block_joined_by_its_springs_and_dampers() {
+        use crate::model::{assembly::System, params::Parameters};
+        let paper = structure(&System::new(&Parameters::default()).unwrap());
+        assert!(!paper.coupled && paper.coupled_by.is_empty() && paper.explanation.starts_with("Symmetry"));
+        let bars = structure(&System::new(&Parameters { kr1: 20_000.0, ..Parameters::default() }).unwrap());
+        assert!(!bars.coupled && bars.explanation.contains("anti-roll"));
+        let offset = structure(&System::new(&Parameters { e: 0.1, ..Parameters::default() }).unwrap());
+        assert!(offset.coupled && offset.groups.len() == 1 && offset.explanation.contains("e = 0.1 m to the left"), "{offset:?}");
+        // Every suspension spring and damper joins the groups (K and C gain e-terms); no tyre does.
+        assert_eq!(offset.coupled_by.len(), 8, "{:?}", offset.coupled_by);
+        assert!(offset.coupled_by.iter().all(|name| !name.contains("tyre")));
     }
 }

@@ -42,6 +42,13 @@ pub fn presets() -> Vec<Preset> {
             source: "Derived from the paper's car; 75 kg per occupant is the design mass of ISO 2416 (68 kg person + 7 kg luggage).",
             params: Parameters { m3: 1_300.0, I3: 650.0, I4: 1_300.0, ..paper },
         },
+        Preset {
+            id: "antiRoll",
+            name: "With anti-roll bars",
+            description: "The paper's car with a front anti-roll bar of 20 000 N·m/rad and a rear one of 10 000 N·m/rad: the roll modes stiffen, bounce and pitch do not move, and the two groups stay apart.",
+            source: "Derived from the paper's car. Its springs alone resist roll with 2k·B² = 56 250 N·m/rad per axle; bars adding a third of that at the front and a sixth at the rear give the front-biased roll stiffness usual for passenger cars (T. D. Gillespie, Fundamentals of Vehicle Dynamics, SAE 1992, ch. 8).",
+            params: Parameters { kr1: 20_000.0, kr2: 10_000.0, ..paper },
+        },
     ]
 }
 

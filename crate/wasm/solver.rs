@@ -83,6 +83,11 @@ impl Car {
         to_js(&self.system.params)
     }
 
+    /// This car's coordinates and groups, and why its groups split or what couples them.
+    pub fn structure(&self) -> JsResult {
+        to_js(&crate::model::info::structure(&self.system))
+    }
+
     /// M, C, K, Ky, Cy of M q̈ + C q̇ + K q = Ky y + Cy ẏ, numeric, with the groups.
     #[wasm_bindgen(js_name = systemMatrices)]
     pub fn system_matrices(&self) -> JsResult {

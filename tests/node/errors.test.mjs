@@ -172,9 +172,18 @@ test("every options-taking call and Car method refuses bad options with the path
 });
 
 test("the exports without input ignore whatever they are given", () => {
-  for (const name of ["defaultParameters", "modelInfo", "presets", "transientPresets", "symbolicMatrices", "errata"]) {
+  for (const name of ["defaultParameters", "modelInfo", "presets", "transientPresets", "errata"]) {
     assert.deepEqual(fc[name]({ get x() { throw new Error("trap"); } }, new Proxy({}, {})), fc[name](), name);
   }
+});
+
+test("symbolicMatrices takes an optional car, whose extensions it writes, and refuses a bad one like every call", () => {
+  assert.deepEqual(fc.symbolicMatrices(d), fc.symbolicMatrices(), "the paper's car is the default");
+  // An anti-roll bar adds k_{r1} to the body roll's stiffness (½k_r1(γ − γ1)², differentiated twice).
+  assert.ok(fc.symbolicMatrices({ ...d, kr1: 20000 }).symbolic.K.latex[6][6].includes("k_{r1}"));
+  assert.ok(!fc.symbolicMatrices().symbolic.K.latex[6][6].includes("k_{r1}"));
+  const e = refusal(() => fc.symbolicMatrices({ ...d, kr1: -1 }), "parameter");
+  assert.equal(e.field, "kr1");
 });
 
 test("a numerical failure of the car names params", () => {

@@ -191,8 +191,8 @@ function replace(template, old, substitute) {
 }
 
 const car = new fc.Car(d);
-const withParams = ["validateParameters", "systemMatrices", "naturalModes", "dampedModes", "reducedModels", "derivation", "newCar"];
-const noInput = ["defaultParameters", "modelInfo", "presets", "transientPresets", "symbolicMatrices", "errata"];
+const withParams = ["validateParameters", "systemMatrices", "naturalModes", "dampedModes", "reducedModels", "derivation", "symbolicMatrices", "newCar"];
+const noInput = ["defaultParameters", "modelInfo", "presets", "transientPresets", "errata"];
 const withOptions = Object.keys(templates);
 
 /** One generated call: the thunk, and the paths its arguments hold. */

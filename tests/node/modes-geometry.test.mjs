@@ -33,6 +33,20 @@ test("the paper's car has the geometry the hand calculation uses", () => {
     [["y1", true, true], ["y2", true, false], ["y3", false, true], ["y4", false, false]]);
 });
 
+test("a body whose G3 lies e to the left rolls its right corners on the arm B + e and its left ones on B − e", () => {
+  const offset = { ...car, e: 0.1 };
+  const q = vector({ x3: 0.01, gamma: 0.03 });
+  const { corners, axleEnds } = cornerDisplacements(q, roles, wheels, offset);
+  // By hand, (B + e)·γ = 0.85·0.03 = 0.0255 on the right and (B − e)·γ = 0.65·0.03 = 0.0195 on the left.
+  close(corners[0], 0.01 - 0.0255, "y1 front right");
+  close(corners[1], 0.01 + 0.0195, "y2 front left");
+  close(corners[3], 0.01 + 0.0195, "y4 rear left");
+  assert.deepEqual(axleEnds, [0, 0, 0, 0], "the axles stay symmetric and still");
+  const scene = sceneAt(modeMotion({ shape: q, frequencyHz: 1 }, 4), 1, 0, roles, wheels, offset);
+  assert.deepEqual(scene.g3, [0, 0.1], "G3 is drawn e to the left of the centre line");
+  close(scene.bodyDz(0, 0.1), 0.01, "G3 itself only bounces");
+});
+
 test("body corners move x3 ± L·λ ± B·γ: pitch raises the front, roll the left", () => {
   const q = vector({ x3: 0.01, lambda: 0.02, gamma: 0.03 });
   const { corners, axleEnds } = cornerDisplacements(q, roles, wheels, car);

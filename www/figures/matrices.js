@@ -230,7 +230,7 @@ export function mount(container, ctx) {
   const legend = el("p", { class: "fig-caption fig-matrix-legend" },
     model.groups.map((group) => [
       el("span", { class: `fig-swatch fig-swatch-g${group.group}`, "aria-hidden": "true" }), ` group ${group.group}: ${group.name} `,
-      renderMath(`(${group.dofs.map((name) => model.dof(name).latex).join(", ")})`), `, ${GROUP_EQUATIONS[group.group] ?? ""}   `,
+      renderMath(`(${group.dofs.map((name) => model.dof(name).latex).join(", ")})`), `${model.structure?.coupled ? "" : `, ${GROUP_EQUATIONS[group.group] ?? ""}`}   `,
     ]),
     el("span", { class: "fig-swatch fig-swatch-zero", "aria-hidden": "true" }), " zero entries");
 
@@ -262,11 +262,14 @@ export function mount(container, ctx) {
     const count = offBlockNonzero(result);
     const coupled = result.coupled || count > 0;
     structureNote.className = coupled ? "fig-warning" : "fig-note";
-    const text = coupled && count === 0
+    const note = coupled && count === 0
       ? "The solver reports that the coordinates no longer split into two independent groups in this model."
       : coupled
       ? `The groups are coupled in this model: ${count} entr${count === 1 ? "y" : "ies"} of M, C, K outside the two blocks ${count === 1 ? "is" : "are"} nonzero (outlined), so bounce–pitch and roll can no longer be solved separately.`
       : "Every entry of M, C and K outside the two tinted blocks is zero, so the seven equations split into group 1 (eq. 9a) and group 2 (eq. 9b). The road drives both: Ky and Cy feed the sum of a pair's inputs to group 1 and their difference to group 2.";
+    // The solver's sentence on why the groups split, or what breaks the split in this car.
+    const why = model.structure?.explanation;
+    const text = why ? `${note} ${why}` : note;
     if (structureNote.textContent !== text) structureNote.textContent = text; // a live region: only real changes
   }
 

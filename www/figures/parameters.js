@@ -14,14 +14,17 @@ const GROUPS = [
   { kind: "inertia", title: "Inertias" },
   { kind: "stiffness", title: "Stiffness" },
   { kind: "damping", title: "Damping" },
-  { kind: "length", title: "Geometry" },
+  { kind: "torsionalStiffness", title: "Anti-roll bars" },
+  { kinds: ["length", "offset"], title: "Geometry" },
 ];
 
 const SLIDER_STEPS = 1000;
 
 /** Slider range for a parameter around the preset's value: log for wide positive ranges. */
-function sliderRange(kind, base) {
+function sliderRange(kind, base, physical = [0, 1]) {
   if (kind === "damping") return { log: false, min: 0, max: Math.max(5 * base, 10) };
+  // A part that zero switches off (a bar, an offset) slides linearly over the road cars' range.
+  if (kind === "torsionalStiffness" || kind === "offset") return { log: false, min: Math.min(physical[0], base), max: Math.max(physical[1], base) };
   if (kind === "length") return { log: false, min: Math.max(0.05, base * 0.2), max: base * 3 };
   return { log: true, min: base / 10, max: base * 10 };
 }
@@ -68,7 +71,7 @@ export function mount(container, ctx) {
   root.append(el("div", { class: "sliders-toggle" }, slidersToggle, el("label", { for: slidersId }, "Show sliders")));
 
   for (const group of GROUPS) {
-    const parameters = model.parameters.filter((p) => p.kind === group.kind);
+    const parameters = model.parameters.filter((p) => (group.kinds ?? [group.kind]).includes(p.kind));
     if (!parameters.length) continue;
     const fieldset = el("fieldset", { class: "param-group" }, el("legend", {}, group.title));
     for (const parameter of parameters) {
@@ -140,7 +143,7 @@ export function mount(container, ctx) {
     lastBase = current.base;
     for (const [name, entry] of rows) {
       const value = current.params[name];
-      if (baseChanged || !entry.range) entry.range = sliderRange(entry.parameter.kind, current.base[name]);
+      if (baseChanged || !entry.range) entry.range = sliderRange(entry.parameter.kind, current.base[name], entry.parameter.physicalRange);
       const message = current.errors[name] || "";
       entry.error.textContent = message;
       entry.input.setAttribute("aria-invalid", message ? "true" : "false");

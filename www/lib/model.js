@@ -17,13 +17,27 @@ function colourOfCoordinate(dof) {
  * `defaults` = defaultParameters().
  */
 export function createModel({ info, presets = [], transientPresets = [], defaults = null }) {
-  const dofs = info.dofs.map((dof, index) => ({ ...dof, index }));
-  const byName = new Map(dofs.map((dof) => [dof.name, dof]));
-  const groups = info.groups.map((group) => ({ ...group, indices: group.dofs.map((name) => byName.get(name).index) }));
+  // Every coordinate the model can have (modelInfo lists them all); `dofs` are the current car's.
+  const allDofs = info.dofs.map((dof) => ({ ...dof }));
+  const byName = new Map(allDofs.map((dof) => [dof.name, dof]));
+  const dofs = [];
+  const dofNames = [];
+  const groups = [];
+  /** Take a car's coordinates and groups (the solver's car.structure()), in place. */
+  function follow(next) {
+    dofs.splice(0, dofs.length, ...next.dofs.map((name) => byName.get(name)).filter(Boolean));
+    dofs.forEach((dof, index) => { dof.index = index; });
+    dofNames.splice(0, dofNames.length, ...dofs.map((dof) => dof.name));
+    groups.splice(0, groups.length, ...next.groups.map((group) => ({ ...group, indices: group.dofs.map((name) => byName.get(name)?.index ?? -1) })));
+  }
+  follow({ dofs: info.dofs.filter((dof) => !dof.optional).map((dof) => dof.name), groups: info.groups });
+  // The parameters whose zero value removes part of the model (a seat, a bar, an offset): the
+  // car's structure can only change when one of them turns zero or non-zero.
+  const switches = info.parameters.filter((p) => p.optional).map((p) => p.name);
   const wheels = info.inputs.map((input, index) => ({ ...input, index }));
   const wheelByName = new Map(wheels.map((wheel) => [wheel.name, wheel]));
   const colours = new Map([
-    ...dofs.map((dof) => [dof.name, colourOfCoordinate(dof)]),
+    ...allDofs.map((dof) => [dof.name, colourOfCoordinate(dof)]),
     ...wheels.map((wheel) => [wheel.name, `--c-w${wheel.index + 1}`]),
   ]);
   return {
@@ -35,7 +49,16 @@ export function createModel({ info, presets = [], transientPresets = [], default
     transientPresets,
     defaults,
     dofs,
-    dofNames: dofs.map((dof) => dof.name),
+    dofNames,
+    /** The current car's structure (car.structure()): its explanation of the groups, what couples them. */
+    structure: null,
+    /** Follow a car's structure: its coordinates, groups and why they split. */
+    follow(next) {
+      follow(next);
+      this.structure = next;
+    },
+    /** A key that changes whenever a car's structure may: which switch parameters are non-zero. */
+    structureKey: (params) => switches.map((name) => (params?.[name] ? 1 : 0)).join(""),
     /** One coordinate's facts by name. */
     dof: (name) => byName.get(name),
     groups,

@@ -17,10 +17,11 @@ export const SHARED = {
   damped: ({ car }) => car.dampedModes(),
   iteration: ({ car }) => car.matrixIteration({}),
   reduced: ({ car }) => car.reducedModels(),
-  symbolic: Object.assign(({ text }) => text.symbolicMatrices(), { text: true, constant: true }),
-  // The derivation's symbols never change; its numbers are only worth recomputing while they are
-  // shown (the derivation figure's view.numbers).
-  derivation: Object.assign(({ text, params, view, previous }) => (previous && !view?.numbers ? previous : text.derivation(params)), { text: true, view: true }),
+  // The symbols change only with the car's structure (a seat, a bar, an offset switched on or off).
+  symbolic: Object.assign(({ text, params }) => text.symbolicMatrices(params), { text: true, constant: true, structural: true }),
+  // The derivation's symbols change only with the structure; its numbers are only worth
+  // recomputing while they are shown (the derivation figure's view.numbers).
+  derivation: Object.assign(({ text, params, view, previous }) => (previous && !view?.numbers ? previous : text.derivation(params)), { text: true, view: true, structural: true }),
 };
 
 /** What each result is called in a figure's error line. */
@@ -95,6 +96,7 @@ export class Scheduler {
   #pauseListeners = new Set();
   #car = null;
   #params = null;
+  #structureKey = null;
   #carVersion = 0;
   #text = null;
   #paused = false;
@@ -138,8 +140,32 @@ export class Scheduler {
     this.#carVersion += 1;
     this.#lastChange = performance.now();
     this.#markStale(Object.keys(this.#computations).filter((name) => !this.#computations[name].constant));
+    this.#followStructure(next, values);
     for (const entry of this.#figures.values()) entry.dirty = true;
     this.schedule();
+  }
+
+  /**
+   * When the car's structure changes (a coordinate or a coupling appears or goes), the model
+   * follows it, the results built on the old one are dropped, and every figure that shows results
+   * is mounted anew, so that it lays itself out for the new coordinates and groups.
+   */
+  #followStructure(car, values) {
+    const model = this.#hooks.model;
+    const key = model.structureKey?.(values);
+    if (key === undefined || key === this.#structureKey || typeof car.structure !== "function") return;
+    const first = this.#structureKey === null;
+    this.#structureKey = key;
+    model.follow(car.structure());
+    const structural = Object.keys(this.#computations).filter((name) => this.#computations[name].structural);
+    for (const name of structural) delete this.#results[name];
+    this.#markStale(structural);
+    if (first) return;
+    for (const [name, entry] of this.#figures) {
+      if (!entry.needs.length) continue; // the parameters figure shows no result: it keeps its focus
+      entry.instance.destroy?.();
+      entry.instance = entry.module.mount(entry.host, this.#contextFor(name, entry.module, entry.view, entry.extra));
+    }
   }
 
   /**
@@ -385,7 +411,7 @@ export class Scheduler {
     for (const need of needs) if (this.#stale.has(need) && !this.#computations[need]?.deferred) this.#compute(need, view);
     const instance = module.mount(host, this.#contextFor(name, module, view, extra));
     if (!instance || typeof instance.update !== "function") throw new Error("mount() returned no update()");
-    this.#figures.set(name, { module, instance, view, needs, host, status, dirty: true });
+    this.#figures.set(name, { module, instance, view, needs, host, status, extra, dirty: true });
     this.schedule();
     return instance;
   }

@@ -2,7 +2,9 @@
 // Displacements are linearised, as in the model (paper, section 2): a body point at (x forward of
 // G3, y to the left) moves x3 + x·λ + y·γ, so the front body corners move x3 + L1·λ ∓ B·γ and the
 // rear corners x3 − L2·λ ∓ B·γ (− on the right, where y1 and y3 are); the axle ends move x1 ∓ B·γ1
-// and x2 ∓ B·γ2. Positive λ raises the front, positive γ the left side.
+// and x2 ∓ B·γ2. Positive λ raises the front, positive γ the left side. A body whose mass centre
+// G3 lies e to the left of the centre line (params.e) has its corners at −(B + e) and B − e from
+// G3: the drawing's lateral y is from the centre line, and a body point at y is y − e from G3.
 //
 // Coordinates are found by position in the model's coordinate list, never by name: within each
 // kind of motion the model lists the front axle, the rear axle, then the body (the paper's order
@@ -49,7 +51,12 @@ export function wheelLayout(inputs) {
   return inputs.map((input, index) => ({ index, name: input.name, front: input.axle === "front", right: input.side === "right" }));
 }
 
-/** A wheel's place in the plane: [x forward of G3, y to the left], m. */
+/** How far G3 lies to the left of the centre line, m (0 for the paper's symmetric body). */
+export function bodyOffset(params) {
+  return Number.isFinite(params?.e) ? params.e : 0;
+}
+
+/** A wheel's place in the plane: [x forward of G3, y to the left of the centre line], m. */
 export function wheelPosition(wheel, { L1, L2, B }) {
   return [wheel.front ? L1 : -L2, wheel.right ? -B : B];
 }
@@ -73,7 +80,7 @@ export function cornerDisplacements(q, roles, wheels, params) {
   const axleEnds = [];
   for (const wheel of wheels) {
     const [x, y] = wheelPosition(wheel, params);
-    corners.push(bodyAt(q, roles, x, y));
+    corners.push(bodyAt(q, roles, x, y - bodyOffset(params)));
     axleEnds.push(axleAt(q, roles, wheel.front, y));
   }
   return { corners, axleEnds };
@@ -149,7 +156,9 @@ export function sceneAt(motion, scale, t, roles, wheels, params) {
   });
   return {
     front, rear, halfWidth, wheels: parts, params,
-    bodyDz: (x, y) => bodyAt(q, roles, x, y),
+    /** G3 in the drawing's plane: [x, y] from the centre line. */
+    g3: [0, bodyOffset(params)],
+    bodyDz: (x, y) => bodyAt(q, roles, x, y - bodyOffset(params)),
     axleDz: (front, y) => axleAt(q, roles, front, y),
   };
 }

@@ -240,13 +240,14 @@ function drawRestOutline(p, kind, scene, colours) {
 /** G3, the body's centre of mass, on the top face, and the view's labels. */
 function drawLabels(p, kind, scene, frame) {
   const { colours, labels } = frame;
-  const g = [0, 0, Z_BODY + scene.bodyDz(0, 0) + BODY_THICKNESS];
+  const [gx, gy] = scene.g3 ?? [0, 0];
+  const g = [gx, gy, Z_BODY + scene.bodyDz(gx, gy) + BODY_THICKNESS];
   const G = p.P(g);
   p.ctx.beginPath();
   p.ctx.arc(G[0], G[1], 4 * p.ratio, 0, 2 * Math.PI);
   p.ctx.fillStyle = colours.fg;
   p.ctx.fill();
-  p.text([0, 0, g[2] + 0.16], "G₃", colours.fg, "center", 12);
+  p.text([gx, gy, g[2] + 0.16], "G₃", colours.fg, "center", 12);
   const { L1, L2, B } = scene.params;
   if (kind === "side") {
     p.text([scene.front + 0.1, 0, 1.55], "front →", colours.muted, "right", 11);

@@ -1,0 +1,102 @@
+// The model's extensions set in a link: each changes the natural frequencies, the matrices' blocks
+// or size, the derivation's text and the mode animation, against the paper's car opened the same
+// way, with no console error. What each should change is the model's physics: an anti-roll bar
+// stiffens only the roll modes and keeps the two groups; a body offset e couples them into one set.
+import { test, before, after } from "node:test";
+import assert from "node:assert/strict";
+import { launch, serve, openPage } from "./harness.mjs";
+
+let browser;
+let server;
+before(async () => {
+  browser = await launch();
+  server = await serve();
+});
+after(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+/** Open one panel for a link, wait until it shows `ready`, and read it with `read`. */
+async function panel(name, hash, ready, read) {
+  const { page, context, record } = await openPage(browser, { allowedOrigin: new URL(server.url).origin });
+  try {
+    await page.goto(`${server.url}?panel=${name}${hash}`);
+    await page.waitForFunction(() => document.documentElement.dataset.ready === "true", null, { timeout: 20000 });
+    await page.waitForFunction(ready, null, { timeout: 20000 });
+    const value = await page.evaluate(read);
+    assert.deepEqual(record.consoleErrors, [], `${name}${hash}: no console error`);
+    assert.deepEqual(record.pageErrors, [], `${name}${hash}: no page error`);
+    return value;
+  } finally {
+    await context.close();
+  }
+}
+
+const frequencies = (hash) => panel("frequencies", hash, () => document.querySelectorAll("#frequencies td.ours").length >= 7,
+  () => [...document.querySelectorAll("#frequencies tr[data-group]")].map((row) => ({ group: Number(row.dataset.group), hz: Number(row.querySelector("td.ours").dataset.hz), label: row.querySelector(".mode-label").textContent })));
+const matrices = (hash) => panel("matrices", hash, () => document.querySelectorAll("#matrices td[data-i]").length > 0 && document.querySelector("#matrices .fig-matrix-legend"),
+  () => ({
+    rows: Math.max(...[...document.querySelectorAll("#matrices td[data-i]")].map((c) => Number(c.dataset.i))) + 1,
+    note: document.querySelector("#matrices .fig-note, #matrices .fig-warning")?.textContent ?? "",
+    legend: document.querySelector("#matrices .fig-matrix-legend").textContent,
+  }));
+// The equations are typeset a slice per frame; each records its LaTeX as it is drawn. Wait for
+// the potential energy, the last of the energies, to be on the page.
+const derivation = (hash) => panel("derivation", hash,
+  () => [...document.querySelectorAll("#derivation [data-latex]")].some((m) => m.dataset.latex.startsWith("V = ")),
+  () => ({
+    tex: [...document.querySelectorAll("#derivation [data-latex]")].map((m) => m.dataset.latex).join("\n"),
+    text: document.querySelector("#derivation").textContent,
+  }));
+const modes = (hash) => panel("modes", hash, () => document.querySelectorAll("#modes .fig-mode-button:not(.fig-forced-button)").length >= 7,
+  () => [...document.querySelectorAll("#modes .fig-mode-button:not(.fig-forced-button)")].map((b) => b.textContent));
+
+let paper;
+async function paperCar() {
+  paper ??= { frequencies: await frequencies(""), matrices: await matrices(""), derivation: await derivation(""), modes: await modes("") };
+  return paper;
+}
+
+test("#kr1=20000: the roll modes stiffen, bounce and pitch stay, the groups stay apart and the derivation gains the bar", async () => {
+  const base = await paperCar();
+  const bar = await frequencies("#kr1=20000");
+  for (const group of [1, 2]) {
+    const before = base.frequencies.filter((m) => m.group === group).map((m) => m.hz);
+    const after = bar.filter((m) => m.group === group).map((m) => m.hz);
+    assert.equal(after.length, before.length, `group ${group} keeps its modes`);
+    if (group === 1) assert.deepEqual(after, before, "a bar between the rolls leaves bounce and pitch alone");
+    else assert.ok(after.every((f, i) => f >= before[i]) && after.some((f, i) => f > before[i] * 1.01), `the roll modes stiffen: ${after} against ${before}`);
+  }
+  const m = await matrices("#kr1=20000");
+  assert.equal(m.rows, 7);
+  assert.match(m.note, /anti-roll bars/);
+  assert.match(m.legend, /group 2: roll/);
+  const d = await derivation("#kr1=20000");
+  assert.ok(d.tex.includes("k_{r1}(\\gamma - \\gamma_1)"), "the potential energy has the bar's term");
+  assert.ok(!base.derivation.tex.includes("k_{r1}"), "the paper's car has none");
+  const labels = await modes("#kr1=20000");
+  assert.equal(labels.length, 7);
+  assert.notDeepEqual(labels, base.modes, "the mode buttons name the new roll frequencies");
+});
+
+test("#e=0.1: the groups couple into one block, the derivation says why and the modes mix bounce and roll", async () => {
+  const base = await paperCar();
+  const offset = await frequencies("#e=0.1");
+  assert.equal(offset.length, 7);
+  assert.ok(offset.every((m) => m.group === 1), "one coupled set");
+  assert.notDeepEqual(offset.map((m) => m.hz).sort(), base.frequencies.map((m) => m.hz).sort());
+  const m = await matrices("#e=0.1");
+  assert.equal(m.rows, 7);
+  assert.match(m.note, /What breaks the symmetry: the body's mass centre G₃ lies e = 0\.1 m to the left/);
+  assert.doesNotMatch(m.legend, /group 2/, "one block");
+  assert.match(base.matrices.note, /Symmetry splits the equations/);
+  const d = await derivation("#e=0.1");
+  assert.ok(d.tex.includes("(B + e)\\gamma"), "the corners' roll arm is B + e");
+  assert.match(d.text, /What breaks it here/);
+  assert.match(d.text, /One coupled set instead of two groups/);
+  const labels = await modes("#e=0.1");
+  assert.equal(labels.length, 7);
+  assert.ok(labels.every((l) => l.startsWith("1.")), `every mode is in the one set: ${labels}`);
+  assert.notDeepEqual(labels, base.modes);
+});
