@@ -10,7 +10,7 @@ use crate::analysis::transient::{Method, TransientOptions};
 use crate::error::ModelError;
 use crate::inputs::signals::{BumpShape, Sides, Signal, WheelSignals};
 use crate::model::params::{Parameters, PAPER_PARAMETER_COUNT, PARAMETER_NAMES};
-use crate::model::{DOF, DOF_NAMES, INPUT_NAMES};
+use crate::model::{MAX_DOF, DOF_NAMES, INPUT_NAMES};
 use crate::System;
 
 /// A caller's value, as far as the options need to know it.
@@ -394,9 +394,10 @@ fn road(value: &Value, system: &System) -> Result<WheelSignals, ModelError> {
     }
 }
 
-/// `initial: { displacement?: [7], velocity?: [7] }`.
-fn initial(value: &Value) -> Result<([f64; DOF], [f64; DOF]), ModelError> {
-    let mut state = ([0.0; DOF], [0.0; DOF]);
+/// `initial: { displacement?: [n], velocity?: [n] }`, one number per coordinate of the car (7, or
+/// 8 with the seat).
+fn initial(value: &Value, n: usize) -> Result<([f64; MAX_DOF], [f64; MAX_DOF]), ModelError> {
+    let mut state = ([0.0; MAX_DOF], [0.0; MAX_DOF]);
     if value.is_absent() {
         return Ok(state);
     }
@@ -407,11 +408,11 @@ fn initial(value: &Value) -> Result<([f64; DOF], [f64; DOF]), ModelError> {
             continue;
         }
         let path = f.path(key);
-        let given = numbers(list, &path, DOF, "numbers")?;
-        if given.len() != DOF {
-            return Err(ModelError::option(path, format!("{} values", given.len()), format!("7 numbers, one per coordinate ({})", DOF_NAMES.join(", "))));
+        let given = numbers(list, &path, n, "numbers")?;
+        if given.len() != n {
+            return Err(ModelError::option(path, format!("{} values", given.len()), format!("{n} numbers, one per coordinate ({})", DOF_NAMES[..n].join(", "))));
         }
-        target.copy_from_slice(&given);
+        target[..n].copy_from_slice(&given);
     }
     Ok(state)
 }
@@ -427,7 +428,7 @@ pub fn transient(value: &Value, system: &System) -> Result<TransientOptions, Mod
     if !road_value.is_absent() {
         wheels.extend(road(road_value, system)?);
     }
-    let (initial_displacement, initial_velocity) = initial(f.get("initial"))?;
+    let (initial_displacement, initial_velocity) = initial(f.get("initial"), system.n())?;
     Ok(TransientOptions { duration, time_step, method, wheels, initial_displacement, initial_velocity })
 }
 

@@ -99,14 +99,18 @@ pub fn road_speed_response(r: &RoadSpeedResponse) -> Out<'_> {
     Out::Record(fields)
 }
 
-/// The ride outputs keyed as the JS API names them: `x1` … `gamma`, `bodyAcceleration`,
-/// `weightedBodyAcceleration`, `suspensionTravel: { y1 … y4 }`, `tyreLoad: { y1 … y4 }`.
-fn ride_keys<'a>(values: Vec<Out<'a>>) -> Out<'a> {
+/// The ride outputs keyed as the JS API names them: `x1` … `gamma` (and `xs`), `bodyAcceleration`,
+/// `weightedBodyAcceleration` (and with a seat `seatAcceleration`, `weightedSeatAcceleration`),
+/// `suspensionTravel: { y1 … y4 }`, `tyreLoad: { y1 … y4 }`; a car of `n` coordinates has only its own.
+fn ride_keys<'a>(values: Vec<Out<'a>>, n: usize) -> Out<'a> {
     debug_assert_eq!(values.len(), OUTPUTS);
     let mut fields = Vec::new();
     let mut travel = Vec::new();
     let mut tyre = Vec::new();
-    for (name, value) in spectral::output_names().into_iter().zip(values) {
+    for (k, (name, value)) in spectral::output_names().into_iter().zip(values).enumerate() {
+        if !spectral::output_present(k, n) {
+            continue;
+        }
         match name.split_once('.') {
             Some(("suspensionTravel", wheel)) => travel.push(field(wheel, value)),
             Some((_, wheel)) => tyre.push(field(wheel, value)),
@@ -132,8 +136,8 @@ pub fn ride_spectrum(r: &RideSpectrum) -> Out<'_> {
     Out::Record(vec![
         field("frequencyHz", series(&r.frequency_hz)),
         field("roadPsd", series(&r.road_psd)),
-        field("psd", ride_keys(r.psd.iter().map(|s| series(s)).collect())),
-        field("rms", ride_keys(r.rms.iter().map(|&v| Out::Number(v)).collect())),
+        field("psd", ride_keys(r.psd.iter().map(|s| series(s)).collect(), r.coordinates)),
+        field("rms", ride_keys(r.rms.iter().map(|&v| Out::Number(v)).collect(), r.coordinates)),
         field("staticLoad", by_wheel(r.static_load.iter().map(|&v| Out::Number(v)))),
         field("wheelLiftProbability", by_wheel(r.wheel_lift_probability.iter().map(|&v| Out::Number(v)))),
         field("comfort", Out::Text(Cow::Borrowed(&r.comfort))),
@@ -146,7 +150,7 @@ pub fn ride_spectrum(r: &RideSpectrum) -> Out<'_> {
 pub fn ride_vs_speed(r: &RideSweep) -> Out<'_> {
     Out::Record(vec![
         field("speedMps", series(&r.speed_mps)),
-        field("rms", ride_keys(r.rms.iter().map(|s| series(s)).collect())),
+        field("rms", ride_keys(r.rms.iter().map(|s| series(s)).collect(), r.coordinates)),
         field("wheelLiftProbability", by_wheel(r.wheel_lift_probability.iter().map(|s| series(s)))),
         field("tyreLoadRatio", series(&r.tyre_load_ratio)),
         field("suspensionTravelMax", series(&r.suspension_travel_max)),
@@ -181,6 +185,18 @@ pub fn transient(record: &TransientRecord) -> Out<'_> {
         field("tyreLoadRms", series(&s.tyre_load_rms)),
         field("tyreLoadRatioPeak", series(&s.tyre_load_ratio_peak)),
         field("wheelLift", Out::Flag(s.wheel_lift)),
+        field(
+            "seat",
+            match &s.seat {
+                None => Out::Optional(None),
+                Some(seat) => Out::Record(vec![
+                    field("weightedRms", Out::Optional(seat.weighted_rms)),
+                    field("vibrationDoseValue", Out::Optional(seat.vibration_dose_value)),
+                    field("unweightedRms", Out::Number(seat.unweighted_rms)),
+                    field("peakAcceleration", Out::Number(seat.peak_acceleration)),
+                ]),
+            },
+        ),
     ]);
     let stats = Out::Record(vec![
         field("steps", Out::Number(t.stats.steps as f64)),
@@ -197,6 +213,8 @@ pub fn transient(record: &TransientRecord) -> Out<'_> {
         field("z2", series(&ride.z2)),
         field("bodyAcceleration", series(&ride.body_acceleration)),
         field("weightedAcceleration", series(&ride.weighted_acceleration)),
+        field("seatAcceleration", series(&ride.seat_acceleration)),
+        field("weightedSeatAcceleration", series(&ride.weighted_seat_acceleration)),
         field("suspensionTravel", numbered("s", &ride.suspension_travel)),
         field("tyreLoad", numbered("f", &ride.tyre_load)),
         field("staticTyreLoad", series(&ride.static_tyre_load)),
@@ -215,8 +233,10 @@ use crate::analysis::reduced::ReducedModel;
 use crate::model::assembly::System;
 use serde::ser::{Serialize, SerializeMap, Serializer};
 
-fn rows<const R: usize, const C: usize>(m: &nalgebra::SMatrix<f64, R, C>) -> Vec<Vec<f64>> {
-    (0..R).map(|i| (0..C).map(|j| m[(i, j)]).collect()).collect()
+/// The first `n` rows of a padded matrix (and its first `n` columns too if it is square).
+fn rows<const R: usize, const C: usize>(m: &nalgebra::SMatrix<f64, R, C>, n: usize) -> Vec<Vec<f64>> {
+    let columns = if R == C { n } else { C };
+    (0..n.min(R)).map(|i| (0..columns).map(|j| m[(i, j)]).collect()).collect()
 }
 
 /// One group of the assembled matrices.
@@ -231,8 +251,8 @@ pub struct MatrixGroup {
 #[derive(Debug, serde::Serialize)]
 #[allow(non_snake_case)]
 pub struct Matrices {
-    dofs: [&'static str; 7],
-    dofsLatex: [&'static str; 7],
+    dofs: Vec<&'static str>,
+    dofsLatex: Vec<&'static str>,
     inputs: [&'static str; 4],
     M: Vec<Vec<f64>>,
     C: Vec<Vec<f64>>,
@@ -246,14 +266,14 @@ pub struct Matrices {
 /// The matrices of an assembled car.
 pub fn matrices(sys: &System) -> Matrices {
     Matrices {
-        dofs: DOF_NAMES,
-        dofsLatex: crate::model::DOF_LATEX,
+        dofs: sys.model.coordinates.iter().map(|c| c.name).collect(),
+        dofsLatex: sys.model.coordinates.iter().map(|c| c.latex).collect(),
         inputs: INPUT_NAMES,
-        M: rows(&sys.mass),
-        C: rows(&sys.damping),
-        K: rows(&sys.stiffness),
-        Ky: rows(&sys.input_stiffness),
-        Cy: rows(&sys.input_damping),
+        M: rows(&sys.mass, sys.n()),
+        C: rows(&sys.damping, sys.n()),
+        K: rows(&sys.stiffness, sys.n()),
+        Ky: rows(&sys.input_stiffness, sys.n()),
+        Cy: rows(&sys.input_damping, sys.n()),
         groups: sys
             .groups
             .iter()
@@ -286,9 +306,9 @@ pub struct Mode<'a> {
     label: &'a str,
     frequency_hz: f64,
     omega: f64,
-    shape: [f64; 7],
+    shape: &'a [f64],
     dominant: &'a str,
-    energy_share: [f64; 7],
+    energy_share: &'a [f64],
     paper_frequency_hz: Option<f64>,
     modal_damping_ratio: f64,
     damped: Option<Paired>,
@@ -307,9 +327,9 @@ pub fn modes(table: &ModeTable) -> Vec<Mode<'_>> {
             label: &m.label,
             frequency_hz: m.mode.frequency_hz,
             omega: m.mode.omega,
-            shape: m.mode.shape,
+            shape: &m.mode.shape[..table.coordinates],
             dominant: m.dominant,
-            energy_share: m.energy_share,
+            energy_share: &m.energy_share[..table.coordinates],
             paper_frequency_hz: m.paper_frequency_hz,
             modal_damping_ratio: m.modal_damping_ratio,
             damped: m.damped.as_ref().map(|d| Paired {
@@ -374,7 +394,7 @@ pub struct Iterated<'a> {
     frequency_hz: f64,
     iterations: usize,
     converged: bool,
-    shape: [f64; 7],
+    shape: &'a [f64],
     history: Vec<HistoryPoint>,
 }
 
@@ -392,7 +412,7 @@ pub fn iterated<'a>(modes: &'a [IteratedMode], names: &'a ModeTable) -> Vec<Iter
                 frequency_hz: m.frequency_hz,
                 iterations: m.iterations,
                 converged: m.converged,
-                shape: m.shape,
+                shape: &m.shape[..names.coordinates],
                 history: m.history.iter().map(|&(iteration, frequency_hz)| HistoryPoint { iteration, frequency_hz }).collect(),
             }
         })

@@ -25,8 +25,10 @@ fn car() -> impl Strategy<Value = Parameters> {
         })
 }
 
-fn symmetric_positive_definite(m: &nalgebra::SMatrix<f64, 7, 7>) -> bool {
-    (m - m.transpose()).abs().max() <= 1e-9 * m.abs().max() && m.cholesky().is_some()
+/// Whether a car's n × n part of a padded matrix is symmetric positive definite.
+fn symmetric_positive_definite(s: &System, m: &fullcar::model::assembly::Mat7) -> bool {
+    let m = s.square(m);
+    (&m - m.transpose()).abs().max() <= 1e-9 * m.abs().max() && m.cholesky().is_some()
 }
 
 proptest! {
@@ -35,8 +37,8 @@ proptest! {
     #[test]
     fn mass_and_stiffness_are_symmetric_positive_definite(p in car()) {
         let s = System::new(&p).unwrap();
-        prop_assert!(symmetric_positive_definite(&s.mass));
-        prop_assert!(symmetric_positive_definite(&s.stiffness));
+        prop_assert!(symmetric_positive_definite(&s, &s.mass));
+        prop_assert!(symmetric_positive_definite(&s, &s.stiffness));
         prop_assert!((s.damping - s.damping.transpose()).abs().max() <= 1e-9 * s.damping.abs().max().max(1.0));
     }
 
@@ -47,12 +49,12 @@ proptest! {
         prop_assert_eq!(modes.len(), 7);
         for a in &modes {
             prop_assert!(a.omega > 0.0 && a.omega.is_finite());
-            let phi = SVector::<f64, 7>::from_row_slice(&a.shape);
+            let phi = SVector::<f64, 8>::from_row_slice(&a.shape);
             let kphi = s.stiffness * phi;
             let residual = (kphi - s.mass * phi * a.omega * a.omega).norm();
             prop_assert!(residual <= 1e-7 * kphi.norm(), "residual {}", residual);
             for b in &modes {
-                let psi = SVector::<f64, 7>::from_row_slice(&b.shape);
+                let psi = SVector::<f64, 8>::from_row_slice(&b.shape);
                 let product = (phi.transpose() * s.mass * psi)[(0, 0)];
                 let expected = if std::ptr::eq(a, b) { 1.0 } else { 0.0 };
                 prop_assert!((product - expected).abs() < 1e-7, "φᵀMψ = {}", product);
@@ -87,15 +89,15 @@ proptest! {
 
     #[test]
     fn free_vibration_conserves_energy_without_damping_and_loses_it_with(p in car(), seed in 0u64..1000) {
-        let q0: [f64; 7] = std::array::from_fn(|i| 0.01 * (((seed + 17 * i as u64) % 13) as f64 / 6.0 - 1.0));
+        let q0: [f64; 8] = std::array::from_fn(|i| if i == 7 { 0.0 } else { 0.01 * (((seed + 17 * i as u64) % 13) as f64 / 6.0 - 1.0) });
         let undamped = System::new(&p.undamped()).unwrap();
-        let t = integrate(&undamped, &free_vibration(q0, [0.0; 7], 1.0, 1e-3, Method::Exact)).unwrap();
+        let t = integrate(&undamped, &free_vibration(q0, [0.0; 8], 1.0, 1e-3, Method::Exact)).unwrap();
         let e0 = t.energy[0];
         prop_assume!(e0 > 1e-12);
         prop_assert!(t.energy.iter().all(|e| (e - e0).abs() <= 1e-8 * e0));
         if p.is_damped() {
             let damped = System::new(&p).unwrap();
-            let t = integrate(&damped, &free_vibration(q0, [0.0; 7], 1.0, 1e-3, Method::Exact)).unwrap();
+            let t = integrate(&damped, &free_vibration(q0, [0.0; 8], 1.0, 1e-3, Method::Exact)).unwrap();
             prop_assert!(t.energy.windows(2).all(|w| w[1] <= w[0] * (1.0 + 1e-9) + 1e-15));
         }
     }
@@ -103,12 +105,12 @@ proptest! {
     #[test]
     fn exact_and_rk4_agree_at_a_small_step(p in car()) {
         let s = System::new(&p).unwrap();
-        let q0 = [0.01, -0.01, 0.005, 0.002, 0.01, -0.005, 0.003];
-        let limit = integrate(&s, &free_vibration(q0, [0.0; 7], 1e-3, 1e-3, Method::Exact)).unwrap().stats.stability_limit;
+        let q0 = [0.01, -0.01, 0.005, 0.002, 0.01, -0.005, 0.003, 0.0];
+        let limit = integrate(&s, &free_vibration(q0, [0.0; 8], 1e-3, 1e-3, Method::Exact)).unwrap().stats.stability_limit;
         // ω_max·h ≈ 0.03: RK4's global error is then about 1e-6 of the motion over 0.5 s.
         let h = (limit / 100.0).min(1e-3);
-        let exact = integrate(&s, &free_vibration(q0, [0.0; 7], 0.5, h, Method::Exact)).unwrap();
-        let rk4 = integrate(&s, &free_vibration(q0, [0.0; 7], 0.5, h, Method::Rk4)).unwrap();
+        let exact = integrate(&s, &free_vibration(q0, [0.0; 8], 0.5, h, Method::Exact)).unwrap();
+        let rk4 = integrate(&s, &free_vibration(q0, [0.0; 8], 0.5, h, Method::Rk4)).unwrap();
         for i in 0..7 {
             for k in (0..exact.time.len()).step_by(37) {
                 prop_assert!((exact.displacement[i][k] - rk4.displacement[i][k]).abs() < 1e-5 * 0.01);
@@ -183,7 +185,7 @@ fn ill_conditioned_cars_give_physical_results() {
         let s = System::new(&p).unwrap();
         let modes = natural_modes(&s).unwrap();
         for m in &modes {
-            let phi = SVector::<f64, 7>::from_row_slice(&m.shape);
+            let phi = SVector::<f64, 8>::from_row_slice(&m.shape);
             let kphi = s.stiffness * phi;
             assert!((kphi - s.mass * phi * m.omega * m.omega).norm() <= 1e-6 * kphi.norm(), "{p:?}");
         }

@@ -146,7 +146,7 @@ impl Reference {
 }
 
 fn run(s: &System, wheels: &WheelSignals, h: f64, duration: f64, method: Method) -> Trajectory {
-    let options = TransientOptions { duration, time_step: h, method, wheels: wheels.clone(), initial_displacement: [0.0; 7], initial_velocity: [0.0; 7] };
+    let options = TransientOptions { duration, time_step: h, method, wheels: wheels.clone(), initial_displacement: [0.0; 8], initial_velocity: [0.0; 8] };
     integrate(s, &options).unwrap()
 }
 

@@ -3,7 +3,7 @@
 
 use crate::model::assembly::System;
 use crate::error::ModelError;
-use crate::model::{DOF, INPUTS, INPUT_NAMES};
+use crate::model::{MAX_DOF, INPUTS, INPUT_NAMES};
 use nalgebra::Complex;
 use std::f64::consts::PI;
 
@@ -89,18 +89,26 @@ pub fn validate_frequencies(frequencies: &[f64]) -> Result<(), ModelError> {
 }
 
 /// The eq. (24) scale of each coordinate: 1 for displacements, L2 for pitch, B for the rolls.
-pub fn nondimensional_scale(system: &System) -> [f64; DOF] {
+pub fn nondimensional_scale(system: &System) -> [f64; MAX_DOF] {
     let p = &system.params;
-    [1.0, 1.0, 1.0, p.L2, p.B, p.B, p.B]
+    let mut scale = [1.0; MAX_DOF];
+    for (s, c) in scale.iter_mut().zip(&system.model.coordinates) {
+        *s = match c.motion {
+            crate::model::Motion::Bounce => 1.0,
+            crate::model::Motion::Pitch => p.L2,
+            crate::model::Motion::Roll => p.B,
+        };
+    }
+    scale
 }
 
 /// Complex amplitudes X (physical) of every coordinate at one circular frequency ω;
 /// `None` when the dynamic stiffness is singular (undamped resonance).
-pub fn complex_response(system: &System, omega: f64, wheels: &WheelHarmonics) -> Option<[C64; DOF]> {
+pub fn complex_response(system: &System, omega: f64, wheels: &WheelHarmonics) -> Option<[C64; MAX_DOF]> {
     let y = phasors(wheels);
-    let mut out = [C64::new(0.0, 0.0); DOF];
-    let mut matrix = [C64::new(0.0, 0.0); DOF * DOF];
-    let mut rhs = [C64::new(0.0, 0.0); DOF];
+    let mut out = [C64::new(0.0, 0.0); MAX_DOF];
+    let mut matrix = [C64::new(0.0, 0.0); MAX_DOF * MAX_DOF];
+    let mut rhs = [C64::new(0.0, 0.0); MAX_DOF];
     for idx in &system.groups {
         if !solve_group(system, idx, omega, &y, &mut matrix, &mut rhs) {
             return None;
@@ -139,7 +147,7 @@ fn solve_group(system: &System, idx: &[usize], omega: f64, y: &[C64; INPUTS], ma
     }
     // Symmetric scaling by the row maxima, so that a stiff tyre beside a soft spring (k1 ≫ k2)
     // does not swamp the soft rows in the elimination.
-    let mut scaling = [1.0f64; DOF];
+    let mut scaling = [1.0f64; MAX_DOF];
     for r in 0..n {
         let big = (0..n).map(|c| matrix[r * n + c].re.abs() + matrix[r * n + c].im.abs()).fold(0.0, |m, s| if s > m { s } else { m });
         scaling[r] = if big > 0.0 && big.is_finite() { 1.0 / big.sqrt() } else { 1.0 };
@@ -180,13 +188,14 @@ pub fn frequency_response(system: &System, frequencies_hz: &[f64], wheels: &Whee
     let (reference_wheel, reference_amplitude) = validate_wheels(wheels)?;
     let scale = nondimensional_scale(system);
     let count = frequencies_hz.len();
-    let mut magnitude = vec![vec![0.0; count]; DOF];
-    let mut amplitude = vec![vec![0.0; count]; DOF];
-    let mut phase_deg = vec![vec![0.0; count]; DOF];
+    let n = system.n();
+    let mut magnitude = vec![vec![0.0; count]; n];
+    let mut amplitude = vec![vec![0.0; count]; n];
+    let mut phase_deg = vec![vec![0.0; count]; n];
     let mut unbounded = Vec::new();
     let y = phasors(wheels);
-    let mut matrix = [C64::new(0.0, 0.0); DOF * DOF];
-    let mut rhs = [C64::new(0.0, 0.0); DOF];
+    let mut matrix = [C64::new(0.0, 0.0); MAX_DOF * MAX_DOF];
+    let mut rhs = [C64::new(0.0, 0.0); MAX_DOF];
     let resonances = undamped_resonances(system);
     for (k, &f) in frequencies_hz.iter().enumerate() {
         let omega = 2.0 * PI * f;
@@ -264,10 +273,10 @@ pub fn road_wheels(system: &System, wavelength: f64, amplitude: f64, tracks: Tra
 pub struct ForcedShape {
     /// The frequency, Hz.
     pub frequency_hz: f64,
-    /// Amplitude of each coordinate, m or rad.
-    pub amplitude: [f64; DOF],
+    /// Amplitude of each of the car's coordinates, m or rad.
+    pub amplitude: Vec<f64>,
     /// Phase of each coordinate relative to the sine input, degrees.
-    pub phase_deg: [f64; DOF],
+    pub phase_deg: Vec<f64>,
     /// True at an undamped resonance (the amplitudes are then +∞).
     pub unbounded: bool,
 }
@@ -278,12 +287,7 @@ pub fn forced_shape(system: &System, frequency_hz: f64, wheels: &WheelHarmonics)
         return Err(ModelError::option("frequencyHz", frequency_hz, format!("a frequency from 0 to {} Hz", crate::text::numfmt::number(MAX_FREQUENCY_HZ))));
     }
     let r = frequency_response(system, &[frequency_hz], wheels)?;
-    let mut shape = ForcedShape { frequency_hz, amplitude: [0.0; DOF], phase_deg: [0.0; DOF], unbounded: !r.unbounded.is_empty() };
-    for i in 0..DOF {
-        shape.amplitude[i] = r.magnitude[i][0];
-        shape.phase_deg[i] = r.phase_deg[i][0];
-    }
-    Ok(shape)
+    Ok(ForcedShape { frequency_hz, amplitude: r.magnitude.iter().map(|m| m[0]).collect(), phase_deg: r.phase_deg.iter().map(|p| p[0]).collect(), unbounded: !r.unbounded.is_empty() })
 }
 
 /// A sinusoidal road of one wavelength crossed at a range of speeds.
@@ -469,9 +473,9 @@ mod tests {
         let wheels = [Some(Harmonic { amplitude: 0.01, phase_deg: 30.0 }), Some(Harmonic { amplitude: 0.02, phase_deg: -70.0 }), None, Some(Harmonic { amplitude: 0.005, phase_deg: 0.0 })];
         let x = complex_response(&sys, omega, &wheels).unwrap();
         let y = phasors(&wheels);
-        for i in 0..DOF {
+        for i in 0..MAX_DOF {
             let mut lhs = C64::new(0.0, 0.0);
-            for j in 0..DOF {
+            for j in 0..MAX_DOF {
                 lhs += C64::new(sys.stiffness[(i, j)] - omega * omega * sys.mass[(i, j)], omega * sys.damping[(i, j)]) * x[j];
             }
             let mut rhs = C64::new(0.0, 0.0);

@@ -5,7 +5,7 @@
 use crate::model::assembly::System;
 use crate::error::ModelError;
 use crate::analysis::frf::{nondimensional_scale, validate_frequencies, validate_wheels, WheelHarmonics};
-use crate::model::DOF;
+use crate::model::MAX_DOF;
 use crate::inputs::signals::{Signal, WheelSignals};
 use crate::analysis::statespace::rk4_step_limit;
 use crate::analysis::transient::{integrate_with_spectrum, spectrum, Method, TransientOptions};
@@ -59,7 +59,7 @@ pub fn frequency_response_rk4(system: &System, frequencies_hz: &[f64], wheels: &
     let scale = nondimensional_scale(system);
     // Until e^(−σt) < 1e-7 of the start.
     let settle = (7.0 * 10f64.ln() / slowest_decay).min(600.0);
-    let mut amplitude = vec![vec![0.0; frequencies_hz.len()]; DOF];
+    let mut amplitude = vec![vec![0.0; frequencies_hz.len()]; system.n()];
     let mut steps_used = Vec::with_capacity(frequencies_hz.len());
     for (k, &f) in frequencies_hz.iter().enumerate() {
         if f <= 0.0 {
@@ -94,14 +94,14 @@ pub fn frequency_response_rk4(system: &System, frequencies_hz: &[f64], wheels: &
             time_step: h,
             method: Method::Rk4,
             wheels: signals,
-            initial_displacement: [0.0; DOF],
-            initial_velocity: [0.0; DOF],
+            initial_displacement: [0.0; MAX_DOF],
+            initial_velocity: [0.0; MAX_DOF],
         };
         let t = integrate_with_spectrum(system, &options, &car_spectrum)?;
         // The last two periods, without the duplicate end sample.
         let end = t.time.len() - 1;
         let start = end - 2 * per_period;
-        for i in 0..DOF {
+        for i in 0..system.n() {
             let a = harmonic_amplitude(&t.displacement[i][start..end], &t.time[start..end], 2.0 * PI * f);
             amplitude[i][k] = a * scale[i] / ym;
         }
@@ -123,7 +123,7 @@ mod tests {
         let f = [0.7, 1.8, 2.13, 5.0, 11.3, 19.0];
         let rk4 = frequency_response_rk4(&sys, &f, &wheels).unwrap();
         let exact = frequency_response(&sys, &f, &wheels).unwrap();
-        for i in 0..DOF {
+        for i in 0..sys.n() {
             for k in 0..f.len() {
                 let (a, b) = (rk4.amplitude[i][k], exact.amplitude[i][k]);
                 assert!((a - b).abs() < 1e-4 * b.max(1e-3), "coordinate {i} at {} Hz: {a} vs {b}", f[k]);

@@ -12,7 +12,7 @@ use crate::inputs::road::N0;
 use crate::measures::ride::{comfort_band, point_row, static_tyre_loads, wk_gain_squared};
 use crate::model::assembly::System;
 use crate::model::params::Parameters;
-use crate::model::{points, DOF, DOF_NAMES, INPUTS};
+use crate::model::{points, MAX_DOF, DOF_NAMES, INPUTS};
 use nalgebra::Complex;
 use std::f64::consts::PI;
 
@@ -24,25 +24,54 @@ const BODY_BOUNCE: usize = 2;
 /// the right track, y2 front left and y4 rear left on the left one.
 const TRACKS: [(usize, usize); 2] = [(0, 2), (1, 3)];
 
-/// The outputs whose PSD and RMS are computed, in this order: the seven coordinates, the body
-/// acceleration ẍ3, its ISO 2631-1 Wk-weighted value, the suspension travel at each corner
-/// (body corner minus axle end, m) and the dynamic tyre load at each wheel (N).
-pub const OUTPUTS: usize = DOF + 2 + 2 * INPUTS;
+/// The outputs whose PSD and RMS are computed, in this order: the coordinates (MAX_DOF slots,
+/// the car's first n used), the body acceleration ẍ3, its ISO 2631-1 Wk-weighted value, the
+/// seat's acceleration ẍs and its weighted value (zero without a seat), the suspension travel at
+/// each corner (body corner minus axle end, m) and the dynamic tyre load at each wheel (N).
+pub const OUTPUTS: usize = MAX_DOF + 4 + 2 * INPUTS;
 /// Output index of the body acceleration.
-pub const BODY_ACCELERATION: usize = DOF;
+pub const BODY_ACCELERATION: usize = MAX_DOF;
 /// Output index of the Wk-weighted body acceleration.
-pub const WEIGHTED_BODY_ACCELERATION: usize = DOF + 1;
+pub const WEIGHTED_BODY_ACCELERATION: usize = MAX_DOF + 1;
+/// Output index of the seat's acceleration (with the seat only).
+pub const SEAT_ACCELERATION: usize = MAX_DOF + 2;
+/// Output index of the Wk-weighted seat acceleration, where ISO 2631-1 assesses a seated rider.
+pub const WEIGHTED_SEAT_ACCELERATION: usize = MAX_DOF + 3;
 /// Output index of the suspension travel at wheel r: `SUSPENSION_TRAVEL + r`.
-pub const SUSPENSION_TRAVEL: usize = DOF + 2;
+pub const SUSPENSION_TRAVEL: usize = MAX_DOF + 4;
 /// Output index of the dynamic tyre load at wheel r: `TYRE_LOAD + r`.
-pub const TYRE_LOAD: usize = DOF + 2 + INPUTS;
+pub const TYRE_LOAD: usize = MAX_DOF + 4 + INPUTS;
+/// Index of the seat's bounce xs among the coordinates.
+const SEAT_BOUNCE: usize = crate::model::PAPER_DOF;
+
+/// Whether output `k` exists for a car with `n` coordinates: its coordinates, and the seat's
+/// accelerations only with the seat.
+pub fn output_present(k: usize, n: usize) -> bool {
+    match k {
+        _ if k < MAX_DOF => k < n,
+        SEAT_ACCELERATION | WEIGHTED_SEAT_ACCELERATION => n > SEAT_BOUNCE,
+        _ => true,
+    }
+}
+
+/// The output whose weighted RMS the comfort band reads: the seat's when there is one (ISO
+/// 2631-1 assesses a seated rider at the seat), else the body's at G3.
+pub fn comfort_output(system: &System) -> usize {
+    if system.n() > SEAT_BOUNCE {
+        WEIGHTED_SEAT_ACCELERATION
+    } else {
+        WEIGHTED_BODY_ACCELERATION
+    }
+}
 
 /// The output names used by the JS API, in output order.
 pub fn output_names() -> [&'static str; OUTPUTS] {
     let mut names = [""; OUTPUTS];
-    names[..DOF].copy_from_slice(&DOF_NAMES);
+    names[..MAX_DOF].copy_from_slice(&DOF_NAMES);
     names[BODY_ACCELERATION] = "bodyAcceleration";
     names[WEIGHTED_BODY_ACCELERATION] = "weightedBodyAcceleration";
+    names[SEAT_ACCELERATION] = "seatAcceleration";
+    names[WEIGHTED_SEAT_ACCELERATION] = "weightedSeatAcceleration";
     for r in 0..INPUTS {
         names[SUSPENSION_TRAVEL + r] = ["suspensionTravel.y1", "suspensionTravel.y2", "suspensionTravel.y3", "suspensionTravel.y4"][r];
         names[TYRE_LOAD + r] = ["tyreLoad.y1", "tyreLoad.y2", "tyreLoad.y3", "tyreLoad.y4"][r];
@@ -140,8 +169,8 @@ impl Band {
 struct Outputs {
     system: System,
     /// Body corner and axle end rows of each wheel (coefficients of the coordinates).
-    corner: [[f64; DOF]; INPUTS],
-    axle: [[f64; DOF]; INPUTS],
+    corner: [[f64; MAX_DOF]; INPUTS],
+    axle: [[f64; MAX_DOF]; INPUTS],
 }
 
 impl Outputs {
@@ -154,13 +183,13 @@ impl Outputs {
     /// The complex response of every coordinate to R road inputs u (one column each: the
     /// phasors of the four wheels' heights) at ω; `false` where the dynamic stiffness is
     /// singular (an undamped resonance).
-    fn coordinate_response<const R: usize>(&self, omega: f64, u: &[[C64; INPUTS]; R], q: &mut [[C64; R]; DOF]) -> bool {
+    fn coordinate_response<const R: usize>(&self, omega: f64, u: &[[C64; INPUTS]; R], q: &mut [[C64; R]; MAX_DOF]) -> bool {
         let s = &self.system;
         let w2 = omega * omega;
         for idx in &s.groups {
             let n = idx.len();
-            let mut a = [C64::new(0.0, 0.0); DOF * DOF];
-            let mut b = [[C64::new(0.0, 0.0); R]; DOF];
+            let mut a = [C64::new(0.0, 0.0); MAX_DOF * MAX_DOF];
+            let mut b = [[C64::new(0.0, 0.0); R]; MAX_DOF];
             for (r, &i) in idx.iter().enumerate() {
                 for (c, &j) in idx.iter().enumerate() {
                     a[r * n + c] = C64::new(s.stiffness[(i, j)] - w2 * s.mass[(i, j)], omega * s.damping[(i, j)]);
@@ -183,19 +212,22 @@ impl Outputs {
     }
 
     /// Adds |o|²·g of every output of one road input column to `out`.
-    fn add_outputs(&self, omega: f64, weight_squared: f64, g: f64, u: &[C64; INPUTS], q: &[C64; DOF], out: &mut [f64; OUTPUTS]) {
-        for i in 0..DOF {
+    fn add_outputs(&self, omega: f64, weight_squared: f64, g: f64, u: &[C64; INPUTS], q: &[C64; MAX_DOF], out: &mut [f64; OUTPUTS]) {
+        for i in 0..MAX_DOF {
             out[i] += g * q[i].norm_sqr();
         }
         let acceleration = q[BODY_BOUNCE] * (-omega * omega);
         out[BODY_ACCELERATION] += g * acceleration.norm_sqr();
         out[WEIGHTED_BODY_ACCELERATION] += g * weight_squared * acceleration.norm_sqr();
+        let seat = q[SEAT_BOUNCE] * (-omega * omega);
+        out[SEAT_ACCELERATION] += g * seat.norm_sqr();
+        out[WEIGHTED_SEAT_ACCELERATION] += g * weight_squared * seat.norm_sqr();
         let p = &self.system.params;
         let tyre = C64::new(p.k1, omega * p.c1);
         for wheel in 0..INPUTS {
             let mut corner = C64::new(0.0, 0.0);
             let mut axle = C64::new(0.0, 0.0);
-            for i in 0..DOF {
+            for i in 0..MAX_DOF {
                 corner += q[i] * self.corner[wheel][i];
                 axle += q[i] * self.axle[wheel][i];
             }
@@ -222,7 +254,7 @@ impl Outputs {
         out.fill(0.0);
         let solved = match road.tracks {
             TrackModel::Independent => {
-                let mut q = [[C64::new(0.0, 0.0); 2]; DOF];
+                let mut q = [[C64::new(0.0, 0.0); 2]; MAX_DOF];
                 let ok = self.coordinate_response(omega, &columns, &mut q);
                 for (t, column) in columns.iter().enumerate() {
                     self.add_outputs(omega, weight_squared, g, column, &q.map(|row| row[t]), out);
@@ -231,7 +263,7 @@ impl Outputs {
             }
             TrackModel::Identical => {
                 let both = [std::array::from_fn(|k| columns[0][k] + columns[1][k])];
-                let mut q = [[C64::new(0.0, 0.0); 1]; DOF];
+                let mut q = [[C64::new(0.0, 0.0); 1]; MAX_DOF];
                 let ok = self.coordinate_response(omega, &both, &mut q);
                 self.add_outputs(omega, weight_squared, g, &both[0], &q.map(|row| row[0]), out);
                 ok
@@ -355,8 +387,11 @@ pub struct RideSpectrum {
     /// The Gaussian probability that a wheel's dynamic load exceeds its static load, i.e. that
     /// the tyre would leave the road: P(|F| > F_static) / 2 = ½·erfc(F_static / (σ_F·√2)).
     pub wheel_lift_probability: [f64; INPUTS],
-    /// ISO 2631-1 annex C band of the weighted RMS body acceleration.
+    /// ISO 2631-1 annex C band of the weighted RMS acceleration at the seat, or at the body
+    /// without one.
     pub comfort: String,
+    /// The car's number of coordinates (the outputs beyond them are absent).
+    pub coordinates: usize,
     /// The band of the RMS integrals, Hz.
     pub band: Band,
     /// The temporal frequencies a generated ISO 8608 road (`inputs::road`) covers at this
@@ -472,7 +507,8 @@ pub fn ride_spectrum(system: &System, road: &RoadSpectrum, band: Band, frequenci
         rms: measures.rms,
         static_load: measures.static_load,
         wheel_lift_probability: measures.wheel_lift_probability,
-        comfort: comfort_band(measures.rms[WEIGHTED_BODY_ACCELERATION]),
+        comfort: comfort_band(measures.rms[comfort_output(system)]),
+        coordinates: system.n(),
         band,
         generated_road_band: Band { low: crate::inputs::road::BAND.0 * road.speed, high: crate::inputs::road::BAND.1 * road.speed },
     })
@@ -496,6 +532,8 @@ pub struct RideSweep {
     pub tyre_load_ratio: Vec<f64>,
     /// The largest RMS suspension travel over the corners, per speed, m.
     pub suspension_travel_max: Vec<f64>,
+    /// The car's number of coordinates (the outputs beyond them are absent).
+    pub coordinates: usize,
 }
 
 /// The ride measures at each speed (the road's own `speed` is not used).
@@ -510,6 +548,7 @@ pub fn ride_vs_speed(system: &System, road: &RoadSpectrum, speeds_mps: &[f64], b
         wheel_lift_probability: vec![Vec::with_capacity(speeds_mps.len()); INPUTS],
         tyre_load_ratio: Vec::with_capacity(speeds_mps.len()),
         suspension_travel_max: Vec::with_capacity(speeds_mps.len()),
+        coordinates: system.n(),
     };
     for (i, &v) in speeds_mps.iter().enumerate() {
         let at = RoadSpectrum { speed: v, ..*road };
@@ -615,9 +654,29 @@ mod tests {
     }
 
     #[test]
+    fn a_rigid_seat_at_g3_feels_the_body_and_a_soft_one_isolates_it() {
+        // Closed forms: a seat on a spring 10⁴ times the suspension's at G3 moves with x3, so its
+        // RMS accelerations equal the body's; a seat whose own frequency (1 Hz) lies far below the
+        // body's wheel-hop and pitch frequencies filters them, so its unweighted RMS is smaller.
+        let rigid = System::new(&Parameters { ms: 80.0, ks: 1e9, cs: 0.0, ls: 0.0, bs: 0.0, ..Parameters::default() }).unwrap();
+        let rd = road("C", 20.0, TrackModel::Independent);
+        let r = ride_spectrum(&rigid, &rd, Band::default(), &[1.0, 2.0]).unwrap();
+        for (seat, body) in [(SEAT_ACCELERATION, BODY_ACCELERATION), (WEIGHTED_SEAT_ACCELERATION, WEIGHTED_BODY_ACCELERATION)] {
+            assert!((r.rms[seat] / r.rms[body] - 1.0).abs() < 1e-3, "{}: {} vs {}", output_names()[seat], r.rms[seat], r.rms[body]);
+        }
+        assert_eq!(r.comfort, comfort_band(r.rms[WEIGHTED_SEAT_ACCELERATION]), "the comfort band is the seat's");
+        let k = 80.0 * (2.0 * PI * 1.0f64).powi(2);
+        let soft = System::new(&Parameters { ms: 80.0, ks: k, cs: 0.3 * 2.0 * (k * 80.0).sqrt(), ls: 0.0, bs: 0.0, ..Parameters::default() }).unwrap();
+        let s = ride_spectrum(&soft, &rd, Band::default(), &[1.0]).unwrap();
+        assert!(s.rms[SEAT_ACCELERATION] < s.rms[BODY_ACCELERATION], "{} vs {}", s.rms[SEAT_ACCELERATION], s.rms[BODY_ACCELERATION]);
+        // Without a seat those outputs are absent.
+        assert!(!output_present(SEAT_ACCELERATION, 7) && output_present(SEAT_ACCELERATION, 8));
+    }
+
+    #[test]
     fn identical_tracks_excite_no_roll() {
         let r = ride_rms(&paper(), &road("C", 20.0, TrackModel::Identical), Band::default()).unwrap();
-        for i in 4..DOF {
+        for i in 4..MAX_DOF {
             assert_eq!(r.rms[i], 0.0, "{} moves on identical tracks", DOF_NAMES[i]);
         }
         assert!(r.rms[BODY_BOUNCE] > 0.0);
@@ -628,7 +687,7 @@ mod tests {
         // Linearity: RMS ∝ √Gd(n0); class D is 4× class C.
         let c = ride_rms(&paper(), &road("C", 25.0, TrackModel::Independent), Band::default()).unwrap();
         let d = ride_rms(&paper(), &road("D", 25.0, TrackModel::Independent), Band::default()).unwrap();
-        for k in 0..OUTPUTS {
+        for k in (0..OUTPUTS).filter(|&k| output_present(k, 7)) {
             assert!((d.rms[k] / c.rms[k] - 2.0).abs() < 1e-9, "{}: {}", output_names()[k], d.rms[k] / c.rms[k]);
         }
     }
@@ -654,7 +713,7 @@ mod tests {
                 sum[o] += w * s[o] * f;
             }
         }
-        for o in 0..OUTPUTS {
+        for o in (0..OUTPUTS).filter(|&o| output_present(o, 7)) {
             let reference = sum[o].sqrt();
             assert!((fast.rms[o] / reference - 1.0).abs() < 1e-6, "{}: {} vs {}", output_names()[o], fast.rms[o], reference);
         }
@@ -692,7 +751,7 @@ mod tests {
                 other => panic!("unknown line kind {other}"),
             }
         }
-        assert_eq!(checked, 3 * 2 * 3 * OUTPUTS);
+        assert_eq!(checked, 3 * 2 * 3 * (0..OUTPUTS).filter(|&k| output_present(k, 7)).count());
         eprintln!("worst relative difference from the NumPy reference: {worst:e}");
     }
 
@@ -725,7 +784,7 @@ mod tests {
         let speed = 20.0;
         let duration = 120.0;
         let wheels = crate::inputs::road_events::iso8608("C", speed, 7.0, system.params.L1 + system.params.L2).unwrap();
-        let options = TransientOptions { duration, time_step: 2e-3, method: Method::Exact, wheels, initial_displacement: [0.0; DOF], initial_velocity: [0.0; DOF] };
+        let options = TransientOptions { duration, time_step: 2e-3, method: Method::Exact, wheels, initial_displacement: [0.0; MAX_DOF], initial_velocity: [0.0; MAX_DOF] };
         let record = crate::measures::record::transient_record(&system, &options).unwrap();
         let ride = &record.ride.summary;
         let road = road("C", speed, TrackModel::Independent);

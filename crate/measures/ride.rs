@@ -2,7 +2,7 @@
 //! z², suspension travel, dynamic tyre load, and the ISO 2631-1 Wk-weighted body acceleration.
 
 use crate::model::assembly::System;
-use crate::model::{points, DOF, INPUTS};
+use crate::model::{points, MAX_DOF, INPUTS};
 use crate::analysis::transient::Trajectory;
 use nalgebra::{DMatrix, DVector};
 use std::f64::consts::PI;
@@ -27,8 +27,25 @@ pub struct RideMeasures {
     pub body_acceleration: Vec<f64>,
     /// The same, Wk-weighted, m/s².
     pub weighted_acceleration: Vec<f64>,
+    /// The seat's vertical acceleration, m/s² (empty without a seat).
+    pub seat_acceleration: Vec<f64>,
+    /// The same, Wk-weighted, m/s² (empty without a seat, or with too coarse a step).
+    pub weighted_seat_acceleration: Vec<f64>,
     /// Summary numbers.
     pub summary: RideSummary,
+}
+
+/// The ride at the seat: where ISO 2631-1 assesses a seated rider.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SeatRide {
+    /// Wk-weighted RMS seat acceleration, m/s²; `None` when the step is too coarse.
+    pub weighted_rms: Option<f64>,
+    /// Vibration dose value at the seat, m/s^1.75.
+    pub vibration_dose_value: Option<f64>,
+    /// Unweighted RMS seat acceleration, m/s².
+    pub unweighted_rms: f64,
+    /// Peak |seat acceleration|, m/s².
+    pub peak_acceleration: f64,
 }
 
 /// Scalar ride measures.
@@ -38,8 +55,11 @@ pub struct RideSummary {
     pub weighted_rms: Option<f64>,
     /// Vibration dose value (∫a_w⁴dt)^¼, m/s^1.75 (ISO 2631-1, for shocks).
     pub vibration_dose_value: Option<f64>,
-    /// The ISO 2631-1 Annex C comfort band(s) the weighted RMS falls in.
+    /// The ISO 2631-1 Annex C comfort band(s) the weighted RMS falls in: at the seat when the car
+    /// has one, else at the body's G3.
     pub comfort: String,
+    /// The ride at the seat, with a seat.
+    pub seat: Option<SeatRide>,
     /// Unweighted RMS body acceleration, m/s².
     pub unweighted_rms: f64,
     /// Peak |body acceleration|, m/s².
@@ -58,11 +78,11 @@ pub struct RideSummary {
 }
 
 /// Static tyre loads: the body's weight split by the lever rule, plus half an axle each. A car
-/// that is not symmetric about its centre line (its body's mass centre off it) shares its weight
-/// between left and right as its springs decide: the loads come from the static deflection.
+/// with a seat, or one not symmetric about its centre line (its body's mass centre off it),
+/// shares its weight as its springs decide: the loads come from the static deflection.
 pub fn static_tyre_loads(system: &System) -> [f64; INPUTS] {
     let p = &system.params;
-    if system.extensions.offset {
+    if system.extensions.offset || system.extensions.seat {
         if let Some(loads) = static_loads_from_deflection(system) {
             return loads;
         }
@@ -284,9 +304,9 @@ fn peak(v: &[f64]) -> f64 {
 }
 
 /// Numeric rows of a point's displacement over the coordinates.
-pub(crate) fn point_row(system: &System, point: usize) -> [f64; DOF] {
+pub(crate) fn point_row(system: &System, point: usize) -> [f64; MAX_DOF] {
     let values = system.params.values();
-    let mut row = [0.0; DOF];
+    let mut row = [0.0; MAX_DOF];
     for (i, c) in system.model.points[point].displacement.coordinates.iter().enumerate() {
         row[i] = c.eval_values(&values);
     }
@@ -297,11 +317,11 @@ pub(crate) fn point_row(system: &System, point: usize) -> [f64; DOF] {
 pub fn ride_measures(system: &System, t: &Trajectory) -> (RideMeasures, Vec<String>) {
     let count = t.time.len();
     let dt = if count > 1 { t.time[1] - t.time[0] } else { 1.0 };
-    let corner_rows: Vec<[f64; DOF]> = (0..INPUTS).map(|r| point_row(system, points::body_corner(r))).collect();
-    let axle_rows: Vec<[f64; DOF]> = (0..INPUTS).map(|r| point_row(system, points::axle_end(r))).collect();
+    let corner_rows: Vec<[f64; MAX_DOF]> = (0..INPUTS).map(|r| point_row(system, points::body_corner(r))).collect();
+    let axle_rows: Vec<[f64; MAX_DOF]> = (0..INPUTS).map(|r| point_row(system, points::axle_end(r))).collect();
     // Series by series over contiguous slices: a point's displacement is a sum of a few
     // coordinates times constants, which the compiler vectorises.
-    let combination = |row: &[f64; DOF]| -> Vec<f64> {
+    let combination = |row: &[f64; MAX_DOF]| -> Vec<f64> {
         let mut out = vec![0.0; count];
         for (i, &coefficient) in row.iter().enumerate() {
             if coefficient != 0.0 {
@@ -332,6 +352,17 @@ pub fn ride_measures(system: &System, t: &Trajectory) -> (RideMeasures, Vec<Stri
         Some((_, true)) => {}
     }
     let weighted = weighting.map(|(w, _)| w).unwrap_or_default();
+    let seat_acceleration = t.seat_acceleration.clone();
+    let weighted_seat = if seat_acceleration.is_empty() { Vec::new() } else { wk_filter(&seat_acceleration, dt).map(|(w, _)| w).unwrap_or_default() };
+    let seat = (!seat_acceleration.is_empty()).then(|| {
+        let weighted_rms = (!weighted_seat.is_empty()).then(|| rms(&weighted_seat));
+        SeatRide {
+            weighted_rms,
+            vibration_dose_value: weighted_rms.map(|_| vibration_dose_value(&weighted_seat, dt)),
+            unweighted_rms: rms(&seat_acceleration),
+            peak_acceleration: peak(&seat_acceleration),
+        }
+    });
     let static_load = static_tyre_loads(system);
     let (weighted_rms, vdv) = if weighted.is_empty() {
         (None, None)
@@ -341,7 +372,8 @@ pub fn ride_measures(system: &System, t: &Trajectory) -> (RideMeasures, Vec<Stri
     let mut summary = RideSummary {
         weighted_rms,
         vibration_dose_value: vdv,
-        comfort: weighted_rms.map_or_else(|| "not computed: the time step is too coarse".to_string(), comfort_band),
+        comfort: seat.as_ref().map_or(weighted_rms, |s| s.weighted_rms).map_or_else(|| "not computed: the time step is too coarse".to_string(), comfort_band),
+        seat,
         unweighted_rms: rms(&body_acceleration),
         peak_acceleration: peak(&body_acceleration),
         suspension_travel_rms: [0.0; INPUTS],
@@ -364,7 +396,18 @@ pub fn ride_measures(system: &System, t: &Trajectory) -> (RideMeasures, Vec<Stri
         warnings.push("a wheel's dynamic unloading exceeds its static load: the real tyre would leave the road, which this linear model does not represent".into());
     }
     (
-        RideMeasures { corners, z2, suspension_travel: travel, tyre_load: tyre, static_tyre_load: static_load, body_acceleration, weighted_acceleration: weighted, summary },
+        RideMeasures {
+            corners,
+            z2,
+            suspension_travel: travel,
+            tyre_load: tyre,
+            static_tyre_load: static_load,
+            body_acceleration,
+            weighted_acceleration: weighted,
+            seat_acceleration,
+            weighted_seat_acceleration: weighted_seat,
+            summary,
+        },
         warnings,
     )
 }
@@ -484,14 +527,39 @@ mod tests {
     #[test]
     fn static_loads_of_an_asymmetric_body_equal_the_independent_reference() {
         // tests/reference/fullcar_extended.py solves K q0 = −g m from its own matrices.
-        for (case, p) in [("c", crate::Parameters { e: 0.1, ..Default::default() })] {
+        let seat = crate::Parameters { ms: 80.0, ks: 40_000.0, cs: 800.0, ls: 0.3, bs: 0.35, ..Default::default() };
+        let all = crate::Parameters { kr1: 20_000.0, kr2: 10_000.0, e: 0.1, ..seat };
+        for (case, p) in [("c", crate::Parameters { e: 0.1, ..Default::default() }), ("b", seat), ("abc", all)] {
             let loads = static_tyre_loads(&System::new(&p).unwrap());
             for (ours, reference) in loads.iter().zip(crate::model::reference::case_numbers("static", case)) {
                 assert!((ours - reference).abs() <= 1e-9 * reference, "case {case}: {ours} N against {reference} N");
             }
-            // The left wheels carry more: G3 is to the left.
+            // The left wheels carry more: G3 and the seat are to the left.
             assert!(loads[1] > loads[0] && loads[3] > loads[2]);
+            // And the tyres carry the whole weight.
+            let weight = GRAVITY * (p.m1 + p.m2 + p.m3 + p.ms);
+            assert!((loads.iter().sum::<f64>() - weight).abs() <= 1e-9 * weight);
         }
+    }
+
+    #[test]
+    fn a_rigid_seat_on_the_centre_line_feels_the_body_at_g3() {
+        // Closed form: a seat on a spring 10⁴ times stiffer than the suspension, at G3 (ls = bs = 0),
+        // moves with the body point under it, x3; its acceleration is the body's. Its own 560 Hz
+        // mode is damped (ζ ≈ 0.5) so that the pulse's edges do not leave it ringing.
+        let p = crate::Parameters { ms: 80.0, ks: 1e9, cs: 3e5, ls: 0.0, bs: 0.0, ..Default::default() };
+        let system = System::new(&p).unwrap();
+        let mut wheels = crate::inputs::signals::WheelSignals::none();
+        wheels.0[0].push(crate::inputs::signals::Signal::Pulse { height: 0.02, duration: 0.05, delay: 0.0 });
+        let options = crate::analysis::transient::TransientOptions { duration: 2.0, time_step: 1e-4, method: crate::analysis::transient::Method::Exact, wheels, initial_displacement: [0.0; MAX_DOF], initial_velocity: [0.0; MAX_DOF] };
+        let t = crate::analysis::transient::integrate(&system, &options).unwrap();
+        let (ride, _) = ride_measures(&system, &t);
+        let seat = ride.summary.seat.as_ref().expect("a seat's ride");
+        assert!((seat.unweighted_rms / ride.summary.unweighted_rms - 1.0).abs() < 1e-3, "{} vs {}", seat.unweighted_rms, ride.summary.unweighted_rms);
+        let (seat_w, body_w) = (seat.weighted_rms.unwrap(), ride.summary.weighted_rms.unwrap());
+        assert!((seat_w / body_w - 1.0).abs() < 1e-3, "{seat_w} vs {body_w}");
+        // The comfort band is the seat's.
+        assert_eq!(ride.summary.comfort, comfort_band(seat_w));
     }
 
     #[test]

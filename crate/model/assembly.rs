@@ -2,7 +2,7 @@
 //! (paper, eq. 8) from the model's element list, symbolically and numerically, and detection of
 //! the decoupled groups from the matrices' structure.
 
-use crate::model::{ElementKind, Extensions, Model, DOF, INPUTS};
+use crate::model::{ElementKind, Extensions, Model, MAX_DOF, INPUTS};
 use crate::model::params::{Parameters, PARAMETER_COUNT};
 use crate::model::symbolic::Poly;
 use nalgebra::{DMatrix, SMatrix};
@@ -51,18 +51,19 @@ fn no_sources(rows: usize, cols: usize) -> Contributions {
 /// For an element of coefficient k and deflection δ = d·q + e·y, the energy ½kδ² contributes
 /// k·dᵢdⱼ to Kᵢⱼ and, moved to the right-hand side, −k·dᵢeᵣ to Ky (the same for dampers with δ̇).
 pub fn assemble_symbolic(model: &Model) -> SymbolicSystem {
-    let mut mass = zeros(DOF, DOF);
+    let n = model.coordinates.len();
+    let mut mass = zeros(n, n);
     for (i, c) in model.coordinates.iter().enumerate() {
         mass[i][i] = Poly::param(c.inertia);
     }
-    let mut damping = zeros(DOF, DOF);
-    let mut stiffness = zeros(DOF, DOF);
-    let mut input_stiffness = zeros(DOF, INPUTS);
-    let mut input_damping = zeros(DOF, INPUTS);
-    let mut damping_sources = no_sources(DOF, DOF);
-    let mut stiffness_sources = no_sources(DOF, DOF);
-    let mut input_stiffness_sources = no_sources(DOF, INPUTS);
-    let mut input_damping_sources = no_sources(DOF, INPUTS);
+    let mut damping = zeros(n, n);
+    let mut stiffness = zeros(n, n);
+    let mut input_stiffness = zeros(n, INPUTS);
+    let mut input_damping = zeros(n, INPUTS);
+    let mut damping_sources = no_sources(n, n);
+    let mut stiffness_sources = no_sources(n, n);
+    let mut input_stiffness_sources = no_sources(n, INPUTS);
+    let mut input_damping_sources = no_sources(n, INPUTS);
     for (index, element) in model.elements.iter().enumerate() {
         let delta = element.deflection(model);
         let coefficient = Poly::param(element.coefficient);
@@ -70,13 +71,13 @@ pub fn assemble_symbolic(model: &Model) -> SymbolicSystem {
             ElementKind::Spring => (&mut stiffness, &mut stiffness_sources, &mut input_stiffness, &mut input_stiffness_sources),
             ElementKind::Damper => (&mut damping, &mut damping_sources, &mut input_damping, &mut input_damping_sources),
         };
-        for i in 0..DOF {
+        for i in 0..n {
             let di = &delta.coordinates[i];
             if di.is_zero() {
                 continue;
             }
             let kdi = &coefficient * di;
-            for j in 0..DOF {
+            for j in 0..n {
                 let dj = &delta.coordinates[j];
                 if dj.is_zero() {
                     continue;
@@ -171,10 +172,11 @@ pub fn symbolic_for(extensions: Extensions) -> &'static SymbolicSystem {
     SYSTEMS[extensions.index()].get_or_init(|| assemble_symbolic(model_for(extensions)))
 }
 
-/// 7×7 matrix.
-pub type Mat7 = SMatrix<f64, DOF, DOF>;
-/// 7×4 matrix.
-pub type Mat7x4 = SMatrix<f64, DOF, INPUTS>;
+/// A square matrix over the coordinates, MAX_DOF × MAX_DOF: a car's n × n matrix in its top-left
+/// corner and zeros beyond (a fixed size keeps the analyses free of allocation).
+pub type Mat7 = SMatrix<f64, MAX_DOF, MAX_DOF>;
+/// The input matrices, MAX_DOF × 4, likewise padded.
+pub type Mat7x4 = SMatrix<f64, MAX_DOF, INPUTS>;
 
 /// The numeric system for one parameter set.
 #[derive(Debug, Clone)]
@@ -202,7 +204,7 @@ pub struct System {
 }
 
 fn evaluate<const R: usize, const C: usize>(m: &PolyMatrix, values: &[f64; PARAMETER_COUNT]) -> SMatrix<f64, R, C> {
-    SMatrix::<f64, R, C>::from_fn(|i, j| m[i][j].eval_values(values))
+    SMatrix::<f64, R, C>::from_fn(|i, j| m.get(i).and_then(|row| row.get(j)).map_or(0.0, |p| p.eval_values(values)))
 }
 
 impl System {
@@ -227,12 +229,23 @@ impl System {
         })
     }
 
-    /// The square sub-block of a 7×7 matrix on the given coordinates.
+    /// The number of coordinates this car has (7, or 8 with the seat).
+    pub fn n(&self) -> usize {
+        self.model.coordinates.len()
+    }
+
+    /// This car's n × n part of a padded matrix.
+    pub fn square(&self, m: &Mat7) -> DMatrix<f64> {
+        let n = self.n();
+        DMatrix::from_fn(n, n, |i, j| m[(i, j)])
+    }
+
+    /// The square sub-block of a padded matrix on the given coordinates.
     pub fn block(m: &Mat7, idx: &[usize]) -> DMatrix<f64> {
         DMatrix::from_fn(idx.len(), idx.len(), |i, j| m[(idx[i], idx[j])])
     }
 
-    /// The rows of a 7×4 input matrix on the given coordinates.
+    /// The rows of a padded input matrix on the given coordinates.
     pub fn input_block(m: &Mat7x4, idx: &[usize]) -> DMatrix<f64> {
         DMatrix::from_fn(idx.len(), INPUTS, |i, j| m[(idx[i], j)])
     }
@@ -363,7 +376,7 @@ mod tests {
     fn extended_matrices_equal_the_independent_sympy_derivation_term_by_term() {
         // tests/reference/fullcar_extended.py derives M, C, K, Ky, Cy from the energies with every
         // extension; the terms of extensions this model lacks are left out of the comparison.
-        let all = Extensions { front_bar: true, rear_bar: true, offset: true };
+        let all = Extensions { front_bar: true, rear_bar: true, offset: true, seat: true, seat_ahead: true, seat_aside: true };
         let sys = symbolic_for(all);
         let n = model_for(all).coordinates.len();
         for (key, matrix, columns) in [("M", &sys.mass, n), ("C", &sys.damping, n), ("K", &sys.stiffness, n), ("Ky", &sys.input_stiffness, INPUTS), ("Cy", &sys.input_damping, INPUTS)] {
@@ -395,10 +408,11 @@ mod tests {
         let sys = System::new(&p).unwrap();
         assert!((sys.stiffness - sys.stiffness.transpose()).abs().max() < 1e-9);
         assert!((sys.damping - sys.damping.transpose()).abs().max() < 1e-9);
+        assert_eq!(sys.n(), 7);
         // eq. (12), entry (4,4): 2(k2 L1² + k3 L2²)
         let expected = 2.0 * (p.k2 * p.L1 * p.L1 + p.k3 * p.L2 * p.L2);
         assert!((sys.stiffness[(3, 3)] - expected).abs() < 1e-6);
-        assert!(sys.stiffness.cholesky().is_some(), "K is positive definite");
-        assert!(sys.mass.cholesky().is_some(), "M is positive definite");
+        assert!(sys.square(&sys.stiffness).cholesky().is_some(), "K is positive definite");
+        assert!(sys.square(&sys.mass).cholesky().is_some(), "M is positive definite");
     }
 }

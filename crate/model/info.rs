@@ -2,9 +2,9 @@
 //! their symbols and the one wording of each, the wheels, the groups and the paper's table, all
 //! derived from the model data.
 
-use super::assembly::{full_car_model, full_car_symbolic};
+use super::assembly::full_car_symbolic;
 use super::params::{self, ParameterInfo};
-use super::{group_name, DOF_NAMES, PAPER_TABLE, WHEELS};
+use super::{group_name, PAPER_TABLE, WHEELS};
 use serde::Serialize;
 
 /// One coordinate.
@@ -91,11 +91,13 @@ pub struct PaperFrequencies {
 #[derive(Debug, Clone, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct ModelInfo {
-    /// The 16 parameters.
+    /// The parameters, the paper's 16 and the extensions'.
     pub parameters: Vec<ParameterInfo>,
     /// Where the assumed damping comes from.
     pub damping_source: &'static str,
-    /// The 7 coordinates.
+    /// Where the seat's assumed values come from.
+    pub seat_source: &'static str,
+    /// Every coordinate a car can have: the paper's 7 and the seat's xs (optional).
     pub dofs: Vec<DofInfo>,
     /// The 4 wheels.
     pub inputs: Vec<InputInfo>,
@@ -109,7 +111,8 @@ pub struct ModelInfo {
 
 /// The model's facts, from the model data and the paper's car's groups.
 pub fn model_info() -> ModelInfo {
-    let model = full_car_model();
+    // Every coordinate a car can have: the paper's seven and the seat's (marked optional).
+    let model = super::assembly::model_for(super::Extensions { seat: true, ..Default::default() });
     let groups = &full_car_symbolic().groups;
     let group_of = |i: usize| groups.iter().position(|g| g.contains(&i)).map_or(0, |g| g + 1);
     let dofs = model
@@ -127,7 +130,7 @@ pub fn model_info() -> ModelInfo {
             positive: c.positive,
             motion: c.motion.name(),
             group: group_of(i),
-            optional: false,
+            optional: i >= super::PAPER_DOF,
         })
         .collect();
     let inputs = WHEELS
@@ -137,12 +140,13 @@ pub fn model_info() -> ModelInfo {
     let groups = groups
         .iter()
         .enumerate()
-        .map(|(g, idx)| GroupInfo { group: g + 1, name: group_name(&model.coordinates, idx), dofs: idx.iter().map(|&i| DOF_NAMES[i]).collect() })
+        .map(|(g, idx)| GroupInfo { group: g + 1, name: group_name(&model.coordinates, idx), dofs: idx.iter().map(|&i| model.coordinates[i].name).collect() })
         .collect();
     let of_group = |g: &str| PAPER_TABLE.iter().filter(|(id, _)| id.starts_with(g)).map(|&(_, f)| f).collect();
     ModelInfo {
         parameters: params::parameter_info(),
         damping_source: params::DAMPING_SOURCE,
+        seat_source: params::SEAT_SOURCE,
         dofs,
         inputs,
         groups,
@@ -204,6 +208,10 @@ pub fn structure(system: &crate::model::assembly::System) -> Structure {
             let side = if p.e > 0.0 { "left" } else { "right" };
             reasons.push(format!("the body's mass centre G₃ lies e = {} m to the {side} of the centre line, so its right corners are B + e and its left corners B − e from it", crate::text::numfmt::number(p.e)));
         }
+        if system.extensions.seat_aside {
+            let side = if p.bs > 0.0 { "left" } else { "right" };
+            reasons.push(format!("the seat stands bs = {} m to the {side} of G₃, so its spring pulls on the body's roll as well as its bounce", crate::text::numfmt::number(p.bs)));
+        }
         let reasons = if reasons.is_empty() { "the model is not symmetric about the centre line".to_string() } else { reasons.join("; ") };
         format!(
             "What breaks the symmetry: {reasons}. The right side's terms no longer cancel the left side's, so entries between bounce–pitch and roll are nonzero ({}), the matrices form one block, and every mode mixes bounce, pitch and roll.",
@@ -211,6 +219,9 @@ pub fn structure(system: &crate::model::assembly::System) -> Structure {
         )
     } else {
         let mut text = "Symmetry splits the equations: every tyre and spring sits at ±B from the centre line through G₃, so bounce and pitch move each left–right pair equally and roll moves it oppositely; in every entry between the groups the right side's term cancels the left's.".to_string();
+        if system.extensions.seat {
+            text.push_str(" The seat stands on the centre line (bs = 0), so it joins bounce and pitch and leaves roll alone.");
+        }
         if system.extensions.front_bar || system.extensions.rear_bar {
             text.push_str(" The anti-roll bars twist only with the difference of the body's and the axles' roll, so they stiffen the roll group and keep the split.");
         }

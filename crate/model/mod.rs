@@ -16,15 +16,19 @@ pub mod symbolic;
 
 use symbolic::Poly;
 
-/// Number of generalized coordinates.
-pub const DOF: usize = 7;
+/// The most generalized coordinates a car has: the paper's seven and the seat's bounce. Arrays on
+/// the hot paths have this size; a car uses the first `System::n()` entries.
+pub const MAX_DOF: usize = 8;
+/// The paper's car's number of coordinates.
+pub const PAPER_DOF: usize = 7;
 /// Number of road inputs.
 pub const INPUTS: usize = 4;
 
-/// The coordinates in the paper's order X1..X7 (eq. 8 renaming).
-pub const DOF_NAMES: [&str; DOF] = ["x1", "x2", "x3", "lambda", "gamma1", "gamma2", "gamma"];
+/// The coordinates in the paper's order X1..X7 (eq. 8 renaming), then the seat's xs: a car has
+/// the first n of them.
+pub const DOF_NAMES: [&str; MAX_DOF] = ["x1", "x2", "x3", "lambda", "gamma1", "gamma2", "gamma", "xs"];
 /// LaTeX of each coordinate.
-pub const DOF_LATEX: [&str; DOF] = ["x_1", "x_2", "x_3", "\\lambda", "\\gamma_1", "\\gamma_2", "\\gamma"];
+pub const DOF_LATEX: [&str; MAX_DOF] = ["x_1", "x_2", "x_3", "\\lambda", "\\gamma_1", "\\gamma_2", "\\gamma", "x_s"];
 /// The road inputs: y1 front right, y2 front left, y3 rear right, y4 rear left.
 pub const INPUT_NAMES: [&str; INPUTS] = ["y1", "y2", "y3", "y4"];
 /// LaTeX of each road input.
@@ -154,7 +158,7 @@ pub const WHEELS: [Wheel; INPUTS] = [
 
 /// The paper's table of natural frequencies (section 3), Hz, by mode id "group.order": for
 /// comparison only, never used in a computation.
-pub const PAPER_TABLE: [(&str, f64); DOF] =
+pub const PAPER_TABLE: [(&str, f64); PAPER_DOF] =
     [("1.1", 1.795), ("1.2", 3.869), ("1.3", 11.290), ("1.4", 11.446), ("2.1", 2.129), ("2.2", 18.873), ("2.3", 18.904)];
 
 /// The paper's tabulated frequency for a mode id, if the table has one.
@@ -191,7 +195,7 @@ pub struct Body {
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct LinearForm {
     /// Coefficients of x1..gamma.
-    pub coordinates: [Poly; DOF],
+    pub coordinates: [Poly; MAX_DOF],
     /// Coefficients of y1..y4.
     pub inputs: [Poly; INPUTS],
 }
@@ -212,7 +216,7 @@ impl LinearForm {
     /// Sum of two forms.
     pub fn plus(&self, other: &LinearForm) -> Self {
         let mut f = self.clone();
-        for i in 0..DOF {
+        for i in 0..MAX_DOF {
             f.coordinates[i] = &f.coordinates[i] + &other.coordinates[i];
         }
         for r in 0..INPUTS {
@@ -383,20 +387,28 @@ pub struct Extensions {
     pub rear_bar: bool,
     /// The body's mass centre off the centre line, e ≠ 0.
     pub offset: bool,
+    /// The driver's seat, ms > 0: an eighth coordinate.
+    pub seat: bool,
+    /// The seat ahead of or behind G3, ls ≠ 0 (with the seat only).
+    pub seat_ahead: bool,
+    /// The seat to one side of G3, bs ≠ 0 (with the seat only).
+    pub seat_aside: bool,
 }
 
 impl Extensions {
     /// How many different sets of extensions there are (each one's model is built once).
-    pub const COUNT: usize = 8;
+    pub const COUNT: usize = 64;
 
     /// The extensions a car's parameters switch on.
     pub fn of(p: &params::Parameters) -> Self {
-        Extensions { front_bar: p.kr1 != 0.0, rear_bar: p.kr2 != 0.0, offset: p.e != 0.0 }
+        let seat = p.ms > 0.0;
+        Extensions { front_bar: p.kr1 != 0.0, rear_bar: p.kr2 != 0.0, offset: p.e != 0.0, seat, seat_ahead: seat && p.ls != 0.0, seat_aside: seat && p.bs != 0.0 }
     }
 
     /// A distinct index below `COUNT`, for caching each set's model.
     pub fn index(self) -> usize {
-        usize::from(self.front_bar) | usize::from(self.rear_bar) << 1 | usize::from(self.offset) << 2
+        let bits = [self.front_bar, self.rear_bar, self.offset, self.seat, self.seat_ahead, self.seat_aside];
+        bits.iter().enumerate().map(|(i, &b)| usize::from(b) << i).sum()
     }
 
     /// Whether this is the paper's car, with no extension.
@@ -413,13 +425,15 @@ pub fn full_car() -> Model {
 }
 
 /// The full car with the given extensions: the paper's car plus, as a few lines of data each,
-/// anti-roll bars (two torsional springs) and the body's lateral offset (the corners' arms).
+/// anti-roll bars (two torsional springs), the body's lateral offset (the corners' arms) and the
+/// driver's seat (a body, a coordinate, two points, a spring and a damper).
 pub fn full_car_with(extensions: Extensions) -> Model {
     use ElementKind::{Damper, Spring};
     let bodies = vec![
         Body { name: "front axle", centre: "G_1" },
         Body { name: "rear axle", centre: "G_2" },
         Body { name: "body", centre: "G_3" },
+        Body { name: "driver's seat", centre: "G_s" },
     ];
     let coordinates = vec![
         coordinate("x1", "x_1", 0, Motion::Bounce, "m1", "front axle bounce", ["x₁", "x̃₁", "\\tilde{x}_1"]),
@@ -430,6 +444,10 @@ pub fn full_car_with(extensions: Extensions) -> Model {
         coordinate("gamma2", "\\gamma_2", 1, Motion::Roll, "I2", "rear axle roll", ["γ₂", "γ̃₂", "\\tilde{\\gamma}_2"]),
         coordinate("gamma", "\\gamma", 2, Motion::Roll, "I3", "body roll", ["γ", "γ̃", "\\tilde{\\gamma}"]),
     ];
+    let mut coordinates = coordinates;
+    if extensions.seat {
+        coordinates.push(coordinate("xs", "x_s", 3, Motion::Bounce, "ms", "seat bounce", ["xₛ", "x̃ₛ", "\\tilde{x}_s"]));
+    }
     let one = || Poly::constant(1.0);
     let bounce = |i: usize| LinearForm::coordinate(i, one());
     let lever = |i: usize, arm: Poly| LinearForm::coordinate(i, arm);
@@ -481,6 +499,15 @@ pub fn full_car_with(extensions: Extensions) -> Model {
         elements.push(Element { name: springs[r], kind: Spring, coefficient: k, upper: 8 + r, lower: 4 + r });
         elements.push(Element { name: dampers[r], kind: Damper, coefficient: c, upper: 8 + r, lower: 4 + r });
     }
+    // The driver's seat: a mass on a spring and damper standing on the body at (ls, bs) from G3.
+    if extensions.seat {
+        let (ls, bs) = (if extensions.seat_ahead { p("ls") } else { Poly::zero() }, if extensions.seat_aside { p("bs") } else { Poly::zero() });
+        let base = bounce(2).plus(&lever(3, ls.clone())).plus(&lever(6, bs.clone()));
+        points.push(Point { name: "body, under the seat", latex: "z_s", body: Some(2), rotation: false, along: ls.clone(), lateral: bs.clone(), displacement: base });
+        points.push(Point { name: "seat and driver", latex: "x_s", body: Some(3), rotation: false, along: ls, lateral: bs, displacement: bounce(7) });
+        elements.push(Element { name: "seat spring", kind: Spring, coefficient: "ks", upper: points::seat(), lower: points::seat_base() });
+        elements.push(Element { name: "seat damper", kind: Damper, coefficient: "cs", upper: points::seat(), lower: points::seat_base() });
+    }
     // Anti-roll bars: ½kr(γ − γi)² between the body's roll and its axle's roll.
     if extensions.front_bar {
         elements.push(Element { name: "front anti-roll bar", kind: Spring, coefficient: "kr1", upper: points::roll_angle(0), lower: points::roll_angle(1) });
@@ -508,5 +535,13 @@ pub mod points {
     /// Roll angle of the body (0), the front axle (1) or the rear axle (2).
     pub const fn roll_angle(b: usize) -> usize {
         12 + b
+    }
+    /// The body's point under the seat (with the seat only).
+    pub const fn seat_base() -> usize {
+        15
+    }
+    /// The seat and driver (with the seat only).
+    pub const fn seat() -> usize {
+        16
     }
 }

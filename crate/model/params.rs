@@ -99,16 +99,24 @@ const PHYSICAL_RANGES: [[f64; 2]; PARAMETER_COUNT] = [
     // A driver alone (75 kg, ISO 2416, 0.35 m off the centre line) moves a 1000 kg car's G3 by
     // 2.6 cm; a car laden on one side by about 10 cm.
     [-0.15, 0.15],      // e: lateral offset of G3
+    // Seat and driver: 0 (no seat) up to a 150 kg occupant on a 50 kg seat.
+    [0.0, 200.0],       // ms
+    // Seat ride frequencies of about 2–6 Hz with 80 kg on the seat: k = m(2πf)², 1.3×10⁴–1.1×10⁵.
+    [5_000.0, 200_000.0], // ks
+    // Seat damping ratio up to about 1 for 80 kg on the stiffest seat spring.
+    [0.0, 8_000.0],     // cs
+    [-2.5, 2.5],        // ls: seat ahead of G3 (behind when negative), within the wheelbase
+    [-0.8, 0.8],        // bs: seat left of G3 (right when negative), within the track
 ];
 
 /// The number of parameters.
-pub const PARAMETER_COUNT: usize = 19;
+pub const PARAMETER_COUNT: usize = 24;
 
-/// The parameters: the paper's 16 in its order, then the extensions (anti-roll bars and the
-/// body's lateral offset). The index of each is its `Symbol` index.
+/// The parameters: the paper's 16 in its order, then the extensions (anti-roll bars, the body's
+/// lateral offset, the driver's seat). The index of each is its `Symbol` index.
 pub const PARAMETER_NAMES: [&str; PARAMETER_COUNT] = [
     "m1", "m2", "m3", "I1", "I2", "I3", "I4", "k1", "k2", "k3", "c1", "c2", "c3", "L1", "L2", "B",
-    "kr1", "kr2", "e",
+    "kr1", "kr2", "e", "ms", "ks", "cs", "ls", "bs",
 ];
 
 /// The number of the paper's own parameters, which every caller gives; the rest are optional.
@@ -134,8 +142,15 @@ const INFO: [(&str, &str, ParameterKind, &str, bool); PARAMETER_COUNT] = [
     ("kr1", "k_{r1}", ParameterKind::TorsionalStiffness, "front anti-roll bar: torque per radian of body roll relative to the front axle (0: none)", false),
     ("kr2", "k_{r2}", ParameterKind::TorsionalStiffness, "rear anti-roll bar: torque per radian of body roll relative to the rear axle (0: none)", false),
     ("e", "e", ParameterKind::Offset, "lateral offset of G3 to the left: right corners at B + e, left at B − e from G3 (0: symmetric)", false),
+    ("ms", "m_s", ParameterKind::Mass, "driver's seat with the driver, in addition to m3 (0: no seat)", false),
+    ("ks", "k_s", ParameterKind::Stiffness, "seat cushion and suspension stiffness", true),
+    ("cs", "c_s", ParameterKind::Damping, "seat damping", true),
+    ("ls", "l_s", ParameterKind::Offset, "seat ahead of G3 (behind when negative)", true),
+    ("bs", "b_s", ParameterKind::Offset, "seat to the left of G3 (right when negative)", true),
 ];
 
+/// The parameter whose zero value removes the seat and its coordinate.
+pub const SEAT_MASS: &str = "ms";
 
 /// Descriptions of all parameters, in order.
 pub fn parameter_info() -> Vec<ParameterInfo> {
@@ -203,6 +218,16 @@ pub struct Parameters {
     pub kr2: f64,
     /// Lateral offset of G3 to the left, m (0: the paper's symmetric body).
     pub e: f64,
+    /// Seat and driver mass, kg (0: no seat, seven coordinates).
+    pub ms: f64,
+    /// Seat stiffness, N/m.
+    pub ks: f64,
+    /// Seat damping, N·s/m.
+    pub cs: f64,
+    /// Seat position ahead of G3, m.
+    pub ls: f64,
+    /// Seat position to the left of G3, m.
+    pub bs: f64,
 }
 
 /// Where the assumed damping defaults come from, shown on the page beside them.
@@ -210,6 +235,18 @@ pub const DAMPING_SOURCE: &str = "The paper gives no damping. c2 = c3 = 2000 N·
 a damping ratio c/(2·sqrt(k·m3/4)) of about 0.28, inside the 0.2–0.4 usual for passenger-car ride \
 (T. D. Gillespie, Fundamentals of Vehicle Dynamics, SAE 1992, ch. 5). Tyres damp little: c1 = 100 N·s/m \
 is a small, commonly assumed value. All three are assumptions of this project.";
+
+/// The seat's ks, cs, ls, bs when a caller sets only ms: an 80 kg seat with driver on 40 kN/m is a
+/// seat ride frequency of 3.6 Hz, inside the 2–6 Hz of car seats (M. J. Griffin, Handbook of Human
+/// Vibration, Academic Press 1990, ch. 13); 800 N·s/m is a damping ratio of 0.22; the driver sits
+/// 0.3 m ahead of G3 and 0.35 m to its left (a left-hand-drive car). Assumptions of this project.
+pub const SEAT_DEFAULTS: [f64; 4] = [40_000.0, 800.0, 0.3, 0.35];
+
+/// Where the seat's assumed values come from, for the page.
+pub const SEAT_SOURCE: &str = "The paper has no seat. With ms > 0 a seat and driver of mass ms stand on the body on a \
+spring ks and damper cs at (ls, bs) from G3. ks = 40 000 N/m with ms = 80 kg (a 75 kg ISO 2416 occupant and the seat's \
+moving part) gives a seat frequency of 3.6 Hz, within the 2–6 Hz of car seats (M. J. Griffin, Handbook of Human \
+Vibration, 1990, ch. 13); cs = 800 N·s/m a damping ratio of 0.22. These are assumptions of this project.";
 
 impl Default for Parameters {
     /// The paper's car (section 3), with assumed damping.
@@ -234,6 +271,11 @@ impl Default for Parameters {
             kr1: 0.0,
             kr2: 0.0,
             e: 0.0,
+            ms: 0.0,
+            ks: SEAT_DEFAULTS[0],
+            cs: SEAT_DEFAULTS[1],
+            ls: SEAT_DEFAULTS[2],
+            bs: SEAT_DEFAULTS[3],
         }
     }
 }
@@ -243,7 +285,8 @@ impl Parameters {
     pub fn values(&self) -> [f64; PARAMETER_COUNT] {
         [
             self.m1, self.m2, self.m3, self.I1, self.I2, self.I3, self.I4, self.k1, self.k2, self.k3,
-            self.c1, self.c2, self.c3, self.L1, self.L2, self.B, self.kr1, self.kr2, self.e,
+            self.c1, self.c2, self.c3, self.L1, self.L2, self.B, self.kr1, self.kr2, self.e, self.ms, self.ks,
+            self.cs, self.ls, self.bs,
         ]
     }
 
@@ -269,6 +312,11 @@ impl Parameters {
             kr1: v[16],
             kr2: v[17],
             e: v[18],
+            ms: v[19],
+            ks: v[20],
+            cs: v[21],
+            ls: v[22],
+            bs: v[23],
         };
         p.validate()?;
         Ok(p)
@@ -300,19 +348,25 @@ impl Parameters {
 
     /// Damping set to zero everywhere, for undamped analyses.
     pub fn undamped(&self) -> Self {
-        Parameters { c1: 0.0, c2: 0.0, c3: 0.0, ..*self }
+        Parameters { c1: 0.0, c2: 0.0, c3: 0.0, cs: 0.0, ..*self }
     }
 
     /// Whether any damping coefficient is non-zero.
     pub fn is_damped(&self) -> bool {
-        self.c1 > 0.0 || self.c2 > 0.0 || self.c3 > 0.0
+        self.c1 > 0.0 || self.c2 > 0.0 || self.c3 > 0.0 || (self.has_seat() && self.cs > 0.0)
+    }
+
+    /// Whether the car has the driver's seat (ms > 0), and so an eighth coordinate.
+    pub fn has_seat(&self) -> bool {
+        self.ms > 0.0
     }
 }
 
 /// Validates one value against the range of parameter `index`.
 pub fn validate_value(index: usize, value: f64) -> Result<(), ModelError> {
     let (name, _, kind, _, _) = INFO[index];
-    let allows_zero = kind.allows_zero();
+    // ms may vanish (no seat); otherwise a mass is strictly positive.
+    let allows_zero = kind.allows_zero() || name == SEAT_MASS;
     let ok = value.is_finite()
         && value.abs() <= MAX_PARAMETER_VALUE
         && if kind.allows_negative() { true } else if allows_zero { value >= 0.0 } else { value >= MIN_POSITIVE_VALUE };

@@ -49,6 +49,13 @@ pub fn presets() -> Vec<Preset> {
             source: "Derived from the paper's car. Its springs alone resist roll with 2k·B² = 56 250 N·m/rad per axle; bars adding a third of that at the front and a sixth at the rear give the front-biased roll stiffness usual for passenger cars (T. D. Gillespie, Fundamentals of Vehicle Dynamics, SAE 1992, ch. 8).",
             params: Parameters { kr1: 20_000.0, kr2: 10_000.0, ..paper },
         },
+        Preset {
+            id: "seat",
+            name: "With a driver's seat",
+            description: "The paper's car with the driver on a sprung seat: 80 kg on 40 000 N/m and 800 N·s/m, 0.3 m ahead of G3 and 0.35 m to its left. The seat adds an eighth coordinate, and standing off the centre line it couples roll to bounce and pitch; the ride is then assessed at the seat.",
+            source: "The seat's mass is ISO 2416's 75 kg occupant and 5 kg of moving seat; its 3.6 Hz frequency lies within the 2–6 Hz of car seats (M. J. Griffin, Handbook of Human Vibration, Academic Press 1990, ch. 13); position and damping are this project's assumptions.",
+            params: Parameters { ms: 80.0, ks: 40_000.0, cs: 800.0, ls: 0.3, bs: 0.35, ..paper },
+        },
     ]
 }
 

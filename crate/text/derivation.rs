@@ -3,7 +3,7 @@
 //! equations, kept for comparison), with the errata where the print differs from the derivation.
 
 use crate::model::assembly::{full_car_symbolic, model_for, symbolic_for, PolyMatrix, SymbolicSystem};
-use crate::model::{append_signed_term, ElementKind, Extensions, LinearForm, Model, DOF, DOF_LATEX, INPUTS, INPUT_LATEX};
+use crate::model::{append_signed_term, ElementKind, Extensions, LinearForm, Model, DOF_LATEX, INPUTS, INPUT_LATEX, PAPER_DOF};
 use crate::model::params::{Parameters, PARAMETER_COUNT};
 use crate::text::numfmt::fixed;
 use crate::model::symbolic::Poly;
@@ -212,7 +212,7 @@ fn join_sums(a: String, b: String) -> String {
 fn equation_of_motion(i: usize, mass: &PolyMatrix, damping: &PolyMatrix, stiffness: &PolyMatrix, ky: &PolyMatrix, cy: &PolyMatrix) -> String {
     let mut lhs = String::new();
     for (matrix, order) in [(mass, 2), (stiffness, 0), (damping, 1)] {
-        for j in 0..DOF {
+        for j in 0..matrix[i].len() {
             if !matrix[i][j].is_zero() {
                 append_signed_term(&mut lhs, &matrix[i][j], &dot(DOF_LATEX[j], order));
             }
@@ -231,7 +231,7 @@ fn numeric_equation_of_motion(s: &SymbolicSystem, i: usize, p: &Parameters) -> S
     let v = p.values();
     let mut lhs = String::new();
     for (matrix, order) in [(&s.mass, 2), (&s.stiffness, 0), (&s.damping, 1)] {
-        for j in 0..DOF {
+        for j in 0..matrix[i].len() {
             if !matrix[i][j].is_zero() {
                 append_numeric_term(&mut lhs, matrix[i][j].eval_values(&v), &dot(DOF_LATEX[j], order));
             }
@@ -251,10 +251,10 @@ fn numeric_equation_of_motion(s: &SymbolicSystem, i: usize, p: &Parameters) -> S
 
 /// The paper's equation number for each coordinate's equation: (1) x1, (2) γ1, (3) x2, (4) γ2,
 /// (5) x3, (6) γ, (7) λ.
-const PAPER_EQUATION: [(usize, &str); DOF] = [(0, "(1)"), (4, "(2)"), (1, "(3)"), (5, "(4)"), (2, "(5)"), (6, "(6)"), (3, "(7)")];
+const PAPER_EQUATION: [(usize, &str); PAPER_DOF] = [(0, "(1)"), (4, "(2)"), (1, "(3)"), (5, "(4)"), (2, "(5)"), (6, "(6)"), (3, "(7)")];
 
 /// The paper's printed equations (1)–(7), transcribed from the text with its misprints kept.
-const PRINTED: [&str; DOF] = [
+const PRINTED: [&str; PAPER_DOF] = [
     "m_{1}\\ddot{x}_{1} + 2(k_{1} + k_{2})x_{1} - (2k_{2})x_{3} - (2k_{2}L_{1}) + 2(c_{1} + c_{2})\\dot{x}_{1} - (2c_{2})\\dot{x}_{3} - (2c_{2}L_{1})\\dot{\\lambda} = k_{1}(y_{1} + y_{2}) + c_{1}(\\dot{y}_{1} + \\dot{y}_{2})",
     "l_{1}\\ddot{y}_{1} + 2(k_{1} + k_{2})B^{2}\\gamma_{1} - (2k_{2}B^{2})\\gamma + 2(c_{1} + c_{2})B^{2}\\dot{y}_{1} - (2c_{2}B^{2})\\dot{y} = -k_{1}B(y_{1} - y_{2}) - c_{1}B(\\dot{y}_{1} - \\dot{y}_{2})",
     "m_{2}\\ddot{x}_{2} + 2(k_{1} + k_{3})x_{2} - (2k_{3})x_{3} + (2k_{3}L_{2})\\lambda + 2(c_{1} + c_{3})\\dot{x}_{2} - (2c_{3})\\dot{x}_{3} + (2c_{3}L_{2})\\dot{\\lambda} = k_{1}(y_{3} + y_{4}) + c_{1}(\\dot{y}_{3} + \\dot{y}_{4})",
@@ -440,8 +440,8 @@ fn prose(parts: &[&str]) -> Vec<String> {
     parts.iter().map(|s| s.to_string()).collect()
 }
 
-fn coordinate_vector() -> String {
-    format!("X = [{}]^T", DOF_LATEX.join(",\\ "))
+fn coordinate_vector(model: &Model) -> String {
+    format!("X = [{}]^T", model.coordinates.iter().map(|c| c.latex).collect::<Vec<_>>().join(",\\ "))
 }
 
 /// The derivation for the given parameters: the symbolic text is that of the model with the
@@ -526,7 +526,8 @@ fn build(p: &Parameters, mode: Mode) -> Derivation {
 
 /// 1. Coordinates and assumptions.
 fn coordinates_step(c: &Context) -> Step {
-    let mut equations = vec![c.eq("coordinates".into(), "", &coordinate_vector, &coordinate_vector)];
+    let vector = || coordinate_vector(c.model);
+    let mut equations = vec![c.eq("coordinates".into(), "", &vector, &vector)];
     for coordinate in &c.model.coordinates {
         // A rotation says which way is positive ("body pitch, front up").
         let meaning = if coordinate.motion == crate::model::Motion::Bounce { coordinate.description.to_string() } else { format!("{}, {}", coordinate.description, coordinate.positive) };
@@ -548,6 +549,9 @@ fn extension_prose(extensions: Extensions) -> Vec<String> {
     let mut out = Vec::new();
     if extensions.front_bar || extensions.rear_bar {
         out.push("Beyond the paper: an anti-roll bar is a torsion spring between the body and its axle, twisted by their difference in roll. It stores ½k_r(γ − γᵢ)² (k_r1 at the front, k_r2 at the rear) and leaves bounce and pitch alone.".to_string());
+    }
+    if extensions.seat {
+        out.push("Beyond the paper: the driver's seat, a mass m_s (seat and driver, in addition to m₃) on a spring k_s and damper c_s standing on the body at l_s ahead of G₃ and b_s to its left, adds an eighth coordinate, the seat's absolute bounce x_s; the body under it moves x₃ + l_sλ + b_sγ.".to_string());
     }
     if extensions.offset {
         out.push("Beyond the paper: the body's centre of mass G₃ lies e to the left of the centre line, so the right corners are B + e and the left corners B − e from G₃, while the axles stay symmetric about their own centres.".to_string());
@@ -697,7 +701,9 @@ fn lagrange_step(c: &Context) -> Step {
     // The paper prints its own car's equations: beside a car with extensions they would differ by
     // the new terms, not by misprints, so the printed forms are shown for the paper's car only.
     let papers_car = c.extensions.is_none();
-    for (printed_index, &(i, label)) in PAPER_EQUATION.iter().enumerate() {
+    // The paper's seven equations in its order, then any coordinate the paper lacks (the seat's).
+    let order: Vec<(usize, &str)> = PAPER_EQUATION.iter().copied().chain((PAPER_DOF..c.model.coordinates.len()).map(|i| (i, ""))).collect();
+    for (printed_index, &(i, label)) in order.iter().enumerate() {
         equations.push(c.eq(
             format!("partial-{}", DOF_LATEX[i].replace('\\', "")),
             "",
@@ -709,7 +715,7 @@ fn lagrange_step(c: &Context) -> Step {
             label: label.into(),
             latex: if c.mode.symbolic { equation_of_motion(i, &s.mass, &s.damping, &s.stiffness, &s.input_stiffness, &s.input_damping) } else { String::new() },
             numeric: if c.mode.numeric { numeric_equation_of_motion(s, i, c.p) } else { String::new() },
-            printed: papers_car.then(|| PRINTED[printed_index].into()),
+            printed: if papers_car { PRINTED.get(printed_index).map(|p| p.to_string()) } else { None },
             erratum: if papers_car { erratum_note(&c.errata, label) } else { None },
         });
     }
@@ -920,16 +926,16 @@ mod tests {
     }
 
     #[test]
-    fn equations_of_a_car_with_bars_and_an_offset_equal_the_sympy_derivation_term_by_term() {
+    fn equations_with_every_extension_equal_the_sympy_derivation_term_by_term() {
         // tests/reference/fullcar_extended.py derives every coefficient from the energies; each
         // equation written from those coefficients must read exactly as the derivation's.
-        let p = Parameters { kr1: 20_000.0, kr2: 10_000.0, e: 0.1, ..Parameters::default() };
+        let p = Parameters { kr1: 20_000.0, kr2: 10_000.0, e: 0.1, ms: 80.0, ks: 40_000.0, cs: 800.0, ls: 0.3, bs: 0.35, ..Parameters::default() };
         let d = derivation(&p);
         let lagrange = d.steps.iter().find(|s| s.id == "lagrange").unwrap();
-        let n = 7;
+        let n = 8;
         let reference = |key: &str, columns: usize| -> PolyMatrix { (0..n).map(|i| (0..columns).map(|j| crate::model::reference::term(key, i, j).0).collect()).collect() };
         let (m, c, k, ky, cy) = (reference("M", n), reference("C", n), reference("K", n), reference("Ky", INPUTS), reference("Cy", INPUTS));
-        for (number, &(i, _)) in PAPER_EQUATION.iter().enumerate() {
+        for (number, &(i, _)) in PAPER_EQUATION.iter().chain(&[(7, "")]).enumerate() {
             let ours = lagrange.equations.iter().find(|e| e.id == format!("eom-{}", number + 1)).unwrap();
             assert_eq!(ours.latex, equation_of_motion(i, &m, &c, &k, &ky, &cy), "equation of {}", DOF_LATEX[i]);
             assert!(ours.printed.is_none(), "the paper prints no equation of this car");
@@ -940,6 +946,12 @@ mod tests {
         let groups = d.steps.iter().find(|s| s.id == "groups").unwrap();
         assert!(groups.prose.iter().any(|p| p.contains("What breaks it")), "the groups step says why the offset couples them");
         assert!(groups.equations.iter().any(|e| e.label == "(9)"));
+        // The seat's coordinate, mass and spring are in the derivation.
+        let coordinates = d.steps.iter().find(|s| s.id == "coordinates").unwrap();
+        assert!(coordinates.equations[0].latex.ends_with("\\gamma,\\ x_s]^T"), "{}", coordinates.equations[0].latex);
+        let kinetic = &energies.equations.iter().find(|e| e.id == "kinetic").unwrap().latex;
+        assert!(kinetic.contains("m_s\\dot{x_s}^2"), "{kinetic}");
+        assert!(potential.contains("k_s(x_s - x_3 - l_s\\lambda - b_s\\gamma)^2"), "{potential}");
     }
 
     #[test]

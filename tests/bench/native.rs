@@ -29,7 +29,7 @@ fn frequencies(n: usize) -> Vec<f64> {
 fn transient(sys: &System, duration: f64, step: f64, method: Method) {
     let mut wheels = WheelSignals::none();
     wheels.0[0].push(Signal::Pulse { height: 0.1, duration: 0.05, delay: 0.0 });
-    let opts = TransientOptions { duration, time_step: step, method, wheels, initial_displacement: [0.0; 7], initial_velocity: [0.0; 7] };
+    let opts = TransientOptions { duration, time_step: step, method, wheels, initial_displacement: [0.0; fullcar::model::MAX_DOF], initial_velocity: [0.0; fullcar::model::MAX_DOF] };
     let t = integrate(sys, &opts).expect("transient");
     let _ = fullcar::measures::ride::ride_measures(sys, &t);
 }

@@ -4,7 +4,14 @@
 // stiffens only the roll modes and keeps the two groups; a body offset e couples them into one set.
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
-import { launch, serve, openPage } from "./harness.mjs";
+import fs from "node:fs";
+import { launch, serve, openPage, root } from "./harness.mjs";
+
+/** The independent reference's natural frequencies of a case (tests/reference/fullcar_extended.py). */
+function referenceFrequencies(name) {
+  const line = fs.readFileSync(`${root}/tests/reference/fullcar_extended.txt`, "utf8").split("\n").find((l) => l.startsWith(`frequencies ${name} `));
+  return line.split(" ").slice(2).map(Number);
+}
 
 let browser;
 let server;
@@ -33,7 +40,7 @@ async function panel(name, hash, ready, read) {
   }
 }
 
-const frequencies = (hash) => panel("frequencies", hash, () => document.querySelectorAll("#frequencies td.ours").length >= 7,
+const frequencies = (hash, count = 7) => panel("frequencies", hash, new Function(`return document.querySelectorAll("#frequencies td.ours").length >= ${count}`),
   () => [...document.querySelectorAll("#frequencies tr[data-group]")].map((row) => ({ group: Number(row.dataset.group), hz: Number(row.querySelector("td.ours").dataset.hz), label: row.querySelector(".mode-label").textContent })));
 const matrices = (hash) => panel("matrices", hash, () => document.querySelectorAll("#matrices td[data-i]").length > 0 && document.querySelector("#matrices .fig-matrix-legend"),
   () => ({
@@ -49,7 +56,7 @@ const derivation = (hash) => panel("derivation", hash,
     tex: [...document.querySelectorAll("#derivation [data-latex]")].map((m) => m.dataset.latex).join("\n"),
     text: document.querySelector("#derivation").textContent,
   }));
-const modes = (hash) => panel("modes", hash, () => document.querySelectorAll("#modes .fig-mode-button:not(.fig-forced-button)").length >= 7,
+const modes = (hash, count = 7) => panel("modes", hash, new Function(`return document.querySelectorAll("#modes .fig-mode-button:not(.fig-forced-button)").length >= ${count}`),
   () => [...document.querySelectorAll("#modes .fig-mode-button:not(.fig-forced-button)")].map((b) => b.textContent));
 
 let paper;
@@ -84,6 +91,9 @@ test("#e=0.1: the groups couple into one block, the derivation says why and the 
   const base = await paperCar();
   const offset = await frequencies("#e=0.1");
   assert.equal(offset.length, 7);
+  // Case (c) of the independent NumPy model, to 1e-9.
+  const expected = referenceFrequencies("c");
+  offset.map((m) => m.hz).sort((a, b) => a - b).forEach((f, i) => assert.ok(Math.abs(f - expected[i]) <= 1e-9 * expected[i], `${f} Hz against ${expected[i]} Hz`));
   assert.ok(offset.every((m) => m.group === 1), "one coupled set");
   assert.notDeepEqual(offset.map((m) => m.hz).sort(), base.frequencies.map((m) => m.hz).sort());
   const m = await matrices("#e=0.1");
@@ -99,4 +109,30 @@ test("#e=0.1: the groups couple into one block, the derivation says why and the 
   assert.equal(labels.length, 7);
   assert.ok(labels.every((l) => l.startsWith("1.")), `every mode is in the one set: ${labels}`);
   assert.notDeepEqual(labels, base.modes);
+});
+
+test("#ms=80&ks=40000&cs=800: an eighth coordinate, the seat, in the frequencies, an 8×8 matrix, the derivation and the modes", async () => {
+  const hash = "#ms=80&ks=40000&cs=800";
+  const seat = await frequencies(hash, 8);
+  assert.equal(seat.length, 8);
+  // The seat stands 0.35 m left of G3 by default (bs), so it couples the groups: case (b) of the
+  // independent NumPy model, to 1e-9.
+  const expected = referenceFrequencies("b");
+  seat.map((m) => m.hz).sort((a, b) => a - b).forEach((f, i) => assert.ok(Math.abs(f - expected[i]) <= 1e-9 * expected[i], `${f} Hz against ${expected[i]} Hz`));
+  const m = await matrices(hash);
+  assert.equal(m.rows, 8, "M, C, K are 8×8");
+  assert.match(m.note, /the seat stands bs = 0\.35 m to the left of G₃/);
+  const d = await derivation(hash);
+  assert.ok(d.tex.includes("m_s\\dot{x_s}^2"), "the kinetic energy has the seat");
+  assert.ok(d.tex.includes("k_s(x_s - x_3 - l_s\\lambda - b_s\\gamma)^2"), "the potential energy has the seat's spring");
+  const labels = await modes(hash, 8);
+  assert.equal(labels.length, 8);
+  assert.ok(labels.some((l) => /seat bounce/.test(l)), `a mode is the seat's bounce: ${labels}`);
+});
+
+test("?preset=seat: the ride panel assesses comfort at the seat", async () => {
+  const rows = await panel("ride", "#preset=seat", () => document.querySelector("#ride table.ride-rms"),
+    () => [...document.querySelectorAll("#ride table.ride-rms th")].map((th) => th.textContent));
+  assert.ok(rows.some((r) => /seat acceleration a_w/.test(r)), `the seat's weighted RMS is shown: ${rows}`);
+  assert.ok(rows.some((r) => /seat bounce/.test(r)), "and its coordinate");
 });

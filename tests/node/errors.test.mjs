@@ -265,9 +265,11 @@ test("one mode has one id and label in every result that names it", () => {
 
 test("modelInfo names coordinates, wheels and groups once, from the model", () => {
   const info = fc.modelInfo();
-  assert.deepEqual(info.dofs.map((x) => x.plain), ["x₁", "x₂", "x₃", "λ", "γ₁", "γ₂", "γ"]);
-  assert.deepEqual(info.dofs.map((x) => x.nondimensional), ["x̃₁", "x̃₂", "x̃₃", "λ̃", "γ̃₁", "γ̃₂", "γ̃"]);
-  assert.deepEqual(info.dofs.map((x) => x.unit), ["m", "m", "m", "rad", "rad", "rad", "rad"]);
+  // The paper's seven, then the seat's bounce, which a car has only with a seat (ms > 0).
+  assert.deepEqual(info.dofs.map((x) => x.plain), ["x₁", "x₂", "x₃", "λ", "γ₁", "γ₂", "γ", "xₛ"]);
+  assert.deepEqual(info.dofs.map((x) => x.nondimensional), ["x̃₁", "x̃₂", "x̃₃", "λ̃", "γ̃₁", "γ̃₂", "γ̃", "x̃ₛ"]);
+  assert.deepEqual(info.dofs.map((x) => x.unit), ["m", "m", "m", "rad", "rad", "rad", "rad", "m"]);
+  assert.deepEqual(info.dofs.map((x) => x.optional), [false, false, false, false, false, false, false, true]);
   assert.equal(info.dofs[0].description, "front axle bounce");
   assert.equal(info.dofs[3].nondimensionalLatex, "\\tilde{\\lambda}");
   assert.deepEqual(info.inputs.map((w) => [w.axle, w.side, w.short]), [["front", "right", "FR"], ["front", "left", "FL"], ["rear", "right", "RR"], ["rear", "left", "RL"]]);

@@ -241,6 +241,8 @@ test(`${CALLS} hostile calls: every refusal is a structured Error naming a path,
   for (const make of hostile) {
     for (const name of [...withParams.filter((n) => n !== "newCar"), ...withOptions]) {
       try { withOptions.includes(name) ? fc[name](d, make()) : fc[name](make()); } catch { /* refusals are checked below */ }
+      // And inside a whole car (24 keys), where a struck value is read beside all the others.
+      try { withOptions.includes(name) ? fc[name]({ ...d, bs: make() }, templates[name]()) : fc[name]({ ...d, bs: make() }); } catch { /* likewise */ }
     }
   }
   // And the largest answers the campaign can get: each template as it is, and the RK4 cross-check
@@ -249,15 +251,31 @@ test(`${CALLS} hostile calls: every refusal is a structured Error naming a path,
   // real values, 1 and 2 Hz).
   for (const name of noInput) fc[name]();
   for (const name of withParams.filter((n) => n !== "newCar")) fc[name](d);
+  // A struck car may switch on any of the model's extensions (a value of 1 for kr1, e or ms), each
+  // with a model and texts of its own, built once: meet every combination, and the largest answers
+  // (eight coordinates, one coupled group) of every analysis, before the measurement.
+  const switches = fc.modelInfo().parameters.filter((p) => p.optional && !["ks", "cs"].includes(p.name)).map((p) => p.name);
+  for (let mask = 0; mask < 1 << switches.length; mask++) {
+    const p = { ...d };
+    switches.forEach((name, i) => { p[name] = mask & (1 << i) ? 1 : 0; });
+    for (const name of withParams.filter((n) => n !== "newCar")) try { fc[name](p); } catch { /* a refusal is fine here */ }
+  }
+  const extended = Object.fromEntries(switches.map((name) => [name, 1]));
+  for (const name of withOptions) for (let i = 0; i < 4; i++) try { fc[name]({ ...d, ...extended }, templates[name]()); } catch { /* likewise */ }
   for (const name of withOptions) for (let i = 0; i < 4; i++) fc[name](d, templates[name]());
   for (const p of [d, { ...d, c1: 0 }, { ...d, c2: 0 }, { ...d, c3: 0 }]) {
     for (const frequenciesHz of [[20], [1, 2]]) fc.frequencyResponseRk4(p, { frequenciesHz, wheels: wheels() });
   }
-  const started = usage();
+  // The campaign's first calls finish the warm-up: a car it strikes may switch on an extension
+  // whose larger answers (and the strings they name) the module meets there for the first time,
+  // raising the externref table's high-water mark once; from then on nothing may grow.
+  const WARM = 2000;
+  let started = usage();
   const t0 = performance.now();
   const tally = { answered: 0, refused: 0 };
   const byName = {};
   for (let i = 0; i < CALLS; i++) {
+    if (i === WARM) started = usage();
     const { name, call, paths, leaves } = generate();
     byName[name] = (byName[name] ?? 0) + 1;
     try {

@@ -196,8 +196,14 @@ export function mount(container, ctx) {
     const { rms } = result;
     // Two columns, the remark under the value, so that a phone shows the table whole.
     const row = (label, value, extra = "") => el("tr", {}, el("th", { scope: "row" }, label), el("td", {}, el("span", { class: "ride-value" }, value), extra ? el("span", { class: "ride-remark" }, extra) : null));
+    // With a seat ISO 2631-1 assesses the rider there, and the comfort band is the seat's.
+    const seated = rms.weightedSeatAcceleration !== undefined;
     const rows = [
-      row("Wk-weighted body acceleration a_w", `${sig(rms.weightedBodyAcceleration, 3)} m/s²`, `ISO 2631-1: ${result.comfort}`),
+      ...(seated ? [
+        row("Wk-weighted seat acceleration a_w", `${sig(rms.weightedSeatAcceleration, 3)} m/s²`, `ISO 2631-1: ${result.comfort}`),
+        row("Seat acceleration ẍₛ (unweighted)", `${sig(rms.seatAcceleration, 3)} m/s²`),
+      ] : []),
+      row("Wk-weighted body acceleration a_w", `${sig(rms.weightedBodyAcceleration, 3)} m/s²`, seated ? "at the body's G₃" : `ISO 2631-1: ${result.comfort}`),
       row("Body acceleration ẍ₃ (unweighted)", `${sig(rms.bodyAcceleration, 3)} m/s²`),
       ...model.dofs.map((dof) => row(`${dof.description} ${dof.plain}`, `${sig(rms[dof.name] * 1000, 3)} ${dof.unit === "rad" ? "mrad" : "mm"}`)),
       ...model.wheels.map((w) => row(`Suspension travel, ${w.corner}`, `${sig(rms.suspensionTravel[w.name] * 1000, 3)} mm`)),

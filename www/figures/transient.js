@@ -157,7 +157,10 @@ function rideTables(r, corners) {
   const summary = el("table", { class: "data ride-table", style: { "max-width": "40rem" } },
     el("caption", { class: "caption", style: { "text-align": "left" } }, "Ride measures over the whole run (ISO 2631-1, vertical, seated)"),
     el("tbody", {},
-      el("tr", {}, el("th", { scope: "row" }, "Weighted RMS acceleration a", el("sub", {}, "w"), " (Wk)"), el("td", {}, ride.weightedRms == null ? "—" : `${sig(ride.weightedRms, 3)} m/s²`), el("td", { class: "band" }, el("span", { class: "comfort-band" }, ride.comfort || "—"))),
+      // ISO 2631-1 assesses a seated rider at the seat: with one, the comfort band is the seat's.
+      ride.seat ? el("tr", {}, el("th", { scope: "row" }, "At the seat: weighted RMS acceleration a", el("sub", {}, "w"), " (Wk)"), el("td", {}, ride.seat.weightedRms == null ? "—" : `${sig(ride.seat.weightedRms, 3)} m/s²`), el("td", { class: "band" }, el("span", { class: "comfort-band" }, ride.comfort || "—"))) : null,
+      ride.seat ? el("tr", {}, el("th", { scope: "row" }, "At the seat: unweighted RMS and peak"), el("td", {}, `${sig(ride.seat.unweightedRms, 3)} m/s², peak ${sig(ride.seat.peakAcceleration, 3)} m/s²`), el("td")) : null,
+      el("tr", {}, el("th", { scope: "row" }, ride.seat ? "At the body's G₃: weighted RMS acceleration a" : "Weighted RMS acceleration a", el("sub", {}, "w"), " (Wk)"), el("td", {}, ride.weightedRms == null ? "—" : `${sig(ride.weightedRms, 3)} m/s²`), el("td", { class: "band" }, ride.seat ? null : el("span", { class: "comfort-band" }, ride.comfort || "—"))),
       ride.vibrationDoseValue != null ? el("tr", {}, el("th", { scope: "row" }, "Vibration dose value"), el("td", {}, `${sig(ride.vibrationDoseValue, 3)} m/s¹·⁷⁵`), el("td")) : null,
       el("tr", {}, el("th", { scope: "row" }, "Unweighted RMS acceleration"), el("td", {}, `${sig(ride.unweightedRms, 3)} m/s²`), el("td")),
       el("tr", {}, el("th", { scope: "row" }, "Peak acceleration"), el("td", {}, `${sig(ride.peakAcceleration, 3)} m/s²`), el("td")),

@@ -5,7 +5,7 @@ use super::{orient, NaturalMode};
 use crate::error::ModelError;
 use crate::linalg::sort_small;
 use crate::model::assembly::System;
-use crate::model::DOF;
+use crate::model::MAX_DOF;
 use nalgebra::{DMatrix, DVector};
 use std::f64::consts::PI;
 
@@ -122,7 +122,7 @@ fn refine(a: &DMatrix<f64>, values: &[f64], vectors: &DMatrix<f64>) -> nalgebra:
 
 /// The undamped natural modes of every group, ascending by frequency.
 pub fn natural_modes(system: &System) -> Result<Vec<NaturalMode>, ModelError> {
-    let mut modes = Vec::with_capacity(DOF);
+    let mut modes = Vec::with_capacity(MAX_DOF);
     for (g, idx) in system.groups.iter().enumerate() {
         let k = System::block(&system.stiffness, idx);
         let m = System::block(&system.mass, idx);
@@ -134,7 +134,7 @@ pub fn natural_modes(system: &System) -> Result<Vec<NaturalMode>, ModelError> {
                     format!("eigenvalue ω² = {} of group {} is not positive: the stiffness matrix is not positive definite", crate::text::numfmt::number(w2), g + 1),
                 ));
             }
-            let mut shape = [0.0; DOF];
+            let mut shape = [0.0; MAX_DOF];
             for (r, &i) in idx.iter().enumerate() {
                 shape[i] = shapes[(r, c)];
             }

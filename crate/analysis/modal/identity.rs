@@ -6,7 +6,7 @@ use super::{damped_modes, natural_modes, DampedMode, NaturalMode};
 use crate::linalg::sort_small;
 use crate::error::ModelError;
 use crate::model::assembly::System;
-use crate::model::{paper_frequency, Model, DOF};
+use crate::model::{paper_frequency, Model, MAX_DOF};
 
 /// A second coordinate holding more than this share of the kinetic energy is named beside the first.
 const SECOND_SHARE: f64 = 0.3;
@@ -27,7 +27,7 @@ pub struct IdentifiedMode {
     /// The name of the coordinate with the largest kinetic-energy share.
     pub dominant: &'static str,
     /// Kinetic-energy shares mᵢφᵢ² / Σ mⱼφⱼ², summing to 1, in coordinate order.
-    pub energy_share: [f64; DOF],
+    pub energy_share: [f64; MAX_DOF],
     /// The paper's tabulated frequency for this id (section 3), Hz, if there is one.
     pub paper_frequency_hz: Option<f64>,
     /// φᵀCφ / (2ω) with the mass-normalised φ: the damping ratio the mode would have if C did
@@ -44,6 +44,8 @@ pub struct ModeTable {
     pub modes: Vec<IdentifiedMode>,
     /// Damped modes, ascending by natural frequency, each with the id of its undamped mode.
     pub damped: Vec<(DampedMode, Option<String>)>,
+    /// How many coordinates the car has: the shapes' entries beyond are padding.
+    pub coordinates: usize,
 }
 
 impl ModeTable {
@@ -62,9 +64,9 @@ fn orders<T>(items: &[T], group: &dyn Fn(&T) -> usize, key: &dyn Fn(&T) -> f64) 
 }
 
 /// Kinetic-energy shares of a shape with the mass matrix's diagonal.
-pub fn energy_shares(system: &System, shape: &[f64; DOF]) -> [f64; DOF] {
-    let mut share = [0.0; DOF];
-    for i in 0..DOF {
+pub fn energy_shares(system: &System, shape: &[f64; MAX_DOF]) -> [f64; MAX_DOF] {
+    let mut share = [0.0; MAX_DOF];
+    for i in 0..system.n() {
         share[i] = system.mass[(i, i)] * shape[i] * shape[i];
     }
     let total: f64 = share.iter().sum();
@@ -79,8 +81,8 @@ pub fn energy_shares(system: &System, shape: &[f64; DOF]) -> [f64; DOF] {
 /// What moves in a mode: the dominant coordinate's description, or "A with B, in phase / in
 /// opposition" when the second share exceeds 0.3; two rolls share their common words ("front and
 /// rear axle roll, in phase", "front axle and body roll, …").
-pub fn mode_name(model: &Model, shape: &[f64; DOF], share: &[f64; DOF]) -> (usize, String) {
-    let mut ranked: Vec<usize> = (0..DOF).collect();
+pub fn mode_name(model: &Model, shape: &[f64; MAX_DOF], share: &[f64; MAX_DOF]) -> (usize, String) {
+    let mut ranked: Vec<usize> = (0..model.coordinates.len()).collect();
     sort_small(&mut ranked, &|&i| -share[i]);
     let (first, second) = (ranked[0], ranked[1]);
     let a = model.coordinates[first].description;
@@ -102,7 +104,7 @@ pub fn mode_name(model: &Model, shape: &[f64; DOF], share: &[f64; DOF]) -> (usiz
 
 /// φᵀCφ / (2ω) for a mass-normalised shape.
 fn modal_damping_ratio(system: &System, mode: &NaturalMode) -> f64 {
-    let phi = nalgebra::SVector::<f64, DOF>::from_column_slice(&mode.shape);
+    let phi = nalgebra::SVector::<f64, MAX_DOF>::from_column_slice(&mode.shape);
     (phi.transpose() * system.damping * phi)[(0, 0)] / (2.0 * mode.omega)
 }
 
@@ -156,7 +158,7 @@ pub fn identify(system: &System, natural: Vec<NaturalMode>, damped: Vec<DampedMo
             (d, mode)
         })
         .collect();
-    ModeTable { modes, damped }
+    ModeTable { modes, damped, coordinates: system.n() }
 }
 
 #[cfg(test)]

@@ -5,7 +5,7 @@ use super::orient;
 use crate::error::ModelError;
 use crate::linalg::sort_small;
 use crate::model::assembly::System;
-use crate::model::DOF;
+use crate::model::MAX_DOF;
 use nalgebra::{DMatrix, DVector};
 use std::f64::consts::PI;
 
@@ -19,7 +19,7 @@ pub struct IteratedMode {
     /// Natural frequency, Hz.
     pub frequency_hz: f64,
     /// Mass-normalised shape, coordinate order.
-    pub shape: [f64; DOF],
+    pub shape: [f64; MAX_DOF],
     /// Iterations used.
     pub iterations: usize,
     /// Whether the tolerance was met.
@@ -122,7 +122,7 @@ fn iterate_group(system: &System, group: usize, idx: &[usize], settings: Iterati
         }
         let modal_mass = (x.transpose() * &m * &x)[(0, 0)];
         let phi = &x / modal_mass.sqrt();
-        let mut shape = [0.0; DOF];
+        let mut shape = [0.0; MAX_DOF];
         for (r, &i) in idx.iter().enumerate() {
             shape[i] = phi[r];
         }
@@ -152,8 +152,8 @@ fn power_iteration(d: &DMatrix<f64>, k: &DMatrix<f64>, m: &DMatrix<f64>, found: 
     let flat = |a: &DMatrix<f64>| -> Vec<f64> { (0..n * n).map(|e| a[(e / n, e % n)]).collect() };
     let (dflat, kflat, mflat) = (flat(d), flat(k), flat(m));
     let quadratic = |a: &[f64], x: &[f64]| -> f64 { (0..n).map(|r| x[r] * (0..n).map(|c| a[r * n + c] * x[c]).sum::<f64>()).sum() };
-    let mut cur = [0.0f64; DOF];
-    let mut nxt = [0.0f64; DOF];
+    let mut cur = [0.0f64; MAX_DOF];
+    let mut nxt = [0.0f64; MAX_DOF];
     cur[..n].copy_from_slice(start);
     let mut history = History::default();
     for it in 1..=settings.max_iterations {

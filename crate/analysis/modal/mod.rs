@@ -15,7 +15,7 @@ pub use iteration::{matrix_iteration, IteratedMode, IterationSettings, HISTORY_L
 // The state space builds its matrix with the companion form, and the reduced models sort with the
 // small sort; both live in `linalg` now and are named here for those callers.
 
-use crate::model::DOF;
+use crate::model::MAX_DOF;
 
 /// One undamped natural mode.
 #[derive(Debug, Clone, PartialEq)]
@@ -27,7 +27,7 @@ pub struct NaturalMode {
     /// Circular natural frequency, rad/s.
     pub omega: f64,
     /// Mass-normalised shape (φᵀMφ = 1) in coordinate order; largest component positive.
-    pub shape: [f64; DOF],
+    pub shape: [f64; MAX_DOF],
 }
 
 /// Flips a shape so that its largest-magnitude component is positive.
@@ -74,15 +74,23 @@ mod tests {
     #[test]
     fn frequencies_of_the_extended_cars_equal_the_independent_reference() {
         // tests/reference/fullcar_extended.py: SymPy energies, Lagrange, SciPy's eigh.
+        let seat = Parameters { ms: 80.0, ks: 40_000.0, cs: 800.0, ls: 0.3, bs: 0.35, ..Parameters::default() };
         let cases = [
             ("paper", Parameters::default()),
             ("a", Parameters { kr1: 20_000.0, kr2: 10_000.0, ..Parameters::default() }),
+            ("b", seat),
+            ("b0", Parameters { bs: 0.0, ..seat }),
             ("c", Parameters { e: 0.1, ..Parameters::default() }),
+            ("abc", Parameters { kr1: 20_000.0, kr2: 10_000.0, e: 0.1, ..seat }),
         ];
         for (case, p) in cases {
             let expected = crate::model::reference::case_numbers("frequencies", case);
-            let modes = natural_modes(&System::new(&p).unwrap()).unwrap();
+            let system = System::new(&p).unwrap();
+            let modes = natural_modes(&system).unwrap();
             assert_eq!(modes.len(), expected.len(), "case {case}");
+            // The solver's groups are the sets the reference finds coupled.
+            let groups: Vec<Vec<String>> = system.groups.iter().map(|g| g.iter().map(|&i| system.model.coordinates[i].name.to_string()).collect()).collect();
+            assert_eq!(groups, crate::model::reference::case_groups(case), "case {case}");
             for (m, f) in modes.iter().zip(&expected) {
                 assert!((m.frequency_hz - f).abs() <= 1e-9 * f, "case {case}: {} Hz against the reference {f} Hz", m.frequency_hz);
             }
@@ -94,11 +102,11 @@ mod tests {
         let sys = system();
         let modes = natural_modes(&sys).unwrap();
         for a in &modes {
-            let phi = nalgebra::SVector::<f64, 7>::from_row_slice(&a.shape);
+            let phi = nalgebra::SVector::<f64, MAX_DOF>::from_row_slice(&a.shape);
             let residual = (sys.stiffness * phi - sys.mass * phi * a.omega * a.omega).norm();
             assert!(residual < 1e-8 * (sys.stiffness * phi).norm(), "residual {residual}");
             for b in &modes {
-                let psi = nalgebra::SVector::<f64, 7>::from_row_slice(&b.shape);
+                let psi = nalgebra::SVector::<f64, MAX_DOF>::from_row_slice(&b.shape);
                 let product = (phi.transpose() * sys.mass * psi)[(0, 0)];
                 let expected = if std::ptr::eq(a, b) { 1.0 } else { 0.0 };
                 assert!((product - expected).abs() < 1e-9, "{product}");

@@ -46,6 +46,8 @@ pub(super) struct Group<'m, const N: usize, const S: usize> {
     ky: [[f64; INPUTS]; N],
     /// The v̇ row of the body's bounce x3, whose acceleration is recorded.
     bounce_row: Option<usize>,
+    /// The same for the seat's bounce xs, where the car has a seat.
+    seat_row: Option<usize>,
 }
 
 impl<'m, const N: usize, const S: usize> Group<'m, N, S> {
@@ -63,6 +65,7 @@ impl<'m, const N: usize, const S: usize> Group<'m, N, S> {
             ky: fixed(&System::input_block(&system.input_stiffness, idx)),
             // The body's bounce has no road feed-through, so ẍ3 is its v̇ row of ż.
             bounce_row: idx.iter().position(|&i| i == 2).filter(|&r| (0..INPUTS).all(|w| model.velocity_feedthrough[(r, w)] == 0.0)),
+            seat_row: idx.iter().position(|&i| i == crate::model::PAPER_DOF).filter(|&r| (0..INPUTS).all(|w| model.velocity_feedthrough[(r, w)] == 0.0)),
         }
     }
 
@@ -108,6 +111,16 @@ impl<'m, const N: usize, const S: usize> Group<'m, N, S> {
                 a += dot(&self.bu[N + r], u);
             }
             out.body_acceleration[k] = a;
+        }
+        if let Some(r) = self.seat_row {
+            let mut a = dot(&self.a[N + r], z);
+            if !flat {
+                a += dot(&self.b[N + r], y);
+            }
+            if u.iter().any(|&w| w != 0.0) {
+                a += dot(&self.bu[N + r], u);
+            }
+            out.seat_acceleration[k] = a;
         }
     }
 

@@ -13,7 +13,7 @@ use crate::analysis::statespace::{rk4_step_limit, GroupModel};
 use crate::error::ModelError;
 use crate::inputs::signals::{Signal, WheelSignals};
 use crate::model::assembly::System;
-use crate::model::{ElementKind, DOF, INPUTS};
+use crate::model::{ElementKind, MAX_DOF, INPUTS};
 use grid::input_grid;
 use schedule::Schedule;
 use std::f64::consts::PI;
@@ -57,9 +57,9 @@ pub struct TransientOptions {
     /// Road inputs.
     pub wheels: WheelSignals,
     /// q(0).
-    pub initial_displacement: [f64; DOF],
+    pub initial_displacement: [f64; MAX_DOF],
     /// q̇(0⁻), before any road input at t = 0 acts.
-    pub initial_velocity: [f64; DOF],
+    pub initial_velocity: [f64; MAX_DOF],
 }
 
 /// Counters, in the manner of ODE solvers' statistics.
@@ -89,6 +89,8 @@ pub struct Trajectory {
     pub velocity: Vec<Vec<f64>>,
     /// Body vertical acceleration ẍ3, m/s².
     pub body_acceleration: Vec<f64>,
+    /// The seat's vertical acceleration ẍs, m/s² (empty without a seat).
+    pub seat_acceleration: Vec<f64>,
     /// Road inputs y per wheel.
     pub road: Vec<Vec<f64>>,
     /// Mechanical energy ½q̇ᵀMq̇ + ½Σkδ², J.
@@ -119,7 +121,7 @@ pub fn step_count(duration: f64, time_step: f64) -> Result<usize, ModelError> {
 }
 
 /// Numeric deflection rows (d over q, e over y) and coefficient of every spring, for the energy.
-fn spring_rows(system: &System) -> Vec<(f64, [f64; DOF], [f64; INPUTS])> {
+fn spring_rows(system: &System) -> Vec<(f64, [f64; MAX_DOF], [f64; INPUTS])> {
     let model = system.model;
     let values = system.params.values();
     model
@@ -129,9 +131,9 @@ fn spring_rows(system: &System) -> Vec<(f64, [f64; DOF], [f64; INPUTS])> {
         .map(|e| {
             let delta = e.deflection(model);
             let k = system.params.get(e.coefficient).unwrap_or(0.0);
-            let mut d = [0.0; DOF];
+            let mut d = [0.0; MAX_DOF];
             let mut y = [0.0; INPUTS];
-            for i in 0..DOF {
+            for i in 0..MAX_DOF {
                 d[i] = delta.coordinates[i].eval_values(&values);
             }
             for r in 0..INPUTS {
@@ -165,7 +167,7 @@ pub fn integrate(system: &System, options: &TransientOptions) -> Result<Trajecto
 
 /// Checks the initial state: finite and at most 1000 in each entry.
 fn validate_initial(options: &TransientOptions) -> Result<(), ModelError> {
-    for i in 0..DOF {
+    for i in 0..MAX_DOF {
         for (name, v) in [("initial.displacement", options.initial_displacement[i]), ("initial.velocity", options.initial_velocity[i])] {
             if !(v.is_finite() && v.abs() <= 1e3) {
                 return Err(ModelError::option(format!("{name}[{i}]"), v, "a finite number with |value| ≤ 1000"));
@@ -226,9 +228,10 @@ pub(crate) fn integrate_with_spectrum(system: &System, options: &TransientOption
     let count = steps + 1;
     let mut out = Trajectory {
         time: (0..count).map(|k| k as f64 * h).collect(),
-        displacement: vec![vec![0.0; count]; DOF],
-        velocity: vec![vec![0.0; count]; DOF],
+        displacement: vec![vec![0.0; count]; system.n()],
+        velocity: vec![vec![0.0; count]; system.n()],
         body_acceleration: vec![0.0; count],
+        seat_acceleration: if system.n() > crate::model::PAPER_DOF { vec![0.0; count] } else { Vec::new() },
         road: (0..INPUTS).map(|r| (0..count).map(|k| grid[2 * k][r]).collect()).collect(),
         energy: vec![0.0; count],
         stats: Stats { steps, evaluations: 0, stability_limit: limit, highest_frequency_hz: highest, fastest_eigenvalue_hz: fastest },
@@ -239,13 +242,14 @@ pub(crate) fn integrate_with_spectrum(system: &System, options: &TransientOption
     let pre_road = road_before_start(&options.wheels);
     let mut start = options.clone();
     if pre_road.iter().any(|&y| y != 0.0) {
-        let y = nalgebra::SVector::<f64, INPUTS>::from_row_slice(&pre_road);
+        let n = system.n();
+        let force = nalgebra::DVector::from_fn(n, |i, _| (0..INPUTS).map(|r| system.input_stiffness[(i, r)] * pre_road[r]).sum::<f64>());
         let offset = system
-            .stiffness
+            .square(&system.stiffness)
             .cholesky()
-            .map(|c| c.solve(&(system.input_stiffness * y)))
+            .map(|c| c.solve(&force))
             .ok_or_else(|| ModelError::numerical("transient response", "the stiffness matrix is not positive definite"))?;
-        for i in 0..DOF {
+        for i in 0..n {
             start.initial_displacement[i] += offset[i];
         }
     }
@@ -254,7 +258,7 @@ pub(crate) fn integrate_with_spectrum(system: &System, options: &TransientOption
         integrate_group(system, &model, &start, &schedule, &grid, &pre_road, steps, &mut out)?;
     }
     road_energy(system, &mut out);
-    if out.displacement.iter().chain(&out.velocity).flatten().chain(&out.energy).chain(&out.body_acceleration).any(|v| !v.is_finite()) {
+    if out.displacement.iter().chain(&out.velocity).flatten().chain(&out.energy).chain(&out.body_acceleration).chain(&out.seat_acceleration).any(|v| !v.is_finite()) {
         return Err(ModelError::numerical("transient response", "the solution overflowed; check the inputs and the step"));
     }
     if options.method == Method::Exact {
@@ -338,9 +342,10 @@ fn integrate_group(
             }
         };
     }
-    // The full car always splits into groups of 4 and 3 (its matrices' structure does not depend
-    // on the numbers); each size is a fully unrolled copy of the stepper, so only these two exist.
-    sized!(3 => 6, 4 => 8)
+    // The paper's car splits into groups of 4 and 3 (its matrices' structure does not depend on
+    // the numbers); the seat joins bounce and pitch (5), and an asymmetric car is one group of 7,
+    // or 8 with the seat. Each size is a fully unrolled copy of the stepper, so only these exist.
+    sized!(3 => 6, 4 => 8, 5 => 10, 7 => 14, 8 => 16)
 }
 
 /// Integrates one group of N coordinates (state size S = 2N) with the chosen integrator.
@@ -369,7 +374,7 @@ fn run_group<const N: usize, const S: usize>(
 }
 
 /// Free vibration from an initial state, with no road input.
-pub fn free_vibration(q0: [f64; DOF], v0: [f64; DOF], duration: f64, time_step: f64, method: Method) -> TransientOptions {
+pub fn free_vibration(q0: [f64; MAX_DOF], v0: [f64; MAX_DOF], duration: f64, time_step: f64, method: Method) -> TransientOptions {
     TransientOptions { duration, time_step, method, wheels: WheelSignals::none(), initial_displacement: q0, initial_velocity: v0 }
 }
 
@@ -398,9 +403,9 @@ mod tests {
         let scale = 0.01 / m.shape.iter().map(|v| v.abs()).fold(0.0, f64::max);
         let q0 = m.shape.map(|v| v * scale);
         for method in [Method::Exact, Method::Rk4] {
-            let t = integrate(&s, &free_vibration(q0, [0.0; DOF], 2.0, 1e-3, method)).unwrap();
+            let t = integrate(&s, &free_vibration(q0, [0.0; MAX_DOF], 2.0, 1e-3, method)).unwrap();
             for k in (0..t.time.len()).step_by(157) {
-                for i in 0..DOF {
+                for i in 0..s.n() {
                     let expected = q0[i] * (m.omega * t.time[k]).cos();
                     assert!((t.displacement[i][k] - expected).abs() < 1e-8, "{method:?} t={} i={i}", t.time[k]);
                 }
@@ -414,7 +419,7 @@ mod tests {
         let s = sys(Parameters::default().undamped());
         let m = natural_modes(&s).unwrap()[0].clone();
         let q0 = m.shape.map(|v| v * 0.1);
-        let t = integrate(&s, &free_vibration(q0, [0.0; DOF], 1.0, 1e-3, Method::Exact)).unwrap();
+        let t = integrate(&s, &free_vibration(q0, [0.0; MAX_DOF], 1.0, 1e-3, Method::Exact)).unwrap();
         for k in (0..t.time.len()).step_by(50) {
             let expected = -m.omega * m.omega * t.displacement[2][k];
             assert!((t.body_acceleration[k] - expected).abs() < 1e-9 * (m.omega * m.omega * q0[2]).abs().max(1e-12));
@@ -423,13 +428,13 @@ mod tests {
 
     #[test]
     fn energy_is_conserved_without_damping_and_decays_with_it() {
-        let q0 = [0.01, -0.005, 0.02, 0.003, 0.01, -0.01, 0.004];
-        let undamped = integrate(&sys(Parameters::default().undamped()), &free_vibration(q0, [0.0; DOF], 5.0, 1e-3, Method::Exact)).unwrap();
+        let q0 = [0.01, -0.005, 0.02, 0.003, 0.01, -0.01, 0.004, 0.0];
+        let undamped = integrate(&sys(Parameters::default().undamped()), &free_vibration(q0, [0.0; MAX_DOF], 5.0, 1e-3, Method::Exact)).unwrap();
         let e0 = undamped.energy[0];
         assert!(undamped.energy.iter().all(|e| (e - e0).abs() < 1e-9 * e0));
-        let rk4 = integrate(&sys(Parameters::default().undamped()), &free_vibration(q0, [0.0; DOF], 5.0, 1e-3, Method::Rk4)).unwrap();
+        let rk4 = integrate(&sys(Parameters::default().undamped()), &free_vibration(q0, [0.0; MAX_DOF], 5.0, 1e-3, Method::Rk4)).unwrap();
         assert!(rk4.energy.iter().all(|e| (e - e0).abs() < 1e-4 * e0), "RK4 drift is tiny at this step");
-        let damped = integrate(&sys(Parameters::default()), &free_vibration(q0, [0.0; DOF], 5.0, 1e-3, Method::Exact)).unwrap();
+        let damped = integrate(&sys(Parameters::default()), &free_vibration(q0, [0.0; MAX_DOF], 5.0, 1e-3, Method::Exact)).unwrap();
         assert!(damped.energy.windows(2).all(|w| w[1] <= w[0] * (1.0 + 1e-12)));
         assert!(*damped.energy.last().unwrap() < 1e-3 * damped.energy[0]);
     }
@@ -437,13 +442,13 @@ mod tests {
     #[test]
     fn rk4_converges_at_fourth_order_to_the_exact_solution() {
         let s = sys(Parameters::default());
-        let q0 = [0.01, 0.0, 0.02, 0.003, 0.01, 0.0, 0.004];
-        let v0 = [0.1, 0.0, 0.0, 0.0, 0.0, 0.2, 0.0];
+        let q0 = [0.01, 0.0, 0.02, 0.003, 0.01, 0.0, 0.004, 0.0];
+        let v0 = [0.1, 0.0, 0.0, 0.0, 0.0, 0.2, 0.0, 0.0];
         let exact = integrate(&s, &free_vibration(q0, v0, 1.0, 1e-3, Method::Exact)).unwrap();
         let err = |h: f64| {
             let r = integrate(&s, &free_vibration(q0, v0, 1.0, h, Method::Rk4)).unwrap();
             let last = r.time.len() - 1;
-            (0..DOF).map(|i| (r.displacement[i][last] - exact.displacement[i][exact.time.len() - 1]).abs()).fold(0.0, f64::max)
+            (0..s.n()).map(|i| (r.displacement[i][last] - exact.displacement[i][exact.time.len() - 1]).abs()).fold(0.0, f64::max)
         };
         let (e1, e2) = (err(4e-3), err(2e-3));
         let order = (e1 / e2).log2();
@@ -458,11 +463,11 @@ mod tests {
         let mut w = WheelSignals::none();
         w.0[0].push(Signal::Harmonic { amplitude: 0.01, frequency_hz: f, phase_deg: 0.0, delay: 0.0 });
         w.0[3].push(Signal::Harmonic { amplitude: 0.004, frequency_hz: f, phase_deg: 40.0, delay: 0.0 });
-        let opts = TransientOptions { duration: 12.0, time_step: 1e-3, method: Method::Exact, wheels: w, initial_displacement: [0.0; DOF], initial_velocity: [0.0; DOF] };
+        let opts = TransientOptions { duration: 12.0, time_step: 1e-3, method: Method::Exact, wheels: w, initial_displacement: [0.0; MAX_DOF], initial_velocity: [0.0; MAX_DOF] };
         let t = integrate(&s, &opts).unwrap();
         let x = complex_response(&s, omega(f), &[Some(Harmonic { amplitude: 0.01, phase_deg: 0.0 }), None, None, Some(Harmonic { amplitude: 0.004, phase_deg: 40.0 })]).unwrap();
         for k in (t.time.len() - 400)..t.time.len() {
-            for i in 0..DOF {
+            for i in 0..s.n() {
                 let expected = (x[i] * nalgebra::Complex::new(0.0, omega(f) * t.time[k]).exp()).im;
                 // The linear hold's error on a sine is about (ωh)²/12 ≈ 2e-5 relative here.
                 assert!((t.displacement[i][k] - expected).abs() < 1e-4 * x[i].norm().max(1e-4), "i={i}: {} vs {expected}", t.displacement[i][k]);
@@ -476,7 +481,7 @@ mod tests {
         let run = |h: f64| {
             let mut w = WheelSignals::none();
             w.0[0].push(Signal::Harmonic { amplitude: 0.01, frequency_hz: 4.0, phase_deg: 0.0, delay: 0.0 });
-            let opts = TransientOptions { duration: 1.0, time_step: h, method: Method::Exact, wheels: w, initial_displacement: [0.0; DOF], initial_velocity: [0.0; DOF] };
+            let opts = TransientOptions { duration: 1.0, time_step: h, method: Method::Exact, wheels: w, initial_displacement: [0.0; MAX_DOF], initial_velocity: [0.0; MAX_DOF] };
             let t = integrate(&s, &opts).unwrap();
             t.displacement[0][t.time.len() - 1]
         };
@@ -489,9 +494,9 @@ mod tests {
     #[test]
     fn rk4_beyond_its_stability_limit_is_refused_with_the_limit() {
         let s = sys(Parameters::default());
-        let e = integrate(&s, &free_vibration([0.0; DOF], [0.0; DOF], 1.0, 0.05, Method::Rk4)).unwrap_err().to_string();
+        let e = integrate(&s, &free_vibration([0.0; MAX_DOF], [0.0; MAX_DOF], 1.0, 0.05, Method::Rk4)).unwrap_err().to_string();
         assert!(e.contains("timeStep") && e.contains("stability limit"), "{e}");
-        assert!(integrate(&s, &free_vibration([0.0; DOF], [0.0; DOF], 1.0, 0.05, Method::Exact)).is_ok());
+        assert!(integrate(&s, &free_vibration([0.0; MAX_DOF], [0.0; MAX_DOF], 1.0, 0.05, Method::Exact)).is_ok());
     }
 
     #[test]
@@ -503,7 +508,7 @@ mod tests {
         let mut w = WheelSignals::none();
         w.0[0].push(Signal::Step { height: 0.05, delay: 0.0 });
         w.0[1].push(Signal::Step { height: 0.05, delay: 0.0 });
-        let t = integrate(&s, &TransientOptions { duration: 0.01, time_step: 1e-4, method: Method::Exact, wheels: w, initial_displacement: [0.0; DOF], initial_velocity: [0.0; DOF] }).unwrap();
+        let t = integrate(&s, &TransientOptions { duration: 0.01, time_step: 1e-4, method: Method::Exact, wheels: w, initial_displacement: [0.0; MAX_DOF], initial_velocity: [0.0; MAX_DOF] }).unwrap();
         let expected = 2.0 * p.c1 * 0.05 / p.m1;
         assert!((t.velocity[0][0] - expected).abs() < 1e-12, "{} vs {}", t.velocity[0][0], expected);
     }
@@ -513,7 +518,7 @@ mod tests {
         let s = sys(Parameters::default());
         let profile = std::sync::Arc::new(crate::inputs::road::RoadProfile::iso8608(crate::inputs::road::class_gd0('C').unwrap(), 3));
         let wheels = crate::inputs::signals::road_profile_wheels(profile.clone(), profile, 20.0, 3.5);
-        let t = integrate(&s, &TransientOptions { duration: 5.0, time_step: 1e-3, method: Method::Exact, wheels, initial_displacement: [0.0; DOF], initial_velocity: [0.0; DOF] }).unwrap();
+        let t = integrate(&s, &TransientOptions { duration: 5.0, time_step: 1e-3, method: Method::Exact, wheels, initial_displacement: [0.0; MAX_DOF], initial_velocity: [0.0; MAX_DOF] }).unwrap();
         let rms = (t.body_acceleration.iter().map(|a| a * a).sum::<f64>() / t.time.len() as f64).sqrt();
         // In static equilibrium only the road's velocity acts at t = 0, through c1: a small force.
         assert!(t.body_acceleration[0].abs() < 0.1 * rms, "{} vs rms {rms}", t.body_acceleration[0]);
@@ -536,7 +541,7 @@ mod tests {
         let s = sys(p);
         let mut w = WheelSignals::none();
         w.0[0].push(Signal::Pulse { height: 0.6, duration: 0.05, delay: 0.0 });
-        let options = TransientOptions { duration: 1.0, time_step: 1e-3, method: Method::Exact, wheels: w, initial_displacement: [0.0; DOF], initial_velocity: [0.0; DOF] };
+        let options = TransientOptions { duration: 1.0, time_step: 1e-3, method: Method::Exact, wheels: w, initial_displacement: [0.0; MAX_DOF], initial_velocity: [0.0; MAX_DOF] };
         let kick = 0.5 * 0.36 * p.c1 * p.c1 * (1.0 / p.m1 + p.B * p.B / p.I1);
         let bound = 2.0 * (kick + 0.5 * p.k1 * 0.36);
         match integrate(&s, &options) {
@@ -567,7 +572,7 @@ mod tests {
             let Ok(s) = System::new(&p) else { continue };
             let mut w = WheelSignals::none();
             w.0[0].push(Signal::Step { height: 0.6, delay: 0.0 });
-            let options = TransientOptions { duration: 0.5, time_step: 1e-3, method: Method::Exact, wheels: w, initial_displacement: [0.0; DOF], initial_velocity: [0.0; DOF] };
+            let options = TransientOptions { duration: 0.5, time_step: 1e-3, method: Method::Exact, wheels: w, initial_displacement: [0.0; MAX_DOF], initial_velocity: [0.0; MAX_DOF] };
             match integrate(&s, &options) {
                 Ok(t) => {
                     answered += 1;
@@ -592,7 +597,7 @@ mod tests {
     #[test]
     fn too_many_steps_are_refused() {
         let s = sys(Parameters::default());
-        let e = integrate(&s, &free_vibration([0.0; DOF], [0.0; DOF], 1000.0, 1e-4, Method::Exact)).unwrap_err().to_string();
+        let e = integrate(&s, &free_vibration([0.0; MAX_DOF], [0.0; MAX_DOF], 1000.0, 1e-4, Method::Exact)).unwrap_err().to_string();
         assert!(e.contains("timeStep") && e.contains("200000"), "{e}");
     }
 }

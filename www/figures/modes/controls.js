@@ -68,11 +68,13 @@ function buildForcedControls(id, choices) {
   return { frequencyInput, ticks, frequencyOut, wheelSelect, forcedControls };
 }
 
-/** The whole figure's DOM; `choices` are the driven-wheel choices ({ key, label }). */
-export function buildDom(id, choices) {
+const COUNT_WORDS = ["no", "one", "two", "three", "four", "five", "six", "seven", "eight"];
+
+/** The whole figure's DOM; `choices` are the driven-wheel choices ({ key, label }), `count` the car's coordinates. */
+export function buildDom(id, choices, count = 7) {
   const figure = h("figure", { class: "fig-figure fig-modes", "aria-labelledby": `${id}-title` });
   const title = h("figcaption", { class: "fig-title", id: `${id}-title` },
-    "Natural modes and forced response — the car moving in each of its seven modes (eq. 20)");
+    `Natural modes and forced response — the car moving in each of its ${COUNT_WORDS[count] ?? count} modes (eq. 20)`);
   const views = buildViews(id);
   const modeButtons = h("div", { class: "fig-mode-buttons", role: "group", "aria-label": "Mode to animate" });
   const forcedButton = h("button", { type: "button", class: "fig-mode-button fig-forced-button", "aria-pressed": "false", "aria-label": "Forced response to a sinusoidal road" },

@@ -24,12 +24,14 @@ const PITCH = "pitch";
 const ROLL = "roll";
 
 /**
- * The position of each coordinate the drawing needs in the model's list `dofs` ([{ motion }]):
- * { frontBounce, rearBounce, bodyBounce, pitch, frontRoll, rearRoll, bodyRoll }.
+ * The position of each coordinate the drawing needs in the model's list `dofs` ([{ motion, optional }]):
+ * { frontBounce, rearBounce, bodyBounce, pitch, frontRoll, rearRoll, bodyRoll, seatBounce }, the
+ * seat's bounce being the one optional bounce (-1 without a seat).
  * Throws if the model is not the full car of three bounces, one pitch and three rolls.
  */
 export function coordinateRoles(dofs) {
-  const of = (motion) => dofs.map((d, i) => (d.motion === motion ? i : -1)).filter((i) => i >= 0);
+  const of = (motion) => dofs.map((d, i) => (d.motion === motion && !d.optional ? i : -1)).filter((i) => i >= 0);
+  const seatBounce = dofs.findIndex((d) => d.motion === BOUNCE && d.optional);
   const bounce = of(BOUNCE);
   const pitch = of(PITCH);
   const roll = of(ROLL);
@@ -40,6 +42,7 @@ export function coordinateRoles(dofs) {
     frontBounce: bounce[0], rearBounce: bounce[1], bodyBounce: bounce[2],
     pitch: pitch[0],
     frontRoll: roll[0], rearRoll: roll[1], bodyRoll: roll[2],
+    seatBounce,
   };
 }
 
@@ -122,7 +125,8 @@ export function restMotion(coordinateCount, wheelCount) {
 export function drawScale(motion, roles, wheels, params) {
   const re = cornerDisplacements(motion.re, roles, wheels, params);
   const im = cornerDisplacements(motion.im, roles, wheels, params);
-  let largest = 0;
+  // The seat counts among the parts drawn: its own mode moves it alone.
+  let largest = roles.seatBounce >= 0 ? Math.hypot(motion.re[roles.seatBounce], motion.im[roles.seatBounce]) : 0;
   for (let k = 0; k < wheels.length; k += 1) {
     largest = Math.max(largest, Math.hypot(re.corners[k], im.corners[k]), Math.hypot(re.axleEnds[k], im.axleEnds[k]),
       Math.hypot(motion.roadRe[k], motion.roadIm[k]));
@@ -158,9 +162,19 @@ export function sceneAt(motion, scale, t, roles, wheels, params) {
     front, rear, halfWidth, wheels: parts, params,
     /** G3 in the drawing's plane: [x, y] from the centre line. */
     g3: [0, bodyOffset(params)],
+    /** The seat, where the car has one: its place (ls ahead of G3, bs left of it), the body's
+     * displacement under it and its own bounce xs. */
+    seat: roles.seatBounce >= 0 ? seatAt(q, roles, params) : null,
     bodyDz: (x, y) => bodyAt(q, roles, x, y - bodyOffset(params)),
     axleDz: (front, y) => axleAt(q, roles, front, y),
   };
+}
+
+/** The seat's place [x, y] in the drawing's plane, the body's displacement under it and its own. */
+function seatAt(q, roles, params) {
+  const x = Number.isFinite(params?.ls) ? params.ls : 0;
+  const fromG3 = Number.isFinite(params?.bs) ? params.bs : 0;
+  return { x, y: fromG3 + bodyOffset(params), base: bodyAt(q, roles, x, fromG3), dz: q[roles.seatBounce] };
 }
 
 /** The motions' frequency shown at a slow-motion factor: the speeds offered, fastest first. */

@@ -96,7 +96,7 @@ export function mount(el, ctx) {
 /** The figure's state: the DOM, the model's facts, what is shown and the animation. */
 function createState(el, ctx) {
   const facts = modelFacts(ctx.model);
-  const dom = buildDom(`fig-modes-${++mountCount}`, facts.choices);
+  const dom = buildDom(`fig-modes-${++mountCount}`, facts.choices, facts.dofs.length);
   dom.frontCaption.textContent = facts.frontCaption;
   el.append(dom.figure);
   const reducedMotion = window.matchMedia?.("(prefers-reduced-motion: reduce)").matches ?? false;

@@ -223,6 +223,29 @@ function drawBody(p, scene, colour, colours) {
   }
 }
 
+/** Where the seat's mass is drawn above the body's top at rest, m, and its half-size. */
+const SEAT_HEIGHT = 0.35;
+const SEAT_HALF = 0.14;
+
+/** The driver's seat, where the car has one: a small mass on a spring (ks) standing on the body. */
+function drawSeat(p, scene, colour, colours) {
+  const seat = scene.seat;
+  if (!seat) return;
+  const top = Z_BODY + BODY_THICKNESS;
+  const base = [seat.x, seat.y, top + seat.base];
+  const z = top + SEAT_HEIGHT + seat.dz;
+  spring(p, base, [seat.x, seat.y, z - SEAT_HALF], colours.fg, 5);
+  const h = SEAT_HALF;
+  // A cube: its top and the two faces that look along −X and −Y are enough at this size.
+  const faces = [
+    [[seat.x - h, seat.y - h, z + h], [seat.x + h, seat.y - h, z + h], [seat.x + h, seat.y + h, z + h], [seat.x - h, seat.y + h, z + h]],
+    [[seat.x - h, seat.y - h, z - h], [seat.x + h, seat.y - h, z - h], [seat.x + h, seat.y - h, z + h], [seat.x - h, seat.y - h, z + h]],
+    [[seat.x + h, seat.y - h, z - h], [seat.x + h, seat.y + h, z - h], [seat.x + h, seat.y + h, z + h], [seat.x + h, seat.y - h, z + h]],
+  ];
+  for (const face of faces) p.polygon(face, colour, colours.fg, 0.7, 1);
+  p.text([seat.x, seat.y, z + h + 0.12], "mₛ", colours.fg, "center", 11);
+}
+
 /** The body at rest as a dashed outline: its top (3-D) or its silhouette beside the view. */
 function drawRestOutline(p, kind, scene, colours) {
   const { front, rear, halfWidth } = scene;
@@ -280,6 +303,7 @@ export function drawView(canvas, kind, frame) {
   drawAxles(p, kind, scene, colours);
   drawSuspension(p, kind, wheels, colours);
   drawBody(p, scene, frame.bodyColour, colours);
+  drawSeat(p, scene, frame.bodyColour, colours);
   drawRestOutline(p, kind, scene, colours);
   drawLabels(p, kind, scene, frame);
 }
