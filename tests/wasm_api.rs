@@ -63,7 +63,7 @@ fn results_are_plain_objects_not_maps() {
     let row3 = Array::from(&k.get(3));
     // eq. (12): K(4,4) = 2(k2 L1² + k3 L2²) = 2(5e4·1 + 5e4·6.25)
     assert!((row3.get(3).as_f64().unwrap() - 725_000.0).abs() < 1e-6);
-    let latex = Array::from(&get(&get(&get(&wasm::symbolic_matrices().unwrap(), "symbolic"), "K"), "latex"));
+    let latex = Array::from(&get(&get(&get(&wasm::symbolic_matrices(JsValue::UNDEFINED).unwrap(), "symbolic"), "K"), "latex"));
     assert_eq!(Array::from(&latex.get(3)).get(3).as_string().unwrap(), "2(k_2L_1^{2} + k_3L_2^{2})");
     let info = wasm::model_info().unwrap();
     assert!(!info.is_instance_of::<js_sys::Map>());
