@@ -6,7 +6,7 @@
 use crate::analysis::frf::{self, Harmonic, RoadSpeedOptions, Tracks, WheelHarmonics};
 use crate::analysis::modal::IterationSettings;
 use crate::analysis::spectral::{self, Band, MapAxis, RoadSpectrum, TrackModel};
-use crate::analysis::transient::{Method, TransientOptions};
+use crate::analysis::transient::{Method, TransientOptions, TyreContact};
 use crate::error::ModelError;
 use crate::inputs::signals::{BumpShape, Sides, Signal, WheelSignals};
 use crate::model::params::{Parameters, PAPER_PARAMETER_COUNT, PARAMETER_NAMES};
@@ -419,7 +419,7 @@ fn initial(value: &Value, n: usize) -> Result<([f64; MAX_DOF], [f64; MAX_DOF]), 
 
 /// The options of `transientResponse`, the road's signals built for this car.
 pub fn transient(value: &Value, system: &System) -> Result<TransientOptions, ModelError> {
-    let f = Fields::new(value, "", &["duration", "timeStep", "method", "wheels", "road", "initial"])?;
+    let f = Fields::new(value, "", &["duration", "timeStep", "method", "wheels", "road", "initial", "tyreContact"])?;
     let duration = f.number("duration")?;
     let time_step = f.number("timeStep")?;
     let method = [Method::Exact, Method::Rk4][f.choice("method", &["exact", "rk4"])?.unwrap_or(0)];
@@ -430,6 +430,12 @@ pub fn transient(value: &Value, system: &System) -> Result<TransientOptions, Mod
     }
     let (initial_displacement, initial_velocity) = initial(f.get("initial"), system.n())?;
     Ok(TransientOptions { duration, time_step, method, wheels, initial_displacement, initial_velocity })
+}
+
+/// `tyreContact` of the transient options: "linear" (the default) or "unilateral".
+pub fn tyre_contact(value: &Value) -> Result<TyreContact, ModelError> {
+    let f = Fields::new(value, "", &["duration", "timeStep", "method", "wheels", "road", "initial", "tyreContact"])?;
+    Ok([TyreContact::Linear, TyreContact::Unilateral][f.choice("tyreContact", &["linear", "unilateral"])?.unwrap_or(0)])
 }
 
 /// Shorthand for building values natively (tests, benches): a record from pairs.

@@ -219,6 +219,31 @@ pub fn transient(record: &TransientRecord) -> Out<'_> {
         field("tyreLoad", numbered("f", &ride.tyre_load)),
         field("staticTyreLoad", series(&ride.static_tyre_load)),
         field("energy", series(&t.energy)),
+        field("tyreContact", Out::Text(Cow::Borrowed(record.tyre_contact.name()))),
+        field(
+            "contactEvents",
+            Out::List(
+                record
+                    .contact
+                    .iter()
+                    .flat_map(|c| &c.events)
+                    .map(|e| {
+                        Out::Record(vec![
+                            field("wheel", Out::Text(Cow::Borrowed(INPUT_NAMES[e.wheel]))),
+                            field("kind", Out::Text(Cow::Borrowed(if e.lift_off { "liftOff" } else { "touchDown" }))),
+                            field("time", Out::Number(e.time)),
+                        ])
+                    })
+                    .collect(),
+            ),
+        ),
+        field(
+            "energyBalance",
+            match &record.contact {
+                None => Out::Optional(None),
+                Some(c) => Out::Record(vec![field("tyreWork", series(&c.tyre_work)), field("dissipated", series(&c.dissipated))]),
+            },
+        ),
         field("ride", summary),
         field("stats", stats),
         field("warnings", Out::Texts(record.warnings.iter().map(|w| Cow::Borrowed(w.as_str())).collect())),

@@ -126,6 +126,34 @@ impl Signal {
         }
     }
 
+    /// ẏ at t on the smooth piece of y that contains `inside` (the derivative of
+    /// `value_on_piece`), m/s: zero on a step's or a pulse's flat pieces; a road profile's by a
+    /// central difference over 1 mm of road.
+    pub fn slope_on_piece(&self, t: f64, inside: f64) -> f64 {
+        match *self {
+            Signal::Step { .. } | Signal::Pulse { .. } | Signal::Impulse { .. } => 0.0,
+            Signal::HalfSine { height, duration, delay } => {
+                if inside >= delay && inside <= delay + duration {
+                    height * PI / duration * (PI * (t - delay) / duration).cos()
+                } else {
+                    0.0
+                }
+            }
+            Signal::Harmonic { amplitude, frequency_hz, phase_deg, delay } => {
+                if inside >= delay {
+                    amplitude * 2.0 * PI * frequency_hz * (2.0 * PI * frequency_hz * (t - delay) + phase_deg.to_radians()).cos()
+                } else {
+                    0.0
+                }
+            }
+            Signal::Road { ref profile, speed, offset } => {
+                let dx = 1e-3;
+                let x = speed * t - offset;
+                speed * (profile.height(x + dx) - profile.height(x - dx)) / (2.0 * dx)
+            }
+        }
+    }
+
     /// The road velocity fed to the tyre damper alone (an impulse's v on delay ≤ t < delay +
     /// width), m/s; every other signal's ẏ comes from its y and gives 0 here.
     pub fn damper_velocity(&self, t: f64) -> f64 {

@@ -1,9 +1,9 @@
 //! One transient run as the page shows it: the trajectory, its ride measures, the integrator used
 //! and every warning of both.
 
-use crate::analysis::transient::{self, Method, TransientOptions, Trajectory};
+use crate::analysis::transient::{self, contact::ContactRecord, Method, TransientOptions, Trajectory, TyreContact};
 use crate::error::ModelError;
-use crate::measures::ride::{ride_measures, RideMeasures};
+use crate::measures::ride::{ride_measures_with, RideMeasures};
 use crate::model::assembly::System;
 
 /// A transient response with its ride measures.
@@ -17,12 +17,21 @@ pub struct TransientRecord {
     pub method: Method,
     /// The integrator's warnings, then the ride measures'.
     pub warnings: Vec<String>,
+    /// How the tyres met the road.
+    pub tyre_contact: TyreContact,
+    /// With unilateral tyres and a wheel that lifted: the lift-offs, touch-downs and energy terms.
+    pub contact: Option<ContactRecord>,
 }
 
 /// Integrates the motion and measures the ride.
 pub fn transient_record(system: &System, options: &TransientOptions) -> Result<TransientRecord, ModelError> {
-    let trajectory = transient::integrate(system, options)?;
-    let (ride, ride_warnings) = ride_measures(system, &trajectory);
+    transient_record_with(system, options, TyreContact::Linear)
+}
+
+/// The same with the given tyre contact.
+pub fn transient_record_with(system: &System, options: &TransientOptions, tyre_contact: TyreContact) -> Result<TransientRecord, ModelError> {
+    let (trajectory, contact) = transient::integrate_with_contact(system, options, tyre_contact)?;
+    let (ride, ride_warnings) = ride_measures_with(system, &trajectory, contact.as_ref().map(|c| c.tyre_force.as_slice()));
     let warnings = trajectory.warnings.iter().chain(&ride_warnings).cloned().collect();
-    Ok(TransientRecord { trajectory, ride, method: options.method, warnings })
+    Ok(TransientRecord { trajectory, ride, method: options.method, warnings, tyre_contact, contact })
 }

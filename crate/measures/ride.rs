@@ -315,6 +315,12 @@ pub(crate) fn point_row(system: &System, point: usize) -> [f64; MAX_DOF] {
 
 /// Computes the ride measures of a trajectory.
 pub fn ride_measures(system: &System, t: &Trajectory) -> (RideMeasures, Vec<String>) {
+    ride_measures_with(system, t, None)
+}
+
+/// The same, with the tyres' dynamic forces as they acted where a run's tyres could lift (the
+/// linear k1·(y − u) otherwise): then a lifted wheel is measured as such, not warned about.
+pub fn ride_measures_with(system: &System, t: &Trajectory, tyre_force: Option<&[Vec<f64>]>) -> (RideMeasures, Vec<String>) {
     let count = t.time.len();
     let dt = if count > 1 { t.time[1] - t.time[0] } else { 1.0 };
     let corner_rows: Vec<[f64; MAX_DOF]> = (0..INPUTS).map(|r| point_row(system, points::body_corner(r))).collect();
@@ -336,7 +342,10 @@ pub fn ride_measures(system: &System, t: &Trajectory) -> (RideMeasures, Vec<Stri
     let axles: Vec<Vec<f64>> = axle_rows.iter().map(combination).collect();
     let travel: Vec<Vec<f64>> = corners.iter().zip(&axles).map(|(c, a)| c.iter().zip(a).map(|(c, a)| c - a).collect()).collect();
     let k1 = system.params.k1;
-    let tyre: Vec<Vec<f64>> = axles.iter().zip(&t.road).map(|(a, y)| a.iter().zip(y).map(|(a, y)| k1 * (y - a)).collect()).collect();
+    let tyre: Vec<Vec<f64>> = match tyre_force {
+        Some(forces) => forces.to_vec(),
+        None => axles.iter().zip(&t.road).map(|(a, y)| a.iter().zip(y).map(|(a, y)| k1 * (y - a)).collect()).collect(),
+    };
     let mut z2 = vec![0.0; count];
     for c in &corners {
         for (z, v) in z2.iter_mut().zip(c) {
@@ -388,11 +397,12 @@ pub fn ride_measures(system: &System, t: &Trajectory) -> (RideMeasures, Vec<Stri
         summary.tyre_load_rms[r] = rms(&tyre[r]);
         summary.tyre_load_ratio_peak[r] = peak(&tyre[r]) / static_load[r];
         // Lift-off: the dynamic unloading −F exceeds the static load.
-        if tyre[r].iter().any(|&f| -f > static_load[r]) {
+        // A wheel whose tyres could lift has lifted where its tyre carried nothing.
+        if tyre[r].iter().any(|&f| -f > static_load[r] || (tyre_force.is_some() && -f >= static_load[r])) {
             summary.wheel_lift = true;
         }
     }
-    if summary.wheel_lift {
+    if summary.wheel_lift && tyre_force.is_none() {
         warnings.push("a wheel's dynamic unloading exceeds its static load: the real tyre would leave the road, which this linear model does not represent".into());
     }
     (

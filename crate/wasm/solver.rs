@@ -156,8 +156,10 @@ impl Car {
     /// Transient response (section 5) to per-wheel signals and/or a road, by RK4 or the exact method.
     #[wasm_bindgen(js_name = transientResponse)]
     pub fn transient_response(&self, options: JsValue) -> JsResult {
-        let opts = read::transient(&super::options(&options)?, &self.system).map_err(js_error)?;
-        let record = crate::measures::record::transient_record(&self.system, &opts).map_err(js_error)?;
+        let value = super::options(&options)?;
+        let opts = read::transient(&value, &self.system).map_err(js_error)?;
+        let contact = read::tyre_contact(&value).map_err(js_error)?;
+        let record = crate::measures::record::transient_record_with(&self.system, &opts, contact).map_err(js_error)?;
         Ok(out_to_js(&output::transient(&record)))
     }
 

@@ -3,6 +3,7 @@
 //! exactly onto every breakpoint of the inputs (`schedule`), so a jump is treated exactly at any
 //! time; `grid` samples the inputs, `group` steps one decoupled group and records its outputs.
 
+pub mod contact;
 mod exact;
 mod grid;
 mod group;
@@ -163,6 +164,67 @@ pub(crate) fn spectrum(system: &System) -> Result<Spectrum, ModelError> {
 /// Integrates the motion.
 pub fn integrate(system: &System, options: &TransientOptions) -> Result<Trajectory, ModelError> {
     integrate_with_spectrum(system, options, &spectrum(system)?)
+}
+
+/// How a tyre meets the road.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum TyreContact {
+    /// The paper's linear tyre, which pulls as well as pushes.
+    #[default]
+    Linear,
+    /// A tyre that pushes but never pulls: a wheel whose total tyre force would fall below zero
+    /// lifts off the road until it comes back down.
+    Unilateral,
+}
+
+impl TyreContact {
+    /// The JS name: "linear" or "unilateral".
+    pub fn name(self) -> &'static str {
+        match self {
+            TyreContact::Linear => "linear",
+            TyreContact::Unilateral => "unilateral",
+        }
+    }
+}
+
+/// Integrates the motion with the given tyre contact. With unilateral tyres the linear answer
+/// stands wherever every tyre's total force stays non-negative at every sample (the tyres never
+/// pull, so the two models agree exactly); otherwise the whole run is integrated again with the
+/// wheels free to lift, and the record of it is returned beside the motion.
+pub fn integrate_with_contact(system: &System, options: &TransientOptions, contact: TyreContact) -> Result<(Trajectory, Option<contact::ContactRecord>), ModelError> {
+    let car_spectrum = spectrum(system)?;
+    let mut out = integrate_with_spectrum(system, options, &car_spectrum)?;
+    if contact == TyreContact::Linear || !pulls(system, options, &out) {
+        return Ok((out, None));
+    }
+    let steps = out.time.len() - 1;
+    let schedule = Schedule::new(&options.wheels, options.time_step, steps);
+    let limit = rk4_step_limit(&car_spectrum.0);
+    let record = contact::integrate(system, options, schedule.irregular_steps(), limit, &mut out)?;
+    out.warnings.push(format!(
+        "a wheel left the road ({} lift-off{}): from t = 0 the whole car was integrated with unilateral tyres by RK4{}",
+        record.events.iter().filter(|e| e.lift_off).count(),
+        if record.events.iter().filter(|e| e.lift_off).count() == 1 { "" } else { "s" },
+        if options.method == Method::Exact { " (the matrix exponential holds only for a linear car)" } else { "" }
+    ));
+    Ok((out, Some(record)))
+}
+
+/// Whether a linear run has a tyre pulling at some sample: its total force F_s + k1·δ + c1·δ̇
+/// below zero.
+fn pulls(system: &System, options: &TransientOptions, t: &Trajectory) -> bool {
+    let p = &system.params;
+    let static_load = crate::measures::ride::static_tyre_loads(system);
+    (0..INPUTS).any(|r| {
+        let row = crate::measures::ride::point_row(system, crate::model::points::axle_end(r));
+        (0..t.time.len()).any(|k| {
+            let time = t.time[k];
+            let u: f64 = (0..system.n()).map(|i| row[i] * t.displacement[i][k]).sum();
+            let du: f64 = (0..system.n()).map(|i| row[i] * t.velocity[i][k]).sum();
+            let dy: f64 = options.wheels.0[r].iter().map(|s| s.slope_on_piece(time, time) + s.damper_velocity(time)).sum();
+            static_load[r] + p.k1 * (t.road[r][k] - u) + p.c1 * (dy - du) < 0.0
+        })
+    })
 }
 
 /// Checks the initial state: finite and at most 1000 in each entry.
