@@ -26,6 +26,7 @@ function defaults(ui, model) {
   ui.method ??= preset?.options.method ?? "exact";
   ui.duration ??= preset?.options.duration ?? 4;
   ui.timeStep ??= preset?.options.timeStep ?? 0.001;
+  ui.tyreContact ??= "linear";
   ui.source ??= "wheels";
   ui.signals ??= defaultSignals(model.wheelNames);
   ui.bump ??= defaultBump();
@@ -37,7 +38,7 @@ function defaults(ui, model) {
 /** The options passed to transientResponse for the current settings. */
 export function transientOptions(view, model) {
   const ui = defaults(view, model);
-  const common = { duration: ui.duration, timeStep: ui.timeStep, method: ui.method };
+  const common = { duration: ui.duration, timeStep: ui.timeStep, method: ui.method, tyreContact: ui.tyreContact };
   if (ui.caseId !== "custom") {
     const preset = model.transientPresets.find((p) => p.id === ui.caseId);
     return { ...structuredClone(preset.options), ...common };
@@ -76,6 +77,7 @@ export function viewKeys(model) {
   return {
     case: { rule: { values: [...model.transientPresets.map((p) => p.id), "custom"] }, get: (view) => view.caseId, set: (view, v) => { view.caseId = v; }, fallback: model.transientPresets[0]?.id ?? null },
     method: { rule: { values: ["rk4", "exact"] }, get: (view) => view.method, set: (view, v) => { view.method = v; }, fallback: "exact" },
+    contact: { rule: { values: ["linear", "unilateral"] }, get: (view) => view.tyreContact, set: (view, v) => { view.tyreContact = v; }, fallback: "linear" },
     T: { rule: { number: true, min: 0.01, max: 120 }, get: (view) => view.duration, set: (view, v) => { view.duration = v; }, fallback: (view) => caseOf(view)?.options.duration ?? 4 },
     dt: { rule: { number: true, min: 1e-5, max: 1 }, get: (view) => view.timeStep, set: (view, v) => { view.timeStep = v; }, fallback: (view) => caseOf(view)?.options.timeStep ?? 0.001 },
     input: { rule: { values: ["wheels", "bump", "iso"] }, get: (view) => (composed(view) ? view.source : undefined), set: (view, v) => { view.source = v; }, fallback: "wheels" },
@@ -148,6 +150,18 @@ function downloadCsv(r, model, options, params) {
   for (const f of Object.keys(r.tyreLoad)) columns.push({ name: `${f}_tyre_load_N`, values: r.tyreLoad[f] });
   columns.push({ name: "energy_J", values: r.energy });
   download("fullcar-transient.csv", toCsv(columns, [`Full-car model, transient response: ${JSON.stringify(options)}`, parameterComment(params)]));
+}
+
+/** The wheels' lift-offs and touch-downs of a run whose tyres could lift, as a list. */
+function contactList(r, model) {
+  if (r.tyreContact !== "unilateral") return [];
+  const events = r.contactEvents ?? [];
+  const heading = el("p", { class: "caption contact-events" }, events.length
+    ? "Tyres that can lift: every wheel's lift-off and touch-down (the total tyre force, static plus dynamic, never falls below zero)."
+    : "Tyres that can lift: no wheel left the road, so the motion is the linear model's.");
+  const list = el("ul", { class: "contact-events" }, events.map((e) => el("li", {},
+    `${fixed(e.time, 4)} s: ${model.wheel(e.wheel)?.corner ?? e.wheel} wheel (${e.wheel}) ${e.kind === "liftOff" ? "lifts off" : "touches down"}`)));
+  return [heading, list];
 }
 
 /** The ride measures of a run (ISO 2631-1) and each corner's travel and tyre load, as tables. */
@@ -304,6 +318,11 @@ export function mount(container, ctx) {
     button.addEventListener("click", () => { ui.method = value; invalidate(); });
     return [value, button];
   });
+  const contactButtons = [["linear", "Linear (pulls as well as pushes)"], ["unilateral", "Can lift (pushes only)"]].map(([value, label]) => {
+    const button = el("button", { type: "button", "aria-pressed": "false" }, label);
+    button.addEventListener("click", () => { ui.tyreContact = value; invalidate(); });
+    return [value, button];
+  });
   const numberField = numberFields(ui, fieldInputs, invalidate, () => ctx.requestUpdate());
   const duration = numberField("duration", "Duration", "s", () => ui.duration, (v) => { ui.duration = v; }, { min: 0.01, max: 120 });
   const timeStep = numberField("timeStep", "Time step", "s", () => ui.timeStep, (v) => { ui.timeStep = v; }, { min: 1e-5, max: 1 });
@@ -314,6 +333,7 @@ export function mount(container, ctx) {
     el("div", { class: "controls" },
       el("div", { class: "control" }, el("label", { for: caseId }, "Case"), caseSelect),
       el("div", { class: "control" }, el("span", {}, "Integration"), el("div", { class: "segmented", role: "group", "aria-label": "Integration method" }, methodButtons.map(([, b]) => b))),
+      el("div", { class: "control" }, el("span", {}, "Tyres"), el("div", { class: "segmented", role: "group", "aria-label": "Tyre contact" }, contactButtons.map(([, b]) => b))),
       duration.node, timeStep.node,
     ),
     explanation,
@@ -374,6 +394,7 @@ export function mount(container, ctx) {
     for (const [menu, value] of menus) if (menu.value !== value()) menu.value = value();
     explanation.textContent = preset ? preset.explanation : "Compose the input: a signal under each wheel, a bump the car drives over, or a random road.";
     for (const [value, button] of methodButtons) button.setAttribute("aria-pressed", String(ui.method === value));
+    for (const [value, button] of contactButtons) button.setAttribute("aria-pressed", String(ui.tyreContact === value));
     for (const [path, { input, error, get }] of fieldInputs) {
       if (document.activeElement !== input && !ui.errors[path]) input.value = String(get());
       error.textContent = ui.errors[path] || "";
@@ -397,7 +418,7 @@ export function mount(container, ctx) {
     warnings.replaceChildren(...(r.warnings || []).map((w) => el("li", {}, `⚠ ${w}`)));
     const s = r.stats || {};
     stats.textContent = `${s.steps ?? r.time.length - 1} steps of ${sig(ui.timeStep * 1000, 3)} ms, ${s.method === "rk4" ? "RK4" : "exact discretisation"}${Number.isFinite(s.stabilityLimit) ? `; RK4 is stable below a step of ${sig(s.stabilityLimit * 1000, 3)} ms (highest mode ${fixed(s.highestFrequencyHz, 2)} Hz)` : ""}.`;
-    rideHost.replaceChildren(...rideTables(r, corners));
+    rideHost.replaceChildren(...rideTables(r, corners), ...contactList(r, model));
   }
 
   return {

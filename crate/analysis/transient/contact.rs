@@ -226,8 +226,10 @@ pub(super) fn integrate(system: &System, options: &TransientOptions, breakpoints
     for r in 0..INPUTS {
         let (dynamic, spring) = split.tyre(r, &s, &start, true);
         if split.static_load[r] + dynamic < 0.0 {
+            // A road that drops away at t = 0 (a pothole starting there) lifts the wheel at once.
             contact.on[r] = false;
             contact.armed[r] = spring <= 0.0;
+            record.events.push(ContactEvent { wheel: r, lift_off: true, time: 0.0 });
         }
     }
     let mut next_irregular = breakpoints.iter().peekable();
