@@ -4,7 +4,7 @@
 //! solution to rounding; for smooth ones (a half-sine, a sampled random road) the hold is
 //! second order.
 
-use super::group::{dot, fixed, Group};
+use super::group::{dot, fixed_state, Group};
 use super::schedule::Span;
 use crate::analysis::statespace::{discretise, energy_gain, equilibrium_residual, Discretised};
 use nalgebra::DMatrix;
@@ -21,7 +21,7 @@ struct Map<const S: usize> {
 
 impl<const S: usize> Map<S> {
     fn new(d: &Discretised) -> Self {
-        Map { phi: fixed(&d.phi), g0: fixed(&d.gamma0), g1: fixed(&d.gamma1), gu: fixed(&d.gamma_velocity) }
+        Map { phi: fixed_state(&d.phi, true), g0: fixed_state(&d.gamma0, false), g1: fixed_state(&d.gamma1, false), gu: fixed_state(&d.gamma_velocity, false) }
     }
 
     /// z₊ = Φ z + Γ0 y_start + Γ1 y_end + Γu u, skipping the input terms where they are zero.

@@ -9,12 +9,26 @@ use crate::error::ModelError;
 use crate::model::assembly::System;
 use crate::model::INPUTS;
 
-/// Fixed-size, row-major copy of a matrix.
+/// Fixed-size, row-major copy of a matrix, zero beyond its own size (a group run in a larger
+/// fixed size: its extra coordinates have no dynamics and stay at rest).
 pub(super) fn fixed<const R: usize, const C: usize>(m: &nalgebra::DMatrix<f64>) -> [[f64; C]; R] {
+    padded(m, |r| r, |c| c)
+}
+
+/// The same for a matrix over the state [q; v] (rows, and columns if `square`): a group of n
+/// coordinates run in a size of R/2 keeps its q in the first n slots and its v from slot R/2 on.
+pub(super) fn fixed_state<const R: usize, const C: usize>(m: &nalgebra::DMatrix<f64>, square: bool) -> [[f64; C]; R] {
+    let n = m.nrows() / 2;
+    let state = move |i: usize, size: usize| if i < n { Some(i) } else if i >= size / 2 && i - size / 2 < n { Some(n + i - size / 2) } else { None };
+    padded(m, move |r| state(r, R).unwrap_or(usize::MAX), move |c| if square { state(c, C).unwrap_or(usize::MAX) } else { c })
+}
+
+/// Entry (row(r), column(c)) of m at (r, c), zero where either falls outside m.
+fn padded<const R: usize, const C: usize>(m: &nalgebra::DMatrix<f64>, row: impl Fn(usize) -> usize, column: impl Fn(usize) -> usize) -> [[f64; C]; R] {
     let mut out = [[0.0; C]; R];
-    for (r, row) in out.iter_mut().enumerate() {
-        for (c, v) in row.iter_mut().enumerate() {
-            *v = m[(r, c)];
+    for (r, line) in out.iter_mut().enumerate() {
+        for (c, v) in line.iter_mut().enumerate() {
+            *v = m.get((row(r), column(c))).copied().unwrap_or(0.0);
         }
     }
     out
@@ -56,9 +70,9 @@ impl<'m, const N: usize, const S: usize> Group<'m, N, S> {
         let idx = &model.coordinates;
         Group {
             model,
-            a: fixed(&model.a),
-            b: fixed(&model.b),
-            bu: fixed(&model.velocity_input),
+            a: fixed_state(&model.a, true),
+            b: fixed_state(&model.b, false),
+            bu: fixed_state(&model.velocity_input, false),
             feed: fixed(&model.velocity_feedthrough),
             half_m: fixed(&(System::block(&system.mass, idx) * 0.5)),
             half_k: fixed(&(System::block(&system.stiffness, idx) * 0.5)),

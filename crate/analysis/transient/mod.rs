@@ -396,18 +396,16 @@ fn integrate_group(
     steps: usize,
     out: &mut Trajectory,
 ) -> Result<(), ModelError> {
-    macro_rules! sized {
-        ($($n:literal => $s:literal),*) => {
-            match model.size() {
-                $($n => run_group::<$n, $s>(system, model, options, schedule, grid, pre_road, steps, out),)*
-                other => Err(ModelError::numerical("transient response", format!("a group of {other} coordinates is not supported"))),
-            }
-        };
-    }
     // The paper's car splits into groups of 4 and 3 (its matrices' structure does not depend on
-    // the numbers); the seat joins bounce and pitch (5), and an asymmetric car is one group of 7,
-    // or 8 with the seat. Each size is a fully unrolled copy of the stepper, so only these exist.
-    sized!(3 => 6, 4 => 8, 5 => 10, 7 => 14, 8 => 16)
+    // the numbers), each run in its own fully unrolled copy of the stepper. The extensions' groups
+    // (the seat joining bounce and pitch: 5; an asymmetric car: 7, or 8 with the seat) share one
+    // copy of the largest size, their spare coordinates at rest, to keep the module small.
+    match model.size() {
+        3 => run_group::<3, 6>(system, model, options, schedule, grid, pre_road, steps, out),
+        4 => run_group::<4, 8>(system, model, options, schedule, grid, pre_road, steps, out),
+        5..=MAX_DOF => run_group::<MAX_DOF, { 2 * MAX_DOF }>(system, model, options, schedule, grid, pre_road, steps, out),
+        other => Err(ModelError::numerical("transient response", format!("a group of {other} coordinates is not supported"))),
+    }
 }
 
 /// Integrates one group of N coordinates (state size S = 2N) with the chosen integrator.
@@ -485,6 +483,31 @@ mod tests {
         for k in (0..t.time.len()).step_by(50) {
             let expected = -m.omega * m.omega * t.displacement[2][k];
             assert!((t.body_acceleration[k] - expected).abs() < 1e-9 * (m.omega * m.omega * q0[2]).abs().max(1e-12));
+        }
+    }
+
+    #[test]
+    fn a_released_mode_of_a_car_with_extensions_oscillates_at_its_frequency() {
+        // Closed form: released from rest in an undamped mode φ, the car moves φ·cos ωt. The
+        // seat on the centre line gives a group of 5 coordinates, the offset body with a seat one
+        // of 8: the groups that run in the shared size-8 stepper.
+        let seat = Parameters { ms: 80.0, ks: 40_000.0, cs: 800.0, ls: 0.3, bs: 0.0, ..Parameters::default() };
+        for p in [seat, Parameters { e: 0.1, kr1: 20_000.0, bs: 0.35, ..seat }, Parameters { e: 0.1, ..Parameters::default() }] {
+            let s = sys(p.undamped());
+            let modes = natural_modes(&s).unwrap();
+            for m in [&modes[0], &modes[modes.len() - 1]] {
+                let scale = 0.01 / m.shape.iter().map(|v| v.abs()).fold(0.0, f64::max);
+                let q0 = m.shape.map(|v| v * scale);
+                for method in [Method::Exact, Method::Rk4] {
+                    let t = integrate(&s, &free_vibration(q0, [0.0; MAX_DOF], 0.5, 1e-4, method)).unwrap();
+                    for k in (0..t.time.len()).step_by(97) {
+                        for i in 0..s.n() {
+                            let expected = q0[i] * (m.omega * t.time[k]).cos();
+                            assert!((t.displacement[i][k] - expected).abs() < 1e-8, "{method:?} {} Hz t={} i={i}: {} vs {expected}", m.frequency_hz, t.time[k], t.displacement[i][k]);
+                        }
+                    }
+                }
+            }
         }
     }
 
