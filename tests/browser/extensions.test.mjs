@@ -136,3 +136,36 @@ test("?preset=seat: the ride panel assesses comfort at the seat", async () => {
   assert.ok(rows.some((r) => /seat acceleration a_w/.test(r)), `the seat's weighted RMS is shown: ${rows}`);
   assert.ok(rows.some((r) => /seat bounce/.test(r)), "and its coordinate");
 });
+
+test("the whole page with every extension at once and then back to the paper's car: every panel mounts, computes and follows, with no error", async () => {
+  const { page, context, record } = await openPage(browser, { allowedOrigin: new URL(server.url).origin });
+  const warnings = [];
+  page.on("console", (message) => { if (message.type() === "warning") warnings.push(message.text()); });
+  try {
+    await page.goto(`${server.url}#kr1=20000&kr2=10000&e=0.1&ms=80&ks=40000&cs=800`);
+    await page.waitForFunction(() => document.documentElement.dataset.ready === "true", null, { timeout: 20000 });
+    // Scroll through the page so that every panel mounts and computes.
+    const height = await page.evaluate(() => document.body.scrollHeight);
+    for (let y = 0; y <= height; y += 700) {
+      await page.evaluate((top) => window.scrollTo(0, top), y);
+      await page.waitForTimeout(150);
+    }
+    await page.waitForFunction(() => document.querySelectorAll("#frequencies td.ours").length === 8, null, { timeout: 20000 });
+    const structure = await page.evaluate(() => window.fullcarState.model.structure);
+    assert.equal(structure.dofs.length, 8);
+    assert.equal(structure.groups.length, 1, "one coupled set");
+    await page.waitForTimeout(1500);
+    const refusals = await page.$$eval(".figure-error, .fig-error", (nodes) => nodes.map((n) => n.textContent.trim()).filter(Boolean));
+    assert.deepEqual(refusals, [], "no panel's computation was refused");
+    // Back to the paper's car: seven coordinates, two groups, everywhere.
+    await page.evaluate(() => { location.hash = ""; });
+    await page.waitForFunction(() => document.querySelectorAll("#frequencies td.ours").length === 7, null, { timeout: 20000 });
+    assert.equal(await page.evaluate(() => window.fullcarState.model.groups.length), 2);
+    assert.deepEqual(await page.$$eval(".figure-unavailable", (nodes) => nodes.map((n) => n.textContent)), [], "every figure is available");
+    assert.deepEqual(warnings.filter((w) => /failed/.test(w)), [], "no figure failed to mount or follow");
+    assert.deepEqual(record.consoleErrors, [], "no console error");
+    assert.deepEqual(record.pageErrors, [], "no page error");
+  } finally {
+    await context.close();
+  }
+});

@@ -163,8 +163,13 @@ export class Scheduler {
     if (first) return;
     for (const [name, entry] of this.#figures) {
       if (!entry.needs.length) continue; // the parameters figure shows no result: it keeps its focus
-      entry.instance.destroy?.();
-      entry.instance = entry.module.mount(entry.host, this.#contextFor(name, entry.module, entry.view, entry.extra));
+      try {
+        entry.instance.destroy?.();
+        entry.instance = entry.module.mount(entry.host, this.#contextFor(name, entry.module, entry.view, entry.extra));
+      } catch (error) {
+        // One figure that cannot lay itself out for the new car must not stop the others.
+        console.warn(`figure ${name} failed to follow the car's new structure:`, error);
+      }
     }
   }
 
