@@ -186,8 +186,15 @@ pub fn structure(system: &crate::model::assembly::System) -> Structure {
                 if paper_group(i) == paper_group(j) || matrix[i][j].is_zero() {
                     continue;
                 }
+                // Elements of one coefficient whose terms cancel (a left and a right spring at ±B)
+                // do not couple: only those whose summed contribution k·dᵢ·dⱼ survives are named.
                 for &e in elements {
-                    if !coupled_by.contains(&model.elements[e].name) {
+                    let coefficient = model.elements[e].coefficient;
+                    let net = elements.iter().filter(|&&f| model.elements[f].coefficient == coefficient).fold(super::symbolic::Poly::zero(), |sum, &f| {
+                        let delta = model.elements[f].deflection(model);
+                        &sum + &(&delta.coordinates[i] * &delta.coordinates[j])
+                    });
+                    if !net.is_zero() && !coupled_by.contains(&model.elements[e].name) {
                         coupled_by.push(model.elements[e].name);
                     }
                 }
