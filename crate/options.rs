@@ -6,11 +6,11 @@
 use crate::analysis::frf::{self, Harmonic, RoadSpeedOptions, Tracks, WheelHarmonics};
 use crate::analysis::modal::IterationSettings;
 use crate::analysis::spectral::{self, Band, MapAxis, RoadSpectrum, TrackModel};
-use crate::analysis::transient::{Method, TransientOptions};
+use crate::analysis::transient::{Method, TransientOptions, TyreContact};
 use crate::error::ModelError;
 use crate::inputs::signals::{BumpShape, Sides, Signal, WheelSignals};
-use crate::model::params::{Parameters, PARAMETER_COUNT, PARAMETER_NAMES};
-use crate::model::{DOF, DOF_NAMES, INPUT_NAMES};
+use crate::model::params::{Parameters, PAPER_PARAMETER_COUNT, PARAMETER_NAMES};
+use crate::model::{MAX_DOF, DOF_NAMES, INPUT_NAMES};
 use crate::System;
 
 /// A caller's value, as far as the options need to know it.
@@ -163,7 +163,8 @@ fn numbers(value: &Value, path: &str, max: usize, what: &str) -> Result<Vec<f64>
     Ok(out)
 }
 
-/// The car's 16 parameters from an object with exactly the paper's names, validated.
+/// The car's parameters from an object with the paper's 16 names and any of the extensions'
+/// (absent ones take their defaults, which leave the paper's car unchanged), validated.
 pub fn parameters(value: &Value) -> Result<Parameters, ModelError> {
     let Value::Record(entries) = value else {
         return Err(ModelError::option("params", value.describe(), "an object"));
@@ -172,10 +173,11 @@ pub fn parameters(value: &Value) -> Result<Parameters, ModelError> {
         let short: String = key.chars().take(40).collect();
         return Err(ModelError::UnknownField { field: short, expected: PARAMETER_NAMES.join(", "), parameter: true });
     }
-    let mut values = [0.0; PARAMETER_COUNT];
+    let mut values = Parameters::default().values();
     for (i, name) in PARAMETER_NAMES.iter().enumerate() {
         let invalid = |value: String| ModelError::InvalidParameter { field: name.to_string(), value, expected: "a number".into() };
         values[i] = match entries.iter().find(|(k, _)| k == name).map(|(_, v)| v) {
+            None | Some(Value::Undefined) if i >= PAPER_PARAMETER_COUNT => continue,
             None | Some(Value::Undefined) => return Err(invalid("missing".into())),
             Some(Value::Number(n)) => *n,
             Some(other) => return Err(invalid(other.describe())),
@@ -392,9 +394,10 @@ fn road(value: &Value, system: &System) -> Result<WheelSignals, ModelError> {
     }
 }
 
-/// `initial: { displacement?: [7], velocity?: [7] }`.
-fn initial(value: &Value) -> Result<([f64; DOF], [f64; DOF]), ModelError> {
-    let mut state = ([0.0; DOF], [0.0; DOF]);
+/// `initial: { displacement?: [n], velocity?: [n] }`, one number per coordinate of the car (7, or
+/// 8 with the seat).
+fn initial(value: &Value, n: usize) -> Result<([f64; MAX_DOF], [f64; MAX_DOF]), ModelError> {
+    let mut state = ([0.0; MAX_DOF], [0.0; MAX_DOF]);
     if value.is_absent() {
         return Ok(state);
     }
@@ -405,18 +408,18 @@ fn initial(value: &Value) -> Result<([f64; DOF], [f64; DOF]), ModelError> {
             continue;
         }
         let path = f.path(key);
-        let given = numbers(list, &path, DOF, "numbers")?;
-        if given.len() != DOF {
-            return Err(ModelError::option(path, format!("{} values", given.len()), format!("7 numbers, one per coordinate ({})", DOF_NAMES.join(", "))));
+        let given = numbers(list, &path, n, "numbers")?;
+        if given.len() != n {
+            return Err(ModelError::option(path, format!("{} values", given.len()), format!("{n} numbers, one per coordinate ({})", DOF_NAMES[..n].join(", "))));
         }
-        target.copy_from_slice(&given);
+        target[..n].copy_from_slice(&given);
     }
     Ok(state)
 }
 
 /// The options of `transientResponse`, the road's signals built for this car.
 pub fn transient(value: &Value, system: &System) -> Result<TransientOptions, ModelError> {
-    let f = Fields::new(value, "", &["duration", "timeStep", "method", "wheels", "road", "initial", "outputs"])?;
+    let f = Fields::new(value, "", &["duration", "timeStep", "method", "wheels", "road", "initial", "outputs", "tyreContact"])?;
     let duration = f.number("duration")?;
     let time_step = f.number("timeStep")?;
     let method = [Method::Exact, Method::Rk4][f.choice("method", &["exact", "rk4"])?.unwrap_or(0)];
@@ -425,7 +428,7 @@ pub fn transient(value: &Value, system: &System) -> Result<TransientOptions, Mod
     if !road_value.is_absent() {
         wheels.extend(road(road_value, system)?);
     }
-    let (initial_displacement, initial_velocity) = initial(f.get("initial"))?;
+    let (initial_displacement, initial_velocity) = initial(f.get("initial"), system.n())?;
     Ok(TransientOptions { duration, time_step, method, wheels, initial_displacement, initial_velocity })
 }
 
@@ -455,6 +458,12 @@ pub fn outputs(value: &Value, names: &[&str]) -> Result<Option<Vec<bool>>, Model
         }
     }
     Ok(Some(mask))
+}
+
+/// `tyreContact` of the transient options: "linear" (the default) or "unilateral".
+pub fn tyre_contact(value: &Value) -> Result<TyreContact, ModelError> {
+    let f = Fields::new(value, "", &["duration", "timeStep", "method", "wheels", "road", "initial", "outputs", "tyreContact"])?;
+    Ok([TyreContact::Linear, TyreContact::Unilateral][f.choice("tyreContact", &["linear", "unilateral"])?.unwrap_or(0)])
 }
 
 /// Shorthand for building values natively (tests, benches): a record from pairs.

@@ -99,14 +99,18 @@ pub fn road_speed_response(r: &RoadSpeedResponse) -> Out<'_> {
     Out::Record(fields)
 }
 
-/// The ride outputs keyed as the JS API names them: `x1` … `gamma`, `bodyAcceleration`,
-/// `weightedBodyAcceleration`, `suspensionTravel: { y1 … y4 }`, `tyreLoad: { y1 … y4 }`.
-fn ride_keys<'a>(values: Vec<Out<'a>>) -> Out<'a> {
+/// The ride outputs keyed as the JS API names them: `x1` … `gamma` (and `xs`), `bodyAcceleration`,
+/// `weightedBodyAcceleration` (and with a seat `seatAcceleration`, `weightedSeatAcceleration`),
+/// `suspensionTravel: { y1 … y4 }`, `tyreLoad: { y1 … y4 }`; a car of `n` coordinates has only its own.
+fn ride_keys<'a>(values: Vec<Out<'a>>, n: usize) -> Out<'a> {
     debug_assert_eq!(values.len(), OUTPUTS);
     let mut fields = Vec::new();
     let mut travel = Vec::new();
     let mut tyre = Vec::new();
-    for (name, value) in spectral::output_names().into_iter().zip(values) {
+    for (k, (name, value)) in spectral::output_names().into_iter().zip(values).enumerate() {
+        if !spectral::output_present(k, n) {
+            continue;
+        }
         match name.split_once('.') {
             Some(("suspensionTravel", wheel)) => travel.push(field(wheel, value)),
             Some((_, wheel)) => tyre.push(field(wheel, value)),
@@ -132,8 +136,8 @@ pub fn ride_spectrum(r: &RideSpectrum) -> Out<'_> {
     Out::Record(vec![
         field("frequencyHz", series(&r.frequency_hz)),
         field("roadPsd", series(&r.road_psd)),
-        field("psd", ride_keys(r.psd.iter().map(|s| series(s)).collect())),
-        field("rms", ride_keys(r.rms.iter().map(|&v| Out::Number(v)).collect())),
+        field("psd", ride_keys(r.psd.iter().map(|s| series(s)).collect(), r.coordinates)),
+        field("rms", ride_keys(r.rms.iter().map(|&v| Out::Number(v)).collect(), r.coordinates)),
         field("staticLoad", by_wheel(r.static_load.iter().map(|&v| Out::Number(v)))),
         field("wheelLiftProbability", by_wheel(r.wheel_lift_probability.iter().map(|&v| Out::Number(v)))),
         field("comfort", Out::Text(Cow::Borrowed(&r.comfort))),
@@ -146,7 +150,7 @@ pub fn ride_spectrum(r: &RideSpectrum) -> Out<'_> {
 pub fn ride_vs_speed(r: &RideSweep) -> Out<'_> {
     Out::Record(vec![
         field("speedMps", series(&r.speed_mps)),
-        field("rms", ride_keys(r.rms.iter().map(|s| series(s)).collect())),
+        field("rms", ride_keys(r.rms.iter().map(|s| series(s)).collect(), r.coordinates)),
         field("wheelLiftProbability", by_wheel(r.wheel_lift_probability.iter().map(|s| series(s)))),
         field("tyreLoadRatio", series(&r.tyre_load_ratio)),
         field("suspensionTravelMax", series(&r.suspension_travel_max)),
@@ -167,8 +171,21 @@ pub fn ride_map(r: &RideMap) -> Out<'_> {
 }
 
 /// The series of a transient result, in its order: the names its `outputs` option takes.
-pub const TRANSIENT_SERIES: [&str; 11] =
-    ["time", "response", "road", "corners", "z2", "bodyAcceleration", "weightedAcceleration", "suspensionTravel", "tyreLoad", "staticTyreLoad", "energy"];
+pub const TRANSIENT_SERIES: [&str; 13] = [
+    "time",
+    "response",
+    "road",
+    "corners",
+    "z2",
+    "bodyAcceleration",
+    "weightedAcceleration",
+    "seatAcceleration",
+    "weightedSeatAcceleration",
+    "suspensionTravel",
+    "tyreLoad",
+    "staticTyreLoad",
+    "energy",
+];
 
 /// The transient response with its ride measures, statistics and warnings; of its series
 /// (`TRANSIENT_SERIES`) only those `outputs` marks, or all without it: a caller that reads the ride
@@ -187,6 +204,18 @@ pub fn transient<'a>(record: &'a TransientRecord, outputs: Option<&[bool]>) -> O
         field("tyreLoadRms", series(&s.tyre_load_rms)),
         field("tyreLoadRatioPeak", series(&s.tyre_load_ratio_peak)),
         field("wheelLift", Out::Flag(s.wheel_lift)),
+        field(
+            "seat",
+            match &s.seat {
+                None => Out::Optional(None),
+                Some(seat) => Out::Record(vec![
+                    field("weightedRms", Out::Optional(seat.weighted_rms)),
+                    field("vibrationDoseValue", Out::Optional(seat.vibration_dose_value)),
+                    field("unweightedRms", Out::Number(seat.unweighted_rms)),
+                    field("peakAcceleration", Out::Number(seat.peak_acceleration)),
+                ]),
+            },
+        ),
     ]);
     let stats = Out::Record(vec![
         field("steps", Out::Number(t.stats.steps as f64)),
@@ -195,27 +224,54 @@ pub fn transient<'a>(record: &'a TransientRecord, outputs: Option<&[bool]>) -> O
         field("stabilityLimit", Out::Number(t.stats.stability_limit)),
         field("highestFrequencyHz", Out::Number(t.stats.highest_frequency_hz)),
     ]);
-    let wanted = |k: usize| outputs.map_or(true, |mask| mask.get(k).copied().unwrap_or(false));
-    let mut fields = Vec::with_capacity(TRANSIENT_SERIES.len() + 3);
-    for (k, name) in TRANSIENT_SERIES.iter().enumerate() {
-        if !wanted(k) {
+    let wanted = |name: &str| outputs.map_or(true, |mask| TRANSIENT_SERIES.iter().position(|n| *n == name).is_some_and(|k| mask.get(k).copied().unwrap_or(false)));
+    let mut fields = Vec::with_capacity(TRANSIENT_SERIES.len() + 6);
+    for name in TRANSIENT_SERIES {
+        if !wanted(name) {
             continue;
         }
-        let value = match k {
-            0 => series(&t.time),
-            1 => by_coordinate(&t.displacement),
-            2 => numbered("y", &t.road),
-            3 => numbered("z", &ride.corners),
-            4 => series(&ride.z2),
-            5 => series(&ride.body_acceleration),
-            6 => series(&ride.weighted_acceleration),
-            7 => numbered("s", &ride.suspension_travel),
-            8 => numbered("f", &ride.tyre_load),
-            9 => series(&ride.static_tyre_load),
+        let value = match name {
+            "time" => series(&t.time),
+            "response" => by_coordinate(&t.displacement),
+            "road" => numbered("y", &t.road),
+            "corners" => numbered("z", &ride.corners),
+            "z2" => series(&ride.z2),
+            "bodyAcceleration" => series(&ride.body_acceleration),
+            "weightedAcceleration" => series(&ride.weighted_acceleration),
+            "seatAcceleration" => series(&ride.seat_acceleration),
+            "weightedSeatAcceleration" => series(&ride.weighted_seat_acceleration),
+            "suspensionTravel" => numbered("s", &ride.suspension_travel),
+            "tyreLoad" => numbered("f", &ride.tyre_load),
+            "staticTyreLoad" => series(&ride.static_tyre_load),
             _ => series(&t.energy),
         };
         fields.push(field(name, value));
     }
+    fields.push(field("tyreContact", Out::Text(Cow::Borrowed(record.tyre_contact.name()))));
+    fields.push(field(
+        "contactEvents",
+        Out::List(
+            record
+                .contact
+                .iter()
+                .flat_map(|c| &c.events)
+                .map(|e| {
+                    Out::Record(vec![
+                        field("wheel", Out::Text(Cow::Borrowed(INPUT_NAMES[e.wheel]))),
+                        field("kind", Out::Text(Cow::Borrowed(if e.lift_off { "liftOff" } else { "touchDown" }))),
+                        field("time", Out::Number(e.time)),
+                    ])
+                })
+                .collect(),
+        ),
+    ));
+    fields.push(field(
+        "energyBalance",
+        match &record.contact {
+            None => Out::Optional(None),
+            Some(c) => Out::Record(vec![field("tyreWork", series(&c.tyre_work)), field("dissipated", series(&c.dissipated))]),
+        },
+    ));
     fields.push(field("ride", summary));
     fields.push(field("stats", stats));
     fields.push(field("warnings", Out::Texts(record.warnings.iter().map(|w| Cow::Borrowed(w.as_str())).collect())));
@@ -230,8 +286,10 @@ use crate::analysis::reduced::ReducedModel;
 use crate::model::assembly::System;
 use serde::ser::{Serialize, SerializeMap, Serializer};
 
-fn rows<const R: usize, const C: usize>(m: &nalgebra::SMatrix<f64, R, C>) -> Vec<Vec<f64>> {
-    (0..R).map(|i| (0..C).map(|j| m[(i, j)]).collect()).collect()
+/// The first `n` rows of a padded matrix (and its first `n` columns too if it is square).
+fn rows<const R: usize, const C: usize>(m: &nalgebra::SMatrix<f64, R, C>, n: usize) -> Vec<Vec<f64>> {
+    let columns = if R == C { n } else { C };
+    (0..n.min(R)).map(|i| (0..columns).map(|j| m[(i, j)]).collect()).collect()
 }
 
 /// One group of the assembled matrices.
@@ -246,8 +304,8 @@ pub struct MatrixGroup {
 #[derive(Debug, serde::Serialize)]
 #[allow(non_snake_case)]
 pub struct Matrices {
-    dofs: [&'static str; 7],
-    dofsLatex: [&'static str; 7],
+    dofs: Vec<&'static str>,
+    dofsLatex: Vec<&'static str>,
     inputs: [&'static str; 4],
     M: Vec<Vec<f64>>,
     C: Vec<Vec<f64>>,
@@ -261,14 +319,14 @@ pub struct Matrices {
 /// The matrices of an assembled car.
 pub fn matrices(sys: &System) -> Matrices {
     Matrices {
-        dofs: DOF_NAMES,
-        dofsLatex: crate::model::DOF_LATEX,
+        dofs: sys.model.coordinates.iter().map(|c| c.name).collect(),
+        dofsLatex: sys.model.coordinates.iter().map(|c| c.latex).collect(),
         inputs: INPUT_NAMES,
-        M: rows(&sys.mass),
-        C: rows(&sys.damping),
-        K: rows(&sys.stiffness),
-        Ky: rows(&sys.input_stiffness),
-        Cy: rows(&sys.input_damping),
+        M: rows(&sys.mass, sys.n()),
+        C: rows(&sys.damping, sys.n()),
+        K: rows(&sys.stiffness, sys.n()),
+        Ky: rows(&sys.input_stiffness, sys.n()),
+        Cy: rows(&sys.input_damping, sys.n()),
         groups: sys
             .groups
             .iter()
@@ -301,9 +359,9 @@ pub struct Mode<'a> {
     label: &'a str,
     frequency_hz: f64,
     omega: f64,
-    shape: [f64; 7],
+    shape: &'a [f64],
     dominant: &'a str,
-    energy_share: [f64; 7],
+    energy_share: &'a [f64],
     paper_frequency_hz: Option<f64>,
     modal_damping_ratio: f64,
     damped: Option<Paired>,
@@ -322,9 +380,9 @@ pub fn modes(table: &ModeTable) -> Vec<Mode<'_>> {
             label: &m.label,
             frequency_hz: m.mode.frequency_hz,
             omega: m.mode.omega,
-            shape: m.mode.shape,
+            shape: &m.mode.shape[..table.coordinates],
             dominant: m.dominant,
-            energy_share: m.energy_share,
+            energy_share: &m.energy_share[..table.coordinates],
             paper_frequency_hz: m.paper_frequency_hz,
             modal_damping_ratio: m.modal_damping_ratio,
             damped: m.damped.as_ref().map(|d| Paired {
@@ -389,7 +447,7 @@ pub struct Iterated<'a> {
     frequency_hz: f64,
     iterations: usize,
     converged: bool,
-    shape: [f64; 7],
+    shape: &'a [f64],
     history: Vec<HistoryPoint>,
 }
 
@@ -407,7 +465,7 @@ pub fn iterated<'a>(modes: &'a [IteratedMode], names: &'a ModeTable) -> Vec<Iter
                 frequency_hz: m.frequency_hz,
                 iterations: m.iterations,
                 converged: m.converged,
-                shape: m.shape,
+                shape: &m.shape[..names.coordinates],
                 history: m.history.iter().map(|&(iteration, frequency_hz)| HistoryPoint { iteration, frequency_hz }).collect(),
             }
         })

@@ -2,8 +2,8 @@
 //! (paper, eq. 8) from the model's element list, symbolically and numerically, and detection of
 //! the decoupled groups from the matrices' structure.
 
-use crate::model::{ElementKind, Model, DOF, INPUTS};
-use crate::model::params::Parameters;
+use crate::model::{ElementKind, Extensions, Model, MAX_DOF, INPUTS};
+use crate::model::params::{Parameters, PARAMETER_COUNT};
 use crate::model::symbolic::Poly;
 use nalgebra::{DMatrix, SMatrix};
 use std::sync::OnceLock;
@@ -51,18 +51,19 @@ fn no_sources(rows: usize, cols: usize) -> Contributions {
 /// For an element of coefficient k and deflection δ = d·q + e·y, the energy ½kδ² contributes
 /// k·dᵢdⱼ to Kᵢⱼ and, moved to the right-hand side, −k·dᵢeᵣ to Ky (the same for dampers with δ̇).
 pub fn assemble_symbolic(model: &Model) -> SymbolicSystem {
-    let mut mass = zeros(DOF, DOF);
+    let n = model.coordinates.len();
+    let mut mass = zeros(n, n);
     for (i, c) in model.coordinates.iter().enumerate() {
         mass[i][i] = Poly::param(c.inertia);
     }
-    let mut damping = zeros(DOF, DOF);
-    let mut stiffness = zeros(DOF, DOF);
-    let mut input_stiffness = zeros(DOF, INPUTS);
-    let mut input_damping = zeros(DOF, INPUTS);
-    let mut damping_sources = no_sources(DOF, DOF);
-    let mut stiffness_sources = no_sources(DOF, DOF);
-    let mut input_stiffness_sources = no_sources(DOF, INPUTS);
-    let mut input_damping_sources = no_sources(DOF, INPUTS);
+    let mut damping = zeros(n, n);
+    let mut stiffness = zeros(n, n);
+    let mut input_stiffness = zeros(n, INPUTS);
+    let mut input_damping = zeros(n, INPUTS);
+    let mut damping_sources = no_sources(n, n);
+    let mut stiffness_sources = no_sources(n, n);
+    let mut input_stiffness_sources = no_sources(n, INPUTS);
+    let mut input_damping_sources = no_sources(n, INPUTS);
     for (index, element) in model.elements.iter().enumerate() {
         let delta = element.deflection(model);
         let coefficient = Poly::param(element.coefficient);
@@ -70,13 +71,13 @@ pub fn assemble_symbolic(model: &Model) -> SymbolicSystem {
             ElementKind::Spring => (&mut stiffness, &mut stiffness_sources, &mut input_stiffness, &mut input_stiffness_sources),
             ElementKind::Damper => (&mut damping, &mut damping_sources, &mut input_damping, &mut input_damping_sources),
         };
-        for i in 0..DOF {
+        for i in 0..n {
             let di = &delta.coordinates[i];
             if di.is_zero() {
                 continue;
             }
             let kdi = &coefficient * di;
-            for j in 0..DOF {
+            for j in 0..n {
                 let dj = &delta.coordinates[j];
                 if dj.is_zero() {
                     continue;
@@ -151,20 +152,31 @@ pub fn detect_groups(matrices: &[&PolyMatrix]) -> Vec<Vec<usize>> {
 
 /// The paper's model, assembled once.
 pub fn full_car_symbolic() -> &'static SymbolicSystem {
-    static SYSTEM: OnceLock<SymbolicSystem> = OnceLock::new();
-    SYSTEM.get_or_init(|| assemble_symbolic(&full_car_model()))
+    symbolic_for(Extensions::default())
 }
 
 /// The paper's model description, built once.
 pub fn full_car_model() -> &'static Model {
-    static MODEL: OnceLock<Model> = OnceLock::new();
-    MODEL.get_or_init(crate::model::full_car)
+    model_for(Extensions::default())
 }
 
-/// 7×7 matrix.
-pub type Mat7 = SMatrix<f64, DOF, DOF>;
-/// 7×4 matrix.
-pub type Mat7x4 = SMatrix<f64, DOF, INPUTS>;
+/// The model with the given extensions, built once for each set.
+pub fn model_for(extensions: Extensions) -> &'static Model {
+    static MODELS: [OnceLock<Model>; Extensions::COUNT] = [const { OnceLock::new() }; Extensions::COUNT];
+    MODELS[extensions.index()].get_or_init(|| crate::model::full_car_with(extensions))
+}
+
+/// The symbolic system of the model with the given extensions, assembled once for each set.
+pub fn symbolic_for(extensions: Extensions) -> &'static SymbolicSystem {
+    static SYSTEMS: [OnceLock<SymbolicSystem>; Extensions::COUNT] = [const { OnceLock::new() }; Extensions::COUNT];
+    SYSTEMS[extensions.index()].get_or_init(|| assemble_symbolic(model_for(extensions)))
+}
+
+/// A square matrix over the coordinates, MAX_DOF × MAX_DOF: a car's n × n matrix in its top-left
+/// corner and zeros beyond (a fixed size keeps the analyses free of allocation).
+pub type Mat7 = SMatrix<f64, MAX_DOF, MAX_DOF>;
+/// The input matrices, MAX_DOF × 4, likewise padded.
+pub type Mat7x4 = SMatrix<f64, MAX_DOF, INPUTS>;
 
 /// The numeric system for one parameter set.
 #[derive(Debug, Clone)]
@@ -183,17 +195,25 @@ pub struct System {
     pub groups: Vec<Vec<usize>>,
     /// The parameters it was built from.
     pub params: Parameters,
+    /// The extensions its parameters switch on.
+    pub extensions: Extensions,
+    /// Its model description (the paper's car with those extensions).
+    pub model: &'static Model,
+    /// Its symbolic matrices.
+    pub symbolic: &'static SymbolicSystem,
 }
 
-fn evaluate<const R: usize, const C: usize>(m: &PolyMatrix, values: &[f64; 16]) -> SMatrix<f64, R, C> {
-    SMatrix::<f64, R, C>::from_fn(|i, j| m[i][j].eval_values(values))
+fn evaluate<const R: usize, const C: usize>(m: &PolyMatrix, values: &[f64; PARAMETER_COUNT]) -> SMatrix<f64, R, C> {
+    SMatrix::<f64, R, C>::from_fn(|i, j| m.get(i).and_then(|row| row.get(j)).map_or(0.0, |p| p.eval_values(values)))
 }
 
 impl System {
-    /// Evaluates the symbolic matrices of the full car for validated parameters.
+    /// Evaluates the symbolic matrices of the full car, with the extensions its parameters switch
+    /// on, for validated parameters.
     pub fn new(params: &Parameters) -> Result<System, crate::ModelError> {
         params.validate()?;
-        let s = full_car_symbolic();
+        let extensions = Extensions::of(params);
+        let s = symbolic_for(extensions);
         let v = params.values();
         Ok(System {
             mass: evaluate(&s.mass, &v),
@@ -203,15 +223,29 @@ impl System {
             input_damping: evaluate(&s.input_damping, &v),
             groups: s.groups.clone(),
             params: *params,
+            extensions,
+            model: model_for(extensions),
+            symbolic: s,
         })
     }
 
-    /// The square sub-block of a 7×7 matrix on the given coordinates.
+    /// The number of coordinates this car has (7, or 8 with the seat).
+    pub fn n(&self) -> usize {
+        self.model.coordinates.len()
+    }
+
+    /// This car's n × n part of a padded matrix.
+    pub fn square(&self, m: &Mat7) -> DMatrix<f64> {
+        let n = self.n();
+        DMatrix::from_fn(n, n, |i, j| m[(i, j)])
+    }
+
+    /// The square sub-block of a padded matrix on the given coordinates.
     pub fn block(m: &Mat7, idx: &[usize]) -> DMatrix<f64> {
         DMatrix::from_fn(idx.len(), idx.len(), |i, j| m[(idx[i], idx[j])])
     }
 
-    /// The rows of a 7×4 input matrix on the given coordinates.
+    /// The rows of a padded input matrix on the given coordinates.
     pub fn input_block(m: &Mat7x4, idx: &[usize]) -> DMatrix<f64> {
         DMatrix::from_fn(idx.len(), INPUTS, |i, j| m[(idx[i], j)])
     }
@@ -339,15 +373,46 @@ mod tests {
     }
 
     #[test]
+    fn extended_matrices_equal_the_independent_sympy_derivation_term_by_term() {
+        // tests/reference/fullcar_extended.py derives M, C, K, Ky, Cy from the energies with every
+        // extension; the terms of extensions this model lacks are left out of the comparison.
+        let all = Extensions { front_bar: true, rear_bar: true, offset: true, seat: true, seat_ahead: true, seat_aside: true };
+        let sys = symbolic_for(all);
+        let n = model_for(all).coordinates.len();
+        for (key, matrix, columns) in [("M", &sys.mass, n), ("C", &sys.damping, n), ("K", &sys.stiffness, n), ("Ky", &sys.input_stiffness, INPUTS), ("Cy", &sys.input_damping, INPUTS)] {
+            for i in 0..n {
+                for j in 0..columns {
+                    let (expected, _) = crate::model::reference::term(key, i, j);
+                    assert_eq!(matrix[i][j], expected, "{key}[{i}][{j}]: {} against the reference {}", matrix[i][j].text(), expected.text());
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn bars_keep_the_two_groups_and_the_offset_couples_them() {
+        let groups = |p: Parameters| System::new(&p).unwrap().groups;
+        let paper = groups(Parameters::default());
+        assert_eq!(groups(Parameters { kr1: 20_000.0, kr2: 10_000.0, ..Parameters::default() }), paper);
+        assert_eq!(groups(Parameters { e: 0.1, ..Parameters::default() }), vec![(0..7).collect::<Vec<_>>()]);
+        // The reference finds the same sets from its own matrices.
+        assert_eq!(crate::model::reference::case_groups("a").len(), 2);
+        assert_eq!(crate::model::reference::case_groups("c").len(), 1);
+        // With every extension at zero the model is the paper's, entry by entry.
+        assert_eq!(symbolic_for(Extensions::of(&Parameters::default())).stiffness, full_car_symbolic().stiffness);
+    }
+
+    #[test]
     fn numeric_matrices_are_symmetric_and_evaluate_the_symbolic_ones() {
         let p = Parameters::default();
         let sys = System::new(&p).unwrap();
         assert!((sys.stiffness - sys.stiffness.transpose()).abs().max() < 1e-9);
         assert!((sys.damping - sys.damping.transpose()).abs().max() < 1e-9);
+        assert_eq!(sys.n(), 7);
         // eq. (12), entry (4,4): 2(k2 L1² + k3 L2²)
         let expected = 2.0 * (p.k2 * p.L1 * p.L1 + p.k3 * p.L2 * p.L2);
         assert!((sys.stiffness[(3, 3)] - expected).abs() < 1e-6);
-        assert!(sys.stiffness.cholesky().is_some(), "K is positive definite");
-        assert!(sys.mass.cholesky().is_some(), "M is positive definite");
+        assert!(sys.square(&sys.stiffness).cholesky().is_some(), "K is positive definite");
+        assert!(sys.square(&sys.mass).cholesky().is_some(), "M is positive definite");
     }
 }

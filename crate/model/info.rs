@@ -2,9 +2,9 @@
 //! their symbols and the one wording of each, the wheels, the groups and the paper's table, all
 //! derived from the model data.
 
-use super::assembly::{full_car_model, full_car_symbolic};
+use super::assembly::full_car_symbolic;
 use super::params::{self, ParameterInfo};
-use super::{group_name, DOF_NAMES, PAPER_TABLE, WHEELS};
+use super::{group_name, PAPER_TABLE, WHEELS};
 use serde::Serialize;
 
 /// One coordinate.
@@ -29,8 +29,11 @@ pub struct DofInfo {
     pub positive: &'static str,
     /// "bounce", "pitch" or "roll".
     pub motion: &'static str,
-    /// Its group, 1-based.
+    /// Its group in the paper's car, 1-based (0 for a coordinate the paper's car lacks).
     pub group: usize,
+    /// Present only with its extension (the seat's xs with ms > 0); the car's `structure()` says
+    /// which coordinates it has.
+    pub optional: bool,
 }
 
 /// One wheel (road input).
@@ -88,11 +91,13 @@ pub struct PaperFrequencies {
 #[derive(Debug, Clone, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct ModelInfo {
-    /// The 16 parameters.
+    /// The parameters, the paper's 16 and the extensions'.
     pub parameters: Vec<ParameterInfo>,
     /// Where the assumed damping comes from.
     pub damping_source: &'static str,
-    /// The 7 coordinates.
+    /// Where the seat's assumed values come from.
+    pub seat_source: &'static str,
+    /// Every coordinate a car can have: the paper's 7 and the seat's xs (optional).
     pub dofs: Vec<DofInfo>,
     /// The 4 wheels.
     pub inputs: Vec<InputInfo>,
@@ -106,7 +111,8 @@ pub struct ModelInfo {
 
 /// The model's facts, from the model data and the paper's car's groups.
 pub fn model_info() -> ModelInfo {
-    let model = full_car_model();
+    // Every coordinate a car can have: the paper's seven and the seat's (marked optional).
+    let model = super::assembly::model_for(super::Extensions { seat: true, ..Default::default() });
     let groups = &full_car_symbolic().groups;
     let group_of = |i: usize| groups.iter().position(|g| g.contains(&i)).map_or(0, |g| g + 1);
     let dofs = model
@@ -124,6 +130,7 @@ pub fn model_info() -> ModelInfo {
             positive: c.positive,
             motion: c.motion.name(),
             group: group_of(i),
+            optional: i >= super::PAPER_DOF,
         })
         .collect();
     let inputs = WHEELS
@@ -133,18 +140,101 @@ pub fn model_info() -> ModelInfo {
     let groups = groups
         .iter()
         .enumerate()
-        .map(|(g, idx)| GroupInfo { group: g + 1, name: group_name(&model.coordinates, idx), dofs: idx.iter().map(|&i| DOF_NAMES[i]).collect() })
+        .map(|(g, idx)| GroupInfo { group: g + 1, name: group_name(&model.coordinates, idx), dofs: idx.iter().map(|&i| model.coordinates[i].name).collect() })
         .collect();
     let of_group = |g: &str| PAPER_TABLE.iter().filter(|(id, _)| id.starts_with(g)).map(|&(_, f)| f).collect();
     ModelInfo {
         parameters: params::parameter_info(),
         damping_source: params::DAMPING_SOURCE,
+        seat_source: params::SEAT_SOURCE,
         dofs,
         inputs,
         groups,
         paper_table: PAPER_TABLE.iter().map(|&(id, frequency_hz)| PaperRow { id, frequency_hz }).collect(),
         paper_frequencies: PaperFrequencies { group1: of_group("1."), group2: of_group("2.") },
     }
+}
+
+/// One car's structure: its coordinates, the groups its matrices split into, and why.
+#[derive(Debug, Clone, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct Structure {
+    /// Its coordinates' names, in matrix order.
+    pub dofs: Vec<&'static str>,
+    /// Its groups, found from its matrices.
+    pub groups: Vec<GroupInfo>,
+    /// True when the paper's two groups no longer split.
+    pub coupled: bool,
+    /// The springs and dampers behind the entries that join the paper's groups (none when split).
+    pub coupled_by: Vec<&'static str>,
+    /// Why the groups split, or what breaks the split, in a sentence or two.
+    pub explanation: String,
+}
+
+/// The structure of an assembled car, from its own matrices.
+pub fn structure(system: &crate::model::assembly::System) -> Structure {
+    let model = system.model;
+    let s = system.symbolic;
+    let paper = &full_car_symbolic().groups;
+    // The paper's group of each coordinate; one the paper lacks counts as a bounce (group 1).
+    let paper_group = |i: usize| paper.iter().position(|g| g.contains(&i)).unwrap_or(0);
+    let mut coupled_by: Vec<&'static str> = Vec::new();
+    for (matrix, sources) in [(&s.stiffness, &s.stiffness_sources), (&s.damping, &s.damping_sources)] {
+        for (i, row) in sources.iter().enumerate() {
+            for (j, elements) in row.iter().enumerate() {
+                // An entry where the sides cancel lists its elements too: only nonzero ones couple.
+                if paper_group(i) == paper_group(j) || matrix[i][j].is_zero() {
+                    continue;
+                }
+                // Elements of one coefficient whose terms cancel (a left and a right spring at ±B)
+                // do not couple: only those whose summed contribution k·dᵢ·dⱼ survives are named.
+                for &e in elements {
+                    let coefficient = model.elements[e].coefficient;
+                    let net = elements.iter().filter(|&&f| model.elements[f].coefficient == coefficient).fold(super::symbolic::Poly::zero(), |sum, &f| {
+                        let delta = model.elements[f].deflection(model);
+                        &sum + &(&delta.coordinates[i] * &delta.coordinates[j])
+                    });
+                    if !net.is_zero() && !coupled_by.contains(&model.elements[e].name) {
+                        coupled_by.push(model.elements[e].name);
+                    }
+                }
+            }
+        }
+    }
+    let groups: Vec<GroupInfo> = system
+        .groups
+        .iter()
+        .enumerate()
+        .map(|(g, idx)| GroupInfo { group: g + 1, name: group_name(&model.coordinates, idx), dofs: idx.iter().map(|&i| model.coordinates[i].name).collect() })
+        .collect();
+    let coupled = groups.len() < paper.len();
+    let p = &system.params;
+    let explanation = if coupled {
+        let mut reasons = Vec::new();
+        if system.extensions.offset {
+            let side = if p.e > 0.0 { "left" } else { "right" };
+            reasons.push(format!("the body's mass centre G₃ lies e = {} m to the {side} of the centre line, so its right corners are B + e and its left corners B − e from it", crate::text::numfmt::number(p.e)));
+        }
+        if system.extensions.seat_aside {
+            let side = if p.bs > 0.0 { "left" } else { "right" };
+            reasons.push(format!("the seat stands bs = {} m to the {side} of G₃, so its spring pulls on the body's roll as well as its bounce", crate::text::numfmt::number(p.bs)));
+        }
+        let reasons = if reasons.is_empty() { "the model is not symmetric about the centre line".to_string() } else { reasons.join("; ") };
+        format!(
+            "What breaks the symmetry: {reasons}. The right side's terms no longer cancel the left side's, so entries between bounce–pitch and roll are nonzero ({}), the matrices form one block, and every mode mixes bounce, pitch and roll.",
+            coupled_by.join(", ")
+        )
+    } else {
+        let mut text = "Symmetry splits the equations: every tyre and spring sits at ±B from the centre line through G₃, so bounce and pitch move each left–right pair equally and roll moves it oppositely; in every entry between the groups the right side's term cancels the left's.".to_string();
+        if system.extensions.seat {
+            text.push_str(" The seat stands on the centre line (bs = 0), so it joins bounce and pitch and leaves roll alone.");
+        }
+        if system.extensions.front_bar || system.extensions.rear_bar {
+            text.push_str(" The anti-roll bars twist only with the difference of the body's and the axles' roll, so they stiffen the roll group and keep the split.");
+        }
+        text
+    };
+    Structure { dofs: model.coordinates.iter().map(|c| c.name).collect(), groups, coupled, coupled_by, explanation }
 }
 
 #[cfg(test)]
@@ -164,5 +254,19 @@ mod tests {
         assert_eq!(shorts, ["FR", "FL", "RR", "RL"]);
         assert_eq!(info.dofs[3].unit, "rad");
         assert_eq!(info.dofs[0].unit, "m");
+    }
+
+    #[test]
+    fn an_offset_body_is_one_block_joined_by_its_springs_and_dampers() {
+        use crate::model::{assembly::System, params::Parameters};
+        let paper = structure(&System::new(&Parameters::default()).unwrap());
+        assert!(!paper.coupled && paper.coupled_by.is_empty() && paper.explanation.starts_with("Symmetry"));
+        let bars = structure(&System::new(&Parameters { kr1: 20_000.0, ..Parameters::default() }).unwrap());
+        assert!(!bars.coupled && bars.explanation.contains("anti-roll"));
+        let offset = structure(&System::new(&Parameters { e: 0.1, ..Parameters::default() }).unwrap());
+        assert!(offset.coupled && offset.groups.len() == 1 && offset.explanation.contains("e = 0.1 m to the left"), "{offset:?}");
+        // Every suspension spring and damper joins the groups (K and C gain e-terms); no tyre does.
+        assert_eq!(offset.coupled_by.len(), 8, "{:?}", offset.coupled_by);
+        assert!(offset.coupled_by.iter().all(|name| !name.contains("tyre")));
     }
 }

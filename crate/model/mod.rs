@@ -10,19 +10,25 @@ pub mod assembly;
 pub mod info;
 pub mod params;
 pub mod presets;
+#[cfg(test)]
+pub mod reference;
 pub mod symbolic;
 
 use symbolic::Poly;
 
-/// Number of generalized coordinates.
-pub const DOF: usize = 7;
+/// The most generalized coordinates a car has: the paper's seven and the seat's bounce. Arrays on
+/// the hot paths have this size; a car uses the first `System::n()` entries.
+pub const MAX_DOF: usize = 8;
+/// The paper's car's number of coordinates.
+pub const PAPER_DOF: usize = 7;
 /// Number of road inputs.
 pub const INPUTS: usize = 4;
 
-/// The coordinates in the paper's order X1..X7 (eq. 8 renaming).
-pub const DOF_NAMES: [&str; DOF] = ["x1", "x2", "x3", "lambda", "gamma1", "gamma2", "gamma"];
+/// The coordinates in the paper's order X1..X7 (eq. 8 renaming), then the seat's xs: a car has
+/// the first n of them.
+pub const DOF_NAMES: [&str; MAX_DOF] = ["x1", "x2", "x3", "lambda", "gamma1", "gamma2", "gamma", "xs"];
 /// LaTeX of each coordinate.
-pub const DOF_LATEX: [&str; DOF] = ["x_1", "x_2", "x_3", "\\lambda", "\\gamma_1", "\\gamma_2", "\\gamma"];
+pub const DOF_LATEX: [&str; MAX_DOF] = ["x_1", "x_2", "x_3", "\\lambda", "\\gamma_1", "\\gamma_2", "\\gamma", "x_s"];
 /// The road inputs: y1 front right, y2 front left, y3 rear right, y4 rear left.
 pub const INPUT_NAMES: [&str; INPUTS] = ["y1", "y2", "y3", "y4"];
 /// LaTeX of each road input.
@@ -152,7 +158,7 @@ pub const WHEELS: [Wheel; INPUTS] = [
 
 /// The paper's table of natural frequencies (section 3), Hz, by mode id "group.order": for
 /// comparison only, never used in a computation.
-pub const PAPER_TABLE: [(&str, f64); DOF] =
+pub const PAPER_TABLE: [(&str, f64); PAPER_DOF] =
     [("1.1", 1.795), ("1.2", 3.869), ("1.3", 11.290), ("1.4", 11.446), ("2.1", 2.129), ("2.2", 18.873), ("2.3", 18.904)];
 
 /// The paper's tabulated frequency for a mode id, if the table has one.
@@ -189,7 +195,7 @@ pub struct Body {
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct LinearForm {
     /// Coefficients of x1..gamma.
-    pub coordinates: [Poly; DOF],
+    pub coordinates: [Poly; MAX_DOF],
     /// Coefficients of y1..y4.
     pub inputs: [Poly; INPUTS],
 }
@@ -210,7 +216,7 @@ impl LinearForm {
     /// Sum of two forms.
     pub fn plus(&self, other: &LinearForm) -> Self {
         let mut f = self.clone();
-        for i in 0..DOF {
+        for i in 0..MAX_DOF {
             f.coordinates[i] = &f.coordinates[i] + &other.coordinates[i];
         }
         for r in 0..INPUTS {
@@ -226,16 +232,20 @@ impl LinearForm {
         }
         self.plus(&neg)
     }
-    /// LaTeX, e.g. `x_3 + L_1\lambda - B\gamma`; `dot` puts a dot over every variable.
+    /// LaTeX, e.g. `x_3 + L_1\lambda - B\gamma`; `dot` puts a dot over every variable. A form
+    /// that is a difference, its negative terms all before its positive ones, is written with the
+    /// positive ones first: `\gamma - \gamma_1`, not `-\gamma_1 + \gamma`.
     pub fn latex(&self, dot: bool) -> String {
         let variables = DOF_LATEX.iter().zip(self.coordinates.iter()).chain(INPUT_LATEX.iter().zip(self.inputs.iter()));
+        let mut terms: Vec<(&Poly, String)> = variables.filter(|(_, c)| !c.is_zero()).map(|(symbol, c)| (c, dotted(symbol, if dot { 1 } else { 0 }))).collect();
+        let negative = |c: &Poly| c.latex().starts_with('-');
+        let first_positive = terms.iter().position(|(c, _)| !negative(c)).unwrap_or(terms.len());
+        if first_positive > 0 && terms[first_positive..].iter().all(|(c, _)| !negative(c)) {
+            terms.rotate_left(first_positive);
+        }
         let mut out = String::new();
-        for (symbol, coefficient) in variables {
-            if coefficient.is_zero() {
-                continue;
-            }
-            let variable = dotted(symbol, if dot { 1 } else { 0 });
-            append_signed_term(&mut out, coefficient, &variable);
+        for (coefficient, variable) in &terms {
+            append_signed_term(&mut out, coefficient, variable);
         }
         if out.is_empty() {
             out.push('0');
@@ -272,9 +282,11 @@ pub fn append_signed_term(out: &mut String, coefficient: &Poly, variable: &str) 
         out.push_str(if negative { " - " } else { " + " });
     }
     let single_term = coefficient.terms().count() == 1;
+    // A sum already written in parentheses, as −(B + e) is, needs no second pair.
+    let parenthesised = magnitude.starts_with('(') && magnitude.ends_with(')') && magnitude[1..magnitude.len() - 1].chars().all(|c| c != '(' && c != ')');
     if magnitude == "1" {
         out.push_str(variable);
-    } else if single_term || magnitude.starts_with(|c: char| c.is_ascii_digit()) && magnitude.contains('(') {
+    } else if parenthesised || single_term || magnitude.starts_with(|c: char| c.is_ascii_digit()) && magnitude.contains('(') {
         out.push_str(&magnitude);
         out.push_str(variable);
     } else {
@@ -285,7 +297,8 @@ pub fn append_signed_term(out: &mut String, coefficient: &Poly, variable: &str) 
     }
 }
 
-/// A point of the model whose vertical displacement is a linear form in the coordinates.
+/// A point of the model whose vertical displacement is a linear form in the coordinates; or,
+/// where `rotation` is set, a body's roll angle, where a torsional element (an anti-roll bar) acts.
 #[derive(Debug, Clone)]
 pub struct Point {
     /// Plain name.
@@ -294,6 +307,8 @@ pub struct Point {
     pub latex: &'static str,
     /// Body it is fixed to, or `None` for a road contact point.
     pub body: Option<usize>,
+    /// An angle, not a vertical displacement: the derivation does not list it among the points.
+    pub rotation: bool,
     /// Longitudinal position relative to G3, forward positive (a polynomial in L1, L2).
     pub along: Poly,
     /// Lateral position, left positive (±B).
@@ -362,15 +377,63 @@ fn p(name: &str) -> Poly {
     Poly::param(name)
 }
 
+/// Which of the model's extensions a car has: each is present where its parameter is not zero,
+/// so that with every extension at zero the model is exactly the paper's.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Extensions {
+    /// A front anti-roll bar, kr1 ≠ 0.
+    pub front_bar: bool,
+    /// A rear anti-roll bar, kr2 ≠ 0.
+    pub rear_bar: bool,
+    /// The body's mass centre off the centre line, e ≠ 0.
+    pub offset: bool,
+    /// The driver's seat, ms > 0: an eighth coordinate.
+    pub seat: bool,
+    /// The seat ahead of or behind G3, ls ≠ 0 (with the seat only).
+    pub seat_ahead: bool,
+    /// The seat to one side of G3, bs ≠ 0 (with the seat only).
+    pub seat_aside: bool,
+}
+
+impl Extensions {
+    /// How many different sets of extensions there are (each one's model is built once).
+    pub const COUNT: usize = 64;
+
+    /// The extensions a car's parameters switch on.
+    pub fn of(p: &params::Parameters) -> Self {
+        let seat = p.ms > 0.0;
+        Extensions { front_bar: p.kr1 != 0.0, rear_bar: p.kr2 != 0.0, offset: p.e != 0.0, seat, seat_ahead: seat && p.ls != 0.0, seat_aside: seat && p.bs != 0.0 }
+    }
+
+    /// A distinct index below `COUNT`, for caching each set's model.
+    pub fn index(self) -> usize {
+        let bits = [self.front_bar, self.rear_bar, self.offset, self.seat, self.seat_ahead, self.seat_aside];
+        bits.iter().enumerate().map(|(i, &b)| usize::from(b) << i).sum()
+    }
+
+    /// Whether this is the paper's car, with no extension.
+    pub fn is_none(self) -> bool {
+        self == Extensions::default()
+    }
+}
+
 /// The paper's full car (section 2, with the sign conventions of the project's domain brief):
 /// front body corners x3 + L1·λ ∓ B·γ, rear corners x3 − L2·λ ∓ B·γ, axle ends x1 ∓ B·γ1 and
 /// x2 ∓ B·γ2, minus on the right (y1, y3) side. Positive λ raises the front, positive γ the left.
 pub fn full_car() -> Model {
+    full_car_with(Extensions::default())
+}
+
+/// The full car with the given extensions: the paper's car plus, as a few lines of data each,
+/// anti-roll bars (two torsional springs), the body's lateral offset (the corners' arms) and the
+/// driver's seat (a body, a coordinate, two points, a spring and a damper).
+pub fn full_car_with(extensions: Extensions) -> Model {
     use ElementKind::{Damper, Spring};
     let bodies = vec![
         Body { name: "front axle", centre: "G_1" },
         Body { name: "rear axle", centre: "G_2" },
         Body { name: "body", centre: "G_3" },
+        Body { name: "driver's seat", centre: "G_s" },
     ];
     let coordinates = vec![
         coordinate("x1", "x_1", 0, Motion::Bounce, "m1", "front axle bounce", ["x₁", "x̃₁", "\\tilde{x}_1"]),
@@ -381,6 +444,10 @@ pub fn full_car() -> Model {
         coordinate("gamma2", "\\gamma_2", 1, Motion::Roll, "I2", "rear axle roll", ["γ₂", "γ̃₂", "\\tilde{\\gamma}_2"]),
         coordinate("gamma", "\\gamma", 2, Motion::Roll, "I3", "body roll", ["γ", "γ̃", "\\tilde{\\gamma}"]),
     ];
+    let mut coordinates = coordinates;
+    if extensions.seat {
+        coordinates.push(coordinate("xs", "x_s", 3, Motion::Bounce, "ms", "seat bounce", ["xₛ", "x̃ₛ", "\\tilde{x}_s"]));
+    }
     let one = || Poly::constant(1.0);
     let bounce = |i: usize| LinearForm::coordinate(i, one());
     let lever = |i: usize, arm: Poly| LinearForm::coordinate(i, arm);
@@ -396,7 +463,7 @@ pub fn full_car() -> Model {
     let road_latex = ["y_1", "y_2", "y_3", "y_4"];
     for r in 0..INPUTS {
         let along = if r < 2 { l1.clone() } else { minus_l2.clone() };
-        points.push(Point { name: road_names[r], latex: road_latex[r], body: None, along, lateral: side(r), displacement: LinearForm::input(r) });
+        points.push(Point { name: road_names[r], latex: road_latex[r], body: None, rotation: false, along, lateral: side(r), displacement: LinearForm::input(r) });
     }
     // Axle ends 4..8.
     let axle_names = ["front axle, right end", "front axle, left end", "rear axle, right end", "rear axle, left end"];
@@ -404,15 +471,21 @@ pub fn full_car() -> Model {
     for r in 0..INPUTS {
         let (x, roll, along) = if r < 2 { (0, 4, l1.clone()) } else { (1, 5, minus_l2.clone()) };
         let displacement = bounce(x).plus(&lever(roll, side(r)));
-        points.push(Point { name: axle_names[r], latex: axle_latex[r], body: Some(if r < 2 { 0 } else { 1 }), along, lateral: side(r), displacement });
+        points.push(Point { name: axle_names[r], latex: axle_latex[r], body: Some(if r < 2 { 0 } else { 1 }), rotation: false, along, lateral: side(r), displacement });
     }
     // Body corners 8..12.
     let corner_names = ["body, front right corner", "body, front left corner", "body, rear right corner", "body, rear left corner"];
     let corner_latex = ["z_1", "z_2", "z_3", "z_4"];
     for r in 0..INPUTS {
         let arm = if r < 2 { l1.clone() } else { minus_l2.clone() };
-        let displacement = bounce(2).plus(&lever(3, arm.clone())).plus(&lever(6, side(r)));
-        points.push(Point { name: corner_names[r], latex: corner_latex[r], body: Some(2), along: arm, lateral: side(r), displacement });
+        // The asymmetric body: G3 lies e to the left, so every corner is e further right of it.
+        let lateral = if extensions.offset { &side(r) - &p("e") } else { side(r) };
+        let displacement = bounce(2).plus(&lever(3, arm.clone())).plus(&lever(6, lateral.clone()));
+        points.push(Point { name: corner_names[r], latex: corner_latex[r], body: Some(2), rotation: false, along: arm, lateral, displacement });
+    }
+    // Roll angles 12..15 of the body and the axles, where the anti-roll bars act.
+    for (name, latex, body, coordinate) in [("body roll angle", "\\gamma", 2, 6), ("front axle roll angle", "\\gamma_1", 0, 4), ("rear axle roll angle", "\\gamma_2", 1, 5)] {
+        points.push(Point { name, latex, body: Some(body), rotation: true, along: Poly::zero(), lateral: Poly::zero(), displacement: bounce(coordinate) });
     }
     let tyre_springs = ["front right tyre", "front left tyre", "rear right tyre", "rear left tyre"];
     let tyre_dampers = ["front right tyre damping", "front left tyre damping", "rear right tyre damping", "rear left tyre damping"];
@@ -425,6 +498,22 @@ pub fn full_car() -> Model {
         elements.push(Element { name: tyre_dampers[r], kind: Damper, coefficient: "c1", upper: 4 + r, lower: r });
         elements.push(Element { name: springs[r], kind: Spring, coefficient: k, upper: 8 + r, lower: 4 + r });
         elements.push(Element { name: dampers[r], kind: Damper, coefficient: c, upper: 8 + r, lower: 4 + r });
+    }
+    // The driver's seat: a mass on a spring and damper standing on the body at (ls, bs) from G3.
+    if extensions.seat {
+        let (ls, bs) = (if extensions.seat_ahead { p("ls") } else { Poly::zero() }, if extensions.seat_aside { p("bs") } else { Poly::zero() });
+        let base = bounce(2).plus(&lever(3, ls.clone())).plus(&lever(6, bs.clone()));
+        points.push(Point { name: "body, under the seat", latex: "z_s", body: Some(2), rotation: false, along: ls.clone(), lateral: bs.clone(), displacement: base });
+        points.push(Point { name: "seat and driver", latex: "x_s", body: Some(3), rotation: false, along: ls, lateral: bs, displacement: bounce(7) });
+        elements.push(Element { name: "seat spring", kind: Spring, coefficient: "ks", upper: points::seat(), lower: points::seat_base() });
+        elements.push(Element { name: "seat damper", kind: Damper, coefficient: "cs", upper: points::seat(), lower: points::seat_base() });
+    }
+    // Anti-roll bars: ½kr(γ − γi)² between the body's roll and its axle's roll.
+    if extensions.front_bar {
+        elements.push(Element { name: "front anti-roll bar", kind: Spring, coefficient: "kr1", upper: points::roll_angle(0), lower: points::roll_angle(1) });
+    }
+    if extensions.rear_bar {
+        elements.push(Element { name: "rear anti-roll bar", kind: Spring, coefficient: "kr2", upper: points::roll_angle(0), lower: points::roll_angle(2) });
     }
     Model { bodies, coordinates, points, elements }
 }
@@ -442,5 +531,17 @@ pub mod points {
     /// Body corner above wheel r.
     pub const fn body_corner(r: usize) -> usize {
         8 + r
+    }
+    /// Roll angle of the body (0), the front axle (1) or the rear axle (2).
+    pub const fn roll_angle(b: usize) -> usize {
+        12 + b
+    }
+    /// The body's point under the seat (with the seat only).
+    pub const fn seat_base() -> usize {
+        15
+    }
+    /// The seat and driver (with the seat only).
+    pub const fn seat() -> usize {
+        16
     }
 }

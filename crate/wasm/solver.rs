@@ -87,6 +87,11 @@ impl Car {
         to_js(&self.system.params)
     }
 
+    /// This car's coordinates and groups, and why its groups split or what couples them.
+    pub fn structure(&self) -> JsResult {
+        to_js(&crate::model::info::structure(&self.system))
+    }
+
     /// M, C, K, Ky, Cy of M q̈ + C q̇ + K q = Ky y + Cy ẏ, numeric, with the groups.
     #[wasm_bindgen(js_name = systemMatrices)]
     pub fn system_matrices(&self) -> JsResult {
@@ -165,7 +170,8 @@ impl Car {
         let value = super::options(&options)?;
         let opts = read::transient(&value, &self.system).map_err(js_error)?;
         let outputs = read::outputs(&value, &output::TRANSIENT_SERIES).map_err(js_error)?;
-        let record = crate::measures::record::transient_record(&self.system, &opts).map_err(js_error)?;
+        let contact = read::tyre_contact(&value).map_err(js_error)?;
+        let record = crate::measures::record::transient_record_with(&self.system, &opts, contact).map_err(js_error)?;
         Ok(out_to_js(&output::transient(&record, outputs.as_deref())))
     }
 

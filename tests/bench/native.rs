@@ -35,7 +35,7 @@ fn frequencies(n: usize) -> Vec<f64> {
 fn transient(sys: &System, duration: f64, step: f64, method: Method) {
     let mut wheels = WheelSignals::none();
     wheels.0[0].push(Signal::Pulse { height: 0.1, duration: 0.05, delay: 0.0 });
-    let opts = TransientOptions { duration, time_step: step, method, wheels, initial_displacement: [0.0; DOF], initial_velocity: [0.0; DOF] };
+    let opts = TransientOptions { duration, time_step: step, method, wheels, initial_displacement: [0.0; fullcar::model::MAX_DOF], initial_velocity: [0.0; fullcar::model::MAX_DOF] };
     let t = integrate(sys, &opts).expect("transient");
     let _ = fullcar::measures::ride::ride_measures(sys, &t);
 }
@@ -59,7 +59,7 @@ fn main() {
     let value = Value::Record(names.iter().zip(p.values()).map(|(k, v)| (k.to_string(), Value::Number(v))).collect());
     let mut pulse = WheelSignals::none();
     pulse.0[0].push(Signal::Pulse { height: 0.1, duration: 0.05, delay: 0.0 });
-    let run = TransientOptions { duration: 10.0, time_step: 1e-3, method: Method::Exact, wheels: pulse, initial_displacement: [0.0; DOF], initial_velocity: [0.0; DOF] };
+    let run = TransientOptions { duration: 10.0, time_step: 1e-3, method: Method::Exact, wheels: pulse, initial_displacement: [0.0; fullcar::model::MAX_DOF], initial_velocity: [0.0; fullcar::model::MAX_DOF] };
     let api_full = || {
         let car = || System::new(&options::parameters(&value).unwrap()).unwrap();
         let sys = car();

@@ -172,9 +172,18 @@ test("every options-taking call and Car method refuses bad options with the path
 });
 
 test("the exports without input ignore whatever they are given", () => {
-  for (const name of ["defaultParameters", "modelInfo", "presets", "transientPresets", "symbolicMatrices", "errata"]) {
+  for (const name of ["defaultParameters", "modelInfo", "presets", "transientPresets", "errata"]) {
     assert.deepEqual(fc[name]({ get x() { throw new Error("trap"); } }, new Proxy({}, {})), fc[name](), name);
   }
+});
+
+test("symbolicMatrices takes an optional car, whose extensions it writes, and refuses a bad one like every call", () => {
+  assert.deepEqual(fc.symbolicMatrices(d), fc.symbolicMatrices(), "the paper's car is the default");
+  // An anti-roll bar adds k_{r1} to the body roll's stiffness (½k_r1(γ − γ1)², differentiated twice).
+  assert.ok(fc.symbolicMatrices({ ...d, kr1: 20000 }).symbolic.K.latex[6][6].includes("k_{r1}"));
+  assert.ok(!fc.symbolicMatrices().symbolic.K.latex[6][6].includes("k_{r1}"));
+  const e = refusal(() => fc.symbolicMatrices({ ...d, kr1: -1 }), "parameter");
+  assert.equal(e.field, "kr1");
 });
 
 test("a numerical failure of the car names params", () => {
@@ -256,9 +265,11 @@ test("one mode has one id and label in every result that names it", () => {
 
 test("modelInfo names coordinates, wheels and groups once, from the model", () => {
   const info = fc.modelInfo();
-  assert.deepEqual(info.dofs.map((x) => x.plain), ["x₁", "x₂", "x₃", "λ", "γ₁", "γ₂", "γ"]);
-  assert.deepEqual(info.dofs.map((x) => x.nondimensional), ["x̃₁", "x̃₂", "x̃₃", "λ̃", "γ̃₁", "γ̃₂", "γ̃"]);
-  assert.deepEqual(info.dofs.map((x) => x.unit), ["m", "m", "m", "rad", "rad", "rad", "rad"]);
+  // The paper's seven, then the seat's bounce, which a car has only with a seat (ms > 0).
+  assert.deepEqual(info.dofs.map((x) => x.plain), ["x₁", "x₂", "x₃", "λ", "γ₁", "γ₂", "γ", "xₛ"]);
+  assert.deepEqual(info.dofs.map((x) => x.nondimensional), ["x̃₁", "x̃₂", "x̃₃", "λ̃", "γ̃₁", "γ̃₂", "γ̃", "x̃ₛ"]);
+  assert.deepEqual(info.dofs.map((x) => x.unit), ["m", "m", "m", "rad", "rad", "rad", "rad", "m"]);
+  assert.deepEqual(info.dofs.map((x) => x.optional), [false, false, false, false, false, false, false, true]);
   assert.equal(info.dofs[0].description, "front axle bounce");
   assert.equal(info.dofs[3].nondimensionalLatex, "\\tilde{\\lambda}");
   assert.deepEqual(info.inputs.map((w) => [w.axle, w.side, w.short]), [["front", "right", "FR"], ["front", "left", "FL"], ["rear", "right", "RR"], ["rear", "left", "RL"]]);

@@ -5,8 +5,8 @@
 use super::{damped_modes, natural_modes, DampedMode, NaturalMode};
 use crate::linalg::sort_small;
 use crate::error::ModelError;
-use crate::model::assembly::{full_car_model, System};
-use crate::model::{paper_frequency, DOF};
+use crate::model::assembly::System;
+use crate::model::{paper_frequency, Model, MAX_DOF};
 
 /// A second coordinate holding more than this share of the kinetic energy is named beside the first.
 const SECOND_SHARE: f64 = 0.3;
@@ -27,7 +27,7 @@ pub struct IdentifiedMode {
     /// The name of the coordinate with the largest kinetic-energy share.
     pub dominant: &'static str,
     /// Kinetic-energy shares mᵢφᵢ² / Σ mⱼφⱼ², summing to 1, in coordinate order.
-    pub energy_share: [f64; DOF],
+    pub energy_share: [f64; MAX_DOF],
     /// The paper's tabulated frequency for this id (section 3), Hz, if there is one.
     pub paper_frequency_hz: Option<f64>,
     /// φᵀCφ / (2ω) with the mass-normalised φ: the damping ratio the mode would have if C did
@@ -44,6 +44,8 @@ pub struct ModeTable {
     pub modes: Vec<IdentifiedMode>,
     /// Damped modes, ascending by natural frequency, each with the id of its undamped mode.
     pub damped: Vec<(DampedMode, Option<String>)>,
+    /// How many coordinates the car has: the shapes' entries beyond are padding.
+    pub coordinates: usize,
 }
 
 impl ModeTable {
@@ -62,9 +64,9 @@ fn orders<T>(items: &[T], group: &dyn Fn(&T) -> usize, key: &dyn Fn(&T) -> f64) 
 }
 
 /// Kinetic-energy shares of a shape with the mass matrix's diagonal.
-pub fn energy_shares(system: &System, shape: &[f64; DOF]) -> [f64; DOF] {
-    let mut share = [0.0; DOF];
-    for i in 0..DOF {
+pub fn energy_shares(system: &System, shape: &[f64; MAX_DOF]) -> [f64; MAX_DOF] {
+    let mut share = [0.0; MAX_DOF];
+    for i in 0..system.n() {
         share[i] = system.mass[(i, i)] * shape[i] * shape[i];
     }
     let total: f64 = share.iter().sum();
@@ -79,9 +81,8 @@ pub fn energy_shares(system: &System, shape: &[f64; DOF]) -> [f64; DOF] {
 /// What moves in a mode: the dominant coordinate's description, or "A with B, in phase / in
 /// opposition" when the second share exceeds 0.3; two rolls share their common words ("front and
 /// rear axle roll, in phase", "front axle and body roll, …").
-pub fn mode_name(shape: &[f64; DOF], share: &[f64; DOF]) -> (usize, String) {
-    let model = full_car_model();
-    let mut ranked: Vec<usize> = (0..DOF).collect();
+pub fn mode_name(model: &Model, shape: &[f64; MAX_DOF], share: &[f64; MAX_DOF]) -> (usize, String) {
+    let mut ranked: Vec<usize> = (0..model.coordinates.len()).collect();
     sort_small(&mut ranked, &|&i| -share[i]);
     let (first, second) = (ranked[0], ranked[1]);
     let a = model.coordinates[first].description;
@@ -103,7 +104,7 @@ pub fn mode_name(shape: &[f64; DOF], share: &[f64; DOF]) -> (usize, String) {
 
 /// φᵀCφ / (2ω) for a mass-normalised shape.
 fn modal_damping_ratio(system: &System, mode: &NaturalMode) -> f64 {
-    let phi = nalgebra::SVector::<f64, DOF>::from_column_slice(&mode.shape);
+    let phi = nalgebra::SVector::<f64, MAX_DOF>::from_column_slice(&mode.shape);
     (phi.transpose() * system.damping * phi)[(0, 0)] / (2.0 * mode.omega)
 }
 
@@ -118,7 +119,10 @@ pub fn mode_table(system: &System) -> Result<ModeTable, ModelError> {
 
 /// [`mode_table`] from modes already computed.
 pub fn identify(system: &System, natural: Vec<NaturalMode>, damped: Vec<DampedMode>) -> ModeTable {
-    let model = full_car_model();
+    let model = system.model;
+    // The paper's table names the modes of its car's groups; a car whose groups differ (a coupled
+    // one) has other modes under the same ids, so none is compared with the table.
+    let papers_groups = system.groups == crate::model::assembly::full_car_symbolic().groups;
     let order = orders(&natural, &|m| m.group, &|m| m.frequency_hz);
     // Overdamped roots rank after every oscillatory one and so pair with nothing.
     let damped_order = orders(&damped, &|d| d.group, &|d| if d.oscillatory { d.natural_frequency_hz } else { f64::INFINITY });
@@ -128,13 +132,13 @@ pub fn identify(system: &System, natural: Vec<NaturalMode>, damped: Vec<DampedMo
         .zip(order)
         .map(|(mode, order)| {
             let energy_share = energy_shares(system, &mode.shape);
-            let (first, name) = mode_name(&mode.shape, &energy_share);
+            let (first, name) = mode_name(model, &mode.shape, &energy_share);
             let id = id(mode.group, order);
             let paired = damped.iter().zip(&damped_order).find(|(d, &o)| d.oscillatory && d.group == mode.group && o == order).map(|(d, _)| d.clone());
             IdentifiedMode {
                 order,
                 label: format!("{id} {name}"),
-                paper_frequency_hz: paper_frequency(&id),
+                paper_frequency_hz: if papers_groups { paper_frequency(&id) } else { None },
                 modal_damping_ratio: modal_damping_ratio(system, &mode),
                 dominant: model.coordinates[first].name,
                 energy_share,
@@ -154,7 +158,7 @@ pub fn identify(system: &System, natural: Vec<NaturalMode>, damped: Vec<DampedMo
             (d, mode)
         })
         .collect();
-    ModeTable { modes, damped }
+    ModeTable { modes, damped, coordinates: system.n() }
 }
 
 #[cfg(test)]

@@ -3,6 +3,7 @@
 //! exactly onto every breakpoint of the inputs (`schedule`), so a jump is treated exactly at any
 //! time; `grid` samples the inputs, `group` steps one decoupled group and records its outputs.
 
+pub mod contact;
 mod exact;
 mod grid;
 mod group;
@@ -13,7 +14,7 @@ use crate::analysis::statespace::{rk4_step_limit, GroupModel};
 use crate::error::ModelError;
 use crate::inputs::signals::{Signal, WheelSignals};
 use crate::model::assembly::System;
-use crate::model::{ElementKind, DOF, INPUTS};
+use crate::model::{ElementKind, MAX_DOF, INPUTS};
 use grid::input_grid;
 use schedule::Schedule;
 use std::f64::consts::PI;
@@ -57,9 +58,9 @@ pub struct TransientOptions {
     /// Road inputs.
     pub wheels: WheelSignals,
     /// q(0).
-    pub initial_displacement: [f64; DOF],
+    pub initial_displacement: [f64; MAX_DOF],
     /// q̇(0⁻), before any road input at t = 0 acts.
-    pub initial_velocity: [f64; DOF],
+    pub initial_velocity: [f64; MAX_DOF],
 }
 
 /// Counters, in the manner of ODE solvers' statistics.
@@ -89,6 +90,8 @@ pub struct Trajectory {
     pub velocity: Vec<Vec<f64>>,
     /// Body vertical acceleration ẍ3, m/s².
     pub body_acceleration: Vec<f64>,
+    /// The seat's vertical acceleration ẍs, m/s² (empty without a seat).
+    pub seat_acceleration: Vec<f64>,
     /// Road inputs y per wheel.
     pub road: Vec<Vec<f64>>,
     /// Mechanical energy ½q̇ᵀMq̇ + ½Σkδ², J.
@@ -119,8 +122,8 @@ pub fn step_count(duration: f64, time_step: f64) -> Result<usize, ModelError> {
 }
 
 /// Numeric deflection rows (d over q, e over y) and coefficient of every spring, for the energy.
-fn spring_rows(system: &System) -> Vec<(f64, [f64; DOF], [f64; INPUTS])> {
-    let model = crate::model::assembly::full_car_model();
+fn spring_rows(system: &System) -> Vec<(f64, [f64; MAX_DOF], [f64; INPUTS])> {
+    let model = system.model;
     let values = system.params.values();
     model
         .elements
@@ -129,9 +132,9 @@ fn spring_rows(system: &System) -> Vec<(f64, [f64; DOF], [f64; INPUTS])> {
         .map(|e| {
             let delta = e.deflection(model);
             let k = system.params.get(e.coefficient).unwrap_or(0.0);
-            let mut d = [0.0; DOF];
+            let mut d = [0.0; MAX_DOF];
             let mut y = [0.0; INPUTS];
-            for i in 0..DOF {
+            for i in 0..MAX_DOF {
                 d[i] = delta.coordinates[i].eval_values(&values);
             }
             for r in 0..INPUTS {
@@ -163,9 +166,70 @@ pub fn integrate(system: &System, options: &TransientOptions) -> Result<Trajecto
     integrate_with_spectrum(system, options, &spectrum(system)?)
 }
 
+/// How a tyre meets the road.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum TyreContact {
+    /// The paper's linear tyre, which pulls as well as pushes.
+    #[default]
+    Linear,
+    /// A tyre that pushes but never pulls: a wheel whose total tyre force would fall below zero
+    /// lifts off the road until it comes back down.
+    Unilateral,
+}
+
+impl TyreContact {
+    /// The JS name: "linear" or "unilateral".
+    pub fn name(self) -> &'static str {
+        match self {
+            TyreContact::Linear => "linear",
+            TyreContact::Unilateral => "unilateral",
+        }
+    }
+}
+
+/// Integrates the motion with the given tyre contact. With unilateral tyres the linear answer
+/// stands wherever every tyre's total force stays non-negative at every sample (the tyres never
+/// pull, so the two models agree exactly); otherwise the whole run is integrated again with the
+/// wheels free to lift, and the record of it is returned beside the motion.
+pub fn integrate_with_contact(system: &System, options: &TransientOptions, contact: TyreContact) -> Result<(Trajectory, Option<contact::ContactRecord>), ModelError> {
+    let car_spectrum = spectrum(system)?;
+    let mut out = integrate_with_spectrum(system, options, &car_spectrum)?;
+    if contact == TyreContact::Linear || !pulls(system, options, &out) {
+        return Ok((out, None));
+    }
+    let steps = out.time.len() - 1;
+    let schedule = Schedule::new(&options.wheels, options.time_step, steps);
+    let limit = rk4_step_limit(&car_spectrum.0);
+    let record = contact::integrate(system, options, schedule.irregular_steps(), limit, &mut out)?;
+    out.warnings.push(format!(
+        "a wheel left the road ({} lift-off{}): from t = 0 the whole car was integrated with unilateral tyres by RK4{}",
+        record.events.iter().filter(|e| e.lift_off).count(),
+        if record.events.iter().filter(|e| e.lift_off).count() == 1 { "" } else { "s" },
+        if options.method == Method::Exact { " (the matrix exponential holds only for a linear car)" } else { "" }
+    ));
+    Ok((out, Some(record)))
+}
+
+/// Whether a linear run has a tyre pulling at some sample: its total force F_s + k1·δ + c1·δ̇
+/// below zero.
+fn pulls(system: &System, options: &TransientOptions, t: &Trajectory) -> bool {
+    let p = &system.params;
+    let static_load = crate::measures::ride::static_tyre_loads(system);
+    (0..INPUTS).any(|r| {
+        let row = crate::measures::ride::point_row(system, crate::model::points::axle_end(r));
+        (0..t.time.len()).any(|k| {
+            let time = t.time[k];
+            let u: f64 = (0..system.n()).map(|i| row[i] * t.displacement[i][k]).sum();
+            let du: f64 = (0..system.n()).map(|i| row[i] * t.velocity[i][k]).sum();
+            let dy: f64 = options.wheels.0[r].iter().map(|s| s.slope_on_piece(time, time) + s.damper_velocity(time)).sum();
+            static_load[r] + p.k1 * (t.road[r][k] - u) + p.c1 * (dy - du) < 0.0
+        })
+    })
+}
+
 /// Checks the initial state: finite and at most 1000 in each entry.
 fn validate_initial(options: &TransientOptions) -> Result<(), ModelError> {
-    for i in 0..DOF {
+    for i in 0..MAX_DOF {
         for (name, v) in [("initial.displacement", options.initial_displacement[i]), ("initial.velocity", options.initial_velocity[i])] {
             if !(v.is_finite() && v.abs() <= 1e3) {
                 return Err(ModelError::option(format!("{name}[{i}]"), v, "a finite number with |value| ≤ 1000"));
@@ -226,9 +290,10 @@ pub(crate) fn integrate_with_spectrum(system: &System, options: &TransientOption
     let count = steps + 1;
     let mut out = Trajectory {
         time: (0..count).map(|k| k as f64 * h).collect(),
-        displacement: vec![vec![0.0; count]; DOF],
-        velocity: vec![vec![0.0; count]; DOF],
+        displacement: vec![vec![0.0; count]; system.n()],
+        velocity: vec![vec![0.0; count]; system.n()],
         body_acceleration: vec![0.0; count],
+        seat_acceleration: if system.n() > crate::model::PAPER_DOF { vec![0.0; count] } else { Vec::new() },
         road: (0..INPUTS).map(|r| (0..count).map(|k| grid[2 * k][r]).collect()).collect(),
         energy: vec![0.0; count],
         stats: Stats { steps, evaluations: 0, stability_limit: limit, highest_frequency_hz: highest, fastest_eigenvalue_hz: fastest },
@@ -239,13 +304,14 @@ pub(crate) fn integrate_with_spectrum(system: &System, options: &TransientOption
     let pre_road = road_before_start(&options.wheels);
     let mut start = options.clone();
     if pre_road.iter().any(|&y| y != 0.0) {
-        let y = nalgebra::SVector::<f64, INPUTS>::from_row_slice(&pre_road);
+        let n = system.n();
+        let force = nalgebra::DVector::from_fn(n, |i, _| (0..INPUTS).map(|r| system.input_stiffness[(i, r)] * pre_road[r]).sum::<f64>());
         let offset = system
-            .stiffness
+            .square(&system.stiffness)
             .cholesky()
-            .map(|c| c.solve(&(system.input_stiffness * y)))
+            .map(|c| c.solve(&force))
             .ok_or_else(|| ModelError::numerical("transient response", "the stiffness matrix is not positive definite"))?;
-        for i in 0..DOF {
+        for i in 0..n {
             start.initial_displacement[i] += offset[i];
         }
     }
@@ -254,7 +320,7 @@ pub(crate) fn integrate_with_spectrum(system: &System, options: &TransientOption
         integrate_group(system, &model, &start, &schedule, &grid, &pre_road, steps, &mut out)?;
     }
     road_energy(system, &mut out);
-    if out.displacement.iter().chain(&out.velocity).flatten().chain(&out.energy).chain(&out.body_acceleration).any(|v| !v.is_finite()) {
+    if out.displacement.iter().chain(&out.velocity).flatten().chain(&out.energy).chain(&out.body_acceleration).chain(&out.seat_acceleration).any(|v| !v.is_finite()) {
         return Err(ModelError::numerical("transient response", "the solution overflowed; check the inputs and the step"));
     }
     if options.method == Method::Exact {
@@ -330,17 +396,16 @@ fn integrate_group(
     steps: usize,
     out: &mut Trajectory,
 ) -> Result<(), ModelError> {
-    macro_rules! sized {
-        ($($n:literal => $s:literal),*) => {
-            match model.size() {
-                $($n => run_group::<$n, $s>(system, model, options, schedule, grid, pre_road, steps, out),)*
-                other => Err(ModelError::numerical("transient response", format!("a group of {other} coordinates is not supported"))),
-            }
-        };
+    // The paper's car splits into groups of 4 and 3 (its matrices' structure does not depend on
+    // the numbers), each run in its own fully unrolled copy of the stepper. The extensions' groups
+    // (the seat joining bounce and pitch: 5; an asymmetric car: 7, or 8 with the seat) share one
+    // copy of the largest size, their spare coordinates at rest, to keep the module small.
+    match model.size() {
+        3 => run_group::<3, 6>(system, model, options, schedule, grid, pre_road, steps, out),
+        4 => run_group::<4, 8>(system, model, options, schedule, grid, pre_road, steps, out),
+        5..=MAX_DOF => run_group::<MAX_DOF, { 2 * MAX_DOF }>(system, model, options, schedule, grid, pre_road, steps, out),
+        other => Err(ModelError::numerical("transient response", format!("a group of {other} coordinates is not supported"))),
     }
-    // The full car always splits into groups of 4 and 3 (its matrices' structure does not depend
-    // on the numbers); each size is a fully unrolled copy of the stepper, so only these two exist.
-    sized!(3 => 6, 4 => 8)
 }
 
 /// Integrates one group of N coordinates (state size S = 2N) with the chosen integrator.
@@ -369,7 +434,7 @@ fn run_group<const N: usize, const S: usize>(
 }
 
 /// Free vibration from an initial state, with no road input.
-pub fn free_vibration(q0: [f64; DOF], v0: [f64; DOF], duration: f64, time_step: f64, method: Method) -> TransientOptions {
+pub fn free_vibration(q0: [f64; MAX_DOF], v0: [f64; MAX_DOF], duration: f64, time_step: f64, method: Method) -> TransientOptions {
     TransientOptions { duration, time_step, method, wheels: WheelSignals::none(), initial_displacement: q0, initial_velocity: v0 }
 }
 
@@ -398,9 +463,9 @@ mod tests {
         let scale = 0.01 / m.shape.iter().map(|v| v.abs()).fold(0.0, f64::max);
         let q0 = m.shape.map(|v| v * scale);
         for method in [Method::Exact, Method::Rk4] {
-            let t = integrate(&s, &free_vibration(q0, [0.0; DOF], 2.0, 1e-3, method)).unwrap();
+            let t = integrate(&s, &free_vibration(q0, [0.0; MAX_DOF], 2.0, 1e-3, method)).unwrap();
             for k in (0..t.time.len()).step_by(157) {
-                for i in 0..DOF {
+                for i in 0..s.n() {
                     let expected = q0[i] * (m.omega * t.time[k]).cos();
                     assert!((t.displacement[i][k] - expected).abs() < 1e-8, "{method:?} t={} i={i}", t.time[k]);
                 }
@@ -414,7 +479,7 @@ mod tests {
         let s = sys(Parameters::default().undamped());
         let m = natural_modes(&s).unwrap()[0].clone();
         let q0 = m.shape.map(|v| v * 0.1);
-        let t = integrate(&s, &free_vibration(q0, [0.0; DOF], 1.0, 1e-3, Method::Exact)).unwrap();
+        let t = integrate(&s, &free_vibration(q0, [0.0; MAX_DOF], 1.0, 1e-3, Method::Exact)).unwrap();
         for k in (0..t.time.len()).step_by(50) {
             let expected = -m.omega * m.omega * t.displacement[2][k];
             assert!((t.body_acceleration[k] - expected).abs() < 1e-9 * (m.omega * m.omega * q0[2]).abs().max(1e-12));
@@ -422,14 +487,39 @@ mod tests {
     }
 
     #[test]
+    fn a_released_mode_of_a_car_with_extensions_oscillates_at_its_frequency() {
+        // Closed form: released from rest in an undamped mode φ, the car moves φ·cos ωt. The
+        // seat on the centre line gives a group of 5 coordinates, the offset body with a seat one
+        // of 8: the groups that run in the shared size-8 stepper.
+        let seat = Parameters { ms: 80.0, ks: 40_000.0, cs: 800.0, ls: 0.3, bs: 0.0, ..Parameters::default() };
+        for p in [seat, Parameters { e: 0.1, kr1: 20_000.0, bs: 0.35, ..seat }, Parameters { e: 0.1, ..Parameters::default() }] {
+            let s = sys(p.undamped());
+            let modes = natural_modes(&s).unwrap();
+            for m in [&modes[0], &modes[modes.len() - 1]] {
+                let scale = 0.01 / m.shape.iter().map(|v| v.abs()).fold(0.0, f64::max);
+                let q0 = m.shape.map(|v| v * scale);
+                for method in [Method::Exact, Method::Rk4] {
+                    let t = integrate(&s, &free_vibration(q0, [0.0; MAX_DOF], 0.5, 1e-4, method)).unwrap();
+                    for k in (0..t.time.len()).step_by(97) {
+                        for i in 0..s.n() {
+                            let expected = q0[i] * (m.omega * t.time[k]).cos();
+                            assert!((t.displacement[i][k] - expected).abs() < 1e-8, "{method:?} {} Hz t={} i={i}: {} vs {expected}", m.frequency_hz, t.time[k], t.displacement[i][k]);
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
     fn energy_is_conserved_without_damping_and_decays_with_it() {
-        let q0 = [0.01, -0.005, 0.02, 0.003, 0.01, -0.01, 0.004];
-        let undamped = integrate(&sys(Parameters::default().undamped()), &free_vibration(q0, [0.0; DOF], 5.0, 1e-3, Method::Exact)).unwrap();
+        let q0 = [0.01, -0.005, 0.02, 0.003, 0.01, -0.01, 0.004, 0.0];
+        let undamped = integrate(&sys(Parameters::default().undamped()), &free_vibration(q0, [0.0; MAX_DOF], 5.0, 1e-3, Method::Exact)).unwrap();
         let e0 = undamped.energy[0];
         assert!(undamped.energy.iter().all(|e| (e - e0).abs() < 1e-9 * e0));
-        let rk4 = integrate(&sys(Parameters::default().undamped()), &free_vibration(q0, [0.0; DOF], 5.0, 1e-3, Method::Rk4)).unwrap();
+        let rk4 = integrate(&sys(Parameters::default().undamped()), &free_vibration(q0, [0.0; MAX_DOF], 5.0, 1e-3, Method::Rk4)).unwrap();
         assert!(rk4.energy.iter().all(|e| (e - e0).abs() < 1e-4 * e0), "RK4 drift is tiny at this step");
-        let damped = integrate(&sys(Parameters::default()), &free_vibration(q0, [0.0; DOF], 5.0, 1e-3, Method::Exact)).unwrap();
+        let damped = integrate(&sys(Parameters::default()), &free_vibration(q0, [0.0; MAX_DOF], 5.0, 1e-3, Method::Exact)).unwrap();
         assert!(damped.energy.windows(2).all(|w| w[1] <= w[0] * (1.0 + 1e-12)));
         assert!(*damped.energy.last().unwrap() < 1e-3 * damped.energy[0]);
     }
@@ -437,13 +527,13 @@ mod tests {
     #[test]
     fn rk4_converges_at_fourth_order_to_the_exact_solution() {
         let s = sys(Parameters::default());
-        let q0 = [0.01, 0.0, 0.02, 0.003, 0.01, 0.0, 0.004];
-        let v0 = [0.1, 0.0, 0.0, 0.0, 0.0, 0.2, 0.0];
+        let q0 = [0.01, 0.0, 0.02, 0.003, 0.01, 0.0, 0.004, 0.0];
+        let v0 = [0.1, 0.0, 0.0, 0.0, 0.0, 0.2, 0.0, 0.0];
         let exact = integrate(&s, &free_vibration(q0, v0, 1.0, 1e-3, Method::Exact)).unwrap();
         let err = |h: f64| {
             let r = integrate(&s, &free_vibration(q0, v0, 1.0, h, Method::Rk4)).unwrap();
             let last = r.time.len() - 1;
-            (0..DOF).map(|i| (r.displacement[i][last] - exact.displacement[i][exact.time.len() - 1]).abs()).fold(0.0, f64::max)
+            (0..s.n()).map(|i| (r.displacement[i][last] - exact.displacement[i][exact.time.len() - 1]).abs()).fold(0.0, f64::max)
         };
         let (e1, e2) = (err(4e-3), err(2e-3));
         let order = (e1 / e2).log2();
@@ -458,11 +548,11 @@ mod tests {
         let mut w = WheelSignals::none();
         w.0[0].push(Signal::Harmonic { amplitude: 0.01, frequency_hz: f, phase_deg: 0.0, delay: 0.0 });
         w.0[3].push(Signal::Harmonic { amplitude: 0.004, frequency_hz: f, phase_deg: 40.0, delay: 0.0 });
-        let opts = TransientOptions { duration: 12.0, time_step: 1e-3, method: Method::Exact, wheels: w, initial_displacement: [0.0; DOF], initial_velocity: [0.0; DOF] };
+        let opts = TransientOptions { duration: 12.0, time_step: 1e-3, method: Method::Exact, wheels: w, initial_displacement: [0.0; MAX_DOF], initial_velocity: [0.0; MAX_DOF] };
         let t = integrate(&s, &opts).unwrap();
         let x = complex_response(&s, omega(f), &[Some(Harmonic { amplitude: 0.01, phase_deg: 0.0 }), None, None, Some(Harmonic { amplitude: 0.004, phase_deg: 40.0 })]).unwrap();
         for k in (t.time.len() - 400)..t.time.len() {
-            for i in 0..DOF {
+            for i in 0..s.n() {
                 let expected = (x[i] * nalgebra::Complex::new(0.0, omega(f) * t.time[k]).exp()).im;
                 // The linear hold's error on a sine is about (ωh)²/12 ≈ 2e-5 relative here.
                 assert!((t.displacement[i][k] - expected).abs() < 1e-4 * x[i].norm().max(1e-4), "i={i}: {} vs {expected}", t.displacement[i][k]);
@@ -476,7 +566,7 @@ mod tests {
         let run = |h: f64| {
             let mut w = WheelSignals::none();
             w.0[0].push(Signal::Harmonic { amplitude: 0.01, frequency_hz: 4.0, phase_deg: 0.0, delay: 0.0 });
-            let opts = TransientOptions { duration: 1.0, time_step: h, method: Method::Exact, wheels: w, initial_displacement: [0.0; DOF], initial_velocity: [0.0; DOF] };
+            let opts = TransientOptions { duration: 1.0, time_step: h, method: Method::Exact, wheels: w, initial_displacement: [0.0; MAX_DOF], initial_velocity: [0.0; MAX_DOF] };
             let t = integrate(&s, &opts).unwrap();
             t.displacement[0][t.time.len() - 1]
         };
@@ -489,9 +579,9 @@ mod tests {
     #[test]
     fn rk4_beyond_its_stability_limit_is_refused_with_the_limit() {
         let s = sys(Parameters::default());
-        let e = integrate(&s, &free_vibration([0.0; DOF], [0.0; DOF], 1.0, 0.05, Method::Rk4)).unwrap_err().to_string();
+        let e = integrate(&s, &free_vibration([0.0; MAX_DOF], [0.0; MAX_DOF], 1.0, 0.05, Method::Rk4)).unwrap_err().to_string();
         assert!(e.contains("timeStep") && e.contains("stability limit"), "{e}");
-        assert!(integrate(&s, &free_vibration([0.0; DOF], [0.0; DOF], 1.0, 0.05, Method::Exact)).is_ok());
+        assert!(integrate(&s, &free_vibration([0.0; MAX_DOF], [0.0; MAX_DOF], 1.0, 0.05, Method::Exact)).is_ok());
     }
 
     #[test]
@@ -503,7 +593,7 @@ mod tests {
         let mut w = WheelSignals::none();
         w.0[0].push(Signal::Step { height: 0.05, delay: 0.0 });
         w.0[1].push(Signal::Step { height: 0.05, delay: 0.0 });
-        let t = integrate(&s, &TransientOptions { duration: 0.01, time_step: 1e-4, method: Method::Exact, wheels: w, initial_displacement: [0.0; DOF], initial_velocity: [0.0; DOF] }).unwrap();
+        let t = integrate(&s, &TransientOptions { duration: 0.01, time_step: 1e-4, method: Method::Exact, wheels: w, initial_displacement: [0.0; MAX_DOF], initial_velocity: [0.0; MAX_DOF] }).unwrap();
         let expected = 2.0 * p.c1 * 0.05 / p.m1;
         assert!((t.velocity[0][0] - expected).abs() < 1e-12, "{} vs {}", t.velocity[0][0], expected);
     }
@@ -513,7 +603,7 @@ mod tests {
         let s = sys(Parameters::default());
         let profile = std::sync::Arc::new(crate::inputs::road::RoadProfile::iso8608(crate::inputs::road::class_gd0('C').unwrap(), 3));
         let wheels = crate::inputs::signals::road_profile_wheels(profile.clone(), profile, 20.0, 3.5);
-        let t = integrate(&s, &TransientOptions { duration: 5.0, time_step: 1e-3, method: Method::Exact, wheels, initial_displacement: [0.0; DOF], initial_velocity: [0.0; DOF] }).unwrap();
+        let t = integrate(&s, &TransientOptions { duration: 5.0, time_step: 1e-3, method: Method::Exact, wheels, initial_displacement: [0.0; MAX_DOF], initial_velocity: [0.0; MAX_DOF] }).unwrap();
         let rms = (t.body_acceleration.iter().map(|a| a * a).sum::<f64>() / t.time.len() as f64).sqrt();
         // In static equilibrium only the road's velocity acts at t = 0, through c1: a small force.
         assert!(t.body_acceleration[0].abs() < 0.1 * rms, "{} vs rms {rms}", t.body_acceleration[0]);
@@ -531,11 +621,12 @@ mod tests {
             m1: 0.029_391_106_174_802_53, m2: 89.598_560_416_081_57, m3: 76.755_184_696_095_82, I1: 0.254_068_611_304_934_24, I2: 0.000_349_228_954_718_611_06,
             I3: 1.0, I4: 5.393_855_672_178_224, k1: 1e12, k2: 1.0, k3: 1e-9, c1: 255_376_205_430.106_78, c2: 9.765_117_057_394_52e-8,
             c3: 0.000_165_357_952_858_572_25, L1: 0.000_913_590_403_869_992, L2: 1.0, B: 1.0,
+            ..Parameters::default()
         };
         let s = sys(p);
         let mut w = WheelSignals::none();
         w.0[0].push(Signal::Pulse { height: 0.6, duration: 0.05, delay: 0.0 });
-        let options = TransientOptions { duration: 1.0, time_step: 1e-3, method: Method::Exact, wheels: w, initial_displacement: [0.0; DOF], initial_velocity: [0.0; DOF] };
+        let options = TransientOptions { duration: 1.0, time_step: 1e-3, method: Method::Exact, wheels: w, initial_displacement: [0.0; MAX_DOF], initial_velocity: [0.0; MAX_DOF] };
         let kick = 0.5 * 0.36 * p.c1 * p.c1 * (1.0 / p.m1 + p.B * p.B / p.I1);
         let bound = 2.0 * (kick + 0.5 * p.k1 * 0.36);
         match integrate(&s, &options) {
@@ -562,11 +653,11 @@ mod tests {
         for trial in 0..300 {
             let (lengths, others) = if trial % 2 == 0 { ((1e-9, 1e3), (1e-9, 1e12)) } else { ((1e-2, 10.0), (1e-2, 1e7)) };
             let v: Vec<f64> = (0..16).map(|i| if i >= 13 { draw(lengths.0, lengths.1) } else { draw(others.0, others.1) }).collect();
-            let p = Parameters { m1: v[0], m2: v[1], m3: v[2], I1: v[3], I2: v[4], I3: v[5], I4: v[6], k1: v[7], k2: v[8], k3: v[9], c1: v[10], c2: v[11], c3: v[12], L1: v[13], L2: v[14], B: v[15] };
+            let p = Parameters { m1: v[0], m2: v[1], m3: v[2], I1: v[3], I2: v[4], I3: v[5], I4: v[6], k1: v[7], k2: v[8], k3: v[9], c1: v[10], c2: v[11], c3: v[12], L1: v[13], L2: v[14], B: v[15], ..Parameters::default() };
             let Ok(s) = System::new(&p) else { continue };
             let mut w = WheelSignals::none();
             w.0[0].push(Signal::Step { height: 0.6, delay: 0.0 });
-            let options = TransientOptions { duration: 0.5, time_step: 1e-3, method: Method::Exact, wheels: w, initial_displacement: [0.0; DOF], initial_velocity: [0.0; DOF] };
+            let options = TransientOptions { duration: 0.5, time_step: 1e-3, method: Method::Exact, wheels: w, initial_displacement: [0.0; MAX_DOF], initial_velocity: [0.0; MAX_DOF] };
             match integrate(&s, &options) {
                 Ok(t) => {
                     answered += 1;
@@ -591,7 +682,7 @@ mod tests {
     #[test]
     fn too_many_steps_are_refused() {
         let s = sys(Parameters::default());
-        let e = integrate(&s, &free_vibration([0.0; DOF], [0.0; DOF], 1000.0, 1e-4, Method::Exact)).unwrap_err().to_string();
+        let e = integrate(&s, &free_vibration([0.0; MAX_DOF], [0.0; MAX_DOF], 1000.0, 1e-4, Method::Exact)).unwrap_err().to_string();
         assert!(e.contains("timeStep") && e.contains("200000"), "{e}");
     }
 }

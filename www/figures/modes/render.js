@@ -223,6 +223,29 @@ function drawBody(p, scene, colour, colours) {
   }
 }
 
+/** Where the seat's mass is drawn above the body's top at rest, m, and its half-size. */
+const SEAT_HEIGHT = 0.35;
+const SEAT_HALF = 0.14;
+
+/** The driver's seat, where the car has one: a small mass on a spring (ks) standing on the body. */
+function drawSeat(p, scene, colour, colours) {
+  const seat = scene.seat;
+  if (!seat) return;
+  const top = Z_BODY + BODY_THICKNESS;
+  const base = [seat.x, seat.y, top + seat.base];
+  const z = top + SEAT_HEIGHT + seat.dz;
+  spring(p, base, [seat.x, seat.y, z - SEAT_HALF], colours.fg, 5);
+  const h = SEAT_HALF;
+  // A cube: its top and the two faces that look along −X and −Y are enough at this size.
+  const faces = [
+    [[seat.x - h, seat.y - h, z + h], [seat.x + h, seat.y - h, z + h], [seat.x + h, seat.y + h, z + h], [seat.x - h, seat.y + h, z + h]],
+    [[seat.x - h, seat.y - h, z - h], [seat.x + h, seat.y - h, z - h], [seat.x + h, seat.y - h, z + h], [seat.x - h, seat.y - h, z + h]],
+    [[seat.x + h, seat.y - h, z - h], [seat.x + h, seat.y + h, z - h], [seat.x + h, seat.y + h, z + h], [seat.x + h, seat.y - h, z + h]],
+  ];
+  for (const face of faces) p.polygon(face, colour, colours.fg, 0.7, 1);
+  p.text([seat.x, seat.y, z + h + 0.12], "mₛ", colours.fg, "center", 11);
+}
+
 /** The body at rest as a dashed outline: its top (3-D) or its silhouette beside the view. */
 function drawRestOutline(p, kind, scene, colours) {
   const { front, rear, halfWidth } = scene;
@@ -240,13 +263,14 @@ function drawRestOutline(p, kind, scene, colours) {
 /** G3, the body's centre of mass, on the top face, and the view's labels. */
 function drawLabels(p, kind, scene, frame) {
   const { colours, labels } = frame;
-  const g = [0, 0, Z_BODY + scene.bodyDz(0, 0) + BODY_THICKNESS];
+  const [gx, gy] = scene.g3 ?? [0, 0];
+  const g = [gx, gy, Z_BODY + scene.bodyDz(gx, gy) + BODY_THICKNESS];
   const G = p.P(g);
   p.ctx.beginPath();
   p.ctx.arc(G[0], G[1], 4 * p.ratio, 0, 2 * Math.PI);
   p.ctx.fillStyle = colours.fg;
   p.ctx.fill();
-  p.text([0, 0, g[2] + 0.16], "G₃", colours.fg, "center", 12);
+  p.text([gx, gy, g[2] + 0.16], "G₃", colours.fg, "center", 12);
   const { L1, L2, B } = scene.params;
   if (kind === "side") {
     p.text([scene.front + 0.1, 0, 1.55], "front →", colours.muted, "right", 11);
@@ -279,6 +303,7 @@ export function drawView(canvas, kind, frame) {
   drawAxles(p, kind, scene, colours);
   drawSuspension(p, kind, wheels, colours);
   drawBody(p, scene, frame.bodyColour, colours);
+  drawSeat(p, scene, frame.bodyColour, colours);
   drawRestOutline(p, kind, scene, colours);
   drawLabels(p, kind, scene, frame);
 }
