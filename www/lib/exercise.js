@@ -557,14 +557,18 @@ export function checkExpression(input, { names, cars, entryAt }) {
   return { verdict: "right", message: "Right." };
 }
 
-/** Cars to test an expression at: the car itself and two with each parameter moved by its own factor. */
+/**
+ * Cars to test an expression at: the car itself and two with each parameter moved by its own factor.
+ * A parameter at zero stays at zero: moving it would switch a part of the model on (an anti-roll bar,
+ * a seat, a body offset), which changes the matrices' form and size, not just their numbers.
+ */
 export function probeCars(params) {
   const names = Object.keys(params).sort();
   const next = randomFrom(hashText(names.join(",")));
   const probes = [{ ...params }];
   for (let k = 0; k < 2; k += 1) {
     const moved = {};
-    for (const name of names) moved[name] = params[name] === 0 ? 0.5 + next() : params[name] * (0.6 + 0.8 * next());
+    for (const name of names) moved[name] = params[name] * (0.6 + 0.8 * next());
     probes.push(moved);
   }
   return probes;
