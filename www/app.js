@@ -27,6 +27,7 @@ const state = {
   embed: false,
   panel: null,
   exercise: null, // the exercise of an ?exercise= link (lib/exercise.js), or null
+  exerciseCar: null, // the car the exercise panel set (the student's own), kept for applyHash
   views: {}, // figure name → its view object (persisted through its viewKeys)
   linkPairs: new Map(), // link keys no loaded figure has claimed yet: key → raw value
 };
@@ -192,9 +193,9 @@ function applyHash(hash) {
   if (state.exercise) {
     // An exercise's car is the exercise's: the link's parameters do not change it.
     if (Object.keys(parsed.params).length) problems.push("This is an exercise: its car comes from the exercise, so the link's parameters were not applied.");
-    const base = exercisePreset();
     state.presetId = (state.model.presets.find((p) => p.id === state.exercise.preset) ?? state.model.presets[0]).id;
-    state.base = { ...base, ...state.exercise.params };
+    // The car the exercise panel set (a student's own, drawn from the id), else the exercise's fixed car.
+    state.base = { ...(state.exerciseCar ?? { ...exercisePreset(), ...state.exercise.params }) };
     params = { ...state.base };
   }
   scheduler.setCar(params);
@@ -419,6 +420,7 @@ const exerciseControls = {
   loadText: () => loadText(),
   /** The student's car becomes the base: the figures show it and Reset returns to it. */
   setExerciseCar(params) {
+    state.exerciseCar = { ...params };
     state.base = { ...params };
     state.paramErrors = {};
     pendingEdits = {};
@@ -607,7 +609,15 @@ async function start() {
   if (exerciseProblem) showBanner([exerciseProblem], { append: true });
   if (!state.exercise) readPanelQuery(query);
   addEventListener("hashchange", () => {
-    if (location.hash.replace(/^#/, "") !== lastWrittenHash) applyHash(location.hash);
+    const text = location.hash.replace(/^#/, "");
+    if (text === lastWrittenHash) return;
+    // A jump to a place on the page ("Skip to the content", a panel link) is not a setting: the car stays,
+    // and the address gets the car's state back.
+    if (/^[\w-]+$/.test(text) && document.getElementById(text)) {
+      scheduleHashWrite();
+      return;
+    }
+    applyHash(location.hash);
   });
   addEventListener("pagehide", (event) => {
     if (!event.persisted) for (const name of sections.keys()) scheduler.remove(name);

@@ -175,3 +175,24 @@ test("the builder gives the link of the exercise it shows, and that link opens i
   assert.deepEqual([...record.consoleErrors, ...record.pageErrors], []);
   await context.close();
 });
+
+test("jumping within an exercise page (the skip link, a panel link) keeps the student's car", async () => {
+  const { page, context, record } = await openExercise(READY_EXERCISES[0], "s1001");
+  const car = await studentCar(page);
+  const shown = () => page.$$eval("#parameters input[type='number'][data-parameter]", (inputs) => Object.fromEntries(inputs.map((i) => [i.dataset.parameter, Number(i.value)])));
+  await page.waitForFunction((m3) => Number(document.querySelector("#parameters input[type='number'][data-parameter='m3']")?.value) === m3, car.m3, { timeout: 10000 });
+  assert.deepEqual(await shown(), car, "the figures show the student's car");
+  const version = await page.$eval("#matrices .figure-host", (host) => host.dataset.car);
+  await page.evaluate(() => { window.jumps = 0; addEventListener("hashchange", () => { window.jumps += 1; }); });
+  await page.focus(".skip-link");
+  await page.keyboard.press("Enter");
+  await page.waitForFunction(() => window.jumps === 1, null, { timeout: 5000 });
+  await page.evaluate(() => { location.hash = "#matrices"; });
+  await page.waitForFunction(() => window.jumps === 2, null, { timeout: 5000 });
+  // Let a hash change be handled (it is synchronous to the event; a frame is ample).
+  await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => setTimeout(resolve, 300))));
+  assert.deepEqual(await shown(), car, "the figures still show the student's car");
+  assert.equal(await page.$eval("#matrices .figure-host", (host) => host.dataset.car), version, "the car was not replaced");
+  assert.deepEqual([...record.consoleErrors, ...record.pageErrors], []);
+  await context.close();
+});
