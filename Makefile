@@ -11,7 +11,9 @@ PORT ?= 8000
 # glibc settings under which freed memory stays with the process (for the benchmark's second reading).
 KEEP_MEMORY := MALLOC_TRIM_THRESHOLD_=1000000000 MALLOC_MMAP_THRESHOLD_=1000000000 MALLOC_TOP_PAD_=100000000
 
-.PHONY: setup setup-rust setup-node setup-browser build serve test test-native test-wasm test-node test-browser dist bench clean
+PYTHON_VENV := tests/reference/.venv
+
+.PHONY: setup setup-rust setup-node setup-browser setup-python build serve test test-native test-wasm test-node test-browser dist bench clean
 
 setup: setup-rust setup-node
 
@@ -27,6 +29,11 @@ setup-node:
 
 setup-browser:
 	@command -v chromium >/dev/null || { apt-get update && apt-get install -y chromium; }
+
+# NumPy, SciPy and SymPy for the reference scripts and the export tests (the venv is not committed).
+setup-python:
+	@$(PYTHON_VENV)/bin/python -c "import numpy, scipy, sympy" 2>/dev/null || { \
+	  python3 -m venv $(PYTHON_VENV) && $(PYTHON_VENV)/bin/pip install --quiet numpy scipy sympy; }
 
 build: setup
 	cargo build --release --target wasm32-unknown-unknown --lib --no-default-features --features solver
@@ -49,7 +56,7 @@ test-wasm: setup-rust
 test-node: build
 	node --test tests/node/
 
-test-browser: build setup-browser
+test-browser: build setup-browser setup-python
 	node --test tests/browser/
 
 test: setup test-native test-wasm test-node test-browser

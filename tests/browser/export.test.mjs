@@ -1,8 +1,9 @@
 // Exports: a plot panel's SVG and PNG download, the SVG parses and carries its title, axis labels,
 // tick labels and legend as text, the PNG is twice the SVG's size; the matrices copied as NumPy
 // evaluate in Python (NumPy from tests/reference/.venv) to the page's matrices; the "Reproduce in
-// Python" script, run by SciPy, finds the frequencies the page shows. Python's parts are skipped
-// when tests/reference/.venv has no NumPy/SciPy (python3 -m venv … && pip install numpy scipy).
+// Python" script, run by SciPy, finds the frequencies the page shows. Python's parts need
+// tests/reference/.venv with NumPy/SciPy (make setup-python, which make test-browser runs): without
+// it they are skipped on a developer's machine and fail when CI is set, so CI never passes untested.
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import fs from "node:fs";
@@ -13,6 +14,12 @@ import { root, launch, serve, openPage, waitForFrequencies } from "./harness.mjs
 
 const PYTHON = path.join(root, "tests", "reference", ".venv", "bin", "python");
 const hasScipy = fs.existsSync(PYTHON) && spawnSync(PYTHON, ["-c", "import numpy, scipy"]).status === 0;
+/** The Python tests' skip reason: none when NumPy/SciPy are there, or when CI is set (they then fail). */
+const pythonSkip = hasScipy || process.env.CI ? false : "tests/reference/.venv has no NumPy/SciPy (make setup-python)";
+/** Fail with the remedy when CI runs without the venv. */
+function needPython() {
+  assert.ok(hasScipy, "CI is set but tests/reference/.venv has no NumPy/SciPy: run make setup-python");
+}
 
 let browser;
 let server;
@@ -73,7 +80,8 @@ test("a plot's SVG parses with its title, axes and legend as text, and its PNG i
   assert.equal(png.bytes.readUInt32BE(20), parsed.height * 2, "twice its height");
 });
 
-test("the matrices copied as NumPy evaluate in Python to the page's matrices", { skip: !hasScipy && "tests/reference/.venv has no NumPy" }, async () => {
+test("the matrices copied as NumPy evaluate in Python to the page's matrices", { skip: pythonSkip }, async () => {
+  needPython();
   const { page } = session;
   await page.locator("#matrices").scrollIntoViewIfNeeded();
   await page.locator("#matrices .export-menu summary").click();
@@ -89,7 +97,8 @@ test("the matrices copied as NumPy evaluate in Python to the page's matrices", {
   await page.locator("#matrices .export-menu summary").click();
 });
 
-test("the Python script rebuilds the car and SciPy finds the frequencies the page shows", { skip: !hasScipy && "tests/reference/.venv has no SciPy" }, async () => {
+test("the Python script rebuilds the car and SciPy finds the frequencies the page shows", { skip: pythonSkip }, async () => {
+  needPython();
   const script = await exported("frequencies", "python");
   assert.equal(script.name, "fullcar_frequencies.py");
   const file = path.join(fs.mkdtempSync(path.join(os.tmpdir(), "fullcar-py-")), script.name);
