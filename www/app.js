@@ -154,7 +154,7 @@ function currentHash() {
     }
   }
   for (const [key, raw] of state.linkPairs) view[key] = raw; // kept for a figure not loaded yet
-  return buildHash({ preset: state.presetId, defaultPreset: state.model.presets[0]?.id, params: scheduler.params(), base: state.base, view, viewDefaults });
+  return buildHash({ preset: state.presetId, defaultPreset: state.model.presets[0]?.id, params: scheduler.params() ?? {}, base: state.base, view, viewDefaults }); // no car: one the solver refused
 }
 
 function scheduleHashWrite() {
@@ -404,8 +404,8 @@ function mountTheRest(pending) {
 // ---------------------------------------------------------------- exercises
 
 /** The parameters of the exercise's preset (the paper's car unless it names another). */
-function exercisePreset() {
-  const preset = state.model.presets.find((p) => p.id === state.exercise?.preset) ?? state.model.presets[0];
+function exercisePreset(exercise = state.exercise) {
+  const preset = state.model.presets.find((p) => p.id === exercise?.preset) ?? state.model.presets[0];
   return { ...preset.params };
 }
 
@@ -437,14 +437,15 @@ const exerciseControls = {
  */
 async function readExerciseQuery(query) {
   if (!query.has("exercise")) return;
-  const { decodeExercise } = await import("./lib/exercise.js");
+  const { decodeExercise, exerciseCarProblem } = await import("./lib/exercise.js");
   const matrices = { M: "dofs", C: "dofs", K: "dofs", Ky: "inputs", Cy: "inputs" };
   const decoded = decodeExercise(query.get("exercise"), {
     parameters: state.model.parameters.map((p) => p.name), panels: Object.keys(FIGURES), dofs: state.model.dofNames, matrices,
   });
-  if (decoded.error) {
+  const carProblem = decoded.error ? null : exerciseCarProblem(decoded.spec, exercisePreset(decoded.spec), (params) => fc.validateParameters(params));
+  if (decoded.error || carProblem) {
     document.body.classList.remove("exercise-mode");
-    return `${decoded.error} Showing the whole page.`;
+    return `${decoded.error ?? carProblem} Showing the whole page.`;
   }
   state.exercise = decoded.spec;
   const main = document.getElementById("main");

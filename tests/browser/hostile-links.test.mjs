@@ -4,6 +4,7 @@
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import { launch, serve, openPage } from "./harness.mjs";
+import { encodeExercise, VERSION } from "../../www/lib/exercise.js";
 
 let browser;
 let server;
@@ -67,5 +68,29 @@ test("200 hostile links open a computed page with no dialog, error or injected m
     assert.equal(await page.evaluate(() => window.__injected + document.querySelectorAll("script:not([src]), img[src='x']").length), 0, `link ${i} (#${hash}): markup from the link ran`);
     assert.deepEqual(record.dialogs, [], `link ${i} (#${hash}): a dialog`);
     assert.deepEqual([...record.consoleErrors, ...record.pageErrors], [], `link ${i} (#${hash}): an error`);
+  }
+});
+
+test("an exercise link whose car the solver refuses opens the whole page and says why", async () => {
+  const question = { kind: "frequency", mode: "1.1", unit: "Hz" };
+  const cases = [
+    [{ params: { m3: 1e308 } }, /m3/],
+    [{ params: { k1: -1 } }, /k1/],
+    [{ seed: "s", random: { m3: [-1e308, 1e308] } }, /m3/],
+    [{ seed: "s", random: { m3: [-5, 1000] } }, /m3/],
+    [{ questions: [{ ...question, car: { m1: -1 } }] }, /question 1/],
+  ];
+  const { page, record } = await openPage(browser, { allowedOrigin: new URL(server.url).origin });
+  for (const [fields, reason] of cases) {
+    const spec = { v: VERSION, title: "t", questions: [question], ...fields };
+    await page.goto(`${server.url}?exercise=${encodeExercise(spec)}`);
+    await page.waitForFunction(() => document.documentElement.dataset.ready === "true", null, { timeout: 20000 });
+    const banner = await page.locator("#banner").textContent();
+    assert.match(banner, /exercise/i, `${JSON.stringify(fields)}: the banner names the exercise`);
+    assert.match(banner, reason, `${JSON.stringify(fields)}: and what is refused`);
+    await page.waitForFunction(() => document.querySelectorAll("#frequencies td.ours").length === 7, null, { timeout: 15000 });
+    const frequencies = await page.$$eval("#frequencies td.ours", (cells) => cells.map((c) => Number(c.dataset.hz)));
+    assert.ok(frequencies.every((f) => Number.isFinite(f) && f > 0), `${JSON.stringify(fields)}: the whole page computes`);
+    assert.deepEqual([...record.consoleErrors, ...record.pageErrors], [], `${JSON.stringify(fields)}: an error`);
   }
 });

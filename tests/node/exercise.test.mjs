@@ -10,7 +10,7 @@ import * as solver from "../../www/pkg/fullcar.js";
 import { createModel } from "../../www/lib/model.js";
 import {
   encodeExercise, decodeExercise, exerciseCar, answerOf, checkNumber, checkExpression, probeCars, parseExpression,
-  READY_EXERCISES, scoreOf, withinTolerance, readNumber,
+  READY_EXERCISES, scoreOf, withinTolerance, readNumber, exerciseCarProblem,
 } from "../../www/lib/exercise.js";
 
 const root = fileURLToPath(new URL("../../", import.meta.url));
@@ -116,4 +116,24 @@ test("score and status: a question whose solution was shown before it was answer
   assert.deepEqual(scoreOf([{ right: true }, { right: false }], 80), { score: 50, right: 1, total: 2, done: false, status: "incomplete" });
   assert.equal(scoreOf([{ right: true }, { right: true }], 80).status, "passed");
   assert.equal(scoreOf([{ right: true }, { revealed: true, revealedFirst: true }], 80).status, "failed");
+});
+
+test("a drawn value rounded to 3 significant figures stays within a narrow range", () => {
+  // Every value of [1234, 1236] rounds to 1230 or 1240 at three figures, both outside: the ends bound it.
+  const spec = { params: {}, seed: "narrow", random: { m3: [1234, 1236] } };
+  for (let i = 0; i < 50; i += 1) {
+    const { m3 } = exerciseCar(spec, paper, `s${i}`);
+    assert.ok(m3 >= 1234 && m3 <= 1236, `m3 = ${m3} in [1234, 1236]`);
+  }
+});
+
+test("an exercise whose car the solver refuses is named with the parameter, before any car is used", () => {
+  const validate = (params) => solver.validateParameters(params);
+  const base = { params: {}, random: {}, questions: [{ kind: "frequency", mode: "1.1" }] };
+  assert.equal(exerciseCarProblem(base, paper, validate), null);
+  assert.equal(exerciseCarProblem({ ...base, random: { m3: [850, 1250] } }, paper, validate), null);
+  assert.match(exerciseCarProblem({ ...base, params: { m3: 1e308 } }, paper, validate), /m3/);
+  assert.match(exerciseCarProblem({ ...base, random: { m3: [-1e308, 1e308] } }, paper, validate), /range for m3.*too wide/);
+  assert.match(exerciseCarProblem({ ...base, random: { k2: [-1, 5e4] } }, paper, validate), /k2 = -1 is refused/);
+  assert.match(exerciseCarProblem({ ...base, questions: [{ kind: "frequency", mode: "1.1", car: { m1: 0 } }] }, paper, validate), /question 1/);
 });

@@ -166,6 +166,42 @@ function validateQuestion(q, { dofs, matrices, known }) {
 
 // ---------------------------------------------------------------- the seeded car
 
+/**
+ * Check the cars an exercise can give against the solver's own parameter rules, before any is used:
+ * the preset with the fixed values, and that car with each random parameter at either end of its range
+ * (a parameter's valid values form an interval, so the ends stand for the whole range).
+ * validate(params) returns the checked car or throws the solver's error. Returns null, or why the link is refused.
+ */
+export function exerciseCarProblem(spec, presetParams, validate) {
+  const fixed = { ...presetParams, ...spec.params };
+  const reason = (error) => error?.message || String(error);
+  try {
+    validate(fixed);
+  } catch (error) {
+    return `The exercise's car cannot be built: ${reason(error)}`;
+  }
+  for (const [name, [low, high]] of Object.entries(spec.random)) {
+    if (!Number.isFinite(high - low)) return `The exercise's range for ${name} [${low}, ${high}] is too wide to draw from.`;
+    for (const end of [low, high]) {
+      try {
+        validate({ ...fixed, [name]: end });
+      } catch (error) {
+        return `The exercise draws ${name} from [${low}, ${high}], but ${name} = ${end} is refused: ${reason(error)}`;
+      }
+    }
+  }
+  for (const [index, q] of spec.questions.entries()) {
+    if (!q.car) continue;
+    try {
+      validate({ ...fixed, ...q.car });
+    } catch (error) {
+      return `The exercise's question ${index + 1} sets a car that cannot be built: ${reason(error)}`;
+    }
+  }
+  return null;
+}
+
+
 /** A 32-bit hash of text (FNV-1a), the seed of a student's car. */
 export function hashText(text) {
   let h = 0x811c9dc5;
@@ -201,7 +237,8 @@ export function exerciseCar(spec, presetParams, studentId = "") {
   for (const name of names) {
     const [low, high] = spec.random[name];
     const value = low + next() * (high - low);
-    params[name] = value === 0 ? 0 : Number(value.toPrecision(3));
+    // Rounding can step past an end ([1234, 1236] gives 1240): the value stays within the range.
+    params[name] = value === 0 ? 0 : Math.min(high, Math.max(low, Number(value.toPrecision(3))));
   }
   return params;
 }
