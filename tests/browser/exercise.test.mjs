@@ -196,3 +196,27 @@ test("jumping within an exercise page (the skip link, a panel link) keeps the st
   assert.deepEqual([...record.consoleErrors, ...record.pageErrors], []);
   await context.close();
 });
+
+test("a shown solution stays counted: typing the same student id again or reloading continues the attempt", async () => {
+  const { page, context, record } = await openExercise(READY_EXERCISES[0], "s1003");
+  const f = lowestBouncePitchHz(await studentCar(page));
+  const q1 = page.locator("#exercise-q1");
+  await q1.locator(".exercise-solution-button").click();
+  await q1.locator(".exercise-solution").waitFor();
+  for (const again of ["resubmit", "reload"]) {
+    if (again === "reload") await page.reload();
+    else await page.click(".exercise-student button");
+    await page.waitForSelector("#exercise-q1 .exercise-solution:not([hidden])", { timeout: 20000 });
+    await q1.locator("input").fill(f.toFixed(3));
+    await q1.locator(".exercise-check").click();
+    assert.equal(await q1.locator(".exercise-feedback").getAttribute("data-verdict"), "right", `${again}: the answer is right`);
+    assert.match(await page.locator(".exercise-score").textContent(), /0 of 6 right/, `${again}: but its solution was shown first`);
+  }
+  // Another student starts afresh.
+  await page.fill(".exercise-student input", "s1004");
+  await page.click(".exercise-student button");
+  await page.waitForFunction(() => document.querySelector("#exercise-q1 .exercise-solution").hidden);
+  assert.match(await page.locator(".exercise-score").textContent(), /0 of 6 right/);
+  assert.deepEqual([...record.consoleErrors, ...record.pageErrors], []);
+  await context.close();
+});

@@ -7,7 +7,7 @@
 // nothing of an answer is in the page before that. Inside an LMS the score goes to it (lib/scorm.js).
 import { el, clear } from "../lib/dom.js";
 import { symbol, formatNumber } from "../lib/format.js";
-import { KINDS, questionText, unitOf, answerOf, checkNumber, checkExpression, probeCars, scoreOf, exerciseCar } from "../lib/exercise.js";
+import { KINDS, questionText, unitOf, answerOf, checkNumber, checkExpression, probeCars, scoreOf, exerciseCar, hashText } from "../lib/exercise.js";
 import { connectScorm } from "../lib/scorm.js";
 
 export const id = "exercise";
@@ -38,6 +38,33 @@ export function mount(container, ctx) {
   const drawn = Object.keys(spec.random).length > 0;
   let student = drawn ? storedStudent() : "";
   const states = spec.questions.map(() => ({ right: false, revealed: false, revealedFirst: false, tries: 0 }));
+  // Each attempt (this exercise, this student) is kept for the browser session: typing the same id
+  // again or reloading the page continues it, so a shown solution stays shown and counted.
+  const exerciseKey = hashText(JSON.stringify(spec)).toString(36);
+  const attemptKey = (id) => `fullcar-attempt:${exerciseKey}:${id.trim().toLowerCase()}`;
+
+  /** This student's attempt as it was left, or a fresh one. */
+  function loadAttempt(id) {
+    let saved = null;
+    try {
+      saved = JSON.parse(sessionStorage.getItem(attemptKey(id)) ?? "null");
+    } catch {
+      saved = null; // no storage, or not ours: a fresh attempt
+    }
+    states.forEach((state, i) => {
+      const was = Array.isArray(saved) && saved.length === states.length ? saved[i] : {};
+      Object.assign(state, { right: was?.right === true, revealed: was?.revealed === true, revealedFirst: was?.revealedFirst === true, tries: Number.isInteger(was?.tries) && was.tries >= 0 ? was.tries : 0 });
+    });
+  }
+
+  function saveAttempt() {
+    try {
+      sessionStorage.setItem(attemptKey(student), JSON.stringify(states));
+    } catch {
+      // no storage (a sandboxed frame): the attempt lasts as long as the page
+    }
+  }
+  loadAttempt(student);
 
   function storedStudent() {
     try {
@@ -62,13 +89,13 @@ export function mount(container, ctx) {
       idInput.focus();
       return;
     }
+    if (typed.toLowerCase() !== student.trim().toLowerCase()) loadAttempt(typed); // another student: their own attempt
     student = typed;
     try {
       sessionStorage.setItem(`fullcar-student:${spec.seed}`, student);
     } catch {
       // no storage (a sandboxed frame): the id lasts as long as the page
     }
-    for (const state of states) Object.assign(state, { right: false, revealed: false, revealedFirst: false, tries: 0 });
     useCar();
     renderQuestions();
   });
@@ -109,6 +136,7 @@ export function mount(container, ctx) {
     const result = scoreOf(states, spec.pass);
     score.textContent = `Score: ${result.right} of ${result.total} right (${result.score} %)${result.done ? ` — finished, ${result.status === "passed" ? "passed" : "not passed"}` : ""}.`;
     scorm.report({ score: result.score, status: result.status });
+    saveAttempt();
   }
 
   /** The answer now, from the solver, for the exercise's car (never kept in the page). */
@@ -208,6 +236,13 @@ export function mount(container, ctx) {
     field.addEventListener("keydown", (event) => {
       if (event.key === "Enter") check.click();
     });
+    // A kept attempt shows where it was left.
+    tries.textContent = state.tries ? `${state.tries} ${state.tries === 1 ? "try" : "tries"}` : "";
+    if (state.right) {
+      feedback.textContent = "Answered right earlier.";
+      feedback.dataset.verdict = "right";
+    }
+    if (state.revealed) showSolution();
     return item;
   }
 
