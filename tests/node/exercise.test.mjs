@@ -137,3 +137,14 @@ test("an exercise whose car the solver refuses is named with the parameter, befo
   assert.match(exerciseCarProblem({ ...base, random: { k2: [-1, 5e4] } }, paper, validate), /k2 = -1 is refused/);
   assert.match(exerciseCarProblem({ ...base, questions: [{ kind: "frequency", mode: "1.1", car: { m1: 0 } }] }, paper, validate), /question 1/);
 });
+
+test("the worked solutions of a frequency and of a critical speed do not say what moves (another question asks that)", () => {
+  const modes = solve(paper, (c) => c.naturalModes());
+  for (const mode of modes) {
+    const said = [
+      answerOf({ kind: "frequency", mode: mode.id, unit: "Hz" }, { params: paper, model, solve }),
+      answerOf({ kind: "criticalSpeed", mode: mode.id, wavelength: 10, unit: "km/h", tracks: "antiPhase" }, { params: paper, model, solve }),
+    ].flatMap((worked) => worked.steps).join(" ");
+    for (const words of [mode.label, mode.name, model.dof(mode.dominant).description]) assert.ok(!said.includes(words), `mode ${mode.id}'s solutions say “${words}”`);
+  }
+});

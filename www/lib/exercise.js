@@ -314,7 +314,7 @@ export function answerOf(q, { params, model, solve, text = null, transientPreset
         steps: [
           `Mode ${mode.id} belongs to group ${mode.group}${group ? ` (${group.dofs.map((d) => model.dof(d).plain).join(", ")})` : ""}: its equations split from the rest (eq. 9${mode.group === 1 ? "a" : "b"}).`,
           `Free motion q = φ·sin ωt turns M q̈ + K q = 0 into (K − ω²M) φ = 0; non-zero φ needs det(K − ω²M) = 0 (eq. 20).`,
-          `Its roots, in ascending order, give ω = ${fmt(mode.omega)} rad/s for the ${mode.order === 1 ? "lowest" : `mode of order ${mode.order}`} (${mode.label}).`,
+          `Its roots, in ascending order, give ω = ${fmt(mode.omega)} rad/s for the ${mode.order === 1 ? "lowest" : `mode of order ${mode.order}`}.`, // not its label: that would answer "which coordinate"
           `f = ω/2π = ${fmt(mode.omega)}/(2π) = ${fmt(mode.frequencyHz)} Hz.`,
         ],
       };
@@ -356,7 +356,7 @@ export function answerOf(q, { params, model, solve, text = null, transientPreset
         value, unit: q.unit,
         steps: [
           `A road of wavelength L driven at speed V shakes the wheels at f = V/L (eq. 21).`,
-          `Mode ${critical.id} (${critical.label}) has f = ${fmt(critical.frequencyHz)} Hz, so it is excited at V = f·L = ${fmt(critical.frequencyHz)} × ${q.wavelength} = ${fmt(critical.speedMps)} m/s${q.unit === "km/h" ? ` = ${fmt(value)} km/h (× 3.6)` : ""}.`,
+          `Mode ${critical.id} has f = ${fmt(critical.frequencyHz)} Hz, so it is excited at V = f·L = ${fmt(critical.frequencyHz)} × ${q.wavelength} = ${fmt(critical.speedMps)} m/s${q.unit === "km/h" ? ` = ${fmt(value)} km/h (× 3.6)` : ""}.`,
           q.tracks === "inPhase" ? "With both tracks in phase only the bounce and pitch modes (group 1) are driven." : "A track pattern that differs between left and right also drives the roll modes.",
         ],
       };
