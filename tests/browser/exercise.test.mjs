@@ -220,3 +220,22 @@ test("a shown solution stays counted: typing the same student id again or reload
   assert.deepEqual([...record.consoleErrors, ...record.pageErrors], []);
   await context.close();
 });
+
+test("a hint that opens a hidden panel showing the answer costs the question, and says so", async () => {
+  const { page, context, record } = await openExercise(READY_EXERCISES[1]);
+  const q1 = page.locator("#exercise-q1");
+  await q1.locator(".exercise-hint-button").click();
+  assert.match(await q1.locator(".exercise-hint").textContent(), /shows the answer/);
+  await q1.locator(".exercise-hint .link-button").click();
+  await page.waitForFunction(() => document.querySelector("#road .figure-host")?.dataset.car, null, { timeout: 20000 });
+  // V = f·L with the paper's 1.795 Hz and L = 10 m (eq. 21), in km/h.
+  for (const [index, hz] of [[1, 1.795], [2, 3.870]]) {
+    const q = page.locator(`#exercise-q${index}`);
+    await q.locator("input").fill((hz * 10 * 3.6).toFixed(1));
+    await q.locator(".exercise-check").click();
+    assert.equal(await q.locator(".exercise-feedback").getAttribute("data-verdict"), "right");
+  }
+  assert.match(await page.locator(".exercise-score").textContent(), /0 of 2 right/, "both answers were on the opened panel");
+  assert.deepEqual([...record.consoleErrors, ...record.pageErrors], []);
+  await context.close();
+});

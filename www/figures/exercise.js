@@ -175,9 +175,22 @@ export function mount(container, ctx) {
     const hint = el("div", { class: "exercise-hint", hidden: true }, el("p", {}, HINTS[question.kind]));
     const target = KINDS[question.kind].hint;
     if (target?.panel) {
+      // A panel the exercise hides that shows the answer itself is a solution seen: opening it from the
+      // hint costs every unanswered question it answers (the hint says so), as showing the solution does.
+      const costly = target.shows && !spec.panels.includes(target.panel);
       const open = el("button", { type: "button", class: "link-button" }, HINT_TARGET[target.panel] ?? `Open ${target.panel}`);
-      open.addEventListener("click", () => ctx.revealPanel(target.panel, target.step));
+      open.addEventListener("click", () => {
+        if (costly) {
+          spec.questions.forEach((other, i) => {
+            const where = KINDS[other.kind].hint;
+            if (where?.panel === target.panel && where.shows && !states[i].right) states[i].revealedFirst = true;
+          });
+          report();
+        }
+        ctx.revealPanel(target.panel, target.step);
+      });
       hint.append(open);
+      if (costly) hint.append(el("p", { class: "note" }, "That panel shows the answer: a question it answers then scores nothing."));
     }
     const hintButton = el("button", { type: "button", class: "exercise-hint-button", "aria-expanded": "false" }, "Hint");
     hintButton.addEventListener("click", () => {

@@ -7,15 +7,18 @@
 /** The exercise format's version; a link of another version is refused with the reason. */
 export const VERSION = 1;
 
-/** The question kinds, with what each asks, its unit, and the derivation step or panel a hint opens. */
+/**
+ * The question kinds, with what each asks, its unit, and the derivation step or panel a hint opens;
+ * `shows` marks a panel that shows the answer itself (the matrices with numbers, a table of critical speeds).
+ */
 export const KINDS = {
   frequency: { name: "natural frequency of a mode", unit: "Hz", hint: { step: "eigenproblem", panel: "derivation" } },
   dominant: { name: "which coordinate a mode moves most", unit: "", hint: { step: "eigenproblem", panel: "derivation" } },
-  matrix: { name: "an entry of a matrix", unit: "SI", hint: { step: "matrix-form", panel: "derivation" } },
-  criticalSpeed: { name: "critical speed on a wavy road", unit: "km/h", hint: { panel: "road" } },
-  amplitudeRatio: { name: "amplitude ratio at a frequency", unit: "", hint: { panel: "frf" } },
-  transient: { name: "peak or RMS of a transient", unit: "", hint: { panel: "transient" } },
-  ride: { name: "RMS ride measure on a random road", unit: "", hint: { panel: "ride" } },
+  matrix: { name: "an entry of a matrix", unit: "SI", hint: { step: "matrix-form", panel: "derivation", shows: true } },
+  criticalSpeed: { name: "critical speed on a wavy road", unit: "km/h", hint: { panel: "road", shows: true } },
+  amplitudeRatio: { name: "amplitude ratio at a frequency", unit: "", hint: { panel: "frf", shows: true } },
+  transient: { name: "peak or RMS of a transient", unit: "", hint: { panel: "transient", shows: true } },
+  ride: { name: "RMS ride measure on a random road", unit: "", hint: { panel: "ride", shows: true } },
 };
 
 /** The transient measures a question can ask for: where they sit in transientResponse()'s result, and their units. */
