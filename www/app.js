@@ -641,7 +641,9 @@ async function start() {
   updateEmbedLink();
   scheduler.schedule();
   // Inside an LMS, the page itself as a lesson: seen is completed (an exercise reports its own score).
-  if (!state.exercise && window.parent !== window) import("./lib/scorm.js").then(({ reportVisit }) => reportVisit());
+  // An LMS frames the lesson or opens it in a window of its own (findScormApi searches both); a page
+  // neither framed nor opened has none, so it does not load the module.
+  if (!state.exercise && (window.parent !== window || window.opener)) import("./lib/scorm.js").then(({ reportVisit }) => reportVisit());
   document.documentElement.dataset.ready = "true";
   window.fullcarTimings = scheduler.timings;
 }

@@ -28,10 +28,10 @@ function newest(dir) {
 }
 
 // The LMS side: SCORM 1.2's API object, recording every call (ADL SCORM 1.2 RTE, section 3.3).
-const LMS_PAGE = (src) => `<!doctype html><html><head><meta charset="utf-8"><title>LMS</title></head><body>
+const LMS_PAGE = (src, stored = {}) => `<!doctype html><html><head><meta charset="utf-8"><title>LMS</title></head><body>
 <script>
   window.calls = [];
-  const data = {};
+  const data = ${JSON.stringify(stored)};
   window.API = {
     LMSInitialize: (a) => { calls.push(["LMSInitialize", a]); return "true"; },
     LMSFinish: (a) => { calls.push(["LMSFinish", a]); return "true"; },
@@ -41,7 +41,7 @@ const LMS_PAGE = (src) => `<!doctype html><html><head><meta charset="utf-8"><tit
     LMSGetLastError: () => "0", LMSGetErrorString: () => "", LMSGetDiagnostic: () => "",
   };
 </script>
-<iframe id="sco" src="${src}" width="1200" height="900"></iframe></body></html>`;
+${stored.window ? "" : `<iframe id="sco" src="${src}" width="1200" height="900"></iframe>`}</body></html>`;
 
 before(async () => {
   const stale = !fs.existsSync(zip) || fs.statSync(zip).mtimeMs < newest(path.join(root, "www"));
@@ -60,7 +60,7 @@ before(async () => {
     const url = new URL(request.url, "http://x");
     if (url.pathname === "/lms.html") {
       response.writeHead(200, { "Content-Type": "text/html; charset=utf-8" });
-      response.end(LMS_PAGE(url.searchParams.get("src")));
+      response.end(LMS_PAGE(url.searchParams.get("src"), JSON.parse(url.searchParams.get("stored") ?? "{}")));
       return;
     }
     const file = path.join(folder, path.normalize(url.pathname));
@@ -138,4 +138,34 @@ test("the whole page as a SCO completes on being visited; outside an LMS the sam
   assert.equal(await alone.page.locator("#frequencies td.ours").count(), 7);
   assert.deepEqual([...record.pageErrors, ...alone.record.pageErrors], []);
   await alone.context.close();
+});
+
+test("a relaunched exercise never lowers the LMS's stored result, and reports nothing before the student acts", async () => {
+  const road = readManifest().find((item) => /10 m wave/.test(item.title));
+  const stored = { "cmi.core.lesson_status": "passed", "cmi.core.score.raw": "100" };
+  const { page, context, record } = await openPage(browser);
+  await page.goto(`${origin}/lms.html?stored=${encodeURIComponent(JSON.stringify(stored))}&src=${encodeURIComponent(`/package/fullcar.html${road.parameters}`)}`);
+  const frame = await (await page.waitForSelector("#sco")).contentFrame();
+  await frame.waitForFunction(() => document.documentElement.dataset.ready === "true", null, { timeout: 30000 });
+  const sets = () => page.evaluate(() => window.calls.filter((c) => c[0] === "LMSSetValue"));
+  assert.deepEqual(await sets(), [], "opening the exercise reports nothing");
+  assert.ok((await page.evaluate(() => window.calls)).some((c) => c[0] === "LMSGetValue" && c[1] === "cmi.core.lesson_status"), "the stored status is read");
+  // One right answer of two: 50 and incomplete, both below what is stored.
+  await frame.fill("#exercise-q1 input", (1.795 * 10 * 3.6).toFixed(1));
+  await frame.click("#exercise-q1 .exercise-check");
+  await page.waitForFunction(() => window.calls.filter((c) => c[0] === "LMSCommit").length >= 1);
+  assert.deepEqual(await sets(), [], "a lower score or status is not sent");
+  assert.deepEqual(await page.evaluate(() => [window.API.LMSGetValue("cmi.core.lesson_status"), window.API.LMSGetValue("cmi.core.score.raw")]), ["passed", "100"]);
+  assert.deepEqual(record.pageErrors, []);
+  await context.close();
+});
+
+test("the whole page opened in a window by an LMS (not framed) finds its API through the opener", async () => {
+  const { page, context, record } = await openPage(browser);
+  await page.goto(`${origin}/lms.html?stored=${encodeURIComponent(JSON.stringify({ window: true }))}&src=`);
+  const [popup] = await Promise.all([page.waitForEvent("popup"), page.evaluate(() => { window.open("/package/fullcar.html"); })]);
+  await popup.waitForFunction(() => document.documentElement.dataset.ready === "true", null, { timeout: 30000 });
+  await page.waitForFunction(() => window.calls.some((c) => c[1] === "cmi.core.lesson_status" && c[2] === "completed"), null, { timeout: 10000 });
+  assert.deepEqual(record.pageErrors, []);
+  await context.close();
 });

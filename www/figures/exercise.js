@@ -35,6 +35,7 @@ export function mount(container, ctx) {
   const root = el("div", { class: "exercise" });
   container.append(root);
   const scorm = connectScorm();
+  let acted = false; // whether the student has checked an answer or asked for a solution on this page
   const drawn = Object.keys(spec.random).length > 0;
   let student = drawn ? storedStudent() : "";
   const states = spec.questions.map(() => ({ right: false, revealed: false, revealedFirst: false, tries: 0 }));
@@ -135,7 +136,9 @@ export function mount(container, ctx) {
   function report() {
     const result = scoreOf(states, spec.pass);
     score.textContent = `Score: ${result.right} of ${result.total} right (${result.score} %)${result.done ? ` — finished, ${result.status === "passed" ? "passed" : "not passed"}` : ""}.`;
-    scorm.report({ score: result.score, status: result.status });
+    // The LMS hears of this attempt only once the student has done something in it (a check, a
+    // solution asked for): opening the exercise again does not report a fresh 0.
+    if (acted) scorm.report({ score: result.score, status: result.status });
     saveAttempt();
   }
 
@@ -198,7 +201,10 @@ export function mount(container, ctx) {
       hintButton.setAttribute("aria-expanded", String(!hint.hidden));
     });
     const solutionButton = spec.solution ? el("button", { type: "button", class: "exercise-solution-button" }, "Show the worked solution") : null;
-    solutionButton?.addEventListener("click", () => showSolution());
+    solutionButton?.addEventListener("click", () => {
+      acted = true;
+      showSolution();
+    });
     item.append(form, feedback, el("div", { class: "exercise-help" }, hintButton, solutionButton), hint, solution);
 
     function showSolution() {
@@ -226,6 +232,7 @@ export function mount(container, ctx) {
     }
 
     check.addEventListener("click", () => {
+      acted = true;
       let verdict;
       try {
         verdict = judge(question, field.value);

@@ -28,9 +28,14 @@ export function findScormApi(start = window) {
   return api;
 }
 
+/** How far a lesson status has got: a report never moves an attempt back (a relaunch starts at "incomplete"). */
+const STATUS_RANK = { "not attempted": 0, browsed: 0, incomplete: 1, failed: 2, completed: 2, passed: 3 };
+
 /**
  * A reporter for one attempt: report({ score, status }) sends the score (0–100) and the lesson
  * status ("incomplete", "passed", "failed", "completed") and commits; finish() ends the session.
+ * The LMS's stored result (LMSGetValue of cmi.core.lesson_status and cmi.core.score.raw, read at
+ * start) is never lowered: a relaunched exercise cannot overwrite a passed result with a lower one.
  * Without an LMS, `connected` is false and the calls do nothing.
  */
 export function connectScorm(start = window) {
@@ -51,16 +56,35 @@ export function connectScorm(start = window) {
       return false;
     }
   };
+  const read = (key) => {
+    try {
+      return String(api.LMSGetValue(key) ?? "");
+    } catch {
+      return "";
+    }
+  };
+  let best = { score: -Infinity, rank: 0 };
+  if (open) {
+    const raw = read("cmi.core.score.raw");
+    best = { score: raw.trim() === "" ? -Infinity : Number(raw), rank: STATUS_RANK[read("cmi.core.lesson_status")] ?? 0 };
+    if (!Number.isFinite(best.score)) best.score = -Infinity;
+  }
   return {
     connected: open,
     report({ score, status }) {
       if (!open) return false;
-      if (Number.isFinite(score)) {
+      const higherScore = Number.isFinite(score) && score > best.score;
+      const furtherStatus = Boolean(status) && (STATUS_RANK[status] ?? 0) > best.rank;
+      if (higherScore) {
+        best.score = score;
         call("LMSSetValue", "cmi.core.score.min", "0");
         call("LMSSetValue", "cmi.core.score.max", "100");
         call("LMSSetValue", "cmi.core.score.raw", String(Math.round(score)));
       }
-      if (status) call("LMSSetValue", "cmi.core.lesson_status", status);
+      if (furtherStatus) {
+        best.rank = STATUS_RANK[status];
+        call("LMSSetValue", "cmi.core.lesson_status", status);
+      }
       return call("LMSCommit", "");
     },
     finish() {
