@@ -11,6 +11,7 @@ import { createScheduler } from "./lib/scheduler.js";
 import { FIGURES } from "./figures/index.js";
 // lib/exercise.js, lib/export.js and lib/scorm.js are imported when they are needed, not in the first view.
 import { parameterRefused } from "./lib/messages.js";
+import { watchScrollRegions } from "./lib/scrolling.js";
 
 /** The panels drawn before any other: the car's parameters and its natural frequencies. */
 const FIRST_PANELS = ["parameters", "frequencies"];
@@ -589,6 +590,7 @@ function learnModel() {
 }
 
 async function start() {
+  watchScrollRegions(document.body); // tables and equations that come to scroll sideways say so and take the focus
   initTheme();
   setupTheme();
   setupCopyLink();

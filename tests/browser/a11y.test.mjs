@@ -1,11 +1,13 @@
 // Accessibility in Chromium with axe-core (the standard accessibility engine, from npm): the full
 // page in the light and the dark theme with every panel mounted and scrolled into view, and each
-// panel alone (?panel=), must show no serious or critical violation of WCAG 2.x A/AA.
+// panel alone (?panel=), must show no serious or critical violation of WCAG 2.x A/AA; so must the
+// full page and an exercise (hint and worked solution open) on a phone, where tables and equations scroll.
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import path from "node:path";
 import { launch, serve, waitForFrequencies, root } from "./harness.mjs";
 import { FIGURES } from "../../www/figures/index.js";
+import { READY_EXERCISES, exerciseLink } from "../../www/lib/exercise.js";
 
 const FIGURE_NAMES = Object.keys(FIGURES);
 
@@ -77,4 +79,30 @@ test("each panel alone (?panel=): no serious or critical axe violation", { timeo
     await context.close();
   }
   assert.deepEqual(problems, [], problems.join("\n"));
+});
+
+const PHONE = { width: 390, height: 844 };
+
+test("the full page on a phone (390 × 844), every panel mounted: no serious or critical axe violation", { timeout: 300000 }, async () => {
+  const { page, context } = await open(server.url, "light", PHONE);
+  await waitForFrequencies(page);
+  await mountEverything(page);
+  const violations = await seriousViolations(page);
+  assert.deepEqual(violations, [], violations.join("\n"));
+  await context.close();
+});
+
+test("an exercise on a phone with a hint and a worked solution open: no serious or critical axe violation", { timeout: 120000 }, async () => {
+  const { page, context } = await open(exerciseLink(server.url, READY_EXERCISES[0]), "light", PHONE);
+  await page.waitForFunction(() => document.documentElement.dataset.ready === "true", null, { timeout: 30000 });
+  await page.fill(".exercise-student input", "s1001");
+  await page.click(".exercise-student button");
+  await page.waitForSelector(".exercise-parameters");
+  await page.click("#exercise-q1 .exercise-hint-button");
+  await page.click("#exercise-q1 .exercise-solution-button");
+  await page.waitForSelector("#exercise-q1 .exercise-solution:not([hidden])");
+  await page.waitForTimeout(600);
+  const violations = await seriousViolations(page);
+  assert.deepEqual(violations, [], violations.join("\n"));
+  await context.close();
 });

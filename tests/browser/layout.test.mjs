@@ -46,7 +46,7 @@ function layoutProblems() {
     return null;
   };
   const describe = (n) => `${n.tagName.toLowerCase()}${n.id ? `#${n.id}` : ""}${n.className && typeof n.className === "string" ? `.${n.className.trim().split(/\s+/).join(".")}` : ""}`;
-  const says = (box) => box.matches(".fig-scrolls, .table-wrap, .fig-scroll, [data-scrolls]") || /scroll/i.test(box.getAttribute("aria-label") ?? "") || box.querySelector(".scroll-cue");
+  const says = (box) => box.matches(".fig-scrolls, .fig-scroll, [data-scrolls]") || /scroll/i.test(box.getAttribute("aria-label") ?? "") || box.querySelector(".scroll-cue");
   for (const node of document.querySelectorAll("body *")) {
     if (node.closest(".visually-hidden, .fig-sr-only, .katex-mathml, [hidden]")) continue;
     const rect = node.getBoundingClientRect();

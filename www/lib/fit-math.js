@@ -4,6 +4,9 @@
 // the reader copies stays the one-line source: only the rendering changes.
 
 import { renderMath } from "./math.js";
+import { markScrolling } from "./scrolling.js";
+
+export { markScrolling };
 
 /** The most lines an equation is broken into before it is left to scroll sideways. */
 const MAX_LINES = 14;
@@ -131,17 +134,3 @@ export function fitDisplayMath(box, latex, { label = "Equation" } = {}) {
   return lines;
 }
 
-/** A box whose content is wider than itself says so, and takes the focus so the keys can scroll it. */
-export function markScrolling(box, label) {
-  const scrolls = !fits(box);
-  box.classList.toggle("fig-scrolls", scrolls);
-  if (scrolls) {
-    box.tabIndex = 0;
-    box.setAttribute("role", "group");
-    box.setAttribute("aria-label", `${label} (wider than the page: scroll sideways, or use the arrow keys when focused)`);
-  } else if (box.hasAttribute("tabindex")) {
-    box.removeAttribute("tabindex");
-    box.removeAttribute("role");
-    box.removeAttribute("aria-label");
-  }
-}
