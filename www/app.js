@@ -614,12 +614,9 @@ async function start() {
   addEventListener("hashchange", () => {
     const text = location.hash.replace(/^#/, "");
     if (text === lastWrittenHash) return;
-    // A jump to a place on the page ("Skip to the content", a panel link) is not a setting: the car stays,
-    // and the address gets the car's state back.
-    if (/^[\w-]+$/.test(text) && document.getElementById(text)) {
-      scheduleHashWrite();
-      return;
-    }
+    // A jump to a place on the page ("Skip to the content", a panel link) is not a setting: the car stays
+    // (and the address keeps the place; Copy link still gives the car's state).
+    if (/^[\w-]+$/.test(text) && document.getElementById(text)) return;
     applyHash(location.hash);
   });
   addEventListener("pagehide", (event) => {
