@@ -13,6 +13,7 @@ import { createScheduler } from "./lib/scheduler.js";
 import { FIGURES } from "./figures/index.js";
 // lib/exercise.js, lib/export.js and lib/scorm.js are imported when they are needed, not in the first view.
 import { parameterRefused } from "./lib/messages.js";
+import { watchScrollRegions } from "./lib/scrolling.js";
 
 /** The panels drawn before any other: the car's parameters and its natural frequencies. */
 const FIRST_PANELS = ["parameters", "frequencies"];
@@ -29,6 +30,7 @@ const state = {
   embed: false,
   panel: null,
   exercise: null, // the exercise of an ?exercise= link (lib/exercise.js), or null
+  exerciseCar: null, // the car the exercise panel set (the student's own), kept for applyHash
   views: {}, // figure name → its view object (persisted through its viewKeys)
   linkPairs: new Map(), // link keys no loaded figure has claimed yet: key → raw value
 };
@@ -155,7 +157,7 @@ function currentHash() {
     }
   }
   for (const [key, raw] of state.linkPairs) view[key] = raw; // kept for a figure not loaded yet
-  return buildHash({ preset: state.presetId, defaultPreset: state.model.presets[0]?.id, params: scheduler.params(), base: state.base, view, viewDefaults });
+  return buildHash({ preset: state.presetId, defaultPreset: state.model.presets[0]?.id, params: scheduler.params() ?? {}, base: state.base, view, viewDefaults }); // no car: one the solver refused
 }
 
 function scheduleHashWrite() {
@@ -194,9 +196,9 @@ function applyHash(hash) {
   if (state.exercise) {
     // An exercise's car is the exercise's: the link's parameters do not change it.
     if (Object.keys(parsed.params).length) problems.push("This is an exercise: its car comes from the exercise, so the link's parameters were not applied.");
-    const base = exercisePreset();
     state.presetId = (state.model.presets.find((p) => p.id === state.exercise.preset) ?? state.model.presets[0]).id;
-    state.base = { ...base, ...state.exercise.params };
+    // The car the exercise panel set (a student's own, drawn from the id), else the exercise's fixed car.
+    state.base = { ...(state.exerciseCar ?? { ...exercisePreset(), ...state.exercise.params }) };
     params = { ...state.base };
   }
   scheduler.setCar(params);
@@ -410,8 +412,8 @@ function mountTheRest(pending) {
 // ---------------------------------------------------------------- exercises
 
 /** The parameters of the exercise's preset (the paper's car unless it names another). */
-function exercisePreset() {
-  const preset = state.model.presets.find((p) => p.id === state.exercise?.preset) ?? state.model.presets[0];
+function exercisePreset(exercise = state.exercise) {
+  const preset = state.model.presets.find((p) => p.id === exercise?.preset) ?? state.model.presets[0];
   return { ...preset.params };
 }
 
@@ -426,6 +428,7 @@ const exerciseControls = {
   loadText: () => loadText(),
   /** The student's car becomes the base: the figures show it and Reset returns to it. */
   setExerciseCar(params) {
+    state.exerciseCar = { ...params };
     state.base = { ...params };
     state.paramErrors = {};
     pendingEdits = {};
@@ -442,14 +445,15 @@ const exerciseControls = {
  */
 async function readExerciseQuery(query) {
   if (!query.has("exercise")) return;
-  const { decodeExercise } = await import("./lib/exercise.js");
+  const { decodeExercise, exerciseCarProblem } = await import("./lib/exercise.js");
   const matrices = { M: "dofs", C: "dofs", K: "dofs", Ky: "inputs", Cy: "inputs" };
   const decoded = decodeExercise(query.get("exercise"), {
     parameters: state.model.parameters.map((p) => p.name), panels: Object.keys(FIGURES), dofs: state.model.dofNames, matrices,
   });
-  if (decoded.error) {
+  const carProblem = decoded.error ? null : exerciseCarProblem(decoded.spec, exercisePreset(decoded.spec), (params) => fc.validateParameters(params));
+  if (decoded.error || carProblem) {
     document.body.classList.remove("exercise-mode");
-    return `${decoded.error} Showing the whole page.`;
+    return `${decoded.error ?? carProblem} Showing the whole page.`;
   }
   state.exercise = decoded.spec;
   const main = document.getElementById("main");
@@ -612,6 +616,7 @@ function learnModel() {
 }
 
 async function start() {
+  watchScrollRegions(document.body); // tables and equations that come to scroll sideways say so and take the focus
   initTheme();
   setupTheme();
   setupCopyLink();
@@ -633,7 +638,12 @@ async function start() {
   if (exerciseProblem) showBanner([exerciseProblem], { append: true });
   if (!state.exercise) readPanelQuery(query);
   addEventListener("hashchange", () => {
-    if (location.hash.replace(/^#/, "") !== lastWrittenHash) applyHash(location.hash);
+    const text = location.hash.replace(/^#/, "");
+    if (text === lastWrittenHash) return;
+    // A jump to a place on the page ("Skip to the content", a panel link) is not a setting: the car stays
+    // (and the address keeps the place; Copy link still gives the car's state).
+    if (/^[\w-]+$/.test(text) && document.getElementById(text)) return;
+    applyHash(location.hash);
   });
   addEventListener("pagehide", (event) => {
     if (!event.persisted) for (const name of sections.keys()) scheduler.remove(name);
@@ -658,7 +668,9 @@ async function start() {
   updateEmbedLink();
   scheduler.schedule();
   // Inside an LMS, the page itself as a lesson: seen is completed (an exercise reports its own score).
-  if (!state.exercise && window.parent !== window) import("./lib/scorm.js").then(({ reportVisit }) => reportVisit());
+  // An LMS frames the lesson or opens it in a window of its own (findScormApi searches both); a page
+  // neither framed nor opened has none, so it does not load the module.
+  if (!state.exercise && (window.parent !== window || window.opener)) import("./lib/scorm.js").then(({ reportVisit }) => reportVisit());
   document.documentElement.dataset.ready = "true";
   window.fullcarTimings = scheduler.timings;
 }

@@ -175,3 +175,67 @@ test("the builder gives the link of the exercise it shows, and that link opens i
   assert.deepEqual([...record.consoleErrors, ...record.pageErrors], []);
   await context.close();
 });
+
+test("jumping within an exercise page (the skip link, a panel link) keeps the student's car", async () => {
+  const { page, context, record } = await openExercise(READY_EXERCISES[0], "s1001");
+  const car = await studentCar(page);
+  const shown = () => page.$$eval("#parameters input[type='number'][data-parameter]", (inputs) => Object.fromEntries(inputs.map((i) => [i.dataset.parameter, Number(i.value)])));
+  await page.waitForFunction((m3) => Number(document.querySelector("#parameters input[type='number'][data-parameter='m3']")?.value) === m3, car.m3, { timeout: 10000 });
+  assert.deepEqual(await shown(), car, "the figures show the student's car");
+  const version = await page.$eval("#matrices .figure-host", (host) => host.dataset.car);
+  await page.evaluate(() => { window.jumps = 0; addEventListener("hashchange", () => { window.jumps += 1; }); });
+  await page.focus(".skip-link");
+  await page.keyboard.press("Enter");
+  await page.waitForFunction(() => window.jumps === 1, null, { timeout: 5000 });
+  await page.evaluate(() => { location.hash = "#matrices"; });
+  await page.waitForFunction(() => window.jumps === 2, null, { timeout: 5000 });
+  // Let a hash change be handled (it is synchronous to the event; a frame is ample).
+  await page.evaluate(() => new Promise((resolve) => requestAnimationFrame(() => setTimeout(resolve, 300))));
+  assert.deepEqual(await shown(), car, "the figures still show the student's car");
+  assert.equal(await page.$eval("#matrices .figure-host", (host) => host.dataset.car), version, "the car was not replaced");
+  assert.deepEqual([...record.consoleErrors, ...record.pageErrors], []);
+  await context.close();
+});
+
+test("a shown solution stays counted: typing the same student id again or reloading continues the attempt", async () => {
+  const { page, context, record } = await openExercise(READY_EXERCISES[0], "s1003");
+  const f = lowestBouncePitchHz(await studentCar(page));
+  const q1 = page.locator("#exercise-q1");
+  await q1.locator(".exercise-solution-button").click();
+  await q1.locator(".exercise-solution").waitFor();
+  for (const again of ["resubmit", "reload"]) {
+    if (again === "reload") await page.reload();
+    else await page.click(".exercise-student button");
+    await page.waitForSelector("#exercise-q1 .exercise-solution:not([hidden])", { timeout: 20000 });
+    await q1.locator("input").fill(f.toFixed(3));
+    await q1.locator(".exercise-check").click();
+    assert.equal(await q1.locator(".exercise-feedback").getAttribute("data-verdict"), "right", `${again}: the answer is right`);
+    assert.match(await page.locator(".exercise-score").textContent(), /0 of 6 right/, `${again}: but its solution was shown first`);
+  }
+  // Another student starts afresh.
+  await page.fill(".exercise-student input", "s1004");
+  await page.click(".exercise-student button");
+  await page.waitForFunction(() => document.querySelector("#exercise-q1 .exercise-solution").hidden);
+  assert.match(await page.locator(".exercise-score").textContent(), /0 of 6 right/);
+  assert.deepEqual([...record.consoleErrors, ...record.pageErrors], []);
+  await context.close();
+});
+
+test("a hint that opens a hidden panel showing the answer costs the question, and says so", async () => {
+  const { page, context, record } = await openExercise(READY_EXERCISES[1]);
+  const q1 = page.locator("#exercise-q1");
+  await q1.locator(".exercise-hint-button").click();
+  assert.match(await q1.locator(".exercise-hint").textContent(), /shows the answer/);
+  await q1.locator(".exercise-hint .link-button").click();
+  await page.waitForFunction(() => document.querySelector("#road .figure-host")?.dataset.car, null, { timeout: 20000 });
+  // V = f·L with the paper's 1.795 Hz and L = 10 m (eq. 21), in km/h.
+  for (const [index, hz] of [[1, 1.795], [2, 3.870]]) {
+    const q = page.locator(`#exercise-q${index}`);
+    await q.locator("input").fill((hz * 10 * 3.6).toFixed(1));
+    await q.locator(".exercise-check").click();
+    assert.equal(await q.locator(".exercise-feedback").getAttribute("data-verdict"), "right");
+  }
+  assert.match(await page.locator(".exercise-score").textContent(), /0 of 2 right/, "both answers were on the opened panel");
+  assert.deepEqual([...record.consoleErrors, ...record.pageErrors], []);
+  await context.close();
+});

@@ -7,15 +7,18 @@
 /** The exercise format's version; a link of another version is refused with the reason. */
 export const VERSION = 1;
 
-/** The question kinds, with what each asks, its unit, and the derivation step or panel a hint opens. */
+/**
+ * The question kinds, with what each asks, its unit, and the derivation step or panel a hint opens;
+ * `shows` marks a panel that shows the answer itself (the matrices with numbers, a table of critical speeds).
+ */
 export const KINDS = {
   frequency: { name: "natural frequency of a mode", unit: "Hz", hint: { step: "eigenproblem", panel: "derivation" } },
   dominant: { name: "which coordinate a mode moves most", unit: "", hint: { step: "eigenproblem", panel: "derivation" } },
-  matrix: { name: "an entry of a matrix", unit: "SI", hint: { step: "matrix-form", panel: "derivation" } },
-  criticalSpeed: { name: "critical speed on a wavy road", unit: "km/h", hint: { panel: "road" } },
-  amplitudeRatio: { name: "amplitude ratio at a frequency", unit: "", hint: { panel: "frf" } },
-  transient: { name: "peak or RMS of a transient", unit: "", hint: { panel: "transient" } },
-  ride: { name: "RMS ride measure on a random road", unit: "", hint: { panel: "ride" } },
+  matrix: { name: "an entry of a matrix", unit: "SI", hint: { step: "matrix-form", panel: "derivation", shows: true } },
+  criticalSpeed: { name: "critical speed on a wavy road", unit: "km/h", hint: { panel: "road", shows: true } },
+  amplitudeRatio: { name: "amplitude ratio at a frequency", unit: "", hint: { panel: "frf", shows: true } },
+  transient: { name: "peak or RMS of a transient", unit: "", hint: { panel: "transient", shows: true } },
+  ride: { name: "RMS ride measure on a random road", unit: "", hint: { panel: "ride", shows: true } },
 };
 
 /** The transient measures a question can ask for: where they sit in transientResponse()'s result, and their units. */
@@ -166,6 +169,42 @@ function validateQuestion(q, { dofs, matrices, known }) {
 
 // ---------------------------------------------------------------- the seeded car
 
+/**
+ * Check the cars an exercise can give against the solver's own parameter rules, before any is used:
+ * the preset with the fixed values, and that car with each random parameter at either end of its range
+ * (a parameter's valid values form an interval, so the ends stand for the whole range).
+ * validate(params) returns the checked car or throws the solver's error. Returns null, or why the link is refused.
+ */
+export function exerciseCarProblem(spec, presetParams, validate) {
+  const fixed = { ...presetParams, ...spec.params };
+  const reason = (error) => error?.message || String(error);
+  try {
+    validate(fixed);
+  } catch (error) {
+    return `The exercise's car cannot be built: ${reason(error)}`;
+  }
+  for (const [name, [low, high]] of Object.entries(spec.random)) {
+    if (!Number.isFinite(high - low)) return `The exercise's range for ${name} [${low}, ${high}] is too wide to draw from.`;
+    for (const end of [low, high]) {
+      try {
+        validate({ ...fixed, [name]: end });
+      } catch (error) {
+        return `The exercise draws ${name} from [${low}, ${high}], but ${name} = ${end} is refused: ${reason(error)}`;
+      }
+    }
+  }
+  for (const [index, q] of spec.questions.entries()) {
+    if (!q.car) continue;
+    try {
+      validate({ ...fixed, ...q.car });
+    } catch (error) {
+      return `The exercise's question ${index + 1} sets a car that cannot be built: ${reason(error)}`;
+    }
+  }
+  return null;
+}
+
+
 /** A 32-bit hash of text (FNV-1a), the seed of a student's car. */
 export function hashText(text) {
   let h = 0x811c9dc5;
@@ -201,7 +240,8 @@ export function exerciseCar(spec, presetParams, studentId = "") {
   for (const name of names) {
     const [low, high] = spec.random[name];
     const value = low + next() * (high - low);
-    params[name] = value === 0 ? 0 : Number(value.toPrecision(3));
+    // Rounding can step past an end ([1234, 1236] gives 1240): the value stays within the range.
+    params[name] = value === 0 ? 0 : Math.min(high, Math.max(low, Number(value.toPrecision(3))));
   }
   return params;
 }
@@ -277,7 +317,7 @@ export function answerOf(q, { params, model, solve, text = null, transientPreset
         steps: [
           `Mode ${mode.id} belongs to group ${mode.group}${group ? ` (${group.dofs.map((d) => model.dof(d).plain).join(", ")})` : ""}: its equations split from the rest (eq. 9${mode.group === 1 ? "a" : "b"}).`,
           `Free motion q = φ·sin ωt turns M q̈ + K q = 0 into (K − ω²M) φ = 0; non-zero φ needs det(K − ω²M) = 0 (eq. 20).`,
-          `Its roots, in ascending order, give ω = ${fmt(mode.omega)} rad/s for the ${mode.order === 1 ? "lowest" : `mode of order ${mode.order}`} (${mode.label}).`,
+          `Its roots, in ascending order, give ω = ${fmt(mode.omega)} rad/s for the ${mode.order === 1 ? "lowest" : `mode of order ${mode.order}`}.`, // not its label: that would answer "which coordinate"
           `f = ω/2π = ${fmt(mode.omega)}/(2π) = ${fmt(mode.frequencyHz)} Hz.`,
         ],
       };
@@ -319,7 +359,7 @@ export function answerOf(q, { params, model, solve, text = null, transientPreset
         value, unit: q.unit,
         steps: [
           `A road of wavelength L driven at speed V shakes the wheels at f = V/L (eq. 21).`,
-          `Mode ${critical.id} (${critical.label}) has f = ${fmt(critical.frequencyHz)} Hz, so it is excited at V = f·L = ${fmt(critical.frequencyHz)} × ${q.wavelength} = ${fmt(critical.speedMps)} m/s${q.unit === "km/h" ? ` = ${fmt(value)} km/h (× 3.6)` : ""}.`,
+          `Mode ${critical.id} has f = ${fmt(critical.frequencyHz)} Hz, so it is excited at V = f·L = ${fmt(critical.frequencyHz)} × ${q.wavelength} = ${fmt(critical.speedMps)} m/s${q.unit === "km/h" ? ` = ${fmt(value)} km/h (× 3.6)` : ""}.`,
           q.tracks === "inPhase" ? "With both tracks in phase only the bounce and pitch modes (group 1) are driven." : "A track pattern that differs between left and right also drives the roll modes.",
         ],
       };
