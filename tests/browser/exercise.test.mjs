@@ -84,7 +84,7 @@ test("a seeded exercise: two students get two cars, a right answer is right and 
   const b = await openExercise(spec, "s1002");
   const carA = await studentCar(a.page);
   const carB = await studentCar(b.page);
-  assert.equal(Object.keys(carA).length, 16, "the panel lists the car's parameters: the paper's sixteen (its section 3), no extension being switched on");
+  assert.equal(Object.keys(carA).length, 24, "the panel lists the car's parameters: the paper's sixteen (its section 3) and the extensions' eight (kr1, kr2, e, ms, ks, cs, ls, bs)");
   assert.notDeepEqual(carA, carB, "two students, two cars");
   for (const name of Object.keys(spec.random)) assert.ok(carA[name] >= spec.random[name][0] && carA[name] <= spec.random[name][1], `${name} within its range`);
   await b.context.close();

@@ -125,12 +125,10 @@ export function mount(container, ctx) {
       return;
     }
     const own = new Set([...Object.keys(spec.random), ...Object.keys(spec.params)]);
-    // A part of the model that is switched off (an anti-roll bar, a seat, a body offset at zero) is
-    // not part of this car: its zero is left out unless the exercise names it.
     const table = el("table", { class: "data exercise-parameters" },
       el("caption", {}, drawn ? `The car for student ${student}` : "The car"),
       el("thead", {}, el("tr", {}, el("th", { scope: "col" }, "Parameter"), el("th", { scope: "col" }, "Value"), el("th", { scope: "col" }, "Unit"), el("th", { scope: "col" }, "What"))),
-      el("tbody", {}, model.parameters.filter((p) => !p.optional || params[p.name] !== 0 || own.has(p.name)).map((p) => el("tr", { class: own.has(p.name) ? "exercise-own" : "", dataset: { parameter: p.name } },
+      el("tbody", {}, model.parameters.map((p) => el("tr", { class: own.has(p.name) ? "exercise-own" : "", dataset: { parameter: p.name } },
         el("td", {}, symbol(p.latex)), el("td", { class: "value" }, formatNumber(params[p.name], 6)), el("td", {}, p.unit), el("td", {}, p.description)))));
     carBox.append(el("div", { class: "table-wrap" }, table));
   }
