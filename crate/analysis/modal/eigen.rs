@@ -9,6 +9,9 @@ use crate::model::MAX_DOF;
 use nalgebra::{DMatrix, DVector};
 use std::f64::consts::PI;
 
+/// The ratio of largest to smallest eigenvalue ω² up to which the QR algorithm on A alone is used.
+const WIDE_SPREAD: f64 = 1e6;
+
 /// Symmetric generalized eigenproblem K φ = ω² M φ for one block, by Cholesky reduction of M
 /// and the symmetric QR algorithm. Returns (ω², shapes as columns) sorted ascending.
 pub(crate) fn generalized_symmetric_eigen(k: &DMatrix<f64>, m: &DMatrix<f64>) -> Result<(Vec<f64>, DMatrix<f64>), ModelError> {
@@ -32,7 +35,12 @@ pub(crate) fn generalized_symmetric_eigen(k: &DMatrix<f64>, m: &DMatrix<f64>) ->
     // The QR algorithm resolves eigenvalues to about ε·max λ, so a car whose modes span ten
     // decades (a 1e-9 kg·m² axle) loses its slow ones; the inverse matrix resolves those. Each
     // eigenpair is taken from whichever of the two resolves it.
-    let (values, vectors) = match a.clone().cholesky().map(|c| c.inverse()) {
+    // Eigenvalues within six decades of each other (three in frequency) are all resolved by the
+    // QR algorithm to about 1e6·ε relative, which the refinement below takes to rounding level:
+    // the inverse matrix (a second eigen-decomposition) is needed only for wider spreads.
+    let (low, high) = direct.eigenvalues.iter().fold((f64::INFINITY, 0.0f64), |(l, h), &v| (l.min(v), h.max(v)));
+    let narrow = low > 0.0 && high.is_finite() && high <= WIDE_SPREAD * low;
+    let (values, vectors) = match (!narrow).then(|| a.clone().cholesky().map(|c| c.inverse())).flatten() {
         Some(a_inv) => {
             let inverse = solve((&a_inv + a_inv.transpose()) * 0.5)?;
             combine_spectra(&direct, &inverse)
