@@ -2,7 +2,8 @@
 //! taken from whichever of two linearisations resolves each root and polished by Newton's method.
 
 use crate::error::ModelError;
-use crate::linalg::{companion, solve_in_place, sort_small};
+use crate::linalg::{companion, solve_columns, sort_small};
+use crate::model::MAX_DOF;
 use crate::model::assembly::System;
 use nalgebra::{Complex, DMatrix};
 use std::f64::consts::PI;
@@ -41,6 +42,9 @@ pub fn state_matrix(system: &System, idx: &[usize]) -> Result<DMatrix<f64>, Mode
     Ok(companion(&k, &c, &m_inv))
 }
 
+/// The ratio of largest to smallest root modulus up to which the usual linearisation alone is used.
+const WIDE_SPREAD: f64 = 1e3;
+
 /// Eigenvalues of a square matrix by balancing (a diagonal similarity that evens out the scales of
 /// displacements and velocities) and the real Schur form.
 fn eigenvalues(mut a: DMatrix<f64>) -> Result<Vec<Complex<f64>>, String> {
@@ -63,12 +67,19 @@ fn group_roots(system: &System, idx: &[usize]) -> Result<Vec<Complex<f64>>, Stri
     let m_inv = m.clone().try_inverse().ok_or("the mass matrix is singular")?;
     let k_inv = k.clone().try_inverse().ok_or("the stiffness matrix is singular")?;
     let mut direct = eigenvalues(companion(&k, &c, &m_inv))?;
+    sort_small(&mut direct, &|z| z.norm());
+    // Roots within three decades of each other are all resolved by the usual form to about
+    // 1e3·ε relative, which the Newton polish takes to rounding level: the reversed form (a
+    // second Schur decomposition, half of this function's time) is needed only for wider spreads.
+    let (smallest, largest) = (direct.first().map_or(0.0, |z| z.norm()), direct.last().map_or(0.0, |z| z.norm()));
+    if smallest > 0.0 && largest.is_finite() && largest <= WIDE_SPREAD * smallest {
+        return Ok(direct.into_iter().filter(|z| z.im >= 0.0).collect());
+    }
     let mut reversed: Vec<Complex<f64>> = eigenvalues(companion(&m, &c, &k_inv))?
         .into_iter()
         .map(|mu| if mu.norm() > 0.0 { Complex::new(1.0, 0.0) / mu } else { Complex::new(f64::INFINITY, 0.0) })
         .collect();
     // By modulus; a conjugate pair has one modulus, so both of its members come from one list.
-    sort_small(&mut direct, &|z| z.norm());
     sort_small(&mut reversed, &|z| z.norm());
     if direct.len() != reversed.len() {
         return Err("the two linearisations disagree on the number of roots".into());
@@ -105,22 +116,22 @@ pub fn state_eigenvalues(system: &System) -> Result<Vec<Complex<f64>>, ModelErro
 fn polish_roots(system: &System, idx: &[usize], estimates: &[Complex<f64>], scale: f64) -> Vec<Complex<f64>> {
     let n = idx.len();
     let entry = |m: &crate::model::assembly::Mat7, r: usize, c: usize| m[(idx[r], idx[c])];
+    // tr(Q⁻¹Q′) from one elimination of Q with the n columns of Q′ as right-hand sides (one
+    // factorisation per step instead of one per column), on the stack.
     let newton_step = |s: Complex<f64>| -> Option<Complex<f64>> {
-        let q: Vec<Complex<f64>> = (0..n * n)
-            .map(|e| {
-                let (r, c) = (e / n, e % n);
-                s * s * entry(&system.mass, r, c) + s * entry(&system.damping, r, c) + entry(&system.stiffness, r, c)
-            })
-            .collect();
-        let mut trace = Complex::new(0.0, 0.0);
-        for c in 0..n {
-            let mut a = q.clone();
-            let mut b: Vec<Complex<f64>> = (0..n).map(|r| s * 2.0 * entry(&system.mass, r, c) + entry(&system.damping, r, c)).collect();
-            if !solve_in_place(&mut a, &mut b, n) {
-                return None;
+        let zero = Complex::new(0.0, 0.0);
+        let mut q = [zero; MAX_DOF * MAX_DOF];
+        let mut dq = [[zero; MAX_DOF]; MAX_DOF];
+        for r in 0..n {
+            for c in 0..n {
+                q[r * n + c] = s * s * entry(&system.mass, r, c) + s * entry(&system.damping, r, c) + entry(&system.stiffness, r, c);
+                dq[r][c] = s * 2.0 * entry(&system.mass, r, c) + entry(&system.damping, r, c);
             }
-            trace += b[c];
         }
+        if !solve_columns(&mut q[..n * n], &mut dq[..n], n) {
+            return None;
+        }
+        let trace: Complex<f64> = (0..n).map(|c| dq[c][c]).sum();
         let step = Complex::new(1.0, 0.0) / trace;
         (step.re.is_finite() && step.im.is_finite()).then_some(step)
     };
