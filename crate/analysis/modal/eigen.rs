@@ -96,28 +96,52 @@ fn refine(a: &DMatrix<f64>, values: &[f64], vectors: &DMatrix<f64>) -> nalgebra:
     for c in 0..n {
         // Just above the eigenvalue, relative to it, so the shift stays nearest to its own pair.
         let shift = values[c] + 1e-10 * values[c].abs().max(1e-300 * scale);
-        let shifted = a - DMatrix::<f64>::identity(n, n) * shift;
-        let lu = shifted.lu();
-        let mut x = vectors.column(c).into_owned();
-        for _ in 0..2 {
-            match lu.solve(&x) {
-                Some(y) if y.iter().all(|v| v.is_finite()) && y.norm() > 0.0 => x = &y / y.norm(),
-                _ => break,
+        // A − shift·I factorised once on the stack (partial pivoting), solved twice.
+        let mut lu = [0.0; MAX_DOF * MAX_DOF];
+        for r in 0..n {
+            for k in 0..n {
+                lu[r * n + k] = a[(r, k)] - if r == k { shift } else { 0.0 };
             }
         }
-        refined.set_column(c, &x);
+        let mut pivots = [0usize; MAX_DOF];
+        let factored = factor(&mut lu[..n * n], &mut pivots[..n], n);
+        let mut x = [0.0; MAX_DOF];
+        for (r, v) in x[..n].iter_mut().enumerate() {
+            *v = vectors[(r, c)];
+        }
+        for _ in 0..2 {
+            if !factored {
+                break;
+            }
+            let mut y = x;
+            substitute(&lu[..n * n], &pivots[..n], &mut y[..n], n);
+            let norm = y[..n].iter().map(|v| v * v).sum::<f64>().sqrt();
+            if y[..n].iter().all(|v| v.is_finite()) && norm > 0.0 && norm.is_finite() {
+                for (xi, yi) in x[..n].iter_mut().zip(&y[..n]) {
+                    *xi = yi / norm;
+                }
+            } else {
+                break;
+            }
+        }
+        for r in 0..n {
+            refined[(r, c)] = x[r];
+        }
     }
     // Gram–Schmidt, twice for safety, keeping each vector's direction.
     for _ in 0..2 {
         for c in 0..n {
-            let mut x = refined.column(c).into_owned();
             for d in 0..c {
-                let q = refined.column(d).into_owned();
-                x -= &q * q.dot(&x);
+                let dot: f64 = (0..n).map(|r| refined[(r, d)] * refined[(r, c)]).sum();
+                for r in 0..n {
+                    refined[(r, c)] -= refined[(r, d)] * dot;
+                }
             }
-            let norm = x.norm();
+            let norm = refined.column(c).norm();
             if norm > 0.0 {
-                refined.set_column(c, &(x / norm));
+                for r in 0..n {
+                    refined[(r, c)] /= norm;
+                }
             }
         }
     }
@@ -126,6 +150,51 @@ fn refine(a: &DMatrix<f64>, values: &[f64], vectors: &DMatrix<f64>) -> nalgebra:
         eigenvalues[c] = x.dot(&(a * x));
     }
     nalgebra::SymmetricEigen { eigenvectors: refined, eigenvalues }
+}
+
+/// LU factorisation with partial pivoting of an n×n row-major matrix in place; `false` if a pivot
+/// is exactly zero (the shifted matrix is singular in floating point).
+fn factor(lu: &mut [f64], pivots: &mut [usize], n: usize) -> bool {
+    for col in 0..n {
+        let p = (col..n).fold(col, |p, r| if lu[r * n + col].abs() > lu[p * n + col].abs() { r } else { p });
+        pivots[col] = p;
+        if lu[p * n + col] == 0.0 {
+            return false;
+        }
+        if p != col {
+            for k in 0..n {
+                lu.swap(col * n + k, p * n + k);
+            }
+        }
+        let inv = 1.0 / lu[col * n + col];
+        for r in col + 1..n {
+            let f = lu[r * n + col] * inv;
+            lu[r * n + col] = f;
+            for k in col + 1..n {
+                lu[r * n + k] -= f * lu[col * n + k];
+            }
+        }
+    }
+    true
+}
+
+/// Solves with a factorisation from [`factor`], in place.
+fn substitute(lu: &[f64], pivots: &[usize], x: &mut [f64], n: usize) {
+    // Every row exchange first (the stored multipliers are in the final row order), then L.
+    for col in 0..n {
+        x.swap(col, pivots[col]);
+    }
+    for col in 0..n {
+        for r in col + 1..n {
+            x[r] -= lu[r * n + col] * x[col];
+        }
+    }
+    for col in (0..n).rev() {
+        for k in col + 1..n {
+            x[col] -= lu[col * n + k] * x[k];
+        }
+        x[col] /= lu[col * n + col];
+    }
 }
 
 /// The undamped natural modes of every group, ascending by frequency.
