@@ -71,7 +71,9 @@ test("the frequency panel explains damped against undamped and shows φᵀCφ/2�
   await waitForFrequencies(page);
   const text = await page.locator("#frequencies .damped-explanation").textContent();
   for (const words of ["|s|", "not proportional", "does not diagonalise", "φTCφ/2ω"]) assert.ok(text.includes(words), `the explanation says “${words}”`);
-  // The modal damping ratio recomputed here from C and the mass-normalised shapes.
+  // The modal damping ratio recomputed here from C and the mass-normalised shapes, with the page's
+  // own solver module once the page has initialised it (the frequencies are drawn before it arrives).
+  await page.waitForFunction(() => performance.getEntriesByName("fullcar-solver-loaded").length > 0, null, { timeout: 15000 });
   const expected = await page.evaluate(async () => {
     const fc = await import("./pkg/fullcar.js");
     const params = window.fullcarState.scheduler.params();
@@ -79,7 +81,7 @@ test("the frequency panel explains damped against undamped and shows φᵀCφ/2�
     return Object.fromEntries(fc.naturalModes(params).map((m) => {
       const phi = m.shape;
       let quadratic = 0;
-      for (let i = 0; i < 7; i += 1) for (let j = 0; j < 7; j += 1) quadratic += phi[i] * C[i][j] * phi[j];
+      for (let i = 0; i < phi.length; i += 1) for (let j = 0; j < phi.length; j += 1) quadratic += phi[i] * C[i][j] * phi[j];
       return [m.id, quadratic / (2 * m.omega)];
     }));
   });
