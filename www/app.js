@@ -7,7 +7,7 @@
 import init, * as fc from "./pkg/fullcar_first.js";
 import { initTheme, setTheme, storedTheme, effectiveTheme } from "./lib/theme.js";
 import { parseHash, buildHash, parseViewSetting, unknownKeyProblem, invalidViewProblem } from "./lib/hash.js";
-import { el, clear } from "./lib/dom.js";
+import { el, clear, RESIZE_SNIPPET } from "./lib/dom.js";
 import { createModel } from "./lib/model.js";
 import { createScheduler } from "./lib/scheduler.js";
 import { FIGURES } from "./figures/index.js";
@@ -291,8 +291,6 @@ function setupCopyLink() {
   }, "Link copied");
 }
 
-/** The lines an embedding page adds once so that each panel's frame takes the height the panel posts. */
-const RESIZE_SNIPPET = `<script>addEventListener("message", (e) => { if (e.data?.type !== "fullcar:height") return; for (const f of document.querySelectorAll("iframe")) if (f.contentWindow === e.source) f.style.height = e.data.height + "px"; });</script>`;
 
 /** A small "Embed" button in each panel's header that copies an iframe snippet for that panel. */
 function addEmbedButtons() {

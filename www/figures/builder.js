@@ -3,7 +3,7 @@
 // questions with their tolerances, the panels shown and whether the car is locked, and get the
 // exercise's link and an embed snippet. The link holds the questions only; the page computes every
 // answer when the student checks (lib/exercise.js).
-import { el, clear } from "../lib/dom.js";
+import { el, clear, RESIZE_SNIPPET } from "../lib/dom.js";
 import { FIGURES } from "./index.js";
 import { KINDS, TRANSIENT_MEASURES, RIDE_MEASURES, READY_EXERCISES, VERSION, validateExercise, exerciseLink, questionText } from "../lib/exercise.js";
 
@@ -179,7 +179,7 @@ export function mount(container, ctx) {
       return;
     }
     const link = exerciseLink(pageAddress(), checked.spec);
-    const snippet = `<iframe src="${link}" title="${checked.spec.title.replace(/"/g, "&quot;")}" width="100%" height="900" style="border:0"></iframe>\n<script>addEventListener("message", (e) => { if (e.data?.type !== "fullcar:height") return; for (const f of document.querySelectorAll("iframe")) if (f.contentWindow === e.source) f.style.height = e.data.height + "px"; });</script>`;
+    const snippet = `<iframe src="${link}" title="${checked.spec.title.replace(/"/g, "&quot;")}" width="100%" height="900" style="border:0"></iframe>\n${RESIZE_SNIPPET}`;
     const copyField = (labelText, text, name) => {
       const area = el("textarea", { readonly: true, rows: name === "link" ? 3 : 5, class: `builder-${name}`, spellcheck: "false" });
       area.value = text;

@@ -26,7 +26,12 @@ export function toCsv(columns, comments = []) {
 
 /** Offer text as a file download. */
 export function download(filename, text, type = "text/csv;charset=utf-8") {
-  const url = URL.createObjectURL(new Blob([text], { type }));
+  downloadBlob(filename, new Blob([text], { type }));
+}
+
+/** Offer a blob (text, an image) as a file download. */
+export function downloadBlob(filename, blob) {
+  const url = URL.createObjectURL(blob);
   const link = document.createElement("a");
   link.href = url;
   link.download = filename;

@@ -60,3 +60,6 @@ export function enableStylesheet(name) {
     else sheet.media = "all";
   }
 }
+
+/** The lines an embedding page adds once so that each of its frames of this page takes the height the page posts. */
+export const RESIZE_SNIPPET = `<script>addEventListener("message", (e) => { if (e.data?.type !== "fullcar:height") return; for (const f of document.querySelectorAll("iframe")) if (f.contentWindow === e.source) f.style.height = e.data.height + "px"; });</script>`;

@@ -5,7 +5,7 @@
 // parameters and finds its natural frequencies. Numbers are written in their shortest round-trip
 // form, so pasted matrices are the page's matrices exactly. Downloads are blob: URLs (no request).
 import { el } from "./dom.js";
-import { download } from "./csv.js";
+import { download, downloadBlob } from "./csv.js";
 import { cssColor } from "./theme.js";
 
 const SVG_NS = "http://www.w3.org/2000/svg";
@@ -293,15 +293,6 @@ export async function svgToPng({ text, width, height }, scale = 2) {
     pen.drawImage(image, 0, 0, width, height);
     return await new Promise((resolve) => canvas.toBlob(resolve, "image/png"));
   }
-}
-
-function downloadBlob(filename, blob) {
-  const url = URL.createObjectURL(blob);
-  const link = el("a", { href: url, download: filename, hidden: true });
-  document.body.append(link);
-  link.click();
-  link.remove();
-  setTimeout(() => URL.revokeObjectURL(url), 1000);
 }
 
 // ---------------------------------------------------------------- the page's buttons
