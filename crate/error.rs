@@ -2,16 +2,28 @@
 
 use std::fmt;
 
+/// The numbers of a refusal's range, so that a caller can write its own message: the least and
+/// the largest value accepted (either may be absent, as for a limit), in `unit`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Limits {
+    /// The least value accepted.
+    pub min: Option<f64>,
+    /// The largest value accepted.
+    pub max: Option<f64>,
+    /// The unit of both ("" for a pure number).
+    pub unit: &'static str,
+}
+
 /// Everything that can go wrong in the core, with the field, the value and what was expected.
 #[derive(Debug, Clone, PartialEq)]
 pub enum ModelError {
     /// A car parameter out of range.
-    InvalidParameter { field: String, value: String, expected: String },
+    InvalidParameter { field: String, value: String, expected: String, limits: Option<Limits> },
     /// A field name that the model does not know: `field` is its path, `expected` the names
     /// allowed there; `parameter` says whether it was among the car's parameters.
     UnknownField { field: String, expected: String, parameter: bool },
     /// An option of an analysis out of range (frequencies, durations, input signals…).
-    InvalidOption { field: String, value: String, expected: String },
+    InvalidOption { field: String, value: String, expected: String, limits: Option<Limits> },
     /// A numerical procedure did not succeed; `reason` says why, with numbers.
     Numerical { what: String, reason: String },
 }
@@ -19,7 +31,42 @@ pub enum ModelError {
 impl ModelError {
     /// Shorthand for an invalid option.
     pub fn option(field: impl Into<String>, value: impl MessageValue, expected: impl Into<String>) -> Self {
-        ModelError::InvalidOption { field: field.into(), value: value.message_text(), expected: expected.into() }
+        ModelError::InvalidOption { field: field.into(), value: value.message_text(), expected: expected.into(), limits: None }
+    }
+
+    /// The same refusal carrying the range it was checked against, as numbers.
+    pub fn with_range(self, min: f64, max: f64, unit: &'static str) -> Self {
+        self.with_limits(Limits { min: Some(min), max: Some(max), unit })
+    }
+
+    /// The same refusal carrying its largest accepted value (a limit), as a number.
+    pub fn with_max(self, max: f64, unit: &'static str) -> Self {
+        self.with_limits(Limits { min: None, max: Some(max), unit })
+    }
+
+    /// The same refusal carrying its least accepted value, as a number.
+    pub fn with_min(self, min: f64, unit: &'static str) -> Self {
+        self.with_limits(Limits { min: Some(min), max: None, unit })
+    }
+
+    fn with_limits(mut self, new: Limits) -> Self {
+        if let ModelError::InvalidOption { limits, .. } | ModelError::InvalidParameter { limits, .. } = &mut self {
+            *limits = Some(new);
+        }
+        self
+    }
+
+    /// The range's numbers, where the refusal has them.
+    pub fn limits(&self) -> Option<Limits> {
+        match self {
+            ModelError::InvalidOption { limits, .. } | ModelError::InvalidParameter { limits, .. } => *limits,
+            _ => None,
+        }
+    }
+
+    /// The range (min, max) where both are known: for tests and messages.
+    pub fn range(&self) -> Option<(f64, f64)> {
+        self.limits().and_then(|l| Some((l.min?, l.max?)))
     }
 
     /// Shorthand for a numerical failure.
@@ -47,9 +94,9 @@ impl ModelError {
     /// numerical failure is about the car as a whole, the field "params".
     pub fn parts(&self) -> ErrorParts<'_> {
         match self {
-            ModelError::InvalidParameter { field, value, expected } => ErrorParts { field, value, expected: expected.clone(), kind: "parameter" },
+            ModelError::InvalidParameter { field, value, expected, .. } => ErrorParts { field, value, expected: expected.clone(), kind: "parameter" },
             ModelError::UnknownField { field, expected, .. } => ErrorParts { field, value: field, expected: format!("one of {expected}"), kind: "unknownField" },
-            ModelError::InvalidOption { field, value, expected } => ErrorParts { field, value, expected: expected.clone(), kind: "option" },
+            ModelError::InvalidOption { field, value, expected, .. } => ErrorParts { field, value, expected: expected.clone(), kind: "option" },
             ModelError::Numerical { what, reason } => ErrorParts { field: "params", value: reason, expected: format!("a car for which the {what} succeeds"), kind: "numerical" },
         }
     }
@@ -116,12 +163,12 @@ impl MessageValue for String {
 impl fmt::Display for ModelError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            ModelError::InvalidParameter { field, value, expected } => {
+            ModelError::InvalidParameter { field, value, expected, .. } => {
                 write!(f, "parameter {field} = {value} is invalid: expected {expected}")
             }
             ModelError::UnknownField { field, expected, parameter: true } => write!(f, "unknown field params.{field} (the parameters are {expected})"),
             ModelError::UnknownField { field, expected, parameter: false } => write!(f, "unknown field options.{field} (expected one of {expected})"),
-            ModelError::InvalidOption { field, value, expected } => {
+            ModelError::InvalidOption { field, value, expected, .. } => {
                 write!(f, "{field} = {value} is invalid: expected {expected}")
             }
             ModelError::Numerical { what, reason } => write!(f, "{what} failed: {reason}"),

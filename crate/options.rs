@@ -175,7 +175,7 @@ pub fn parameters(value: &Value) -> Result<Parameters, ModelError> {
     }
     let mut values = Parameters::default().values();
     for (i, name) in PARAMETER_NAMES.iter().enumerate() {
-        let invalid = |value: String| ModelError::InvalidParameter { field: name.to_string(), value, expected: "a number".into() };
+        let invalid = |value: String| ModelError::InvalidParameter { field: name.to_string(), value, expected: "a number".into(), limits: None };
         values[i] = match entries.iter().find(|(k, _)| k == name).map(|(_, v)| v) {
             None | Some(Value::Undefined) if i >= PAPER_PARAMETER_COUNT => continue,
             None | Some(Value::Undefined) => return Err(invalid("missing".into())),

@@ -137,7 +137,7 @@ fn solve_group(system: &System, idx: &[usize], omega: f64, y: &[C64; INPUTS], ma
     let w2 = omega * omega;
     for (r, &i) in idx.iter().enumerate() {
         for (c, &j) in idx.iter().enumerate() {
-            matrix[r * n + c] = C64::new(system.stiffness[(i, j)] - w2 * system.mass[(i, j)], omega * system.damping[(i, j)]);
+            matrix[r * n + c] = C64::new(system.loop_stiffness[(i, j)] - w2 * system.mass[(i, j)], omega * system.loop_damping[(i, j)]);
         }
         let mut s = C64::new(0.0, 0.0);
         for (k, yk) in y.iter().enumerate() {
@@ -171,7 +171,7 @@ fn undamped_resonances(system: &System) -> Vec<Option<Vec<f64>>> {
     let undamped: Vec<bool> = system
         .groups
         .iter()
-        .map(|idx| idx.iter().all(|&i| idx.iter().all(|&j| system.damping[(i, j)] == 0.0) && (0..INPUTS).all(|r| system.input_damping[(i, r)] == 0.0)))
+        .map(|idx| system.feedback.is_none() && idx.iter().all(|&i| idx.iter().all(|&j| system.damping[(i, j)] == 0.0) && (0..INPUTS).all(|r| system.input_damping[(i, r)] == 0.0)))
         .collect();
     // The modes are needed only where a group has no damping at all.
     let modes = if undamped.contains(&true) { crate::analysis::modal::natural_modes(system).unwrap_or_default() } else { Vec::new() };

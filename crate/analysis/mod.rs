@@ -4,6 +4,7 @@
 //! (`statespace`, `transient`), the ride on a random road in the frequency domain (`spectral`), and
 //! the quarter- and half-car reductions (`reduced`).
 
+pub mod control;
 pub mod frf;
 pub mod frf_rk4;
 pub mod modal;

@@ -192,7 +192,7 @@ impl Outputs {
             let mut b = [[C64::new(0.0, 0.0); R]; MAX_DOF];
             for (r, &i) in idx.iter().enumerate() {
                 for (c, &j) in idx.iter().enumerate() {
-                    a[r * n + c] = C64::new(s.stiffness[(i, j)] - w2 * s.mass[(i, j)], omega * s.damping[(i, j)]);
+                    a[r * n + c] = C64::new(s.loop_stiffness[(i, j)] - w2 * s.mass[(i, j)], omega * s.loop_damping[(i, j)]);
                 }
                 for k in 0..INPUTS {
                     let force = C64::new(s.input_stiffness[(i, k)], omega * s.input_damping[(i, k)]);
@@ -625,7 +625,7 @@ pub fn ride_map(base: &Parameters, road: &RoadSpectrum, x: &MapAxis, y: &MapAxis
         for (i, &vx) in x.values.iter().enumerate() {
             let cell = |axis: &'static str, k: usize| {
                 move |e: ModelError| match e {
-                    ModelError::InvalidParameter { field, value, expected } => ModelError::option(format!("{axis}.values[{k}]"), value, format!("a valid {field}: {expected}")),
+                    ModelError::InvalidParameter { field, value, expected, .. } => ModelError::option(format!("{axis}.values[{k}]"), value, format!("a valid {field}: {expected}")),
                     other => other,
                 }
             };

@@ -32,8 +32,9 @@ impl GroupModel {
     pub fn new(system: &System, coordinates: &[usize]) -> Result<GroupModel, ModelError> {
         let n = coordinates.len();
         let m = System::block(&system.mass, coordinates);
-        let k = System::block(&system.stiffness, coordinates);
-        let c = System::block(&system.damping, coordinates);
+        // The equations of motion's matrices: with actuators feeding back, the closed loop's.
+        let k = System::block(&system.loop_stiffness, coordinates);
+        let c = System::block(&system.loop_damping, coordinates);
         let ky = System::input_block(&system.input_stiffness, coordinates);
         let cy = System::input_block(&system.input_damping, coordinates);
         let m_inv = m.try_inverse().ok_or_else(|| ModelError::numerical("state-space model", "the mass matrix is singular"))?;
@@ -119,16 +120,23 @@ pub fn expm(a: &DMatrix<f64>) -> Result<DMatrix<f64>, ModelError> {
     }
 }
 
-/// How much one step z₊ = Φ z can raise the free system's energy E = ½qᵀKq + ½vᵀMv (v = q̇ with
-/// the road flat): max E(Φz)/E(z), as ‖LᵀΦL⁻ᵀ‖₂² with P = blockdiag(K, M) = LLᵀ, by power
-/// iteration. A passive car gives at most 1; more means the matrix exponential has lost its
-/// accuracy (a car whose time scales span too many orders for the step), and `None` that the
-/// energy norm itself cannot be formed.
-pub fn energy_gain(phi: &DMatrix<f64>, stiffness: &DMatrix<f64>, mass: &DMatrix<f64>) -> Option<f64> {
+/// The free passive car's energy E = ½qᵀKq + ½vᵀMv as a quadratic form ½zᵀPz, P = blockdiag(K, M).
+pub fn energy_norm(stiffness: &DMatrix<f64>, mass: &DMatrix<f64>) -> DMatrix<f64> {
     let n = stiffness.nrows();
     let mut p = DMatrix::zeros(2 * n, 2 * n);
     p.view_mut((0, 0), (n, n)).copy_from(stiffness);
     p.view_mut((n, n), (n, n)).copy_from(mass);
+    p
+}
+
+/// How much one step z₊ = Φ z can raise a quadratic form zᵀPz that the free system never raises
+/// (the passive car's energy, `energy_norm`; for a controlled car a Lyapunov function of its closed
+/// loop): max over z of the ratio, as ‖LᵀΦL⁻ᵀ‖₂² with P = LLᵀ, by power iteration. The exact flow
+/// gives at most 1; more means the matrix exponential has lost its accuracy (a car whose time
+/// scales span too many orders for the step), and `None` that the form cannot be factored.
+pub fn energy_gain(phi: &DMatrix<f64>, p: &DMatrix<f64>) -> Option<f64> {
+    let n = p.nrows() / 2;
+    let p = p.clone();
     let l = p.cholesky()?.unpack();
     let lt = l.transpose();
     // G = Lᵀ Φ L⁻ᵀ, with L⁻ᵀ applied as a triangular solve on Φᵀ's side: G = Lᵀ (L⁻¹ Φᵀ)ᵀ.
@@ -154,13 +162,15 @@ pub fn energy_gain(phi: &DMatrix<f64>, stiffness: &DMatrix<f64>, mass: &DMatrix<
 
 /// How far a discretised step misses the static equilibrium it must keep: under a constant y the
 /// exact map holds z = [K⁻¹Ky y; −M⁻¹Cy y] fixed, and under a constant damper-only velocity u it
-/// holds [K⁻¹Cy u; 0]. Returns the largest residual (Φ − I)z + Γ·input over the wheels, in the
-/// energy norm relative to the equilibrium's own spring energy (an amplitude ratio): rounding
-/// gives about 1e-15; a large value means the input terms have lost their accuracy. `None`
-/// when K is not positive definite.
-pub fn equilibrium_residual(model: &GroupModel, d: &Discretised, stiffness: &DMatrix<f64>, mass: &DMatrix<f64>, input_stiffness: &DMatrix<f64>) -> Option<f64> {
+/// holds [K⁻¹Cy u; 0], K the equations of motion's stiffness (`loop_stiffness`: the closed loop's
+/// where actuators feed back the displacements). Returns the largest residual (Φ − I)z + Γ·input
+/// over the wheels, in the passive energy norm of `stiffness` and `mass` relative to the
+/// equilibrium's own spring energy (an amplitude ratio): rounding gives about 1e-15; a large value
+/// means the input terms have lost their accuracy. `None` when a stiffness cannot be factored.
+pub fn equilibrium_residual(model: &GroupModel, d: &Discretised, stiffness: &DMatrix<f64>, mass: &DMatrix<f64>, loop_stiffness: &DMatrix<f64>, input_stiffness: &DMatrix<f64>) -> Option<f64> {
     let n = model.size();
-    let k = stiffness.clone().cholesky()?;
+    stiffness.clone().cholesky()?;
+    let k = loop_stiffness.clone().lu();
     let energy = |q: &nalgebra::DVector<f64>, v: &nalgebra::DVector<f64>| (q.dot(&(stiffness * q)) + v.dot(&(mass * v))).max(0.0).sqrt();
     let mut worst: f64 = 0.0;
     let identity = DMatrix::<f64>::identity(2 * n, 2 * n);
@@ -168,10 +178,10 @@ pub fn equilibrium_residual(model: &GroupModel, d: &Discretised, stiffness: &DMa
     let cy = mass * &model.velocity_feedthrough;
     for w in 0..INPUTS {
         // Displacement input: q = K⁻¹Ky e_w, v = −M⁻¹Cy e_w, driven through Γ0 + Γ1.
-        let q = k.solve(&input_stiffness.column(w).into_owned());
+        let q = k.solve(&input_stiffness.column(w).into_owned())?;
         let v = -model.velocity_feedthrough.column(w).into_owned();
         // Damper-only velocity: q = K⁻¹Cy e_w, v = 0, driven through Γu.
-        let qu = k.solve(&cy.column(w).into_owned());
+        let qu = k.solve(&cy.column(w).into_owned())?;
         let vu = nalgebra::DVector::zeros(n);
         let cases = [(q, v, &d.gamma0 + &d.gamma1), (qu, vu, d.gamma_velocity.clone())];
         for (q, v, gamma) in cases {
@@ -263,12 +273,13 @@ mod tests {
             for idx in &sys.groups {
                 let g = GroupModel::new(&sys, idx).unwrap();
                 let d = discretise(&g, 1e-3).unwrap();
-                let gain = energy_gain(&d.phi, &System::block(&sys.stiffness, idx), &System::block(&sys.mass, idx)).unwrap();
+                let gain = energy_gain(&d.phi, &energy_norm(&System::block(&sys.stiffness, idx), &System::block(&sys.mass, idx))).unwrap();
                 assert!(gain <= 1.0 + 1e-12, "{gain}");
                 if p.c1 == 0.0 {
                     assert!((gain - 1.0).abs() < 1e-10, "{gain}");
                 }
-                let residual = equilibrium_residual(&g, &d, &System::block(&sys.stiffness, idx), &System::block(&sys.mass, idx), &System::input_block(&sys.input_stiffness, idx)).unwrap();
+                let k = System::block(&sys.stiffness, idx);
+                let residual = equilibrium_residual(&g, &d, &k, &System::block(&sys.mass, idx), &k, &System::input_block(&sys.input_stiffness, idx)).unwrap();
                 assert!(residual < 1e-12, "{residual}");
             }
         }

@@ -305,12 +305,7 @@ fn peak(v: &[f64]) -> f64 {
 
 /// Numeric rows of a point's displacement over the coordinates.
 pub(crate) fn point_row(system: &System, point: usize) -> [f64; MAX_DOF] {
-    let values = system.params.values();
-    let mut row = [0.0; MAX_DOF];
-    for (i, c) in system.model.points[point].displacement.coordinates.iter().enumerate() {
-        row[i] = c.eval_values(&values);
-    }
-    row
+    system.point_row(point)
 }
 
 /// Computes the ride measures of a trajectory.

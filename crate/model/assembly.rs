@@ -150,6 +150,16 @@ pub fn detect_groups(matrices: &[&PolyMatrix]) -> Vec<Vec<usize>> {
     groups
 }
 
+/// The connected components of the first `n` coordinates, joined wherever an off-diagonal entry
+/// of any of the numeric matrices is not zero.
+pub fn numeric_groups(matrices: &[&Mat7], n: usize) -> Vec<Vec<usize>> {
+    let structure: Vec<PolyMatrix> = matrices
+        .iter()
+        .map(|m| (0..n).map(|i| (0..n).map(|j| if m[(i, j)] != 0.0 { Poly::constant(1.0) } else { Poly::zero() }).collect()).collect())
+        .collect();
+    detect_groups(&structure.iter().collect::<Vec<_>>())
+}
+
 /// The paper's model, assembled once.
 pub fn full_car_symbolic() -> &'static SymbolicSystem {
     symbolic_for(Extensions::default())
@@ -191,7 +201,14 @@ pub struct System {
     pub input_stiffness: Mat7x4,
     /// Input damping Cy.
     pub input_damping: Mat7x4,
-    /// The decoupled groups (coordinate indices).
+    /// The stiffness of the equations of motion: K, plus Bu·Gq where actuators feed back the
+    /// displacements (`with_feedback`). Every response reads it; the modes and energies read K.
+    pub loop_stiffness: Mat7,
+    /// The damping of the equations of motion: C, plus Bu·Gv where actuators feed back the velocities.
+    pub loop_damping: Mat7,
+    /// The actuators' linear feedback F = −Gq q − Gv q̇, where the car is controlled.
+    pub feedback: Option<Box<crate::analysis::control::Feedback>>,
+    /// The decoupled groups (coordinate indices) of the equations of motion.
     pub groups: Vec<Vec<usize>>,
     /// The parameters it was built from.
     pub params: Parameters,
@@ -215,12 +232,16 @@ impl System {
         let extensions = Extensions::of(params);
         let s = symbolic_for(extensions);
         let v = params.values();
+        let (damping, stiffness) = (evaluate(&s.damping, &v), evaluate(&s.stiffness, &v));
         Ok(System {
             mass: evaluate(&s.mass, &v),
-            damping: evaluate(&s.damping, &v),
-            stiffness: evaluate(&s.stiffness, &v),
+            damping,
+            stiffness,
             input_stiffness: evaluate(&s.input_stiffness, &v),
             input_damping: evaluate(&s.input_damping, &v),
+            loop_stiffness: stiffness,
+            loop_damping: damping,
+            feedback: None,
             groups: s.groups.clone(),
             params: *params,
             extensions,
@@ -232,6 +253,38 @@ impl System {
     /// The number of coordinates this car has (7, or 8 with the seat).
     pub fn n(&self) -> usize {
         self.model.coordinates.len()
+    }
+
+    /// Numeric row of a point's vertical displacement over the coordinates (a body corner, an
+    /// axle end: `crate::model::points`).
+    pub fn point_row(&self, point: usize) -> [f64; MAX_DOF] {
+        let values = self.params.values();
+        let mut row = [0.0; MAX_DOF];
+        for (i, c) in self.model.points[point].displacement.coordinates.iter().enumerate() {
+            row[i] = c.eval_values(&values);
+        }
+        row
+    }
+
+    /// The same car with actuators at its corners feeding back its motion, F = −Gq q − Gv q̇:
+    /// its equations of motion gain Bu·Gq and Bu·Gv (Bu's column i the corner's kinematic row
+    /// minus the axle end's), and its groups are those of the closed loop. The passive matrices,
+    /// which the modes and energies read, stay as they are.
+    pub fn with_feedback(&self, feedback: crate::analysis::control::Feedback) -> System {
+        let n = self.n();
+        let bu = feedback.bu;
+        let mut loop_stiffness = self.stiffness;
+        let mut loop_damping = self.damping;
+        for i in 0..n {
+            for j in 0..n {
+                for (a, column) in bu.iter().enumerate() {
+                    loop_stiffness[(i, j)] += column[i] * feedback.gain_q[a][j];
+                    loop_damping[(i, j)] += column[i] * feedback.gain_v[a][j];
+                }
+            }
+        }
+        let groups = numeric_groups(&[&self.mass, &loop_damping, &loop_stiffness], n);
+        System { loop_stiffness, loop_damping, feedback: Some(Box::new(feedback)), groups, ..self.clone() }
     }
 
     /// This car's n × n part of a padded matrix.

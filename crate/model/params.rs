@@ -382,7 +382,8 @@ pub fn validate_value(index: usize, value: f64) -> Result<(), ModelError> {
     } else {
         format!("a finite number > 0 ({} at least) and ≤ {} {unit}", crate::text::numfmt::exponential(MIN_POSITIVE_VALUE, 3), crate::text::numfmt::exponential(MAX_PARAMETER_VALUE, 3))
     };
-    Err(ModelError::InvalidParameter { field: name.to_string(), value: crate::text::numfmt::number(value), expected })
+    let least = if kind.allows_negative() { -MAX_PARAMETER_VALUE } else if allows_zero { 0.0 } else { MIN_POSITIVE_VALUE };
+    Err(ModelError::InvalidParameter { field: name.to_string(), value: crate::text::numfmt::number(value), expected, limits: None }.with_range(least, MAX_PARAMETER_VALUE, unit))
 }
 
 #[cfg(test)]

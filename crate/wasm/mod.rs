@@ -37,8 +37,8 @@ static ALLOCATOR: lol_alloc::AssumeSingleThreaded<lol_alloc::FreeListAllocator> 
     unsafe { lol_alloc::AssumeSingleThreaded::new(lol_alloc::FreeListAllocator::new()) };
 
 /// The one conversion of a core error: a JS `Error` with the core's message and, as own
-/// properties, `field` (the path the caller passed), `value`, `expected`, `kind` and, for a car
-/// parameter, `parameter`.
+/// properties, `field` (the path the caller passed), `value`, `expected`, `kind`, for a car
+/// parameter `parameter`, and where the refusal has a range its numbers `min` and/or `max` with `unit`.
 fn js_error(e: ModelError) -> JsValue {
     let error = js_sys::Error::new(&e.to_string());
     let parts = e.parts();
@@ -48,6 +48,15 @@ fn js_error(e: ModelError) -> JsValue {
     set(&error, "kind", &JsValue::from_str(parts.kind));
     if let Some(name) = e.parameter() {
         set(&error, "parameter", &JsValue::from_str(name));
+    }
+    // The range's numbers, so that the page writes its message without reading `expected`.
+    if let Some(limits) = e.limits() {
+        for (key, bound) in [("min", limits.min), ("max", limits.max)] {
+            if let Some(v) = bound {
+                set(&error, key, &JsValue::from_f64(v));
+            }
+        }
+        set(&error, "unit", &JsValue::from_str(limits.unit));
     }
     error.into()
 }

@@ -106,7 +106,7 @@ impl Reader {
     fn refuse(&self, path: &str, value: impl Into<String>, expected: impl Into<String>) -> ModelError {
         let field = if path.is_empty() { self.root.to_string() } else { path.to_string() };
         if self.parameters && !path.is_empty() {
-            ModelError::InvalidParameter { field, value: value.into(), expected: expected.into() }
+            ModelError::InvalidParameter { field, value: value.into(), expected: expected.into(), limits: None }
         } else {
             ModelError::option(field, value.into(), expected)
         }

@@ -35,8 +35,8 @@ pub struct DampedMode {
 
 /// The state matrix [[0, I], [−M⁻¹K, −M⁻¹C]] of one group.
 pub fn state_matrix(system: &System, idx: &[usize]) -> Result<DMatrix<f64>, ModelError> {
-    let k = System::block(&system.stiffness, idx);
-    let c = System::block(&system.damping, idx);
+    let k = System::block(&system.loop_stiffness, idx);
+    let c = System::block(&system.loop_damping, idx);
     let m = System::block(&system.mass, idx);
     let m_inv = m.try_inverse().ok_or_else(|| ModelError::numerical("state matrix", "the mass matrix is singular"))?;
     Ok(companion(&k, &c, &m_inv))
@@ -61,8 +61,8 @@ fn eigenvalues(mut a: DMatrix<f64>) -> Result<Vec<Complex<f64>>, String> {
 /// [[0, I], [−K⁻¹M, −K⁻¹C]], does the opposite. A car with a tiny mass or a huge damper has roots
 /// ten decades apart, so each root is taken from the linearisation that resolves it.
 fn group_roots(system: &System, idx: &[usize]) -> Result<Vec<Complex<f64>>, String> {
-    let k = System::block(&system.stiffness, idx);
-    let c = System::block(&system.damping, idx);
+    let k = System::block(&system.loop_stiffness, idx);
+    let c = System::block(&system.loop_damping, idx);
     let m = System::block(&system.mass, idx);
     let m_inv = m.clone().try_inverse().ok_or("the mass matrix is singular")?;
     let k_inv = k.clone().try_inverse().ok_or("the stiffness matrix is singular")?;
@@ -124,8 +124,8 @@ fn polish_roots(system: &System, idx: &[usize], estimates: &[Complex<f64>], scal
         let mut dq = [[zero; MAX_DOF]; MAX_DOF];
         for r in 0..n {
             for c in 0..n {
-                q[r * n + c] = s * s * entry(&system.mass, r, c) + s * entry(&system.damping, r, c) + entry(&system.stiffness, r, c);
-                dq[r][c] = s * 2.0 * entry(&system.mass, r, c) + entry(&system.damping, r, c);
+                q[r * n + c] = s * s * entry(&system.mass, r, c) + s * entry(&system.loop_damping, r, c) + entry(&system.loop_stiffness, r, c);
+                dq[r][c] = s * 2.0 * entry(&system.mass, r, c) + entry(&system.loop_damping, r, c);
             }
         }
         if !solve_columns(&mut q[..n * n], &mut dq[..n], n) {
@@ -177,10 +177,12 @@ pub fn damped_modes(system: &System) -> Result<Vec<DampedMode>, ModelError> {
         let roots = polish_roots(system, idx, &roots, scale);
         for s in roots.iter() {
             if s.re > 1e-6 * s.norm() {
-                return Err(ModelError::numerical(
-                    "damped modes",
-                    format!("group {} has a root {} with a positive real part, impossible for passive springs and dampers: the car's time scales are too far apart for double precision", g + 1, complex_text(s)),
-                ));
+                let why = if system.feedback.is_some() {
+                    "the controller makes the car unstable".to_string()
+                } else {
+                    "impossible for passive springs and dampers: the car's time scales are too far apart for double precision".to_string()
+                };
+                return Err(ModelError::numerical("damped modes", format!("group {} has a root {} with a positive real part: {why}", g + 1, complex_text(s))));
             }
             let modulus = s.norm();
             if !modulus.is_finite() || modulus == 0.0 {

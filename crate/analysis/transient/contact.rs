@@ -85,8 +85,8 @@ impl Split {
         for i in 0..n {
             for j in 0..n {
                 let tyres: f64 = axle.iter().map(|a| a[i] * a[j]).sum();
-                stiffness[i][j] = system.stiffness[(i, j)] - p.k1 * tyres;
-                damping[i][j] = system.damping[(i, j)] - p.c1 * tyres;
+                stiffness[i][j] = system.loop_stiffness[(i, j)] - p.k1 * tyres;
+                damping[i][j] = system.loop_damping[(i, j)] - p.c1 * tyres;
             }
         }
         Ok(Split { n, inverse_mass, stiffness, damping, axle, k1: p.k1, c1: p.c1, static_load: static_tyre_loads(system) })

@@ -47,33 +47,46 @@ impl<const S: usize> Map<S> {
     }
 }
 
+/// What each discretised map of a group is checked against: the group's passive K and M (the
+/// energy norm of the equilibrium check), the equations of motion's stiffness (the closed loop's
+/// where actuators feed back), Ky, and a quadratic form the free motion never raises (the passive
+/// energy blockdiag(K, M), or a Lyapunov function of a controlled car's closed loop).
+pub(super) struct Checks {
+    /// The group's K.
+    pub stiffness: DMatrix<f64>,
+    /// The group's M.
+    pub mass: DMatrix<f64>,
+    /// The group's stiffness in its equations of motion.
+    pub loop_stiffness: DMatrix<f64>,
+    /// The group's Ky.
+    pub input_stiffness: DMatrix<f64>,
+    /// P of the form zᵀPz that the exact flow cannot raise.
+    pub norm: DMatrix<f64>,
+}
+
 /// The exact integrator for a group over `steps` steps: the step h's map once, a span's own map
 /// at each breakpoint.
 /// `active` marks the wheels with a displacement signal; the others' columns are skipped.
-/// `stiffness`, `mass` and `input_stiffness` are the group's K, M and Ky, against which each map
-/// is checked.
 pub(super) fn stepper<'g, const N: usize, const S: usize>(
     group: &'g Group<N, S>,
     h: f64,
     steps: usize,
     active: [bool; INPUTS],
-    stiffness: DMatrix<f64>,
-    mass: DMatrix<f64>,
-    input_stiffness: DMatrix<f64>,
+    checks: Checks,
 ) -> Result<impl FnMut(&mut [f64; S], &Span) -> Result<(), ModelError> + 'g, ModelError> {
     let discretised = move |length: f64| discretise(group.model, length).map_err(|e| refusal(h, &e.to_string()));
     let d = discretised(h)?;
-    // The free car is passive, and a constant road holds it in its static equilibrium: a step
-    // that raises its energy or drifts from that equilibrium is the exponential's rounding at
-    // work (time scales many orders apart), not the car, and would answer noise. The spans cut
-    // at breakpoints are shorter than h, where the exponential needs fewer squarings and is
-    // more accurate still, so the whole step's map is the one checked.
-    match energy_gain(&d.phi, &stiffness, &mass) {
+    // The free car is passive (or, controlled, has a Lyapunov function), and a constant road holds
+    // it in its static equilibrium: a step that raises that form or drifts from that equilibrium
+    // is the exponential's rounding at work (time scales many orders apart), not the car, and
+    // would answer noise. The spans cut at breakpoints are shorter than h, where the exponential
+    // needs fewer squarings and is more accurate still, so the whole step's map is the one checked.
+    match energy_gain(&d.phi, &checks.norm) {
         Some(gain) if gain <= 1.0 + 1e-8 => {}
         Some(gain) => return Err(refusal(h, &format!("a step would raise the free car's energy by a factor {}, which a passive car cannot do", crate::text::numfmt::exponential(gain, 3)))),
         None => return Err(refusal(h, "its energy norm cannot be formed in floating point")),
     }
-    match equilibrium_residual(group.model, &d, &stiffness, &mass, &input_stiffness) {
+    match equilibrium_residual(group.model, &d, &checks.stiffness, &checks.mass, &checks.loop_stiffness, &checks.input_stiffness) {
         // Each step may drift by r; over the run that must stay below 1e-5 of the equilibrium.
         Some(r) if r * steps as f64 <= 1e-5 => {}
         Some(r) => return Err(refusal(h, &format!("a step would drift from the static equilibrium under a constant road by {} of it, {} over the {steps} steps", crate::text::numfmt::exponential(r, 3), crate::text::numfmt::exponential(r * steps as f64, 3)))),

@@ -306,11 +306,12 @@ pub(crate) fn integrate_with_spectrum(system: &System, options: &TransientOption
     if pre_road.iter().any(|&y| y != 0.0) {
         let n = system.n();
         let force = nalgebra::DVector::from_fn(n, |i, _| (0..INPUTS).map(|r| system.input_stiffness[(i, r)] * pre_road[r]).sum::<f64>());
+        // The closed loop's static equilibrium where actuators feed back the displacements.
         let offset = system
-            .square(&system.stiffness)
-            .cholesky()
-            .map(|c| c.solve(&force))
-            .ok_or_else(|| ModelError::numerical("transient response", "the stiffness matrix is not positive definite"))?;
+            .square(&system.loop_stiffness)
+            .lu()
+            .solve(&force)
+            .ok_or_else(|| ModelError::numerical("transient response", "the stiffness matrix is singular"))?;
         for i in 0..n {
             start.initial_displacement[i] += offset[i];
         }
@@ -323,7 +324,9 @@ pub(crate) fn integrate_with_spectrum(system: &System, options: &TransientOption
     if out.displacement.iter().chain(&out.velocity).flatten().chain(&out.energy).chain(&out.body_acceleration).chain(&out.seat_acceleration).any(|v| !v.is_finite()) {
         return Err(ModelError::numerical("transient response", "the solution overflowed; check the inputs and the step"));
     }
-    if options.method == Method::Exact {
+    // A controlled car's actuators work on it, so its energy may rise between breakpoints; its
+    // steps were checked against a Lyapunov function of the closed loop instead.
+    if options.method == Method::Exact && system.feedback.is_none() {
         check_passive(&out, &options.wheels, &schedule, h)?;
     }
     Ok(out)
@@ -426,8 +429,17 @@ fn run_group<const N: usize, const S: usize>(
             // Wheels with no displacement signal contribute nothing: their columns are skipped.
             let active: [bool; INPUTS] = std::array::from_fn(|w| options.wheels.0[w].iter().any(|s| s.impulse().is_none()));
             let idx = &model.coordinates;
-            let (stiffness, mass, input_stiffness) = (System::block(&system.stiffness, idx), System::block(&system.mass, idx), System::input_block(&system.input_stiffness, idx));
-            group.drive(options, schedule, grid, pre_road, steps, out, exact::stepper(&group, options.time_step, steps, active, stiffness, mass, input_stiffness)?)
+            let (stiffness, mass) = (System::block(&system.stiffness, idx), System::block(&system.mass, idx));
+            let passive = crate::analysis::statespace::energy_norm(&stiffness, &mass);
+            // A controlled car's energy may rise (its actuators work); a Lyapunov function of its
+            // closed loop, AᵀP + PA = −blockdiag(K, M), never does.
+            let norm = if system.feedback.is_some() {
+                crate::analysis::control::lqr::lyapunov(&model.a, &passive).ok_or_else(|| ModelError::numerical("transient response", "the controller makes the car unstable: its closed loop has no Lyapunov function"))?
+            } else {
+                passive
+            };
+            let checks = exact::Checks { loop_stiffness: System::block(&system.loop_stiffness, idx), input_stiffness: System::input_block(&system.input_stiffness, idx), stiffness, mass, norm };
+            group.drive(options, schedule, grid, pre_road, steps, out, exact::stepper(&group, options.time_step, steps, active, checks)?)
         }
         Method::Rk4 => group.drive(options, schedule, grid, pre_road, steps, out, rk4::stepper(&group)),
     }
