@@ -3,6 +3,7 @@
 //! the path the caller wrote ("wheels.y1[0].height", "road.speed", "m3"); the ranges themselves
 //! are checked by the analyses, each in one place.
 
+use crate::analysis::control::{Control, LqrWeights, SemiActive, SemiActiveLaw, Switching};
 use crate::analysis::frf::{self, Harmonic, RoadSpeedOptions, Tracks, WheelHarmonics};
 use crate::analysis::modal::IterationSettings;
 use crate::analysis::spectral::{self, Band, MapAxis, RoadSpectrum, TrackModel};
@@ -212,7 +213,7 @@ fn harmonic_wheels(value: &Value, path: &str) -> Result<WheelHarmonics, ModelErr
 
 /// `{ frequenciesHz, wheels }` of `frequencyResponse` and its RK4 cross-check.
 pub fn frequency_response(value: &Value) -> Result<(Vec<f64>, WheelHarmonics), ModelError> {
-    let f = Fields::new(value, "", &["frequenciesHz", "wheels"])?;
+    let f = Fields::new(value, "", &["frequenciesHz", "wheels", "control"])?;
     let list = f.get("frequenciesHz");
     if matches!(list, Value::Undefined) {
         return Err(ModelError::option("frequenciesHz", "missing", "an array of frequencies in Hz"));
@@ -227,13 +228,13 @@ pub fn frequency_response(value: &Value) -> Result<(Vec<f64>, WheelHarmonics), M
 
 /// `{ frequencyHz, wheels }` of `forcedShape`.
 pub fn forced_shape(value: &Value) -> Result<(f64, WheelHarmonics), ModelError> {
-    let f = Fields::new(value, "", &["frequencyHz", "wheels"])?;
+    let f = Fields::new(value, "", &["frequencyHz", "wheels", "control"])?;
     Ok((f.number("frequencyHz")?, harmonic_wheels(f.get("wheels"), "wheels")?))
 }
 
 /// `{ wavelength, speedsMps, amplitude?, tracks? }` of `roadSpeedResponse`.
 pub fn road_speed(value: &Value) -> Result<RoadSpeedOptions, ModelError> {
-    let f = Fields::new(value, "", &["wavelength", "speedsMps", "amplitude", "tracks"])?;
+    let f = Fields::new(value, "", &["wavelength", "speedsMps", "amplitude", "tracks", "control"])?;
     let wavelength = f.number("wavelength")?;
     let amplitude = f.optional_number("amplitude")?.unwrap_or(0.01);
     let tracks = [Tracks::InPhase, Tracks::AntiPhase, Tracks::RightOnly][f.choice("tracks", &["inPhase", "antiPhase", "rightOnly"])?.unwrap_or(0)];
@@ -268,7 +269,7 @@ fn band(f: &Fields) -> Result<Band, ModelError> {
 
 /// `rideSpectrum`'s options: the road at one speed, the band and the PSD grid (if given).
 pub fn ride_spectrum(value: &Value) -> Result<(RoadSpectrum, Band, Option<Vec<f64>>), ModelError> {
-    let f = Fields::new(value, "", &["roadClass", "gd0", "waviness", "speedMps", "bandHz", "frequenciesHz", "tracks"])?;
+    let f = Fields::new(value, "", &["roadClass", "gd0", "waviness", "speedMps", "bandHz", "frequenciesHz", "tracks", "control"])?;
     let road = ride_road(&f, f.number("speedMps")?)?;
     let grid = f.get("frequenciesHz");
     let grid = if grid.is_absent() { None } else { Some(numbers(grid, "frequenciesHz", frf::MAX_FREQUENCIES, "frequencies")?) };
@@ -277,7 +278,7 @@ pub fn ride_spectrum(value: &Value) -> Result<(RoadSpectrum, Band, Option<Vec<f6
 
 /// `rideVsSpeed`'s options: the road (its speed unset), the speeds and the band.
 pub fn ride_vs_speed(value: &Value) -> Result<(RoadSpectrum, Vec<f64>, Band), ModelError> {
-    let f = Fields::new(value, "", &["roadClass", "gd0", "waviness", "speedsMps", "bandHz", "tracks"])?;
+    let f = Fields::new(value, "", &["roadClass", "gd0", "waviness", "speedsMps", "bandHz", "tracks", "control"])?;
     let speeds = numbers(f.get("speedsMps"), "speedsMps", spectral::MAX_SPEEDS, "speeds")?;
     Ok((ride_road(&f, speeds.first().copied().unwrap_or(1.0))?, speeds, band(&f)?))
 }
@@ -291,7 +292,7 @@ fn map_axis(value: &Value, path: &str) -> Result<MapAxis, ModelError> {
 
 /// `rideMap`'s options: the road, the two axes and the band.
 pub fn ride_map(value: &Value) -> Result<(RoadSpectrum, MapAxis, MapAxis, Band), ModelError> {
-    let f = Fields::new(value, "", &["roadClass", "gd0", "waviness", "speedMps", "x", "y", "bandHz", "tracks"])?;
+    let f = Fields::new(value, "", &["roadClass", "gd0", "waviness", "speedMps", "x", "y", "bandHz", "tracks", "control"])?;
     let road = ride_road(&f, f.number("speedMps")?)?;
     Ok((road, map_axis(f.get("x"), "x")?, map_axis(f.get("y"), "y")?, band(&f)?))
 }
@@ -417,9 +418,12 @@ fn initial(value: &Value, n: usize) -> Result<([f64; MAX_DOF], [f64; MAX_DOF]), 
     Ok(state)
 }
 
+/// The keys of `transientResponse`'s options.
+const TRANSIENT_KEYS: &[&str] = &["duration", "timeStep", "method", "wheels", "road", "initial", "outputs", "tyreContact", "control"];
+
 /// The options of `transientResponse`, the road's signals built for this car.
 pub fn transient(value: &Value, system: &System) -> Result<TransientOptions, ModelError> {
-    let f = Fields::new(value, "", &["duration", "timeStep", "method", "wheels", "road", "initial", "outputs", "tyreContact"])?;
+    let f = Fields::new(value, "", TRANSIENT_KEYS)?;
     let duration = f.number("duration")?;
     let time_step = f.number("timeStep")?;
     let method = [Method::Exact, Method::Rk4][f.choice("method", &["exact", "rk4"])?.unwrap_or(0)];
@@ -462,8 +466,93 @@ pub fn outputs(value: &Value, names: &[&str]) -> Result<Option<Vec<bool>>, Model
 
 /// `tyreContact` of the transient options: "linear" (the default) or "unilateral".
 pub fn tyre_contact(value: &Value) -> Result<TyreContact, ModelError> {
-    let f = Fields::new(value, "", &["duration", "timeStep", "method", "wheels", "road", "initial", "outputs", "tyreContact"])?;
+    let f = Fields::new(value, "", TRANSIENT_KEYS)?;
     Ok([TyreContact::Linear, TyreContact::Unilateral][f.choice("tyreContact", &["linear", "unilateral"])?.unwrap_or(0)])
+}
+
+/// The kinds of controller, as `control.kind` takes them.
+pub const CONTROL_KINDS: [&str; 6] = ["passive", "skyhook", "groundhook", "hybrid", "lqr", "semiActive"];
+
+/// `control` of an analysis' options (absent: the passive car): `{ kind, … }` with the
+/// controller's own fields (`crate::analysis::control`). Missing LQR weights take the defaults.
+pub fn control(options: &Value) -> Result<Control, ModelError> {
+    let value = match options {
+        Value::Record(entries) => entries.iter().find(|(k, _)| k == "control").map_or(&UNDEFINED, |(_, v)| v),
+        _ => &UNDEFINED,
+    };
+    if value.is_absent() {
+        return Ok(Control::Passive);
+    }
+    let kind = match value {
+        Value::Record(entries) => entries.iter().find(|(k, _)| k == "kind").map_or(&UNDEFINED, |(_, v)| v),
+        v => return Err(ModelError::option("control", v.describe(), "an object such as { kind: \"skyhook\", gain: 2000 }")),
+    };
+    let kinds = || CONTROL_KINDS.iter().map(|k| crate::error::quoted(k)).collect::<Vec<_>>().join(", ");
+    let kind = match kind {
+        Value::Text(k) if CONTROL_KINDS.contains(&k.as_str()) => k.as_str(),
+        Value::Text(k) => return Err(ModelError::option("control.kind", crate::error::quoted(&k.chars().take(40).collect::<String>()), format!("one of {}", kinds()))),
+        v if v.is_absent() => return Err(ModelError::option("control.kind", "missing", format!("one of {}", kinds()))),
+        v => return Err(ModelError::option("control.kind", v.describe(), "a string")),
+    };
+    let keys: &[&str] = match kind {
+        "passive" => &["kind"],
+        "skyhook" | "groundhook" => &["kind", "gain"],
+        "hybrid" => &["kind", "gain", "alpha"],
+        "lqr" => &["kind", "weights"],
+        _ => &["kind", "law", "gain", "cMin", "cMax", "switching"],
+    };
+    let f = Fields::new(value, "control", keys)?;
+    let control = match kind {
+        "passive" => Control::Passive,
+        "skyhook" => Control::Skyhook { gain: f.number("gain")? },
+        "groundhook" => Control::Groundhook { gain: f.number("gain")? },
+        "hybrid" => Control::Hybrid { gain: f.number("gain")?, alpha: f.number("alpha")? },
+        "lqr" => Control::Lqr(lqr_weights(f.get("weights"), "control.weights")?),
+        _ => {
+            let law = [SemiActiveLaw::Skyhook, SemiActiveLaw::Groundhook][f.choice("law", &["skyhook", "groundhook"])?.unwrap_or(0)];
+            let switching = [Switching::Continuous, Switching::OnOff][f.choice("switching", &["continuous", "onOff"])?.unwrap_or(0)];
+            let gain = match switching {
+                Switching::Continuous => f.number("gain")?,
+                Switching::OnOff => f.optional_number("gain")?.unwrap_or(0.0),
+            };
+            Control::SemiActive(SemiActive { law, gain, c_min: f.number("cMin")?, c_max: f.number("cMax")?, switching })
+        }
+    };
+    control.validate()?;
+    Ok(control)
+}
+
+/// LQR weights `{ heave?, pitch?, roll?, travel?, tyre?, force? }` at `path` (absent ones, or
+/// the whole object absent, take the defaults), validated.
+pub fn lqr_weights(value: &Value, path: &str) -> Result<LqrWeights, ModelError> {
+    let mut values = LqrWeights::default().values();
+    if !value.is_absent() {
+        let w = Fields::new(value, path, &LqrWeights::NAMES)?;
+        for (v, name) in values.iter_mut().zip(LqrWeights::NAMES) {
+            if let Some(x) = w.optional_number(name)? {
+                *v = x;
+            }
+        }
+    }
+    let [heave, pitch, roll, travel, tyre, force] = values;
+    let weights = LqrWeights { heave, pitch, roll, travel, tyre, force };
+    weights.validate_at(path)?;
+    Ok(weights)
+}
+
+/// Options that may hold only the given keys (`dampedModes`' `{ control }`).
+pub fn keys_only(value: &Value, allowed: &[&str]) -> Result<(), ModelError> {
+    Fields::new(value, "", allowed).map(|_| ())
+}
+
+/// `quarterCarResponse`'s `{ frequenciesHz, control? }`: the frequencies.
+pub fn quarter_car(value: &Value) -> Result<Vec<f64>, ModelError> {
+    let f = Fields::new(value, "", &["frequenciesHz", "control"])?;
+    let list = f.get("frequenciesHz");
+    if list.is_absent() {
+        return Err(ModelError::option("frequenciesHz", "missing", "an array of frequencies in Hz"));
+    }
+    numbers(list, "frequenciesHz", frf::MAX_FREQUENCIES, "frequencies")
 }
 
 /// Shorthand for building values natively (tests, benches): a record from pairs.

@@ -58,6 +58,14 @@ pub fn frequency_response(r: &FrequencyResponse) -> Vec<(Cow<'_, str>, Out<'_>)>
         field("referenceWheel", Out::Text(Cow::Borrowed(INPUT_NAMES[r.reference_wheel]))),
         field("referenceAmplitude", Out::Number(r.reference_amplitude)),
         field("unbounded", series(&r.unbounded)),
+        field(
+            "actuatorForce",
+            if r.force_magnitude.is_empty() {
+                Out::Optional(None)
+            } else {
+                Out::Record(vec![field("magnitude", numbered("F", &r.force_magnitude)), field("phaseDeg", numbered("F", &r.force_phase_deg))])
+            },
+        ),
     ]
 }
 
@@ -101,24 +109,26 @@ pub fn road_speed_response(r: &RoadSpeedResponse) -> Out<'_> {
 
 /// The ride outputs keyed as the JS API names them: `x1` … `gamma` (and `xs`), `bodyAcceleration`,
 /// `weightedBodyAcceleration` (and with a seat `seatAcceleration`, `weightedSeatAcceleration`),
-/// `suspensionTravel: { y1 … y4 }`, `tyreLoad: { y1 … y4 }`; a car of `n` coordinates has only its own.
-fn ride_keys<'a>(values: Vec<Out<'a>>, n: usize) -> Out<'a> {
+/// `suspensionTravel: { y1 … y4 }`, `tyreLoad: { y1 … y4 }`, and on a controlled car
+/// `actuatorForce: { F1 … F4 }` and, for a PSD, `actuatorPower` (the power's cross-spectral
+/// density; its integral is a mean, given apart); a car of `n` coordinates has only its own.
+fn ride_keys<'a>(values: Vec<Out<'a>>, n: usize, controlled: bool, density: bool) -> Out<'a> {
     debug_assert_eq!(values.len(), OUTPUTS);
     let mut fields = Vec::new();
-    let mut travel = Vec::new();
-    let mut tyre = Vec::new();
+    let mut groups: Vec<(&'static str, Vec<(Cow<'a, str>, Out<'a>)>)> = Vec::new();
     for (k, (name, value)) in spectral::output_names().into_iter().zip(values).enumerate() {
-        if !spectral::output_present(k, n) {
+        if !spectral::output_present(k, n, controlled) || (k == spectral::ACTUATOR_POWER && !density) {
             continue;
         }
         match name.split_once('.') {
-            Some(("suspensionTravel", wheel)) => travel.push(field(wheel, value)),
-            Some((_, wheel)) => tyre.push(field(wheel, value)),
+            Some((group, key)) => match groups.iter_mut().find(|(g, _)| *g == group) {
+                Some((_, members)) => members.push(field(key, value)),
+                None => groups.push((group, vec![field(key, value)])),
+            },
             None => fields.push(field(name, value)),
         }
     }
-    fields.push(field("suspensionTravel", Out::Record(travel)));
-    fields.push(field("tyreLoad", Out::Record(tyre)));
+    fields.extend(groups.into_iter().map(|(group, members)| field(group, Out::Record(members))));
     Out::Record(fields)
 }
 
@@ -136,8 +146,9 @@ pub fn ride_spectrum(r: &RideSpectrum) -> Out<'_> {
     Out::Record(vec![
         field("frequencyHz", series(&r.frequency_hz)),
         field("roadPsd", series(&r.road_psd)),
-        field("psd", ride_keys(r.psd.iter().map(|s| series(s)).collect(), r.coordinates)),
-        field("rms", ride_keys(r.rms.iter().map(|&v| Out::Number(v)).collect(), r.coordinates)),
+        field("psd", ride_keys(r.psd.iter().map(|s| series(s)).collect(), r.coordinates, r.controlled, true)),
+        field("rms", ride_keys(r.rms.iter().map(|&v| Out::Number(v)).collect(), r.coordinates, r.controlled, false)),
+        field("meanActuatorPower", Out::Optional(r.controlled.then_some(r.mean_actuator_power))),
         field("staticLoad", by_wheel(r.static_load.iter().map(|&v| Out::Number(v)))),
         field("wheelLiftProbability", by_wheel(r.wheel_lift_probability.iter().map(|&v| Out::Number(v)))),
         field("comfort", Out::Text(Cow::Borrowed(&r.comfort))),
@@ -150,10 +161,11 @@ pub fn ride_spectrum(r: &RideSpectrum) -> Out<'_> {
 pub fn ride_vs_speed(r: &RideSweep) -> Out<'_> {
     Out::Record(vec![
         field("speedMps", series(&r.speed_mps)),
-        field("rms", ride_keys(r.rms.iter().map(|s| series(s)).collect(), r.coordinates)),
+        field("rms", ride_keys(r.rms.iter().map(|s| series(s)).collect(), r.coordinates, r.controlled, false)),
         field("wheelLiftProbability", by_wheel(r.wheel_lift_probability.iter().map(|s| series(s)))),
         field("tyreLoadRatio", series(&r.tyre_load_ratio)),
         field("suspensionTravelMax", series(&r.suspension_travel_max)),
+        field("meanActuatorPower", if r.controlled { series(&r.mean_actuator_power) } else { Out::Optional(None) }),
     ])
 }
 
@@ -167,11 +179,13 @@ pub fn ride_map(r: &RideMap) -> Out<'_> {
         field("tyreLoadRatio", series(&r.tyre_load_ratio)),
         field("suspensionTravel", series(&r.suspension_travel)),
         field("wheelLiftProbability", series(&r.wheel_lift_probability)),
+        field("actuatorForce", series(&r.actuator_force)),
+        field("meanActuatorPower", series(&r.mean_actuator_power)),
     ])
 }
 
 /// The series of a transient result, in its order: the names its `outputs` option takes.
-pub const TRANSIENT_SERIES: [&str; 13] = [
+pub const TRANSIENT_SERIES: [&str; 15] = [
     "time",
     "response",
     "road",
@@ -185,6 +199,8 @@ pub const TRANSIENT_SERIES: [&str; 13] = [
     "tyreLoad",
     "staticTyreLoad",
     "energy",
+    "actuatorForce",
+    "actuatorPower",
 ];
 
 /// The transient response with its ride measures, statistics and warnings; of its series
@@ -204,6 +220,17 @@ pub fn transient<'a>(record: &'a TransientRecord, outputs: Option<&[bool]>) -> O
         field("tyreLoadRms", series(&s.tyre_load_rms)),
         field("tyreLoadRatioPeak", series(&s.tyre_load_ratio_peak)),
         field("wheelLift", Out::Flag(s.wheel_lift)),
+        field(
+            "actuator",
+            match &record.actuator {
+                None => Out::Optional(None),
+                Some(a) => Out::Record(vec![
+                    field("forceRms", series(&a.force_rms)),
+                    field("forcePeak", series(&a.force_peak)),
+                    field("meanPower", Out::Number(a.mean_power)),
+                ]),
+            },
+        ),
         field(
             "seat",
             match &s.seat {
@@ -227,7 +254,7 @@ pub fn transient<'a>(record: &'a TransientRecord, outputs: Option<&[bool]>) -> O
     let wanted = |name: &str| outputs.map_or(true, |mask| TRANSIENT_SERIES.iter().position(|n| *n == name).is_some_and(|k| mask.get(k).copied().unwrap_or(false)));
     let mut fields = Vec::with_capacity(TRANSIENT_SERIES.len() + 6);
     for name in TRANSIENT_SERIES {
-        if !wanted(name) {
+        if !wanted(name) || (name.starts_with("actuator") && record.actuator.is_none()) {
             continue;
         }
         let value = match name {
@@ -243,11 +270,14 @@ pub fn transient<'a>(record: &'a TransientRecord, outputs: Option<&[bool]>) -> O
             "suspensionTravel" => numbered("s", &ride.suspension_travel),
             "tyreLoad" => numbered("f", &ride.tyre_load),
             "staticTyreLoad" => series(&ride.static_tyre_load),
+            "actuatorForce" => numbered("F", record.actuator.as_ref().map_or(&[][..], |a| &a.force)),
+            "actuatorPower" => series(record.actuator.as_ref().map_or(&[][..], |a| &a.power)),
             _ => series(&t.energy),
         };
         fields.push(field(name, value));
     }
     fields.push(field("tyreContact", Out::Text(Cow::Borrowed(record.tyre_contact.name()))));
+    fields.push(field("control", Out::Text(Cow::Borrowed(record.control))));
     fields.push(field(
         "contactEvents",
         Out::List(
@@ -276,6 +306,47 @@ pub fn transient<'a>(record: &'a TransientRecord, outputs: Option<&[bool]>) -> O
     fields.push(field("stats", stats));
     fields.push(field("warnings", Out::Texts(record.warnings.iter().map(|w| Cow::Borrowed(w.as_str())).collect())));
     Out::Record(fields)
+}
+
+/// `lqrDesign`'s result: the gain (rows F1…F4 over [q; q̇]), the closed-loop poles as
+/// `{ re, im }`, Q, R and N as rows, the Newton steps and the Riccati residual.
+pub fn lqr_design(d: &crate::analysis::control::LqrDesign, n: usize) -> Out<'static> {
+    let matrix = |m: &nalgebra::DMatrix<f64>| Out::List((0..m.nrows()).map(|i| Out::Series(Cow::Owned(m.row(i).iter().copied().collect()))).collect());
+    let states: Vec<Cow<'static, str>> = DOF_NAMES[..n].iter().map(|c| Cow::Borrowed(*c)).chain(DOF_NAMES[..n].iter().map(|c| Cow::Owned(format!("{c}'")))).collect();
+    Out::Record(vec![
+        field("gain", matrix(&d.gain)),
+        field("states", Out::Texts(states)),
+        field("closedLoopPoles", Out::List(d.poles.iter().map(|z| Out::Record(vec![field("re", Out::Number(z.re)), field("im", Out::Number(z.im))])).collect())),
+        field("Q", matrix(&d.q)),
+        field("R", matrix(&d.r)),
+        field("N", matrix(&d.n)),
+        field("iterations", Out::Number(d.iterations as f64)),
+        field("residual", Out::Number(d.residual)),
+    ])
+}
+
+/// `quarterCarResponse`'s result.
+pub fn quarter_response(r: &crate::analysis::control::quarter::QuarterResponse) -> Out<'_> {
+    let c = &r.car;
+    let p = &r.invariant;
+    Out::Record(vec![
+        field("car", Out::Record(vec![field("ms", Out::Number(c.ms)), field("mu", Out::Number(c.mu)), field("ks", Out::Number(c.ks)), field("cs", Out::Number(c.cs)), field("kt", Out::Number(c.kt))])),
+        field("frequencyHz", series(&r.frequency_hz)),
+        field("bodyAcceleration", series(&r.body_acceleration)),
+        field("suspensionTravel", series(&r.suspension_travel)),
+        field("tyreLoad", series(&r.tyre_load)),
+        field("force", series(&r.force)),
+        field("gain", Out::Series(Cow::Owned(r.gain.to_vec()))),
+        field(
+            "invariantPoints",
+            Out::Record(vec![
+                field("bodyAccelerationHz", Out::Number(p.body_acceleration_hz)),
+                field("bodyAcceleration", Out::Number(p.body_acceleration_gain)),
+                field("suspensionTravelHz", Out::Number(p.travel_hz)),
+                field("suspensionTravel", Out::Number(p.travel_gain)),
+            ]),
+        ),
+    ])
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -51,6 +51,11 @@ pub struct FrequencyResponse {
     /// Frequencies at which an undamped group is resonant (within 1e-9 of a natural frequency):
     /// the response is unbounded and reported as +∞ with phase 0.
     pub unbounded: Vec<f64>,
+    /// A controlled car's actuator forces F = −(Gq + iωGv)X, N, `[actuator][frequency]`: their
+    /// amplitude (empty for a passive car).
+    pub force_magnitude: Vec<Vec<f64>>,
+    /// Their phase relative to the sine reference, degrees.
+    pub force_phase_deg: Vec<Vec<f64>>,
 }
 
 /// Validates wheel inputs and returns (reference wheel, its amplitude).
@@ -197,6 +202,10 @@ pub fn frequency_response(system: &System, frequencies_hz: &[f64], wheels: &Whee
     let mut matrix = [C64::new(0.0, 0.0); MAX_DOF * MAX_DOF];
     let mut rhs = [C64::new(0.0, 0.0); MAX_DOF];
     let resonances = undamped_resonances(system);
+    let actuators = if system.feedback.is_some() { INPUTS } else { 0 };
+    let mut force_magnitude = vec![vec![0.0; count]; actuators];
+    let mut force_phase_deg = vec![vec![0.0; count]; actuators];
+    let mut x_all = [C64::new(0.0, 0.0); MAX_DOF];
     for (k, &f) in frequencies_hz.iter().enumerate() {
         let omega = 2.0 * PI * f;
         let mut singular = false;
@@ -205,6 +214,7 @@ pub fn frequency_response(system: &System, frequencies_hz: &[f64], wheels: &Whee
             if !at_resonance && solve_group(system, idx, omega, &y, &mut matrix, &mut rhs) {
                 for (r, &i) in idx.iter().enumerate() {
                     let x = rhs[r];
+                    x_all[i] = x;
                     // hypot: a response of 1e-170 m must not square to 0.
                     let m = x.norm();
                     magnitude[i][k] = m;
@@ -223,8 +233,16 @@ pub fn frequency_response(system: &System, frequencies_hz: &[f64], wheels: &Whee
         if singular {
             unbounded.push(f);
         }
+        if let Some(feedback) = &system.feedback {
+            for a in 0..INPUTS {
+                let force: C64 = (0..n).map(|i| -C64::new(feedback.gain_q[a][i], omega * feedback.gain_v[a][i]) * x_all[i]).sum();
+                let m = if singular { f64::INFINITY } else { force.norm() };
+                force_magnitude[a][k] = m;
+                force_phase_deg[a][k] = if m > 0.0 && m.is_finite() { force.arg().to_degrees() } else { 0.0 };
+            }
+        }
     }
-    Ok(FrequencyResponse { frequency_hz: frequencies_hz.to_vec(), magnitude, amplitude, phase_deg, reference_wheel, reference_amplitude, unbounded })
+    Ok(FrequencyResponse { frequency_hz: frequencies_hz.to_vec(), magnitude, amplitude, phase_deg, reference_wheel, reference_amplitude, unbounded, force_magnitude, force_phase_deg })
 }
 
 /// The wheel phases of a sinusoidal road of wavelength L (eq. 21: f = V/L): the rear wheels meet

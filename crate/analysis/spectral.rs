@@ -6,6 +6,7 @@
 //! road PSD of ISO 8608's spatial Gd(n). The RMS of an output is the square root of the integral
 //! of its PSD over a frequency band: exact for the linear model, with no random-seed noise.
 
+use crate::analysis::control::{Control, Feedback, Kinematics};
 use crate::analysis::frf::{MAX_FREQUENCIES, MAX_FREQUENCY_HZ};
 use crate::error::ModelError;
 use crate::inputs::road::N0;
@@ -27,8 +28,10 @@ const TRACKS: [(usize, usize); 2] = [(0, 2), (1, 3)];
 /// The outputs whose PSD and RMS are computed, in this order: the coordinates (MAX_DOF slots,
 /// the car's first n used), the body acceleration ẍ3, its ISO 2631-1 Wk-weighted value, the
 /// seat's acceleration ẍs and its weighted value (zero without a seat), the suspension travel at
-/// each corner (body corner minus axle end, m) and the dynamic tyre load at each wheel (N).
-pub const OUTPUTS: usize = MAX_DOF + 4 + 2 * INPUTS;
+/// each corner (body corner minus axle end, m), the dynamic tyre load at each wheel (N) and, for
+/// a controlled car, each actuator's force (N) and their power (the cross-spectrum of force and
+/// extension rate, whose integral is the mean power, W).
+pub const OUTPUTS: usize = ACTUATOR_POWER + 1;
 /// Output index of the body acceleration.
 pub const BODY_ACCELERATION: usize = MAX_DOF;
 /// Output index of the Wk-weighted body acceleration.
@@ -41,15 +44,20 @@ pub const WEIGHTED_SEAT_ACCELERATION: usize = MAX_DOF + 3;
 pub const SUSPENSION_TRAVEL: usize = MAX_DOF + 4;
 /// Output index of the dynamic tyre load at wheel r: `TYRE_LOAD + r`.
 pub const TYRE_LOAD: usize = MAX_DOF + 4 + INPUTS;
+/// Output index of actuator a's force: `ACTUATOR_FORCE + a`.
+pub const ACTUATOR_FORCE: usize = MAX_DOF + 4 + 2 * INPUTS;
+/// Output index of the actuators' power Σ F_a·ṡ_a (its "PSD" a cross-spectral density, W/Hz).
+pub const ACTUATOR_POWER: usize = ACTUATOR_FORCE + INPUTS;
 /// Index of the seat's bounce xs among the coordinates.
 const SEAT_BOUNCE: usize = crate::model::PAPER_DOF;
 
-/// Whether output `k` exists for a car with `n` coordinates: its coordinates, and the seat's
-/// accelerations only with the seat.
-pub fn output_present(k: usize, n: usize) -> bool {
+/// Whether output `k` exists for a car with `n` coordinates: its coordinates, the seat's
+/// accelerations only with the seat, the actuators' only on a controlled car.
+pub fn output_present(k: usize, n: usize, controlled: bool) -> bool {
     match k {
         _ if k < MAX_DOF => k < n,
         SEAT_ACCELERATION | WEIGHTED_SEAT_ACCELERATION => n > SEAT_BOUNCE,
+        _ if k >= ACTUATOR_FORCE => controlled,
         _ => true,
     }
 }
@@ -75,7 +83,9 @@ pub fn output_names() -> [&'static str; OUTPUTS] {
     for r in 0..INPUTS {
         names[SUSPENSION_TRAVEL + r] = ["suspensionTravel.y1", "suspensionTravel.y2", "suspensionTravel.y3", "suspensionTravel.y4"][r];
         names[TYRE_LOAD + r] = ["tyreLoad.y1", "tyreLoad.y2", "tyreLoad.y3", "tyreLoad.y4"][r];
+        names[ACTUATOR_FORCE + r] = ["actuatorForce.F1", "actuatorForce.F2", "actuatorForce.F3", "actuatorForce.F4"][r];
     }
+    names[ACTUATOR_POWER] = "actuatorPower";
     names
 }
 
@@ -235,6 +245,19 @@ impl Outputs {
             // Dynamic tyre force, compression positive: k1(y − u) + c1(ẏ − u̇).
             out[TYRE_LOAD + wheel] += g * (tyre * (u[wheel] - axle)).norm_sqr();
         }
+        if let Some(feedback) = &self.system.feedback {
+            // F = −(Gq + iωGv)·q; the power's cross-spectral density Re(F·conj(iω·s)).
+            for a in 0..INPUTS {
+                let mut force = C64::new(0.0, 0.0);
+                let mut extension = C64::new(0.0, 0.0);
+                for i in 0..MAX_DOF {
+                    force -= C64::new(feedback.gain_q[a][i], omega * feedback.gain_v[a][i]) * q[i];
+                    extension += q[i] * feedback.bu[a][i];
+                }
+                out[ACTUATOR_FORCE + a] += g * force.norm_sqr();
+                out[ACTUATOR_POWER] += g * (force * (extension * C64::new(0.0, omega)).conj()).re;
+            }
+        }
     }
 
     /// The one-sided PSD of every output at f (Hz) on a road; +∞ at an undamped resonance.
@@ -358,10 +381,11 @@ fn band_integrals(outputs: &Outputs, road: &RoadSpectrum, band: Band, peaks: &[f
         if converged || panels.len() >= MAX_PANELS {
             return total;
         }
-        // Halve the panel that contributes most to the worst output's relative error.
+        // Halve the panel that contributes most to the worst output's relative error (the
+        // actuators' power may be negative: its size is what counts).
         let worst = (0..OUTPUTS)
-            .filter(|&k| wanted[k] && total[k] > 0.0 && total[k].is_finite())
-            .fold((0, 0.0), |(wk, we), k| if error[k] / total[k] > we { (k, error[k] / total[k]) } else { (wk, we) })
+            .filter(|&k| wanted[k] && total[k] != 0.0 && total[k].is_finite())
+            .fold((0, 0.0), |(wk, we), k| if error[k] / total[k].abs() > we { (k, error[k] / total[k].abs()) } else { (wk, we) })
             .0;
         let i = (0..panels.len()).fold(0, |best, i| if panels[i].error[worst] > panels[best].error[worst] { i } else { best });
         let p = panels.swap_remove(i);
@@ -392,6 +416,10 @@ pub struct RideSpectrum {
     pub comfort: String,
     /// The car's number of coordinates (the outputs beyond them are absent).
     pub coordinates: usize,
+    /// Whether the car is controlled (the actuators' outputs are present).
+    pub controlled: bool,
+    /// The actuators' mean power, W (0 for a passive car).
+    pub mean_actuator_power: f64,
     /// The band of the RMS integrals, Hz.
     pub band: Band,
     /// The temporal frequencies a generated ISO 8608 road (`inputs::road`) covers at this
@@ -408,6 +436,8 @@ pub struct RideRms {
     pub static_load: [f64; INPUTS],
     /// Wheel-lift probabilities.
     pub wheel_lift_probability: [f64; INPUTS],
+    /// The actuators' mean power, W: the integral of their power's cross-spectral density.
+    pub mean_actuator_power: f64,
 }
 
 impl RideRms {
@@ -418,6 +448,10 @@ impl RideRms {
     /// The largest RMS suspension travel over the corners, m.
     pub fn suspension_travel(&self) -> f64 {
         (0..INPUTS).map(|r| self.rms[SUSPENSION_TRAVEL + r]).fold(0.0, f64::max)
+    }
+    /// The largest RMS actuator force over the corners, N.
+    pub fn actuator_force(&self) -> f64 {
+        (0..INPUTS).map(|a| self.rms[ACTUATOR_FORCE + a]).fold(0.0, f64::max)
     }
 }
 
@@ -444,7 +478,8 @@ pub fn ride_rms(system: &System, road: &RoadSpectrum, band: Band) -> Result<Ride
     ride_rms_of(system, road, band, &[true; OUTPUTS], &natural_frequencies(system)?)
 }
 
-/// The outputs a design map reports: the weighted acceleration, suspension travel and tyre load.
+/// The outputs a design map reports: the weighted acceleration, suspension travel, tyre load and
+/// the actuators' force and power.
 fn map_outputs() -> [bool; OUTPUTS] {
     std::array::from_fn(|k| k == WEIGHTED_BODY_ACCELERATION || k >= SUSPENSION_TRAVEL)
 }
@@ -461,7 +496,10 @@ fn ride_rms_of(system: &System, road: &RoadSpectrum, band: Band, wanted: &[bool;
     band.validate()?;
     let outputs = Outputs::new(system.clone());
     let squares = band_integrals(&outputs, road, band, peaks, wanted);
-    let rms = squares.map(|s| s.max(0.0).sqrt());
+    let mean_actuator_power = squares[ACTUATOR_POWER];
+    let mut rms = squares.map(|s| s.max(0.0).sqrt());
+    // The power's integral is a mean, not a mean square: it has no RMS.
+    rms[ACTUATOR_POWER] = 0.0;
     let static_load = static_tyre_loads(system);
     let wheel_lift_probability = std::array::from_fn(|r| {
         let sigma = rms[TYRE_LOAD + r];
@@ -471,7 +509,7 @@ fn ride_rms_of(system: &System, road: &RoadSpectrum, band: Band, wanted: &[bool;
             0.0
         }
     });
-    Ok(RideRms { rms, static_load, wheel_lift_probability })
+    Ok(RideRms { rms, static_load, wheel_lift_probability, mean_actuator_power })
 }
 
 /// The default PSD grid: 400 log-spaced frequencies over the band.
@@ -509,6 +547,8 @@ pub fn ride_spectrum(system: &System, road: &RoadSpectrum, band: Band, frequenci
         wheel_lift_probability: measures.wheel_lift_probability,
         comfort: comfort_band(measures.rms[comfort_output(system)]),
         coordinates: system.n(),
+        controlled: system.feedback.is_some(),
+        mean_actuator_power: measures.mean_actuator_power,
         band,
         generated_road_band: Band { low: crate::inputs::road::BAND.0 * road.speed, high: crate::inputs::road::BAND.1 * road.speed },
     })
@@ -532,8 +572,12 @@ pub struct RideSweep {
     pub tyre_load_ratio: Vec<f64>,
     /// The largest RMS suspension travel over the corners, per speed, m.
     pub suspension_travel_max: Vec<f64>,
+    /// The actuators' mean power per speed, W (zeros for a passive car).
+    pub mean_actuator_power: Vec<f64>,
     /// The car's number of coordinates (the outputs beyond them are absent).
     pub coordinates: usize,
+    /// Whether the car is controlled.
+    pub controlled: bool,
 }
 
 /// The ride measures at each speed (the road's own `speed` is not used).
@@ -548,7 +592,9 @@ pub fn ride_vs_speed(system: &System, road: &RoadSpectrum, speeds_mps: &[f64], b
         wheel_lift_probability: vec![Vec::with_capacity(speeds_mps.len()); INPUTS],
         tyre_load_ratio: Vec::with_capacity(speeds_mps.len()),
         suspension_travel_max: Vec::with_capacity(speeds_mps.len()),
+        mean_actuator_power: Vec::with_capacity(speeds_mps.len()),
         coordinates: system.n(),
+        controlled: system.feedback.is_some(),
     };
     for (i, &v) in speeds_mps.iter().enumerate() {
         let at = RoadSpectrum { speed: v, ..*road };
@@ -570,6 +616,7 @@ pub fn ride_vs_speed(system: &System, road: &RoadSpectrum, speeds_mps: &[f64], b
         }
         sweep.tyre_load_ratio.push(m.tyre_load_ratio());
         sweep.suspension_travel_max.push(m.suspension_travel());
+        sweep.mean_actuator_power.push(m.mean_actuator_power);
     }
     Ok(sweep)
 }
@@ -598,11 +645,17 @@ pub struct RideMap {
     pub suspension_travel: Vec<f64>,
     /// Largest wheel-lift probability over the wheels.
     pub wheel_lift_probability: Vec<f64>,
+    /// Largest RMS actuator force over the corners, N (zeros for a passive car).
+    pub actuator_force: Vec<f64>,
+    /// The actuators' mean power, W.
+    pub mean_actuator_power: Vec<f64>,
 }
 
-/// The ride measures over a grid of two parameters (y outer, x inner); a cell whose car is
-/// invalid is refused with the axis and value that make it so.
-pub fn ride_map(base: &Parameters, road: &RoadSpectrum, x: &MapAxis, y: &MapAxis, band: Band) -> Result<RideMap, ModelError> {
+/// The ride measures over a grid of two parameters (y outer, x inner) under a controller; a cell
+/// whose car is invalid is refused with the axis and value that make it so. Skyhook, groundhook
+/// and the hybrid act on each cell's own car; an LQR gain is designed once, for the base car, and
+/// applied to every cell (one controller on varied hardware, and a map at the speed of one design).
+pub fn ride_map(base: &Parameters, road: &RoadSpectrum, x: &MapAxis, y: &MapAxis, band: Band, control: &Control) -> Result<RideMap, ModelError> {
     road.validate()?;
     band.validate()?;
     for (axis, field) in [(x, "x"), (y, "y")] {
@@ -620,7 +673,20 @@ pub fn ride_map(base: &Parameters, road: &RoadSpectrum, x: &MapAxis, y: &MapAxis
     if cells > MAX_MAP_CELLS {
         return Err(ModelError::option("x.values", format!("{} × {} cells", x.values.len(), y.values.len()), format!("at most {MAX_MAP_CELLS} cells")));
     }
-    let mut map = RideMap { x: x.clone(), y: y.clone(), weighted_body_acceleration: Vec::with_capacity(cells), tyre_load_ratio: Vec::with_capacity(cells), suspension_travel: Vec::with_capacity(cells), wheel_lift_probability: Vec::with_capacity(cells) };
+    let mut map = RideMap {
+        x: x.clone(),
+        y: y.clone(),
+        weighted_body_acceleration: Vec::with_capacity(cells),
+        tyre_load_ratio: Vec::with_capacity(cells),
+        suspension_travel: Vec::with_capacity(cells),
+        wheel_lift_probability: Vec::with_capacity(cells),
+        actuator_force: Vec::with_capacity(cells),
+        mean_actuator_power: Vec::with_capacity(cells),
+    };
+    let designed = match control {
+        Control::Lqr(_) => control.feedback(&System::new(base)?)?,
+        _ => None,
+    };
     for (j, &vy) in y.values.iter().enumerate() {
         for (i, &vx) in x.values.iter().enumerate() {
             let cell = |axis: &'static str, k: usize| {
@@ -630,12 +696,19 @@ pub fn ride_map(base: &Parameters, road: &RoadSpectrum, x: &MapAxis, y: &MapAxis
                 }
             };
             let p = base.with(&x.name, vx).map_err(cell("x", i))?.with(&y.name, vy).map_err(cell("y", j))?;
-            let system = System::new(&p)?;
+            let passive = System::new(&p)?;
+            let system = match &designed {
+                // The base car's gain on this cell's car, through this cell's actuator kinematics.
+                Some(gain) => passive.with_feedback(Feedback { bu: Kinematics::of(&passive).bu, ..gain.clone() }),
+                None => control.closed_loop(&passive)?,
+            };
             let m = ride_rms_of(&system, road, band, &map_outputs(), &natural_frequencies(&system)?)?;
             map.weighted_body_acceleration.push(m.rms[WEIGHTED_BODY_ACCELERATION]);
             map.tyre_load_ratio.push(m.tyre_load_ratio());
             map.suspension_travel.push(m.suspension_travel());
             map.wheel_lift_probability.push(m.wheel_lift_probability.iter().fold(0.0f64, |a, &b| a.max(b)));
+            map.actuator_force.push(m.actuator_force());
+            map.mean_actuator_power.push(m.mean_actuator_power);
         }
     }
     Ok(map)
@@ -670,7 +743,7 @@ mod tests {
         let s = ride_spectrum(&soft, &rd, Band::default(), &[1.0]).unwrap();
         assert!(s.rms[SEAT_ACCELERATION] < s.rms[BODY_ACCELERATION], "{} vs {}", s.rms[SEAT_ACCELERATION], s.rms[BODY_ACCELERATION]);
         // Without a seat those outputs are absent.
-        assert!(!output_present(SEAT_ACCELERATION, 7) && output_present(SEAT_ACCELERATION, 8));
+        assert!(!output_present(SEAT_ACCELERATION, 7, false) && output_present(SEAT_ACCELERATION, 8, false));
     }
 
     #[test]
@@ -687,7 +760,7 @@ mod tests {
         // Linearity: RMS ∝ √Gd(n0); class D is 4× class C.
         let c = ride_rms(&paper(), &road("C", 25.0, TrackModel::Independent), Band::default()).unwrap();
         let d = ride_rms(&paper(), &road("D", 25.0, TrackModel::Independent), Band::default()).unwrap();
-        for k in (0..OUTPUTS).filter(|&k| output_present(k, 7)) {
+        for k in (0..OUTPUTS).filter(|&k| output_present(k, 7, false)) {
             assert!((d.rms[k] / c.rms[k] - 2.0).abs() < 1e-9, "{}: {}", output_names()[k], d.rms[k] / c.rms[k]);
         }
     }
@@ -713,7 +786,7 @@ mod tests {
                 sum[o] += w * s[o] * f;
             }
         }
-        for o in (0..OUTPUTS).filter(|&o| output_present(o, 7)) {
+        for o in (0..OUTPUTS).filter(|&o| output_present(o, 7, false)) {
             let reference = sum[o].sqrt();
             assert!((fast.rms[o] / reference - 1.0).abs() < 1e-6, "{}: {} vs {}", output_names()[o], fast.rms[o], reference);
         }
@@ -751,7 +824,7 @@ mod tests {
                 other => panic!("unknown line kind {other}"),
             }
         }
-        assert_eq!(checked, 3 * 2 * 3 * (0..OUTPUTS).filter(|&k| output_present(k, 7)).count());
+        assert_eq!(checked, 3 * 2 * 3 * (0..OUTPUTS).filter(|&k| output_present(k, 7, false)).count());
         eprintln!("worst relative difference from the NumPy reference: {worst:e}");
     }
 
@@ -821,7 +894,7 @@ mod tests {
         let rd = road("C", 20.0, TrackModel::Independent);
         let x = MapAxis { name: "k2".into(), values: vec![30_000.0, 60_000.0] };
         let y = MapAxis { name: "c2".into(), values: vec![1000.0, 3000.0] };
-        let map = ride_map(&base, &rd, &x, &y, Band::default()).unwrap();
+        let map = ride_map(&base, &rd, &x, &y, Band::default(), &Control::Passive).unwrap();
         let p = base.with("k2", 60_000.0).unwrap().with("c2", 1000.0).unwrap();
         let single = ride_rms(&System::new(&p).unwrap(), &rd, Band::default()).unwrap();
         // The map integrates only what it reports, to the same tolerance.

@@ -1,6 +1,7 @@
 //! One transient run as the page shows it: the trajectory, its ride measures, the integrator used
 //! and every warning of both.
 
+use crate::analysis::control::{ActuatorRecord, Control, Kinematics};
 use crate::analysis::transient::{self, contact::ContactRecord, Method, TransientOptions, Trajectory, TyreContact};
 use crate::error::ModelError;
 use crate::measures::ride::{ride_measures_with, RideMeasures};
@@ -21,6 +22,10 @@ pub struct TransientRecord {
     pub tyre_contact: TyreContact,
     /// With unilateral tyres and a wheel that lifted: the lift-offs, touch-downs and energy terms.
     pub contact: Option<ContactRecord>,
+    /// The controller's kind ("passive", "skyhook", …).
+    pub control: &'static str,
+    /// A controlled car's actuator forces and power, with their measures.
+    pub actuator: Option<ActuatorRecord>,
 }
 
 /// Integrates the motion and measures the ride.
@@ -33,5 +38,28 @@ pub fn transient_record_with(system: &System, options: &TransientOptions, tyre_c
     let (trajectory, contact) = transient::integrate_with_contact(system, options, tyre_contact)?;
     let (ride, ride_warnings) = ride_measures_with(system, &trajectory, contact.as_ref().map(|c| c.tyre_force.as_slice()));
     let warnings = trajectory.warnings.iter().chain(&ride_warnings).cloned().collect();
-    Ok(TransientRecord { trajectory, ride, method: options.method, warnings, tyre_contact, contact })
+    Ok(TransientRecord { trajectory, ride, method: options.method, warnings, tyre_contact, contact, control: "passive", actuator: None })
+}
+
+/// The same under a controller: a linear law integrates the closed loop (its actuator forces
+/// read back from the motion, F = −Gq q − Gv q̇), semi-active dampers the nonlinear car by RK4.
+pub fn transient_record_controlled(system: &System, options: &TransientOptions, tyre_contact: TyreContact, control: &Control) -> Result<TransientRecord, ModelError> {
+    let mut record = match control {
+        Control::SemiActive(semi) => {
+            let (trajectory, contact) = transient::integrate_semi_active(system, options, tyre_contact, semi)?;
+            let lifted = !contact.events.is_empty();
+            let (ride, ride_warnings) = ride_measures_with(system, &trajectory, lifted.then_some(contact.tyre_force.as_slice()));
+            let warnings = trajectory.warnings.iter().chain(&ride_warnings).cloned().collect();
+            let actuator = ActuatorRecord::new(contact.damper_force.clone(), &Kinematics::of(system).bu, &trajectory.velocity);
+            TransientRecord { trajectory, ride, method: Method::Rk4, warnings, tyre_contact, contact: lifted.then_some(contact), control: "passive", actuator: Some(actuator) }
+        }
+        _ => {
+            let closed = control.closed_loop(system)?;
+            let mut record = transient_record_with(&closed, options, tyre_contact)?;
+            record.actuator = closed.feedback.as_deref().map(|f| ActuatorRecord::of_feedback(f, &record.trajectory.displacement, &record.trajectory.velocity));
+            record
+        }
+    };
+    record.control = control.name();
+    Ok(record)
 }

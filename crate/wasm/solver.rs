@@ -104,10 +104,26 @@ impl Car {
         to_js(&output::modes(self.table()?))
     }
 
-    /// Damped modes from the state-space eigenvalues of each group, each with its undamped mode's id.
+    /// Damped modes from the state-space eigenvalues of each group, each with its undamped mode's
+    /// id; with `{ control }` the closed loop's poles (the solver module only).
     #[wasm_bindgen(js_name = dampedModes)]
-    pub fn damped_modes(&self) -> JsResult {
-        to_js(&output::damped(self.table()?))
+    pub fn damped_modes(&self, options: JsValue) -> JsResult {
+        if options.is_undefined() || options.is_null() {
+            return to_js(&output::damped(self.table()?));
+        }
+        let value = super::options(&options)?;
+        crate::options::keys_only(&value, &["control"]).map_err(js_error)?;
+        match read::control(&value).map_err(js_error)? {
+            crate::analysis::control::Control::Passive => to_js(&output::damped(self.table()?)),
+            #[cfg(feature = "solver")]
+            control => {
+                let closed = control.closed_loop(&self.system).map_err(js_error)?;
+                let damped = modal::damped_modes(&closed).map_err(js_error)?;
+                to_js(&output::damped(&identity::identify(&closed, self.natural()?.to_vec(), damped)))
+            }
+            #[cfg(not(feature = "solver"))]
+            _ => Err(js_error(crate::error::ModelError::option("control.kind", "a controller", "\"passive\" in the first-view module: the solver module computes a controlled car's poles"))),
+        }
     }
 
 }
@@ -116,6 +132,37 @@ impl Car {
 #[cfg(feature = "solver")]
 #[wasm_bindgen]
 impl Car {
+    /// This car under the `control` of an analysis' options: the closed loop of a linear law, or
+    /// the car itself when passive (borrowed, not copied).
+    fn controlled(&self, value: &crate::options::Value) -> Result<std::borrow::Cow<'_, System>, JsValue> {
+        match read::control(value).map_err(js_error)? {
+            crate::analysis::control::Control::Passive => Ok(std::borrow::Cow::Borrowed(&self.system)),
+            control => control.closed_loop(&self.system).map(std::borrow::Cow::Owned).map_err(js_error),
+        }
+    }
+
+    /// The LQ-optimal actuator gain for the weights `{ heave, pitch, roll, travel, tyre, force }`
+    /// (missing ones take the defaults), with its closed-loop poles and the cost's Q, R and N.
+    #[wasm_bindgen(js_name = lqrDesign)]
+    pub fn lqr_design(&self, weights: JsValue) -> JsResult {
+        let w = read::lqr_weights(&super::options(&weights)?, "weights").map_err(js_error)?;
+        let design = crate::analysis::control::lqr::design(&self.system, &w).map_err(js_error)?;
+        Ok(out_to_js(&output::lqr_design(&design, self.system.n())))
+    }
+
+    /// The front quarter car under a controller `{ control, frequenciesHz }`: body acceleration,
+    /// suspension travel, tyre load and force per metre of road, and Hedrick & Butsuen's
+    /// invariant points.
+    #[wasm_bindgen(js_name = quarterCarResponse)]
+    pub fn quarter_car_response(&self, options: JsValue) -> JsResult {
+        let value = super::options(&options)?;
+        let frequencies = read::quarter_car(&value).map_err(js_error)?;
+        let control = read::control(&value).map_err(js_error)?;
+        let car = crate::analysis::control::quarter::QuarterCar::front(&self.system.params);
+        let r = crate::analysis::control::quarter::quarter_response(&car, &control, &frequencies).map_err(js_error)?;
+        Ok(out_to_js(&output::quarter_response(&r)))
+    }
+
     /// The paper's matrix iteration with sweeping, per group, with its convergence history.
     #[wasm_bindgen(js_name = matrixIteration)]
     pub fn matrix_iteration(&self, options: JsValue) -> JsResult {
@@ -134,32 +181,36 @@ impl Car {
     /// Steady-state response to harmonic road input (section 4), nondimensional as in eq. (24).
     #[wasm_bindgen(js_name = frequencyResponse)]
     pub fn frequency_response(&self, options: JsValue) -> JsResult {
-        let (frequencies, wheels) = read::frequency_response(&super::options(&options)?).map_err(js_error)?;
-        let r = frf::frequency_response(&self.system, &frequencies, &wheels).map_err(js_error)?;
+        let value = super::options(&options)?;
+        let (frequencies, wheels) = read::frequency_response(&value).map_err(js_error)?;
+        let r = frf::frequency_response(&*self.controlled(&value)?, &frequencies, &wheels).map_err(js_error)?;
         Ok(out_to_js(&Out::Record(output::frequency_response(&r))))
     }
 
     /// The paper's method: RK4 to steady state at each frequency, as a cross-check.
     #[wasm_bindgen(js_name = frequencyResponseRk4)]
     pub fn frequency_response_rk4(&self, options: JsValue) -> JsResult {
-        let (frequencies, wheels) = read::frequency_response(&super::options(&options)?).map_err(js_error)?;
-        let r = frf_rk4::frequency_response_rk4(&self.system, &frequencies, &wheels).map_err(js_error)?;
+        let value = super::options(&options)?;
+        let (frequencies, wheels) = read::frequency_response(&value).map_err(js_error)?;
+        let r = frf_rk4::frequency_response_rk4(&*self.controlled(&value)?, &frequencies, &wheels).map_err(js_error)?;
         Ok(out_to_js(&output::frequency_response_rk4(&r)))
     }
 
     /// Steady-state motion at one frequency, physical units, for animating the forced response.
     #[wasm_bindgen(js_name = forcedShape)]
     pub fn forced_shape(&self, options: JsValue) -> JsResult {
-        let (frequency, wheels) = read::forced_shape(&super::options(&options)?).map_err(js_error)?;
-        let r = frf::forced_shape(&self.system, frequency, &wheels).map_err(js_error)?;
+        let value = super::options(&options)?;
+        let (frequency, wheels) = read::forced_shape(&value).map_err(js_error)?;
+        let r = frf::forced_shape(&*self.controlled(&value)?, frequency, &wheels).map_err(js_error)?;
         Ok(out_to_js(&output::forced_shape(&r)))
     }
 
     /// The response to a sinusoidal road of one wavelength over a range of speeds (eq. 21: f = V/L).
     #[wasm_bindgen(js_name = roadSpeedResponse)]
     pub fn road_speed_response(&self, options: JsValue) -> JsResult {
-        let opts = read::road_speed(&super::options(&options)?).map_err(js_error)?;
-        let r = frf::road_speed_response(&self.system, &opts, self.names()?).map_err(js_error)?;
+        let value = super::options(&options)?;
+        let opts = read::road_speed(&value).map_err(js_error)?;
+        let r = frf::road_speed_response(&*self.controlled(&value)?, &opts, self.names()?).map_err(js_error)?;
         Ok(out_to_js(&output::road_speed_response(&r)))
     }
 
@@ -171,32 +222,37 @@ impl Car {
         let opts = read::transient(&value, &self.system).map_err(js_error)?;
         let outputs = read::outputs(&value, &output::TRANSIENT_SERIES).map_err(js_error)?;
         let contact = read::tyre_contact(&value).map_err(js_error)?;
-        let record = crate::measures::record::transient_record_with(&self.system, &opts, contact).map_err(js_error)?;
+        let control = read::control(&value).map_err(js_error)?;
+        let record = crate::measures::record::transient_record_controlled(&self.system, &opts, contact, &control).map_err(js_error)?;
         Ok(out_to_js(&output::transient(&record, outputs.as_deref())))
     }
 
     /// Ride on an ISO 8608 random road in the frequency domain: PSDs, RMS, loads and comfort.
     #[wasm_bindgen(js_name = rideSpectrum)]
     pub fn ride_spectrum(&self, options: JsValue) -> JsResult {
-        let (road, band, grid) = read::ride_spectrum(&super::options(&options)?).map_err(js_error)?;
+        let value = super::options(&options)?;
+        let (road, band, grid) = read::ride_spectrum(&value).map_err(js_error)?;
         let grid = grid.unwrap_or_else(|| spectral::default_grid(band));
-        let r = spectral::ride_spectrum(&self.system, &road, band, &grid).map_err(js_error)?;
+        let r = spectral::ride_spectrum(&*self.controlled(&value)?, &road, band, &grid).map_err(js_error)?;
         Ok(out_to_js(&output::ride_spectrum(&r)))
     }
 
     /// The spectral ride measures against speed.
     #[wasm_bindgen(js_name = rideVsSpeed)]
     pub fn ride_vs_speed(&self, options: JsValue) -> JsResult {
-        let (road, speeds, band) = read::ride_vs_speed(&super::options(&options)?).map_err(js_error)?;
-        let r = spectral::ride_vs_speed(&self.system, &road, &speeds, band).map_err(js_error)?;
+        let value = super::options(&options)?;
+        let (road, speeds, band) = read::ride_vs_speed(&value).map_err(js_error)?;
+        let r = spectral::ride_vs_speed(&*self.controlled(&value)?, &road, &speeds, band).map_err(js_error)?;
         Ok(out_to_js(&output::ride_vs_speed(&r)))
     }
 
     /// A design map: the spectral ride measures over a grid of two parameters.
     #[wasm_bindgen(js_name = rideMap)]
     pub fn ride_map(&self, options: JsValue) -> JsResult {
-        let (road, x, y, band) = read::ride_map(&super::options(&options)?).map_err(js_error)?;
-        let r = spectral::ride_map(&self.system.params, &road, &x, &y, band).map_err(js_error)?;
+        let value = super::options(&options)?;
+        let (road, x, y, band) = read::ride_map(&value).map_err(js_error)?;
+        let control = read::control(&value).map_err(js_error)?;
+        let r = spectral::ride_map(&self.system.params, &road, &x, &y, band, &control).map_err(js_error)?;
         Ok(out_to_js(&output::ride_map(&r)))
     }
 }
@@ -221,10 +277,25 @@ pub fn matrix_iteration(params: JsValue, options: JsValue) -> JsResult {
     Car::new(params)?.matrix_iteration(options)
 }
 
-/// Damped modes from the eigenvalues of the state-space matrix of each group.
+/// Damped modes from the eigenvalues of the state-space matrix of each group; with `{ control }`
+/// the closed loop's poles (the solver module only).
 #[wasm_bindgen(js_name = dampedModes)]
-pub fn damped_modes(params: JsValue) -> JsResult {
-    Car::new(params)?.damped_modes()
+pub fn damped_modes(params: JsValue, options: JsValue) -> JsResult {
+    Car::new(params)?.damped_modes(options)
+}
+
+/// The LQ-optimal actuator gain of a car for the weights, with its closed-loop poles.
+#[cfg(feature = "solver")]
+#[wasm_bindgen(js_name = lqrDesign)]
+pub fn lqr_design(params: JsValue, weights: JsValue) -> JsResult {
+    Car::new(params)?.lqr_design(weights)
+}
+
+/// The front quarter car under a controller, with Hedrick & Butsuen's invariant points.
+#[cfg(feature = "solver")]
+#[wasm_bindgen(js_name = quarterCarResponse)]
+pub fn quarter_car_response(params: JsValue, options: JsValue) -> JsResult {
+    Car::new(params)?.quarter_car_response(options)
 }
 
 /// Quarter-car and half-car reductions (paper, Figure 1) with their natural frequencies.

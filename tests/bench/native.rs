@@ -109,7 +109,7 @@ fn main() {
     let axis = |name: &str, low: f64, high: f64| MapAxis { name: name.into(), values: (0..40).map(|i| low + (high - low) * i as f64 / 39.0).collect() };
     let (kx, cy) = (axis("k2", 15_000.0, 120_000.0), axis("c2", 300.0, 6_000.0));
     let map = median_ms(3, || {
-        ride_map(&p, &road, &kx, &cy, band).unwrap();
+        ride_map(&p, &road, &kx, &cy, band, &fullcar::analysis::control::Control::Passive).unwrap();
     });
     println!("native (median ms)");
     println!("  modal analysis (assembly + eigen)      {modes:8.4}");

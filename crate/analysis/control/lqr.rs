@@ -57,16 +57,21 @@ impl LqrWeights {
 
     /// Refuses weights that leave the problem ill-posed, at `control.weights.<name>`.
     pub fn validate(&self) -> Result<(), ModelError> {
+        self.validate_at("control.weights")
+    }
+
+    /// The same, naming the fields under `path` (`weights` for `lqrDesign`).
+    pub fn validate_at(&self, path: &str) -> Result<(), ModelError> {
         for (name, w) in Self::NAMES.iter().zip(self.values()) {
             if !(w.is_finite() && (0.0..=MAX_WEIGHT).contains(&w)) {
-                return Err(ModelError::option(format!("control.weights.{name}"), w, "a weight from 0 to 1e12").with_range(0.0, MAX_WEIGHT, ""));
+                return Err(ModelError::option(format!("{path}.{name}"), w, "a weight from 0 to 1e12").with_range(0.0, MAX_WEIGHT, ""));
             }
         }
         if !(self.force > 0.0) {
-            return Err(ModelError::option("control.weights.force", self.force, "a weight > 0: a force that costs nothing would be unbounded").with_min(f64::MIN_POSITIVE, ""));
+            return Err(ModelError::option(format!("{path}.force"), self.force, "a weight > 0: a force that costs nothing would be unbounded").with_min(f64::MIN_POSITIVE, ""));
         }
         if self.values()[..5].iter().all(|&w| w == 0.0) {
-            return Err(ModelError::option("control.weights", "every output weight 0", "at least one of heave, pitch, roll, travel and tyre > 0: with nothing to gain the best force is none"));
+            return Err(ModelError::option(path, "every output weight 0", "at least one of heave, pitch, roll, travel and tyre > 0: with nothing to gain the best force is none"));
         }
         Ok(())
     }

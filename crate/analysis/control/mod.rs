@@ -368,3 +368,75 @@ mod tests {
         assert_eq!(e.field(), Some("control.kind"));
     }
 }
+
+#[cfg(test)]
+mod transient_tests {
+    use super::*;
+    use crate::analysis::transient::{Method, TransientOptions, TyreContact};
+    use crate::inputs::signals::{Signal, WheelSignals};
+    use crate::measures::record::{transient_record_controlled, transient_record_with};
+    use crate::model::params::Parameters;
+
+    fn bumps() -> WheelSignals {
+        let mut w = WheelSignals::none();
+        for (r, (height, delay)) in [(0.05, 0.1), (0.03, 0.1), (0.05, 0.45), (0.03, 0.45)].into_iter().enumerate() {
+            w.0[r].push(Signal::HalfSine { height, duration: 0.15, delay });
+        }
+        w
+    }
+
+    fn options(method: Method, h: f64) -> TransientOptions {
+        TransientOptions { duration: 3.0, time_step: h, method, wheels: bumps(), initial_displacement: [0.0; MAX_DOF], initial_velocity: [0.0; MAX_DOF] }
+    }
+
+    #[test]
+    fn a_passive_control_option_gives_the_passive_run_bit_for_bit() {
+        let s = System::new(&Parameters::default()).unwrap();
+        let plain = transient_record_with(&s, &options(Method::Exact, 1e-3), TyreContact::Linear).unwrap();
+        let passive = transient_record_controlled(&s, &options(Method::Exact, 1e-3), TyreContact::Linear, &Control::Passive).unwrap();
+        assert_eq!(plain.trajectory.displacement, passive.trajectory.displacement);
+        assert_eq!(plain.ride.weighted_acceleration, passive.ride.weighted_acceleration);
+        assert!(passive.actuator.is_none());
+    }
+
+    #[test]
+    fn a_controlled_run_by_the_exponential_agrees_with_rk4_and_its_forces_follow_the_law() {
+        // Two integrators of the closed loop: the exact map and RK4 at a tenth of the step. The
+        // exact map holds the half-sine bumps linearly between samples, an error of about
+        // (ωh)²/12 ≈ 4e-5 of the peak for their 21 rad/s at h = 1 ms.
+        let s = System::new(&Parameters::default()).unwrap();
+        for control in [Control::Skyhook { gain: 2000.0 }, Control::Lqr(LqrWeights::default())] {
+            let exact = transient_record_controlled(&s, &options(Method::Exact, 1e-3), TyreContact::Linear, &control).unwrap();
+            let rk4 = transient_record_controlled(&s, &options(Method::Rk4, 1e-4), TyreContact::Linear, &control).unwrap();
+            let peak = exact.trajectory.displacement[2].iter().fold(0.0f64, |m, x| m.max(x.abs()));
+            for k in (0..exact.trajectory.time.len()).step_by(50) {
+                let d = (exact.trajectory.displacement[2][k] - rk4.trajectory.displacement[2][10 * k]).abs();
+                assert!(d < 1e-4 * peak, "{control:?} t = {}: {d}", exact.trajectory.time[k]);
+            }
+            let a = exact.actuator.unwrap();
+            assert!(a.force_rms.iter().all(|f| *f > 0.0));
+            if let Control::Skyhook { gain } = control {
+                // F1 = −gain·ż1 at every sample, ż1 the front right corner's velocity.
+                let k = Kinematics::of(&s);
+                for j in (0..exact.trajectory.time.len()).step_by(37) {
+                    let z: f64 = (0..7).map(|i| k.corner[0][i] * exact.trajectory.velocity[i][j]).sum();
+                    assert!((a.force[0][j] + gain * z).abs() <= 1e-9 * gain * 1.0f64.max(z.abs()));
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn semi_active_dampers_only_dissipate_and_stay_within_their_bounds() {
+        let s = System::new(&Parameters::default()).unwrap();
+        for switching in [Switching::Continuous, Switching::OnOff] {
+            let semi = SemiActive { law: SemiActiveLaw::Skyhook, gain: 3000.0, c_min: 300.0, c_max: 5000.0, switching };
+            let r = transient_record_controlled(&s, &options(Method::Rk4, 1e-3), TyreContact::Linear, &Control::SemiActive(semi)).unwrap();
+            let a = r.actuator.unwrap();
+            // A damper's power F·ṡ is never positive.
+            assert!(a.power.iter().all(|&p| p <= 1e-9), "{}", a.power.iter().fold(f64::MIN, |m, &p| m.max(p)));
+            assert!(a.mean_power < 0.0);
+            assert!(r.trajectory.displacement[2].iter().all(|x| x.is_finite()));
+        }
+    }
+}

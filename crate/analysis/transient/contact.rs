@@ -11,8 +11,14 @@
 //! bisection on the RK4 solution to rounding. Beside the motion it integrates the work the tyres
 //! do on the axles and the energy the suspension's dampers dissipate, so that the energy
 //! bookkeeping can be checked: E(t) − E(0) = W_tyres(t) − D(t), E the car's energy above the tyres.
+//!
+//! The same integrator carries the semi-active dampers (`crate::analysis::control::SemiActive`):
+//! each corner's suspension damper is taken out of the linear part and acts as c(t)·(ż − u̇), its
+//! coefficient set by its law at every stage from the state; its dissipation joins D(t). With
+//! linear tyres no wheel ever switches.
 
 use super::{Trajectory, TransientOptions};
+use crate::analysis::control::{Kinematics, SemiActive};
 use crate::error::ModelError;
 use crate::measures::ride::{point_row, static_tyre_loads};
 use crate::model::assembly::System;
@@ -41,6 +47,8 @@ pub struct ContactRecord {
     /// Each tyre's dynamic force on its axle end, N, per sample: F − F_s, so that F_s plus it is
     /// the total tyre force, never negative.
     pub tyre_force: Vec<Vec<f64>>,
+    /// With semi-active dampers: each one's force on its body corner, N, per sample (else empty).
+    pub damper_force: Vec<Vec<f64>>,
 }
 
 /// The state integrated: q, q̇, and the two energy accumulators.
@@ -63,10 +71,12 @@ struct Split {
     k1: f64,
     c1: f64,
     static_load: [f64; INPUTS],
+    /// The semi-active dampers with the corners' and axle ends' rows, where the car has them.
+    semi: Option<(SemiActive, Kinematics)>,
 }
 
 impl Split {
-    fn new(system: &System) -> Result<Split, ModelError> {
+    fn new(system: &System, semi: Option<&SemiActive>) -> Result<Split, ModelError> {
         let n = system.n();
         let p = &system.params;
         let mut inverse_mass = [0.0; MAX_DOF];
@@ -82,14 +92,36 @@ impl Split {
         }
         let mut stiffness = [[0.0; MAX_DOF]; MAX_DOF];
         let mut damping = [[0.0; MAX_DOF]; MAX_DOF];
+        let kinematics = Kinematics::of(system);
+        // A semi-active car's suspension dampers (c2 front, c3 rear, along each corner's extension)
+        // leave the linear part: their laws act in `derivative`.
+        let suspension = |r: usize| if semi.is_some() { if r < 2 { p.c2 } else { p.c3 } } else { 0.0 };
         for i in 0..n {
             for j in 0..n {
                 let tyres: f64 = axle.iter().map(|a| a[i] * a[j]).sum();
+                let dampers: f64 = (0..INPUTS).map(|r| suspension(r) * kinematics.bu[r][i] * kinematics.bu[r][j]).sum();
                 stiffness[i][j] = system.loop_stiffness[(i, j)] - p.k1 * tyres;
-                damping[i][j] = system.loop_damping[(i, j)] - p.c1 * tyres;
+                damping[i][j] = system.loop_damping[(i, j)] - p.c1 * tyres - dampers;
             }
         }
-        Ok(Split { n, inverse_mass, stiffness, damping, axle, k1: p.k1, c1: p.c1, static_load: static_tyre_loads(system) })
+        Ok(Split { n, inverse_mass, stiffness, damping, axle, k1: p.k1, c1: p.c1, static_load: static_tyre_loads(system), semi: semi.map(|s| (*s, kinematics)) })
+    }
+
+    /// Each semi-active damper's force on its body corner at a state, −c·(ż − u̇), and the power
+    /// they dissipate (zeros without them).
+    fn dampers(&self, v: &[f64; MAX_DOF]) -> ([f64; INPUTS], f64) {
+        let Some((law, k)) = &self.semi else { return ([0.0; INPUTS], 0.0) };
+        let mut force = [0.0; INPUTS];
+        let mut dissipated = 0.0;
+        for r in 0..INPUTS {
+            let corner: f64 = (0..self.n).map(|i| k.corner[r][i] * v[i]).sum();
+            let axle: f64 = (0..self.n).map(|i| k.axle[r][i] * v[i]).sum();
+            let rate = corner - axle;
+            let c = law.coefficient(corner, axle, rate);
+            force[r] = -c * rate;
+            dissipated += c * rate * rate;
+        }
+        (force, dissipated)
     }
 
     fn axle_end(&self, r: usize, x: &[f64; MAX_DOF]) -> f64 {
@@ -119,8 +151,15 @@ impl Split {
                 force[i] += self.axle[r][i] * f;
             }
         }
+        let (dampers, mut dissipated) = self.dampers(&s.v);
+        if let Some((_, k)) = &self.semi {
+            for (r, f) in dampers.iter().enumerate() {
+                for i in 0..self.n {
+                    force[i] += k.bu[r][i] * f;
+                }
+            }
+        }
         let mut a = [0.0; MAX_DOF];
-        let mut dissipated = 0.0;
         for i in 0..self.n {
             let mut fi = force[i];
             for j in 0..self.n {
@@ -191,11 +230,16 @@ fn rk4(split: &Split, options: &TransientOptions, s: &State, t: f64, h: f64, ins
 struct Contact {
     on: [bool; INPUTS],
     armed: [bool; INPUTS],
+    /// Whether the tyres can lift at all (linear tyres never switch).
+    unilateral: bool,
 }
 
 impl Contact {
     /// Which wheels switch at the end of a stretch that reached state `s` with road `road`.
     fn switching(&self, split: &Split, s: &State, road: &Road) -> [bool; INPUTS] {
+        if !self.unilateral {
+            return [false; INPUTS];
+        }
         std::array::from_fn(|r| {
             let (dynamic, spring) = split.tyre(r, s, road, self.on[r]);
             if self.on[r] {
@@ -207,23 +251,30 @@ impl Contact {
     }
 }
 
-/// Integrates the whole car with unilateral tyres over the trajectory's samples, overwriting its
-/// motion, accelerations and energy; `limit` is RK4's stability limit for the car in contact.
-pub(super) fn integrate(system: &System, options: &TransientOptions, breakpoints: &[(usize, Vec<f64>)], limit: f64, out: &mut Trajectory) -> Result<ContactRecord, ModelError> {
-    let split = Split::new(system)?;
+/// Integrates the whole car, its tyres able to lift (`unilateral`) or linear, with semi-active
+/// dampers where `semi` is given, over the trajectory's samples, overwriting its motion,
+/// accelerations and energy; `limit` is RK4's stability limit for the car in contact.
+pub(super) fn integrate(system: &System, options: &TransientOptions, breakpoints: &[(usize, Vec<f64>)], limit: f64, out: &mut Trajectory, unilateral: bool, semi: Option<&SemiActive>) -> Result<ContactRecord, ModelError> {
+    let split = Split::new(system, semi)?;
     let n = split.n;
     let h = options.time_step;
     let count = out.time.len();
     let steps = count - 1;
     // Removing a tyre lowers the car's stiffness and damping, so the limit in contact bounds them all.
     let pieces = ((h / (0.5 * limit)).ceil().max(1.0)) as usize;
-    let mut record = ContactRecord { events: Vec::new(), tyre_work: vec![0.0; count], dissipated: vec![0.0; count], tyre_force: vec![vec![0.0; count]; INPUTS] };
+    let mut record = ContactRecord {
+        events: Vec::new(),
+        tyre_work: vec![0.0; count],
+        dissipated: vec![0.0; count],
+        tyre_force: vec![vec![0.0; count]; INPUTS],
+        damper_force: if semi.is_some() { vec![vec![0.0; count]; INPUTS] } else { Vec::new() },
+    };
     let mut s = State { q: [0.0; MAX_DOF], v: [0.0; MAX_DOF], work: 0.0, dissipated: 0.0 };
     s.q[..n].copy_from_slice(&options.initial_displacement[..n]);
     s.v[..n].copy_from_slice(&options.initial_velocity[..n]);
-    let mut contact = Contact { on: [true; INPUTS], armed: [false; INPUTS] };
+    let mut contact = Contact { on: [true; INPUTS], armed: [false; INPUTS], unilateral };
     let start = road_at(options, 0.0, 0.0);
-    for r in 0..INPUTS {
+    for r in (0..INPUTS).filter(|_| unilateral) {
         let (dynamic, spring) = split.tyre(r, &s, &start, true);
         if split.static_load[r] + dynamic < 0.0 {
             // A road that drops away at t = 0 (a pothole starting there) lifts the wheel at once.
@@ -251,6 +302,12 @@ pub(super) fn integrate(system: &System, options: &TransientOptions, breakpoints
         record.dissipated[k] = s.dissipated;
         for r in 0..INPUTS {
             record.tyre_force[r][k] = split.tyre(r, s, &road, contact.on[r]).0;
+        }
+        if !record.damper_force.is_empty() {
+            let (force, _) = split.dampers(&s.v);
+            for r in 0..INPUTS {
+                record.damper_force[r][k] = force[r];
+            }
         }
     };
     sample(out, &mut record, 0, &s, &contact, 0.0, 0.0);

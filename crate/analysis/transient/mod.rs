@@ -200,7 +200,7 @@ pub fn integrate_with_contact(system: &System, options: &TransientOptions, conta
     let steps = out.time.len() - 1;
     let schedule = Schedule::new(&options.wheels, options.time_step, steps);
     let limit = rk4_step_limit(&car_spectrum.0);
-    let record = contact::integrate(system, options, schedule.irregular_steps(), limit, &mut out)?;
+    let record = contact::integrate(system, options, schedule.irregular_steps(), limit, &mut out, true, None)?;
     out.warnings.push(format!(
         "a wheel left the road ({} lift-off{}): from t = 0 the whole car was integrated with unilateral tyres by RK4{}",
         record.events.iter().filter(|e| e.lift_off).count(),
@@ -271,9 +271,19 @@ fn road_before_start(wheels: &WheelSignals) -> [f64; INPUTS] {
     std::array::from_fn(|r| wheels.0[r].iter().filter(|s| matches!(s, Signal::Road { .. })).map(|s| s.value(0.0)).sum())
 }
 
-/// Integrates the motion with the car's spectrum already known, for callers that integrate the
-/// same car many times.
-pub(crate) fn integrate_with_spectrum(system: &System, options: &TransientOptions, spectrum: &Spectrum) -> Result<Trajectory, ModelError> {
+/// A run made ready: the trajectory's samples allocated (time, road), the input grid and the
+/// breakpoint schedule, and the options with the state the car starts from.
+struct Prepared<'w> {
+    out: Trajectory,
+    grid: Vec<[f64; INPUTS]>,
+    schedule: Schedule<'w>,
+    pre_road: [f64; INPUTS],
+    start: TransientOptions,
+    steps: usize,
+}
+
+/// Validates the options against the car's spectrum and lays the run out.
+fn prepare<'w>(system: &System, options: &'w TransientOptions, spectrum: &Spectrum) -> Result<Prepared<'w>, ModelError> {
     let steps = step_count(options.duration, options.time_step)?;
     options.wheels.validate()?;
     validate_initial(options)?;
@@ -288,7 +298,7 @@ pub(crate) fn integrate_with_spectrum(system: &System, options: &TransientOption
     let grid = input_grid(&options.wheels, h, steps, options.method == Method::Rk4);
     let schedule = Schedule::new(&options.wheels, h, steps);
     let count = steps + 1;
-    let mut out = Trajectory {
+    let out = Trajectory {
         time: (0..count).map(|k| k as f64 * h).collect(),
         displacement: vec![vec![0.0; count]; system.n()],
         velocity: vec![vec![0.0; count]; system.n()],
@@ -316,20 +326,57 @@ pub(crate) fn integrate_with_spectrum(system: &System, options: &TransientOption
             start.initial_displacement[i] += offset[i];
         }
     }
+    Ok(Prepared { out, grid, schedule, pre_road, start, steps })
+}
+
+/// Refuses a run whose solution is not finite.
+fn check_finite(out: &Trajectory) -> Result<(), ModelError> {
+    if out.displacement.iter().chain(&out.velocity).flatten().chain(&out.energy).chain(&out.body_acceleration).chain(&out.seat_acceleration).any(|v| !v.is_finite()) {
+        return Err(ModelError::numerical("transient response", "the solution overflowed; check the inputs and the step"));
+    }
+    Ok(())
+}
+
+/// Integrates the motion with the car's spectrum already known, for callers that integrate the
+/// same car many times.
+pub(crate) fn integrate_with_spectrum(system: &System, options: &TransientOptions, spectrum: &Spectrum) -> Result<Trajectory, ModelError> {
+    let Prepared { mut out, grid, schedule, pre_road, start, steps } = prepare(system, options, spectrum)?;
     for idx in &system.groups {
         let model = GroupModel::new(system, idx)?;
         integrate_group(system, &model, &start, &schedule, &grid, &pre_road, steps, &mut out)?;
     }
     road_energy(system, &mut out);
-    if out.displacement.iter().chain(&out.velocity).flatten().chain(&out.energy).chain(&out.body_acceleration).chain(&out.seat_acceleration).any(|v| !v.is_finite()) {
-        return Err(ModelError::numerical("transient response", "the solution overflowed; check the inputs and the step"));
-    }
+    check_finite(&out)?;
     // A controlled car's actuators work on it, so its energy may rise between breakpoints; its
     // steps were checked against a Lyapunov function of the closed loop instead.
     if options.method == Method::Exact && system.feedback.is_none() {
-        check_passive(&out, &options.wheels, &schedule, h)?;
+        check_passive(&out, &options.wheels, &schedule, options.time_step)?;
     }
     Ok(out)
+}
+
+/// Integrates the car with semi-active dampers in place of its suspension dampers c2 and c3: a
+/// nonlinear car, integrated whole by RK4 (`contact`), sub-stepped within the stability limit of
+/// the car with every damper at cMin and at cMax, each step cut at the road's breakpoints; its
+/// tyres linear or able to lift. Returns the motion and the record of the dampers' forces (and
+/// of any lift-off), whatever `options.method` asks (the matrix exponential holds only for a
+/// linear car, which the warnings say).
+pub fn integrate_semi_active(system: &System, options: &TransientOptions, tyres: TyreContact, semi: &crate::analysis::control::SemiActive) -> Result<(Trajectory, contact::ContactRecord), ModelError> {
+    crate::analysis::control::Control::SemiActive(*semi).validate()?;
+    let at = |c: f64| System::new(&crate::model::params::Parameters { c2: c, c3: c, ..system.params });
+    let (least, most) = (spectrum(&at(semi.c_min)?)?, spectrum(&at(semi.c_max)?)?);
+    let limit = rk4_step_limit(&least.0).min(rk4_step_limit(&most.0));
+    // Laid out as an exact run, which no step length refuses: RK4 is sub-stepped below.
+    let layout = TransientOptions { method: Method::Exact, ..options.clone() };
+    let Prepared { mut out, schedule, start, .. } = prepare(system, &layout, if most.1 >= least.1 { &most } else { &least })?;
+    out.stats.stability_limit = limit;
+    let record = contact::integrate(system, &start, schedule.irregular_steps(), limit, &mut out, tyres == TyreContact::Unilateral, Some(semi))?;
+    out.stats.evaluations = 4 * out.stats.steps * ((options.time_step / (0.5 * limit)).ceil().max(1.0) as usize);
+    if options.method == Method::Exact {
+        out.warnings.push("semi-active dampers make the car nonlinear: it was integrated by RK4 (the matrix exponential holds only for a linear car)".into());
+    }
+    check_finite(&out)?;
+    Ok((out, record))
 }
 
 /// With inputs that are constant between breakpoints (steps, pulses, potholes, impulses) a
