@@ -48,7 +48,13 @@ fn numbered<'a>(prefix: &str, series_list: &'a [Vec<f64>]) -> Out<'a> {
     Out::Record(series_list.iter().enumerate().map(|(r, s)| (Cow::Owned(format!("{prefix}{}", r + 1)), series(s))).collect())
 }
 
-/// `{ frequencyHz, amplitude, magnitude, phaseDeg, referenceWheel, referenceAmplitude, unbounded }`.
+/// Series keyed by wheel, `y1` … `y4`.
+fn numbered_wheels(series_list: &[Vec<f64>]) -> Out<'_> {
+    Out::Record(INPUT_NAMES.iter().zip(series_list).map(|(name, s)| field(name, series(s))).collect())
+}
+
+/// `{ frequencyHz, amplitude, magnitude, phaseDeg, referenceWheel, referenceAmplitude, unbounded,
+/// bodyAcceleration, weightedBodyAcceleration, suspensionTravel, tyreLoad, actuatorForce }`.
 pub fn frequency_response(r: &FrequencyResponse) -> Vec<(Cow<'_, str>, Out<'_>)> {
     vec![
         field("frequencyHz", series(&r.frequency_hz)),
@@ -58,6 +64,10 @@ pub fn frequency_response(r: &FrequencyResponse) -> Vec<(Cow<'_, str>, Out<'_>)>
         field("referenceWheel", Out::Text(Cow::Borrowed(INPUT_NAMES[r.reference_wheel]))),
         field("referenceAmplitude", Out::Number(r.reference_amplitude)),
         field("unbounded", series(&r.unbounded)),
+        field("bodyAcceleration", series(&r.body_acceleration)),
+        field("weightedBodyAcceleration", series(&r.weighted_body_acceleration)),
+        field("suspensionTravel", numbered_wheels(&r.suspension_travel)),
+        field("tyreLoad", numbered_wheels(&r.tyre_load)),
         field(
             "actuatorForce",
             if r.force_magnitude.is_empty() {

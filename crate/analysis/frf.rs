@@ -9,6 +9,9 @@ use std::f64::consts::PI;
 
 type C64 = Complex<f64>;
 
+/// Index of the body's bounce x3.
+const BODY_BOUNCE: usize = 2;
+
 /// Largest number of frequencies accepted in one call.
 pub const MAX_FREQUENCIES: usize = 100_000;
 /// Highest frequency accepted, Hz: far above the model's range, still finite in ω².
@@ -56,6 +59,16 @@ pub struct FrequencyResponse {
     pub force_magnitude: Vec<Vec<f64>>,
     /// Their phase relative to the sine reference, degrees.
     pub force_phase_deg: Vec<Vec<f64>>,
+    /// The ride's outputs' amplitudes, per frequency: the body's vertical acceleration ω²|X3|
+    /// (m/s²), the same Wk-weighted (ISO 2631-1), each corner's suspension travel |Z − U| (m) and
+    /// each tyre's dynamic load |(k1 + iωc1)(Y − U)| (N).
+    pub body_acceleration: Vec<f64>,
+    /// See `body_acceleration`.
+    pub weighted_body_acceleration: Vec<f64>,
+    /// `[corner][frequency]`.
+    pub suspension_travel: Vec<Vec<f64>>,
+    /// `[wheel][frequency]`.
+    pub tyre_load: Vec<Vec<f64>>,
 }
 
 /// Validates wheel inputs and returns (reference wheel, its amplitude).
@@ -203,6 +216,12 @@ pub fn frequency_response(system: &System, frequencies_hz: &[f64], wheels: &Whee
     let mut rhs = [C64::new(0.0, 0.0); MAX_DOF];
     let resonances = undamped_resonances(system);
     let actuators = if system.feedback.is_some() { INPUTS } else { 0 };
+    let kinematics = crate::analysis::control::Kinematics::of(system);
+    let (k1, c1) = (system.params.k1, system.params.c1);
+    let mut body_acceleration = vec![0.0; count];
+    let mut weighted_body_acceleration = vec![0.0; count];
+    let mut suspension_travel = vec![vec![0.0; count]; INPUTS];
+    let mut tyre_load = vec![vec![0.0; count]; INPUTS];
     let mut force_magnitude = vec![vec![0.0; count]; actuators];
     let mut force_phase_deg = vec![vec![0.0; count]; actuators];
     let mut x_all = [C64::new(0.0, 0.0); MAX_DOF];
@@ -233,6 +252,28 @@ pub fn frequency_response(system: &System, frequencies_hz: &[f64], wheels: &Whee
         if singular {
             unbounded.push(f);
         }
+        if singular {
+            body_acceleration[k] = f64::INFINITY;
+            weighted_body_acceleration[k] = f64::INFINITY;
+            for r in 0..INPUTS {
+                suspension_travel[r][k] = f64::INFINITY;
+                tyre_load[r][k] = f64::INFINITY;
+            }
+        } else {
+            let a = (x_all[BODY_BOUNCE] * (omega * omega)).norm();
+            body_acceleration[k] = a;
+            weighted_body_acceleration[k] = a * crate::measures::ride::wk_magnitude(f);
+            let tyre = C64::new(k1, omega * c1);
+            for r in 0..INPUTS {
+                let (mut s, mut u) = (C64::new(0.0, 0.0), C64::new(0.0, 0.0));
+                for i in 0..n {
+                    s += x_all[i] * kinematics.bu[r][i];
+                    u += x_all[i] * kinematics.axle[r][i];
+                }
+                suspension_travel[r][k] = s.norm();
+                tyre_load[r][k] = (tyre * (y[r] - u)).norm();
+            }
+        }
         if let Some(feedback) = &system.feedback {
             for a in 0..INPUTS {
                 let force: C64 = (0..n).map(|i| -C64::new(feedback.gain_q[a][i], omega * feedback.gain_v[a][i]) * x_all[i]).sum();
@@ -242,7 +283,21 @@ pub fn frequency_response(system: &System, frequencies_hz: &[f64], wheels: &Whee
             }
         }
     }
-    Ok(FrequencyResponse { frequency_hz: frequencies_hz.to_vec(), magnitude, amplitude, phase_deg, reference_wheel, reference_amplitude, unbounded, force_magnitude, force_phase_deg })
+    Ok(FrequencyResponse {
+        frequency_hz: frequencies_hz.to_vec(),
+        magnitude,
+        amplitude,
+        phase_deg,
+        reference_wheel,
+        reference_amplitude,
+        unbounded,
+        force_magnitude,
+        force_phase_deg,
+        body_acceleration,
+        weighted_body_acceleration,
+        suspension_travel,
+        tyre_load,
+    })
 }
 
 /// The wheel phases of a sinusoidal road of wavelength L (eq. 21: f = V/L): the rear wheels meet

@@ -44,22 +44,22 @@ pub fn transient_record_with(system: &System, options: &TransientOptions, tyre_c
 /// The same under a controller: a linear law integrates the closed loop (its actuator forces
 /// read back from the motion, F = −Gq q − Gv q̇), semi-active dampers the nonlinear car by RK4.
 pub fn transient_record_controlled(system: &System, options: &TransientOptions, tyre_contact: TyreContact, control: &Control) -> Result<TransientRecord, ModelError> {
-    let mut record = match control {
-        Control::SemiActive(semi) => {
-            let (trajectory, contact) = transient::integrate_semi_active(system, options, tyre_contact, semi)?;
-            let lifted = !contact.events.is_empty();
-            let (ride, ride_warnings) = ride_measures_with(system, &trajectory, lifted.then_some(contact.tyre_force.as_slice()));
-            let warnings = trajectory.warnings.iter().chain(&ride_warnings).cloned().collect();
-            let actuator = ActuatorRecord::new(contact.damper_force.clone(), &Kinematics::of(system).bu, &trajectory.velocity);
-            TransientRecord { trajectory, ride, method: Method::Rk4, warnings, tyre_contact, contact: lifted.then_some(contact), control: "passive", actuator: Some(actuator) }
-        }
-        _ => {
-            let closed = control.closed_loop(system)?;
-            let mut record = transient_record_with(&closed, options, tyre_contact)?;
-            record.actuator = closed.feedback.as_deref().map(|f| ActuatorRecord::of_feedback(f, &record.trajectory.displacement, &record.trajectory.velocity));
-            record
-        }
+    let Control::SemiActive(semi) = control else {
+        return transient_record_closed(&control.closed_loop(system)?, options, tyre_contact, control.name());
     };
-    record.control = control.name();
+    let (trajectory, contact) = transient::integrate_semi_active(system, options, tyre_contact, semi)?;
+    let lifted = !contact.events.is_empty();
+    let (ride, ride_warnings) = ride_measures_with(system, &trajectory, lifted.then_some(contact.tyre_force.as_slice()));
+    let warnings = trajectory.warnings.iter().chain(&ride_warnings).cloned().collect();
+    let actuator = ActuatorRecord::new(contact.damper_force.clone(), &Kinematics::of(system).bu, &trajectory.velocity);
+    Ok(TransientRecord { trajectory, ride, method: Method::Rk4, warnings, tyre_contact, contact: lifted.then_some(contact), control: control.name(), actuator: Some(actuator) })
+}
+
+/// The record of a car whose linear controller (if any) is already closed around it
+/// (`System::with_feedback`), named `control`; its actuator forces read back from the motion.
+pub fn transient_record_closed(closed: &System, options: &TransientOptions, tyre_contact: TyreContact, control: &'static str) -> Result<TransientRecord, ModelError> {
+    let mut record = transient_record_with(closed, options, tyre_contact)?;
+    record.actuator = closed.feedback.as_deref().map(|f| ActuatorRecord::of_feedback(f, &record.trajectory.displacement, &record.trajectory.velocity));
+    record.control = control;
     Ok(record)
 }

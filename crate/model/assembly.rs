@@ -273,16 +273,33 @@ impl System {
     pub fn with_feedback(&self, feedback: crate::analysis::control::Feedback) -> System {
         let n = self.n();
         let bu = feedback.bu;
-        let mut loop_stiffness = self.stiffness;
-        let mut loop_damping = self.damping;
+        let mut added_stiffness = Mat7::zeros();
+        let mut added_damping = Mat7::zeros();
         for i in 0..n {
             for j in 0..n {
                 for (a, column) in bu.iter().enumerate() {
-                    loop_stiffness[(i, j)] += column[i] * feedback.gain_q[a][j];
-                    loop_damping[(i, j)] += column[i] * feedback.gain_v[a][j];
+                    added_stiffness[(i, j)] += column[i] * feedback.gain_q[a][j];
+                    added_damping[(i, j)] += column[i] * feedback.gain_v[a][j];
                 }
             }
         }
+        // A gain computed numerically (LQR) for a symmetric car is symmetric only to rounding: its
+        // terms between the passive car's groups are then some 1e-15 of its others. Below 1e-9 of
+        // them they are that rounding, and are dropped, so that the closed loop keeps the groups
+        // its physics keeps; a controller that does join them (an asymmetric law) is far above.
+        let group_of = |i: usize| self.groups.iter().position(|g| g.contains(&i));
+        for added in [&mut added_stiffness, &mut added_damping] {
+            let largest = added.amax();
+            for i in 0..n {
+                for j in 0..n {
+                    if group_of(i) != group_of(j) && added[(i, j)].abs() <= 1e-9 * largest {
+                        added[(i, j)] = 0.0;
+                    }
+                }
+            }
+        }
+        let loop_stiffness = self.stiffness + added_stiffness;
+        let loop_damping = self.damping + added_damping;
         let groups = numeric_groups(&[&self.mass, &loop_damping, &loop_stiffness], n);
         System { loop_stiffness, loop_damping, feedback: Some(Box::new(feedback)), groups, ..self.clone() }
     }

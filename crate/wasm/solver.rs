@@ -51,6 +51,10 @@ pub struct Car {
     natural: OnceCell<Result<Vec<NaturalMode>, ModelError>>,
     names: OnceCell<ModeTable>,
     table: OnceCell<Result<ModeTable, ModelError>>,
+    /// The closed loop of the last linear controller asked for: the page asks every analysis of
+    /// one car under the same controller, and an LQR design is the costly part.
+    #[cfg(feature = "solver")]
+    closed: std::cell::RefCell<Option<(crate::analysis::control::Control, std::rc::Rc<System>)>>,
 }
 
 impl Car {
@@ -79,7 +83,14 @@ impl Car {
     #[wasm_bindgen(constructor)]
     pub fn new(params: JsValue) -> Result<Car, JsValue> {
         let system = System::new(&parameters(&params)?).map_err(js_error)?;
-        Ok(Car { system, natural: OnceCell::new(), names: OnceCell::new(), table: OnceCell::new() })
+        Ok(Car {
+            system,
+            natural: OnceCell::new(),
+            names: OnceCell::new(),
+            table: OnceCell::new(),
+            #[cfg(feature = "solver")]
+            closed: std::cell::RefCell::new(None),
+        })
     }
 
     /// The validated parameters as a plain object.
@@ -111,34 +122,57 @@ impl Car {
         if options.is_undefined() || options.is_null() {
             return to_js(&output::damped(self.table()?));
         }
-        let value = super::options(&options)?;
-        crate::options::keys_only(&value, &["control"]).map_err(js_error)?;
-        match read::control(&value).map_err(js_error)? {
-            crate::analysis::control::Control::Passive => to_js(&output::damped(self.table()?)),
-            #[cfg(feature = "solver")]
-            control => {
-                let closed = control.closed_loop(&self.system).map_err(js_error)?;
-                let damped = modal::damped_modes(&closed).map_err(js_error)?;
-                to_js(&output::damped(&identity::identify(&closed, self.natural()?.to_vec(), damped)))
-            }
-            #[cfg(not(feature = "solver"))]
-            _ => Err(js_error(crate::error::ModelError::option("control.kind", "a controller", "\"passive\" in the first-view module: the solver module computes a controlled car's poles"))),
-        }
+        self.controlled_poles(&options)
     }
+}
 
+/// The first-view module has no controllers: an options argument to `dampedModes` is the solver
+/// module's to read.
+#[cfg(not(feature = "solver"))]
+impl Car {
+    fn controlled_poles(&self, _options: &JsValue) -> JsResult {
+        Err(js_error(crate::error::ModelError::option("options", "given", "no options in the first-view module: the solver module computes a controlled car's poles")))
+    }
 }
 
 /// The responses: only in the solver module.
 #[cfg(feature = "solver")]
 #[wasm_bindgen]
 impl Car {
-    /// This car under the `control` of an analysis' options: the closed loop of a linear law, or
-    /// the car itself when passive (borrowed, not copied).
-    fn controlled(&self, value: &crate::options::Value) -> Result<std::borrow::Cow<'_, System>, JsValue> {
-        match read::control(value).map_err(js_error)? {
-            crate::analysis::control::Control::Passive => Ok(std::borrow::Cow::Borrowed(&self.system)),
-            control => control.closed_loop(&self.system).map(std::borrow::Cow::Owned).map_err(js_error),
+    /// `dampedModes({ control })`: the passive car's damped modes, or a linear controller's poles.
+    fn controlled_poles(&self, options: &JsValue) -> JsResult {
+        let value = super::options(options)?;
+        crate::options::keys_only(&value, &["control"]).map_err(js_error)?;
+        match read::control(&value).map_err(js_error)? {
+            crate::analysis::control::Control::Passive => to_js(&output::damped(self.table()?)),
+            control => {
+                let closed = self.closed_loop(&control)?;
+                let damped = modal::damped_modes(&closed).map_err(js_error)?;
+                to_js(&output::damped(&identity::identify(&closed, self.natural()?.to_vec(), damped)))
+            }
         }
+    }
+
+    /// This car under the `control` of an analysis' options: the closed loop of a linear law
+    /// (designed once per controller, see `closed`), or the car itself when passive.
+    fn controlled(&self, value: &crate::options::Value) -> Result<std::borrow::Cow<'_, System>, JsValue> {
+        let control = read::control(value).map_err(js_error)?;
+        self.closed_loop(&control)
+    }
+
+    fn closed_loop(&self, control: &crate::analysis::control::Control) -> Result<std::borrow::Cow<'_, System>, JsValue> {
+        use crate::analysis::control::Control;
+        if *control == Control::Passive {
+            return Ok(std::borrow::Cow::Borrowed(&self.system));
+        }
+        if let Some((last, closed)) = self.closed.borrow().as_ref() {
+            if last == control {
+                return Ok(std::borrow::Cow::Owned(System::clone(closed)));
+            }
+        }
+        let closed = control.closed_loop(&self.system).map_err(js_error)?;
+        *self.closed.borrow_mut() = Some((*control, std::rc::Rc::new(closed.clone())));
+        Ok(std::borrow::Cow::Owned(closed))
     }
 
     /// The LQ-optimal actuator gain for the weights `{ heave, pitch, roll, travel, tyre, force }`
@@ -223,7 +257,11 @@ impl Car {
         let outputs = read::outputs(&value, &output::TRANSIENT_SERIES).map_err(js_error)?;
         let contact = read::tyre_contact(&value).map_err(js_error)?;
         let control = read::control(&value).map_err(js_error)?;
-        let record = crate::measures::record::transient_record_controlled(&self.system, &opts, contact, &control).map_err(js_error)?;
+        let record = match control {
+            crate::analysis::control::Control::SemiActive(_) => crate::measures::record::transient_record_controlled(&self.system, &opts, contact, &control),
+            _ => crate::measures::record::transient_record_closed(&*self.closed_loop(&control)?, &opts, contact, control.name()),
+        }
+        .map_err(js_error)?;
         Ok(out_to_js(&output::transient(&record, outputs.as_deref())))
     }
 

@@ -1,6 +1,7 @@
 //! The native cost of building a car and of what a car computes once for every analysis that
 //! names modes: prints medians in µs, asserts nothing. `cargo bench --bench car`.
 
+use fullcar::analysis::control::{lqr, LqrWeights};
 use fullcar::analysis::modal::{damped_modes, mode_table, natural_modes};
 use fullcar::options::{self, Value};
 use fullcar::{Parameters, System};
@@ -24,6 +25,7 @@ fn main() {
     let names = fullcar::model::params::PARAMETER_NAMES;
     let value = Value::Record(names.iter().zip(p.values()).map(|(k, v)| (k.to_string(), Value::Number(v))).collect());
     let sys = System::new(&p).unwrap();
+    let seat = System::new(&Parameters { ms: 80.0, ..p }).unwrap();
     let rows = [
         ("parameters from the value tree, validated", median_us(2000, || { std::hint::black_box(options::parameters(&value).unwrap()); })),
         ("assembly (System::new, validates again)", median_us(2000, || drop(System::new(&p).unwrap()))),
@@ -31,6 +33,8 @@ fn main() {
         ("natural modes", median_us(2000, || drop(natural_modes(&sys).unwrap()))),
         ("damped modes", median_us(2000, || drop(damped_modes(&sys).unwrap()))),
         ("mode table (natural + damped + identity)", median_us(2000, || drop(mode_table(&sys).unwrap()))),
+        ("LQR design, paper's car (14 states)", median_us(200, || drop(lqr::design(&sys, &LqrWeights::default()).unwrap()))),
+        ("LQR design, car with a seat (16 states)", median_us(200, || drop(lqr::design(&seat, &LqrWeights::default()).unwrap()))),
     ];
     println!("native (median µs)");
     for (what, us) in rows {

@@ -4,8 +4,10 @@
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import { launch, serve, openPage, waitForFrequencies, parameterInput } from "./harness.mjs";
+import { FIGURES } from "../../www/figures/index.js";
 
-const PANELS = ["frequencies", "derivation", "matrices", "modes", "iteration", "reduced", "frf", "road", "transient", "ride", "design"];
+// Every panel that shows results: the page's figures but the car's own inputs and the builder.
+const PANELS = Object.keys(FIGURES).filter((id) => id !== "parameters" && id !== "builder");
 
 let browser;
 let server;

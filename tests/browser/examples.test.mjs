@@ -4,8 +4,10 @@
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import { launch, serve, openPage, screenshot } from "./harness.mjs";
+import { FIGURES as PAGE_FIGURES } from "../../www/figures/index.js";
 
-const FIGURES = ["parameters", "frequencies", "derivation", "matrices", "modes", "iteration", "reduced", "frf", "road", "transient", "ride", "design", "builder"];
+// The page's own list of figures: every one has its example page.
+const FIGURES = Object.keys(PAGE_FIGURES);
 
 let browser;
 let server;

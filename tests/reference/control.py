@@ -77,10 +77,8 @@ def rows(values, n):
     Z, U = np.zeros((4, n)), np.zeros((4, n))
     for i, (lever, arm) in enumerate([(L1, -(B + e)), (L1, B - e), (-L2, -(B + e)), (-L2, B - e)]):
         Z[i, 2], Z[i, 3], Z[i, 6] = 1.0, lever, arm
-    U[0, 0], U[0, 4] = 1.0, -B
-    U[1, 0], U[1, 4] = 1.0, B
-    U[2, 1], U[2, 5] = 1.0, -B
-    U[3, 1], U[3, 5] = 1.0, B
+    for i, (axle, arm) in enumerate([(0, -B), (0, B), (1, -B), (1, B)]):  # x1/gamma1, x2/gamma2
+        U[i, axle], U[i, 4 + axle] = 1.0, arm
     return Z, U
 
 
@@ -114,17 +112,10 @@ def lqr(A, B, Cz, Dz, w, force):
     return G, rel, np.linalg.norm(res), np.linalg.norm(P)
 
 
-def state_space(c):
-    n = len(c["names"])
-    Minv = np.linalg.inv(c["M"])
+def full_lqr(c, wt):
+    n, Minv = len(c["names"]), np.linalg.inv(c["M"])
     A = np.block([[np.zeros((n, n)), np.eye(n)], [-Minv @ c["K"], -Minv @ c["C"]]])
     B = np.vstack([np.zeros((n, 4)), Minv @ c["Bu"]])
-    return A, B
-
-
-def full_lqr(c, wt):
-    n = len(c["names"])
-    A, B = state_space(c)
     acc = [n + 2, n + 3, n + 6]  # x3'', lambda'', gamma'' rows of x' = A x + B F
     zero = np.zeros((4, n))
     Cz = np.vstack([A[acc], np.hstack([c["Z"] - c["U"], zero]), np.hstack([c["U"], zero])])
@@ -188,16 +179,17 @@ def road(t, at):
     return y, yd
 
 
-def damper_forces(c, v, case):
-    """Variable dampers' forces on the body corners, F_i = -c_i v_rel_i, from the law."""
+def damper_forces(c, v, case, sides=None):
+    """Variable dampers' forces on the body corners, F_i = -c_i v_rel_i, from the law. `sides`
+    (+-1, 0 = unknown) is the side of drive_i = 0 an event-driven run knows the motion is on."""
     zd, ud = c["Z"] @ v, c["U"] @ v
     vr = zd - ud
     if case is None:  # passive: the car's own dampers, for the report only
-        cc = np.array([c["values"][k] for k in ("c2", "c2", "c3", "c3")])
-        return -cc * vr
+        return -np.array([c["values"][k] for k in ("c2", "c2", "c3", "c3")]) * vr
     lo, hi = case["cmin"], case["cmax"]
     drive = zd if case["law"] == "sky" else -ud  # the velocity the ideal damper would act on
-    on = drive * vr > 0                          # the ideal force has the sign a damper can give
+    side = np.sign(drive) if sides is None else np.where(sides != 0, sides, np.sign(drive))
+    on = side * vr > 0                           # the ideal force has the sign a damper can give
     if case["mode"] == "onoff":
         cc = np.where(on, hi, lo)
     else:
@@ -206,20 +198,49 @@ def damper_forces(c, v, case):
     return -cc * vr
 
 
+def event(fn, direction):
+    fn.terminal, fn.direction = True, direction
+    return fn
+
+
 def transient(case):
-    """Bump response; returns output rows [t, x3, lambda, gamma, x3'', F1..F4]."""
+    """Bump response; returns output rows [t, x3, lambda, gamma, x3'', F1..F4].
+
+    The continuous laws' force is continuous in the state, so solve_ivp takes them as they are.
+    An on-off law's force jumps where drive_i (z_i' skyhook, -u_i' groundhook) crosses zero, and
+    there the motion can slide along drive_i = 0 (both sides' fields point at it), which no
+    step-size control gets past. So on-off runs are Filippov's solution, integrated piecewise:
+    an event at each crossing (each piece knows the side it is on); where the crossing is
+    attractive from both sides corner i slides with the force that keeps drive_i' = 0, until that
+    force's coefficient -F_i/v_rel_i reaches cMin or cMax (an event), where it leaves."""
     # Semi-active: the suspension dampers are replaced (c2 = c3 = 0 in C) by the variable ones.
     c = car("paper") if case is None else car("paper", c2=0.0, c3=0.0)
     n = len(c["names"])
     Minv = np.linalg.inv(c["M"])
+    MB, onoff = Minv @ c["Bu"], case is not None and case["mode"] == "onoff"
+    D = None if case is None else (c["Z"] if case["law"] == "sky" else -c["U"])  # drive = D q'
 
-    def accel(t, q, v, at):
+    def forces(t, x, at, sides=None, slide=(), override=None):
+        """Forces and q'': sliding corners' forces solve D_S q'' = 0; override = (i, c_i)."""
+        q, v = x[:n], x[n:]
         y, yd = road(t, at)
-        F = np.zeros(4) if case is None else damper_forces(c, v, case)
-        return Minv @ (c["Ky"] @ y + c["Cy"] @ yd + c["Bu"] @ F - c["C"] @ v - c["K"] @ q)
+        free = Minv @ (c["Ky"] @ y + c["Cy"] @ yd - c["C"] @ v - c["K"] @ q)
+        F = damper_forces(c, v, case, sides)
+        if case is None:
+            return F, free  # the passive dampers are in C
+        if override:
+            F[override[0]] = -override[1] * ((c["Z"] - c["U"]) @ v)[override[0]]
+        if slide:
+            S = sorted(slide)
+            F[S] = 0.0
+            F[S] = np.linalg.solve(D[S] @ MB[:, S], -D[S] @ (free + MB @ F))
+        return F, free + MB @ F
 
-    def rhs(t, x, at):
-        return np.concatenate([x[n:], accel(t, x[:n], x[n:], at)])
+    def rhs(t, x, at, sides, slide):
+        return np.concatenate([x[n:], forces(t, x, at, sides, slide)[1]])
+
+    def coefficient(t, x, at, sides, slide, i):
+        return -forces(t, x, at, sides, slide)[0][i] / ((c["Z"][i] - c["U"][i]) @ x[n:])
 
     # Output times k / 200 (the correctly rounded 5 ms multiples); the kinks are output times, so
     # each is snapped to its grid value and every segment starts and ends on the grid.
@@ -228,19 +249,62 @@ def transient(case):
     kinks = sorted({d for _, _, d in BUMPS} | {d + T for _, T, d in BUMPS})
     edges = [0.0] + [grid[round(k * per_s)] for k in kinks] + [DURATION]
     assert all(abs(e - k) < 1e-12 for e, k in zip(edges[1:], kinks)), "kinks must be output times"
-    x0, out = np.zeros(2 * n), []
+    on_grid, x, out, slid = set(grid), np.zeros(2 * n), [], []
+    sides, slide = np.zeros(4), set()
+    lo, hi = (case["cmin"], case["cmax"]) if onoff else (0.0, 0.0)
     for t0, t1 in zip(edges[:-1], edges[1:]):
-        ts = [g for g in grid if t0 <= g <= t1]
-        sol = integrate.solve_ivp(rhs, (t0, t1), x0, t_eval=ts, args=(0.5 * (t0 + t1),), **ODE)
-        assert sol.success, sol.message
-        for t, x in zip(sol.t, sol.y.T):
-            if out and out[-1][0] == t:
-                continue  # a kink: already written as the previous segment's end
-            q, v = x[:n], x[n:]
-            a = accel(t, q, v, t)
-            out.append([t, q[2], q[3], q[6], a[2], *damper_forces(c, v, case)])
-        x0 = sol.y[:, -1]
-    return np.array(out)
+        at, t = 0.5 * (t0 + t1), t0
+        while t < t1:
+            events, kinds, short = [], [], False
+            if onoff:
+                for i in sorted(slide):  # a kink in the road can end a slide at once
+                    ci = coefficient(t, x, at, sides, slide, i)
+                    if not lo < ci < hi:
+                        slide.discard(i)
+                        sides[i] = np.sign(((c["Z"][i] - c["U"][i]) @ x[n:])) * (1 if ci >= hi else -1)
+                drive = D @ x[n:]
+                for i in range(4):
+                    if i in slide:
+                        for kind, level, direction in (("lo", lo, -1), ("hi", hi, 1)):
+                            f = lambda t, x, at, sd, sl, i=i, level=level: coefficient(t, x, at, sd, sl, i) - level
+                            events.append(event(f, direction)); kinds.append((kind, i))
+                        continue
+                    if sides[i] == 0:
+                        sides[i] = np.sign(drive[i])
+                    if sides[i] == 0:  # still at rest: no side yet, so take a short piece
+                        short = True
+                        continue
+                    f = lambda t, x, at, sd, sl, i=i: D[i] @ x[n:]
+                    events.append(event(f, -sides[i])); kinds.append(("cross", i))
+            moving = x.any() or any(r.any() for r in road(at, at))
+            tend = min(t1, t + 1e-5) if short and moving else t1
+            ts = sorted({g for g in grid if t <= g <= tend} | {tend})
+            sol = integrate.solve_ivp(rhs, (t, tend), x, t_eval=ts, events=events or None,
+                                      args=(at, sides.copy(), frozenset(slide)), **ODE)
+            assert sol.success, sol.message
+            for tt, xx in zip(sol.t, np.reshape(sol.y, (2 * n, -1)).T):
+                if tt in on_grid and not (out and out[-1][0] == tt):
+                    F, a = forces(tt, xx, tt, sides, slide)
+                    out.append([tt, xx[2], xx[3], xx[6], a[2], *F])
+                    slid.append(set(slide))
+            if sol.status != 1:
+                t, x = tend, sol.y[:, -1]
+                continue
+            k = min((te[0], k) for k, te in enumerate(sol.t_events) if len(te))[1]
+            t, x = sol.t_events[k][0], sol.y_events[k][0]
+            kind, i = kinds[k]
+            sv = np.sign((c["Z"][i] - c["U"][i]) @ x[n:])
+            if kind == "cross":
+                # drive_i' with the damper hard and soft: attractive from both sides -> slide.
+                g_on, g_off = (D[i] @ forces(t, x, at, sides, slide, (i, cc))[1] for cc in (hi, lo))
+                if sv * g_on < 0 < sv * g_off:
+                    slide.add(i)
+                else:
+                    sides[i] = -sides[i]
+            else:  # leaves the slide into the side whose coefficient it reached
+                slide.discard(i)
+                sides[i] = sv if kind == "hi" else -sv
+    return np.array(out), sum(len(s) for s in slid)
 
 
 def main():
@@ -261,9 +325,8 @@ def main():
             lines.append(f"lqr {name} {wname} gain " + fmt(G.ravel()))
             lines.append(f"lqr {name} {wname} poles " + cfmt(poles))
             lines.append(f"lqr {name} {wname} P_residual {float(rel)!r}")
-            lines.append(f"# lqr {name} {wname}: |Riccati residual|_F = {res:.3e}, |P|_F = {pn:.3e},"
-                         f" relative {rel:.3e}; poles' real parts in [{min(p.real for p in poles):.4g},"
-                         f" {max(p.real for p in poles):.4g}]")
+            lines.append(f"# lqr {name} {wname}: |Riccati residual|_F {res:.3e}, |P|_F {pn:.3e}, relative"
+                         f" {rel:.3e}; poles' real parts {min(p.real for p in poles):.4g} .. {max(p.real for p in poles):.4g}")
 
     # 2. Closed-loop frequency responses.
     for name, c in cars.items():
@@ -300,7 +363,10 @@ def main():
 
     # 4. Semi-active transients over the bumps, and the passive car for comparison.
     for cname, case in list(SEMI.items()) + [("passive", None)]:
-        rows_ = transient(case)
+        rows_, sliding = transient(case)
+        if case and case["mode"] == "onoff":
+            lines.append(f"# semi {cname}: {sliding} of {4 * len(rows_)} corner samples on a sliding"
+                         " (Filippov) arc, with a force between the cMin and cMax levels")
         for r in rows_:
             lines.append(f"semi {cname} {fmt(r)}")
         peak = (np.abs(rows_[:, 1]).max(), np.abs(rows_[:, 4]).max(), np.abs(rows_[:, 5:]).max())

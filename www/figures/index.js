@@ -13,5 +13,6 @@ export const FIGURES = {
   transient: () => import("./transient.js"),
   ride: () => import("./ride.js"),
   design: () => import("./design.js"),
+  control: () => import("./control.js"),
   builder: () => import("./builder.js"),
 };
