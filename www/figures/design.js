@@ -12,7 +12,7 @@ import { ROAD_CLASSES } from "../lib/signals.js";
 
 export const id = "design";
 export const title = "Design map: comfort against road holding";
-export const needs = ["designCoarse", "designMap"];
+export const needs = ["designCoarse", "designMap", "designLqr"];
 
 /** Cells per axis: a coarse map within the frame, the fine one once the input settles, drawn as
  * it comes in, a band of rows at a time, so that no frame waits for the whole map. */
@@ -63,9 +63,33 @@ function* fineMap({ car, view, params }) {
   }
 }
 
+/**
+ * What active control buys: LQR designs over a sweep of their weights (travel, tyre deflection
+ * and force, the body's accelerations weighing 1) on the same road, each point a whole ride; the
+ * ones no other design beats in both comfort and road holding are the LQR front. Yielded a design
+ * at a time, since each solves a Riccati equation.
+ */
+function* lqrFront({ car, view }) {
+  const v = defaults(view);
+  const road = { roadClass: v.roadClass, speedMps: v.speedKmh / kmhPerMps };
+  const points = [];
+  for (const travel of [1e3, 1e4, 1e5]) {
+    for (const tyre of [1e3, 1e4, 1e5]) {
+      for (const force of [1e-8, 1e-7, 1e-6, 1e-5]) {
+        const r = car.rideSpectrum({ ...road, control: { kind: "lqr", weights: { travel, tyre, force } } });
+        const ratio = Math.max(...Object.keys(r.rms.tyreLoad).map((w) => r.rms.tyreLoad[w] / r.staticLoad[w]));
+        points.push({ weights: { travel, tyre, force }, aw: r.rms.weightedBodyAcceleration, tyreLoadRatio: ratio, force: Math.max(...Object.values(r.rms.actuatorForce)) });
+        yield { points: [...points], done: false };
+      }
+    }
+  }
+  yield { points, done: true };
+}
+
 export const computations = {
   designCoarse: ({ car, view, params }) => car.rideMap(mapOptions(view, params, COARSE)),
   designMap: Object.assign(fineMap, { deferred: true }),
+  designLqr: Object.assign(lqrFront, { deferred: true }),
 };
 
 /** The parameters a map can span: the springs and dampers, as the model lists them. */
@@ -100,6 +124,14 @@ function paretoFront(map) {
       bestComfort = map.weightedBodyAcceleration[k];
     }
   }
+  return front;
+}
+
+/** The LQR designs no other design beats in both a_w and tyre-load ratio, by tyre-load ratio. */
+function lqrParetoFront(points) {
+  const sorted = [...points].sort((a, b) => a.tyreLoadRatio - b.tyreLoadRatio || a.aw - b.aw);
+  const front = [];
+  for (const p of sorted) if (!front.length || p.aw < front[front.length - 1].aw) front.push(p);
   return front;
 }
 
@@ -182,12 +214,13 @@ export function mount(container, ctx) {
   const legend = el("p", { class: "note" });
   const best = el("div", { class: "design-best", "aria-live": "polite" });
   const applyButton = el("button", { type: "button" }, "Use the best setting");
+  const lqrNote = el("p", { class: "note" });
   const csvButton = el("button", { type: "button" }, "⬇ CSV");
   const paretoCard = el("div", { class: "plot-card" }, el("h3", {}, "Trade-off", el("span", { class: "sub" }, "comfort a_w against road holding: every setting (grey), this car (red) and the Pareto front")));
   const grid = el("div", { class: "plot-grid" }, el("div", { class: "plot-card" }, el("h3", {}, "Comfort map", el("span", { class: "sub" }, "Wk-weighted RMS body acceleration")), canvas, legend), paretoCard);
   root.append(message, grid, best, el("div", { class: "toolbar" }, applyButton, csvButton),
     el("p", { class: "note" }, "Softer springs and dampers isolate the body but let the wheels bounce: the tyre load varies more and the wheel lifts more often. ",
-      "The Pareto front lists the settings for which no other setting on the map is better in both comfort and road holding; the engineer's choice lies on it."));
+      "The Pareto front lists the settings for which no other setting on the map is better in both comfort and road holding; the engineer's choice lies on it."), lqrNote);
   container.append(root);
   const pareto = createPlot(paretoCard, { height: 300, xLabel: "largest RMS tyre load ÷ static load (%)", yLabel: "a_w (m/s²)", series: [{ key: "front", label: "Pareto front", color: "--c-w1" }], ariaLabel: "Comfort against road holding" });
 
@@ -290,20 +323,28 @@ export function mount(container, ctx) {
     canvas.setAttribute("aria-label", `Map of a_w over ${options.x.name} and ${options.y.name}, ${nx} by ${ny} settings`);
   }
 
-  function drawPareto() {
+  function drawPareto(lqr) {
     const { map, front, nx, ny } = shown;
+    const active = lqr ? lqrParetoFront(lqr.points) : [];
     const centre = Math.floor(ny / 2) * nx + Math.floor(nx / 2);
     const percentOf = (k) => map.tyreLoadRatio[k] * 100;
     const all = Array.from(map.tyreLoadRatio.keys()).filter((k) => k % 5 === 0); // a sample, so the front stays visible
-    const comfort = map.weightedBodyAcceleration.filter(Number.isFinite);
+    const comfort = [...map.weightedBodyAcceleration.filter(Number.isFinite), ...active.map((p) => p.aw)];
+    const holding = [...Array.from(map.tyreLoadRatio).filter(Number.isFinite).map((r) => r * 100), ...active.map((p) => p.tyreLoadRatio * 100)];
+    const [lo, hi] = [Math.min(...holding), Math.max(...holding)];
     pareto.update({
       data: [front.map(percentOf), front.map((k) => map.weightedBodyAcceleration[k])],
+      xRange: [lo - 0.03 * (hi - lo), hi + 0.03 * (hi - lo)],
       yRange: [Math.min(...comfort) * 0.95, Math.max(...comfort) * 1.02],
       overlays: [
         { x: all.map(percentOf), y: all.map((k) => map.weightedBodyAcceleration[k]), color: "--fg-muted", label: "every setting on the map" },
         { x: [percentOf(centre)], y: [map.weightedBodyAcceleration[centre]], color: "--c-body", label: "this car" },
+        ...(active.length ? [{ x: active.map((p) => p.tyreLoadRatio * 100), y: active.map((p) => p.aw), color: "--c-front", label: "LQR front (active, over its weights)" }] : []),
       ],
     });
+    lqrNote.textContent = lqr?.done
+      ? `Active control: the ${active.length} LQR designs of ${lqr.points.length} (travel, tyre and force weights swept, the body's accelerations weighing 1) that no other design beats in both measures; the most comfortable reaches a_w = ${sig(active.reduce((m, p) => Math.min(m, p.aw), Infinity), 3)} m/s² where the passive map's best is ${sig(Math.min(...map.weightedBodyAcceleration.filter(Number.isFinite)), 3)} m/s². The gains feed back the car's absolute motion, so they are what an ideal actuator with every state measured could buy.`
+      : "The LQR front follows once the input settles.";
   }
 
   function describeBest() {
@@ -337,7 +378,7 @@ export function mount(container, ctx) {
     // While the fine map comes in, its rows are drawn over the coarse one.
     const growing = !complete && fine && fine.x.name === map.x.name && fine.y.name === map.y.name ? fine : null;
     drawCarpet(growing);
-    drawPareto();
+    drawPareto(results.designLqr);
     describeBest();
   }
 

@@ -173,7 +173,7 @@ function chartOptions(config, width, drawDecorations) {
     width,
     height: config.height,
     pxAlign: false,
-    scales: { x: config.xLog ? { time: false, distr: 3, log: 10 } : { time: false }, y: yScale(config) },
+    scales: { x: config.xLog ? { time: false, distr: 3, log: 10 } : config.xRange ? { time: false, range: config.xRange } : { time: false }, y: yScale(config) },
     axes: [
       { ...axisCommon, label: config.xLabel, values: config.xLog ? logTickLabels : linearTickLabels, size: 40, labelSize: 20 },
       { ...axisCommon, label: config.yLabel, values: config.yLog ? logTickLabels : linearTickLabels, size: axisSize, labelSize: 20, ...(config.ySplits ? { splits: () => config.ySplits } : {}) },
@@ -215,7 +215,7 @@ let plotCount = 0;
 
 /**
  * Create a plot in `host`.
- * options: { xLabel, yLabel, height, xLog, yLog, series: [{ key, label, color, width, dash, format }],
+ * options: { xLabel, yLabel, height, xLog, yLog, xRange, yRange, series: [{ key, label, color, width, dash, format }],
  *            xFormat, markers: [{ x, label, color }], overlays: [{ x, y, color, label }],
  *            syncKey, ariaLabel, yZero }
  * Returns { update(partial), element, destroy() }.
@@ -311,7 +311,8 @@ export function createPlot(host, options) {
     /** Replace data and/or options. Axis, series or height changes rebuild; data alone redraws. */
     update(partial = {}) {
       const { data: newData, ...rest } = partial;
-      const structural = ["xLog", "yLog", "series", "height", "xLabel", "yLabel", "yZero"].some(
+      // A fixed range that moves (the trade-off plot following its points) rebuilds too.
+      const structural = ["xLog", "yLog", "series", "height", "xLabel", "yLabel", "yZero", "xRange", "yRange"].some(
         (key) => key in rest && JSON.stringify(rest[key]) !== JSON.stringify(config[key]),
       );
       config = { ...config, ...rest };

@@ -37,7 +37,9 @@ const RESULT_NAMES = {
   derivation: "the derivation", symbolic: "the symbolic matrices", reduced: "the simpler models", frf: "the frequency response",
   frfRk4: "the RK4 cross-check", road: "the road-speed response", transient: "the transient response",
   ride: "the ride spectrum", rideSpeed: "the ride against speed", rideCheck: "the time-domain cross-check",
-  designCoarse: "the design map", designMap: "the design map",
+  designCoarse: "the design map", designMap: "the design map", designLqr: "the LQR front",
+  controlFrf: "the controlled frequency response", controlBump: "the controlled bump run", controlRide: "the controlled ride",
+  controlPoles: "the closed loop's poles", controlQuarter: "the quarter car's response",
 };
 
 /**
