@@ -16,6 +16,8 @@
 
 pub mod lqr;
 pub mod quarter;
+#[cfg(test)]
+mod reference;
 
 use crate::error::ModelError;
 use crate::model::assembly::System;
