@@ -9,7 +9,8 @@
 use crate::analysis::frf::{MAX_FREQUENCIES, MAX_FREQUENCY_HZ};
 use crate::error::ModelError;
 use crate::inputs::road::N0;
-use crate::measures::ride::{comfort_band, point_row, static_tyre_loads, wk_gain_squared};
+use crate::measures::ride::{comfort_band, point_row, static_tyre_loads};
+use crate::measures::weighting::Weighting;
 use crate::model::assembly::System;
 use crate::model::params::Parameters;
 use crate::model::{points, MAX_DOF, DOF_NAMES, INPUTS};
@@ -250,7 +251,7 @@ impl Outputs {
             column[rear] = lag;
         }
         let g = road.temporal_psd(f);
-        let weight_squared = wk_gain_squared(f);
+        let weight_squared = Weighting::Wk.gain_squared(f);
         out.fill(0.0);
         let solved = match road.tracks {
             TrackModel::Independent => {

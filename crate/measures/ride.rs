@@ -1,11 +1,11 @@
 //! Ride measures from a trajectory: body-corner displacements and the paper's comfort quantity
-//! z², suspension travel, dynamic tyre load, and the ISO 2631-1 Wk-weighted body acceleration.
+//! z², suspension travel, dynamic tyre load, and the ISO 2631-1 Wk-weighted body acceleration
+//! (the weighting of `weighting`, handed the jumps and kinks the inputs put into the acceleration).
 
 use crate::model::assembly::System;
 use crate::model::{points, MAX_DOF, INPUTS};
 use crate::analysis::transient::Trajectory;
-use nalgebra::{DMatrix, DVector};
-use std::f64::consts::PI;
+use crate::measures::weighting::{self, peak, rms, vibration_dose_value, Break, Filter, Hold, Weighting};
 
 /// Standard gravity, m/s².
 pub const GRAVITY: f64 = 9.80665;
@@ -125,184 +125,6 @@ pub fn comfort_band(a: f64) -> String {
     names.join(" to ")
 }
 
-/// The Wk weighting's analog sections (ISO 2631-1): (numerator, denominator) coefficients of
-/// s², s, 1.
-/// The low-pass band limit is the last; the sampled weighting leaves it out when the sampling is
-/// too coarse for it (`include_low_pass` false gives the first three).
-fn wk_sections(include_low_pass: bool) -> &'static [([f64; 3], [f64; 3])] {
-    static SECTIONS: std::sync::OnceLock<[([f64; 3], [f64; 3]); 4]> = std::sync::OnceLock::new();
-    let all = SECTIONS.get_or_init(wk_all_sections);
-    if include_low_pass {
-        all
-    } else {
-        &all[..3]
-    }
-}
-
-fn wk_all_sections() -> [([f64; 3], [f64; 3]); 4] {
-    let w = |f: f64| 2.0 * PI * f;
-    let q1 = std::f64::consts::FRAC_1_SQRT_2;
-    let (w1, w2, w3, w4, w5, w6) = (w(0.4), w(100.0), w(12.5), w(12.5), w(2.37), w(3.35));
-    let (q4, q5, q6) = (0.63, 0.91, 0.91);
-    [
-        // High-pass band limit: s² / (s² + ω1 s/Q1 + ω1²).
-        ([1.0, 0.0, 0.0], [1.0, w1 / q1, w1 * w1]),
-        // Acceleration–velocity transition: (1 + s/ω3) / (1 + s/(Q4ω4) + s²/ω4²).
-        ([0.0, 1.0 / w3, 1.0], [1.0 / (w4 * w4), 1.0 / (q4 * w4), 1.0]),
-        // Upward step: (s² + ω5 s/Q5 + ω5²) / (s² + ω6 s/Q6 + ω6²).
-        ([1.0, w5 / q5, w5 * w5], [1.0, w6 / q6, w6 * w6]),
-        // Low-pass band limit: ω2² / (s² + ω2 s/Q1 + ω2²).
-        ([0.0, 0.0, w2 * w2], [1.0, w2 / q1, w2 * w2]),
-    ]
-}
-
-/// The sampling must put the 12.5 Hz corner at no more than 0.9 of the Nyquist frequency.
-const WK_CORNER_OF_NYQUIST: f64 = 0.9;
-
-/// The longest time step the Wk weighting accepts, s (0.036 s): its 12.5 Hz sections set it.
-pub fn wk_longest_step() -> f64 {
-    WK_CORNER_OF_NYQUIST / (2.0 * 12.5)
-}
-
-/// |Wk(f)| of the analog weighting.
-pub fn wk_magnitude(f: f64) -> f64 {
-    wk_gain_squared(f).sqrt()
-}
-
-/// |Wk(f)|² of the analog weighting, in real arithmetic: at s = iω a section's numerator is
-/// (b2 − b0ω²) + i·b1ω, and likewise its denominator (the spectral ride measures' hot loop).
-pub fn wk_gain_squared(f: f64) -> f64 {
-    let w = 2.0 * PI * f;
-    let w2 = w * w;
-    let square = |c: &[f64; 3]| (c[2] - c[0] * w2) * (c[2] - c[0] * w2) + c[1] * c[1] * w2;
-    wk_sections(true).iter().map(|(b, a)| square(b) / square(a)).product()
-}
-
-/// The cascade of sections as one state-space system (A, B, C, D), each section realised with
-/// its states scaled by its own ω0 = √a2 so that every entry is of the order of ω0:
-///   x1' = ω0 x2,  x2' = −ω0 x1 − a1 x2 + ω0 u,
-///   y = (b2 − b0 a2)/ω0² x1 + (b1 − b0 a1)/ω0 x2 + b0 u   (after dividing by a0).
-fn wk_state_space(sections: &[([f64; 3], [f64; 3])]) -> (DMatrix<f64>, DVector<f64>, DVector<f64>, f64) {
-    let n = 2 * sections.len();
-    let mut a = DMatrix::zeros(n, n);
-    let mut b = DVector::zeros(n);
-    let mut c = DVector::zeros(n);
-    let mut d = 1.0;
-    for (i, (num, den)) in sections.iter().enumerate() {
-        let (b0, b1, b2) = (num[0] / den[0], num[1] / den[0], num[2] / den[0]);
-        let (a1, a2) = (den[1] / den[0], den[2] / den[0]);
-        let w0 = a2.sqrt();
-        let (ci, di) = ([(b2 - b0 * a2) / (w0 * w0), (b1 - b0 * a1) / w0], b0);
-        let j = 2 * i;
-        a[(j, j + 1)] = w0;
-        a[(j + 1, j)] = -w0;
-        a[(j + 1, j + 1)] = -a1;
-        // The section's input is the previous sections' output y = C x + D u: its ω0 column
-        // takes C's row into A and D into B.
-        for k in 0..j {
-            a[(j + 1, k)] += w0 * c[k];
-        }
-        b[j + 1] = w0 * d;
-        // This section's output over the cascade so far.
-        for k in 0..j {
-            c[k] *= di;
-        }
-        c[j] = ci[0];
-        c[j + 1] = ci[1];
-        d *= di;
-    }
-    (a, b, c, d)
-}
-
-/// Applies the Wk weighting to a signal sampled every `dt` seconds. The analog cascade is
-/// discretised exactly (matrix exponential) for the signal's linear interpolation between
-/// samples, whose response is sinc²(ωdt/2); the samples are first corrected by −δ²/12 (their
-/// second difference), which flattens that to 1 − O((ωdt)⁴), so the complex response follows the
-/// analog Wk to about 1e-5 up to 20 Hz at 1 ms, with no phase lead. The 100 Hz band limit is kept
-/// only when it lies below 0.45 of the sampling rate. Returns the weighted signal and whether the
-/// band limit was applied, or `None` when the step is longer than `wk_longest_step`.
-pub fn wk_filter(signal: &[f64], dt: f64) -> Option<(Vec<f64>, bool)> {
-    if !(dt > 0.0 && dt <= wk_longest_step()) {
-        return None;
-    }
-    let include_low_pass = 100.0 < 0.45 / dt;
-    let (a, b, c, d) = wk_state_space(wk_sections(include_low_pass));
-    let n = a.nrows();
-    // Van Loan: exp([[A dt, B dt, 0], [0, 0, 1], [0, 0, 0]]) holds Φ, ∫e^{Aτ}dτ B and the hold term.
-    let mut e = DMatrix::zeros(n + 2, n + 2);
-    e.view_mut((0, 0), (n, n)).copy_from(&(&a * dt));
-    e.view_mut((0, n), (n, 1)).copy_from(&(&b * dt));
-    e[(n, n + 1)] = 1.0;
-    let x = crate::analysis::statespace::expm(&e).ok()?;
-    let phi = x.view((0, 0), (n, n)).into_owned();
-    let gamma1 = x.view((0, n + 1), (n, 1)).into_owned();
-    let gamma0 = x.view((0, n), (n, 1)).into_owned() - &gamma1;
-    // The correction u_k − (u_{k−1} − 2u_k + u_{k+1})/12, with the signal zero before its start
-    // (the car is at rest before t = 0) and continued linearly past its end.
-    let len = signal.len();
-    let at = |k: isize| -> f64 {
-        if k < 0 {
-            0.0
-        } else if (k as usize) < len {
-            signal[k as usize]
-        } else if len >= 2 {
-            2.0 * signal[len - 1] - signal[len - 2]
-        } else {
-            signal.last().copied().unwrap_or(0.0)
-        }
-    };
-    let corrected: Vec<f64> = (0..len as isize).map(|k| at(k) - (at(k - 1) - 2.0 * at(k) + at(k + 1)) / 12.0).collect();
-    // Fixed-size copies (at most four sections, eight states; unused ones stay zero), so the
-    // per-sample loop allocates nothing.
-    const MAX: usize = 8;
-    let mut p = [[0.0; MAX]; MAX];
-    let (mut g0, mut g1, mut cc) = ([0.0; MAX], [0.0; MAX], [0.0; MAX]);
-    for r in 0..n {
-        for k in 0..n {
-            p[r][k] = phi[(r, k)];
-        }
-        g0[r] = gamma0[r];
-        g1[r] = gamma1[r];
-        cc[r] = c[r];
-    }
-    let mut state = [0.0; MAX];
-    let mut out = Vec::with_capacity(len);
-    // A cascade is block lower triangular: section i's states depend on sections 0..=i only.
-    let reach: [usize; MAX] = std::array::from_fn(|r| (2 * (r / 2 + 1)).min(MAX));
-    for k in 0..len {
-        let u = corrected[k];
-        out.push((0..MAX).map(|r| cc[r] * state[r]).sum::<f64>() + d * u);
-        if let Some(&next) = corrected.get(k + 1) {
-            state = std::array::from_fn(|r| (0..reach[r]).map(|j| p[r][j] * state[j]).sum::<f64>() + g0[r] * u + g1[r] * next);
-        }
-    }
-    Some((out, include_low_pass))
-}
-
-/// The root mean square, scaled by the peak so that squares of large values cannot overflow.
-fn rms(v: &[f64]) -> f64 {
-    let top = peak(v);
-    if v.is_empty() || top == 0.0 || !top.is_finite() {
-        return if v.is_empty() { 0.0 } else { top };
-    }
-    top * (v.iter().map(|x| (x / top) * (x / top)).sum::<f64>() / v.len() as f64).sqrt()
-}
-
-/// The vibration dose value (Σ a⁴ dt)^¼ (ISO 2631-1), scaled by the peak so that fourth powers
-/// cannot overflow (a⁴ does above 1e77 m/s²).
-fn vibration_dose_value(a: &[f64], dt: f64) -> f64 {
-    let top = peak(a);
-    if top == 0.0 || !top.is_finite() {
-        return top;
-    }
-    top * (a.iter().map(|x| (x / top).powi(4)).sum::<f64>() * dt).powf(0.25)
-}
-
-fn peak(v: &[f64]) -> f64 {
-    // Comparisons, not f64::max: in wasm that is a call to fmax for every sample.
-    v.iter().fold(0.0, |m, x| if x.abs() > m { x.abs() } else { m })
-}
-
 /// Numeric rows of a point's displacement over the coordinates.
 pub(crate) fn point_row(system: &System, point: usize) -> [f64; MAX_DOF] {
     let values = system.params.values();
@@ -311,6 +133,17 @@ pub(crate) fn point_row(system: &System, point: usize) -> [f64; MAX_DOF] {
         row[i] = c.eval_values(&values);
     }
     row
+}
+
+/// The Wk-weighted series of an acceleration sampled every `dt` seconds: exact across the given
+/// breaks and fourth order between them, or, where they are not known, as its samples' linear
+/// interpolation; `None` for a step longer than the weighting takes.
+fn weigh(acceleration: &[f64], dt: f64, breaks: &Option<Vec<Break>>) -> Option<Vec<f64>> {
+    let hold = match breaks {
+        Some(list) => Hold::Smooth(list),
+        None => Hold::Linear,
+    };
+    Filter::new(Weighting::Wk, dt).ok()?.apply(acceleration, hold).ok()
 }
 
 /// Computes the ride measures of a trajectory.
@@ -354,15 +187,18 @@ pub fn ride_measures_with(system: &System, t: &Trajectory, tyre_force: Option<&[
     }
     let body_acceleration = t.body_acceleration.clone();
     let mut warnings = Vec::new();
-    let weighting = wk_filter(&body_acceleration, dt);
-    match &weighting {
-        None => warnings.push(format!("the time step {} s is too coarse for the ISO 2631-1 Wk weighting (at most {} s): no weighted measures", crate::text::numfmt::number(dt), crate::text::numfmt::fixed(wk_longest_step(), 3))),
-        Some((_, false)) => warnings.push(format!("the time step {} s is too coarse for the Wk weighting's 100 Hz band limit; it was left out", crate::text::numfmt::number(dt))),
-        Some((_, true)) => {}
+    let weighted = weigh(&body_acceleration, dt, &t.body_acceleration_breaks);
+    if weighted.is_none() && count > 1 {
+        warnings.push(format!(
+            "the time step {} s is too coarse for the ISO 2631-1 Wk weighting (at most {} s, a sampling of {} Hz): no weighted measures",
+            crate::text::numfmt::number(dt),
+            crate::text::numfmt::number(weighting::longest_step()),
+            crate::text::numfmt::number(weighting::MIN_SAMPLE_RATE_HZ)
+        ));
     }
-    let weighted = weighting.map(|(w, _)| w).unwrap_or_default();
+    let weighted = weighted.unwrap_or_default();
     let seat_acceleration = t.seat_acceleration.clone();
-    let weighted_seat = if seat_acceleration.is_empty() { Vec::new() } else { wk_filter(&seat_acceleration, dt).map(|(w, _)| w).unwrap_or_default() };
+    let weighted_seat = if seat_acceleration.is_empty() { Vec::new() } else { weigh(&seat_acceleration, dt, &t.seat_acceleration_breaks).unwrap_or_default() };
     let seat = (!seat_acceleration.is_empty()).then(|| {
         let weighted_rms = (!weighted_seat.is_empty()).then(|| rms(&weighted_seat));
         SeatRide {
@@ -426,14 +262,20 @@ pub fn ride_measures_with(system: &System, t: &Trajectory, tyre_force: Option<&[
 mod tests {
     use super::*;
     use nalgebra::Complex;
+    use std::f64::consts::PI;
 
     #[test]
     fn wk_matches_the_iso_2631_table() {
         // ISO 2631-1:1997, Table 3, Wk weighting factors (×1000): 1 Hz 482, 8 Hz 1036, 16 Hz 768.
         for (f, expected) in [(1.0, 0.482), (8.0, 1.036), (16.0, 0.768)] {
-            let w = wk_magnitude(f);
+            let w = Weighting::Wk.magnitude(f);
             assert!((w - expected).abs() / expected < 0.01, "Wk({f}) = {w}");
         }
+    }
+
+    /// The transient's weighting: Wk over samples of a signal that is smooth after t = 0.
+    fn wk_smooth(x: &[f64], dt: f64) -> Vec<f64> {
+        Filter::new(Weighting::Wk, dt).unwrap().apply(x, Hold::Smooth(&[])).unwrap()
     }
 
     #[test]
@@ -442,11 +284,11 @@ mod tests {
         for f in [0.8, 2.0, 5.0, 12.0, 30.0] {
             let n = (20.0 / dt) as usize;
             let x: Vec<f64> = (0..n).map(|k| (2.0 * PI * f * k as f64 * dt).sin()).collect();
-            let (y, limited) = wk_filter(&x, dt).unwrap();
-            assert!(limited);
+            let y = wk_smooth(&x, dt);
             let tail = &y[n / 2..];
             let amplitude = rms(tail) * 2f64.sqrt();
-            assert!((amplitude / wk_magnitude(f) - 1.0).abs() < 0.02, "f={f}: {amplitude} vs {}", wk_magnitude(f));
+            let expected = Weighting::Wk.magnitude(f);
+            assert!((amplitude / expected - 1.0).abs() < 0.02, "f={f}: {amplitude} vs {expected}");
         }
     }
 
@@ -471,49 +313,102 @@ mod tests {
         // e^{−1.8 t}), and read the complex response over the last 20 s, a whole number of
         // periods for f a multiple of 0.05 Hz, where the samples of cos and sin are orthogonal.
         // The formula first, against ISO 2631-1:1997 Table 3 (×1000): 1 Hz 482, 8 Hz 1036, 16 Hz 768.
+        // A smooth signal (the transient's hold) follows the analog Wk; the same samples taken as a
+        // record follow the analog Wk of their linear interpolation, whose response at f is
+        // sinc²(f·Δt) (its images beyond the sampling rate are weighted by less than 1e-4).
         for (f, table) in [(1.0, 0.482), (8.0, 1.036), (16.0, 0.768)] {
             assert!((analog_wk(f).norm() / table - 1.0).abs() < 0.01, "analog Wk({f} Hz) = {}", analog_wk(f).norm());
         }
         let dt = 1e-3;
         let (settle, window) = (40_000usize, 20_000usize);
-        let mut worst = 0.0f64;
+        let (mut worst, mut worst_record) = (0.0f64, 0.0f64);
+        let record = Filter::new(Weighting::Wk, dt).unwrap();
         for i in 0..=40 {
             let f = (0.5 * 40f64.powf(i as f64 / 40.0) / 0.05).round() * 0.05;
             let w = 2.0 * PI * f;
             let n = settle + window;
             let c: Vec<f64> = (0..n).map(|k| (w * k as f64 * dt).cos()).collect();
-            let (y, limited) = wk_filter(&c, dt).unwrap();
-            assert!(limited);
-            // y ≈ Re(H e^{iωt}) = Hr cos ωt − Hi sin ωt.
-            let (mut re, mut im) = (0.0, 0.0);
-            for k in settle..n {
-                let t = k as f64 * dt;
-                re += y[k] * (w * t).cos();
-                im -= y[k] * (w * t).sin();
-            }
-            let measured = Complex::new(re, im) * (2.0 / window as f64);
+            let response = |y: &[f64]| {
+                // y ≈ Re(H e^{iωt}) = Hr cos ωt − Hi sin ωt.
+                let (mut re, mut im) = (0.0, 0.0);
+                for k in settle..n {
+                    let t = k as f64 * dt;
+                    re += y[k] * (w * t).cos();
+                    im -= y[k] * (w * t).sin();
+                }
+                Complex::new(re, im) * (2.0 / window as f64)
+            };
+            let measured = response(&wk_smooth(&c, dt));
             let expected = analog_wk(f);
             let error = (measured - expected).norm() / expected.norm();
             worst = worst.max(error);
             assert!(error < 1e-3, "f = {f} Hz: measured {measured}, analog {expected}, relative error {error:e}");
+            let x = PI * f * dt;
+            let sinc2 = (x.sin() / x).powi(2);
+            let as_record = response(&record.apply(&c, Hold::Linear).unwrap());
+            let error = (as_record - expected * sinc2).norm() / expected.norm();
+            worst_record = worst_record.max(error);
+            assert!(error < 1e-4, "record at f = {f} Hz: {as_record} vs {}", expected * sinc2);
         }
-        eprintln!("Wk complex response, 0.5–20 Hz at 1 ms: largest relative error {worst:.2e}");
+        eprintln!("Wk complex response, 0.5–20 Hz at 1 ms: largest relative error {worst:.2e} (a record against sinc²·Wk: {worst_record:.2e})");
     }
 
     #[test]
     fn weighted_measures_are_given_up_to_the_stated_longest_step() {
-        // The README: null only when the step is longer than 0.036 s.
+        // The README: null only when the step is longer than 0.02 s, the slowest sampling (50 Hz)
+        // that the one weighting takes from a record too.
         let x: Vec<f64> = (0..400).map(|k| (k as f64 * 0.3).sin()).collect();
-        assert!((wk_longest_step() - 0.036).abs() < 1e-15);
-        assert!(wk_filter(&x, 0.036).is_some());
-        assert!(wk_filter(&x, 0.036 * (1.0 + 1e-12)).is_none());
+        assert!((weighting::longest_step() - 0.02).abs() < 1e-15);
+        assert!(weigh(&x, 0.02, &Some(Vec::new())).is_some());
+        assert!(weigh(&x, 0.02 * (1.0 + 1e-12), &Some(Vec::new())).is_none());
     }
 
     #[test]
     fn coarse_steps_get_no_weighting_instead_of_a_diverging_one() {
-        assert!(wk_filter(&[1.0, 0.0, 0.0], 0.05).is_none());
-        let (y, limited) = wk_filter(&vec![1.0; 200], 0.02).unwrap();
-        assert!(!limited && y.iter().all(|v| v.is_finite() && v.abs() < 10.0));
+        assert!(weigh(&[1.0, 0.0, 0.0], 0.05, &None).is_none());
+        // At the longest step the 100 Hz band limit stays in: the exact discretisation is stable
+        // and bounded at any step.
+        let y = weigh(&vec![1.0; 200], 0.02, &None).unwrap();
+        assert!(y.iter().all(|v| v.is_finite() && v.abs() < 10.0));
+    }
+
+    #[test]
+    fn the_transients_weighted_acceleration_is_the_analog_weighting_of_its_acceleration() {
+        // The criterion: within 1e-3 of its peak. Expected values from tests/reference/weighting.py:
+        // the paper's car and the analog Wk as one linear system, integrated exactly between the
+        // inputs' events with the tyre damper's impulse at each road jump (its own matrices from
+        // the energies). Three cases with a jump or a kink: the paper's impulse (a kink at each
+        // edge), a pulse with both edges off the grid (jumps) and a release from an initial state
+        // (a jump at t = 0, from the filter at rest).
+        use crate::analysis::transient::{integrate, Method, TransientOptions};
+        use crate::inputs::signals::{Signal, WheelSignals};
+        let text = include_str!("../../tests/reference/weighting.txt");
+        let system = System::new(&crate::Parameters::default()).unwrap();
+        for (case, method) in [("impulse", Method::Exact), ("pulse", Method::Exact), ("initial", Method::Exact), ("pulse", Method::Rk4)] {
+            let mut wheels = WheelSignals::none();
+            let (mut q0, v0) = ([0.0; MAX_DOF], [0.0; MAX_DOF]);
+            match case {
+                "impulse" => wheels.0[0].push(Signal::Impulse { velocity: 500.0, width: 1e-3, delay: 0.0 }),
+                "pulse" => wheels.0[0].push(Signal::Pulse { height: 0.1, duration: 0.0375, delay: 0.0123 }),
+                _ => {
+                    q0[2] = 0.01;
+                    q0[3] = 0.002;
+                }
+            }
+            let options = TransientOptions { duration: 1.5, time_step: 1e-3, method, wheels, initial_displacement: q0, initial_velocity: v0 };
+            let t = integrate(&system, &options).unwrap();
+            let (ride, _) = ride_measures(&system, &t);
+            let prefix = format!("transient-{case} ");
+            let expected: Vec<f64> = text.lines().find_map(|l| l.strip_prefix(prefix.as_str())).unwrap().split(' ').map(|v| v.parse().unwrap()).collect();
+            assert_eq!(expected.len(), ride.weighted_acceleration.len());
+            let top = peak(&expected);
+            let error = |y: &[f64]| y.iter().zip(&expected).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max) / top;
+            let worst = error(&ride.weighted_acceleration);
+            // The same samples without their breaks, taken as a record: what the breaks are for.
+            let as_record = error(&weigh(&ride.body_acceleration, 1e-3, &None).unwrap());
+            eprintln!("transient {case} ({}): worst error {worst:.2e} of the peak {top:.4} m/s² ({as_record:.2e} as a record)", method.name());
+            assert!(worst <= 1e-3, "{case}: {worst:e}");
+        }
     }
 
     #[test]

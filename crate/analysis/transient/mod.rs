@@ -13,6 +13,7 @@ mod schedule;
 use crate::analysis::statespace::{rk4_step_limit, GroupModel};
 use crate::error::ModelError;
 use crate::inputs::signals::{Signal, WheelSignals};
+use crate::measures::weighting::Break;
 use crate::model::assembly::System;
 use crate::model::{ElementKind, MAX_DOF, INPUTS};
 use grid::input_grid;
@@ -92,6 +93,11 @@ pub struct Trajectory {
     pub body_acceleration: Vec<f64>,
     /// The seat's vertical acceleration ẍs, m/s² (empty without a seat).
     pub seat_acceleration: Vec<f64>,
+    /// Where the body's acceleration jumps or kinks (the inputs' breakpoints), for its
+    /// weighting; `None` when they are not known (a run whose wheels lifted).
+    pub body_acceleration_breaks: Option<Vec<Break>>,
+    /// The same for the seat's acceleration (`None` without a seat).
+    pub seat_acceleration_breaks: Option<Vec<Break>>,
     /// Road inputs y per wheel.
     pub road: Vec<Vec<f64>>,
     /// Mechanical energy ½q̇ᵀMq̇ + ½Σkδ², J.
@@ -201,6 +207,9 @@ pub fn integrate_with_contact(system: &System, options: &TransientOptions, conta
     let schedule = Schedule::new(&options.wheels, options.time_step, steps);
     let limit = rk4_step_limit(&car_spectrum.0);
     let record = contact::integrate(system, options, schedule.irregular_steps(), limit, &mut out)?;
+    // A wheel that lifts or lands makes its own jumps and kinks, which no input lists.
+    out.body_acceleration_breaks = None;
+    out.seat_acceleration_breaks = None;
     out.warnings.push(format!(
         "a wheel left the road ({} lift-off{}): from t = 0 the whole car was integrated with unilateral tyres by RK4{}",
         record.events.iter().filter(|e| e.lift_off).count(),
@@ -225,6 +234,55 @@ fn pulls(system: &System, options: &TransientOptions, t: &Trajectory) -> bool {
             static_load[r] + p.k1 * (t.road[r][k] - u) + p.c1 * (dy - du) < 0.0
         })
     })
+}
+
+/// The body's bounce x3, whose acceleration at G3 the ride measures weight.
+const BODY_BOUNCE: usize = 2;
+
+/// Where the acceleration of coordinate `i` jumps or kinks over (0, end]: at the inputs'
+/// breakpoints, by amounts that follow from the inputs' one-sided limits alone, since q and the
+/// state's v = q̇ − M⁻¹Cy·y are continuous across them. From M q̈ = Ky y + Cy w − C q̇ − K q, with
+/// w = ẏ + u the damper's road velocity (u an impulse's): a road jump Δy moves q̇ by M⁻¹Cy·Δy (the
+/// tyre damper's impulse), so
+///   Δq̈ = M⁻¹(Ky Δy + Cy Δw − C Δq̇),   Δ(d q̈/dt) = M⁻¹(Ky Δẏ + Cy Δẇ − C Δq̈ − K Δq̇),
+/// row i. `None` for a coordinate whose acceleration the road feeds through (M⁻¹Cy's row i not
+/// zero: a Dirac then, and Δẇ would be needed): the body's and the seat's are not fed.
+fn acceleration_breaks(system: &System, wheels: &WheelSignals, end: f64, i: usize) -> Option<Vec<Break>> {
+    let n = system.n();
+    let m_inv = system.square(&system.mass).try_inverse()?;
+    let (c, k) = (system.square(&system.damping), system.square(&system.stiffness));
+    let ky = nalgebra::DMatrix::from_fn(n, INPUTS, |r, w| system.input_stiffness[(r, w)]);
+    let cy = nalgebra::DMatrix::from_fn(n, INPUTS, |r, w| system.input_damping[(r, w)]);
+    let feed = &m_inv * &cy;
+    if feed.row(i).iter().any(|v| v.abs() > 1e-12 * feed.amax()) {
+        return None;
+    }
+    // Every breakpoint bounds a piece, those at t = 0 too (the filter's start from rest takes
+    // the jump there); a break is kept for those in (0, end].
+    let mut times: Vec<f64> = wheels.0.iter().flatten().flat_map(|s| s.breakpoints()).filter(|b| b.is_finite()).collect();
+    times.sort_by(f64::total_cmp);
+    times.dedup();
+    let mut breaks = Vec::new();
+    for (j, &b) in times.iter().enumerate() {
+        if !(b > 0.0 && b <= end) {
+            continue;
+        }
+        // A time inside the piece on each side, where every signal reads that piece.
+        let before = 0.5 * (b + if j > 0 { times[j - 1] } else { b - 1.0 });
+        let after = 0.5 * (b + times.get(j + 1).copied().unwrap_or(b + 1.0));
+        let change = |f: &dyn Fn(&Signal, f64) -> f64| nalgebra::DVector::from_fn(INPUTS, |w, _| wheels.0[w].iter().map(|s| f(s, after) - f(s, before)).sum::<f64>());
+        let dy = change(&|s, inside| s.value_on_piece(b, inside));
+        let dslope = change(&|s, inside| s.slope_on_piece(b, inside));
+        let du = change(&|s, inside| s.damper_velocity(inside));
+        let dq_dot = &feed * &dy;
+        let dq_ddot = &m_inv * (&ky * &dy + &cy * (&dslope + &du) - &c * &dq_dot);
+        let djerk = &m_inv * (&ky * &dslope - &c * &dq_ddot - &k * &dq_dot);
+        let (jump, slope_jump) = (dq_ddot[i], djerk[i]);
+        if jump != 0.0 || slope_jump != 0.0 {
+            breaks.push(Break { time: b, jump, slope_jump });
+        }
+    }
+    Some(breaks)
 }
 
 /// Checks the initial state: finite and at most 1000 in each entry.
@@ -294,6 +352,8 @@ pub(crate) fn integrate_with_spectrum(system: &System, options: &TransientOption
         velocity: vec![vec![0.0; count]; system.n()],
         body_acceleration: vec![0.0; count],
         seat_acceleration: if system.n() > crate::model::PAPER_DOF { vec![0.0; count] } else { Vec::new() },
+        body_acceleration_breaks: acceleration_breaks(system, &options.wheels, steps as f64 * h, BODY_BOUNCE),
+        seat_acceleration_breaks: if system.n() > crate::model::PAPER_DOF { acceleration_breaks(system, &options.wheels, steps as f64 * h, crate::model::PAPER_DOF) } else { None },
         road: (0..INPUTS).map(|r| (0..count).map(|k| grid[2 * k][r]).collect()).collect(),
         energy: vec![0.0; count],
         stats: Stats { steps, evaluations: 0, stability_limit: limit, highest_frequency_hz: highest, fastest_eigenvalue_hz: fastest },
