@@ -9,6 +9,8 @@ use crate::analysis::spectral::{self, Band, MapAxis, RoadSpectrum, TrackModel};
 use crate::analysis::transient::{Method, TransientOptions, TyreContact};
 use crate::error::ModelError;
 use crate::inputs::signals::{BumpShape, Sides, Signal, WheelSignals};
+use crate::measures::vibration::EstimateOptions;
+use crate::measures::weighting::{Weighting, WEIGHTING_NAMES};
 use crate::model::params::{Parameters, PAPER_PARAMETER_COUNT, PARAMETER_NAMES};
 use crate::model::{MAX_DOF, DOF_NAMES, INPUT_NAMES};
 use crate::System;
@@ -466,6 +468,52 @@ pub fn tyre_contact(value: &Value) -> Result<TyreContact, ModelError> {
     Ok([TyreContact::Linear, TyreContact::Unilateral][f.choice("tyreContact", &["linear", "unilateral"])?.unwrap_or(0)])
 }
 
+/// A record's samples: a `Float64Array` or an array of numbers, each finite (refused at
+/// `samples[i]`), at most `measures::vibration::MAX_RECORD_SAMPLES`.
+pub fn record_samples(value: &Value) -> Result<Vec<f64>, ModelError> {
+    let max = crate::measures::vibration::MAX_RECORD_SAMPLES;
+    let samples = match value {
+        Value::Numbers(n) => n.clone(),
+        Value::List(items) if items.len() <= max => items
+            .iter()
+            .enumerate()
+            .map(|(i, v)| match v {
+                Value::Number(n) => Ok(*n),
+                v => Err(ModelError::option(format!("samples[{i}]"), v.describe(), "a number (an acceleration, m/s²)")),
+            })
+            .collect::<Result<_, _>>()?,
+        Value::List(items) => return Err(ModelError::option("samples", format!("{} values", items.len()), format!("at most {max} samples"))),
+        v => return Err(ModelError::option("samples", v.describe(), "a Float64Array or an array of accelerations, m/s²")),
+    };
+    if let Some(i) = samples.iter().position(|v| !v.is_finite()) {
+        return Err(ModelError::option(format!("samples[{i}]"), samples[i], "a finite acceleration, m/s²"));
+    }
+    Ok(samples)
+}
+
+/// A record's sampling step from `timeStep` (s) or `sampleRateHz`, exactly one.
+fn record_step(f: &Fields) -> Result<f64, ModelError> {
+    crate::measures::vibration::record_step(f.optional_number("timeStep")?, f.optional_number("sampleRateHz")?)
+}
+
+/// `evaluateVibration`'s options `{ timeStep | sampleRateHz, weighting? }`: the step and the
+/// weighting ("Wk" by default, ISO 2631-1's vertical one).
+pub fn vibration(value: &Value) -> Result<(f64, Weighting), ModelError> {
+    let f = Fields::new(value, "", &["timeStep", "sampleRateHz", "weighting"])?;
+    let weighting = Weighting::ALL[f.choice("weighting", &WEIGHTING_NAMES)?.unwrap_or(0)];
+    Ok((record_step(&f)?, weighting))
+}
+
+/// `estimateRide`'s options `{ timeStep | sampleRateHz, speedMps, bandHz?, tracks? }`.
+pub fn ride_estimate(value: &Value) -> Result<EstimateOptions, ModelError> {
+    let f = Fields::new(value, "", &["timeStep", "sampleRateHz", "speedMps", "bandHz", "tracks"])?;
+    let step = record_step(&f)?;
+    let speed = f.number("speedMps")?;
+    let band = if f.get("bandHz").is_absent() { None } else { Some(band(&f)?) };
+    let tracks = [TrackModel::Independent, TrackModel::Identical][f.choice("tracks", &["independent", "identical"])?.unwrap_or(0)];
+    Ok(EstimateOptions { step, speed, band, tracks })
+}
+
 /// Shorthand for building values natively (tests, benches): a record from pairs.
 pub fn record(pairs: &[(&str, Value)]) -> Value {
     Value::Record(pairs.iter().map(|(k, v)| (k.to_string(), v.clone())).collect())
@@ -516,6 +564,24 @@ mod tests {
         assert_eq!(field_of(frequency_response(&harmonic).unwrap_err()), "wheels.y1.amplitude");
         let bad_element = record(&[("frequenciesHz", Value::List(vec![n(1.0), Value::Null])), ("wheels", record(&[]))]);
         assert_eq!(field_of(frequency_response(&bad_element).unwrap_err()), "frequenciesHz[1]");
+    }
+
+    #[test]
+    fn a_records_options_and_samples_are_refused_at_their_fields() {
+        let text = |s: &str| Value::Text(s.into());
+        assert_eq!(vibration(&record(&[("sampleRateHz", n(100.0))])).unwrap(), (0.01, Weighting::Wk));
+        assert_eq!(vibration(&record(&[("timeStep", n(0.001)), ("weighting", text("Wf"))])).unwrap(), (0.001, Weighting::Wf));
+        assert_eq!(field_of(vibration(&record(&[("sampleRateHz", n(20.0))])).unwrap_err()), "sampleRateHz");
+        assert_eq!(field_of(vibration(&record(&[("timeStep", n(1.0))])).unwrap_err()), "timeStep");
+        assert_eq!(field_of(vibration(&record(&[("sampleRateHz", n(100.0)), ("weighting", text("Wz"))])).unwrap_err()), "weighting");
+        assert_eq!(field_of(vibration(&record(&[("sampleRate", n(100.0))])).unwrap_err()), "sampleRate");
+        assert_eq!(record_samples(&Value::Numbers(vec![1.0, 2.0])).unwrap(), vec![1.0, 2.0]);
+        assert_eq!(field_of(record_samples(&Value::Numbers(vec![1.0, f64::NAN])).unwrap_err()), "samples[1]");
+        assert_eq!(field_of(record_samples(&Value::List(vec![n(1.0), text("x")])).unwrap_err()), "samples[1]");
+        assert_eq!(field_of(record_samples(&text("x")).unwrap_err()), "samples");
+        let e = ride_estimate(&record(&[("sampleRateHz", n(100.0)), ("speedMps", n(20.0)), ("bandHz", Value::List(vec![n(1.0), n(10.0)]))])).unwrap();
+        assert_eq!((e.speed, e.band.unwrap().high), (20.0, 10.0));
+        assert_eq!(field_of(ride_estimate(&record(&[("sampleRateHz", n(100.0))])).unwrap_err()), "speedMps");
     }
 
     #[test]

@@ -6,6 +6,7 @@ use crate::analysis::frf::{ForcedShape, FrequencyResponse, RoadSpeedResponse};
 use crate::analysis::frf_rk4::SteadyStateAmplitudes;
 use crate::analysis::spectral::{self, Band, RideMap, RideSpectrum, RideSweep, OUTPUTS};
 use crate::measures::record::TransientRecord;
+use crate::measures::vibration::{Estimate, RideEstimate, VibrationEvaluation};
 use crate::model::{DOF_NAMES, INPUT_NAMES};
 use std::borrow::Cow;
 
@@ -276,6 +277,59 @@ pub fn transient<'a>(record: &'a TransientRecord, outputs: Option<&[bool]>) -> O
     fields.push(field("stats", stats));
     fields.push(field("warnings", Out::Texts(record.warnings.iter().map(|w| Cow::Borrowed(w.as_str())).collect())));
     Out::Record(fields)
+}
+
+/// `evaluateVibration`'s result.
+pub fn vibration(e: &VibrationEvaluation) -> Out<'_> {
+    let bands = e
+        .third_octave
+        .iter()
+        .map(|b| Out::Record(vec![field("centreHz", Out::Number(b.centre_hz)), field("lowHz", Out::Number(b.low_hz)), field("highHz", Out::Number(b.high_hz)), field("rms", Out::Number(b.rms))]))
+        .collect();
+    Out::Record(vec![
+        field("weighting", Out::Text(Cow::Borrowed(e.weighting.name()))),
+        field("sampleRateHz", Out::Number(e.sample_rate_hz)),
+        field("duration", Out::Number(e.duration)),
+        field("weighted", series(&e.weighted)),
+        field("rms", Out::Number(e.rms)),
+        field("runningRms", series(&e.running_rms)),
+        field("mtvv", Out::Number(e.mtvv)),
+        field("vdv", Out::Number(e.vdv)),
+        field("crestFactor", Out::Optional(e.crest_factor)),
+        field("peak", Out::Number(e.peak)),
+        field("comfort", e.comfort.as_deref().map_or(Out::Optional(None), |c| Out::Text(Cow::Borrowed(c)))),
+        field("frequencyHz", series(&e.frequency_hz)),
+        field("psd", series(&e.psd)),
+        field("recordPsd", series(&e.record_psd)),
+        field("psdSegment", Out::Number(e.segment as f64)),
+        field("thirdOctave", Out::List(bands)),
+    ])
+}
+
+/// `estimateRide`'s result.
+pub fn ride_estimate(e: &RideEstimate) -> Out<'_> {
+    let estimate = |value: &Estimate, name: &'static str, uncertainty: &'static str| [field(name, Out::Number(value.value)), field(uncertainty, Out::Number(value.uncertainty))];
+    let pair = |(a, b): (f64, f64)| Out::Series(Cow::Owned(vec![a, b]));
+    let b = &e.bounce;
+    let mut bounce: Vec<_> = estimate(&b.frequency_hz, "frequencyHz", "frequencyUncertaintyHz").into_iter().chain(estimate(&b.damping_ratio, "dampingRatio", "dampingRatioUncertainty")).collect();
+    bounce.push(field("peakHz", Out::Number(b.peak_hz)));
+    bounce.push(field("halfPowerHz", pair(b.half_power_hz)));
+    bounce.push(field("fitBandHz", pair(b.fit_band_hz)));
+    bounce.push(field("model", Out::Record(vec![field("mode", Out::Text(Cow::Borrowed(&b.model.0))), field("frequencyHz", Out::Number(b.model.1)), field("dampingRatio", Out::Number(b.model.2))])));
+    let r = &e.road;
+    let letter = |c: char| Out::Text(Cow::Owned(c.to_string()));
+    let mut road: Vec<_> = estimate(&r.gd0, "gd0", "gd0Uncertainty").into_iter().collect();
+    road.push(field("roadClass", letter(r.road_class)));
+    road.push(field("classRange", Out::List(vec![letter(r.class_range.0), letter(r.class_range.1)])));
+    road.push(field("bandHz", band(&r.band)));
+    road.push(field("speedMps", Out::Number(r.speed)));
+    Out::Record(vec![
+        field("bounce", Out::Record(bounce)),
+        field("road", Out::Record(road)),
+        field("frequencyHz", series(&e.frequency_hz)),
+        field("psd", series(&e.psd)),
+        field("modelPsd", series(&e.model_psd)),
+    ])
 }
 
 // ---------------------------------------------------------------------------------------------

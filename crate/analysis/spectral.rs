@@ -515,6 +515,22 @@ pub fn ride_spectrum(system: &System, road: &RoadSpectrum, band: Band, frequenci
     })
 }
 
+/// The one-sided PSD of one output (`BODY_ACCELERATION`, …) at each frequency (Hz) on a road,
+/// without the RMS integrals: what a measured PSD is compared with. Linear in the road's Gd(n0),
+/// so a road of gd0 = 1 m³ gives the PSD per unit roughness.
+pub fn output_psd(system: &System, road: &RoadSpectrum, output: usize, frequencies_hz: &[f64]) -> Result<Vec<f64>, ModelError> {
+    road.validate()?;
+    let outputs = Outputs::new(system.clone());
+    let mut s = [0.0; OUTPUTS];
+    Ok(frequencies_hz
+        .iter()
+        .map(|&f| {
+            outputs.psd(road, f, &mut s);
+            s[output]
+        })
+        .collect())
+}
+
 /// Most speeds in one sweep, and most cells in one map.
 pub const MAX_SPEEDS: usize = 1000;
 /// Most cells of a design map.

@@ -5,4 +5,5 @@
 
 pub mod record;
 pub mod ride;
+pub mod vibration;
 pub mod weighting;

@@ -92,14 +92,24 @@ const MAX_TEXT: usize = 64;
 /// Reads one argument; `root` names it ("params" or "options"), `parameter` says whether a
 /// refusal is about the car's parameters.
 pub fn read(value: &JsValue, root: &'static str) -> Result<Value, ModelError> {
-    let mut reader = Reader { budget: MAX_VALUES, parameters: root == "params", root };
+    let mut reader = Reader { budget: MAX_VALUES, parameters: root == "params", root, max_entries: MAX_ENTRIES };
     reader.value(value, "", 0)
+}
+
+/// Reads a record's samples, the one argument that may be longer than [`MAX_ENTRIES`]: a
+/// `Float64Array` or an array of at most `MAX_RECORD_SAMPLES` values, named `samples`.
+pub fn read_samples(value: &JsValue) -> Result<Value, ModelError> {
+    let max = crate::measures::vibration::MAX_RECORD_SAMPLES;
+    let mut reader = Reader { budget: max + 1, parameters: false, root: "samples", max_entries: max };
+    reader.value(value, "samples", 0)
 }
 
 struct Reader {
     budget: usize,
     parameters: bool,
     root: &'static str,
+    /// Most entries of one array.
+    max_entries: usize,
 }
 
 impl Reader {
@@ -159,8 +169,8 @@ impl Reader {
         let array: &RealFloat64Array = array.unchecked_ref();
         let bytes = array.byte_length().map_err(|_| self.refuse(path, "an unreadable typed array", "a Float64Array"))?;
         let length = (bytes / 8.0) as usize;
-        if length > MAX_ENTRIES {
-            return Err(self.refuse(path, format!("{length} values"), format!("at most {MAX_ENTRIES} values")));
+        if length > self.max_entries {
+            return Err(self.refuse(path, format!("{length} values"), format!("at most {} values", self.max_entries)));
         }
         self.budget = self.budget.saturating_sub(length);
         let copy = Float64Array::new_with_length(length as u32);
@@ -175,8 +185,8 @@ impl Reader {
             Some(n) if n >= 0.0 && n.fract() == 0.0 => n,
             _ => return Err(self.refuse(path, "an array without a length", "an array")),
         };
-        if length > MAX_ENTRIES as f64 || length as usize > self.budget {
-            return Err(self.refuse(path, format!("{} values", crate::text::numfmt::number(length)), format!("at most {MAX_ENTRIES} values")));
+        if length > self.max_entries as f64 || length as usize > self.budget {
+            return Err(self.refuse(path, format!("{} values", crate::text::numfmt::number(length)), format!("at most {} values", self.max_entries)));
         }
         // An array of numbers, the usual case, crosses into JS once instead of once per element.
         if length > 0.0 {

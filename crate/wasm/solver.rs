@@ -199,6 +199,15 @@ impl Car {
         let r = spectral::ride_map(&self.system.params, &road, &x, &y, band).map_err(js_error)?;
         Ok(out_to_js(&output::ride_map(&r)))
     }
+
+    /// A recorded body acceleration beside this car: its bounce from the PSD's peak and the ISO 8608 road class that explains it at a speed.
+    #[wasm_bindgen(js_name = estimateRide)]
+    pub fn estimate_ride(&self, samples: JsValue, options: JsValue) -> JsResult {
+        let samples = read_samples(&samples)?;
+        let opts = read::ride_estimate(&super::options(&options)?).map_err(js_error)?;
+        let r = crate::measures::vibration::estimate_ride(&self.system, &samples, &opts).map_err(js_error)?;
+        Ok(out_to_js(&output::ride_estimate(&r)))
+    }
 }
 
 /// M, C, K, Ky, Cy of M q̈ + C q̇ + K q = Ky y + Cy ẏ, numeric, with the groups (the symbolic
@@ -288,4 +297,27 @@ pub fn ride_vs_speed(params: JsValue, options: JsValue) -> JsResult {
 #[wasm_bindgen(js_name = rideMap)]
 pub fn ride_map(params: JsValue, options: JsValue) -> JsResult {
     Car::new(params)?.ride_map(options)
+}
+
+/// A recorded body acceleration beside the car: its bounce from the PSD's peak and the ISO 8608 road class that explains it at a speed.
+#[cfg(feature = "solver")]
+#[wasm_bindgen(js_name = estimateRide)]
+pub fn estimate_ride(params: JsValue, samples: JsValue, options: JsValue) -> JsResult {
+    Car::new(params)?.estimate_ride(samples, options)
+}
+
+/// A recorded acceleration evaluated to ISO 2631-1 with an ISO 8041-1 weighting: weighted series, RMS, running RMS, MTVV, VDV, crest factor, comfort band, PSD, third octaves.
+#[cfg(feature = "solver")]
+#[wasm_bindgen(js_name = evaluateVibration)]
+pub fn evaluate_vibration(samples: JsValue, options: JsValue) -> JsResult {
+    let samples = read_samples(&samples)?;
+    let (step, weighting) = read::vibration(&super::options(&options)?).map_err(js_error)?;
+    let e = crate::measures::vibration::evaluate_vibration(&samples, step, weighting).map_err(js_error)?;
+    Ok(out_to_js(&output::vibration(&e)))
+}
+
+/// A record's samples read from JS and checked (finite, at most the record limit).
+#[cfg(feature = "solver")]
+fn read_samples(samples: &JsValue) -> Result<Vec<f64>, JsValue> {
+    super::reader::read_samples(samples).and_then(|v| crate::options::record_samples(&v)).map_err(js_error)
 }
