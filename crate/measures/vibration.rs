@@ -494,9 +494,57 @@ mod tests {
             );
             let letter = class.chars().next().unwrap();
             assert!((r.road_class as i32 - letter as i32).abs() <= 1, "class {class}: read {}", r.road_class);
+            // The bounce read model-free from the peak lies near the model's bounce mode: within
+            // 6 % in frequency and 0.1 in ζ here (the single-mode form's bias for this car, whose
+            // pitch mode at 3.9 Hz and wheelbase filter shape the peak, exceeds the fit's own
+            // statistical uncertainty).
+            let b = &estimate.bounce;
+            assert!((b.frequency_hz.value / b.model.1 - 1.0).abs() < 0.06 && (b.damping_ratio.value - b.model.2).abs() < 0.1, "{b:?}");
             // The estimate lies within three of its standard uncertainties and 30 % of the truth.
             assert!((r.gd0.value - truth).abs() <= 3.0 * r.gd0.uncertainty + 0.05 * truth, "{} ± {} vs {truth}", r.gd0.value, r.gd0.uncertainty);
         }
+    }
+
+    /// The shipped sample record's header line, which says how it was made.
+    const SAMPLE_HEADER: &str = "# Sample ride made by the fullcar crate's model (cargo test --lib write_sample_ride -- --ignored): the body's vertical acceleration at G3 of the paper's car (default parameters) on an ISO 8608 class C road (Gd(n0) = 256e-6 m^3, two independent tracks, seed 1) at 20 m/s (72 km/h), integrated exactly at 2 ms and taken at 100 Hz for 60 s, plus white noise of 0.02 m/s^2 RMS";
+
+    #[test]
+    #[ignore = "writes www/data/sample-ride.csv"]
+    fn write_sample_ride() {
+        let record = generated_record("C", 20.0, 1.0);
+        let mut text = format!("{SAMPLE_HEADER}\ntime_s,acceleration_m_s2\n");
+        for (k, a) in record.iter().enumerate() {
+            text.push_str(&format!("{:.2},{:.4}\n", k as f64 * 0.01, a));
+        }
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/www/data/sample-ride.csv");
+        std::fs::create_dir_all(std::path::Path::new(path).parent().unwrap()).unwrap();
+        std::fs::write(path, &text).unwrap();
+        assert!(text.len() <= 100 * 1024, "{} bytes", text.len());
+    }
+
+    #[test]
+    fn the_shipped_sample_record_reads_as_the_road_it_was_made_on() {
+        // www/data/sample-ride.csv (made by write_sample_ride, above): its evaluation, and its
+        // road read back as class C within one class.
+        let text = include_str!("../../www/data/sample-ride.csv");
+        assert!(text.starts_with(SAMPLE_HEADER) && text.len() <= 100 * 1024);
+        let samples: Vec<f64> = text.lines().skip(2).map(|l| l.split(',').nth(1).unwrap().parse().unwrap()).collect();
+        assert_eq!(samples.len(), 6000);
+        let e = evaluate_vibration(&samples, 0.01, Weighting::Wk).unwrap();
+        let system = System::new(&crate::Parameters::default()).unwrap();
+        let r = estimate_ride(&system, &samples, &EstimateOptions { step: 0.01, speed: 20.0, band: None, tracks: TrackModel::Independent }).unwrap();
+        eprintln!(
+            "sample ride: a_w = {:.4} m/s², VDV = {:.4} m/s^1.75, MTVV = {:.4} m/s², crest factor {:.2}, peak {:.4}, comfort \"{}\"; bounce {:.3} ± {:.3} Hz, ζ = {:.3} ± {:.3} (model {:.3} Hz, ζ = {:.3}); Gd(n0) = {:.3e} ± {:.1e} m³, class {} ({}–{})",
+            e.rms, e.vdv, e.mtvv, e.crest_factor.unwrap(), e.peak, e.comfort.as_deref().unwrap(),
+            r.bounce.frequency_hz.value, r.bounce.frequency_hz.uncertainty, r.bounce.damping_ratio.value, r.bounce.damping_ratio.uncertainty, r.bounce.model.1, r.bounce.model.2,
+            r.road.gd0.value, r.road.gd0.uncertainty, r.road.road_class, r.road.class_range.0, r.road.class_range.1
+        );
+        assert!((r.road.road_class as i32 - 'C' as i32).abs() <= 1);
+        // Against the spectral ride measures of the same car on the same class and speed: the
+        // record's a_w lies within 10 % (one 60 s record's scatter, its band, its noise).
+        let spectral = spectral::ride_rms(&system, &RoadSpectrum { gd0: 256e-6, waviness: 2.0, speed: 20.0, tracks: TrackModel::Independent }, Band::default()).unwrap();
+        let expected = spectral.rms[spectral::WEIGHTED_BODY_ACCELERATION];
+        assert!((e.rms / expected - 1.0).abs() < 0.1, "a_w {} vs the spectrum's {expected}", e.rms);
     }
 
     #[test]
