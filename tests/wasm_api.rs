@@ -153,3 +153,28 @@ fn transient_refuses_unstable_rk4_and_absurd_durations() {
     let opts = object(&[("duration", 1e12.into()), ("timeStep", 1.0.into()), ("wheels", wheels)]);
     assert!(error_message(wasm::transient_response(params(), opts)).contains("duration"));
 }
+
+/// A record through the boundary: a Float64Array longer than the options' 100 000-entry bound is
+/// read, evaluated (a 2 Hz sine of 1 m/s² unweighted: RMS 1/√2) and read against the car; bad
+/// samples and rates are refused at their fields.
+#[wasm_bindgen_test]
+fn a_record_is_evaluated_and_refused_at_its_fields() {
+    let rate = 1000.0;
+    let samples: Vec<f64> = (0..120_000).map(|k| (2.0 * std::f64::consts::PI * 2.0 * k as f64 / rate).sin()).collect();
+    let array: JsValue = Float64Array::from(&samples[..]).into();
+    let options = object(&[("sampleRateHz", JsValue::from_f64(rate)), ("weighting", JsValue::from_str("none"))]);
+    let e = wasm::evaluate_vibration(array.clone(), options).unwrap();
+    assert!((num(&e, "rms") - 0.5f64.sqrt()).abs() < 1e-9);
+    assert_eq!(series(&get(&e, "weighted")).len(), samples.len());
+    assert_eq!(series(&get(&e, "runningRms")).len(), samples.len());
+    assert!(get(&e, "comfort").is_null(), "no comfort band but for Wk");
+    assert!(Array::from(&get(&e, "thirdOctave")).length() > 10);
+    let wk = wasm::evaluate_vibration(array.clone(), object(&[("timeStep", JsValue::from_f64(1e-3))])).unwrap();
+    assert!(get(&wk, "comfort").as_string().is_some());
+    let field = |r: Result<JsValue, JsValue>| get(&r.err().unwrap(), "field").as_string().unwrap();
+    assert_eq!(field(wasm::evaluate_vibration(array.clone(), object(&[("sampleRateHz", JsValue::from_f64(20.0))]))), "sampleRateHz");
+    let bad = Array::of3(&JsValue::from_f64(1.0), &JsValue::from_f64(f64::NAN), &JsValue::from_f64(2.0));
+    assert_eq!(field(wasm::evaluate_vibration(bad.into(), object(&[("sampleRateHz", JsValue::from_f64(100.0))]))), "samples[1]");
+    let estimate = wasm::estimate_ride(params(), array, object(&[("sampleRateHz", JsValue::from_f64(rate)), ("speedMps", JsValue::from_f64(20.0))])).unwrap();
+    assert!(get(&get(&estimate, "road"), "roadClass").as_string().is_some());
+}
