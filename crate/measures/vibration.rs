@@ -110,13 +110,13 @@ pub struct VibrationEvaluation {
     pub duration: f64,
     /// The weighted acceleration at the samples, m/s².
     pub weighted: Vec<f64>,
-    /// Its RMS over the record, a_w (ISO 2631-1 eq. 1), m/s².
+    /// Its RMS over the record, a_w (ISO 2631-1, 6.1), m/s².
     pub rms: f64,
-    /// The running RMS with 1 s linear integration (eq. 3), m/s².
+    /// The running RMS with 1 s linear integration (ISO 2631-1, 6.3.1), m/s².
     pub running_rms: Vec<f64>,
-    /// The maximum transient vibration value, the largest running RMS (eq. 4), m/s².
+    /// The maximum transient vibration value, the largest running RMS (6.3.1), m/s².
     pub mtvv: f64,
-    /// The vibration dose value (eq. 5), m/s^1.75.
+    /// The vibration dose value (6.3.2), m/s^1.75.
     pub vdv: f64,
     /// The largest |weighted acceleration|, m/s².
     pub peak: f64,

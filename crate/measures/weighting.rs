@@ -397,7 +397,7 @@ pub fn vibration_dose_value(a: &[f64], dt: f64) -> f64 {
     top * (a.iter().map(|x| (x / top).powi(4)).sum::<f64>() * dt).powf(0.25)
 }
 
-/// The running RMS of ISO 2631-1 eq. (3) with linear integration over τ (s): at each sample the
+/// The running RMS of ISO 2631-1, 6.3.1, with linear integration over τ (s): at each sample the
 /// RMS over the τ before it, the signal zero before its start (the filter is at rest there); τ is
 /// taken as the nearest whole number of samples.
 pub fn running_rms(a: &[f64], dt: f64, tau: f64) -> Vec<f64> {
