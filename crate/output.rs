@@ -297,7 +297,10 @@ pub fn vibration(e: &VibrationEvaluation) -> Out<'_> {
         field("vdv", Out::Number(e.vdv)),
         field("crestFactor", Out::Optional(e.crest_factor)),
         field("peak", Out::Number(e.peak)),
-        field("comfort", e.comfort.as_deref().map_or(Out::Optional(None), |c| Out::Text(Cow::Borrowed(c)))),
+        field("comfort", match e.comfort.as_deref() {
+            Some(band) => Out::Text(Cow::Borrowed(band)),
+            None => Out::Optional(None),
+        }),
         field("frequencyHz", series(&e.frequency_hz)),
         field("psd", series(&e.psd)),
         field("recordPsd", series(&e.record_psd)),

@@ -73,7 +73,7 @@ const NOMINAL: [f64; 10] = [1.0, 1.25, 1.6, 2.0, 2.5, 3.15, 4.0, 5.0, 6.3, 8.0];
 /// standing for the bin Δf wide around its frequency, so that the bands' mean squares add up to
 /// the PSD's).
 pub fn third_octaves(frequency: &[f64], psd: &[f64], first: i32, nyquist: f64) -> Vec<ThirdOctave> {
-    if frequency.len() < 2 {
+    if frequency.len() < 2 || !nyquist.is_finite() {
         return Vec::new();
     }
     let df = frequency[1] - frequency[0];
@@ -256,7 +256,7 @@ fn single_mode(f: f64, natural: f64, zeta: f64) -> f64 {
 /// quarter of it (Levenberg–Marquardt in ln A, fₙ, ζ), with the standard errors of the fit
 /// from its residual scatter (statistical only: the single-mode form's own bias for a car whose
 /// pitch and wheel modes lie near is not in them).
-fn fit_bounce(frequency: &[f64], psd: &[f64]) -> Result<(Estimate, Estimate, f64, (f64, f64), (f64, f64)), ModelError> {
+fn fit_bounce(frequency: &[f64], psd: &[f64]) -> Result<PeakFit, ModelError> {
     let refuse = |why: &str| ModelError::option("samples", why.to_string(), format!("a record whose PSD shows the body's bounce as a peak between {} and {} Hz", BOUNCE_SEARCH_HZ.0, BOUNCE_SEARCH_HZ.1));
     let inside: Vec<usize> = (0..frequency.len()).filter(|&k| frequency[k] >= BOUNCE_SEARCH_HZ.0 && frequency[k] <= BOUNCE_SEARCH_HZ.1 && psd[k] > 0.0).collect();
     if inside.len() < 3 {
@@ -342,13 +342,22 @@ fn fit_bounce(frequency: &[f64], psd: &[f64]) -> Result<(Estimate, Estimate, f64
     let dof = (bins.len() - 3) as f64;
     let variance = sse(&r) / dof;
     let covariance = (jacobian.transpose() * &jacobian).try_inverse().ok_or_else(|| refuse("a peak whose shape fixes no frequency and damping"))? * variance;
-    Ok((
-        Estimate { value: natural, uncertainty: covariance[(1, 1)].max(0.0).sqrt() },
-        Estimate { value: zeta, uncertainty: covariance[(2, 2)].max(0.0).sqrt() },
-        frequency[top],
-        (low, high),
-        (frequency[first], frequency[last]),
-    ))
+    Ok(PeakFit {
+        natural: Estimate { value: natural, uncertainty: covariance[(1, 1)].max(0.0).sqrt() },
+        zeta: Estimate { value: zeta, uncertainty: covariance[(2, 2)].max(0.0).sqrt() },
+        peak_hz: frequency[top],
+        half_power_hz: (low, high),
+        fit_band_hz: (frequency[first], frequency[last]),
+    })
+}
+
+/// One mode fitted at a PSD's peak.
+struct PeakFit {
+    natural: Estimate,
+    zeta: Estimate,
+    peak_hz: f64,
+    half_power_hz: (f64, f64),
+    fit_band_hz: (f64, f64),
 }
 
 /// The Jacobian of the single-mode model (ln A, fₙ, ζ) on the bins, by central differences,
@@ -402,7 +411,7 @@ pub fn estimate_ride(system: &System, samples: &[f64], options: &EstimateOptions
     };
     let segment = psd_segment(samples.len());
     let (frequency_hz, psd) = welch(samples, step, segment);
-    let (bounce_frequency, damping, peak_hz, half_power, fit_band) = fit_bounce(&frequency_hz, &psd)?;
+    let fit = fit_bounce(&frequency_hz, &psd)?;
     let bins: Vec<usize> = (1..frequency_hz.len()).filter(|&k| frequency_hz[k] >= band.low && frequency_hz[k] <= band.high).collect();
     if bins.len() < 3 {
         return Err(ModelError::option("bandHz", format!("[{}, {}]", numfmt::number(band.low), numfmt::number(band.high)), format!("a band holding at least 3 of the PSD's bins, {} Hz apart", numfmt::number(frequency_hz[1]))));
@@ -426,11 +435,11 @@ pub fn estimate_ride(system: &System, samples: &[f64], options: &EstimateOptions
     let model_zeta = bounce_mode.damped.as_ref().map_or(bounce_mode.modal_damping_ratio, |d| d.damping_ratio);
     Ok(RideEstimate {
         bounce: BounceEstimate {
-            frequency_hz: bounce_frequency,
-            damping_ratio: damping,
-            peak_hz,
-            half_power_hz: half_power,
-            fit_band_hz: fit_band,
+            frequency_hz: fit.natural,
+            damping_ratio: fit.zeta,
+            peak_hz: fit.peak_hz,
+            half_power_hz: fit.half_power_hz,
+            fit_band_hz: fit.fit_band_hz,
             model: (bounce_mode.id.clone(), bounce_mode.mode.frequency_hz, model_zeta),
         },
         road: RoadEstimate {
@@ -554,7 +563,7 @@ mod tests {
         let frequency: Vec<f64> = (0..200).map(|k| k as f64 * 0.05).collect();
         let mut rng = crate::inputs::road::SplitMix64::new(5);
         let psd: Vec<f64> = frequency.iter().map(|&f| if f == 0.0 { 0.0 } else { 0.1 * single_mode(f, 1.3, 0.25).exp() * (1.0 + 0.2 * (rng.next_f64() - 0.5)) }).collect();
-        let (natural, zeta, _, _, _) = fit_bounce(&frequency, &psd).unwrap();
+        let PeakFit { natural, zeta, .. } = fit_bounce(&frequency, &psd).unwrap();
         assert!((natural.value - 1.3).abs() < 3.0 * natural.uncertainty + 1e-3, "{natural:?}");
         assert!((zeta.value - 0.25).abs() < 3.0 * zeta.uncertainty + 1e-3, "{zeta:?}");
         assert!(natural.uncertainty < 0.05 && zeta.uncertainty < 0.05);
