@@ -262,7 +262,7 @@ pub fn frequency_response(system: &System, frequencies_hz: &[f64], wheels: &Whee
         } else {
             let a = (x_all[BODY_BOUNCE] * (omega * omega)).norm();
             body_acceleration[k] = a;
-            weighted_body_acceleration[k] = a * crate::measures::ride::wk_magnitude(f);
+            weighted_body_acceleration[k] = a * crate::measures::weighting::Weighting::Wk.magnitude(f);
             let tyre = C64::new(k1, omega * c1);
             for r in 0..INPUTS {
                 let (mut s, mut u) = (C64::new(0.0, 0.0), C64::new(0.0, 0.0));

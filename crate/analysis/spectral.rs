@@ -10,7 +10,8 @@ use crate::analysis::control::{Control, Feedback, Kinematics};
 use crate::analysis::frf::{MAX_FREQUENCIES, MAX_FREQUENCY_HZ};
 use crate::error::ModelError;
 use crate::inputs::road::N0;
-use crate::measures::ride::{comfort_band, point_row, static_tyre_loads, wk_gain_squared};
+use crate::measures::ride::{comfort_band, point_row, static_tyre_loads};
+use crate::measures::weighting::Weighting;
 use crate::model::assembly::System;
 use crate::model::params::Parameters;
 use crate::model::{points, MAX_DOF, DOF_NAMES, INPUTS};
@@ -273,7 +274,7 @@ impl Outputs {
             column[rear] = lag;
         }
         let g = road.temporal_psd(f);
-        let weight_squared = wk_gain_squared(f);
+        let weight_squared = Weighting::Wk.gain_squared(f);
         out.fill(0.0);
         let solved = match road.tracks {
             TrackModel::Independent => {
@@ -552,6 +553,22 @@ pub fn ride_spectrum(system: &System, road: &RoadSpectrum, band: Band, frequenci
         band,
         generated_road_band: Band { low: crate::inputs::road::BAND.0 * road.speed, high: crate::inputs::road::BAND.1 * road.speed },
     })
+}
+
+/// The one-sided PSD of one output (`BODY_ACCELERATION`, …) at each frequency (Hz) on a road,
+/// without the RMS integrals: what a measured PSD is compared with. Linear in the road's Gd(n0),
+/// so a road of gd0 = 1 m³ gives the PSD per unit roughness.
+pub fn output_psd(system: &System, road: &RoadSpectrum, output: usize, frequencies_hz: &[f64]) -> Result<Vec<f64>, ModelError> {
+    road.validate()?;
+    let outputs = Outputs::new(system.clone());
+    let mut s = [0.0; OUTPUTS];
+    Ok(frequencies_hz
+        .iter()
+        .map(|&f| {
+            outputs.psd(road, f, &mut s);
+            s[output]
+        })
+        .collect())
 }
 
 /// Most speeds in one sweep, and most cells in one map.

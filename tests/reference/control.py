@@ -7,7 +7,8 @@ energies -> Lagrange, not the crate); the actuators' input matrix Bu and the cor
 used by the controllers are written here from the kinematics; the LQR gain is SciPy's
 solve_continuous_are with the cross term; the steady states are dense complex solves of the whole
 closed-loop system (no group split); the transients are SciPy's solve_ivp (DOP853, cut at the
-road's kinks). Nothing here calls the crate or reads its output.
+road's kinks; on-off dampers as Filippov's solution, with events, see transient). Nothing here
+calls the crate or reads its output.
 
 Conventions: q = [x1, x2, x3, lambda, gamma1, gamma2, gamma (, xs)]; wheels and actuators 1 FR,
 2 FL, 3 RR, 4 RL; M q'' + C q' + K q = Ky y + Cy y' + Bu F with F_i > 0 pushing body corner i up
