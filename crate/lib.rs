@@ -5,7 +5,8 @@
 //!
 //! The folders are the layers: `model` (the car as data, its parameters, symbolic algebra and
 //! assembly), `analysis` (modes, frequency and transient responses, reduced models), `inputs`
-//! (road signals, profiles and road events), `measures` (ride comfort and road holding), `text`
+//! (road signals, profiles and road events), `measures` (ride comfort, road holding and road
+//! ratings), `spectrum` (the FFT and Welch's spectra), `text`
 //! (the derivation and number writing), and `wasm`, the boundary. Between the boundary and the
 //! analyses, `options` turns a caller's input (a value tree) into each analysis' typed options,
 //! naming every refusal by the caller's field path, and `output` lays out each result in the
@@ -19,6 +20,7 @@ pub mod measures;
 pub mod model;
 pub mod options;
 pub mod output;
+pub mod spectrum;
 pub mod text;
 
 #[cfg(target_arch = "wasm32")]
