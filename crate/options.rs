@@ -5,9 +5,10 @@
 
 use crate::analysis::frf::{self, Harmonic, RoadSpeedOptions, Tracks, WheelHarmonics};
 use crate::analysis::modal::IterationSettings;
-use crate::analysis::spectral::{self, Band, MapAxis, RoadSpectrum, TrackModel};
+use crate::analysis::spectral::{self, Band, MapAxis, RoadSpectrum};
 use crate::analysis::transient::{Method, TransientOptions, TyreContact};
 use crate::error::ModelError;
+use crate::inputs::road::{Coherence, TrackModel};
 use crate::inputs::signals::{BumpShape, Sides, Signal, WheelSignals};
 use crate::model::params::{Parameters, PAPER_PARAMETER_COUNT, PARAMETER_NAMES};
 use crate::model::{MAX_DOF, DOF_NAMES, INPUT_NAMES};
@@ -241,7 +242,48 @@ pub fn road_speed(value: &Value) -> Result<RoadSpeedOptions, ModelError> {
     Ok(RoadSpeedOptions { wavelength, speeds_mps, amplitude, tracks })
 }
 
-/// The road of the ride calls, `roadClass` or `gd0` with `waviness` and `tracks`, at `speed`.
+/// `coherence: { preset: "A".."E" }` or `{ omegaP, p, a?, w? }` at `path` (Chrono's class C preset
+/// when absent), validated.
+fn coherence(value: &Value, path: &str) -> Result<Coherence, ModelError> {
+    if value.is_absent() {
+        return Ok(Coherence::default());
+    }
+    let f = Fields::new(value, path, &["preset", "omegaP", "p", "a", "w"])?;
+    if let Some(preset) = f.text("preset")? {
+        if let Some((key, _)) = f.entries.iter().find(|(k, v)| k != "preset" && !v.is_absent()) {
+            return Err(ModelError::option(f.path(key), "given beside preset", "either preset or omegaP and p (with a and w), not both"));
+        }
+        let mut chars = preset.chars();
+        return match (chars.next(), chars.next()) {
+            (Some(class), None) if Coherence::preset(class).is_some() => Ok(Coherence::preset(class).unwrap_or_default()),
+            _ => {
+                let short: String = preset.chars().take(40).collect();
+                Err(ModelError::option(f.path("preset"), crate::error::quoted(&short), "one of Chrono's class presets \"A\" … \"E\""))
+            }
+        };
+    }
+    let c = Coherence { omega_p: f.number("omegaP")?, p: f.number("p")?, a: f.optional_number("a")?.unwrap_or(1.0), w: f.optional_number("w")?.unwrap_or(2.0) };
+    c.validate(path)?;
+    Ok(c)
+}
+
+/// `tracks: "independent" | "identical" | "coherent"` with, for coherent tracks only, an optional
+/// `coherence`; `path` is the object's own path ("" or "road").
+fn tracks(f: &Fields) -> Result<TrackModel, ModelError> {
+    let model = f.choice("tracks", &["independent", "identical", "coherent"])?.unwrap_or(0);
+    let given = f.get("coherence");
+    if model != 2 && !given.is_absent() {
+        return Err(ModelError::option(f.path("coherence"), "given", "no coherence unless tracks is \"coherent\""));
+    }
+    Ok(match model {
+        0 => TrackModel::Independent,
+        1 => TrackModel::Identical,
+        _ => TrackModel::Coherent(coherence(given, &f.path("coherence"))?),
+    })
+}
+
+/// The road of the ride calls, `roadClass` or `gd0` with `waviness`, `tracks` and `coherence`,
+/// at `speed`.
 fn ride_road(f: &Fields, speed: f64) -> Result<RoadSpectrum, ModelError> {
     let gd0 = match (f.text("roadClass")?, f.optional_number("gd0")?) {
         (Some(class), None) => spectral::class_roughness(class)?,
@@ -250,8 +292,7 @@ fn ride_road(f: &Fields, speed: f64) -> Result<RoadSpectrum, ModelError> {
         (None, None) => return Err(ModelError::option(f.path("roadClass"), "missing", "an ISO 8608 class \"A\" … \"H\" (or gd0, Gd(n0) in m³)")),
     };
     let waviness = f.optional_number("waviness")?.unwrap_or(2.0);
-    let tracks = [TrackModel::Independent, TrackModel::Identical][f.choice("tracks", &["independent", "identical"])?.unwrap_or(0)];
-    Ok(RoadSpectrum { gd0, waviness, speed, tracks })
+    Ok(RoadSpectrum { gd0, waviness, speed, tracks: tracks(f)? })
 }
 
 /// `bandHz: [low, high]`, by default 0.5–50 Hz.
@@ -268,7 +309,7 @@ fn band(f: &Fields) -> Result<Band, ModelError> {
 
 /// `rideSpectrum`'s options: the road at one speed, the band and the PSD grid (if given).
 pub fn ride_spectrum(value: &Value) -> Result<(RoadSpectrum, Band, Option<Vec<f64>>), ModelError> {
-    let f = Fields::new(value, "", &["roadClass", "gd0", "waviness", "speedMps", "bandHz", "frequenciesHz", "tracks"])?;
+    let f = Fields::new(value, "", &["roadClass", "gd0", "waviness", "speedMps", "bandHz", "frequenciesHz", "tracks", "coherence"])?;
     let road = ride_road(&f, f.number("speedMps")?)?;
     let grid = f.get("frequenciesHz");
     let grid = if grid.is_absent() { None } else { Some(numbers(grid, "frequenciesHz", frf::MAX_FREQUENCIES, "frequencies")?) };
@@ -277,7 +318,7 @@ pub fn ride_spectrum(value: &Value) -> Result<(RoadSpectrum, Band, Option<Vec<f6
 
 /// `rideVsSpeed`'s options: the road (its speed unset), the speeds and the band.
 pub fn ride_vs_speed(value: &Value) -> Result<(RoadSpectrum, Vec<f64>, Band), ModelError> {
-    let f = Fields::new(value, "", &["roadClass", "gd0", "waviness", "speedsMps", "bandHz", "tracks"])?;
+    let f = Fields::new(value, "", &["roadClass", "gd0", "waviness", "speedsMps", "bandHz", "tracks", "coherence"])?;
     let speeds = numbers(f.get("speedsMps"), "speedsMps", spectral::MAX_SPEEDS, "speeds")?;
     Ok((ride_road(&f, speeds.first().copied().unwrap_or(1.0))?, speeds, band(&f)?))
 }
@@ -291,7 +332,7 @@ fn map_axis(value: &Value, path: &str) -> Result<MapAxis, ModelError> {
 
 /// `rideMap`'s options: the road, the two axes and the band.
 pub fn ride_map(value: &Value) -> Result<(RoadSpectrum, MapAxis, MapAxis, Band), ModelError> {
-    let f = Fields::new(value, "", &["roadClass", "gd0", "waviness", "speedMps", "x", "y", "bandHz", "tracks"])?;
+    let f = Fields::new(value, "", &["roadClass", "gd0", "waviness", "speedMps", "x", "y", "bandHz", "tracks", "coherence"])?;
     let road = ride_road(&f, f.number("speedMps")?)?;
     Ok((road, map_axis(f.get("x"), "x")?, map_axis(f.get("y"), "y")?, band(&f)?))
 }
@@ -365,8 +406,26 @@ fn wheel_signals(value: &Value) -> Result<WheelSignals, ModelError> {
     Ok(wheels)
 }
 
-/// `road: { kind: "bump", … } | { kind: "iso8608", … }`, built into the wheels' signals for this car.
-fn road(value: &Value, system: &System) -> Result<WheelSignals, ModelError> {
+/// A profile's series at `path`: numbers (an array or a `Float64Array`) of at most
+/// `profile::MAX_PROFILE_POINTS`; their values are the profile's to check.
+fn profile_series(f: &Fields, key: &str) -> Result<Option<Vec<f64>>, ModelError> {
+    let v = f.get(key);
+    if v.is_absent() {
+        return Ok(None);
+    }
+    numbers(v, &f.path(key), crate::inputs::profile::MAX_PROFILE_POINTS, "points").map(Some)
+}
+
+/// A profile's required series.
+fn required_series(f: &Fields, key: &str, what: &str) -> Result<Vec<f64>, ModelError> {
+    profile_series(f, key)?.ok_or_else(|| ModelError::option(f.path(key), "missing", what.to_string()))
+}
+
+const ROAD_KINDS: &str = "\"bump\", \"iso8608\" or \"profile\"";
+
+/// `road: { kind: "bump", … } | { kind: "iso8608", … } | { kind: "profile", … }`, built into the
+/// wheels' signals for this car; a profile also checks that it lasts the run's `duration`.
+fn road(value: &Value, system: &System, duration: f64) -> Result<WheelSignals, ModelError> {
     let kind = match value {
         Value::Record(entries) => entries.iter().find(|(k, _)| k == "kind").map_or(&UNDEFINED, |(_, v)| v),
         v => return Err(ModelError::option("road", v.describe(), "an object")),
@@ -381,17 +440,34 @@ fn road(value: &Value, system: &System) -> Result<WheelSignals, ModelError> {
             crate::inputs::road_events::bump(f.number("length")?, f.number("height")?, f.number("speed")?, sides, shape, start, wheelbase)
         }
         Value::Text(k) if k == "iso8608" => {
-            let f = Fields::new(value, "road", &["kind", "roadClass", "speed", "seed"])?;
+            let f = Fields::new(value, "road", &["kind", "roadClass", "speed", "seed", "tracks", "coherence"])?;
             let class = f.text("roadClass")?.ok_or_else(|| ModelError::option("road.roadClass", "missing", "a class letter A..H"))?;
-            crate::inputs::road_events::iso8608(class, f.number("speed")?, f.optional_number("seed")?.unwrap_or(1.0), wheelbase)
+            let tracks = tracks(&f)?;
+            crate::inputs::road_events::iso8608(class, f.number("speed")?, f.optional_number("seed")?.unwrap_or(1.0), tracks, wheelbase, 2.0 * system.params.B)
         }
-        Value::Undefined | Value::Null => Err(ModelError::option("road.kind", "missing", "\"bump\" or \"iso8608\"")),
+        Value::Text(k) if k == "profile" => {
+            let f = Fields::new(value, "road", &["kind", "distance", "left", "right", "speed", "start"])?;
+            let distance = required_series(&f, "distance", "an array of distances, m")?;
+            let left = required_series(&f, "left", "an array of the left track's elevations, m")?;
+            let right = profile_series(&f, "right")?;
+            let start = f.optional_number("start")?.unwrap_or(0.0);
+            crate::inputs::road_events::profile(&distance, &left, right.as_deref(), f.number("speed")?, start, duration, wheelbase)
+        }
+        Value::Undefined | Value::Null => Err(ModelError::option("road.kind", "missing", ROAD_KINDS)),
         Value::Text(other) => {
             let short: String = other.chars().take(40).collect();
-            Err(ModelError::option("road.kind", crate::error::quoted(&short), "\"bump\" or \"iso8608\""))
+            Err(ModelError::option("road.kind", crate::error::quoted(&short), ROAD_KINDS))
         }
         other => Err(ModelError::option("road.kind", other.describe(), "a string")),
     }
+}
+
+/// `roadAnalysis`'s input `{ distance, left, right? }`: the series, unchecked.
+pub fn road_analysis(value: &Value) -> Result<(Vec<f64>, Vec<f64>, Option<Vec<f64>>), ModelError> {
+    let f = Fields::new(value, "", &["distance", "left", "right"])?;
+    let distance = required_series(&f, "distance", "an array of distances, m")?;
+    let left = required_series(&f, "left", "an array of the left track's elevations, m")?;
+    Ok((distance, left, profile_series(&f, "right")?))
 }
 
 /// `initial: { displacement?: [n], velocity?: [n] }`, one number per coordinate of the car (7, or
@@ -426,7 +502,7 @@ pub fn transient(value: &Value, system: &System) -> Result<TransientOptions, Mod
     let mut wheels = wheel_signals(f.get("wheels"))?;
     let road_value = f.get("road");
     if !road_value.is_absent() {
-        wheels.extend(road(road_value, system)?);
+        wheels.extend(road(road_value, system, duration)?);
     }
     let (initial_displacement, initial_velocity) = initial(f.get("initial"), system.n())?;
     Ok(TransientOptions { duration, time_step, method, wheels, initial_displacement, initial_velocity })

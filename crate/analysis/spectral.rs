@@ -79,14 +79,7 @@ pub fn output_names() -> [&'static str; OUTPUTS] {
     names
 }
 
-/// How the left and right tracks relate.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum TrackModel {
-    /// Two independent tracks with the same PSD (the usual assumption; excites roll).
-    Independent,
-    /// The same road under both tracks: no roll input at all.
-    Identical,
-}
+pub use crate::inputs::road::{Coherence, TrackModel};
 
 /// A stationary random road driven at a constant speed.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -120,6 +113,9 @@ impl RoadSpectrum {
         }
         if !(self.speed.is_finite() && self.speed > 0.0 && self.speed <= 200.0) {
             return Err(ModelError::option("speedMps", self.speed, "a speed > 0 and ≤ 200 m/s"));
+        }
+        if let TrackModel::Coherent(c) = &self.tracks {
+            c.validate("coherence")?;
         }
         Ok(())
     }
@@ -211,17 +207,17 @@ impl Outputs {
         true
     }
 
-    /// Adds |o|²·g of every output of one road input column to `out`.
-    fn add_outputs(&self, omega: f64, weight_squared: f64, g: f64, u: &[C64; INPUTS], q: &[C64; MAX_DOF], out: &mut [f64; OUTPUTS]) {
-        for i in 0..MAX_DOF {
-            out[i] += g * q[i].norm_sqr();
-        }
+    /// The complex value of every output for one road input column u with coordinates q; the
+    /// Wk-weighted outputs carry the unweighted acceleration (the weighting enters as |W|²).
+    fn phasors(&self, omega: f64, u: &[C64; INPUTS], q: &[C64; MAX_DOF]) -> [C64; OUTPUTS] {
+        let mut o = [C64::new(0.0, 0.0); OUTPUTS];
+        o[..MAX_DOF].copy_from_slice(q);
         let acceleration = q[BODY_BOUNCE] * (-omega * omega);
-        out[BODY_ACCELERATION] += g * acceleration.norm_sqr();
-        out[WEIGHTED_BODY_ACCELERATION] += g * weight_squared * acceleration.norm_sqr();
+        o[BODY_ACCELERATION] = acceleration;
+        o[WEIGHTED_BODY_ACCELERATION] = acceleration;
         let seat = q[SEAT_BOUNCE] * (-omega * omega);
-        out[SEAT_ACCELERATION] += g * seat.norm_sqr();
-        out[WEIGHTED_SEAT_ACCELERATION] += g * weight_squared * seat.norm_sqr();
+        o[SEAT_ACCELERATION] = seat;
+        o[WEIGHTED_SEAT_ACCELERATION] = seat;
         let p = &self.system.params;
         let tyre = C64::new(p.k1, omega * p.c1);
         for wheel in 0..INPUTS {
@@ -231,15 +227,36 @@ impl Outputs {
                 corner += q[i] * self.corner[wheel][i];
                 axle += q[i] * self.axle[wheel][i];
             }
-            out[SUSPENSION_TRAVEL + wheel] += g * (corner - axle).norm_sqr();
+            o[SUSPENSION_TRAVEL + wheel] = corner - axle;
             // Dynamic tyre force, compression positive: k1(y − u) + c1(ẏ − u̇).
-            out[TYRE_LOAD + wheel] += g * (tyre * (u[wheel] - axle)).norm_sqr();
+            o[TYRE_LOAD + wheel] = tyre * (u[wheel] - axle);
+        }
+        o
+    }
+
+    /// Adds |o|²·g of every output of one road input column to `out`.
+    fn add_outputs(&self, omega: f64, weight_squared: f64, g: f64, u: &[C64; INPUTS], q: &[C64; MAX_DOF], out: &mut [f64; OUTPUTS]) {
+        for (k, o) in self.phasors(omega, u, q).iter().enumerate() {
+            out[k] += if is_weighted(k) { g * weight_squared * o.norm_sqr() } else { g * o.norm_sqr() };
+        }
+    }
+
+    /// Adds the cross term 2·g·Re(o_a·conj(o_b)) of two road input columns whose inputs have the
+    /// real cross-spectrum g (coherent tracks) to `out`.
+    #[allow(clippy::too_many_arguments)]
+    fn add_cross(&self, omega: f64, weight_squared: f64, g: f64, ua: &[C64; INPUTS], qa: &[C64; MAX_DOF], ub: &[C64; INPUTS], qb: &[C64; MAX_DOF], out: &mut [f64; OUTPUTS]) {
+        let (a, b) = (self.phasors(omega, ua, qa), self.phasors(omega, ub, qb));
+        for k in 0..OUTPUTS {
+            let cross = 2.0 * g * (a[k] * b[k].conj()).re;
+            out[k] += if is_weighted(k) { weight_squared * cross } else { cross };
         }
     }
 
     /// The one-sided PSD of every output at f (Hz) on a road; +∞ at an undamped resonance.
     /// Each track is one input column: its front wheel's road and the same road τ later at its
-    /// rear wheel, e^{−iωτ}; independent tracks add their PSDs, identical ones add their inputs.
+    /// rear wheel, e^{−iωτ}; independent tracks add their PSDs, identical ones add their inputs,
+    /// and coherent ones add to the independent tracks' PSDs the cross term of their
+    /// cross-spectrum γ·G, 2γG·Re(o_right·conj(o_left)) (γ = 1 is computed as identical tracks).
     fn psd(&self, road: &RoadSpectrum, f: f64, out: &mut [f64; OUTPUTS]) {
         let omega = 2.0 * PI * f;
         let tau = (self.system.params.L1 + self.system.params.L2) / road.speed;
@@ -252,22 +269,27 @@ impl Outputs {
         let g = road.temporal_psd(f);
         let weight_squared = wk_gain_squared(f);
         out.fill(0.0);
-        let solved = match road.tracks {
-            TrackModel::Independent => {
-                let mut q = [[C64::new(0.0, 0.0); 2]; MAX_DOF];
-                let ok = self.coordinate_response(omega, &columns, &mut q);
-                for (t, column) in columns.iter().enumerate() {
-                    self.add_outputs(omega, weight_squared, g, column, &q.map(|row| row[t]), out);
-                }
-                ok
+        let gamma = match road.tracks {
+            TrackModel::Independent => 0.0,
+            TrackModel::Identical => 1.0,
+            TrackModel::Coherent(c) => c.at(f / road.speed, 2.0 * self.system.params.B),
+        };
+        let solved = if road.tracks == TrackModel::Identical || gamma >= 1.0 {
+            let both = [std::array::from_fn(|k| columns[0][k] + columns[1][k])];
+            let mut q = [[C64::new(0.0, 0.0); 1]; MAX_DOF];
+            let ok = self.coordinate_response(omega, &both, &mut q);
+            self.add_outputs(omega, weight_squared, g, &both[0], &q.map(|row| row[0]), out);
+            ok
+        } else {
+            let mut q = [[C64::new(0.0, 0.0); 2]; MAX_DOF];
+            let ok = self.coordinate_response(omega, &columns, &mut q);
+            let (right, left) = (q.map(|row| row[0]), q.map(|row| row[1]));
+            self.add_outputs(omega, weight_squared, g, &columns[0], &right, out);
+            self.add_outputs(omega, weight_squared, g, &columns[1], &left, out);
+            if gamma > 0.0 {
+                self.add_cross(omega, weight_squared, gamma * g, &columns[0], &right, &columns[1], &left, out);
             }
-            TrackModel::Identical => {
-                let both = [std::array::from_fn(|k| columns[0][k] + columns[1][k])];
-                let mut q = [[C64::new(0.0, 0.0); 1]; MAX_DOF];
-                let ok = self.coordinate_response(omega, &both, &mut q);
-                self.add_outputs(omega, weight_squared, g, &both[0], &q.map(|row| row[0]), out);
-                ok
-            }
+            ok
         };
         if !solved {
             out.fill(f64::INFINITY);
@@ -275,6 +297,10 @@ impl Outputs {
     }
 }
 
+/// Whether output `k` is Wk-weighted.
+fn is_weighted(k: usize) -> bool {
+    k == WEIGHTED_BODY_ACCELERATION || k == WEIGHTED_SEAT_ACCELERATION
+}
 
 /// Gauss–Kronrod 7–15 nodes on [−1, 1] (the positive half and the centre) and weights.
 const KRONROD_NODES: [f64; 8] = [
@@ -783,7 +809,7 @@ mod tests {
         let system = paper();
         let speed = 20.0;
         let duration = 120.0;
-        let wheels = crate::inputs::road_events::iso8608("C", speed, 7.0, system.params.L1 + system.params.L2).unwrap();
+        let wheels = crate::inputs::road_events::iso8608("C", speed, 7.0, TrackModel::Independent, system.params.L1 + system.params.L2, 2.0 * system.params.B).unwrap();
         let options = TransientOptions { duration, time_step: 2e-3, method: Method::Exact, wheels, initial_displacement: [0.0; MAX_DOF], initial_velocity: [0.0; MAX_DOF] };
         let record = crate::measures::record::transient_record(&system, &options).unwrap();
         let ride = &record.ride.summary;

@@ -1,7 +1,9 @@
 //! ISO 8608 random road profiles: displacement PSD Gd(n) = Gd(n0)·(n/n0)^−2 with n0 = 0.1
 //! cycles/m, built as a sum of sinusoids with seeded random frequencies and phases
-//! (reproducible). Each track draws its own frequencies, so two tracks share no spectral line and
-//! are independent, and the lines are not on a common grid, so the profile has no period.
+//! (reproducible). Each track draws its own frequencies, so two independent tracks share no
+//! spectral line, and the lines are not on a common grid, so the profile has no period. Two
+//! tracks can also be the same road, or coherent by a model of how real roads' left and right
+//! tracks relate ([`Coherence`]).
 
 use crate::error::ModelError;
 use std::f64::consts::PI;
@@ -87,6 +89,25 @@ impl RoadProfile {
         RoadProfile { frequencies, amplitudes, phases }
     }
 
+    /// The right track of a road whose left track is `left`, coherent with it by `coherence`
+    /// for a track width b (m): built from `independent` (a track of the same class drawn from
+    /// its own seed, as an independent right track is) and the left track's own components.
+    /// In each band k, the left track's line at n_k joins with amplitude γ_k·a_k and the
+    /// independent line with √(1 − γ_k²)·a'_k, γ_k = γ(n_k): the cross-spectrum with the left
+    /// track is γ·Gd, and the band keeps its variance exactly, as every generated track does.
+    /// At γ = 0 the track is `independent` and at γ = 1 the left track, to the last bit.
+    pub fn coherent_with(left: &RoadProfile, independent: &RoadProfile, coherence: &Coherence, track_width: f64) -> RoadProfile {
+        let n = left.frequencies.len().min(independent.frequencies.len());
+        let gamma: Vec<f64> = left.frequencies[..n].iter().map(|&f| coherence.at(f, track_width).clamp(0.0, 1.0)).collect();
+        let mut frequencies = independent.frequencies[..n].to_vec();
+        frequencies.extend_from_slice(&left.frequencies[..n]);
+        let mut amplitudes: Vec<f64> = independent.amplitudes[..n].iter().zip(&gamma).map(|(a, g)| a * (1.0 - g * g).sqrt()).collect();
+        amplitudes.extend(left.amplitudes[..n].iter().zip(&gamma).map(|(a, g)| a * g));
+        let mut phases = independent.phases[..n].to_vec();
+        phases.extend_from_slice(&left.phases[..n]);
+        RoadProfile { frequencies, amplitudes, phases }
+    }
+
     /// Height z(x), m.
     pub fn height(&self, x: f64) -> f64 {
         let mut z = 0.0;
@@ -145,6 +166,78 @@ impl RoadProfile {
     /// The profile's variance Σ a_k²/2, m².
     pub fn variance(&self) -> f64 {
         self.amplitudes.iter().map(|a| a * a / 2.0).sum()
+    }
+}
+
+/// How the left and right tracks of a road relate.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum TrackModel {
+    /// Two independent tracks with the same PSD (the usual assumption; excites roll).
+    Independent,
+    /// The same road under both tracks: no roll input at all.
+    Identical,
+    /// Tracks with the same PSD whose cross-spectrum is γ(n)·Gd(n), γ given by the model.
+    Coherent(Coherence),
+}
+
+/// The coherence γ of a road's left and right tracks, in the form of Project Chrono's random
+/// terrain (`src/chrono_vehicle/terrain/RandomSurfaceTerrain.cpp`, `Coherence`):
+/// γ(Ω) = (1 + (Ω·b^a/Ω_p)^w)^−p, with Ω = 2π·n the angular spatial frequency (rad/m, n in
+/// cycles/m), b the track width (m), and Ω_p, p, a, w the model's parameters. Chrono's presets
+/// for ISO 8608 classes A–E have (Ω_p, p) = (8.5, 3.5), (5.3, 2.2), (3.0, 1.3), (1.6, 0.8),
+/// (0.8, 0.5), a = 1 and w = 2 (the classes' waviness). Chrono names the function the coherence
+/// and blends the tracks' phases with it without saying whether it is the coherence or its
+/// square; this crate takes it as the coherence γ itself, the cross-spectrum G_LR = γ·G of two
+/// tracks of PSD G, so that the magnitude-squared coherence a Welch estimate measures is γ².
+/// γ is 1 at long wavelengths and falls towards 0 at short ones, as measured roads' does.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Coherence {
+    /// Ω_p, rad/m: the angular spatial frequency where Ω·b^a/Ω_p reaches 1.
+    pub omega_p: f64,
+    /// The exponent p of the fall-off.
+    pub p: f64,
+    /// The exponent a on the track width.
+    pub a: f64,
+    /// The exponent w.
+    pub w: f64,
+}
+
+/// Chrono's coherence presets (Ω_p rad/m, p) for ISO 8608 classes A–E, with a = 1 and w = 2.
+pub const COHERENCE_PRESETS: [(char, f64, f64); 5] = [('A', 8.5, 3.5), ('B', 5.3, 2.2), ('C', 3.0, 1.3), ('D', 1.6, 0.8), ('E', 0.8, 0.5)];
+
+impl Default for Coherence {
+    /// Chrono's preset for ISO 8608 class C, a typical paved road in use.
+    fn default() -> Self {
+        Coherence::preset('C').unwrap_or(Coherence { omega_p: 3.0, p: 1.3, a: 1.0, w: 2.0 })
+    }
+}
+
+impl Coherence {
+    /// Chrono's preset for a class "A".."E".
+    pub fn preset(class: char) -> Option<Coherence> {
+        COHERENCE_PRESETS.iter().find(|(c, _, _)| *c == class.to_ascii_uppercase()).map(|&(_, omega_p, p)| Coherence { omega_p, p, a: 1.0, w: 2.0 })
+    }
+
+    /// γ at spatial frequency n (cycles/m) for a track width b (m).
+    pub fn at(&self, n: f64, track_width: f64) -> f64 {
+        let x = 2.0 * PI * n * track_width.powf(self.a) / self.omega_p;
+        (1.0 + x.powf(self.w)).powf(-self.p)
+    }
+
+    /// Checks the parameters, naming each field under `path` (e.g. `road.coherence.omegaP`).
+    pub fn validate(&self, path: &str) -> Result<(), ModelError> {
+        let checks = [
+            ("omegaP", self.omega_p, self.omega_p > 0.0 && self.omega_p <= 1e6, "an angular spatial frequency Ω_p > 0 and ≤ 1e6 rad/m (Chrono's class C preset: 3)"),
+            ("p", self.p, (0.0..=100.0).contains(&self.p), "an exponent p from 0 to 100 (0: identical tracks)"),
+            ("a", self.a, (-10.0..=10.0).contains(&self.a), "an exponent a from −10 to 10 (Chrono's presets: 1)"),
+            ("w", self.w, self.w > 0.0 && self.w <= 10.0, "an exponent w > 0 and ≤ 10 (Chrono's presets: 2)"),
+        ];
+        for (name, value, ok, expected) in checks {
+            if !(value.is_finite() && ok) {
+                return Err(ModelError::option(format!("{path}.{name}"), value, expected));
+            }
+        }
+        Ok(())
     }
 }
 

@@ -1,8 +1,10 @@
-//! Road events met by the whole car, built into the four wheels' signals: a bump or pothole, or a
-//! two-track ISO 8608 random road. Each checks the numbers it is given and names them as `road.*`,
-//! including the limits that only the car's wheelbase decides (when the rear wheels arrive).
+//! Road events met by the whole car, built into the four wheels' signals: a bump or pothole, a
+//! two-track ISO 8608 random road, or a measured two-track profile. Each checks the numbers it is
+//! given and names them as `road.*`, including the limits that only the car's wheelbase decides
+//! (when the rear wheels arrive) or the run's duration (when the profile ends).
 
-use super::road::{class_gd0, track_seeds, RoadProfile};
+use super::profile::{self, MeasuredProfile, Track};
+use super::road::{class_gd0, track_seeds, RoadProfile, TrackModel};
 use super::signals::{self, BumpShape, Sides, WheelSignals, MAX_SIGNAL_TIME};
 use crate::error::ModelError;
 use std::sync::Arc;
@@ -24,8 +26,11 @@ pub fn bump(length: f64, height: f64, speed: f64, sides: Sides, shape: BumpShape
 }
 
 /// Both tracks of an ISO 8608 road of class `class` ("A".."H"), crossed at `speed` m/s, with the
-/// random phases drawn from `seed` (a whole number ≥ 0): the same seed gives the same road.
-pub fn iso8608(class: &str, speed: f64, seed: f64, wheelbase: f64) -> Result<WheelSignals, ModelError> {
+/// random phases drawn from `seed` (a whole number ≥ 0): the same seed gives the same road. The
+/// tracks are independent (each from its own seed), identical (the left track under both) or
+/// coherent (the right track built from the left's lines and the independent right track's, for
+/// a car of track width `track_width` m: see [`RoadProfile::coherent_with`]).
+pub fn iso8608(class: &str, speed: f64, seed: f64, tracks: TrackModel, wheelbase: f64, track_width: f64) -> Result<WheelSignals, ModelError> {
     let mut chars = class.chars();
     let (Some(letter), None) = (chars.next(), chars.next()) else {
         let short: String = class.chars().take(40).collect();
@@ -38,10 +43,64 @@ pub fn iso8608(class: &str, speed: f64, seed: f64, wheelbase: f64) -> Result<Whe
     if !((0.0..=9.007_199_254_740_991e15).contains(&seed) && seed.fract() == 0.0) {
         return Err(ModelError::option("road.seed", seed, "a whole number ≥ 0"));
     }
-    let (right, left) = track_seeds(seed as u64);
-    let right = Arc::new(RoadProfile::iso8608(gd0, right));
-    let left = Arc::new(RoadProfile::iso8608(gd0, left));
-    Ok(signals::road_profile_wheels(right, left, speed, wheelbase))
+    if let TrackModel::Coherent(c) = &tracks {
+        c.validate("road.coherence")?;
+    }
+    let (right_seed, left_seed) = track_seeds(seed as u64);
+    let left = RoadProfile::iso8608(gd0, left_seed);
+    let (right, left) = match tracks {
+        TrackModel::Independent => (Arc::new(Track::Random(RoadProfile::iso8608(gd0, right_seed))), Arc::new(Track::Random(left))),
+        TrackModel::Identical => {
+            let both = Arc::new(Track::Random(left));
+            (both.clone(), both)
+        }
+        TrackModel::Coherent(c) => {
+            let right = RoadProfile::coherent_with(&left, &RoadProfile::iso8608(gd0, right_seed), &c, track_width);
+            (Arc::new(Track::Random(right)), Arc::new(Track::Random(left)))
+        }
+    };
+    Ok(signals::road_profile_wheels(right, left, speed, 0.0, wheelbase))
+}
+
+/// A measured two-track profile crossed at `speed` m/s: elevations `left` and `right` (the left
+/// track's when absent) at `distance`, linear between points. The front wheels reach the first
+/// point at `start` s (level road at the first elevation before it), the rear wheels a wheelbase
+/// later; the run of `duration` s must end before the front wheels leave the last point.
+pub fn profile(distance: &[f64], left: &[f64], right: Option<&[f64]>, speed: f64, start: f64, duration: f64, wheelbase: f64) -> Result<WheelSignals, ModelError> {
+    let mut tracks: Vec<(&str, &[f64])> = vec![("left", left)];
+    if let Some(right) = right {
+        tracks.push(("right", right));
+    }
+    profile::validate("road", distance, &tracks)?;
+    if !(speed.is_finite() && speed > 0.0 && speed <= 200.0) {
+        return Err(ModelError::option("road.speed", speed, "a speed > 0 and ≤ 200 m/s"));
+    }
+    if !(start.is_finite() && (0.0..=MAX_SIGNAL_TIME).contains(&start)) {
+        return Err(ModelError::option("road.start", start, "a time ≥ 0 and ≤ 1e6 s at which the front wheels reach the profile's first point"));
+    }
+    let left = Arc::new(Track::Measured(MeasuredProfile::new(distance, left)));
+    let length = distance[distance.len() - 1] - distance[0];
+    let end = start + length / speed;
+    if duration.is_finite() && duration > end * (1.0 + 1e-12) {
+        use crate::text::numfmt::{fixed, number};
+        return Err(ModelError::option(
+            "duration",
+            duration,
+            format!(
+                "a duration ≤ {} s, when the front wheels leave the profile ({} m long, at {} m/s from t = {} s); this duration needs {} m of profile",
+                fixed(end, 3),
+                number(length),
+                number(speed),
+                number(start),
+                fixed((duration - start) * speed, 2)
+            ),
+        ));
+    }
+    let right = match right {
+        Some(right) => Arc::new(Track::Measured(MeasuredProfile::new(distance, right))),
+        None => left.clone(),
+    };
+    Ok(signals::road_profile_wheels(right, left, speed, speed * start, wheelbase))
 }
 
 #[cfg(test)]
@@ -59,9 +118,27 @@ mod tests {
     #[test]
     fn road_classes_are_one_letter() {
         for bad in ["", "CC", "Z"] {
-            assert_eq!(iso8608(bad, 20.0, 1.0, 3.5).unwrap_err().parts().field, "road.roadClass");
+            assert_eq!(iso8608(bad, 20.0, 1.0, TrackModel::Independent, 3.5, 1.5).unwrap_err().parts().field, "road.roadClass");
         }
-        assert_eq!(iso8608("C", 20.0, 0.5, 3.5).unwrap_err().parts().field, "road.seed");
-        assert_eq!(iso8608("C", 0.0, 1.0, 3.5).unwrap_err().parts().field, "road.speed");
+        assert_eq!(iso8608("C", 20.0, 0.5, TrackModel::Independent, 3.5, 1.5).unwrap_err().parts().field, "road.seed");
+        assert_eq!(iso8608("C", 0.0, 1.0, TrackModel::Independent, 3.5, 1.5).unwrap_err().parts().field, "road.speed");
+        let bad = super::super::road::Coherence { p: -1.0, ..Default::default() };
+        assert_eq!(iso8608("C", 20.0, 1.0, TrackModel::Coherent(bad), 3.5, 1.5).unwrap_err().parts().field, "road.coherence.p");
+    }
+
+    #[test]
+    fn a_profile_names_its_bad_fields_and_a_duration_beyond_its_end() {
+        let d = [0.0, 10.0, 20.0];
+        let z = [0.0, 0.01, 0.0];
+        let field = |r: Result<WheelSignals, ModelError>| r.unwrap_err().parts().field.to_string();
+        assert_eq!(field(profile(&d, &z, None, 0.0, 0.0, 1.0, 3.5)), "road.speed");
+        assert_eq!(field(profile(&d, &z, None, 10.0, -1.0, 1.0, 3.5)), "road.start");
+        assert_eq!(field(profile(&d, &z, Some(&[0.0, 1.0]), 10.0, 0.0, 1.0, 3.5)), "road.right[2]");
+        assert_eq!(field(profile(&[0.0, 10.0, 5.0], &z, None, 10.0, 0.0, 1.0, 3.5)), "road.distance[2]");
+        // 20 m at 10 m/s from t = 0.5 s: the front wheels leave the profile at 2.5 s.
+        let e = profile(&d, &z, None, 10.0, 0.5, 3.0, 3.5).unwrap_err();
+        assert_eq!(e.parts().field, "duration");
+        assert!(e.to_string().contains("2.500 s") && e.to_string().contains("25.00 m"), "{e}");
+        assert!(profile(&d, &z, None, 10.0, 0.5, 2.5, 3.5).is_ok());
     }
 }

@@ -3,7 +3,7 @@
 
 use crate::error::ModelError;
 use crate::model::{INPUTS, INPUT_NAMES};
-use crate::inputs::road::RoadProfile;
+use crate::inputs::profile::Track;
 use std::f64::consts::PI;
 use std::sync::Arc;
 
@@ -27,8 +27,9 @@ pub enum Signal {
     /// seconds while y stays 0. No road moves like that (ẏ would make y change); what it does is
     /// the force c1·v on the axle end over delay ≤ t < delay + width, an impulse c1·v·width.
     Impulse { velocity: f64, width: f64, delay: f64 },
-    /// A road profile z(x) crossed at speed V, with this wheel `offset` metres behind the front.
-    Road { profile: Arc<RoadProfile>, speed: f64, offset: f64 },
+    /// A road track z(x) (generated or measured) crossed at speed V: y(t) = z(V·t − offset), the
+    /// wheel `offset` metres behind the track's origin at t = 0.
+    Road { profile: Arc<Track>, speed: f64, offset: f64 },
 }
 
 impl Signal {
@@ -304,13 +305,14 @@ pub fn bump(length: f64, height: f64, speed: f64, sides: Sides, shape: BumpShape
     Ok(w)
 }
 
-/// The four wheels on a two-track road profile at speed V: rear wheels a wheelbase behind.
-pub fn road_profile_wheels(right: Arc<RoadProfile>, left: Arc<RoadProfile>, speed: f64, wheelbase: f64) -> WheelSignals {
+/// The four wheels on a two-track road at speed V: the front wheels `lead` metres behind each
+/// track's origin at t = 0, the rear wheels a wheelbase further behind.
+pub fn road_profile_wheels(right: Arc<Track>, left: Arc<Track>, speed: f64, lead: f64, wheelbase: f64) -> WheelSignals {
     let mut w = WheelSignals::none();
-    w.0[0].push(Signal::Road { profile: right.clone(), speed, offset: 0.0 });
-    w.0[1].push(Signal::Road { profile: left.clone(), speed, offset: 0.0 });
-    w.0[2].push(Signal::Road { profile: right, speed, offset: wheelbase });
-    w.0[3].push(Signal::Road { profile: left, speed, offset: wheelbase });
+    w.0[0].push(Signal::Road { profile: right.clone(), speed, offset: lead });
+    w.0[1].push(Signal::Road { profile: left.clone(), speed, offset: lead });
+    w.0[2].push(Signal::Road { profile: right, speed, offset: lead + wheelbase });
+    w.0[3].push(Signal::Road { profile: left, speed, offset: lead + wheelbase });
     w
 }
 

@@ -1,7 +1,7 @@
 //! The road inputs at the sample times (and RK4's midpoints) for every wheel, with one evaluation
 //! of a random-road track shared by the wheels that run over it.
 
-use crate::inputs::road::RoadProfile;
+use crate::inputs::profile::Track;
 use crate::inputs::signals::{Signal, WheelSignals};
 use crate::model::INPUTS;
 use std::sync::Arc;
@@ -49,7 +49,7 @@ pub(super) fn input_grid(wheels: &WheelSignals, h: f64, steps: usize, midpoints:
 
 /// One road profile sampled once for every wheel that runs over it at the same spacing.
 struct SharedTrack {
-    profile: Arc<RoadProfile>,
+    profile: Arc<Track>,
     dx: f64,
     start: f64,
     heights: Vec<f64>,
@@ -57,7 +57,7 @@ struct SharedTrack {
 
 impl SharedTrack {
     /// The `samples` heights from x0 on, if this track holds them.
-    fn slice(&self, profile: &Arc<RoadProfile>, dx: f64, x0: f64, samples: usize) -> Option<&[f64]> {
+    fn slice(&self, profile: &Arc<Track>, dx: f64, x0: f64, samples: usize) -> Option<&[f64]> {
         if !Arc::ptr_eq(&self.profile, profile) || self.dx != dx {
             return None;
         }
@@ -78,7 +78,7 @@ fn whole_samples(distance: f64, dx: f64) -> Option<usize> {
 /// needs, and each wheel reads its stretch of it (the heights are a sum of 200 sinusoids per
 /// sample, the costly part of a random-road run).
 fn shared_tracks(wheels: &WheelSignals, dx_of: impl Fn(f64) -> f64, samples: usize) -> Vec<SharedTrack> {
-    let mut groups: Vec<(&Arc<RoadProfile>, f64, Vec<f64>)> = Vec::new();
+    let mut groups: Vec<(&Arc<Track>, f64, Vec<f64>)> = Vec::new();
     for s in wheels.0.iter().flatten() {
         if let Signal::Road { profile, speed, offset } = s {
             let dx = dx_of(*speed);
@@ -113,11 +113,12 @@ mod tests {
         // wheelbase delay is a whole number of samples (3.5 m at 20 m/s and 1 ms: 175) and not
         // otherwise (21.3 m/s); either way each entry must equal the wheel's own direct sum of
         // cosines, Signal::value.
-        let right = std::sync::Arc::new(crate::inputs::road::RoadProfile::iso8608(crate::inputs::road::class_gd0('C').unwrap(), 3));
-        let left = std::sync::Arc::new(crate::inputs::road::RoadProfile::iso8608(crate::inputs::road::class_gd0('C').unwrap(), 4));
+        let random = |seed| Track::Random(crate::inputs::road::RoadProfile::iso8608(crate::inputs::road::class_gd0('C').unwrap(), seed));
+        let right = std::sync::Arc::new(random(3));
+        let left = std::sync::Arc::new(random(4));
         // 0.01 m/s: a delay of 350 s, far longer than the run, so nothing is shared.
         for speed in [20.0, 21.3, 0.01] {
-            let wheels = crate::inputs::signals::road_profile_wheels(right.clone(), left.clone(), speed, 3.5);
+            let wheels = crate::inputs::signals::road_profile_wheels(right.clone(), left.clone(), speed, 0.0, 3.5);
             for midpoints in [false, true] {
                 let (h, steps) = (1e-3, 1200);
                 let grid = input_grid(&wheels, h, steps, midpoints);

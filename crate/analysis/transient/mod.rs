@@ -601,8 +601,8 @@ mod tests {
     #[test]
     fn a_random_road_starts_in_static_equilibrium_not_with_a_drop() {
         let s = sys(Parameters::default());
-        let profile = std::sync::Arc::new(crate::inputs::road::RoadProfile::iso8608(crate::inputs::road::class_gd0('C').unwrap(), 3));
-        let wheels = crate::inputs::signals::road_profile_wheels(profile.clone(), profile, 20.0, 3.5);
+        let profile = std::sync::Arc::new(crate::inputs::profile::Track::Random(crate::inputs::road::RoadProfile::iso8608(crate::inputs::road::class_gd0('C').unwrap(), 3)));
+        let wheels = crate::inputs::signals::road_profile_wheels(profile.clone(), profile, 20.0, 0.0, 3.5);
         let t = integrate(&s, &TransientOptions { duration: 5.0, time_step: 1e-3, method: Method::Exact, wheels, initial_displacement: [0.0; MAX_DOF], initial_velocity: [0.0; MAX_DOF] }).unwrap();
         let rms = (t.body_acceleration.iter().map(|a| a * a).sum::<f64>() / t.time.len() as f64).sqrt();
         // In static equilibrium only the road's velocity acts at t = 0, through c1: a small force.
