@@ -6,6 +6,7 @@ use crate::analysis::frf::{ForcedShape, FrequencyResponse, RoadSpeedResponse};
 use crate::analysis::frf_rk4::SteadyStateAmplitudes;
 use crate::analysis::spectral::{self, Band, RideMap, RideSpectrum, RideSweep, OUTPUTS};
 use crate::measures::record::TransientRecord;
+use crate::measures::road_rating::{RoadAnalysis, TrackRating};
 use crate::model::{DOF_NAMES, INPUT_NAMES};
 use std::borrow::Cow;
 
@@ -167,6 +168,30 @@ pub fn ride_map(r: &RideMap) -> Out<'_> {
         field("tyreLoadRatio", series(&r.tyre_load_ratio)),
         field("suspensionTravel", series(&r.suspension_travel)),
         field("wheelLiftProbability", series(&r.wheel_lift_probability)),
+    ])
+}
+
+/// One track of `roadAnalysis`: `{ psd, gd0, waviness, roadClass, iri }`.
+fn track_rating(t: &TrackRating) -> Out<'_> {
+    Out::Record(vec![
+        field("psd", series(&t.psd)),
+        field("gd0", Out::Optional(t.gd0)),
+        field("waviness", Out::Optional(t.waviness)),
+        field("roadClass", t.road_class.map_or(Out::Optional(None), |c| Out::Text(Cow::Owned(c.to_string())))),
+        field("iri", Out::Optional(t.iri)),
+    ])
+}
+
+/// `roadAnalysis`'s result: `{ wavenumber, spacing, segmentLength, fitRange, left, right, coherence }`.
+pub fn road_analysis(r: &RoadAnalysis) -> Out<'_> {
+    Out::Record(vec![
+        field("wavenumber", series(&r.wavenumber)),
+        field("spacing", Out::Number(r.spacing)),
+        field("segmentLength", Out::Number(r.segment_length)),
+        field("fitRange", r.fit_range.map_or(Out::Optional(None), |(lo, hi)| Out::Series(Cow::Owned(vec![lo, hi])))),
+        field("left", track_rating(&r.left)),
+        field("right", r.right.as_ref().map_or(Out::Optional(None), track_rating)),
+        field("coherence", r.coherence.as_deref().map_or(Out::Optional(None), series)),
     ])
 }
 

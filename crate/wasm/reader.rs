@@ -78,14 +78,18 @@ extern "C" {
     fn slice(this: &RealString, start: u32, end: u32) -> Result<JsString, JsValue>;
 }
 
-/// Most entries of one array, typed or not (the largest list any option takes).
+/// Most entries of one array of any values (the largest list of objects or names any option
+/// takes).
 pub const MAX_ENTRIES: usize = crate::analysis::frf::MAX_FREQUENCIES;
+/// Most entries of one array whose entries are all numbers, or of a `Float64Array`: a road
+/// profile's distances or elevations.
+pub const MAX_NUMBERS: usize = crate::inputs::profile::MAX_PROFILE_POINTS;
 /// Most own keys of one object (no option object has more than seven).
 pub const MAX_KEYS: usize = 64;
 /// Deepest nesting read (`wheels.y1[0].height` is four levels below the options).
 pub const MAX_DEPTH: usize = 6;
-/// Most values read from one argument in all.
-pub const MAX_VALUES: usize = 4 * MAX_ENTRIES;
+/// Most values read from one argument in all: a two-track profile's three series and more.
+pub const MAX_VALUES: usize = 3 * MAX_NUMBERS + 4 * MAX_ENTRIES;
 /// Longest string kept (no option takes a long one).
 const MAX_TEXT: usize = 64;
 
@@ -159,8 +163,8 @@ impl Reader {
         let array: &RealFloat64Array = array.unchecked_ref();
         let bytes = array.byte_length().map_err(|_| self.refuse(path, "an unreadable typed array", "a Float64Array"))?;
         let length = (bytes / 8.0) as usize;
-        if length > MAX_ENTRIES {
-            return Err(self.refuse(path, format!("{length} values"), format!("at most {MAX_ENTRIES} values")));
+        if length > MAX_NUMBERS || length > self.budget {
+            return Err(self.refuse(path, format!("{length} values"), format!("at most {MAX_NUMBERS} values")));
         }
         self.budget = self.budget.saturating_sub(length);
         let copy = Float64Array::new_with_length(length as u32);
@@ -175,16 +179,22 @@ impl Reader {
             Some(n) if n >= 0.0 && n.fract() == 0.0 => n,
             _ => return Err(self.refuse(path, "an array without a length", "an array")),
         };
-        if length > MAX_ENTRIES as f64 || length as usize > self.budget {
-            return Err(self.refuse(path, format!("{} values", crate::text::numfmt::number(length)), format!("at most {MAX_ENTRIES} values")));
+        let too_many = |reader: &Self, most: usize| reader.refuse(path, format!("{} values", crate::text::numfmt::number(length)), format!("at most {most} values ({MAX_NUMBERS} if all are numbers)"));
+        if length > MAX_NUMBERS as f64 || length as usize > self.budget {
+            return Err(too_many(self, MAX_ENTRIES));
         }
-        // An array of numbers, the usual case, crosses into JS once instead of once per element.
+        // An array of numbers, the usual case, crosses into JS once instead of once per element;
+        // a long one (a road profile's) is kept as numbers alone, 8 bytes each.
         if length > 0.0 {
             let numbers = Float64Array::new_with_length(length as u32);
             if numbers_into(&numbers, value) == Ok(true) {
                 self.budget = self.budget.saturating_sub(length as usize);
-                return Ok(Value::List(numbers.to_vec().into_iter().map(Value::Number).collect()));
+                let numbers = numbers.to_vec();
+                return Ok(if numbers.len() > MAX_ENTRIES { Value::Numbers(numbers) } else { Value::List(numbers.into_iter().map(Value::Number).collect()) });
             }
+        }
+        if length > MAX_ENTRIES as f64 {
+            return Err(too_many(self, MAX_ENTRIES));
         }
         let mut items = Vec::with_capacity(length as usize);
         for i in 0..length as u32 {

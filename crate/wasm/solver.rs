@@ -201,6 +201,15 @@ impl Car {
     }
 }
 
+/// A road profile's ratings, no car needed: each track's PSD, fitted ISO 8608 line and class, IRI, and the tracks' coherence.
+#[cfg(feature = "solver")]
+#[wasm_bindgen(js_name = roadAnalysis)]
+pub fn road_analysis(profile: JsValue) -> JsResult {
+    let (distance, left, right) = read::road_analysis(&super::options(&profile)?).map_err(js_error)?;
+    let r = crate::measures::road_rating::analyse(&distance, &left, right.as_deref()).map_err(js_error)?;
+    Ok(out_to_js(&output::road_analysis(&r)))
+}
+
 /// M, C, K, Ky, Cy of M q̈ + C q̇ + K q = Ky y + Cy ẏ, numeric, with the groups (the symbolic
 /// entries are `symbolicMatrices` in the text module).
 #[wasm_bindgen(js_name = systemMatrices)]
