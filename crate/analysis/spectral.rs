@@ -781,6 +781,56 @@ mod tests {
         eprintln!("worst relative difference from the NumPy reference: {worst:e}");
     }
 
+    #[test]
+    fn coherent_tracks_equal_the_independent_numpy_reference() {
+        // tests/reference/road_profile.py: the matrices from the kinematics, a dense complex solve,
+        // the tracks' spectral matrix G·[[1, γ], [γ, 1]] with Chrono's γ and the rear wheels'
+        // delay, SciPy's quad; 2 cars × 3 speeds × 4 coherence models, every output.
+        let text = include_str!("../../tests/reference/road_profile.txt");
+        let cars: std::collections::HashMap<&str, Parameters> = [("paper", Parameters::default()), ("soft", Parameters { k2: 25000.0, k3: 25000.0, c2: 1500.0, c3: 1500.0, ..Parameters::default() })].into_iter().collect();
+        let mut cache: std::collections::HashMap<String, RideRms> = std::collections::HashMap::new();
+        let (mut checked, mut worst) = (0, 0.0f64);
+        for line in text.lines().filter(|l| l.starts_with("coherent_rms ")) {
+            let w: Vec<&str> = line.split_whitespace().collect();
+            let [speed, omega_p, p, a, exponent]: [f64; 5] = [w[3], w[5], w[6], w[7], w[8]].map(|v| v.parse().unwrap());
+            let key = w[1..9].join(" ");
+            let rms = cache.entry(key).or_insert_with(|| {
+                let rd = RoadSpectrum { tracks: TrackModel::Coherent(Coherence { omega_p, p, a, w: exponent }), ..road(w[2], speed, TrackModel::Independent) };
+                ride_rms(&System::new(&cars[w[1]]).unwrap(), &rd, Band::default()).unwrap()
+            });
+            let k = output_names().iter().position(|&n| n == w[9]).unwrap();
+            let expected: f64 = w[10].parse().unwrap();
+            let error = (rms.rms[k] / expected - 1.0).abs();
+            worst = worst.max(error);
+            assert!(error <= 1e-6, "{line}: got {}", rms.rms[k]);
+            checked += 1;
+        }
+        assert_eq!(checked, 2 * 3 * 4 * 17);
+        eprintln!("coherent tracks: worst relative difference from the NumPy reference {worst:e}");
+    }
+
+    #[test]
+    fn coherence_at_its_limits_gives_independent_and_identical_tracks_to_the_bit() {
+        // p = 0: γ = 1 at every frequency, computed as identical tracks; Ω_p = 1e-100: γ below
+        // 1e-190, whose cross term cannot move a bit of the independent tracks' sum.
+        let sys = paper();
+        let grid = default_grid(Band::default());
+        let limit = |tracks: TrackModel| ride_spectrum(&sys, &road("C", 20.0, tracks), Band::default(), &grid).unwrap();
+        let bits = |r: &RideSpectrum| r.rms.iter().chain(r.psd.iter().flatten()).map(|v| v.to_bits()).collect::<Vec<u64>>();
+        let one = Coherence { omega_p: 3.0, p: 0.0, a: 1.0, w: 2.0 };
+        let zero = Coherence { omega_p: 1e-100, p: 1.0, a: 1.0, w: 2.0 };
+        assert_eq!(bits(&limit(TrackModel::Coherent(one))), bits(&limit(TrackModel::Identical)));
+        assert_eq!(bits(&limit(TrackModel::Coherent(zero))), bits(&limit(TrackModel::Independent)));
+        // In between, roll lies below the independent tracks' value: least on Chrono's class A
+        // preset (coherent up to the shortest waves), most on class E's.
+        let roll = |c: Coherence| limit(TrackModel::Coherent(c)).rms[6];
+        let independent = limit(TrackModel::Independent).rms[6];
+        let (a, c, e) = (roll(Coherence::preset('A').unwrap()), roll(Coherence::default()), roll(Coherence::preset('E').unwrap()));
+        assert!(independent > e && e > c && c > a && a > 0.0, "{independent} {a} {c} {e}");
+        let bad = RoadSpectrum { tracks: TrackModel::Coherent(Coherence { omega_p: 0.0, ..one }), ..road("C", 20.0, TrackModel::Independent) };
+        assert_eq!(ride_rms(&sys, &bad, Band::default()).unwrap_err().field(), Some("coherence.omegaP"));
+    }
+
     /// σ(RMS)/RMS expected of a record of `duration` s of a Gaussian process with PSD S(f):
     /// var(mean square) ≈ (1/T)·∫S² df for a record much longer than the process' memory
     /// (Bendat & Piersol, *Random Data*, §8.2), so σ(RMS)/RMS ≈ ½·√(∫S² df / T) / ∫S df.

@@ -356,4 +356,87 @@ mod tests {
         assert_eq!(analyse(&[0.0, 1.0, 1.0], &[0.0; 3], None).unwrap_err().parts().field, "distance[2]");
         assert_eq!(analyse(&[0.0, 1.0, 2.0], &[0.0; 3], Some(&[0.0; 2])).unwrap_err().parts().field, "right[2]");
     }
+
+    /// The reference profiles of `tests/reference/road_profile.py`: (name, spacing, samples).
+    fn reference_profiles() -> Vec<(String, f64, Vec<f64>)> {
+        let mut out: Vec<(String, f64, Vec<f64>)> = Vec::new();
+        for line in REFERENCE.lines() {
+            let words: Vec<&str> = line.split_whitespace().collect();
+            match words.first() {
+                Some(&"profile") => out.push((words[1].to_string(), words[2].parse().unwrap(), Vec::new())),
+                Some(&"z") => out.last_mut().unwrap().2.extend(words[1..].iter().map(|v| v.parse::<f64>().unwrap())),
+                _ => {}
+            }
+        }
+        out
+    }
+
+    const REFERENCE: &str = include_str!("../../tests/reference/road_profile.txt");
+
+    /// The reference lines of one kind, split into words after the kind.
+    fn reference(kind: &str) -> Vec<Vec<&'static str>> {
+        REFERENCE.lines().filter_map(|l| l.strip_prefix(kind).filter(|rest| rest.starts_with(' '))).map(|rest| rest.split_whitespace().collect()).collect()
+    }
+
+    #[test]
+    fn iri_of_sinusoids_equals_the_golden_cars_closed_form_from_the_reference() {
+        // tests/reference/road_profile.py: (2/π)·|H(ω)|·A·(2π/L)·sinc(0.25/L) from the golden car's
+        // own equations, solved in NumPy. The crate's standard simulation, averaged over whole
+        // periods once the start-up (≥ 15 s) has died away, 4000 samples to a period.
+        let lines = reference("iri_sine");
+        assert_eq!(lines.len(), 6);
+        for w in lines {
+            let [wavelength, amplitude, spacing]: [f64; 3] = std::array::from_fn(|i| w[i].parse().unwrap());
+            let (lead, measured): (usize, usize) = (w[3].parse().unwrap(), w[4].parse().unwrap());
+            let expected: f64 = w[5].parse().unwrap();
+            let period = (wavelength / spacing).round() as usize;
+            let k = (IRI_BASE / spacing).round() as usize;
+            let z: Vec<f64> = (0..(lead + measured) * period + k).map(|i| amplitude * (2.0 * PI * i as f64 * spacing / wavelength).sin()).collect();
+            let r = rectified_slopes(&z, spacing).unwrap().unwrap();
+            let window = &r[lead * period..(lead + measured) * period];
+            let iri = 1000.0 * window.iter().sum::<f64>() / window.len() as f64;
+            eprintln!("L = {wavelength} m: IRI {iri:.9} m/km, closed form {expected:.9}");
+            assert!((iri / expected - 1.0).abs() < 1e-6, "L = {wavelength}: {iri} vs {expected}");
+        }
+    }
+
+    #[test]
+    fn iri_of_the_reference_profile_equals_scipys_simulation_of_the_standard() {
+        // The same samples (written by the reference), the standard's equations simulated in
+        // SciPy (expm, the same smoothing and start): to 1e-9.
+        let profiles = reference_profiles();
+        assert_eq!(profiles.len(), 2);
+        for ((name, spacing, z), w) in profiles.iter().zip(reference("iri_profile")) {
+            assert_eq!(w[0], name);
+            let expected: f64 = w[1].parse().unwrap();
+            let got = iri(z, *spacing).unwrap().unwrap();
+            eprintln!("{name}: IRI {got} m/km (SciPy {expected})");
+            assert!((got / expected - 1.0).abs() < 1e-9, "{name}: {got} vs {expected}");
+            // And through roadAnalysis, whose distances are these samples' own.
+            let d: Vec<f64> = (0..z.len()).map(|i| i as f64 * spacing).collect();
+            let a = analyse(&d, z, None).unwrap();
+            assert!((a.left.iri.unwrap() / expected - 1.0).abs() < 1e-9);
+        }
+    }
+
+    #[test]
+    fn welch_and_coherence_equal_scipys() {
+        // scipy.signal.welch and coherence of the reference tracks, nperseg 256.
+        let profiles = reference_profiles();
+        let (spacing, left, right) = (profiles[0].1, &profiles[0].2, &profiles[1].2);
+        let s = spectrum::welch_cross(left, right, spacing, 256);
+        let largest = s.pxx.iter().fold(0.0f64, |m, &v| m.max(v));
+        for w in reference("welch") {
+            let k: usize = w[0].parse().unwrap();
+            let (f, p): (f64, f64) = (w[1].parse().unwrap(), w[2].parse().unwrap());
+            assert!((s.frequency[k] - f).abs() < 1e-12, "bin {k}");
+            assert!((s.pxx[k] - p).abs() <= 1e-9 * p + 1e-12 * largest, "bin {k}: {} vs {p}", s.pxx[k]);
+        }
+        let c = s.coherence();
+        for w in reference("coherence") {
+            let k: usize = w[0].parse().unwrap();
+            let expected: f64 = w[1].parse().unwrap();
+            assert!((c[k] - expected).abs() < 1e-9, "bin {k}: {} vs {expected}", c[k]);
+        }
+    }
 }
