@@ -607,4 +607,69 @@ mod tests {
         assert!(e.to_string().contains("\"speed\""), "{e}");
         assert_eq!(field_of(outputs(&record(&[("outputs", text("time"))]), &names).unwrap_err()), "outputs");
     }
+
+    #[test]
+    fn road_profiles_and_coherence_are_refused_at_the_field_the_caller_wrote() {
+        let sys = System::new(&Parameters::default()).unwrap();
+        let text = |s: &str| Value::Text(s.into());
+        let list = |v: &[f64]| Value::List(v.iter().map(|&x| n(x)).collect());
+        let distance: Vec<f64> = (0..40).map(|i| i as f64 * 0.5).collect();
+        let mut bad_distance = distance.clone();
+        bad_distance[17] = bad_distance[16];
+        let profile = |d: &[f64], left: Value, extra: &[(&str, Value)]| {
+            let mut road = vec![("kind", text("profile")), ("distance", Value::Numbers(d.to_vec())), ("left", left), ("speed", n(10.0))];
+            road.extend_from_slice(extra);
+            record(&[("duration", n(1.0)), ("timeStep", n(1e-3)), ("road", record(&road))])
+        };
+        let flat = list(&[0.0; 40]);
+        assert!(transient(&profile(&distance, flat.clone(), &[]), &sys).is_ok());
+        assert_eq!(field_of(transient(&profile(&bad_distance, flat.clone(), &[]), &sys).unwrap_err()), "road.distance[17]");
+        let mut bumpy = vec![0.0; 40];
+        bumpy[3] = f64::NAN;
+        assert_eq!(field_of(transient(&profile(&distance, list(&bumpy), &[]), &sys).unwrap_err()), "road.left[3]");
+        assert_eq!(field_of(transient(&profile(&distance, list(&[0.0; 39]), &[]), &sys).unwrap_err()), "road.left[39]");
+        assert_eq!(field_of(transient(&profile(&distance, flat.clone(), &[("right", list(&[0.0; 41]))]), &sys).unwrap_err()), "road.right[40]");
+        assert_eq!(field_of(transient(&profile(&distance, flat.clone(), &[("right", text("x"))]), &sys).unwrap_err()), "road.right");
+        assert_eq!(field_of(transient(&profile(&distance, flat.clone(), &[("start", n(-1e7))]), &sys).unwrap_err()), "road.start");
+        // 19.5 m at 10 m/s lasts 1.95 s: a 3 s run is refused at its duration.
+        let mut long = profile(&distance, flat.clone(), &[]);
+        if let Value::Record(e) = &mut long {
+            e[0].1 = n(3.0);
+        }
+        let e = transient(&long, &sys).unwrap_err();
+        assert_eq!(field_of(e.clone()), "duration");
+        assert!(e.to_string().contains("1.950 s"), "{e}");
+        let no_left = record(&[("duration", n(1.0)), ("timeStep", n(1e-3)), ("road", record(&[("kind", text("profile")), ("distance", list(&distance)), ("speed", n(10.0))]))]);
+        assert_eq!(field_of(transient(&no_left, &sys).unwrap_err()), "road.left");
+        // Coherence: only with coherent tracks, a preset or the parameters, each named.
+        let iso = |extra: &[(&str, Value)]| {
+            let mut road = vec![("kind", text("iso8608")), ("roadClass", text("C")), ("speed", n(20.0))];
+            road.extend_from_slice(extra);
+            record(&[("duration", n(0.1)), ("timeStep", n(1e-3)), ("road", record(&road))])
+        };
+        assert!(transient(&iso(&[("tracks", text("coherent"))]), &sys).is_ok());
+        assert!(transient(&iso(&[("tracks", text("coherent")), ("coherence", record(&[("preset", text("E"))]))]), &sys).is_ok());
+        assert_eq!(field_of(transient(&iso(&[("coherence", record(&[("preset", text("E"))]))]), &sys).unwrap_err()), "road.coherence");
+        assert_eq!(field_of(transient(&iso(&[("tracks", text("coherent")), ("coherence", record(&[("preset", text("F"))]))]), &sys).unwrap_err()), "road.coherence.preset");
+        assert_eq!(field_of(transient(&iso(&[("tracks", text("coherent")), ("coherence", record(&[("preset", text("A")), ("p", n(1.0))]))]), &sys).unwrap_err()), "road.coherence.p");
+        assert_eq!(field_of(transient(&iso(&[("tracks", text("coherent")), ("coherence", record(&[("omegaP", n(3.0))]))]), &sys).unwrap_err()), "road.coherence.p");
+        assert_eq!(field_of(transient(&iso(&[("tracks", text("coherent")), ("coherence", record(&[("omegaP", n(-3.0)), ("p", n(1.0))]))]), &sys).unwrap_err()), "road.coherence.omegaP");
+        assert_eq!(field_of(transient(&iso(&[("tracks", text("coherent")), ("coherence", record(&[("omega_p", n(3.0))]))]), &sys).unwrap_err()), "road.coherence.omega_p");
+        assert_eq!(field_of(transient(&iso(&[("tracks", text("parallel"))]), &sys).unwrap_err()), "road.tracks");
+        let ride = |extra: &[(&str, Value)]| {
+            let mut o = vec![("roadClass", text("C")), ("speedMps", n(20.0))];
+            o.extend_from_slice(extra);
+            record(&o)
+        };
+        let (road, _, _) = ride_spectrum(&ride(&[("tracks", text("coherent")), ("coherence", record(&[("omegaP", n(2.0)), ("p", n(1.0)), ("w", n(1.5))]))])).unwrap();
+        assert_eq!(road.tracks, TrackModel::Coherent(Coherence { omega_p: 2.0, p: 1.0, a: 1.0, w: 1.5 }));
+        assert_eq!(ride_spectrum(&ride(&[("tracks", text("coherent"))])).unwrap().0.tracks, TrackModel::Coherent(Coherence::default()));
+        assert_eq!(field_of(ride_spectrum(&ride(&[("tracks", text("coherent")), ("coherence", record(&[("omegaP", n(2.0)), ("p", n(1.0)), ("a", n(f64::INFINITY))]))])).unwrap_err()), "coherence.a");
+        assert_eq!(field_of(ride_vs_speed(&record(&[("roadClass", text("C")), ("speedsMps", list(&[10.0])), ("tracks", text("identical")), ("coherence", record(&[]))])).unwrap_err()), "coherence");
+        // roadAnalysis's input.
+        assert_eq!(field_of(road_analysis(&record(&[("distance", list(&distance))])).unwrap_err()), "left");
+        assert_eq!(field_of(road_analysis(&record(&[("distance", list(&distance)), ("left", flat.clone()), ("rigth", flat.clone())])).unwrap_err()), "rigth");
+        let (d, l, r) = road_analysis(&record(&[("distance", list(&distance)), ("left", flat)])).unwrap();
+        assert_eq!((d.len(), l.len(), r), (40, 40, None));
+    }
 }

@@ -370,6 +370,53 @@ mod tests {
     }
 
     #[test]
+    fn coherent_tracks_have_the_models_coherence_within_its_statistical_bounds() {
+        // Coherent class-C tracks (Chrono's presets A, C and E, track width 1.5 m), 8 km at
+        // 0.1 m, Welch over 2048-sample segments (77 of them), summed over ISO 8608's octave
+        // bands (which nest the generator's bands): the band coherence |ΣPxy|²/(ΣPxx·ΣPyy)
+        // against the model's for these very lines, (Σγ_k·σ_k²/Σσ_k²)². The bound is that of a
+        // Gaussian process (Bendat & Piersol, Random Data, §9.2.3): var(γ̂²) ≈ 2γ²(1 − γ²)²/n_d and
+        // a bias ≈ (1 − γ²)²/n_d, with n_d the band's independent averages, ν/2 per independent
+        // bin (ν Welch's degrees of freedom, about half the band's bins independent under a Hann
+        // window); four standard deviations plus the bias. (A sum of lines is not Gaussian: the
+        // bound is the yardstick of the estimate's own scatter, not a property of the generator.)
+        let (dx, samples, segment) = (0.1, 80_000, 2048);
+        let gd0 = class_gd0('C').unwrap();
+        for (preset, seed) in [('A', 21u64), ('C', 22), ('E', 23)] {
+            let coherence = Coherence::preset(preset).unwrap();
+            let (right_seed, left_seed) = track_seeds(seed);
+            let left = RoadProfile::iso8608(gd0, left_seed);
+            let right = RoadProfile::coherent_with(&left, &RoadProfile::iso8608(gd0, right_seed), &coherence, 1.5);
+            // The right track keeps the class's spectrum: its variance is the left's, band by band.
+            assert!((right.variance() / left.variance() - 1.0).abs() < 1e-12);
+            let s = crate::spectrum::welch_cross(&left.heights(0.0, dx, samples), &right.heights(0.0, dx, samples), dx, segment);
+            let k_segments = s.segments as f64;
+            let nu = 2.0 * k_segments * k_segments / (k_segments + 2.0 * (k_segments - 1.0) * 0.167f64.powi(2));
+            for octave in -6..=1 {
+                let (lo, hi) = (2f64.powf(octave as f64 - 0.5), 2f64.powf(octave as f64 + 0.5));
+                let bins: Vec<usize> = (1..s.frequency.len()).filter(|&k| s.frequency[k] >= lo && s.frequency[k] < hi).collect();
+                let sum = |v: &[f64]| bins.iter().map(|&k| v[k]).sum::<f64>();
+                let (re, im) = (sum(&s.pxy_re), sum(&s.pxy_im));
+                let measured = (re * re + im * im) / (sum(&s.pxx) * sum(&s.pyy));
+                let (mut cross, mut power) = (0.0, 0.0);
+                for k in 0..COMPONENTS {
+                    if (lo..hi).contains(&left.frequencies[k]) {
+                        let variance = left.amplitudes[k].powi(2) / 2.0;
+                        cross += coherence.at(left.frequencies[k], 1.5) * variance;
+                        power += variance;
+                    }
+                }
+                let model = (cross / power).powi(2);
+                let n_d = nu / 2.0 * (bins.len() as f64 / 2.0).max(1.0);
+                let sigma = (2.0 * model * (1.0 - model).powi(2) / n_d).sqrt();
+                let bias = (1.0 - model).powi(2) / n_d;
+                eprintln!("preset {preset}, octave {lo:.4}–{hi:.4} cycles/m: coherence² {measured:.4}, model {model:.4} (σ {sigma:.4}, {} bins)", bins.len());
+                assert!((measured - model).abs() <= 4.0 * sigma + bias, "preset {preset}, octave {lo}–{hi}: {measured} vs {model}");
+            }
+        }
+    }
+
+    #[test]
     fn a_road_does_not_repeat_within_a_run() {
         // A sum of lines on a common grid of spacing Δn repeats every 1/Δn metres; drawn
         // frequencies do not. The profile's correlation with itself shifted by any lag from 200 m

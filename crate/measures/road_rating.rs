@@ -439,4 +439,75 @@ mod tests {
             assert!((c[k] - expected).abs() < 1e-9, "bin {k}: {} vs {expected}", c[k]);
         }
     }
+
+    /// Welch's equivalent degrees of freedom per bin for K Hann segments overlapping by half
+    /// (Welch 1967: ν = 2K²/(K + 2(K − 1)ρ²), ρ = 0.167 the window's correlation at half overlap).
+    fn welch_dof(segments: usize) -> f64 {
+        let k = segments as f64;
+        2.0 * k * k / (k + 2.0 * (k - 1.0) * 0.167f64.powi(2))
+    }
+
+    /// The number of independent bins in a run of M Hann-windowed bins: neighbours' powers
+    /// correlate by (2/3)², second neighbours' by (1/6)² (the window's kernel −¼, ½, −¼).
+    fn independent_bins(m: usize) -> f64 {
+        let m = m as f64;
+        m * m / (m + 2.0 * (m - 1.0).max(0.0) * 4.0 / 9.0 + 2.0 * (m - 2.0).max(0.0) / 36.0)
+    }
+
+    #[test]
+    fn fitted_lines_of_generated_roads_lie_within_their_statistical_bounds() {
+        // The crate's generator, classes A–E, three seeds each, 4 km at 0.05 m. The bound on the
+        // fit, derived here, is honest about two sources: (1) Welch's estimate of a Gaussian road:
+        // a band mean over M bins with ν degrees of freedom each has var(ln) ≈ 2/(ν·M_eff); (2)
+        // this generator's line structure: a band holds 25/3 lines (one per generator band), and
+        // each of its two edges cuts a generator band whose line falls on either side, a Bernoulli
+        // share of one line's power: var(ln) ≤ 2·¼/(25/3)². The generator is not Gaussian (its
+        // band powers are exact but for (2)), so (1) overstates its scatter: the bound is
+        // conservative. Both propagate through the unweighted least squares to Gd(n0) and w; the
+        // test allows four standard deviations.
+        let (spacing, n) = (0.05, 80_001);
+        for class in ['A', 'B', 'C', 'D', 'E'] {
+            let gd0 = class_gd0(class).unwrap();
+            let mut iris = Vec::new();
+            for seed in [1u64, 2, 3] {
+                let z = RoadProfile::iso8608(gd0, seed * 7919 + class as u64).heights(0.0, spacing, n);
+                let d: Vec<f64> = (0..n).map(|i| i as f64 * spacing).collect();
+                let a = analyse(&d, &z, None).unwrap();
+                let (fit_gd0, fit_w) = (a.left.gd0.unwrap(), a.left.waviness.unwrap());
+                let segments = (n - segment_for(n) / 2) / (segment_for(n) / 2);
+                let nu = welch_dof(segments);
+                let bands = fit_bands(&a.wavenumber, spacing).unwrap();
+                let points: Vec<(f64, f64)> = bands
+                    .iter()
+                    .map(|&(centre, lo, hi)| {
+                        let m = a.wavenumber.iter().filter(|&&k| k >= lo && k < hi).count();
+                        let lines = 25.0 / 3.0;
+                        ((centre / N0).ln(), 2.0 / (nu * independent_bins(m)) + 2.0 * 0.25 / (lines * lines))
+                    })
+                    .collect();
+                let m = points.len() as f64;
+                let mean_x = points.iter().map(|p| p.0).sum::<f64>() / m;
+                let sxx: f64 = points.iter().map(|p| (p.0 - mean_x).powi(2)).sum();
+                let var_w: f64 = points.iter().map(|(x, v)| (x - mean_x).powi(2) * v).sum::<f64>() / (sxx * sxx);
+                let var_c: f64 = points.iter().map(|(x, v)| (1.0 / m - mean_x * (x - mean_x) / sxx).powi(2) * v).sum();
+                let (error_c, error_w) = ((fit_gd0 / gd0).ln(), fit_w - 2.0);
+                eprintln!(
+                    "class {class}, seed {seed}: Gd(n0) {:.1}e-6 m³ ({:+.2} σ), w {fit_w:.4} ({:+.2} σ), class {}, IRI {:.2} m/km",
+                    fit_gd0 * 1e6,
+                    error_c / var_c.sqrt(),
+                    error_w / var_w.sqrt(),
+                    a.left.road_class.unwrap(),
+                    a.left.iri.unwrap()
+                );
+                assert!(error_c.abs() <= 4.0 * var_c.sqrt(), "class {class} seed {seed}: Gd(n0) {fit_gd0} off by {error_c} in ln, bound {}", 4.0 * var_c.sqrt());
+                assert!(error_w.abs() <= 4.0 * var_w.sqrt(), "class {class} seed {seed}: w {fit_w}, bound {}", 4.0 * var_w.sqrt());
+                assert_eq!(a.left.road_class, Some(class));
+                iris.push(a.left.iri.unwrap());
+            }
+            // Beside Project Chrono's relation for w = 2, IRI ≈ 2.21·√(Φ0·10⁶) m/km with Φ0 the
+            // angular form Φ(1 rad/m) = Gd(n0)·2π·n0² (RandomSurfaceTerrain.cpp, ApplyAmplitudes).
+            let chrono = 2.21 * (gd0 * 2.0 * PI * N0 * N0 * 1e6).sqrt();
+            eprintln!("class {class}: IRI {:.2} m/km (mean of 3 roads), Chrono's relation {chrono:.2} m/km", iris.iter().sum::<f64>() / 3.0);
+        }
+    }
 }
