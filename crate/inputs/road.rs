@@ -416,6 +416,57 @@ mod tests {
         }
     }
 
+    /// The ready profile shipped with the page, `www/data/road-class-c.json`: 500 m of a class C
+    /// road at 0.05 m, coherent tracks (Chrono's class C preset, the paper's track 2B = 1.5 m),
+    /// seed 1, elevations in mm to 0.1 mm (below 1e-4 of the road's own PSD at 2.83 cycles/m).
+    fn ready_profile() -> String {
+        let (spacing, points, seed, width) = (0.05, 10_001, 1u64, 1.5);
+        let gd0 = class_gd0('C').unwrap_or(256e-6);
+        let (right_seed, left_seed) = track_seeds(seed);
+        let left = RoadProfile::iso8608(gd0, left_seed);
+        let right = RoadProfile::coherent_with(&left, &RoadProfile::iso8608(gd0, right_seed), &Coherence::default(), width);
+        let mm = |p: &RoadProfile| p.heights(0.0, spacing, points).iter().map(|z| format!("{:.1}", z * 1000.0).replace("-0.0", "0.0")).collect::<Vec<String>>().join(",");
+        format!(
+            "{{\"about\":\"Generated, not measured: 500 m of an ISO 8608 class C road (Gd(n0) = 256e-6 m3), two tracks coherent by Project Chrono's class C preset (omegaP 3 rad/m, p 1.3) for a track width of 1.5 m, seed 1, made by this project's road generator (crate/inputs/road.rs). Regenerate with: cargo test --lib write_the_ready_profile -- --ignored\",\"roadClass\":\"C\",\"spacing\":{spacing},\"unit\":\"mm\",\"left\":[{}],\"right\":[{}]}}\n",
+            mm(&left),
+            mm(&right)
+        )
+    }
+
+    const READY_PROFILE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/www/data/road-class-c.json");
+
+    #[test]
+    #[ignore = "writes www/data/road-class-c.json"]
+    fn write_the_ready_profile() {
+        std::fs::write(READY_PROFILE, ready_profile()).unwrap();
+    }
+
+    /// The numbers of a JSON array `"key":[…]` in the ready profile's text.
+    fn json_numbers(text: &str, key: &str) -> Vec<f64> {
+        let start = text.find(&format!("\"{key}\":[")).unwrap() + key.len() + 4;
+        let end = start + text[start..].find(']').unwrap();
+        text[start..end].split(',').map(|v| v.parse().unwrap()).collect()
+    }
+
+    #[test]
+    fn the_ready_profile_is_the_generators_and_small() {
+        // Compared number by number within one unit of its last digit (a platform's sine may differ in
+        // the last bit, which can flip a rounding), then rated: class C on both tracks.
+        let shipped = std::fs::read_to_string(READY_PROFILE).unwrap();
+        assert!(shipped.len() < 150 * 1024, "{} bytes", shipped.len());
+        let fresh = ready_profile();
+        for key in ["left", "right"] {
+            let (a, b) = (json_numbers(&shipped, key), json_numbers(&fresh, key));
+            assert_eq!(a.len(), 10_001);
+            assert!(a.iter().zip(&b).all(|(x, y)| (x - y).abs() <= 0.1 + 1e-9), "www/data/road-class-c.json is not what the generator gives: regenerate it");
+        }
+        let mm = |key| json_numbers(&shipped, key).iter().map(|z| z / 1000.0).collect::<Vec<f64>>();
+        let d: Vec<f64> = (0..10_001).map(|i| i as f64 * 0.05).collect();
+        let rated = crate::measures::road_rating::analyse(&d, &mm("left"), Some(&mm("right"))).unwrap();
+        assert_eq!((rated.left.road_class, rated.right.as_ref().unwrap().road_class), (Some('C'), Some('C')));
+        eprintln!("ready profile: IRI left {:.2}, right {:.2} m/km", rated.left.iri.unwrap(), rated.right.unwrap().iri.unwrap());
+    }
+
     #[test]
     fn a_road_does_not_repeat_within_a_run() {
         // A sum of lines on a common grid of spacing Δn repeats every 1/Δn metres; drawn
