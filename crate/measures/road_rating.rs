@@ -1,8 +1,8 @@
 //! Ratings of a road profile, one or two tracks: the displacement PSD Gd(n) of each track
 //! (Welch's method on a uniform resample), the ISO 8608 line Gd(n0)·(n/n0)^−w fitted to it with the
 //! class it falls in, the International Roughness Index of each track (ASTM E1926; Sayers,
-//! Gillespie and Queiroz, World Bank Technical Paper 46, 1986) and the two tracks' magnitude-squared
-//! coherence.
+//! Gillespie and Paterson, World Bank Technical Paper 46, 1986) and the two tracks'
+//! magnitude-squared coherence.
 
 use crate::error::ModelError;
 use crate::inputs::profile::{self, MeasuredProfile};
@@ -10,7 +10,7 @@ use crate::inputs::road::{class_gd0, BAND, N0};
 use crate::spectrum;
 use nalgebra::{DMatrix, DVector};
 
-/// The golden quarter car per unit sprung mass (ASTM E1926; WB TP 46): tyre k1/ms, s⁻².
+/// The golden quarter car per unit sprung mass (ASTM E1926; World Bank TP 46): tyre k1/ms, s⁻².
 pub const GOLDEN_K1: f64 = 653.0;
 /// Suspension spring k2/ms, s⁻².
 pub const GOLDEN_K2: f64 = 63.3;
