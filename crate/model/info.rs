@@ -87,6 +87,36 @@ pub struct PaperFrequencies {
     pub group2: Vec<f64>,
 }
 
+/// One of the coherence model's class presets.
+#[derive(Debug, Clone, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct CoherencePreset {
+    /// The ISO 8608 class, "A".."E".
+    pub class: String,
+    /// Ω_p, rad/m.
+    pub omega_p: f64,
+    /// The exponent p.
+    pub p: f64,
+    /// The exponent a on the track width.
+    pub a: f64,
+    /// The exponent w.
+    pub w: f64,
+}
+
+/// What the road inputs offer: the tracks' relations and the coherence model's presets.
+#[derive(Debug, Clone, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct RoadInfo {
+    /// The names `tracks` takes.
+    pub track_models: [&'static str; 3],
+    /// The coherence presets, classes A–E.
+    pub coherence_presets: Vec<CoherencePreset>,
+    /// The preset coherent tracks take without `coherence`.
+    pub default_coherence: &'static str,
+    /// Where the coherence model comes from.
+    pub coherence_source: &'static str,
+}
+
 /// Everything `modelInfo()` answers.
 #[derive(Debug, Clone, Serialize)]
 #[serde(rename_all = "camelCase")]
@@ -107,6 +137,8 @@ pub struct ModelInfo {
     pub paper_table: Vec<PaperRow>,
     /// The same by group.
     pub paper_frequencies: PaperFrequencies,
+    /// The road inputs' vocabulary.
+    pub roads: RoadInfo,
 }
 
 /// The model's facts, from the model data and the paper's car's groups.
@@ -152,6 +184,15 @@ pub fn model_info() -> ModelInfo {
         groups,
         paper_table: PAPER_TABLE.iter().map(|&(id, frequency_hz)| PaperRow { id, frequency_hz }).collect(),
         paper_frequencies: PaperFrequencies { group1: of_group("1."), group2: of_group("2.") },
+        roads: RoadInfo {
+            track_models: ["independent", "identical", "coherent"],
+            coherence_presets: crate::inputs::road::COHERENCE_PRESETS
+                .iter()
+                .filter_map(|&(class, _, _)| crate::inputs::road::Coherence::preset(class).map(|c| CoherencePreset { class: class.to_string(), omega_p: c.omega_p, p: c.p, a: c.a, w: c.w }))
+                .collect(),
+            default_coherence: "C",
+            coherence_source: "Project Chrono, src/chrono_vehicle/terrain/RandomSurfaceTerrain.cpp: γ(Ω) = (1 + (Ω·b^a/Ω_p)^w)^−p, Ω the angular spatial frequency (rad/m), b the track width 2B; taken as the coherence, the tracks' cross-spectrum γ·G",
+        },
     }
 }
 
@@ -240,6 +281,17 @@ pub fn structure(system: &crate::model::assembly::System) -> Structure {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_road_vocabulary_is_the_inputs_own() {
+        // Chrono's presets for classes A–E, and the default the options take.
+        let roads = model_info().roads;
+        let presets: Vec<(String, f64, f64)> = roads.coherence_presets.iter().map(|c| (c.class.clone(), c.omega_p, c.p)).collect();
+        assert_eq!(presets, [("A", 8.5, 3.5), ("B", 5.3, 2.2), ("C", 3.0, 1.3), ("D", 1.6, 0.8), ("E", 0.8, 0.5)].map(|(c, o, p)| (c.to_string(), o, p)));
+        let default = crate::inputs::road::Coherence::default();
+        assert_eq!(crate::inputs::road::Coherence::preset(roads.default_coherence.chars().next().unwrap()), Some(default));
+        assert_eq!(roads.track_models, ["independent", "identical", "coherent"]);
+    }
 
     #[test]
     fn the_papers_car_has_two_named_groups_and_the_papers_table() {
