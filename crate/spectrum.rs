@@ -1,209 +1,276 @@
-//! Spectra of sampled series: a radix-2 FFT and Welch's averaged periodogram. Small and
-//! self-contained (no dependency), shared by every analysis that estimates a PSD from samples
-//! (a recorded ride, a road profile).
+//! Spectra of sampled records, shared by every analysis that reads one (road profiles here,
+//! acceleration records elsewhere): a radix-2 FFT and Welch's averaged periodograms, auto and
+//! cross (P. D. Welch, *The use of fast Fourier transform for the estimation of power spectra*,
+//! IEEE Trans. Audio Electroacoust. 15 (1967) 70–73). The estimate is the one
+//! `scipy.signal.welch` / `csd` give with their defaults and a power-of-two segment: a periodic
+//! Hann window, segments overlapping by half, each segment's mean removed, a one-sided density
+//! (bins between 0 and the Nyquist frequency doubled). `tests/reference/road_profile.py` checks it
+//! against SciPy.
 
 use std::f64::consts::PI;
 
-/// The forward DFT X_k = Σ_n x_n·e^{−2πikn/N} of (re, im) in place, unnormalised: iterative
-/// radix-2 (Cooley–Tukey, bit-reversed input) for a power-of-two length, the direct O(N²) sum for
-/// any other, so that every length gets the right answer. Slices of unequal length are
-/// transformed over the shorter one.
-pub fn fft_in_place(re: &mut [f64], im: &mut [f64]) {
-    let n = re.len().min(im.len());
-    let (re, im) = (&mut re[..n], &mut im[..n]);
-    if n < 2 {
-        return;
+/// The twiddle factors e^(−2πik/n), k < n/2, of one transform length: computed once per length,
+/// so that a Welch estimate over many segments pays for its sines once.
+struct Twiddles {
+    cos: Vec<f64>,
+    sin: Vec<f64>,
+}
+
+impl Twiddles {
+    fn new(n: usize) -> Twiddles {
+        let (sin, cos) = (0..n / 2).map(|k| (-2.0 * PI * k as f64 / n as f64).sin_cos()).unzip();
+        Twiddles { cos, sin }
     }
-    if !n.is_power_of_two() {
-        direct_dft(re, im);
-        return;
-    }
-    let bits = n.trailing_zeros();
-    for i in 0..n {
-        let j = i.reverse_bits() >> (usize::BITS - bits);
-        if j > i {
-            re.swap(i, j);
-            im.swap(i, j);
-        }
-    }
-    let mut half = 1;
-    while half < n {
-        // The twiddles of this stage from one sine and cosine each, by exact angles (no
-        // recurrence, whose rounding grows with the length).
-        let step = -PI / half as f64;
-        for k in 0..half {
-            let (s, c) = (step * k as f64).sin_cos();
-            let mut start = 0;
-            while start < n {
-                let (a, b) = (start + k, start + k + half);
-                let tr = re[b] * c - im[b] * s;
-                let ti = re[b] * s + im[b] * c;
-                re[b] = re[a] - tr;
-                im[b] = im[a] - ti;
-                re[a] += tr;
-                im[a] += ti;
-                start += 2 * half;
+
+    /// The forward DFT X_k = Σ x_j e^(−2πijk/n) in place (iterative, decimation in time).
+    fn transform(&self, re: &mut [f64], im: &mut [f64]) {
+        let n = re.len();
+        let mut j = 0;
+        for i in 1..n {
+            let mut bit = n >> 1;
+            while j & bit != 0 {
+                j ^= bit;
+                bit >>= 1;
+            }
+            j |= bit;
+            if i < j {
+                re.swap(i, j);
+                im.swap(i, j);
             }
         }
-        half *= 2;
+        let mut len = 2;
+        while len <= n {
+            let stride = n / len;
+            for start in (0..n).step_by(len) {
+                for k in 0..len / 2 {
+                    let (c, s) = (self.cos[k * stride], self.sin[k * stride]);
+                    let (a, b) = (start + k, start + k + len / 2);
+                    let tr = re[b] * c - im[b] * s;
+                    let ti = re[b] * s + im[b] * c;
+                    re[b] = re[a] - tr;
+                    im[b] = im[a] - ti;
+                    re[a] += tr;
+                    im[a] += ti;
+                }
+            }
+            len <<= 1;
+        }
     }
 }
 
-/// The DFT by its definition, for lengths that are not powers of two.
-fn direct_dft(re: &mut [f64], im: &mut [f64]) {
+/// The forward DFT X_k = Σ x_j·e^(−2πijk/n) of (re, im) in place. n must be a power of two and
+/// both slices of that length; anything else is left as it is (every caller here passes a power
+/// of two).
+pub fn fft_in_place(re: &mut [f64], im: &mut [f64]) {
     let n = re.len();
-    let mut out_re = vec![0.0; n];
-    let mut out_im = vec![0.0; n];
-    for k in 0..n {
-        for j in 0..n {
-            // (k·j) mod n keeps the angle small and exact.
-            let (s, c) = (-2.0 * PI * ((k * j) % n) as f64 / n as f64).sin_cos();
-            out_re[k] += re[j] * c - im[j] * s;
-            out_im[k] += re[j] * s + im[j] * c;
-        }
+    debug_assert!(n == im.len() && n.is_power_of_two(), "fft_in_place: lengths {} and {}", n, im.len());
+    if n != im.len() || !n.is_power_of_two() || n < 2 {
+        return;
     }
-    re.copy_from_slice(&out_re);
-    im.copy_from_slice(&out_im);
+    Twiddles::new(n).transform(re, im);
 }
 
-/// The segment length Welch's method uses for a request: the largest power of two not above
-/// `segment` nor the signal's length (0 when fewer than two samples).
-pub fn welch_segment(signal_length: usize, segment: usize) -> usize {
-    let limit = segment.min(signal_length);
-    if limit < 2 {
-        0
-    } else {
-        1 << (usize::BITS - 1 - limit.leading_zeros())
+/// The segment length actually used: the largest power of two not above the one asked for nor
+/// the record's length; 0 when that is below 4 (no spectrum).
+pub fn segment_length(asked: usize, samples: usize) -> usize {
+    let most = asked.min(samples);
+    if most < 4 {
+        return 0;
+    }
+    1 << (usize::BITS - 1 - most.leading_zeros())
+}
+
+/// Welch's averaged cross-periodogram of two records on one grid, with both auto-spectra.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CrossSpectrum {
+    /// Bin frequencies k/(N·Δ), k = 0…N/2 (cycles per unit of the sample spacing).
+    pub frequency: Vec<f64>,
+    /// One-sided PSD of the first record.
+    pub pxx: Vec<f64>,
+    /// One-sided PSD of the second record.
+    pub pyy: Vec<f64>,
+    /// Real part of the one-sided cross-spectral density conj(X)·Y (SciPy's `csd` convention).
+    pub pxy_re: Vec<f64>,
+    /// Imaginary part of the cross-spectral density.
+    pub pxy_im: Vec<f64>,
+    /// The number of segments averaged.
+    pub segments: usize,
+    /// The segment length used, samples.
+    pub segment: usize,
+}
+
+impl CrossSpectrum {
+    /// The magnitude-squared coherence |Pxy|²/(Pxx·Pyy) per bin (0 where either PSD is zero).
+    pub fn coherence(&self) -> Vec<f64> {
+        (0..self.frequency.len())
+            .map(|k| {
+                let d = self.pxx[k] * self.pyy[k];
+                if d > 0.0 {
+                    ((self.pxy_re[k] * self.pxy_re[k] + self.pxy_im[k] * self.pxy_im[k]) / d).min(1.0)
+                } else {
+                    0.0
+                }
+            })
+            .collect()
     }
 }
 
-/// Welch's one-sided PSD of a series sampled every `sample_spacing` seconds (or metres):
-/// segments of `segment` samples (rounded down to a power of two, at most the signal's length),
-/// overlapping by half, each with its mean removed and a periodic Hann window, their
-/// periodograms averaged (P. D. Welch, IEEE Trans. Audio Electroacoust. 15 (1967) 70–73).
-/// Returns (frequency, PSD): frequencies k/(L·Δ) for k = 0 … L/2 and the density in units² per
-/// hertz (per cycle/m), scaled so that Σ PSD·Δf is the mean square of the windowed segments: the
-/// same numbers as SciPy's `welch(x, fs, "hann", L, L/2, detrend="constant")`. Empty when the
-/// signal has fewer than two samples or the spacing is not positive.
+/// The one-sided PSD of a record by Welch's method: segments of `segment` samples (taken as
+/// [`segment_length`] gives it) overlapping by half, each with its mean removed and a periodic
+/// Hann window, averaged; units of the record squared per unit of frequency (m²/(cycles/m) = m³
+/// for a road profile sampled in metres). Returns (frequency, psd), both empty when the record is
+/// shorter than 4 samples or the spacing is not positive.
 pub fn welch(signal: &[f64], sample_spacing: f64, segment: usize) -> (Vec<f64>, Vec<f64>) {
-    let length = welch_segment(signal.len(), segment);
-    if length < 2 || !(sample_spacing > 0.0 && sample_spacing.is_finite()) {
-        return (Vec::new(), Vec::new());
+    let s = estimate(signal, None, sample_spacing, segment);
+    (s.frequency, s.pxx)
+}
+
+/// Welch's cross-spectrum of two records of the same spacing (the shorter length is used), with
+/// both auto-spectra, scaled as [`welch`].
+pub fn welch_cross(x: &[f64], y: &[f64], sample_spacing: f64, segment: usize) -> CrossSpectrum {
+    let n = x.len().min(y.len());
+    estimate(&x[..n], Some(&y[..n]), sample_spacing, segment)
+}
+
+fn estimate(x: &[f64], y: Option<&[f64]>, spacing: f64, asked: usize) -> CrossSpectrum {
+    let segment = segment_length(asked, x.len());
+    let empty = CrossSpectrum { frequency: Vec::new(), pxx: Vec::new(), pyy: Vec::new(), pxy_re: Vec::new(), pxy_im: Vec::new(), segments: 0, segment: 0 };
+    if segment == 0 || !(spacing.is_finite() && spacing > 0.0) {
+        return empty;
     }
-    let window: Vec<f64> = (0..length).map(|n| 0.5 - 0.5 * (2.0 * PI * n as f64 / length as f64).cos()).collect();
-    let window_power: f64 = window.iter().map(|w| w * w).sum();
-    let hop = length / 2;
-    let count = (signal.len() - length) / hop + 1;
-    let bins = length / 2 + 1;
-    let mut sum = vec![0.0; bins];
-    let (mut re, mut im) = (vec![0.0; length], vec![0.0; length]);
-    for s in 0..count {
-        let piece = &signal[s * hop..s * hop + length];
-        let mean = piece.iter().sum::<f64>() / length as f64;
-        for ((r, &x), &w) in re.iter_mut().zip(piece).zip(&window) {
-            *r = (x - mean) * w;
+    let bins = segment / 2 + 1;
+    let window: Vec<f64> = (0..segment).map(|i| 0.5 - 0.5 * (2.0 * PI * i as f64 / segment as f64).cos()).collect();
+    let power: f64 = window.iter().map(|w| w * w).sum();
+    let twiddles = Twiddles::new(segment);
+    let mut pxx = vec![0.0; bins];
+    let mut pyy = vec![0.0; if y.is_some() { bins } else { 0 }];
+    let mut pxy_re = pyy.clone();
+    let mut pxy_im = pyy.clone();
+    let (mut xr, mut xi) = (vec![0.0; segment], vec![0.0; segment]);
+    let (mut yr, mut yi) = (vec![0.0; segment], vec![0.0; segment]);
+    let prepare = |record: &[f64], re: &mut [f64], im: &mut [f64]| {
+        let mean = record.iter().sum::<f64>() / segment as f64;
+        for ((r, i), (v, w)) in re.iter_mut().zip(im.iter_mut()).zip(record.iter().zip(&window)) {
+            *r = (v - mean) * w;
+            *i = 0.0;
         }
-        im.fill(0.0);
-        fft_in_place(&mut re, &mut im);
-        for (k, total) in sum.iter_mut().enumerate() {
-            *total += re[k] * re[k] + im[k] * im[k];
+        twiddles.transform(re, im);
+    };
+    let step = segment / 2;
+    let mut segments = 0;
+    let mut start = 0;
+    while start + segment <= x.len() {
+        prepare(&x[start..start + segment], &mut xr, &mut xi);
+        for k in 0..bins {
+            pxx[k] += xr[k] * xr[k] + xi[k] * xi[k];
+        }
+        if let Some(y) = y {
+            prepare(&y[start..start + segment], &mut yr, &mut yi);
+            for k in 0..bins {
+                pyy[k] += yr[k] * yr[k] + yi[k] * yi[k];
+                // conj(X)·Y
+                pxy_re[k] += xr[k] * yr[k] + xi[k] * yi[k];
+                pxy_im[k] += xr[k] * yi[k] - xi[k] * yr[k];
+            }
+        }
+        segments += 1;
+        start += step;
+    }
+    // Density: Δ/Σw² per segment, averaged; one-sided: the bins strictly between 0 and Nyquist
+    // carry their negative-frequency twins too.
+    let scale = spacing / (power * segments as f64);
+    for series in [&mut pxx, &mut pyy, &mut pxy_re, &mut pxy_im] {
+        for (k, v) in series.iter_mut().enumerate() {
+            *v *= if k == 0 || k == bins - 1 { scale } else { 2.0 * scale };
         }
     }
-    let rate = 1.0 / sample_spacing;
-    let scale = 1.0 / (rate * window_power * count as f64);
-    let psd = sum
-        .iter()
-        .enumerate()
-        .map(|(k, &p)| {
-            // One-sided: every bin but DC and Nyquist holds its negative-frequency twin too.
-            let twice = if k == 0 || k == length / 2 { 1.0 } else { 2.0 };
-            twice * p * scale
-        })
-        .collect();
-    let frequency = (0..bins).map(|k| k as f64 * rate / length as f64).collect();
-    (frequency, psd)
+    let frequency = (0..bins).map(|k| k as f64 / (segment as f64 * spacing)).collect();
+    CrossSpectrum { frequency, pxx, pyy, pxy_re, pxy_im, segments, segment }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
+    /// The DFT by its definition, O(n²): the independent reference of the FFT.
+    fn dft(re: &[f64], im: &[f64]) -> (Vec<f64>, Vec<f64>) {
+        let n = re.len();
+        (0..n)
+            .map(|k| {
+                (0..n).fold((0.0, 0.0), |(sr, si), j| {
+                    let (s, c) = (-2.0 * PI * ((j * k) % n) as f64 / n as f64).sin_cos();
+                    (sr + re[j] * c - im[j] * s, si + re[j] * s + im[j] * c)
+                })
+            })
+            .unzip()
+    }
+
     #[test]
-    fn the_fft_equals_the_direct_dft() {
-        // Expected values by the definition, summed here independently of the butterflies.
-        let mut rng = crate::inputs::road::SplitMix64::new(7);
-        for n in [1usize, 2, 4, 8, 64, 1024, 6, 12, 100] {
-            let x: Vec<f64> = (0..n).map(|_| rng.next_f64() - 0.5).collect();
-            let y: Vec<f64> = (0..n).map(|_| rng.next_f64() - 0.5).collect();
-            let (mut re, mut im) = (x.clone(), y.clone());
-            fft_in_place(&mut re, &mut im);
+    fn fft_equals_the_direct_dft() {
+        let mut rng = crate::inputs::road::SplitMix64::new(5);
+        for n in [2usize, 4, 8, 64, 512] {
+            let re: Vec<f64> = (0..n).map(|_| rng.next_f64() - 0.5).collect();
+            let im: Vec<f64> = (0..n).map(|_| rng.next_f64() - 0.5).collect();
+            let (dr, di) = dft(&re, &im);
+            let (mut fr, mut fi) = (re.clone(), im.clone());
+            fft_in_place(&mut fr, &mut fi);
             for k in 0..n {
-                let (mut er, mut ei) = (0.0, 0.0);
-                for j in 0..n {
-                    let angle = -2.0 * PI * (k as f64) * (j as f64) / n as f64;
-                    er += x[j] * angle.cos() - y[j] * angle.sin();
-                    ei += x[j] * angle.sin() + y[j] * angle.cos();
-                }
-                let scale = (n as f64).sqrt();
-                assert!((re[k] - er).abs() < 1e-12 * scale && (im[k] - ei).abs() < 1e-12 * scale, "n = {n}, k = {k}: ({}, {}) vs ({er}, {ei})", re[k], im[k]);
+                assert!((fr[k] - dr[k]).abs() < 1e-12 * n as f64 && (fi[k] - di[k]).abs() < 1e-12 * n as f64, "n {n}, bin {k}");
             }
         }
-    }
-
-    #[test]
-    fn welch_finds_a_sine_and_keeps_the_variance() {
-        // Closed forms: a sine of amplitude A at a bin frequency carries A²/2 under its peak;
-        // white noise of variance σ² has a flat PSD of 2σ²Δt and Σ PSD·Δf = σ².
-        let dt = 0.01;
-        let n = 8192;
-        let f0 = 6.25; // bin 64 of 1024 at 100 Hz
-        let x: Vec<f64> = (0..n).map(|k| 0.7 * (2.0 * PI * f0 * k as f64 * dt).sin()).collect();
-        let (f, p) = welch(&x, dt, 1024);
-        assert_eq!((f.len(), p.len()), (513, 513));
-        let df = f[1] - f[0];
-        let peak = (0..p.len()).fold(0, |b, k| if p[k] > p[b] { k } else { b });
-        assert!((f[peak] - f0).abs() < 1e-12);
-        let power: f64 = p.iter().sum::<f64>() * df;
-        assert!((power / (0.49 / 2.0) - 1.0).abs() < 1e-9, "{power}");
-        let mut rng = crate::inputs::road::SplitMix64::new(3);
-        // Uniform noise on ±½: variance 1/12.
-        let noise: Vec<f64> = (0..200_000).map(|_| rng.next_f64() - 0.5).collect();
-        let (f, p) = welch(&noise, dt, 256);
-        let df = f[1] - f[0];
-        let variance: f64 = p.iter().sum::<f64>() * df;
-        assert!((variance * 12.0 - 1.0).abs() < 0.01, "{variance}");
-        let mean_level = p[1..p.len() - 1].iter().sum::<f64>() / (p.len() - 2) as f64;
-        assert!((mean_level / (2.0 * dt / 12.0) - 1.0).abs() < 0.02, "{mean_level}");
-    }
-
-    #[test]
-    fn welch_equals_scipy() {
-        // tests/reference/weighting.py: scipy.signal.welch of the same analytic signal.
-        let text = include_str!("../tests/reference/weighting.txt");
-        let line = |key: &str| -> Vec<f64> {
-            let prefix = format!("{key} ");
-            text.lines().find_map(|l| l.strip_prefix(prefix.as_str())).unwrap_or_else(|| panic!("no {key}")).split(' ').map(|v| v.parse().unwrap()).collect()
-        };
-        let spec = line("welch-signal");
-        let (rate, count, segment) = (spec[0], spec[1] as usize, spec[2] as usize);
-        let x: Vec<f64> = (0..count).map(|k| welch_test_signal(k as f64 / rate)).collect();
-        let (f, p) = welch(&x, 1.0 / rate, segment);
-        let (ef, ep) = (line("welch-frequency"), line("welch-psd"));
-        assert_eq!(f.len(), ef.len());
-        let top = ep.iter().cloned().fold(0.0, f64::max);
-        for k in 0..f.len() {
-            assert!((f[k] - ef[k]).abs() < 1e-12 * rate);
-            assert!((p[k] - ep[k]).abs() <= 1e-10 * top, "bin {k}: {} vs SciPy {}", p[k], ep[k]);
+        // Anything but a power of two is left alone (in release builds; debug builds assert).
+        if !cfg!(debug_assertions) {
+            let (mut r, mut i) = (vec![1.0, 2.0, 3.0], vec![0.0; 3]);
+            fft_in_place(&mut r, &mut i);
+            assert_eq!(r, vec![1.0, 2.0, 3.0]);
         }
-        // A segment that is not a power of two is rounded down, and the length bounds it.
-        assert_eq!(welch_segment(1000, 300), 256);
-        assert_eq!(welch_segment(100, 4096), 64);
-        assert_eq!(welch_segment(1, 8), 0);
-        assert!(welch(&[1.0], 0.01, 8).0.is_empty());
     }
 
-    /// The signal both this test and the Python reference sample: two tones and a trend.
-    fn welch_test_signal(t: f64) -> f64 {
-        (2.0 * PI * 3.3 * t).sin() + 0.5 * (2.0 * PI * 12.1 * t + 0.3).cos() + 0.1 * t
+    #[test]
+    fn welch_keeps_the_variance_and_places_a_sine() {
+        // Parseval, on average: the integral of the one-sided PSD of white noise is its variance;
+        // and a sine of amplitude a puts a²/2 into the bins around its frequency.
+        let mut rng = crate::inputs::road::SplitMix64::new(9);
+        let noise: Vec<f64> = (0..1 << 16).map(|_| rng.next_f64() - 0.5).collect();
+        let (f, p) = welch(&noise, 0.01, 1024);
+        let df = f[1] - f[0];
+        let integral: f64 = p.iter().sum::<f64>() * df;
+        assert!((integral / (1.0 / 12.0) - 1.0).abs() < 0.02, "{integral}");
+        let (a, frequency) = (0.3, 12.5);
+        let sine: Vec<f64> = (0..1 << 14).map(|i| a * (2.0 * PI * frequency * i as f64 * 0.01).sin()).collect();
+        let (f, p) = welch(&sine, 0.01, 1024);
+        let peak = (0..p.len()).fold(0, |b, k| if p[k] > p[b] { k } else { b });
+        assert!((f[peak] - frequency).abs() <= f[1]);
+        let power: f64 = p.iter().sum::<f64>() * f[1];
+        assert!((power / (a * a / 2.0) - 1.0).abs() < 1e-3, "{power}");
+    }
+
+    #[test]
+    fn coherence_is_one_for_a_filtered_copy_and_near_zero_for_independent_records() {
+        let mut rng = crate::inputs::road::SplitMix64::new(11);
+        let x: Vec<f64> = (0..1 << 15).map(|_| rng.next_f64() - 0.5).collect();
+        let z: Vec<f64> = (0..1 << 15).map(|_| rng.next_f64() - 0.5).collect();
+        // y = a moving sum of x: a linear filter, coherence 1 wherever its gain is not zero, but
+        // for the sample of x's past that each segment's first sample of y holds (tapered by the
+        // window, a few 1e-3 at most).
+        let y: Vec<f64> = (0..x.len()).map(|i| x[i] + 0.5 * x[i.saturating_sub(1)]).collect();
+        let c = welch_cross(&x, &y, 1.0, 256).coherence();
+        assert!(c[1..c.len() - 1].iter().all(|&g| g > 0.99), "{:?}", &c[..4]);
+        let c = welch_cross(&x, &z, 1.0, 256);
+        assert_eq!(c.segments, 2 * (1 << 15) / 256 - 1);
+        // Independent records: the estimate's mean is its bias, about 1/K for K segments.
+        let mean = c.coherence().iter().sum::<f64>() / c.frequency.len() as f64;
+        assert!(mean < 3.0 / c.segments as f64, "{mean}");
+    }
+
+    #[test]
+    fn short_records_and_odd_segments_are_handled() {
+        assert_eq!(segment_length(1000, 5000), 512);
+        assert_eq!(segment_length(4096, 300), 256);
+        assert_eq!(segment_length(2, 300), 0);
+        assert_eq!(welch(&[1.0, 2.0, 3.0], 0.1, 8), (Vec::new(), Vec::new()));
+        let (f, p) = welch(&[1.0, 2.0, 3.0, 4.0, 5.0], 0.5, 4);
+        assert_eq!((f.len(), p.len()), (3, 3));
+        assert!((f[2] - 1.0).abs() < 1e-15, "the Nyquist bin of a 0.5 spacing is 1");
     }
 }

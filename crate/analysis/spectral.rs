@@ -90,14 +90,7 @@ pub fn output_names() -> [&'static str; OUTPUTS] {
     names
 }
 
-/// How the left and right tracks relate.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum TrackModel {
-    /// Two independent tracks with the same PSD (the usual assumption; excites roll).
-    Independent,
-    /// The same road under both tracks: no roll input at all.
-    Identical,
-}
+pub use crate::inputs::road::{Coherence, TrackModel};
 
 /// A stationary random road driven at a constant speed.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -131,6 +124,9 @@ impl RoadSpectrum {
         }
         if !(self.speed.is_finite() && self.speed > 0.0 && self.speed <= 200.0) {
             return Err(ModelError::option("speedMps", self.speed, "a speed > 0 and ≤ 200 m/s"));
+        }
+        if let TrackModel::Coherent(c) = &self.tracks {
+            c.validate("coherence")?;
         }
         Ok(())
     }
@@ -222,17 +218,18 @@ impl Outputs {
         true
     }
 
-    /// Adds |o|²·g of every output of one road input column to `out`.
-    fn add_outputs(&self, omega: f64, weight_squared: f64, g: f64, u: &[C64; INPUTS], q: &[C64; MAX_DOF], out: &mut [f64; OUTPUTS]) {
-        for i in 0..MAX_DOF {
-            out[i] += g * q[i].norm_sqr();
-        }
+    /// The complex value of every output for one road input column u with coordinates q; the
+    /// Wk-weighted outputs carry the unweighted acceleration (the weighting enters as |W|²), and
+    /// the actuators' power slot nothing (its density is a cross-spectrum, `power_density`).
+    fn phasors(&self, omega: f64, u: &[C64; INPUTS], q: &[C64; MAX_DOF]) -> [C64; OUTPUTS] {
+        let mut o = [C64::new(0.0, 0.0); OUTPUTS];
+        o[..MAX_DOF].copy_from_slice(q);
         let acceleration = q[BODY_BOUNCE] * (-omega * omega);
-        out[BODY_ACCELERATION] += g * acceleration.norm_sqr();
-        out[WEIGHTED_BODY_ACCELERATION] += g * weight_squared * acceleration.norm_sqr();
+        o[BODY_ACCELERATION] = acceleration;
+        o[WEIGHTED_BODY_ACCELERATION] = acceleration;
         let seat = q[SEAT_BOUNCE] * (-omega * omega);
-        out[SEAT_ACCELERATION] += g * seat.norm_sqr();
-        out[WEIGHTED_SEAT_ACCELERATION] += g * weight_squared * seat.norm_sqr();
+        o[SEAT_ACCELERATION] = seat;
+        o[WEIGHTED_SEAT_ACCELERATION] = seat;
         let p = &self.system.params;
         let tyre = C64::new(p.k1, omega * p.c1);
         for wheel in 0..INPUTS {
@@ -242,28 +239,56 @@ impl Outputs {
                 corner += q[i] * self.corner[wheel][i];
                 axle += q[i] * self.axle[wheel][i];
             }
-            out[SUSPENSION_TRAVEL + wheel] += g * (corner - axle).norm_sqr();
+            o[SUSPENSION_TRAVEL + wheel] = corner - axle;
             // Dynamic tyre force, compression positive: k1(y − u) + c1(ẏ − u̇).
-            out[TYRE_LOAD + wheel] += g * (tyre * (u[wheel] - axle)).norm_sqr();
+            o[TYRE_LOAD + wheel] = tyre * (u[wheel] - axle);
         }
         if let Some(feedback) = &self.system.feedback {
-            // F = −(Gq + iωGv)·q; the power's cross-spectral density Re(F·conj(iω·s)).
+            // F = −(Gq + iωGv)·q.
             for a in 0..INPUTS {
-                let mut force = C64::new(0.0, 0.0);
-                let mut extension = C64::new(0.0, 0.0);
-                for i in 0..MAX_DOF {
-                    force -= C64::new(feedback.gain_q[a][i], omega * feedback.gain_v[a][i]) * q[i];
-                    extension += q[i] * feedback.bu[a][i];
-                }
-                out[ACTUATOR_FORCE + a] += g * force.norm_sqr();
-                out[ACTUATOR_POWER] += g * (force * (extension * C64::new(0.0, omega)).conj()).re;
+                o[ACTUATOR_FORCE + a] = (0..MAX_DOF).map(|i| -C64::new(feedback.gain_q[a][i], omega * feedback.gain_v[a][i]) * q[i]).sum();
             }
+        }
+        o
+    }
+
+    /// Σ_a Re(F_a·conj(iω·s_a)) of the forces of `forces` and the travels (the actuators'
+    /// extensions) of `travels`: the actuators' power density for one pair of input columns.
+    fn power_density(omega: f64, forces: &[C64; OUTPUTS], travels: &[C64; OUTPUTS]) -> f64 {
+        (0..INPUTS).map(|a| (forces[ACTUATOR_FORCE + a] * (travels[SUSPENSION_TRAVEL + a] * C64::new(0.0, omega)).conj()).re).sum()
+    }
+
+    /// Adds |o|²·g of every output of one road input column to `out` (for the actuators' power,
+    /// its density Re(F·conj(ṡ))·g).
+    fn add_outputs(&self, omega: f64, weight_squared: f64, g: f64, u: &[C64; INPUTS], q: &[C64; MAX_DOF], out: &mut [f64; OUTPUTS]) {
+        let o = self.phasors(omega, u, q);
+        for (k, v) in o.iter().enumerate() {
+            out[k] += if is_weighted(k) { g * weight_squared * v.norm_sqr() } else { g * v.norm_sqr() };
+        }
+        if self.system.feedback.is_some() {
+            out[ACTUATOR_POWER] += g * Self::power_density(omega, &o, &o);
+        }
+    }
+
+    /// Adds the cross term 2·g·Re(o_a·conj(o_b)) of two road input columns whose inputs have the
+    /// real cross-spectrum g (coherent tracks) to `out` (for the power, g·(P_ab + P_ba)).
+    #[allow(clippy::too_many_arguments)]
+    fn add_cross(&self, omega: f64, weight_squared: f64, g: f64, ua: &[C64; INPUTS], qa: &[C64; MAX_DOF], ub: &[C64; INPUTS], qb: &[C64; MAX_DOF], out: &mut [f64; OUTPUTS]) {
+        let (a, b) = (self.phasors(omega, ua, qa), self.phasors(omega, ub, qb));
+        for k in 0..OUTPUTS {
+            let cross = 2.0 * g * (a[k] * b[k].conj()).re;
+            out[k] += if is_weighted(k) { weight_squared * cross } else { cross };
+        }
+        if self.system.feedback.is_some() {
+            out[ACTUATOR_POWER] += g * (Self::power_density(omega, &a, &b) + Self::power_density(omega, &b, &a));
         }
     }
 
     /// The one-sided PSD of every output at f (Hz) on a road; +∞ at an undamped resonance.
     /// Each track is one input column: its front wheel's road and the same road τ later at its
-    /// rear wheel, e^{−iωτ}; independent tracks add their PSDs, identical ones add their inputs.
+    /// rear wheel, e^{−iωτ}; independent tracks add their PSDs, identical ones add their inputs,
+    /// and coherent ones add to the independent tracks' PSDs the cross term of their
+    /// cross-spectrum γ·G, 2γG·Re(o_right·conj(o_left)) (γ = 1 is computed as identical tracks).
     fn psd(&self, road: &RoadSpectrum, f: f64, out: &mut [f64; OUTPUTS]) {
         let omega = 2.0 * PI * f;
         let tau = (self.system.params.L1 + self.system.params.L2) / road.speed;
@@ -276,22 +301,27 @@ impl Outputs {
         let g = road.temporal_psd(f);
         let weight_squared = Weighting::Wk.gain_squared(f);
         out.fill(0.0);
-        let solved = match road.tracks {
-            TrackModel::Independent => {
-                let mut q = [[C64::new(0.0, 0.0); 2]; MAX_DOF];
-                let ok = self.coordinate_response(omega, &columns, &mut q);
-                for (t, column) in columns.iter().enumerate() {
-                    self.add_outputs(omega, weight_squared, g, column, &q.map(|row| row[t]), out);
-                }
-                ok
+        let gamma = match road.tracks {
+            TrackModel::Independent => 0.0,
+            TrackModel::Identical => 1.0,
+            TrackModel::Coherent(c) => c.at(f / road.speed, 2.0 * self.system.params.B),
+        };
+        let solved = if road.tracks == TrackModel::Identical || gamma >= 1.0 {
+            let both = [std::array::from_fn(|k| columns[0][k] + columns[1][k])];
+            let mut q = [[C64::new(0.0, 0.0); 1]; MAX_DOF];
+            let ok = self.coordinate_response(omega, &both, &mut q);
+            self.add_outputs(omega, weight_squared, g, &both[0], &q.map(|row| row[0]), out);
+            ok
+        } else {
+            let mut q = [[C64::new(0.0, 0.0); 2]; MAX_DOF];
+            let ok = self.coordinate_response(omega, &columns, &mut q);
+            let (right, left) = (q.map(|row| row[0]), q.map(|row| row[1]));
+            self.add_outputs(omega, weight_squared, g, &columns[0], &right, out);
+            self.add_outputs(omega, weight_squared, g, &columns[1], &left, out);
+            if gamma > 0.0 {
+                self.add_cross(omega, weight_squared, gamma * g, &columns[0], &right, &columns[1], &left, out);
             }
-            TrackModel::Identical => {
-                let both = [std::array::from_fn(|k| columns[0][k] + columns[1][k])];
-                let mut q = [[C64::new(0.0, 0.0); 1]; MAX_DOF];
-                let ok = self.coordinate_response(omega, &both, &mut q);
-                self.add_outputs(omega, weight_squared, g, &both[0], &q.map(|row| row[0]), out);
-                ok
-            }
+            ok
         };
         if !solved {
             out.fill(f64::INFINITY);
@@ -299,6 +329,10 @@ impl Outputs {
     }
 }
 
+/// Whether output `k` is Wk-weighted.
+fn is_weighted(k: usize) -> bool {
+    k == WEIGHTED_BODY_ACCELERATION || k == WEIGHTED_SEAT_ACCELERATION
+}
 
 /// Gauss–Kronrod 7–15 nodes on [−1, 1] (the positive half and the centre) and weights.
 const KRONROD_NODES: [f64; 8] = [
@@ -845,6 +879,56 @@ mod tests {
         eprintln!("worst relative difference from the NumPy reference: {worst:e}");
     }
 
+    #[test]
+    fn coherent_tracks_equal_the_independent_numpy_reference() {
+        // tests/reference/road_profile.py: the matrices from the kinematics, a dense complex solve,
+        // the tracks' spectral matrix G·[[1, γ], [γ, 1]] with Chrono's γ and the rear wheels'
+        // delay, SciPy's quad; 2 cars × 3 speeds × 4 coherence models, every output.
+        let text = include_str!("../../tests/reference/road_profile.txt");
+        let cars: std::collections::HashMap<&str, Parameters> = [("paper", Parameters::default()), ("soft", Parameters { k2: 25000.0, k3: 25000.0, c2: 1500.0, c3: 1500.0, ..Parameters::default() })].into_iter().collect();
+        let mut cache: std::collections::HashMap<String, RideRms> = std::collections::HashMap::new();
+        let (mut checked, mut worst) = (0, 0.0f64);
+        for line in text.lines().filter(|l| l.starts_with("coherent_rms ")) {
+            let w: Vec<&str> = line.split_whitespace().collect();
+            let [speed, omega_p, p, a, exponent]: [f64; 5] = [w[3], w[5], w[6], w[7], w[8]].map(|v| v.parse().unwrap());
+            let key = w[1..9].join(" ");
+            let rms = cache.entry(key).or_insert_with(|| {
+                let rd = RoadSpectrum { tracks: TrackModel::Coherent(Coherence { omega_p, p, a, w: exponent }), ..road(w[2], speed, TrackModel::Independent) };
+                ride_rms(&System::new(&cars[w[1]]).unwrap(), &rd, Band::default()).unwrap()
+            });
+            let k = output_names().iter().position(|&n| n == w[9]).unwrap();
+            let expected: f64 = w[10].parse().unwrap();
+            let error = (rms.rms[k] / expected - 1.0).abs();
+            worst = worst.max(error);
+            assert!(error <= 1e-6, "{line}: got {}", rms.rms[k]);
+            checked += 1;
+        }
+        assert_eq!(checked, 2 * 3 * 4 * 17);
+        eprintln!("coherent tracks: worst relative difference from the NumPy reference {worst:e}");
+    }
+
+    #[test]
+    fn coherence_at_its_limits_gives_independent_and_identical_tracks_to_the_bit() {
+        // p = 0: γ = 1 at every frequency, computed as identical tracks; Ω_p = 1e-100: γ below
+        // 1e-190, whose cross term cannot move a bit of the independent tracks' sum.
+        let sys = paper();
+        let grid = default_grid(Band::default());
+        let limit = |tracks: TrackModel| ride_spectrum(&sys, &road("C", 20.0, tracks), Band::default(), &grid).unwrap();
+        let bits = |r: &RideSpectrum| r.rms.iter().chain(r.psd.iter().flatten()).map(|v| v.to_bits()).collect::<Vec<u64>>();
+        let one = Coherence { omega_p: 3.0, p: 0.0, a: 1.0, w: 2.0 };
+        let zero = Coherence { omega_p: 1e-100, p: 1.0, a: 1.0, w: 2.0 };
+        assert_eq!(bits(&limit(TrackModel::Coherent(one))), bits(&limit(TrackModel::Identical)));
+        assert_eq!(bits(&limit(TrackModel::Coherent(zero))), bits(&limit(TrackModel::Independent)));
+        // In between, roll lies below the independent tracks' value: least on Chrono's class A
+        // preset (coherent up to the shortest waves), most on class E's.
+        let roll = |c: Coherence| limit(TrackModel::Coherent(c)).rms[6];
+        let independent = limit(TrackModel::Independent).rms[6];
+        let (a, c, e) = (roll(Coherence::preset('A').unwrap()), roll(Coherence::default()), roll(Coherence::preset('E').unwrap()));
+        assert!(independent > e && e > c && c > a && a > 0.0, "{independent} {a} {c} {e}");
+        let bad = RoadSpectrum { tracks: TrackModel::Coherent(Coherence { omega_p: 0.0, ..one }), ..road("C", 20.0, TrackModel::Independent) };
+        assert_eq!(ride_rms(&sys, &bad, Band::default()).unwrap_err().field(), Some("coherence.omegaP"));
+    }
+
     /// σ(RMS)/RMS expected of a record of `duration` s of a Gaussian process with PSD S(f):
     /// var(mean square) ≈ (1/T)·∫S² df for a record much longer than the process' memory
     /// (Bendat & Piersol, *Random Data*, §8.2), so σ(RMS)/RMS ≈ ½·√(∫S² df / T) / ∫S df.
@@ -873,7 +957,7 @@ mod tests {
         let system = paper();
         let speed = 20.0;
         let duration = 120.0;
-        let wheels = crate::inputs::road_events::iso8608("C", speed, 7.0, system.params.L1 + system.params.L2).unwrap();
+        let wheels = crate::inputs::road_events::iso8608("C", speed, 7.0, TrackModel::Independent, system.params.L1 + system.params.L2, 2.0 * system.params.B).unwrap();
         let options = TransientOptions { duration, time_step: 2e-3, method: Method::Exact, wheels, initial_displacement: [0.0; MAX_DOF], initial_velocity: [0.0; MAX_DOF] };
         let record = crate::measures::record::transient_record(&system, &options).unwrap();
         let ride = &record.ride.summary;

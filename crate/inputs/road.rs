@@ -1,7 +1,9 @@
 //! ISO 8608 random road profiles: displacement PSD Gd(n) = Gd(n0)·(n/n0)^−2 with n0 = 0.1
 //! cycles/m, built as a sum of sinusoids with seeded random frequencies and phases
-//! (reproducible). Each track draws its own frequencies, so two tracks share no spectral line and
-//! are independent, and the lines are not on a common grid, so the profile has no period.
+//! (reproducible). Each track draws its own frequencies, so two independent tracks share no
+//! spectral line, and the lines are not on a common grid, so the profile has no period. Two
+//! tracks can also be the same road, or coherent by a model of how real roads' left and right
+//! tracks relate ([`Coherence`]).
 
 use crate::error::ModelError;
 use std::f64::consts::PI;
@@ -87,6 +89,25 @@ impl RoadProfile {
         RoadProfile { frequencies, amplitudes, phases }
     }
 
+    /// The right track of a road whose left track is `left`, coherent with it by `coherence`
+    /// for a track width b (m): built from `independent` (a track of the same class drawn from
+    /// its own seed, as an independent right track is) and the left track's own components.
+    /// In each band k, the left track's line at n_k joins with amplitude γ_k·a_k and the
+    /// independent line with √(1 − γ_k²)·a'_k, γ_k = γ(n_k): the cross-spectrum with the left
+    /// track is γ·Gd, and the band keeps its variance exactly, as every generated track does.
+    /// At γ = 0 the track is `independent` and at γ = 1 the left track, to the last bit.
+    pub fn coherent_with(left: &RoadProfile, independent: &RoadProfile, coherence: &Coherence, track_width: f64) -> RoadProfile {
+        let n = left.frequencies.len().min(independent.frequencies.len());
+        let gamma: Vec<f64> = left.frequencies[..n].iter().map(|&f| coherence.at(f, track_width).clamp(0.0, 1.0)).collect();
+        let mut frequencies = independent.frequencies[..n].to_vec();
+        frequencies.extend_from_slice(&left.frequencies[..n]);
+        let mut amplitudes: Vec<f64> = independent.amplitudes[..n].iter().zip(&gamma).map(|(a, g)| a * (1.0 - g * g).sqrt()).collect();
+        amplitudes.extend(left.amplitudes[..n].iter().zip(&gamma).map(|(a, g)| a * g));
+        let mut phases = independent.phases[..n].to_vec();
+        phases.extend_from_slice(&left.phases[..n]);
+        RoadProfile { frequencies, amplitudes, phases }
+    }
+
     /// Height z(x), m.
     pub fn height(&self, x: f64) -> f64 {
         let mut z = 0.0;
@@ -145,6 +166,78 @@ impl RoadProfile {
     /// The profile's variance Σ a_k²/2, m².
     pub fn variance(&self) -> f64 {
         self.amplitudes.iter().map(|a| a * a / 2.0).sum()
+    }
+}
+
+/// How the left and right tracks of a road relate.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum TrackModel {
+    /// Two independent tracks with the same PSD (the usual assumption; excites roll).
+    Independent,
+    /// The same road under both tracks: no roll input at all.
+    Identical,
+    /// Tracks with the same PSD whose cross-spectrum is γ(n)·Gd(n), γ given by the model.
+    Coherent(Coherence),
+}
+
+/// The coherence γ of a road's left and right tracks, in the form of Project Chrono's random
+/// terrain (`src/chrono_vehicle/terrain/RandomSurfaceTerrain.cpp`, `Coherence`):
+/// γ(Ω) = (1 + (Ω·b^a/Ω_p)^w)^−p, with Ω = 2π·n the angular spatial frequency (rad/m, n in
+/// cycles/m), b the track width (m), and Ω_p, p, a, w the model's parameters. Chrono's presets
+/// for ISO 8608 classes A–E have (Ω_p, p) = (8.5, 3.5), (5.3, 2.2), (3.0, 1.3), (1.6, 0.8),
+/// (0.8, 0.5), a = 1 and w = 2 (the classes' waviness). Chrono names the function the coherence
+/// and blends the tracks' phases with it without saying whether it is the coherence or its
+/// square; this crate takes it as the coherence γ itself, the cross-spectrum G_LR = γ·G of two
+/// tracks of PSD G, so that the magnitude-squared coherence a Welch estimate measures is γ².
+/// γ is 1 at long wavelengths and falls towards 0 at short ones, as measured roads' does.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Coherence {
+    /// Ω_p, rad/m: the angular spatial frequency where Ω·b^a/Ω_p reaches 1.
+    pub omega_p: f64,
+    /// The exponent p of the fall-off.
+    pub p: f64,
+    /// The exponent a on the track width.
+    pub a: f64,
+    /// The exponent w.
+    pub w: f64,
+}
+
+/// Chrono's coherence presets (Ω_p rad/m, p) for ISO 8608 classes A–E, with a = 1 and w = 2.
+pub const COHERENCE_PRESETS: [(char, f64, f64); 5] = [('A', 8.5, 3.5), ('B', 5.3, 2.2), ('C', 3.0, 1.3), ('D', 1.6, 0.8), ('E', 0.8, 0.5)];
+
+impl Default for Coherence {
+    /// Chrono's preset for ISO 8608 class C, a typical paved road in use.
+    fn default() -> Self {
+        Coherence::preset('C').unwrap_or(Coherence { omega_p: 3.0, p: 1.3, a: 1.0, w: 2.0 })
+    }
+}
+
+impl Coherence {
+    /// Chrono's preset for a class "A".."E".
+    pub fn preset(class: char) -> Option<Coherence> {
+        COHERENCE_PRESETS.iter().find(|(c, _, _)| *c == class.to_ascii_uppercase()).map(|&(_, omega_p, p)| Coherence { omega_p, p, a: 1.0, w: 2.0 })
+    }
+
+    /// γ at spatial frequency n (cycles/m) for a track width b (m).
+    pub fn at(&self, n: f64, track_width: f64) -> f64 {
+        let x = 2.0 * PI * n * track_width.powf(self.a) / self.omega_p;
+        (1.0 + x.powf(self.w)).powf(-self.p)
+    }
+
+    /// Checks the parameters, naming each field under `path` (e.g. `road.coherence.omegaP`).
+    pub fn validate(&self, path: &str) -> Result<(), ModelError> {
+        let checks = [
+            ("omegaP", self.omega_p, self.omega_p > 0.0 && self.omega_p <= 1e6, "an angular spatial frequency Ω_p > 0 and ≤ 1e6 rad/m (Chrono's class C preset: 3)"),
+            ("p", self.p, (0.0..=100.0).contains(&self.p), "an exponent p from 0 to 100 (0: identical tracks)"),
+            ("a", self.a, (-10.0..=10.0).contains(&self.a), "an exponent a from −10 to 10 (Chrono's presets: 1)"),
+            ("w", self.w, self.w > 0.0 && self.w <= 10.0, "an exponent w > 0 and ≤ 10 (Chrono's presets: 2)"),
+        ];
+        for (name, value, ok, expected) in checks {
+            if !(value.is_finite() && ok) {
+                return Err(ModelError::option(format!("{path}.{name}"), value, expected));
+            }
+        }
+        Ok(())
     }
 }
 
@@ -274,6 +367,104 @@ mod tests {
             eprintln!("seed {seed}: mean left–right coherence over 0.05–2 cycles/m {mean:.3}");
             assert!(mean < 0.1, "seed {seed}: mean coherence {mean}");
         }
+    }
+
+    #[test]
+    fn coherent_tracks_have_the_models_coherence_within_its_statistical_bounds() {
+        // Coherent class-C tracks (Chrono's presets A, C and E, track width 1.5 m), 8 km at
+        // 0.1 m, Welch over 2048-sample segments (77 of them), summed over ISO 8608's octave
+        // bands (which nest the generator's bands): the band coherence |ΣPxy|²/(ΣPxx·ΣPyy)
+        // against the model's for these very lines, (Σγ_k·σ_k²/Σσ_k²)². The bound is that of a
+        // Gaussian process (Bendat & Piersol, Random Data, §9.2.3): var(γ̂²) ≈ 2γ²(1 − γ²)²/n_d and
+        // a bias ≈ (1 − γ²)²/n_d, with n_d the band's independent averages, ν/2 per independent
+        // bin (ν Welch's degrees of freedom, about half the band's bins independent under a Hann
+        // window); four standard deviations plus the bias. (A sum of lines is not Gaussian: the
+        // bound is the yardstick of the estimate's own scatter, not a property of the generator.)
+        let (dx, samples, segment) = (0.1, 80_000, 2048);
+        let gd0 = class_gd0('C').unwrap();
+        for (preset, seed) in [('A', 21u64), ('C', 22), ('E', 23)] {
+            let coherence = Coherence::preset(preset).unwrap();
+            let (right_seed, left_seed) = track_seeds(seed);
+            let left = RoadProfile::iso8608(gd0, left_seed);
+            let right = RoadProfile::coherent_with(&left, &RoadProfile::iso8608(gd0, right_seed), &coherence, 1.5);
+            // The right track keeps the class's spectrum: its variance is the left's, band by band.
+            assert!((right.variance() / left.variance() - 1.0).abs() < 1e-12);
+            let s = crate::spectrum::welch_cross(&left.heights(0.0, dx, samples), &right.heights(0.0, dx, samples), dx, segment);
+            let k_segments = s.segments as f64;
+            let nu = 2.0 * k_segments * k_segments / (k_segments + 2.0 * (k_segments - 1.0) * 0.167f64.powi(2));
+            for octave in -6..=1 {
+                let (lo, hi) = (2f64.powf(octave as f64 - 0.5), 2f64.powf(octave as f64 + 0.5));
+                let bins: Vec<usize> = (1..s.frequency.len()).filter(|&k| s.frequency[k] >= lo && s.frequency[k] < hi).collect();
+                let sum = |v: &[f64]| bins.iter().map(|&k| v[k]).sum::<f64>();
+                let (re, im) = (sum(&s.pxy_re), sum(&s.pxy_im));
+                let measured = (re * re + im * im) / (sum(&s.pxx) * sum(&s.pyy));
+                let (mut cross, mut power) = (0.0, 0.0);
+                for k in 0..COMPONENTS {
+                    if (lo..hi).contains(&left.frequencies[k]) {
+                        let variance = left.amplitudes[k].powi(2) / 2.0;
+                        cross += coherence.at(left.frequencies[k], 1.5) * variance;
+                        power += variance;
+                    }
+                }
+                let model = (cross / power).powi(2);
+                let n_d = nu / 2.0 * (bins.len() as f64 / 2.0).max(1.0);
+                let sigma = (2.0 * model * (1.0 - model).powi(2) / n_d).sqrt();
+                let bias = (1.0 - model).powi(2) / n_d;
+                eprintln!("preset {preset}, octave {lo:.4}–{hi:.4} cycles/m: coherence² {measured:.4}, model {model:.4} (σ {sigma:.4}, {} bins)", bins.len());
+                assert!((measured - model).abs() <= 4.0 * sigma + bias, "preset {preset}, octave {lo}–{hi}: {measured} vs {model}");
+            }
+        }
+    }
+
+    /// The ready profile shipped with the page, `www/data/road-class-c.json`: 500 m of a class C
+    /// road at 0.05 m, coherent tracks (Chrono's class C preset, the paper's track 2B = 1.5 m),
+    /// seed 1, elevations in mm to 0.1 mm (below 1e-4 of the road's own PSD at 2.83 cycles/m).
+    fn ready_profile() -> String {
+        let (spacing, points, seed, width) = (0.05, 10_001, 1u64, 1.5);
+        let gd0 = class_gd0('C').unwrap_or(256e-6);
+        let (right_seed, left_seed) = track_seeds(seed);
+        let left = RoadProfile::iso8608(gd0, left_seed);
+        let right = RoadProfile::coherent_with(&left, &RoadProfile::iso8608(gd0, right_seed), &Coherence::default(), width);
+        let mm = |p: &RoadProfile| p.heights(0.0, spacing, points).iter().map(|z| format!("{:.1}", z * 1000.0).replace("-0.0", "0.0")).collect::<Vec<String>>().join(",");
+        format!(
+            "{{\"about\":\"Generated, not measured: 500 m of an ISO 8608 class C road (Gd(n0) = 256e-6 m3), two tracks coherent by Project Chrono's class C preset (omegaP 3 rad/m, p 1.3) for a track width of 1.5 m, seed 1, made by this project's road generator (crate/inputs/road.rs). Regenerate with: cargo test --lib write_the_ready_profile -- --ignored\",\"roadClass\":\"C\",\"spacing\":{spacing},\"unit\":\"mm\",\"left\":[{}],\"right\":[{}]}}\n",
+            mm(&left),
+            mm(&right)
+        )
+    }
+
+    const READY_PROFILE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/www/data/road-class-c.json");
+
+    #[test]
+    #[ignore = "writes www/data/road-class-c.json"]
+    fn write_the_ready_profile() {
+        std::fs::write(READY_PROFILE, ready_profile()).unwrap();
+    }
+
+    /// The numbers of a JSON array `"key":[…]` in the ready profile's text.
+    fn json_numbers(text: &str, key: &str) -> Vec<f64> {
+        let start = text.find(&format!("\"{key}\":[")).unwrap() + key.len() + 4;
+        let end = start + text[start..].find(']').unwrap();
+        text[start..end].split(',').map(|v| v.parse().unwrap()).collect()
+    }
+
+    #[test]
+    fn the_ready_profile_is_the_generators_and_small() {
+        // Compared number by number within one unit of its last digit (a platform's sine may differ in
+        // the last bit, which can flip a rounding), then rated: class C on both tracks.
+        let shipped = std::fs::read_to_string(READY_PROFILE).unwrap();
+        assert!(shipped.len() < 150 * 1024, "{} bytes", shipped.len());
+        let fresh = ready_profile();
+        for key in ["left", "right"] {
+            let (a, b) = (json_numbers(&shipped, key), json_numbers(&fresh, key));
+            assert_eq!(a.len(), 10_001);
+            assert!(a.iter().zip(&b).all(|(x, y)| (x - y).abs() <= 0.1 + 1e-9), "www/data/road-class-c.json is not what the generator gives: regenerate it");
+        }
+        let mm = |key| json_numbers(&shipped, key).iter().map(|z| z / 1000.0).collect::<Vec<f64>>();
+        let d: Vec<f64> = (0..10_001).map(|i| i as f64 * 0.05).collect();
+        let rated = crate::measures::road_rating::analyse(&d, &mm("left"), Some(&mm("right"))).unwrap();
+        assert_eq!((rated.left.road_class, rated.right.as_ref().unwrap().road_class), (Some('C'), Some('C')));
+        eprintln!("ready profile: IRI left {:.2}, right {:.2} m/km", rated.left.iri.unwrap(), rated.right.unwrap().iri.unwrap());
     }
 
     #[test]

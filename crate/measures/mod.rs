@@ -1,9 +1,11 @@
 //! What a rider and a tyre feel: ride comfort (ISO 2631-1), suspension travel and tyre load
 //! (`ride`), one transient run with its ride measures (`record`), the frequency weightings of
-//! ISO 8041-1 and the measures of a weighted signal (`weighting`), and a recorded ride evaluated
-//! and read against the model (`vibration`).
+//! ISO 8041-1 and the measures of a weighted signal (`weighting`), a recorded ride evaluated and
+//! read against the model (`vibration`); and what a road is like: its PSD, ISO 8608 class, IRI
+//! and left/right coherence (`road_rating`).
 
 pub mod record;
 pub mod ride;
+pub mod road_rating;
 pub mod vibration;
 pub mod weighting;

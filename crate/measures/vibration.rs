@@ -49,7 +49,7 @@ pub fn check_record(samples: &[f64], step: f64) -> Result<(), ModelError> {
 /// The Welch segment for a record of `n` samples: the largest power of two not above n/4, so
 /// that at least seven half-overlapping segments are averaged, and at most 2¹⁶.
 pub fn psd_segment(n: usize) -> usize {
-    crate::spectrum::welch_segment(n, (n / 4).clamp(2, 1 << 16))
+    crate::spectrum::segment_length((n / 4).clamp(2, 1 << 16), n)
 }
 
 /// One one-third-octave band of a weighted signal.
@@ -478,7 +478,7 @@ mod tests {
     /// integrated at 2 ms and taken at 100 Hz, with sensor noise of 0.02 m/s² RMS.
     fn generated_record(class: &str, speed: f64, seed: f64) -> Vec<f64> {
         let system = System::new(&crate::Parameters::default()).unwrap();
-        let wheels = crate::inputs::road_events::iso8608(class, speed, seed, system.params.L1 + system.params.L2).unwrap();
+        let wheels = crate::inputs::road_events::iso8608(class, speed, seed, crate::inputs::road::TrackModel::Independent, system.params.L1 + system.params.L2, 2.0 * system.params.B).unwrap();
         let options = TransientOptions { duration: 60.0, time_step: 2e-3, method: Method::Exact, wheels, initial_displacement: [0.0; MAX_DOF], initial_velocity: [0.0; MAX_DOF] };
         let t = crate::analysis::transient::integrate(&system, &options).unwrap();
         let taken: Vec<f64> = t.body_acceleration.iter().step_by(5).take(6000).copied().collect();

@@ -8,7 +8,6 @@ use fullcar::analysis::spectral::{default_grid, ride_map, ride_rms, ride_spectru
 use fullcar::analysis::transient::{integrate, Method, TransientOptions};
 use fullcar::analysis::modal::mode_table;
 use fullcar::measures::record::transient_record;
-use fullcar::model::DOF;
 use fullcar::options::{self, Value};
 use fullcar::output;
 use fullcar::{Parameters, System};
