@@ -71,101 +71,118 @@ pub struct ParameterInfo {
     pub physical_range: [f64; 2],
 }
 
-/// The range of each parameter that road cars span, from a small passenger car to a laden light
-/// truck, per axle or per corner as the parameter is defined; chosen by this project to bracket its
-/// presets and the usual textbook values. The page warns outside them.
-const PHYSICAL_RANGES: [[f64; 2]; PARAMETER_COUNT] = [
-    [20.0, 400.0],      // m1: front axle with its tyres
-    [20.0, 400.0],      // m2
-    [300.0, 5000.0],    // m3: the body
-    [1.0, 500.0],       // I1: axle roll inertia
-    [1.0, 500.0],       // I2
-    [50.0, 5000.0],     // I3: body roll inertia
-    [200.0, 10_000.0],  // I4: body pitch inertia
-    [50_000.0, 1.0e6],  // k1: tyre
-    [5_000.0, 300_000.0], // k2: front spring
-    [5_000.0, 300_000.0], // k3: rear spring
-    [0.0, 2_000.0],     // c1: tyre damping
-    [0.0, 20_000.0],    // c2: front damper
-    [0.0, 20_000.0],    // c3: rear damper
-    [0.3, 4.0],         // L1
-    [0.3, 4.0],         // L2
-    [0.4, 1.2],         // B: half the track
-    // The extensions, this project's reasoned ranges. Anti-roll bars: up to about three times
-    // the roll stiffness 2k·B² that a firm car's springs give alone (k = 10⁵ N/m, B = 0.8 m:
-    // 1.3×10⁵ N·m/rad); 0 is no bar.
-    [0.0, 200_000.0],   // kr1: front anti-roll bar
-    [0.0, 200_000.0],   // kr2: rear anti-roll bar
-    // A driver alone (75 kg, ISO 2416, 0.35 m off the centre line) moves a 1000 kg car's G3 by
-    // 2.6 cm; a car laden on one side by about 10 cm.
-    [-0.15, 0.15],      // e: lateral offset of G3
-    // Seat and driver: 0 (no seat) up to a 150 kg occupant on a 50 kg seat.
-    [0.0, 200.0],       // ms
-    // Seat ride frequencies of about 2–6 Hz with 80 kg on the seat: k = m(2πf)², 1.3×10⁴–1.1×10⁵.
-    [5_000.0, 200_000.0], // ks
-    // Seat damping ratio up to about 1 for 80 kg on the stiffest seat spring.
-    [0.0, 8_000.0],     // cs
-    [-2.5, 2.5],        // ls: seat ahead of G3 (behind when negative), within the wheelbase
-    [-0.8, 0.8],        // bs: seat left of G3 (right when negative), within the track
-];
+/// The one table of the parameters: each row a parameter's name (the paper's symbol, the JS field
+/// and the URL-hash key), kind, LaTeX symbol, default, the range road cars span, whether the
+/// default is this project's assumption, its one-line meaning and its field's doc comment. The
+/// struct, the names, the ranges, the defaults and `modelInfo()`'s list are all derived from it,
+/// so adding a parameter is one row plus its physics. The paper's 16 come first, in its order,
+/// then the extensions (anti-roll bars, the body's lateral offset, the driver's seat), whose
+/// defaults leave the paper's car unchanged.
+///
+/// The ranges road cars span (from a small passenger car to a laden light truck, per axle or per
+/// corner as the parameter is defined) are this project's choice, bracketing its presets and the
+/// usual textbook values; the page warns outside them (the solver accepts far wider values, see
+/// `validate_value`). The extensions' reasoning: anti-roll bars up to about three times the roll
+/// stiffness 2k·B² a firm car's springs give alone (k = 10⁵ N/m, B = 0.8 m: 1.3×10⁵ N·m/rad); a
+/// driver alone (75 kg, ISO 2416, 0.35 m off the centre line) moves a 1000 kg car's G3 by 2.6 cm,
+/// a car laden on one side by about 10 cm; seat and driver up to a 150 kg occupant on a 50 kg
+/// seat; seat ride frequencies of about 2–6 Hz with 80 kg on the seat (k = m(2πf)²,
+/// 1.3×10⁴–1.1×10⁵ N/m) and a seat damping ratio up to about 1; the seat within the wheelbase and
+/// the track.
+macro_rules! parameter_table {
+    ($( $field:ident: $kind:ident, $latex:literal, $default:expr, [$low:expr, $high:expr], $assumed:literal, $description:literal, $doc:literal; )*) => {
+        /// The full-car parameters (paper, section 3), SI units.
+        #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+        #[allow(non_snake_case)]
+        pub struct Parameters {
+            $( #[doc = $doc] pub $field: f64, )*
+        }
+
+        /// The parameters' names in the table's order; the index of each is its `Symbol` index.
+        pub const PARAMETER_NAMES: [&str; PARAMETER_COUNT] = [$( stringify!($field) ),*];
+
+        /// Each parameter's row of the table.
+        const TABLE: [Row; PARAMETER_COUNT] = [$(
+            Row { name: stringify!($field), latex: $latex, kind: ParameterKind::$kind, default: $default, physical_range: [$low, $high], assumed: $assumed, description: $description },
+        )*];
+
+        impl Parameters {
+            /// Values in the table's order (`PARAMETER_NAMES`).
+            pub fn values(&self) -> [f64; PARAMETER_COUNT] {
+                [$( self.$field ),*]
+            }
+
+            /// The parameters with the given values in the table's order, unvalidated.
+            #[allow(non_snake_case)]
+            fn from_array(values: [f64; PARAMETER_COUNT]) -> Self {
+                let [$( $field ),*] = values;
+                Parameters { $( $field ),* }
+            }
+        }
+    };
+}
+
+/// One row of the parameter table.
+struct Row {
+    name: &'static str,
+    latex: &'static str,
+    kind: ParameterKind,
+    default: f64,
+    physical_range: [f64; 2],
+    assumed: bool,
+    description: &'static str,
+}
 
 /// The number of parameters.
 pub const PARAMETER_COUNT: usize = 24;
 
-/// The parameters: the paper's 16 in its order, then the extensions (anti-roll bars, the body's
-/// lateral offset, the driver's seat). The index of each is its `Symbol` index.
-pub const PARAMETER_NAMES: [&str; PARAMETER_COUNT] = [
-    "m1", "m2", "m3", "I1", "I2", "I3", "I4", "k1", "k2", "k3", "c1", "c2", "c3", "L1", "L2", "B",
-    "kr1", "kr2", "e", "ms", "ks", "cs", "ls", "bs",
-];
-
 /// The number of the paper's own parameters, which every caller gives; the rest are optional.
 pub const PAPER_PARAMETER_COUNT: usize = 16;
 
-const INFO: [(&str, &str, ParameterKind, &str, bool); PARAMETER_COUNT] = [
-    ("m1", "m_1", ParameterKind::Mass, "front axle mass, tyres included", false),
-    ("m2", "m_2", ParameterKind::Mass, "rear axle mass, tyres included", false),
-    ("m3", "m_3", ParameterKind::Mass, "body mass: chassis, engine, body and passengers", false),
-    ("I1", "I_1", ParameterKind::Inertia, "front axle roll inertia about G1", false),
-    ("I2", "I_2", ParameterKind::Inertia, "rear axle roll inertia about G2", false),
-    ("I3", "I_3", ParameterKind::Inertia, "body roll inertia about G3", false),
-    ("I4", "I_4", ParameterKind::Inertia, "body pitch inertia about G3", false),
-    ("k1", "k_1", ParameterKind::Stiffness, "stiffness of each tyre", false),
-    ("k2", "k_2", ParameterKind::Stiffness, "stiffness of each front suspension spring", false),
-    ("k3", "k_3", ParameterKind::Stiffness, "stiffness of each rear suspension spring", false),
-    ("c1", "c_1", ParameterKind::Damping, "damping of each tyre", true),
-    ("c2", "c_2", ParameterKind::Damping, "damping of each front damper", true),
-    ("c3", "c_3", ParameterKind::Damping, "damping of each rear damper", true),
-    ("L1", "L_1", ParameterKind::Length, "distance of G3 behind the front axle", false),
-    ("L2", "L_2", ParameterKind::Length, "distance of G3 ahead of the rear axle", false),
-    ("B", "B", ParameterKind::Length, "half the track: tyres and springs sit at ±B", false),
-    ("kr1", "k_{r1}", ParameterKind::TorsionalStiffness, "front anti-roll bar: torque per radian of body roll relative to the front axle (0: none)", false),
-    ("kr2", "k_{r2}", ParameterKind::TorsionalStiffness, "rear anti-roll bar: torque per radian of body roll relative to the rear axle (0: none)", false),
-    ("e", "e", ParameterKind::Offset, "lateral offset of G3 to the left: right corners at B + e, left at B − e from G3 (0: symmetric)", false),
-    ("ms", "m_s", ParameterKind::Mass, "driver's seat with the driver, in addition to m3 (0: no seat)", false),
-    ("ks", "k_s", ParameterKind::Stiffness, "seat cushion and suspension stiffness", true),
-    ("cs", "c_s", ParameterKind::Damping, "seat damping", true),
-    ("ls", "l_s", ParameterKind::Offset, "seat ahead of G3 (behind when negative)", true),
-    ("bs", "b_s", ParameterKind::Offset, "seat to the left of G3 (right when negative)", true),
-];
+parameter_table! {
+    m1: Mass, "m_1", 100.0, [20.0, 400.0], false, "front axle mass, tyres included", "Front axle mass, kg.";
+    m2: Mass, "m_2", 100.0, [20.0, 400.0], false, "rear axle mass, tyres included", "Rear axle mass, kg.";
+    m3: Mass, "m_3", 1000.0, [300.0, 5000.0], false, "body mass: chassis, engine, body and passengers", "Body mass, kg.";
+    I1: Inertia, "I_1", 20.0, [1.0, 500.0], false, "front axle roll inertia about G1", "Front axle roll inertia, kg·m².";
+    I2: Inertia, "I_2", 20.0, [1.0, 500.0], false, "rear axle roll inertia about G2", "Rear axle roll inertia, kg·m².";
+    I3: Inertia, "I_3", 500.0, [50.0, 5000.0], false, "body roll inertia about G3", "Body roll inertia, kg·m².";
+    I4: Inertia, "I_4", 1000.0, [200.0, 10_000.0], false, "body pitch inertia about G3", "Body pitch inertia, kg·m².";
+    k1: Stiffness, "k_1", 2.0e5, [50_000.0, 1.0e6], false, "stiffness of each tyre", "Tyre stiffness, N/m.";
+    k2: Stiffness, "k_2", 0.5e5, [5_000.0, 300_000.0], false, "stiffness of each front suspension spring", "Front suspension stiffness, N/m.";
+    k3: Stiffness, "k_3", 0.5e5, [5_000.0, 300_000.0], false, "stiffness of each rear suspension spring", "Rear suspension stiffness, N/m.";
+    c1: Damping, "c_1", 100.0, [0.0, 2_000.0], true, "damping of each tyre", "Tyre damping, N·s/m.";
+    c2: Damping, "c_2", 2000.0, [0.0, 20_000.0], true, "damping of each front damper", "Front damper, N·s/m.";
+    c3: Damping, "c_3", 2000.0, [0.0, 20_000.0], true, "damping of each rear damper", "Rear damper, N·s/m.";
+    L1: Length, "L_1", 1.0, [0.3, 4.0], false, "distance of G3 behind the front axle", "G3 behind the front axle, m.";
+    L2: Length, "L_2", 2.5, [0.3, 4.0], false, "distance of G3 ahead of the rear axle", "G3 ahead of the rear axle, m.";
+    B: Length, "B", 0.75, [0.4, 1.2], false, "half the track: tyres and springs sit at ±B", "Half track, m.";
+    kr1: TorsionalStiffness, "k_{r1}", 0.0, [0.0, 200_000.0], false, "front anti-roll bar: torque per radian of body roll relative to the front axle (0: none)", "Front anti-roll bar, N·m/rad (0: none).";
+    kr2: TorsionalStiffness, "k_{r2}", 0.0, [0.0, 200_000.0], false, "rear anti-roll bar: torque per radian of body roll relative to the rear axle (0: none)", "Rear anti-roll bar, N·m/rad (0: none).";
+    e: Offset, "e", 0.0, [-0.15, 0.15], false, "lateral offset of G3 to the left: right corners at B + e, left at B − e from G3 (0: symmetric)", "Lateral offset of G3 to the left, m (0: the paper's symmetric body).";
+    ms: Mass, "m_s", 0.0, [0.0, 200.0], false, "driver's seat with the driver, in addition to m3 (0: no seat)", "Seat and driver mass, kg (0: no seat, seven coordinates).";
+    ks: Stiffness, "k_s", SEAT_DEFAULTS[0], [5_000.0, 200_000.0], true, "seat cushion and suspension stiffness", "Seat stiffness, N/m.";
+    cs: Damping, "c_s", SEAT_DEFAULTS[1], [0.0, 8_000.0], true, "seat damping", "Seat damping, N·s/m.";
+    ls: Offset, "l_s", SEAT_DEFAULTS[2], [-2.5, 2.5], true, "seat ahead of G3 (behind when negative)", "Seat position ahead of G3, m.";
+    bs: Offset, "b_s", SEAT_DEFAULTS[3], [-0.8, 0.8], true, "seat to the left of G3 (right when negative)", "Seat position to the left of G3, m.";
+}
 
 /// The parameter whose zero value removes the seat and its coordinate.
 pub const SEAT_MASS: &str = "ms";
 
 /// Descriptions of all parameters, in order.
 pub fn parameter_info() -> Vec<ParameterInfo> {
-    INFO.iter()
-        .zip(PHYSICAL_RANGES)
+    TABLE
+        .iter()
         .enumerate()
-        .map(|(i, (&(name, latex, kind, description, assumed), physical_range))| ParameterInfo {
-            name,
-            latex,
-            kind,
-            unit: kind.unit(),
-            description,
-            assumed,
+        .map(|(i, row)| ParameterInfo {
+            name: row.name,
+            latex: row.latex,
+            kind: row.kind,
+            unit: row.kind.unit(),
+            description: row.description,
+            assumed: row.assumed,
             optional: i >= PAPER_PARAMETER_COUNT,
-            physical_range,
+            physical_range: row.physical_range,
         })
         .collect()
 }
@@ -175,60 +192,6 @@ pub fn parameter_info() -> Vec<ParameterInfo> {
 pub const MAX_PARAMETER_VALUE: f64 = 1e12;
 /// The smallest positive value accepted for the strictly positive parameters.
 pub const MIN_POSITIVE_VALUE: f64 = 1e-9;
-
-/// The full-car parameters (paper, section 3), SI units.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[allow(non_snake_case)]
-pub struct Parameters {
-    /// Front axle mass, kg.
-    pub m1: f64,
-    /// Rear axle mass, kg.
-    pub m2: f64,
-    /// Body mass, kg.
-    pub m3: f64,
-    /// Front axle roll inertia, kg·m².
-    pub I1: f64,
-    /// Rear axle roll inertia, kg·m².
-    pub I2: f64,
-    /// Body roll inertia, kg·m².
-    pub I3: f64,
-    /// Body pitch inertia, kg·m².
-    pub I4: f64,
-    /// Tyre stiffness, N/m.
-    pub k1: f64,
-    /// Front suspension stiffness, N/m.
-    pub k2: f64,
-    /// Rear suspension stiffness, N/m.
-    pub k3: f64,
-    /// Tyre damping, N·s/m.
-    pub c1: f64,
-    /// Front damper, N·s/m.
-    pub c2: f64,
-    /// Rear damper, N·s/m.
-    pub c3: f64,
-    /// G3 behind the front axle, m.
-    pub L1: f64,
-    /// G3 ahead of the rear axle, m.
-    pub L2: f64,
-    /// Half track, m.
-    pub B: f64,
-    /// Front anti-roll bar, N·m/rad (0: none).
-    pub kr1: f64,
-    /// Rear anti-roll bar, N·m/rad (0: none).
-    pub kr2: f64,
-    /// Lateral offset of G3 to the left, m (0: the paper's symmetric body).
-    pub e: f64,
-    /// Seat and driver mass, kg (0: no seat, seven coordinates).
-    pub ms: f64,
-    /// Seat stiffness, N/m.
-    pub ks: f64,
-    /// Seat damping, N·s/m.
-    pub cs: f64,
-    /// Seat position ahead of G3, m.
-    pub ls: f64,
-    /// Seat position to the left of G3, m.
-    pub bs: f64,
-}
 
 /// Where the assumed damping defaults come from, shown on the page beside them.
 pub const DAMPING_SOURCE: &str = "The paper gives no damping. c2 = c3 = 2000 N·s/m gives each corner \
@@ -249,75 +212,16 @@ moving part) gives a seat frequency of 3.6 Hz, within the 2–6 Hz of car seats 
 Vibration, 1990, ch. 13); cs = 800 N·s/m a damping ratio of 0.22. These are assumptions of this project.";
 
 impl Default for Parameters {
-    /// The paper's car (section 3), with assumed damping.
+    /// The paper's car (section 3), with assumed damping: the table's defaults.
     fn default() -> Self {
-        Parameters {
-            m1: 100.0,
-            m2: 100.0,
-            m3: 1000.0,
-            I1: 20.0,
-            I2: 20.0,
-            I3: 500.0,
-            I4: 1000.0,
-            k1: 2.0e5,
-            k2: 0.5e5,
-            k3: 0.5e5,
-            c1: 100.0,
-            c2: 2000.0,
-            c3: 2000.0,
-            L1: 1.0,
-            L2: 2.5,
-            B: 0.75,
-            kr1: 0.0,
-            kr2: 0.0,
-            e: 0.0,
-            ms: 0.0,
-            ks: SEAT_DEFAULTS[0],
-            cs: SEAT_DEFAULTS[1],
-            ls: SEAT_DEFAULTS[2],
-            bs: SEAT_DEFAULTS[3],
-        }
+        Parameters::from_array(std::array::from_fn(|i| TABLE[i].default))
     }
 }
 
 impl Parameters {
-    /// Values in the paper's order (`PARAMETER_NAMES`).
-    pub fn values(&self) -> [f64; PARAMETER_COUNT] {
-        [
-            self.m1, self.m2, self.m3, self.I1, self.I2, self.I3, self.I4, self.k1, self.k2, self.k3,
-            self.c1, self.c2, self.c3, self.L1, self.L2, self.B, self.kr1, self.kr2, self.e, self.ms, self.ks,
-            self.cs, self.ls, self.bs,
-        ]
-    }
-
-    /// Builds parameters from values in the paper's order, validating each.
+    /// Builds parameters from values in the table's order, validating each.
     pub fn from_values(v: [f64; PARAMETER_COUNT]) -> Result<Self, ModelError> {
-        let p = Parameters {
-            m1: v[0],
-            m2: v[1],
-            m3: v[2],
-            I1: v[3],
-            I2: v[4],
-            I3: v[5],
-            I4: v[6],
-            k1: v[7],
-            k2: v[8],
-            k3: v[9],
-            c1: v[10],
-            c2: v[11],
-            c3: v[12],
-            L1: v[13],
-            L2: v[14],
-            B: v[15],
-            kr1: v[16],
-            kr2: v[17],
-            e: v[18],
-            ms: v[19],
-            ks: v[20],
-            cs: v[21],
-            ls: v[22],
-            bs: v[23],
-        };
+        let p = Parameters::from_array(v);
         p.validate()?;
         Ok(p)
     }
@@ -364,7 +268,7 @@ impl Parameters {
 
 /// Validates one value against the range of parameter `index`.
 pub fn validate_value(index: usize, value: f64) -> Result<(), ModelError> {
-    let (name, _, kind, _, _) = INFO[index];
+    let Row { name, kind, .. } = TABLE[index];
     // ms may vanish (no seat); otherwise a mass is strictly positive.
     let allows_zero = kind.allows_zero() || name == SEAT_MASS;
     let ok = value.is_finite()
