@@ -148,3 +148,17 @@ test("the worked solutions of a frequency and of a critical speed do not say wha
     for (const words of [mode.label, mode.name, model.dof(mode.dominant).description]) assert.ok(!said.includes(words), `mode ${mode.id}'s solutions say “${words}”`);
   }
 });
+
+test("a control question is answered on the controlled car's ride, and its force is checked in newtons", () => {
+  const question = { kind: "control", controller: "skyhook", gain: 2000, roadClass: "C", speedKmh: 72, measure: "actuatorForce", tol: { rel: 0.02 } };
+  const { spec, error } = decodeExercise(encodeExercise({ v: 1, questions: [question] }), schema);
+  assert.equal(error, undefined);
+  const answer = answerOf(spec.questions[0], { params: paper, model, solve });
+  // The question's path (link, validation, answer) reaches the controlled ride spectrum itself,
+  // whose numbers the crate's tests check against the independent reference (tests/reference/control.py).
+  const direct = solve(paper, (c) => c.rideSpectrum({ roadClass: "C", speedMps: 20, control: { kind: "skyhook", gain: 2000 } }).rms.actuatorForce.F1);
+  assert.ok(Math.abs(answer.value - direct) <= 1e-12 * direct, `${answer.value} vs ${direct}`);
+  assert.equal(checkNumber(`${answer.value / 1000} kN`, answer.value, { tol: { rel: 0.02 }, unit: "N" }).verdict, "right");
+  assert.match(decodeExercise(encodeExercise({ v: 1, questions: [{ ...question, controller: "lqr" }] }), schema).error, /controller must be one of/);
+  assert.match(decodeExercise(encodeExercise({ v: 1, questions: [{ ...question, gain: -1 }] }), schema).error, /gain/);
+});

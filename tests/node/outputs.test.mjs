@@ -11,8 +11,8 @@ solver.initSync({ module: fs.readFileSync(root + "www/pkg/fullcar_bg.wasm") });
 const params = solver.defaultParameters();
 const run = { duration: 2, timeStep: 1e-3, method: "exact", wheels: { y1: { kind: "halfSine", height: 0.05, duration: 0.1, delay: 0 } } };
 const SERIES = ["time", "response", "road", "corners", "z2", "bodyAcceleration", "weightedAcceleration", "seatAcceleration", "weightedSeatAcceleration", "suspensionTravel", "tyreLoad", "staticTyreLoad", "energy"];
-/** What every result carries whatever `outputs` asks: the contact law, its events and balance, and the summaries. */
-const ALWAYS = ["tyreContact", "contactEvents", "energyBalance", "ride", "stats", "warnings"];
+/** What every result carries whatever `outputs` asks: the contact law, the controller, the contact events and balance, and the summaries. */
+const ALWAYS = ["tyreContact", "control", "contactEvents", "energyBalance", "ride", "stats", "warnings"];
 
 test("without outputs every series is there; with outputs only those named, beside ride, stats and warnings", () => {
   const all = solver.transientResponse(params, run);

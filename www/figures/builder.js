@@ -5,7 +5,7 @@
 // answer when the student checks (lib/exercise.js).
 import { el, clear, RESIZE_SNIPPET } from "../lib/dom.js";
 import { FIGURES } from "./index.js";
-import { KINDS, TRANSIENT_MEASURES, RIDE_MEASURES, READY_EXERCISES, VERSION, validateExercise, exerciseLink, questionText } from "../lib/exercise.js";
+import { KINDS, TRANSIENT_MEASURES, RIDE_MEASURES, CONTROLLERS, CONTROL_MEASURES, READY_EXERCISES, VERSION, validateExercise, exerciseLink, questionText } from "../lib/exercise.js";
 
 export const id = "builder";
 export const title = "Exercise builder";
@@ -29,6 +29,8 @@ function fieldsOf(kind, model, modes) {
     case "amplitudeRatio": return [["coordinate", "Coordinate", "select", dofOptions], ["frequencyHz", "Frequency (Hz)", "number"], ["wheels", "Driven wheels (comma-separated)", "list"]];
     case "transient": return [["case", "Case", "select", () => model.transientPresets.map((p) => [p.id, p.name])], ["measure", "Measure", "select", () => Object.entries(TRANSIENT_MEASURES).map(([k, m]) => [k, m.name])]];
     case "ride": return [["roadClass", "Road class", "select", () => "ABCDEFGH".split("").map((c) => [c, c])], ["speedKmh", "Speed (km/h)", "number"], ["measure", "Measure", "select", () => Object.entries(RIDE_MEASURES).map(([k, m]) => [k, m.name])]];
+    case "control": return [["controller", "Controller", "select", () => Object.keys(CONTROLLERS).map((k) => [k, k])], ["gain", "Gain (N·s/m)", "number"],
+      ["roadClass", "Road class", "select", () => "ABCDEFGH".split("").map((c) => [c, c])], ["speedKmh", "Speed (km/h)", "number"], ["measure", "Measure", "select", () => Object.entries(CONTROL_MEASURES).map(([k, m]) => [k, m.name])]];
     default: return [];
   }
 }
@@ -42,6 +44,7 @@ function blankQuestion(kind, model) {
     amplitudeRatio: { coordinate: model.dofNames.find((n) => n === "x3") ?? model.dofNames[0], frequencyHz: 1.5, wheels: model.wheelNames.slice() },
     transient: { case: model.transientPresets[0]?.id ?? "", measure: "peakAcceleration" },
     ride: { roadClass: "C", speedKmh: 72, measure: "weightedBodyAcceleration" },
+    control: { controller: "skyhook", gain: 2000, roadClass: "C", speedKmh: 72, measure: "weightedBodyAcceleration" },
   };
   return { kind, ...defaults[kind], tol: { rel: 0.01 } };
 }

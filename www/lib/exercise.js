@@ -19,6 +19,7 @@ export const KINDS = {
   amplitudeRatio: { name: "amplitude ratio at a frequency", unit: "", hint: { panel: "frf", shows: true } },
   transient: { name: "peak or RMS of a transient", unit: "", hint: { panel: "transient", shows: true } },
   ride: { name: "RMS ride measure on a random road", unit: "", hint: { panel: "ride", shows: true } },
+  control: { name: "ride measure with an active controller", unit: "", hint: { panel: "control", shows: true } },
 };
 
 /** The transient measures a question can ask for: where they sit in transientResponse()'s result, and their units. */
@@ -35,6 +36,15 @@ export const RIDE_MEASURES = {
   weightedBodyAcceleration: { name: "Wk-weighted RMS body acceleration", unit: "m/s²" },
   bodyAcceleration: { name: "RMS body acceleration", unit: "m/s²" },
   x3: { name: "RMS body bounce", unit: "m" },
+};
+
+/** The controllers a control question can name (velocity feedback, one gain in N·s/m). */
+export const CONTROLLERS = { skyhook: "skyhook (a damper to the sky on each body corner)", groundhook: "groundhook (a damper to the ground on each axle end)" };
+
+/** What a control question can ask for on the controlled car's ride: rideSpectrum()'s values, and their units. */
+export const CONTROL_MEASURES = {
+  weightedBodyAcceleration: { name: "Wk-weighted RMS body acceleration", unit: "m/s²", read: (r) => r.rms.weightedBodyAcceleration },
+  actuatorForce: { name: "RMS force of the front right actuator", unit: "N", read: (r) => r.rms.actuatorForce.F1 },
 };
 
 function peakAbs(series) {
@@ -154,6 +164,14 @@ function validateQuestion(q, { dofs, matrices, known }) {
       if (typeof q.case !== "string" || !/^\w{1,30}$/.test(q.case)) return { error: "it names no transient case." };
       if (!Object.hasOwn(TRANSIENT_MEASURES, q.measure)) return { error: `its measure must be one of ${Object.keys(TRANSIENT_MEASURES).join(", ")}.` };
       Object.assign(out, { case: q.case, measure: q.measure });
+      break;
+    case "control":
+      if (!Object.hasOwn(CONTROLLERS, q.controller)) return { error: `its controller must be one of ${Object.keys(CONTROLLERS).join(", ")}.` };
+      if (!finite(q.gain) || q.gain < 0 || q.gain > 1e5) return { error: "its gain must be a number from 0 to 100 000 N·s/m." };
+      if (!/^[A-H]$/.test(q.roadClass ?? "")) return { error: "its road class must be A … H." };
+      if (!finite(q.speedKmh) || q.speedKmh <= 0 || q.speedKmh > 300) return { error: "its speed must be positive (km/h)." };
+      if (!Object.hasOwn(CONTROL_MEASURES, q.measure)) return { error: `its measure must be one of ${Object.keys(CONTROL_MEASURES).join(", ")}.` };
+      Object.assign(out, { controller: q.controller, gain: q.gain, roadClass: q.roadClass, speedKmh: q.speedKmh, measure: q.measure });
       break;
     case "ride":
       if (!/^[A-H]$/.test(q.roadClass ?? "")) return { error: "its road class must be A … H." };
@@ -280,6 +298,7 @@ export function questionText(q, model, transientPresets = model.transientPresets
       return `${preset ? preset.name : q.case}: what is the ${TRANSIENT_MEASURES[q.measure].name}${carNote}, in ${TRANSIENT_MEASURES[q.measure].unit}?`;
     }
     case "ride": return `On an ISO 8608 class ${q.roadClass} road at ${q.speedKmh} km/h (two independent tracks), what is the ${RIDE_MEASURES[q.measure].name}${carNote}, in ${RIDE_MEASURES[q.measure].unit}?`;
+    case "control": return `An actuator at each corner acts as ${CONTROLLERS[q.controller]} with a gain of ${q.gain} N·s/m. On an ISO 8608 class ${q.roadClass} road at ${q.speedKmh} km/h (two independent tracks), what is the ${CONTROL_MEASURES[q.measure].name}${carNote}, in ${CONTROL_MEASURES[q.measure].unit}?`;
     default: return "";
   }
 }
@@ -289,6 +308,7 @@ export function unitOf(q) {
   if (q.kind === "frequency" || q.kind === "criticalSpeed") return q.unit;
   if (q.kind === "transient") return TRANSIENT_MEASURES[q.measure].unit;
   if (q.kind === "ride") return RIDE_MEASURES[q.measure].unit;
+  if (q.kind === "control") return CONTROL_MEASURES[q.measure].unit;
   if (q.kind === "matrix") return q.form === "symbolic" ? "" : "SI";
   return "";
 }
@@ -403,6 +423,21 @@ export function answerOf(q, { params, model, solve, text = null, transientPreset
         ],
       };
     }
+    case "control": {
+      const measure = CONTROL_MEASURES[q.measure];
+      const control = { kind: q.controller, gain: q.gain };
+      const result = solve(car, (c) => c.rideSpectrum({ roadClass: q.roadClass, speedMps: q.speedKmh / 3.6, control }));
+      const value = measure.read(result);
+      const law = q.controller === "skyhook" ? "F_i = −g·ż_i, the body corner's absolute velocity" : "F_i = g·u̇_i, the axle end's absolute velocity";
+      return {
+        value, unit: measure.unit,
+        steps: [
+          `Each actuator pushes its body corner up and its axle end down with ${law}: M q̈ + C q̇ + K q = Ky y + Cy ẏ + Bu F, with Bu's column the corner's row minus the axle end's.`,
+          `The feedback is linear in q̇, so the controlled car is the passive one with C + g·Bu·${q.controller === "skyhook" ? "Z" : "(−U)"} in place of C: a damping matrix that is no longer symmetric.`,
+          `On the road the response PSDs are |H(f)|²·G(f) as for the passive car, the force's too (F = −g·${q.controller === "skyhook" ? "ż" : "(−u̇)"}); the ${measure.name} over 0.5–50 Hz is ${fmt(value)} ${measure.unit}.`,
+        ],
+      };
+    }
     default:
       throw new Error(`unknown question kind ${q.kind}`);
   }
@@ -416,6 +451,7 @@ const UNITS = {
   "km/h": ["speed", 1 / 3.6], "m/s": ["speed", 1],
   "m/s²": ["acceleration", 1], "m/s^2": ["acceleration", 1], "m/s2": ["acceleration", 1], "g": ["acceleration", 9.80665],
   "m": ["length", 1], "mm": ["length", 1e-3], "cm": ["length", 1e-2],
+  "n": ["force", 1], "kn": ["force", 1e3],
 };
 
 /** Read "1.23", "1,23", "1.2e3", optionally followed by a unit. Returns { number, unit } or null. */
