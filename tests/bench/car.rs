@@ -35,6 +35,8 @@ fn main() {
         ("mode table (natural + damped + identity)", median_us(2000, || drop(mode_table(&sys).unwrap()))),
         ("LQR design, paper's car (14 states)", median_us(200, || drop(lqr::design(&sys, &LqrWeights::default()).unwrap()))),
         ("LQR design, car with a seat (16 states)", median_us(200, || drop(lqr::design(&seat, &LqrWeights::default()).unwrap()))),
+        ("one Lyapunov solve, 14 states", { let p = lqr::problem(&sys, &LqrWeights::default()).unwrap(); median_us(200, || drop(lqr::lyapunov(&p.a, &p.q).unwrap())) }),
+        ("real Schur eigenvalues, 14 states", { let p = lqr::problem(&sys, &LqrWeights::default()).unwrap(); median_us(200, || drop(lqr::eigenvalues(p.a.clone()).unwrap())) }),
     ];
     println!("native (median µs)");
     for (what, us) in rows {

@@ -254,35 +254,98 @@ pub fn care(p: &Problem, start: Option<DMatrix<f64>>) -> Result<Solution, String
 }
 
 /// Solves Fᵀ X + X F + C = 0 for a stable F (every eigenvalue in the open left half plane) and
-/// a symmetric C, by the complex Schur form F = U T Uᴴ: with Y = UᴴXU the equation is
-/// Tᴴ Y + Y T = −UᴴCU, solved entry by entry since Tᴴ is lower and T upper triangular
-/// (Bartels & Stewart 1972). `None` when F has eigenvalues summing to zero (not stable).
+/// a symmetric C, by the real Schur form F = U T Uᵀ (T quasi-upper-triangular: 1×1 blocks for
+/// real eigenvalues, 2×2 for complex pairs): with Y = UᵀXU the equation is TᵀY + YT = −UᵀCU,
+/// solved block by block, each block a Sylvester equation of at most 4 unknowns (Bartels &
+/// Stewart 1972). `None` when F has eigenvalues summing to zero (not stable).
 pub fn lyapunov(f: &DMatrix<f64>, c: &DMatrix<f64>) -> Option<DMatrix<f64>> {
     let m = f.nrows();
-    let complex = f.map(|v| C64::new(v, 0.0));
     let scale = f.amax().max(f64::MIN_POSITIVE);
-    let (u, t) = nalgebra::Schur::try_new(complex, 1e-15 * scale, 100_000)?.unpack();
-    let rhs = u.adjoint() * c.map(|v| C64::new(v, 0.0)) * &u;
-    let mut y = DMatrix::<C64>::zeros(m, m);
-    for j in 0..m {
-        for i in 0..m {
-            let mut s = -rhs[(i, j)];
-            for k in 0..i {
-                s -= t[(k, i)].conj() * y[(k, j)];
+    let (u, t) = nalgebra::Schur::try_new(f.clone(), 1e-15 * scale, 100_000)?.unpack();
+    let rhs = u.transpose() * c * &u;
+    // The diagonal blocks: (start, size).
+    let mut blocks = Vec::with_capacity(m);
+    let mut i = 0;
+    while i < m {
+        let size = if i + 1 < m && t[(i + 1, i)] != 0.0 { 2 } else { 1 };
+        blocks.push((i, size));
+        i += size;
+    }
+    let mut y = DMatrix::<f64>::zeros(m, m);
+    for &(l, q) in &blocks {
+        for &(k, p) in &blocks {
+            // −C̃_kl − Σ_{i<k} T_ikᵀ Y_il − Σ_{j<l} Y_kj T_jl, then T_kkᵀ Y_kl + Y_kl T_ll = that.
+            let mut b = [[0.0f64; 2]; 2];
+            for r in 0..p {
+                for s in 0..q {
+                    let (row, col) = (k + r, l + s);
+                    let mut v = -rhs[(row, col)];
+                    for i in 0..k {
+                        v -= t[(i, row)] * y[(i, col)];
+                    }
+                    for j in 0..l {
+                        v -= y[(row, j)] * t[(j, col)];
+                    }
+                    b[r][s] = v;
+                }
             }
-            for k in 0..j {
-                s -= y[(i, k)] * t[(k, j)];
+            // The small system over vec(Y_kl) (row-major r·q + s): Σ_a T[k+a][k+r]·Y[a][s] + Σ_b Y[r][b]·T[l+b][l+s].
+            let size = p * q;
+            let mut a = [[0.0f64; 4]; 4];
+            let mut x = [0.0f64; 4];
+            for r in 0..p {
+                for s in 0..q {
+                    let row = r * q + s;
+                    x[row] = b[r][s];
+                    for aa in 0..p {
+                        a[row][aa * q + s] += t[(k + aa, k + r)];
+                    }
+                    for bb in 0..q {
+                        a[row][r * q + bb] += t[(l + bb, l + s)];
+                    }
+                }
             }
-            let d = t[(i, i)].conj() + t[(j, j)];
-            if !(d.norm() > 1e-14 * scale) {
+            if !solve_small(&mut a, &mut x, size, 1e-14 * scale) {
                 return None;
             }
-            y[(i, j)] = s / d;
+            for r in 0..p {
+                for s in 0..q {
+                    y[(k + r, l + s)] = x[r * q + s];
+                }
+            }
         }
     }
-    let x = (&u * y * u.adjoint()).map(|z| z.re);
+    let x = &u * y * u.transpose();
     let symmetric = (&x + x.transpose()) * 0.5;
     symmetric.iter().all(|v| v.is_finite()).then_some(symmetric)
+}
+
+/// Gaussian elimination with partial pivoting on an n×n system, n ≤ 4, in place; `false` when a
+/// pivot falls below `tiny`.
+fn solve_small(a: &mut [[f64; 4]; 4], b: &mut [f64; 4], n: usize, tiny: f64) -> bool {
+    for col in 0..n {
+        let pivot = (col..n).fold(col, |p, r| if a[r][col].abs() > a[p][col].abs() { r } else { p });
+        if !(a[pivot][col].abs() > tiny) {
+            return false;
+        }
+        a.swap(col, pivot);
+        b.swap(col, pivot);
+        for r in col + 1..n {
+            let factor = a[r][col] / a[col][col];
+            for c in col..n {
+                a[r][c] -= factor * a[col][c];
+            }
+            b[r] -= factor * b[col];
+        }
+    }
+    for col in (0..n).rev() {
+        let mut v = b[col];
+        for c in col + 1..n {
+            v -= a[col][c] * b[c];
+        }
+        b[col] = v / a[col][col];
+    }
+    true
 }
 
 #[cfg(test)]
