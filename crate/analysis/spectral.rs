@@ -949,36 +949,49 @@ mod tests {
         std::array::from_fn(|o| 0.5 * (square[o] / duration).sqrt() / mean[o])
     }
 
-    #[test]
-    fn a_long_random_road_in_the_time_domain_agrees_within_its_statistical_scatter() {
-        use crate::analysis::transient::{Method, TransientOptions};
-        // The transient solver on a generated ISO 8608 class C road (independent tracks, the
-        // band inputs::road::BAND) at 20 m/s for 120 s, against the spectrum over the same band.
-        let system = paper();
+    /// The transient solver on a generated ISO 8608 class C road (independent tracks, the band
+    /// inputs::road::BAND) at 20 m/s for 120 s, against the spectrum of the same car over the same
+    /// band: every measure within four standard deviations of one record's scatter, plus 0.5 % for
+    /// what the time domain leaves out (the tyre damper's share of the tyre load, c1·ω/k1 ≤ 3 %
+    /// below 10 Hz, squared, and the start from rest).
+    fn time_domain_agrees_with_the_spectrum(system: &System, control: &'static str) {
+        use crate::analysis::transient::{Method, TransientOptions, TyreContact};
         let speed = 20.0;
         let duration = 120.0;
         let wheels = crate::inputs::road_events::iso8608("C", speed, 7.0, TrackModel::Independent, system.params.L1 + system.params.L2, 2.0 * system.params.B).unwrap();
         let options = TransientOptions { duration, time_step: 2e-3, method: Method::Exact, wheels, initial_displacement: [0.0; MAX_DOF], initial_velocity: [0.0; MAX_DOF] };
-        let record = crate::measures::record::transient_record(&system, &options).unwrap();
+        let record = crate::measures::record::transient_record_closed(system, &options, TyreContact::Linear, control).unwrap();
         let ride = &record.ride.summary;
         let road = road("C", speed, TrackModel::Independent);
         let band = Band { low: crate::inputs::road::BAND.0 * speed, high: crate::inputs::road::BAND.1 * speed };
-        let spectral = ride_rms(&system, &road, band).unwrap();
+        let spectral = ride_rms(system, &road, band).unwrap();
         let scatter = rms_scatter(&Outputs::new(system.clone()), &road, band, duration);
         let mut pairs = vec![(WEIGHTED_BODY_ACCELERATION, ride.weighted_rms.unwrap()), (BODY_ACCELERATION, ride.unweighted_rms)];
         for r in 0..INPUTS {
             pairs.push((SUSPENSION_TRAVEL + r, ride.suspension_travel_rms[r]));
             pairs.push((TYRE_LOAD + r, ride.tyre_load_rms[r]));
+            if let Some(actuator) = &record.actuator {
+                pairs.push((ACTUATOR_FORCE + r, actuator.force_rms[r]));
+            }
         }
         for (k, time_domain) in pairs {
             let relative = time_domain / spectral.rms[k] - 1.0;
-            // Four standard deviations of one record's scatter, plus 0.5 % for what the time
-            // domain leaves out: the tyre damper's share of the tyre load (c1·ω/k1 ≤ 3 % below
-            // 10 Hz, squared) and the start from rest.
             let bound = 4.0 * scatter[k] + 0.005;
-            eprintln!("{:28} time {time_domain:.5e} spectral {:.5e} difference {relative:+.4} (1σ {:.4})", output_names()[k], spectral.rms[k], scatter[k]);
-            assert!(relative.abs() <= bound, "{}: time domain {time_domain}, spectral {}, difference {relative:+.4} beyond ±{bound:.4}", output_names()[k], spectral.rms[k]);
+            eprintln!("{control} {:28} time {time_domain:.5e} spectral {:.5e} difference {relative:+.4} (1σ {:.4})", output_names()[k], spectral.rms[k], scatter[k]);
+            assert!(relative.abs() <= bound, "{control} {}: time domain {time_domain}, spectral {}, difference {relative:+.4} beyond ±{bound:.4}", output_names()[k], spectral.rms[k]);
         }
+    }
+
+    #[test]
+    fn a_long_random_road_in_the_time_domain_agrees_within_its_statistical_scatter() {
+        time_domain_agrees_with_the_spectrum(&paper(), "passive");
+    }
+
+    #[test]
+    fn under_lqr_the_time_domain_and_the_spectrum_agree_within_their_statistical_scatter() {
+        // The same check of the closed loop: its motion and its actuators' forces.
+        let closed = Control::Lqr(crate::analysis::control::LqrWeights::default()).closed_loop(&paper()).unwrap();
+        time_domain_agrees_with_the_spectrum(&closed, "lqr");
     }
 
     #[test]
