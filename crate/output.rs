@@ -471,11 +471,13 @@ pub struct Matrices {
     dofs: Vec<&'static str>,
     dofsLatex: Vec<&'static str>,
     inputs: [&'static str; 4],
+    actuators: [&'static str; 4],
     M: Vec<Vec<f64>>,
     C: Vec<Vec<f64>>,
     K: Vec<Vec<f64>>,
     Ky: Vec<Vec<f64>>,
     Cy: Vec<Vec<f64>>,
+    Bu: Vec<Vec<f64>>,
     groups: Vec<MatrixGroup>,
     coupled: bool,
 }
@@ -486,11 +488,13 @@ pub fn matrices(sys: &System) -> Matrices {
         dofs: sys.model.coordinates.iter().map(|c| c.name).collect(),
         dofsLatex: sys.model.coordinates.iter().map(|c| c.latex).collect(),
         inputs: INPUT_NAMES,
+        actuators: crate::model::ACTUATOR_NAMES,
         M: rows(&sys.mass, sys.n()),
         C: rows(&sys.damping, sys.n()),
         K: rows(&sys.stiffness, sys.n()),
         Ky: rows(&sys.input_stiffness, sys.n()),
         Cy: rows(&sys.input_damping, sys.n()),
+        Bu: (0..sys.n()).map(|i| (0..4).map(|a| sys.point_row(crate::model::points::body_corner(a))[i] - sys.point_row(crate::model::points::axle_end(a))[i]).collect()).collect(),
         groups: sys
             .groups
             .iter()

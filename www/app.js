@@ -444,7 +444,7 @@ const exerciseControls = {
 async function readExerciseQuery(query) {
   if (!query.has("exercise")) return;
   const { decodeExercise, exerciseCarProblem } = await import("./lib/exercise.js");
-  const matrices = { M: "dofs", C: "dofs", K: "dofs", Ky: "inputs", Cy: "inputs" };
+  const matrices = state.model.matrixColumns();
   const decoded = decodeExercise(query.get("exercise"), {
     parameters: state.model.parameters.map((p) => p.name), panels: Object.keys(FIGURES), dofs: state.model.dofNames, matrices,
   });

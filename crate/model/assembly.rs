@@ -34,6 +34,9 @@ pub struct SymbolicSystem {
     pub input_stiffness_sources: Contributions,
     /// Elements contributing to each input-damping entry.
     pub input_damping_sources: Contributions,
+    /// Bu, n×4: actuator a's column is its body corner's displacement row minus its axle end's,
+    /// the virtual work of a force between them (`crate::analysis::control`).
+    pub actuators: PolyMatrix,
     /// The decoupled groups: coordinate indices of each connected block, in order of first index.
     pub groups: Vec<Vec<usize>>,
 }
@@ -96,7 +99,14 @@ pub fn assemble_symbolic(model: &Model) -> SymbolicSystem {
         }
     }
     let groups = detect_groups(&[&mass, &damping, &stiffness]);
+    let mut actuators = zeros(n, INPUTS);
+    for (a, column) in (0..INPUTS).map(|a| (a, model.points[crate::model::points::body_corner(a)].displacement.minus(&model.points[crate::model::points::axle_end(a)].displacement))) {
+        for (i, row) in actuators.iter_mut().enumerate() {
+            row[a] = column.coordinates[i].clone();
+        }
+    }
     SymbolicSystem {
+        actuators,
         mass,
         damping,
         stiffness,

@@ -139,6 +139,23 @@ pub struct ModelInfo {
     pub paper_frequencies: PaperFrequencies,
     /// The road inputs' vocabulary.
     pub roads: RoadInfo,
+    /// The matrices of the equations of motion, in the page's order.
+    pub matrices: [super::MatrixInfo; 6],
+    /// The actuators of a controlled car, one per corner: `{ name, latex, plain, corner }`.
+    pub actuators: Vec<ActuatorInfo>,
+}
+
+/// One actuator of a controlled car.
+#[derive(Debug, Clone, Serialize)]
+pub struct ActuatorInfo {
+    /// "F1" …
+    pub name: &'static str,
+    /// LaTeX symbol of its force.
+    pub latex: &'static str,
+    /// Unicode symbol ("F₁").
+    pub plain: &'static str,
+    /// The corner it acts at ("front right").
+    pub corner: &'static str,
 }
 
 /// The model's facts, from the model data and the paper's car's groups.
@@ -193,6 +210,8 @@ pub fn model_info() -> ModelInfo {
             default_coherence: "C",
             coherence_source: "Project Chrono, src/chrono_vehicle/terrain/RandomSurfaceTerrain.cpp: γ(Ω) = (1 + (Ω·b^a/Ω_p)^w)^−p, Ω the angular spatial frequency (rad/m), b the track width 2B; taken as the coherence, the tracks' cross-spectrum γ·G",
         },
+        matrices: super::MATRICES,
+        actuators: (0..4).map(|a| ActuatorInfo { name: super::ACTUATOR_NAMES[a], latex: super::ACTUATOR_LATEX[a], plain: super::ACTUATOR_PLAIN[a], corner: super::CORNER_NAMES[a] }).collect(),
     }
 }
 

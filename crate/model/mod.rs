@@ -35,6 +35,37 @@ pub const INPUT_NAMES: [&str; INPUTS] = ["y1", "y2", "y3", "y4"];
 pub const INPUT_LATEX: [&str; INPUTS] = ["y_1", "y_2", "y_3", "y_4"];
 /// The four corners in input order.
 pub const CORNER_NAMES: [&str; INPUTS] = ["front right", "front left", "rear right", "rear left"];
+/// The actuators of a controlled car, one per corner in input order (`crate::analysis::control`).
+pub const ACTUATOR_NAMES: [&str; INPUTS] = ["F1", "F2", "F3", "F4"];
+/// LaTeX of each actuator's force.
+pub const ACTUATOR_LATEX: [&str; INPUTS] = ["F_1", "F_2", "F_3", "F_4"];
+/// Plain Unicode symbol of each actuator's force.
+pub const ACTUATOR_PLAIN: [&str; INPUTS] = ["F₁", "F₂", "F₃", "F₄"];
+
+/// One matrix of the equations of motion M q̈ + C q̇ + K q = Ky y + Cy ẏ + Bu F, as the page names it.
+#[derive(Debug, Clone, Copy, serde::Serialize)]
+pub struct MatrixInfo {
+    /// Its key in the results ("M", "Ky", "Bu").
+    pub key: &'static str,
+    /// LaTeX symbol.
+    pub latex: &'static str,
+    /// What it is ("mass matrix").
+    pub name: &'static str,
+    /// What its columns are: "dofs" (the coordinates), "inputs" (the wheels' road) or "actuators".
+    pub columns: &'static str,
+    /// The quantity behind its entries: "mass", "damping", "stiffness" or "lever".
+    pub quantity: &'static str,
+}
+
+/// The matrices of the equations of motion, in the order the page shows them.
+pub const MATRICES: [MatrixInfo; 6] = [
+    MatrixInfo { key: "M", latex: "M", name: "mass matrix", columns: "dofs", quantity: "mass" },
+    MatrixInfo { key: "C", latex: "C", name: "damping matrix", columns: "dofs", quantity: "damping" },
+    MatrixInfo { key: "K", latex: "K", name: "stiffness matrix", columns: "dofs", quantity: "stiffness" },
+    MatrixInfo { key: "Ky", latex: "K_y", name: "road-displacement input matrix", columns: "inputs", quantity: "stiffness" },
+    MatrixInfo { key: "Cy", latex: "C_y", name: "road-velocity input matrix", columns: "inputs", quantity: "damping" },
+    MatrixInfo { key: "Bu", latex: "B_u", name: "actuator input matrix (each corner's row minus its axle end's)", columns: "actuators", quantity: "lever" },
+];
 
 /// Whether a coordinate is a displacement or a rotation.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

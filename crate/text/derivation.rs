@@ -528,7 +528,7 @@ fn build(p: &Parameters, mode: Mode) -> Derivation {
     let errata = if mode.symbolic { errata() } else { Vec::new() };
     let extensions = Extensions::of(p);
     let c = Context { p, values: p.values(), mode, extensions, model: model_for(extensions), s: symbolic_for(extensions), errata };
-    let steps = vec![coordinates_step(&c), points_step(&c), deflections_step(&c), energies_step(&c), lagrange_step(&c), matrix_step(&c), groups_step(&c), eigenproblem_step(&c)];
+    let steps = vec![coordinates_step(&c), points_step(&c), deflections_step(&c), energies_step(&c), lagrange_step(&c), matrix_step(&c), groups_step(&c), eigenproblem_step(&c), actuators_step(&c)];
     Derivation { steps, errata: c.errata }
 }
 
@@ -762,6 +762,27 @@ fn matrix_step(c: &Context) -> Step {
     }
 }
 
+/// Beyond the paper: the control panel's actuators, a force between each body corner and its
+/// axle end, and what a linear controller does to the matrices.
+fn actuators_step(c: &Context) -> Step {
+    let s = c.s;
+    let names: Vec<&str> = crate::model::ACTUATOR_LATEX.to_vec();
+    Step {
+        id: "actuators",
+        title: "Beyond the paper: actuators at the corners",
+        prose: prose(&[
+            "The control panel puts a force actuator at each corner, beside the spring and damper, between the body corner z_i and the axle end u_i. A force F_i > 0 pushes the corner up and the axle end down; its virtual work is F_i·(δz_i − δu_i), so the generalized force of coordinate j is F_i·(∂z_i/∂q_j − ∂u_i/∂q_j): column i of B_u is the corner's row minus the axle end's (their deflection rows above).",
+            "A linear controller feeds back the motion, F = −G_q q − G_v q̇. It only changes the matrices of the equations: the closed loop is M q̈ + (C + B_u G_v) q̇ + (K + B_u G_q) q = K_y y + C_y ẏ, whose damping and stiffness need no longer be symmetric. Skyhook is G_v = g·Z (Z the corners' rows: F_i = −g·ż_i), groundhook G_v = −g·U (F_i = g·u̇_i), and an LQ-optimal gain fills G_q and G_v from the Riccati equation. A semi-active damper can only dissipate: its law makes the car nonlinear, so it has a transient response but no matrices of its own.",
+        ]),
+        equations: vec![
+            c.same("eq-actuators", "", "M\\ddot{X} + C\\dot{X} + KX = K_y\\,y + C_y\\,\\dot{y} + B_u F"),
+            c.same("actuator-force", "", &format!("F = [{}]^T", names.join(",\\ "))),
+            c.matrix_equation("Bu".into(), "", "B_u", &s.actuators),
+            c.same("closed-loop", "", "F = -G_q X - G_v \\dot{X}:\\quad M\\ddot{X} + (C + B_u G_v)\\dot{X} + (K + B_u G_q) X = K_y\\,y + C_y\\,\\dot{y}"),
+        ],
+    }
+}
+
 /// The rows `idx` of a matrix, and its columns `idx` too unless `cols` are given.
 fn block(m: &PolyMatrix, idx: &[usize], cols: Option<&[usize]>) -> PolyMatrix {
     idx.iter()
@@ -915,14 +936,27 @@ mod tests {
 
     #[test]
     fn derivation_has_the_eight_steps_and_all_seven_equations() {
+        // The paper's eight steps, then the actuators of the control panel.
         let d = derivation(&Parameters::default());
-        assert_eq!(d.steps.len(), 8);
+        assert_eq!(d.steps.len(), 9);
+        assert_eq!(d.steps[8].id, "actuators");
         let labels: Vec<&str> = d.steps[4].equations.iter().map(|e| e.label.as_str()).filter(|l| !l.is_empty()).collect();
         assert_eq!(labels, ["(1)", "(2)", "(3)", "(4)", "(5)", "(6)", "(7)"]);
         let eq7 = d.steps[4].equations.iter().find(|e| e.label == "(7)").unwrap();
         assert_eq!(eq7.erratum.as_ref().unwrap().kind, "substance");
         let eq3 = d.steps[4].equations.iter().find(|e| e.label == "(3)").unwrap();
         assert!(eq3.erratum.is_none(), "eq. (3) is printed correctly");
+    }
+
+    #[test]
+    fn the_actuators_columns_are_each_corners_row_minus_its_axle_ends() {
+        // Domain conventions: corner 1 (front right) x3 + L1·λ − B·γ, axle end x1 − B·γ1.
+        let s = crate::model::assembly::full_car_symbolic();
+        let column: Vec<String> = s.actuators.iter().map(|row| row[0].text()).collect();
+        assert_eq!(column, ["-1", "0", "1", "L1", "B", "0", "-B"]);
+        let step = derivation(&Parameters::default()).steps.into_iter().find(|s| s.id == "actuators").unwrap();
+        let bu = step.equations.iter().find(|e| e.id == "Bu").unwrap();
+        assert!(bu.latex.starts_with("B_u = \\begin{bmatrix} -1 & -1 & 0 & 0"), "{}", bu.latex);
     }
 
     #[test]

@@ -25,7 +25,10 @@ fn source_names(model: &Model, sources: &[Vec<Vec<usize>>]) -> Vec<Vec<Vec<&'sta
     sources.iter().map(|r| r.iter().map(|c| c.iter().map(|&e| model.elements[e].name).collect()).collect()).collect()
 }
 
-/// M, C, K, Ky, Cy as text.
+/// What each column of Bu is, for its entries' sources.
+const ACTUATOR_SOURCES: [&str; 4] = ["front right actuator", "front left actuator", "rear right actuator", "rear left actuator"];
+
+/// M, C, K, Ky, Cy, Bu as text.
 #[derive(Serialize, Clone)]
 #[allow(non_snake_case)]
 pub struct SymbolicSet {
@@ -34,6 +37,7 @@ pub struct SymbolicSet {
     K: SymbolicMatrix,
     Ky: SymbolicMatrix,
     Cy: SymbolicMatrix,
+    Bu: SymbolicMatrix,
 }
 
 /// For C, K, Ky, Cy: the names of the springs and dampers behind each entry.
@@ -44,6 +48,7 @@ pub struct SourceSet {
     K: Vec<Vec<Vec<&'static str>>>,
     Ky: Vec<Vec<Vec<&'static str>>>,
     Cy: Vec<Vec<Vec<&'static str>>>,
+    Bu: Vec<Vec<Vec<&'static str>>>,
 }
 
 /// The symbolic strings and contributor names depend only on which extensions the car has, not
@@ -60,12 +65,15 @@ pub fn symbolic_parts(extensions: Extensions) -> &'static (SymbolicSet, SourceSe
                 K: symbolic_matrix(&s.stiffness),
                 Ky: symbolic_matrix(&s.input_stiffness),
                 Cy: symbolic_matrix(&s.input_damping),
+                Bu: symbolic_matrix(&s.actuators),
             },
             SourceSet {
                 C: source_names(model, &s.damping_sources),
                 K: source_names(model, &s.stiffness_sources),
                 Ky: source_names(model, &s.input_stiffness_sources),
                 Cy: source_names(model, &s.input_damping_sources),
+                // Each entry of Bu is a lever of its corner's actuator.
+                Bu: s.actuators.iter().map(|row| row.iter().enumerate().map(|(a, p)| if p.is_zero() { Vec::new() } else { vec![ACTUATOR_SOURCES[a]] }).collect()).collect(),
             },
         )
     })

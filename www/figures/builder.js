@@ -19,9 +19,9 @@ function fieldsOf(kind, model, modes) {
     case "frequency": return [["mode", "Mode", "select", modeOptions], ["unit", "Unit", "select", () => [["Hz", "Hz"], ["rad/s", "rad/s"]]]];
     case "dominant": return [["mode", "Mode", "select", modeOptions]];
     case "matrix": return [
-      ["matrix", "Matrix", "select", () => ["M", "C", "K", "Ky", "Cy"].map((k) => [k, k])],
+      ["matrix", "Matrix", "select", () => model.matrices.map((m) => [m.key, m.key])],
       ["row", "Row", "select", dofOptions],
-      ["col", "Column (a wheel for Ky, Cy)", "select", () => [...dofOptions(), ...model.wheels.map((w) => [w.name, `${w.plain} ${w.corner}`])]],
+      ["col", "Column (a wheel for Ky, Cy; an actuator for Bu)", "select", () => [...dofOptions(), ...model.wheels.map((w) => [w.name, `${w.plain} ${w.corner}`]), ...model.info.actuators.map((a) => [a.name, `${a.plain} ${a.corner} actuator`])]],
       ["form", "Answer", "select", () => [["numeric", "a number"], ["symbolic", "an expression"]]],
     ];
     case "criticalSpeed": return [["mode", "Mode", "select", modeOptions], ["wavelength", "Wavelength (m)", "number"], ["unit", "Unit", "select", () => [["km/h", "km/h"], ["m/s", "m/s"]]],
@@ -176,7 +176,7 @@ export function mount(container, ctx) {
   /** Validate and show the link and snippet (or what is wrong). */
   function refresh() {
     clear(output);
-    const checked = validateExercise(spec, { parameters: model.parameters.map((p) => p.name), panels: Object.keys(FIGURES), dofs: model.dofNames, matrices: { M: "dofs", C: "dofs", K: "dofs", Ky: "inputs", Cy: "inputs" } });
+    const checked = validateExercise(spec, { parameters: model.parameters.map((p) => p.name), panels: Object.keys(FIGURES), dofs: model.dofNames, matrices: model.matrixColumns() });
     if (checked.error) {
       output.append(el("p", { class: "field-error", role: "alert" }, checked.error));
       return;

@@ -224,7 +224,7 @@ export function mount(container, ctx) {
       if (solutionButton) solutionButton.disabled = true;
       if (question.kind === "matrix" && question.form === "symbolic" && !worked.expression) {
         ctx.loadText().then((text) => {
-          const symbolic = text.symbolicMatrices().symbolic[question.matrix].text[worked.index[0]][worked.index[1]];
+          const symbolic = text.symbolicMatrices(ctx.params()).symbolic[question.matrix].text[worked.index[0]][worked.index[1]];
           solution.querySelector(".exercise-result").append(` = ${symbolic}`);
         }).catch(() => {});
       }

@@ -1,4 +1,5 @@
-// Figure: the matrices of M q̈ + C q̇ + K q = Ky y + Cy ẏ (paper eq. 8 and 10–19), symbolic or
+// Figure: the matrices of M q̈ + C q̇ + K q = Ky y + Cy ẏ (paper eq. 8 and 10–19), and Bu of the
+// control panel's actuators (… + Bu F), symbolic or
 // numeric, with the two decoupled groups tinted. Hovering or focusing an entry names the springs
 // and dampers that contribute to it. Symbolic cells are rendered once; update() only rewrites the
 // numbers (and re-renders a symbolic cell only if its LaTeX changed, e.g. a changed model).
@@ -14,13 +15,8 @@ export const needs = ["matrices", "symbolic"];
 /** The paper's equation numbers of each group's equations. */
 const GROUP_EQUATIONS = { 1: "eqs. (10)–(14)", 2: "eqs. (15)–(19)" };
 
-const MATRICES = [
-  { key: "M", name: "mass matrix", columns: "dofs", what: "mass" },
-  { key: "C", name: "damping matrix", columns: "dofs", what: "damping" },
-  { key: "K", name: "stiffness matrix", columns: "dofs", what: "stiffness" },
-  { key: "Ky", name: "road-displacement input matrix", columns: "inputs", what: "stiffness" },
-  { key: "Cy", name: "road-velocity input matrix", columns: "inputs", what: "damping" },
-];
+/** The matrices as the model names them: { key, latex, name, columns, quantity } (modelInfo().matrices). */
+let MATRICES = [];
 
 let mountCount = 0;
 
@@ -39,14 +35,17 @@ function radioGroup(legend, name, options, checked, onChange) {
   return fieldset;
 }
 
-// Units of entry (i, j): generalized force of row i per generalized coordinate (or road input) j.
+// Units of entry (i, j): generalized force of row i per generalized coordinate (or road input, or
+// actuator force) j.
 function unitOf(matrixKey, rowRotational, columnRotational) {
   const force = rowRotational ? "N·m" : "N";
+  // An actuator's lever: a force of 1 N is a moment of so many N·m about an angle's axis.
+  if (MATRICES.find((m) => m.key === matrixKey)?.quantity === "lever") return rowRotational ? "m" : "";
   if (matrixKey === "M") {
     if (rowRotational && columnRotational) return "kg·m²";
     return rowRotational || columnRotational ? "kg·m" : "kg";
   }
-  const seconds = matrixKey === "C" || matrixKey === "Cy" ? "·s" : "";
+  const seconds = MATRICES.find((m) => m.key === matrixKey)?.quantity === "damping" ? "·s" : "";
   const per = columnRotational ? "/rad" : "/m";
   if (force === "N·m" && per === "/m") return seconds ? "N·s" : "N"; // N·m per m
   return `${force}${seconds}${per}`;
@@ -74,15 +73,23 @@ function rotational(model, index) {
   return model.dofs[index].unit === "rad";
 }
 
-/** The LaTeX of a matrix's columns: the coordinates, or the wheels for Ky and Cy. */
+/** The LaTeX of a matrix's columns: the coordinates, the wheels (Ky, Cy) or the actuators (Bu). */
 function columnLatex(result, model, key) {
-  if (MATRICES.find((m) => m.key === key).columns === "dofs") return result.dofsLatex ?? result.dofs;
+  const columns = MATRICES.find((m) => m.key === key).columns;
+  if (columns === "dofs") return result.dofsLatex ?? result.dofs;
+  if (columns === "actuators") return model.info.actuators.map((a) => a.latex);
   return model.wheels.map((wheel) => wheel.latex);
+}
+
+/** The names of a matrix's columns, as the results key them. */
+function columnNames(result, key) {
+  const columns = MATRICES.find((m) => m.key === key).columns;
+  return columns === "dofs" ? result.dofs : columns === "actuators" ? result.actuators : result.inputs;
 }
 
 /** "K", "K_y", … */
 function matrixSymbol(key) {
-  return key === "Ky" ? "K_y" : key === "Cy" ? "C_y" : key;
+  return MATRICES.find((m) => m.key === key)?.latex ?? key;
 }
 
 /** A whole matrix as LaTeX, symbolic or numeric. */
@@ -184,7 +191,7 @@ function fillTable(entry, result, model) {
     const className = cellClass(square, groupOf, i, j, zero);
     if (c.cell.className !== className) c.cell.className = className;
     const contributors = sources?.[i]?.[j] ?? [];
-    const label = `${key} row ${result.dofs[i]}, column ${(square ? result.dofs : result.inputs)[j]}: `
+    const label = `${key} row ${result.dofs[i]}, column ${columnNames(result, key)[j]}: `
       + `${symbolic.text[i][j]} = ${text}${zero ? "" : " " + unitOf(key, rotational(model, i), square ? rotational(model, j) : false)}`
       + (contributors.length ? `; from ${contributors.join(", ")}` : "");
     if (c.text !== label) {
@@ -197,6 +204,7 @@ function fillTable(entry, result, model) {
 /** Mounts the matrices figure into `container`. */
 export function mount(container, ctx) {
   const { model } = ctx;
+  MATRICES = model.info.matrices;
   const id = `fig-matrices-${++mountCount}`;
   // The numbers come from the solver, the symbols and contributors from the text module.
   let result = null;
@@ -210,10 +218,12 @@ export function mount(container, ctx) {
   const title = el("figcaption", { class: "fig-title", id: `${id}-title` });
   title.append("The matrices of ", renderMath("M\\ddot q + C\\dot q + Kq = K_y\\,y + C_y\\,\\dot y"),
     " (eq. 8), with ", renderMath(`q = [${model.dofs.map((d) => d.latex).join(", ")}]^T`),
-    " and ", renderMath(`y = [${model.wheels.map((w) => w.latex).join(", ")}]^T`));
+    " and ", renderMath(`y = [${model.wheels.map((w) => w.latex).join(", ")}]^T`),
+    "; with the control panel's actuators the right-hand side gains ", renderMath("B_u F"), ", ",
+    renderMath(`F = [${model.info.actuators.map((a) => a.latex).join(", ")}]^T`));
 
   const matrixPicker = radioGroup("Matrix", `${id}-matrix`,
-    MATRICES.map((m) => ({ value: m.key, latex: m.key === "Ky" ? "K_y" : m.key === "Cy" ? "C_y" : m.key, title: m.name })),
+    MATRICES.map((m) => ({ value: m.key, latex: m.latex, title: m.name })),
     current, (value) => { current = value; show(); });
   const viewPicker = radioGroup("Entries", `${id}-view`, [
     { value: "symbolic", label: "symbolic" },
@@ -279,7 +289,8 @@ export function mount(container, ctx) {
     tableHolder.replaceChildren(entry.table);
     heading.replaceChildren(renderMath(matrixSymbol(current)), ` — the ${spec.name}`,
       current === "M" ? " (in coordinate order, so the pitch inertia I₄ comes before the roll inertias I₁, I₂, I₃)" : "",
-      spec.columns === "inputs" ? ` (rows: equations; columns: wheels ${model.wheels.map((w) => `${symbolText(w.latex)} ${w.corner}`).join(", ")})` : "");
+      spec.columns === "inputs" ? ` (rows: equations; columns: wheels ${model.wheels.map((w) => `${symbolText(w.latex)} ${w.corner}`).join(", ")})` : "",
+      spec.columns === "actuators" ? ` (rows: equations; columns: the actuators ${model.info.actuators.map((a) => `${a.plain} ${a.corner}`).join(", ")}, each pushing its body corner up and its axle end down)` : "");
     activeCell = null;
     setDetail(null);
   }
@@ -300,7 +311,8 @@ export function mount(container, ctx) {
     const zero = isZero(value, maxAbs(result[key]));
     const symbolic = result.symbolic[key].latex[i][j];
     const rowName = model.dofs[i].description;
-    const colName = square ? model.dofs[j].description : `road at the ${model.wheels[j].corner} wheel`;
+    const columns = MATRICES.find((m) => m.key === key).columns;
+    const colName = square ? model.dofs[j].description : columns === "actuators" ? `force of the ${model.info.actuators[j].corner} actuator` : `road at the ${model.wheels[j].corner} wheel`;
     const unit = zero ? "" : `\\ \\text{${unitOf(key, rotational(model, i), square ? rotational(model, j) : false)}}`;
     const colsLatex = columnLatex(result, model, key);
     const symbol = key.length > 1 ? `(${matrixSymbol(key)})` : key;
@@ -314,6 +326,8 @@ export function mount(container, ctx) {
     let from;
     if (key === "M") {
       from = el("div", {}, i === j ? `Inertia of the ${rowName.replace(/ (bounce|pitch|roll).*$/, "")} for this coordinate.` : "The mass matrix is diagonal: each coordinate is measured at a centre of mass.");
+    } else if (columns === "actuators") {
+      from = el("div", {}, zero ? "This actuator does not move this coordinate." : `The lever of the ${model.info.actuators[j].corner} actuator on the ${rowName}: its corner's displacement row minus its axle end's.`);
     } else if (contributors.length === 0) {
       from = el("div", {}, "No spring or damper links these two coordinates.");
     } else {

@@ -146,7 +146,7 @@ function validateQuestion(q, { dofs, matrices, known }) {
     case "matrix":
       if (!Object.hasOwn(matrices, q.matrix)) return { error: `the matrix must be one of ${Object.keys(matrices).join(", ")}.` };
       if (!dofs.includes(q.row)) return { error: "its row is not a coordinate of the model." };
-      if (!(matrices[q.matrix] === "dofs" ? dofs : ["y1", "y2", "y3", "y4", ...dofs]).includes(q.col)) return { error: "its column is not one of the matrix's columns." };
+      if (!matrices[q.matrix].includes(q.col)) return { error: "its column is not one of the matrix's columns." };
       Object.assign(out, { matrix: q.matrix, row: q.row, col: q.col, form: q.form === "symbolic" ? "symbolic" : "numeric" });
       break;
     case "criticalSpeed":
@@ -357,10 +357,9 @@ export function answerOf(q, { params, model, solve, text = null, transientPreset
     }
     case "matrix": {
       const i = model.dofs.findIndex((d) => d.name === q.row);
-      const inputs = model.wheels.map((w) => w.name);
-      const j = (q.matrix === "Ky" || q.matrix === "Cy") ? inputs.indexOf(q.col) : model.dofs.findIndex((d) => d.name === q.col);
+      const j = model.matrixColumns()[q.matrix].indexOf(q.col);
       const value = solve(car, (c) => c.systemMatrices()[q.matrix][i][j]);
-      const symbolic = text?.symbolicMatrices().symbolic[q.matrix].text[i][j] ?? null;
+      const symbolic = text?.symbolicMatrices(car).symbolic[q.matrix].text[i][j] ?? null;
       return {
         value, expression: symbolic, unit: "SI", index: [i, j],
         steps: [

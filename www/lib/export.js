@@ -13,18 +13,21 @@ const SVG_NS = "http://www.w3.org/2000/svg";
 /** A number as code: shortest round-trip text (what the page computed), "0" for zeros. */
 const num = (v) => (Object.is(v, -0) || v === 0 ? "0" : String(v));
 
-/** The five matrices of M q̈ + C q̇ + K q = Ky y + Cy ẏ, in the order the page shows them. */
-const MATRIX_KEYS = ["M", "C", "K", "Ky", "Cy"];
+/** The matrices of M q̈ + C q̇ + K q = Ky y + Cy ẏ + Bu F, in the order the page shows them, with
+ * what their columns are: set once from modelInfo().matrices (setupExports). */
+let MATRICES = [];
+const keys = () => MATRICES.map((m) => m.key);
 
 /** Rows and columns of each matrix, for comments and CSV headers. */
 function labels(matrices, key) {
-  return { rows: matrices.dofs, cols: key === "Ky" || key === "Cy" ? matrices.inputs : matrices.dofs };
+  const columns = MATRICES.find((m) => m.key === key)?.columns;
+  return { rows: matrices.dofs, cols: columns === "inputs" ? matrices.inputs : columns === "actuators" ? matrices.actuators : matrices.dofs };
 }
 
 /** The matrices as NumPy code: `import numpy as np` and one np.array per matrix. */
 export function matricesAsNumpy(matrices) {
-  const out = ["import numpy as np", "", `# coordinates q = [${matrices.dofs.join(", ")}], road inputs y = [${matrices.inputs.join(", ")}] (SI units)`];
-  for (const key of MATRIX_KEYS) {
+  const out = ["import numpy as np", "", `# coordinates q = [${matrices.dofs.join(", ")}], road inputs y = [${matrices.inputs.join(", ")}], actuator forces F = [${matrices.actuators.join(", ")}] (SI units)`];
+  for (const key of keys()) {
     out.push(`${key} = np.array([`, ...matrices[key].map((row) => `    [${row.map(num).join(", ")}],`), "])");
   }
   return `${out.join("\n")}\n`;
@@ -32,21 +35,21 @@ export function matricesAsNumpy(matrices) {
 
 /** The matrices as MATLAB/Octave code. */
 export function matricesAsMatlab(matrices) {
-  const out = [`% coordinates q = [${matrices.dofs.join(", ")}], road inputs y = [${matrices.inputs.join(", ")}] (SI units)`];
-  for (const key of MATRIX_KEYS) out.push(`${key} = [${matrices[key].map((row) => row.map(num).join(", ")).join(";\n     ")}];`);
+  const out = [`% coordinates q = [${matrices.dofs.join(", ")}], road inputs y = [${matrices.inputs.join(", ")}], actuator forces F = [${matrices.actuators.join(", ")}] (SI units)`];
+  for (const key of keys()) out.push(`${key} = [${matrices[key].map((row) => row.map(num).join(", ")).join(";\n     ")}];`);
   return `${out.join("\n")}\n`;
 }
 
 /** The matrices as Julia code. */
 export function matricesAsJulia(matrices) {
-  const out = [`# coordinates q = [${matrices.dofs.join(", ")}], road inputs y = [${matrices.inputs.join(", ")}] (SI units)`];
-  for (const key of MATRIX_KEYS) out.push(`${key} = [${matrices[key].map((row) => row.map((v) => (Number.isInteger(v) ? `${num(v)}.0` : num(v))).join(" ")).join(";\n     ")}]`);
+  const out = [`# coordinates q = [${matrices.dofs.join(", ")}], road inputs y = [${matrices.inputs.join(", ")}], actuator forces F = [${matrices.actuators.join(", ")}] (SI units)`];
+  for (const key of keys()) out.push(`${key} = [${matrices[key].map((row) => row.map((v) => (Number.isInteger(v) ? `${num(v)}.0` : num(v))).join(" ")).join(";\n     ")}]`);
   return `${out.join("\n")}\n`;
 }
 
 /** The matrices as CSV: one block per matrix, a header row of column names and the row's name first. */
 export function matricesAsCsv(matrices) {
-  const blocks = MATRIX_KEYS.map((key) => {
+  const blocks = keys().map((key) => {
     const { rows, cols } = labels(matrices, key);
     return [`${key},${cols.join(",")}`, ...matrices[key].map((row, i) => `${rows[i]},${row.map(num).join(",")}`)].join("\n");
   });
@@ -59,7 +62,7 @@ const python = (text) => text.replace(/\^/g, "**");
 /** The symbolic matrices as SymPy code: the parameters as positive symbols, one Matrix per matrix. */
 export function matricesAsSympy(symbolic, parameterNames) {
   const out = ["from sympy import Matrix, symbols", "", `${parameterNames.join(", ")} = symbols("${parameterNames.join(" ")}", positive=True)`];
-  for (const key of MATRIX_KEYS) {
+  for (const key of keys()) {
     out.push(`${key} = Matrix([`, ...symbolic[key].text.map((row) => `    [${row.map(python).join(", ")}],`), "])");
   }
   return `${out.join("\n")}\n`;
@@ -303,6 +306,7 @@ export async function svgToPng({ text, width, height }, scale = 2) {
  * sections: name → <section>; scheduler: lib/scheduler.js; loadText(): the text module's promise.
  */
 export function setupExports({ sections, scheduler, model, loadText, carInfo, pageAddress }) {
+  MATRICES = model.matrices;
   const subtitle = () => {
     const info = carInfo();
     const changed = Object.entries(info.params).filter(([name, value]) => value !== info.base[name]);
@@ -355,13 +359,13 @@ export function setupExports({ sections, scheduler, model, loadText, carInfo, pa
       button("Copy as CSV", () => copy(menu, matricesAsCsv(numeric()), "CSV matrices"), { dataset: { export: "csv" } });
       button("Copy as SymPy (symbolic)", async () => {
         const text = await loadText();
-        await copy(menu, matricesAsSympy(text.symbolicMatrices().symbolic, model.parameters.map((p) => p.name)), "SymPy matrices");
+        await copy(menu, matricesAsSympy(text.symbolicMatrices(scheduler.params()).symbolic, model.parameters.map((p) => p.name)), "SymPy matrices");
       }, { dataset: { export: "sympy" } });
     }
     if (name === "frequencies") {
       button("Reproduce in Python (.py)", async () => {
         const text = await loadText();
-        const script = pythonScript({ params: scheduler.params(), symbolic: text.symbolicMatrices().symbolic, dofs: model.dofNames, address: pageAddress() });
+        const script = pythonScript({ params: scheduler.params(), symbolic: text.symbolicMatrices(scheduler.params()).symbolic, dofs: model.dofNames, address: pageAddress() });
         download("fullcar_frequencies.py", script, "text/x-python;charset=utf-8");
       }, { dataset: { export: "python" } });
     }

@@ -65,6 +65,13 @@ export function createModel({ info, presets = [], transientPresets = [], default
     /** One group by number (1, 2, …). */
     group: (number) => groups.find((g) => g.group === number),
     wheels,
+    /** The matrices of the equations of motion: [{ key, latex, name, columns, quantity }] (modelInfo().matrices). */
+    matrices: info.matrices,
+    /** Each matrix's column names for the current car: its coordinates, the wheels or the actuators. */
+    matrixColumns() {
+      const names = { dofs: dofNames, inputs: wheels.map((w) => w.name), actuators: info.actuators.map((a) => a.name) };
+      return Object.fromEntries(info.matrices.map((m) => [m.key, [...names[m.columns]]]));
+    },
     /** The same list under modelInfo()'s name for it. */
     inputs: wheels,
     wheelNames: wheels.map((wheel) => wheel.name),
