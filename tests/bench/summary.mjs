@@ -69,6 +69,12 @@ if (local) target("frequencies drawn after navigation, localhost (median of 5)",
 else missing("frequencies drawn, localhost", "≤ 200 ms", "browser run missing");
 if (slow) target("frequencies drawn, Fast 3G + 4× CPU (CDP, median of 3)", `${(slow.ms / 1000).toFixed(2)} s`, "≤ 1.3 s", slow.ms <= 1300);
 else missing("frequencies drawn, Fast 3G + 4× CPU", "≤ 1.3 s", "browser run missing");
+if (wasm?.lqrSeat !== undefined) {
+  target("LQR design in wasm, 8-coordinate car (16 states)", `${wasm.lqrSeat.toFixed(2)} ms (14 states: ${wasm.lqrPaper.toFixed(2)} ms)`, "≤ 1 ms", wasm.lqrSeat <= 1);
+  const added = [["FRF", wasm.frfSkyhook / wasm.frf], ["exact transient", wasm.exactSkyhook / wasm.exact], ["ride spectrum", wasm.rideSpectrumSkyhook / wasm.rideSpectrum]];
+  const worst = added.reduce((a, b) => (b[1] > a[1] ? b : a));
+  target("a control option's cost on the call it joins (skyhook, worst)", `+${((worst[1] - 1) * 100).toFixed(0)} % (${worst[0]}; ${added.map(([k, r]) => `${k} +${((r - 1) * 100).toFixed(0)} %`).join(", ")})`, "≤ +15 %", worst[1] <= 1.15);
+}
 if (browser?.ticks?.length) {
   const worst = browser.ticks.reduce((a, b) => (b.p95 > a.p95 ? b : a));
   target(`slider recompute+redraw p95, every panel mounted (worst of ${browser.ticks.length} views)`, `${worst.p95.toFixed(1)} ms`, "≤ 16 ms", worst.p95 <= 16);

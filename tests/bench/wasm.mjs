@@ -30,6 +30,8 @@ const f1000 = grid(1000);
 const pulse = { y1: { kind: "pulse", height: 0.1, duration: 0.05, delay: 0 } };
 const transient = (duration, method) => fc.transientResponse(params, { duration, timeStep: 1e-3, method, wheels: pulse });
 
+const seat = { ...params, ms: 80, ks: 40000, cs: 800, ls: 0.3, bs: 0.35 };
+const skyhook = { kind: "skyhook", gain: 2000 };
 const mapAxis = (name, low, high) => ({ name, values: Array.from({ length: 40 }, (_, i) => low + (high - low) * i / 39) });
 
 const full = () => {
@@ -53,6 +55,13 @@ const results = {
   rideSpectrum: median(100, () => fc.rideSpectrum(params, { roadClass: "C", speedMps: 20 })),
   rideVsSpeed: median(20, () => fc.rideVsSpeed(params, { roadClass: "C", speedsMps: Array.from({ length: 30 }, (_, i) => 2.8 + 1.3 * i) })),
   rideMap: median(3, () => fc.rideMap(params, { roadClass: "C", speedMps: 20, x: mapAxis("k2", 15000, 120000), y: mapAxis("c2", 300, 6000) })),
+  // Control: an LQR design (14 states; 16 with a seat, coupled), and what a controller adds to the
+  // calls it joins (skyhook: no design, only the closed loop's matrices and the actuators' outputs).
+  lqrPaper: median(30, () => fc.lqrDesign(params, {})),
+  lqrSeat: median(30, () => fc.lqrDesign(seat, {})),
+  frfSkyhook: median(100, () => fc.frequencyResponse(params, { frequenciesHz: f1000, wheels, control: skyhook })),
+  exactSkyhook: median(30, () => fc.transientResponse(params, { duration: 10, timeStep: 1e-3, method: "exact", wheels: pulse, control: skyhook })),
+  rideSpectrumSkyhook: median(100, () => fc.rideSpectrum(params, { roadClass: "C", speedMps: 20, control: skyhook })),
 };
 const line = (label, ms) => console.log(`  ${label.padEnd(40)} ${ms.toFixed(4).padStart(9)}`);
 console.log("wasm in Node (median ms)");
@@ -65,6 +74,11 @@ line("full recompute (modes+FRF+exact)", results.full);
 line("rideSpectrum, 400 frequencies + RMS", results.rideSpectrum);
 line("rideVsSpeed, 30 speeds", results.rideVsSpeed);
 line("rideMap, 40 × 40", results.rideMap);
+line("LQR design, paper's car (14 states)", results.lqrPaper);
+line("LQR design, car with a seat (16 states)", results.lqrSeat);
+line("FRF, 1000 frequencies, skyhook", results.frfSkyhook);
+line("transient 10 s at 1 ms, exact, skyhook", results.exactSkyhook);
+line("rideSpectrum, skyhook", results.rideSpectrumSkyhook);
 console.log("growth (median ms)");
 for (const n of [250, 500, 1000, 2000, 4000]) {
   const f = grid(n);

@@ -59,8 +59,10 @@ test("the README's text-module example shows what the module returns", () => {
   assert.equal(text.symbolicMatrices().symbolic.K.latex[3][3], shown[1]);
   // eq. (12), an entry of the paper's printed K: 2(k2 L1² + k3 L2²).
   assert.equal(shown[1], "2(k_2L_1^{2} + k_3L_2^{2})");
-  // "from the coordinates to eq. (20)": the first step sets up the coordinates, the last ends in eq. (20).
+  // "from the coordinates to eq. (20), then the actuators": the first step sets up the coordinates,
+  // the paper's last ends in eq. (20), and one step beyond the paper adds the actuators' Bu F.
   const steps = text.derivation(solver.defaultParameters()).steps;
   assert.match(steps[0].title, /coordinates/i);
-  assert.ok(steps.at(-1).equations.some((e) => /^\(20/.test(e.label)), "the last step holds eq. (20)");
+  assert.ok(steps.at(-2).equations.some((e) => /^\(20/.test(e.label)), "the paper's last step holds eq. (20)");
+  assert.ok(steps.at(-1).equations.some((e) => /B_u F/.test(e.latex)), "the step beyond the paper adds Bu F");
 });
