@@ -206,7 +206,7 @@ pub fn integrate_with_contact(system: &System, options: &TransientOptions, conta
     let steps = out.time.len() - 1;
     let schedule = Schedule::new(&options.wheels, options.time_step, steps);
     let limit = rk4_step_limit(&car_spectrum.0);
-    let record = contact::integrate(system, options, schedule.irregular_steps(), limit, &mut out, true, None)?;
+    let record = contact::integrate(system, options, schedule.irregular_steps(), limit, &mut out, true, None, contact::SWITCHES_PER_STEP)?;
     // A wheel that lifts or lands makes its own jumps and kinks, which no input lists.
     out.body_acceleration_breaks = None;
     out.seat_acceleration_breaks = None;
@@ -418,11 +418,17 @@ pub(crate) fn integrate_with_spectrum(system: &System, options: &TransientOption
 
 /// Integrates the car with semi-active dampers in place of its suspension dampers c2 and c3: a
 /// nonlinear car, integrated whole by RK4 (`contact`), sub-stepped within the stability limit of
-/// the car with every damper at cMin and at cMax, each step cut at the road's breakpoints; its
-/// tyres linear or able to lift. Returns the motion and the record of the dampers' forces (and
-/// of any lift-off), whatever `options.method` asks (the matrix exponential holds only for a
-/// linear car, which the warnings say).
+/// the car with every damper at cMin and at cMax, each step cut at the road's breakpoints and, for
+/// on-off dampers (Filippov's solution), at each damper's switch; its tyres linear or able to
+/// lift. Returns the motion and the record of the dampers' forces and switches (and of any
+/// lift-off), whatever `options.method` asks (the matrix exponential holds only for a linear car,
+/// which the warnings say).
 pub fn integrate_semi_active(system: &System, options: &TransientOptions, tyres: TyreContact, semi: &crate::analysis::control::SemiActive) -> Result<(Trajectory, contact::ContactRecord), ModelError> {
+    semi_active_within(system, options, tyres, semi, contact::SWITCHES_PER_STEP)
+}
+
+/// `integrate_semi_active`, refusing a step that locates more than `cap` switches.
+fn semi_active_within(system: &System, options: &TransientOptions, tyres: TyreContact, semi: &crate::analysis::control::SemiActive, cap: usize) -> Result<(Trajectory, contact::ContactRecord), ModelError> {
     crate::analysis::control::Control::SemiActive(*semi).validate()?;
     let at = |c: f64| System::new(&crate::model::params::Parameters { c2: c, c3: c, ..system.params });
     let (least, most) = (spectrum(&at(semi.c_min)?)?, spectrum(&at(semi.c_max)?)?);
@@ -431,7 +437,7 @@ pub fn integrate_semi_active(system: &System, options: &TransientOptions, tyres:
     let layout = TransientOptions { method: Method::Exact, ..options.clone() };
     let Prepared { mut out, schedule, start, .. } = prepare(system, &layout, if most.1 >= least.1 { &most } else { &least })?;
     out.stats.stability_limit = limit;
-    let record = contact::integrate(system, &start, schedule.irregular_steps(), limit, &mut out, tyres == TyreContact::Unilateral, Some(semi))?;
+    let record = contact::integrate(system, &start, schedule.irregular_steps(), limit, &mut out, tyres == TyreContact::Unilateral, Some(semi), cap)?;
     // The dampers' laws (and a wheel that lifts) make jumps and kinks of their own, which no input lists.
     out.body_acceleration_breaks = None;
     out.seat_acceleration_breaks = None;
