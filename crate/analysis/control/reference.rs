@@ -155,21 +155,25 @@ fn semi_active_transients_follow_the_references_solve_ivp_within_a_thousandth_of
     for (r, (height, delay)) in [(0.05, 0.1), (0.03, 0.1), (0.05, 0.45), (0.03, 0.45)].into_iter().enumerate() {
         wheels.0[r].push(Signal::HalfSine { height, duration: 0.15, delay });
     }
-    // An on-off damper's law is read at every RK4 stage, as the reference's right-hand side is: across
-    // a switch the step is first order, so the step is short enough for a thousandth of the peak.
-    let options = TransientOptions { duration: 3.0, time_step: 1e-4, method: Method::Rk4, wheels, initial_displacement: [0.0; MAX_DOF], initial_velocity: [0.0; MAX_DOF] };
     let semi = |law, switching, gain| Control::SemiActive(SemiActive { law, gain, c_min: 300.0, c_max: 5000.0, switching });
-    for (case, control) in [
-        ("sa_sky_cont", semi(SemiActiveLaw::Skyhook, Switching::Continuous, 3000.0)),
-        ("sa_ground_cont", semi(SemiActiveLaw::Groundhook, Switching::Continuous, 1500.0)),
-        ("passive", Control::Passive),
+    for (case, control, step) in [
+        // A continuous law's clip kinks its force where no step is cut, so RK4 is about second
+        // order across it (1e-4 of the peak at 1 ms, 1e-6 at 0.1 ms): these run at 0.1 ms.
+        ("sa_sky_cont", semi(SemiActiveLaw::Skyhook, Switching::Continuous, 3000.0), 1e-4),
+        ("sa_ground_cont", semi(SemiActiveLaw::Groundhook, Switching::Continuous, 1500.0), 1e-4),
+        ("passive", Control::Passive, 1e-4),
+        // An on-off law is integrated as Filippov's solution, as the reference's is, with every
+        // switch located: RK4 keeps its fourth order (2e-6 of the peak at the page's 1 ms step,
+        // 1e-4 at 2.5 ms, past 1e-3 in force at 5 ms).
+        ("sa_sky_onoff", semi(SemiActiveLaw::Skyhook, Switching::OnOff, 0.0), 1e-3),
+        ("sa_ground_onoff", semi(SemiActiveLaw::Groundhook, Switching::OnOff, 0.0), 1e-3),
     ] {
+        let options = TransientOptions { duration: 3.0, time_step: step, method: Method::Rk4, wheels: wheels.clone(), initial_displacement: [0.0; MAX_DOF], initial_velocity: [0.0; MAX_DOF] };
         let r = transient_record_controlled(&system, &options, TyreContact::Linear, &control).unwrap();
         let t = &r.trajectory;
         let prefix = format!("semi {case} ");
         let rows: Vec<Vec<f64>> = TEXT.lines().filter_map(|l| l.strip_prefix(prefix.as_str())).filter(|rest| !rest.starts_with("peak")).map(|rest| rest.split(' ').map(|v| v.parse().unwrap()).collect()).collect();
         let peaks = lines(&format!("semi {case} peak"))[0].clone();
-        let on_off = matches!(control, Control::SemiActive(SemiActive { switching: Switching::OnOff, .. }));
         // Each coordinate against its own peak in the reference: x3, λ, γ.
         let peak_of = |column: usize| rows.iter().fold(0.0f64, |m, r| m.max(r[column].abs()));
         let (mut worst_x, mut worst_a, mut worst_f) = (0.0f64, 0.0f64, 0.0f64);
@@ -185,14 +189,51 @@ fn semi_active_transients_follow_the_references_solve_ivp_within_a_thousandth_of
                 }
             }
         }
-        eprintln!("{case}: motion {worst_x:e} of its peak, ẍ3 {worst_a:e} m/s², forces {worst_f:e} N");
+        eprintln!("{case} at {step} s: motion {worst_x:e} of its peak, ẍ3 {worst_a:e} m/s², forces {worst_f:e} N");
         let bound = 1e-3;
         assert!(worst_x <= bound, "{case}: the motion is off by {worst_x} of its peak");
-        if !on_off {
-            assert!(worst_a <= 1e-3 * peaks[1], "{case}: ẍ3 off by {worst_a} m/s² of a {} m/s² peak", peaks[1]);
-            if peaks[2] > 0.0 {
-                assert!(worst_f <= 1e-3 * peaks[2], "{case}: forces off by {worst_f} N of a {} N peak", peaks[2]);
+        assert!(worst_a <= 1e-3 * peaks[1], "{case}: ẍ3 off by {worst_a} m/s² of a {} m/s² peak", peaks[1]);
+        if peaks[2] > 0.0 {
+            assert!(worst_f <= 1e-3 * peaks[2], "{case}: forces off by {worst_f} N of a {} N peak", peaks[2]);
+        }
+        if let Control::SemiActive(s @ SemiActive { switching: Switching::OnOff, .. }) = control {
+            on_off_samples_are_off_the_switches_and_slide_where_the_reference_does(&system, &options, &s, case, &rows);
+        }
+    }
+}
+
+/// An on-off run's samples against its switches. At a sample on a switch F and ẍ3 jump, and each
+/// solution holds one one-sided limit (the crate the side it has reached, the reference the side
+/// its piece was on), so such a sample could only be compared with the nearer of the two limits.
+/// Here none is within a microsecond of a switch (the nearest, 7.7 µs), so every sample compares
+/// pointwise; this asserts it, so that a step or a reference that put a sample on a switch fails
+/// here, naming it, rather than as a mismatch in force. At the road's kinks (the bumps' ends, all
+/// samples) only the tyres' damping jumps, which no compared quantity feels unless a groundhook
+/// damper slides across one, its held force then taking the jump (the crate's sample the left
+/// limit, the reference's the bump's closed piece): this asserts that none does. And the crate
+/// slides at as many samples as the reference says it does.
+fn on_off_samples_are_off_the_switches_and_slide_where_the_reference_does(system: &System, options: &TransientOptions, semi: &SemiActive, case: &str, rows: &[Vec<f64>]) {
+    use crate::analysis::transient::contact::DamperState;
+    let (_, record) = crate::analysis::transient::integrate_semi_active(system, options, TyreContact::Linear, semi).unwrap();
+    let switches = &record.damper_switches;
+    let kinks = [0.1, 0.25, 0.45, 0.6];
+    // What corner c does at time t: its last switch at or before t (none before it first moves).
+    let state = |c: usize, t: f64| switches.iter().filter(|s| s.corner == c && s.time <= t).last().map(|s| s.state);
+    let mut sliding = 0;
+    for row in rows {
+        let t = row[0];
+        let nearest = switches.iter().map(|s| (s.time - t).abs()).fold(f64::INFINITY, f64::min);
+        assert!(nearest > 1e-6, "{case}: a damper switches {nearest} s from the sample at {t} s");
+        for c in 0..INPUTS {
+            let now = state(c, t);
+            sliding += usize::from(now == Some(DamperState::Sliding));
+            if kinks.iter().any(|&k| (k - t).abs() < 1e-12) {
+                assert_ne!(now, Some(DamperState::Sliding), "{case}: damper {} slides across the kink at {t} s", c + 1);
             }
         }
     }
+    // The reference's note: "# semi <case>: N of M corner samples on a sliding (Filippov) arc".
+    let note = format!("# semi {case}: ");
+    let expected: usize = TEXT.lines().find_map(|l| l.strip_prefix(note.as_str())).and_then(|rest| rest.split(' ').next()).and_then(|n| n.parse().ok()).unwrap_or_else(|| panic!("{case}: no sliding count in the reference"));
+    assert_eq!(sliding, expected, "{case}: corner samples on a sliding arc");
 }
