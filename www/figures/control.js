@@ -18,8 +18,6 @@ const GRID = Array.from({ length: 300 }, (_, i) => 0.3 * 100 ** (i / 299));
 /** The road input of the frequency responses: both front wheels, 1 cm, in phase. */
 const AMPLITUDE = 0.01;
 const FRONT = { y1: { amplitude: AMPLITUDE }, y2: { amplitude: AMPLITUDE } };
-/** The time-domain ride of a semi-active car: its length and step. */
-const RIDE_RUN = { duration: 30, timeStep: 0.002 };
 
 const KINDS = [
   ["skyhook", "Skyhook (active)"],
@@ -78,12 +76,10 @@ export const computations = {
   controlRide: Object.assign(({ car, view }) => {
     const v = defaults(view);
     const speedMps = v.speedKmh / kmhPerMps;
-    if (linear(v)) {
-      return { spectral: true, passive: car.rideSpectrum({ roadClass: v.roadClass, speedMps }), controlled: car.rideSpectrum({ roadClass: v.roadClass, speedMps, control: controlOf(v) }) };
-    }
-    // A semi-active car has no spectrum: both ride on the same generated road in the time domain.
-    const run = (control) => car.transientResponse({ ...RIDE_RUN, method: "exact", road: { kind: "iso8608", roadClass: v.roadClass, speed: speedMps, seed: 1 }, outputs: [], control }).ride;
-    return { spectral: false, passive: run(undefined), controlled: run(controlOf(v)) };
+    // A semi-active car has no spectrum, and its ride on a random road would take a long nonlinear
+    // run: the table then compares the speed bump's runs (controlBump) instead.
+    if (!linear(v)) return null;
+    return { spectral: true, passive: car.rideSpectrum({ roadClass: v.roadClass, speedMps }), controlled: car.rideSpectrum({ roadClass: v.roadClass, speedMps, control: controlOf(v) }) };
   }, { deferred: true }),
   controlPoles: ({ car, view }) => (linear(view) ? { passive: car.dampedModes(), controlled: car.dampedModes({ control: controlOf(view) }) } : null),
   controlQuarter: ({ car, view }) => {
@@ -261,9 +257,11 @@ function rideTable(ride, view) {
     lines = [["Wk-weighted RMS acceleration a_w", "m/s²", 1, p.aw, c.aw], ["Largest RMS suspension travel", "mm", 1000, p.travel, c.travel],
       ["Largest RMS damper force", "N", 1, null, c.force], ["Mean damper power (dissipated: negative)", "W", 1, null, c.power]];
   }
-  const how = ride.spectral ? "exact, from the spectra" : `one ${RIDE_RUN.duration} s run on the same generated road (a semi-active car is nonlinear and has no spectrum)`;
+  const caption = ride.spectral
+    ? `Ride on an ISO 8608 class ${view.roadClass} road at ${fixed(view.speedKmh, 0)} km/h, exact, from the spectra`
+    : "Over the speed bump above: a semi-active car is nonlinear, so it has no spectrum, and its ride on a random road would take a long nonlinear run (RMS values over the bump's run)";
   return el("table", { class: "data wrap" },
-    el("caption", { class: "caption", style: { "text-align": "left" } }, `Ride on an ISO 8608 class ${view.roadClass} road at ${fixed(view.speedKmh, 0)} km/h: ${how}`),
+    el("caption", { class: "caption", style: { "text-align": "left" } }, caption),
     el("thead", {}, el("tr", {}, ...["Measure", "Passive", "Controlled", "Change"].map((h) => el("th", { scope: "col" }, h)))),
     el("tbody", {}, lines.map((line) => row(...line))));
 }
@@ -326,7 +324,7 @@ export function mount(container, ctx) {
   root.append(controls.box, explain, message,
     el("h3", {}, "Frequency response, passive and controlled"), frfNote, frfGrid, el("div", { class: "toolbar" }, csvButton),
     el("h3", {}, "Over a speed bump"), bumpGrid,
-    el("h3", {}, "On a rough road"), rideHost,
+    el("h3", {}, "Ride measures, passive and controlled"), rideHost,
     el("h3", {}, "The closed loop's poles"), polesHost,
     el("h3", {}, "What no controller can change"), quarterNote, quarterGrid);
   container.append(root);
@@ -385,8 +383,9 @@ export function mount(container, ctx) {
       drawFrf(results.controlFrf, results.modes);
     }
     if (results.controlBump) drawBump(results.controlBump);
-    if (results.controlRide && !results.pending?.controlRide) rideHost.replaceChildren(rideTable(results.controlRide, view));
-    else if (!results.controlRide) rideHost.replaceChildren(el("p", { class: "note" }, "The ride follows once the input settles."));
+    if (!linear(view) && results.controlBump) rideHost.replaceChildren(rideTable({ spectral: false, passive: results.controlBump.passive.ride, controlled: results.controlBump.controlled.ride }, view));
+    else if (linear(view) && results.controlRide && !results.pending?.controlRide) rideHost.replaceChildren(rideTable(results.controlRide, view));
+    else if (linear(view)) rideHost.replaceChildren(el("p", { class: "note" }, "The ride follows once the input settles."));
     polesHost.replaceChildren(results.controlPoles ? polesTable(results.controlPoles, results.modes) : el("p", { class: "note" }, "A semi-active car is nonlinear: it has no poles."));
     if (results.controlQuarter) drawQuarter(results.controlQuarter);
   }
