@@ -473,6 +473,25 @@ pub fn road_analysis(value: &Value) -> Result<(Vec<f64>, Vec<f64>, Option<Vec<f6
     Ok((distance, left, profile_series(&f, "right")?))
 }
 
+/// `trackCoherence`'s input `{ wavenumber, trackWidth, coherence? }`: the wavenumbers (cycles/m,
+/// finite, ≥ 0), the track width b (m) and the coherence model (Chrono's class C preset without it).
+pub fn track_coherence(value: &Value) -> Result<(Vec<f64>, f64, Coherence), ModelError> {
+    let f = Fields::new(value, "", &["wavenumber", "trackWidth", "coherence"])?;
+    let given = f.get("wavenumber");
+    if given.is_absent() {
+        return Err(ModelError::option("wavenumber", "missing", "an array of wavenumbers, cycles/m"));
+    }
+    let wavenumber = numbers(given, "wavenumber", crate::inputs::profile::MAX_PROFILE_POINTS, "wavenumbers")?;
+    if let Some((i, n)) = wavenumber.iter().enumerate().find(|(_, n)| !(n.is_finite() && **n >= 0.0)) {
+        return Err(ModelError::option(format!("wavenumber[{i}]"), *n, "a wavenumber ≥ 0, cycles/m"));
+    }
+    let track_width = f.number("trackWidth")?;
+    if !(track_width.is_finite() && track_width > 0.0 && track_width <= 100.0) {
+        return Err(ModelError::option("trackWidth", track_width, "a track width b > 0 and ≤ 100 m (the paper's car: 2B = 1.5 m)"));
+    }
+    Ok((wavenumber, track_width, coherence(f.get("coherence"), "coherence")?))
+}
+
 /// `initial: { displacement?: [n], velocity?: [n] }`, one number per coordinate of the car (7, or
 /// 8 with the seat).
 fn initial(value: &Value, n: usize) -> Result<([f64; MAX_DOF], [f64; MAX_DOF]), ModelError> {
@@ -821,6 +840,16 @@ mod tests {
         assert_eq!(ride_spectrum(&ride(&[("tracks", text("coherent"))])).unwrap().0.tracks, TrackModel::Coherent(Coherence::default()));
         assert_eq!(field_of(ride_spectrum(&ride(&[("tracks", text("coherent")), ("coherence", record(&[("omegaP", n(2.0)), ("p", n(1.0)), ("a", n(f64::INFINITY))]))])).unwrap_err()), "coherence.a");
         assert_eq!(field_of(ride_vs_speed(&record(&[("roadClass", text("C")), ("speedsMps", list(&[10.0])), ("tracks", text("identical")), ("coherence", record(&[]))])).unwrap_err()), "coherence");
+        // trackCoherence's input.
+        let widths = |b: f64| record(&[("wavenumber", list(&[0.0, 0.1, 1.0])), ("trackWidth", n(b))]);
+        let (wn, b, c) = track_coherence(&widths(1.5)).unwrap();
+        assert_eq!((wn, b, c), (vec![0.0, 0.1, 1.0], 1.5, Coherence::default()));
+        assert_eq!(field_of(track_coherence(&widths(0.0)).unwrap_err()), "trackWidth");
+        assert_eq!(field_of(track_coherence(&record(&[("wavenumber", list(&[0.1, -1.0])), ("trackWidth", n(1.5))])).unwrap_err()), "wavenumber[1]");
+        assert_eq!(field_of(track_coherence(&record(&[("trackWidth", n(1.5))])).unwrap_err()), "wavenumber");
+        let preset = record(&[("wavenumber", list(&[0.1])), ("trackWidth", n(1.5)), ("coherence", record(&[("preset", text("E"))]))]);
+        assert_eq!(track_coherence(&preset).unwrap().2, Coherence::preset('E').unwrap());
+        assert_eq!(field_of(track_coherence(&record(&[("wavenumber", list(&[0.1])), ("trackWidth", n(1.5)), ("coherence", record(&[("preset", text("F"))]))])).unwrap_err()), "coherence.preset");
         // roadAnalysis's input.
         assert_eq!(field_of(road_analysis(&record(&[("distance", list(&distance))])).unwrap_err()), "left");
         assert_eq!(field_of(road_analysis(&record(&[("distance", list(&distance)), ("left", flat.clone()), ("rigth", flat.clone())])).unwrap_err()), "rigth");

@@ -221,6 +221,16 @@ pub fn road_analysis(r: &RoadAnalysis) -> Out<'_> {
     ])
 }
 
+/// `trackCoherence`'s result: `{ wavenumber, coherence, squared }`, γ and γ² at each wavenumber.
+pub fn track_coherence<'a>(wavenumber: &'a [f64], coherence: Vec<f64>) -> Out<'a> {
+    let squared: Vec<f64> = coherence.iter().map(|g| g * g).collect();
+    Out::Record(vec![
+        field("wavenumber", series(wavenumber)),
+        field("coherence", Out::Series(Cow::Owned(coherence))),
+        field("squared", Out::Series(Cow::Owned(squared))),
+    ])
+}
+
 /// The series of a transient result, in its order: the names its `outputs` option takes.
 pub const TRANSIENT_SERIES: [&str; 15] = [
     "time",

@@ -103,10 +103,32 @@ pub struct CoherencePreset {
     pub w: f64,
 }
 
-/// What the road inputs offer: the tracks' relations and the coherence model's presets.
+/// One ISO 8608 road class: its geometric mean Gd(n0) and the bounds a factor 2 either side.
+#[derive(Debug, Clone, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct RoadClassInfo {
+    /// The class, "A".."H".
+    pub class: String,
+    /// The geometric mean Gd(n0), m³.
+    pub gd0: f64,
+    /// The lower bound, half the mean, m³ (`roadAnalysis` puts anything below B's lower bound in A).
+    pub lower: f64,
+    /// The upper bound, twice the mean, m³ (`roadAnalysis` puts anything above G's upper bound in H).
+    pub upper: f64,
+}
+
+/// What the road inputs offer: the ISO 8608 classes, the tracks' relations and the coherence model's presets.
 #[derive(Debug, Clone, Serialize)]
 #[serde(rename_all = "camelCase")]
 pub struct RoadInfo {
+    /// ISO 8608's classes A–H by their Gd(n0).
+    pub classes: Vec<RoadClassInfo>,
+    /// The reference wavenumber n0 of Gd(n0), cycles/m.
+    pub n0: f64,
+    /// The classes' waviness w, Gd(n) = Gd(n0)·(n/n0)^−w.
+    pub waviness: f64,
+    /// ISO 8608's fitting range and the band generated roads cover, cycles/m.
+    pub band: [f64; 2],
     /// The names `tracks` takes.
     pub track_models: [&'static str; 3],
     /// The coherence presets, classes A–E.
@@ -185,6 +207,13 @@ pub fn model_info() -> ModelInfo {
         paper_table: PAPER_TABLE.iter().map(|&(id, frequency_hz)| PaperRow { id, frequency_hz }).collect(),
         paper_frequencies: PaperFrequencies { group1: of_group("1."), group2: of_group("2.") },
         roads: RoadInfo {
+            classes: "ABCDEFGH"
+                .chars()
+                .filter_map(|class| crate::inputs::road::class_gd0(class).ok().map(|gd0| RoadClassInfo { class: class.to_string(), gd0, lower: gd0 / 2.0, upper: gd0 * 2.0 }))
+                .collect(),
+            n0: crate::inputs::road::N0,
+            waviness: crate::inputs::road::WAVINESS,
+            band: [crate::inputs::road::BAND.0, crate::inputs::road::BAND.1],
             track_models: ["independent", "identical", "coherent"],
             coherence_presets: crate::inputs::road::COHERENCE_PRESETS
                 .iter()
@@ -291,6 +320,15 @@ mod tests {
         let default = crate::inputs::road::Coherence::default();
         assert_eq!(crate::inputs::road::Coherence::preset(roads.default_coherence.chars().next().unwrap()), Some(default));
         assert_eq!(roads.track_models, ["independent", "identical", "coherent"]);
+        // ISO 8608's classes: 16e-6 m³ for A, four times more per class, bounds a factor 2 either side,
+        // and the class roadAnalysis gives each mean is its own.
+        let classes: Vec<(String, f64)> = roads.classes.iter().map(|c| (c.class.clone(), c.gd0)).collect();
+        assert_eq!(classes, [("A", 16.0), ("B", 64.0), ("C", 256.0), ("D", 1024.0), ("E", 4096.0), ("F", 16384.0), ("G", 65536.0), ("H", 262144.0)].map(|(c, g)| (c.to_string(), g * 1e-6)));
+        for c in &roads.classes {
+            assert_eq!((c.lower, c.upper), (c.gd0 / 2.0, c.gd0 * 2.0));
+            assert_eq!(crate::measures::road_rating::road_class(c.gd0).to_string(), c.class);
+        }
+        assert_eq!((roads.n0, roads.waviness), (0.1, 2.0));
     }
 
     #[test]

@@ -313,6 +313,15 @@ pub fn road_analysis(profile: JsValue) -> JsResult {
     Ok(out_to_js(&output::road_analysis(&r)))
 }
 
+/// The coherence model's γ (and γ²) against wavenumber for a track width, no car needed.
+#[cfg(feature = "solver")]
+#[wasm_bindgen(js_name = trackCoherence)]
+pub fn track_coherence(options: JsValue) -> JsResult {
+    let (wavenumber, track_width, model) = read::track_coherence(&super::options(&options)?).map_err(js_error)?;
+    let coherence = wavenumber.iter().map(|&n| model.at(n, track_width)).collect();
+    Ok(out_to_js(&output::track_coherence(&wavenumber, coherence)))
+}
+
 /// M, C, K, Ky, Cy of M q̈ + C q̇ + K q = Ky y + Cy ẏ, numeric, with the groups (the symbolic
 /// entries are `symbolicMatrices` in the text module).
 #[wasm_bindgen(js_name = systemMatrices)]

@@ -113,3 +113,27 @@ test("on the first-view module only its results are computed; the rest wait for 
   assert.deepEqual(seen.at(-1), ["modes of SolverCar 2", "frf of SolverCar 2"]);
   assert.deepEqual(built, ["first", "solver", "solver"], "no first-view car is built once the solver is there");
 });
+
+test("an analysis that needs no car gets the solver module itself, waits for it, and a constant one is not redone for a new car", () => {
+  let rated = 0;
+  const first = { Car: StandInCar };
+  const solver = { Car: StandInCar, rate: (data) => { rated += 1; return `rated ${data}`; } };
+  const scheduler = new Scheduler({ solver: first, loadSolver: () => {}, model: {} });
+  const seen = [];
+  const figure = {
+    needs: ["rating"],
+    computations: { rating: Object.assign(({ solver: module, view }) => module.rate(view.data), { constant: true }) },
+    mount: () => ({ update: (results) => seen.push(results.rating) }),
+  };
+  assert.equal(scheduler.setCar({ k2: 1 }), null);
+  const view = { data: "profile 1" };
+  scheduler.add("panel", figure, { dataset: {} }, { view });
+  runFrames();
+  assert.equal(seen.at(-1), undefined, "not on the first-view module, which has no such analysis");
+  scheduler.setSolver(solver);
+  runFrames();
+  assert.equal(seen.at(-1), "rated profile 1", "computed by the solver module once it is there");
+  assert.equal(scheduler.setCar({ k2: 2 }), null);
+  runFrames();
+  assert.equal(rated, 1, "a constant analysis is not redone for a new car");
+});

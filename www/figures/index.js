@@ -12,6 +12,7 @@ export const FIGURES = {
   road: () => import("./road.js"),
   transient: () => import("./transient.js"),
   ride: () => import("./ride.js"),
+  profile: () => import("./profile.js"),
   design: () => import("./design.js"),
   control: () => import("./control.js"),
   builder: () => import("./builder.js"),

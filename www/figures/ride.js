@@ -38,6 +38,9 @@ function defaults(view) {
 
 const roadOptions = (view) => ({ roadClass: view.roadClass, tracks: view.tracks });
 
+/** What each of the model's track relations (modelInfo().roads.trackModels) is called on the buttons. */
+const TRACK_LABELS = { independent: "Independent tracks", identical: "Same road both sides", coherent: "Coherent tracks" };
+
 /** This figure's results: the spectrum at the chosen speed, the sweep, and the time-domain check. */
 export const computations = {
   ride: ({ car, view }) => car.rideSpectrum({ ...roadOptions(defaults(view)), speedMps: view.speedKmh / kmhPerMps }),
@@ -45,21 +48,23 @@ export const computations = {
   rideCheck: Object.assign(({ car, view, get }) => {
     const v = defaults(view);
     const speed = v.speedKmh / kmhPerMps;
-    const run = car.transientResponse({ duration: CHECK_DURATION, timeStep: CHECK_STEP, method: "exact", road: { kind: "iso8608", roadClass: v.roadClass, speed, seed: 1 }, outputs: [] }); // the ride measures only
-    // The same measures in the frequency domain, on independent tracks (as the generated road has)
-    // and over the band of frequencies the generated road covers at this speed.
-    const spectrum = car.rideSpectrum({ roadClass: v.roadClass, tracks: "independent", speedMps: speed, bandHz: get("ride").generatedRoadBandHz });
-    return { ride: run.ride, spectrum, speed, roadClass: v.roadClass };
+    // A generated road whose tracks relate as the spectrum's do, and the same measures in the
+    // frequency domain over the band of frequencies the generated road covers at this speed.
+    const run = car.transientResponse({ duration: CHECK_DURATION, timeStep: CHECK_STEP, method: "exact", road: { kind: "iso8608", roadClass: v.roadClass, speed, seed: 1, tracks: v.tracks }, outputs: [] }); // the ride measures only
+    const spectrum = car.rideSpectrum({ roadClass: v.roadClass, tracks: v.tracks, speedMps: speed, bandHz: get("ride").generatedRoadBandHz });
+    return { ride: run.ride, spectrum, speed, roadClass: v.roadClass, tracks: v.tracks };
   }, { deferred: true }),
 };
 
-/** The link keys this figure owns. */
-export const viewKeys = {
-  rideclass: { rule: { values: ROAD_CLASSES }, get: (view) => view.roadClass, set: (view, v) => { view.roadClass = v; }, fallback: "C" },
-  ridekmh: { rule: { number: true, min: 1, max: 700 }, get: (view) => view.speedKmh, set: (view, v) => { view.speedKmh = v; }, fallback: 72 },
-  ridetracks: { rule: { values: ["independent", "identical"] }, get: (view) => view.tracks, set: (view, v) => { view.tracks = v; }, fallback: "independent" },
-  rideq: { rule: { values: QUANTITIES.map(([v]) => v) }, get: (view) => view.quantity, set: (view, v) => { view.quantity = v; }, fallback: "acceleration" },
-};
+/** The link keys this figure owns; the tracks' relations are the model's. */
+export function viewKeys(model) {
+  return {
+    rideclass: { rule: { values: ROAD_CLASSES }, get: (view) => view.roadClass, set: (view, v) => { view.roadClass = v; }, fallback: "C" },
+    ridekmh: { rule: { number: true, min: 1, max: 700 }, get: (view) => view.speedKmh, set: (view, v) => { view.speedKmh = v; }, fallback: 72 },
+    ridetracks: { rule: { values: [...model.info.roads.trackModels] }, get: (view) => view.tracks, set: (view, v) => { view.tracks = v; }, fallback: "independent" },
+    rideq: { rule: { values: QUANTITIES.map(([v]) => v) }, get: (view) => view.quantity, set: (view, v) => { view.quantity = v; }, fallback: "acceleration" },
+  };
+}
 
 /** ∫ y dx by the trapezoid rule on the grid (for the cross-check's error estimate). */
 function trapezoid(x, y) {
@@ -77,6 +82,14 @@ function rmsScatter(frequency, psd, duration) {
   const mean = trapezoid(frequency, psd);
   const square = trapezoid(frequency, Array.from(psd, (s) => s * s));
   return mean > 0 ? 0.5 * Math.sqrt(square / duration) / mean : 0;
+}
+
+/** What the tracks' relation does to the roll input, in a sentence. */
+function tracksSentence(tracks, preset) {
+  const roll = "Long waves lift both sides together, short ones do not: the roll input falls as the coherence rises, from independent tracks (the most roll) to the same road both sides (none).";
+  if (tracks === "coherent") return `Coherent tracks share their long waves and not their short ones, by Project Chrono's coherence model (class ${preset} preset) for this car's track width. ${roll}`;
+  if (tracks === "identical") return `The same road under both sides lifts both wheels of an axle together: it excites no roll. ${roll}`;
+  return `Independent tracks are unrelated: a wave under one side meets none under the other, which rolls the car most. ${roll}`;
 }
 
 /** Mount the panel. */
@@ -108,11 +121,14 @@ export function mount(container, ctx) {
   speed.addEventListener("keydown", (event) => { if (event.key === "Enter") setSpeed(Number(speed.value), true); });
   speedSlider.addEventListener("input", () => setSpeed(Number(speedSlider.value), false));
 
-  const trackButtons = [["independent", "Independent tracks"], ["identical", "Same road both sides"]].map(([value, label]) => {
+  const { trackModels, defaultCoherence } = model.info.roads;
+  const trackButtons = trackModels.map((value) => {
+    const label = value === "coherent" ? `${TRACK_LABELS[value]} (class ${defaultCoherence} preset)` : TRACK_LABELS[value] ?? value;
     const button = el("button", { type: "button", "aria-pressed": "false" }, label);
     button.addEventListener("click", () => ctx.setView({ tracks: value }));
     return [value, button];
   });
+  const tracksNote = el("p", { class: "note ride-tracks-note" });
   const quantityId = uid("rideq");
   const quantitySelect = el("select", { id: quantityId }, QUANTITIES.map(([value, label]) => el("option", { value }, label)));
   quantitySelect.addEventListener("change", () => ctx.setView({ quantity: quantitySelect.value }));
@@ -145,7 +161,7 @@ export function mount(container, ctx) {
   });
   const checkHost = el("div", { class: "table-wrap" });
   const checkNote = el("p", { class: "note" });
-  root.append(explain, message, grid, el("div", { class: "toolbar" }, csvButton), tableHost,
+  root.append(explain, tracksNote, message, grid, el("div", { class: "toolbar" }, csvButton), tableHost,
     el("h3", {}, "The same measures against speed"), sweepGrid,
     el("h3", {}, "Cross-check in the time domain"), checkNote, checkHost);
   container.append(root);
@@ -245,7 +261,7 @@ export function mount(container, ctx) {
       lines.push([`Suspension travel, ${w.short}`, ride.suspensionTravelRms[i], spectrum.rms.suspensionTravel[w.name], scatter(spectrum.psd.suspensionTravel[w.name]), "mm", 1000]);
     });
     checkHost.replaceChildren(el("table", { class: "data wrap ride-check" },
-      el("caption", { class: "caption", style: { "text-align": "left" } }, `A ${CHECK_DURATION} s run of the transient solver on a class ${check.roadClass} road at ${fixed(check.speed * kmhPerMps, 0)} km/h (exact method, ${CHECK_STEP * 1000} ms step), beside the spectrum of independent tracks over the band the generated road covers (${sig(spectrum.band[0], 3)}–${sig(spectrum.band[1], 3)} Hz)`),
+      el("caption", { class: "caption", style: { "text-align": "left" } }, `A ${CHECK_DURATION} s run of the transient solver on a class ${check.roadClass} road at ${fixed(check.speed * kmhPerMps, 0)} km/h (exact method, ${CHECK_STEP * 1000} ms step), beside the spectrum of the same tracks (${TRACK_LABELS[check.tracks]?.toLowerCase() ?? check.tracks}) over the band the generated road covers (${sig(spectrum.band[0], 3)}–${sig(spectrum.band[1], 3)} Hz)`),
       el("thead", {}, el("tr", {}, ...["Measure", "Time domain", "Spectral", "Difference", "Expected scatter (1σ)"].map((h) => el("th", { scope: "col" }, h)))),
       el("tbody", {}, lines.map(([label, time, spectral, sigma, unit, scale]) => el("tr", {},
         el("th", { scope: "row" }, label),
@@ -281,6 +297,7 @@ export function mount(container, ctx) {
     speedError.textContent = view.errors.speed || "";
     speed.setAttribute("aria-invalid", String(Boolean(view.errors.speed)));
     for (const [value, button] of trackButtons) button.setAttribute("aria-pressed", String(view.tracks === value));
+    tracksNote.textContent = tracksSentence(view.tracks, defaultCoherence);
     const refused = results.errors.ride || results.errors.rideSpeed;
     message.textContent = refused ? `The solver refused these settings: ${refused}. The panel shows the last good result.` : "";
     if (results.ride) {

@@ -12,6 +12,8 @@ import {
   SIGNAL_FIELDS, ROAD_CLASSES, SIGNAL_RULE, BUMP_RULE, ISO_RULE, defaultSignals, defaultBump, defaultIso,
   signalToList, signalFromList, bumpToList, bumpFromList, isoToList, isoFromList,
 } from "../lib/signals.js";
+import { ensureProfile, onProfileChange, currentProfile, stretch } from "../lib/profiles.js";
+import { profileSource } from "./profile-source.js";
 
 export const id = "transient";
 /** It reports its own refusals at their fields, so the page's status line does not repeat them. */
@@ -34,12 +36,22 @@ function defaults(ui, model) {
   ui.signals ??= defaultSignals(model.wheelNames);
   ui.bump ??= defaultBump();
   ui.iso ??= defaultIso();
+  ui.drive ??= defaultDrive();
+  ui.profile ??= currentProfile();
   ui.errors ??= {};
   return ui;
 }
 
-/** The options passed to transientResponse for the current settings. */
-export function transientOptions(view, model) {
+/** A profile driven in the composer: its speed (the profile is the page's, lib/profiles.js). */
+const defaultDrive = () => ({ speedKmh: 72 });
+const usesProfile = (ui) => ui.caseId === "custom" && ui.source === "profile";
+
+/**
+ * The options passed to transientResponse for the current settings; null while a profile the run
+ * drives over is still loading. With the car's `params`, a long profile is cut to the stretch the
+ * run drives (a million points need not cross into the solver for every run).
+ */
+export function transientOptions(view, model, params = null) {
   const ui = defaults(view, model);
   const common = { duration: ui.duration, timeStep: ui.timeStep, method: ui.method, tyreContact: ui.tyreContact };
   if (ui.caseId !== "custom") {
@@ -52,6 +64,16 @@ export function transientOptions(view, model) {
   }
   if (ui.source === "iso") {
     return { ...common, wheels: {}, road: { kind: "iso8608", roadClass: ui.iso.roadClass, speed: ui.iso.speedKmh / kmhPerMps, seed: ui.iso.seed } };
+  }
+  if (ui.source === "profile") {
+    const { profile } = ui;
+    if (!profile) return null;
+    const speed = ui.drive.speedKmh / kmhPerMps;
+    // The front wheels cover speed·duration, the rear ones a wheelbase behind; a profile too short
+    // for the run goes whole, so that the solver's refusal names its real length.
+    const needed = params ? speed * ui.duration + params.L1 + params.L2 + 1 : Infinity;
+    const part = needed < profile.length ? stretch(profile, 0, needed) : profile;
+    return { ...common, wheels: {}, road: { kind: "profile", distance: part.distance, left: part.left, ...(part.right ? { right: part.right } : {}), speed } };
   }
   const wheels = {};
   for (const wheel of model.wheelNames) {
@@ -66,7 +88,10 @@ export function transientOptions(view, model) {
 
 /** This figure's own result: the run for the chosen input. */
 export const computations = {
-  transient: ({ car, view, model }) => car.transientResponse(transientOptions(view, model)),
+  transient: ({ car, view, model, params }) => {
+    const options = transientOptions(view, model, params);
+    return options ? car.transientResponse(options) : undefined; // a profile still loading: the last run stays
+  },
 };
 
 /**
@@ -83,7 +108,8 @@ export function viewKeys(model) {
     contact: { rule: { values: ["linear", "unilateral"] }, get: (view) => view.tyreContact, set: (view, v) => { view.tyreContact = v; }, fallback: "linear" },
     T: { rule: { number: true, min: 0.01, max: 120 }, get: (view) => view.duration, set: (view, v) => { view.duration = v; }, fallback: (view) => caseOf(view)?.options.duration ?? 4 },
     dt: { rule: { number: true, min: 1e-5, max: 1 }, get: (view) => view.timeStep, set: (view, v) => { view.timeStep = v; }, fallback: (view) => caseOf(view)?.options.timeStep ?? 0.001 },
-    input: { rule: { values: ["wheels", "bump", "iso"] }, get: (view) => (composed(view) ? view.source : undefined), set: (view, v) => { view.source = v; }, fallback: "wheels" },
+    input: { rule: { values: ["wheels", "bump", "iso", "profile"] }, get: (view) => (composed(view) ? view.source : undefined), set: (view, v) => { view.source = v; }, fallback: "wheels" },
+    profile: { rule: { number: true, min: 1, max: 720 }, get: (view) => (composed(view, "profile") && view.drive ? view.drive.speedKmh : undefined), set: (view, v) => { view.drive = { speedKmh: v }; }, fallback: defaultDrive().speedKmh },
     bump: { rule: BUMP_RULE, get: (view) => (composed(view, "bump") && view.bump ? bumpToList(view.bump) : undefined), set: (view, v) => { view.bump = bumpFromList(v); }, fallback: bumpToList(defaultBump()) },
     iso: { rule: ISO_RULE, get: (view) => (composed(view, "iso") && view.iso ? isoToList(view.iso) : undefined), set: (view, v) => { view.iso = isoFromList(v); }, fallback: isoToList(defaultIso()) },
     ...Object.fromEntries(model.wheelNames.map((wheel) => [wheel, {
@@ -152,7 +178,9 @@ function downloadCsv(r, model, options, params) {
   for (const s of Object.keys(r.suspensionTravel)) columns.push({ name: `${s}_travel_m`, values: r.suspensionTravel[s] });
   for (const f of Object.keys(r.tyreLoad)) columns.push({ name: `${f}_tyre_load_N`, values: r.tyreLoad[f] });
   columns.push({ name: "energy_J", values: r.energy });
-  download("fullcar-transient.csv", toCsv(columns, [`Full-car model, transient response: ${JSON.stringify(options)}`, parameterComment(params)]));
+  // A profile's series are summarised, not written out (they may hold a million points).
+  const summary = JSON.stringify(options, (key, value) => (ArrayBuffer.isView(value) ? `${value.length} points` : value));
+  download("fullcar-transient.csv", toCsv(columns, [`Full-car model, transient response: ${summary}`, parameterComment(params)]));
 }
 
 /** The wheels' lift-offs and touch-downs of a run whose tyres could lift, as a list. */
@@ -291,6 +319,12 @@ function isoControls(ui, numberField, menus, invalidate) {
     numberField("road.seed", "Random seed", "", () => ui.iso.seed, (v) => { ui.iso.seed = v; }, { min: 0, integer: true }).node);
 }
 
+/** A road profile driven over (the page's profile: the ready one or a file): where it comes from and the speed. */
+function profileControls(ui, numberField, source) {
+  return el("div", {}, source.node,
+    el("div", { class: "controls" }, numberField("road.speed", "Speed", "km/h", () => ui.drive.speedKmh, (v) => { ui.drive.speedKmh = v; }, { min: 1, max: 720 }).node));
+}
+
 /** Mount the figure. */
 export function mount(container, ctx) {
   const { model } = ctx;
@@ -363,7 +397,7 @@ export function mount(container, ctx) {
     composer.replaceChildren();
     for (const key of [...fieldInputs.keys()]) if (key !== "duration" && key !== "timeStep") fieldInputs.delete(key);
     if (ui.caseId !== "custom") return;
-    const sourceButtons = [["wheels", "Signals per wheel"], ["bump", "Road bump"], ["iso", "Random road (ISO 8608)"]].map(([value, label]) => {
+    const sourceButtons = [["wheels", "Signals per wheel"], ["bump", "Road bump"], ["iso", "Random road (ISO 8608)"], ["profile", "Road profile"]].map(([value, label]) => {
       const button = el("button", { type: "button", "aria-pressed": String(ui.source === value) }, label);
       button.addEventListener("click", () => { ui.source = value; ui.errors = {}; rebuildComposer(); invalidate(); });
       return button;
@@ -375,8 +409,22 @@ export function mount(container, ctx) {
     };
     if (ui.source === "wheels") composer.append(wheelSignals(model, ui, numberField, rebuild));
     else if (ui.source === "bump") composer.append(bumpControls(ui, numberField, menus, invalidate));
+    else if (ui.source === "profile") composer.append(profileControls(ui, numberField, source));
     else composer.append(isoControls(ui, numberField, menus, invalidate));
   }
+  // The page's road profile: the composer shows it, the run drives it; the ready one loads when first asked for.
+  const source = profileSource();
+  const stopProfile = onProfileChange((profile) => {
+    if (usesProfile(ui)) ctx.setView({ profile });
+    else ui.profile = profile; // for when the profile input is chosen
+  });
+  let asked = false; // the ready profile is asked for once (a failure is said, not retried on every redraw)
+  const wantProfile = () => {
+    if (!usesProfile(ui) || ui.profile || asked) return;
+    asked = true;
+    ensureProfile().then((profile) => { if (ui.profile !== profile) ctx.setView({ profile }); })
+      .catch((failure) => source.fail(`The ready profile could not be loaded: ${failure?.message ?? failure}. Choose a file instead.`));
+  };
   rebuildComposer();
 
   // Plots.
@@ -404,7 +452,9 @@ export function mount(container, ctx) {
     if (caseSelect.value !== ui.caseId) caseSelect.value = ui.caseId;
     if (builtShape !== composerShape()) rebuildComposer();
     for (const [menu, value] of menus) if (menu.value !== value()) menu.value = value();
-    explanation.textContent = preset ? preset.explanation : "Compose the input: a signal under each wheel, a bump the car drives over, or a random road.";
+    explanation.textContent = preset ? preset.explanation : "Compose the input: a signal under each wheel, a bump the car drives over, a random road, or a road profile (the ready one or your own file).";
+    wantProfile();
+    if (usesProfile(ui)) source.update(ui.profile);
     for (const [value, button] of methodButtons) button.setAttribute("aria-pressed", String(ui.method === value));
     for (const [value, button] of contactButtons) button.setAttribute("aria-pressed", String(ui.tyreContact === value));
     for (const [path, { input, error, get }] of fieldInputs) {
@@ -436,6 +486,7 @@ export function mount(container, ctx) {
   return {
     update,
     destroy() {
+      stopProfile();
       for (const { plot } of plots) plot.destroy();
       root.remove();
     },

@@ -111,7 +111,7 @@ const FONT = "system-ui, -apple-system, 'Segoe UI', Roboto, Arial, sans-serif";
 const colour = (c, fallback = "#333") => (typeof c === "string" && c.startsWith("--") ? cssColor(c) || fallback : c || fallback);
 
 /** One uPlot chart as SVG: the plot area's lines, markers, both axes' ticks and labels, and the legend. */
-function plotGroup({ chart, config }, title) {
+function plotGroup({ chart, config }, title, { bandOutline, bandLabelAt }) {
   const g = svg("g");
   const ratio = chart.ctx.canvas.width / chart.width || 1;
   const left = chart.bbox.left / ratio;
@@ -148,6 +148,18 @@ function plotGroup({ chart, config }, title) {
   if (config.xLabel) plot.append(svg("text", { x: left + width / 2, y: top + height + 34, "text-anchor": "middle", "font-size": 12, fill: fg, "font-family": FONT, class: "axis-label x" }, config.xLabel));
   if (config.yLabel) plot.append(svg("text", { x: 0, y: 0, transform: `translate(12 ${top + height / 2}) rotate(-90)`, "text-anchor": "middle", "font-size": 12, fill: fg, "font-family": FONT, class: "axis-label y" }, config.yLabel));
   const lines = svg("g", { "clip-path": `url(#${clipId})` });
+  // Shaded bands (the road classes), under the lines, as the page draws them.
+  const logY = chart.scales.y?.distr === 3;
+  for (const band of config.bands ?? []) {
+    const points = bandOutline(chart, band).filter(([, lower, upper]) => !logY || (lower > 0 && upper > 0));
+    if (points.length < 2) continue;
+    const at = (x, y) => `${(left + chart.valToPos(x, "x")).toFixed(2)} ${(top + chart.valToPos(y, "y")).toFixed(2)}`;
+    const outline = [...points.map(([x, , upper]) => at(x, upper)), ...[...points].reverse().map(([x, lower]) => at(x, lower))];
+    lines.append(svg("path", { d: `M${outline.join("L")}Z`, fill: colour(band.color, muted), "fill-opacity": band.alpha ?? 0.08, stroke: "none" }));
+    const toPixel = (x, y) => ({ x: left + chart.valToPos(x, "x"), y: top + chart.valToPos(y, "y") });
+    const label = band.label ? bandLabelAt(points, logY, toPixel, (y) => y > top + 8 && y < top + height - 6) : null;
+    if (label) lines.append(svg("text", { x: label.x, y: label.y + 4, "text-anchor": "end", "font-size": 11, fill: muted, "font-family": FONT, class: "band" }, band.label));
+  }
   const xs = chart.data[0];
   chart.series.forEach((series, index) => {
     if (index === 0 || series.show === false) return;
@@ -223,7 +235,8 @@ function canvasGroup(canvas) {
 
 /** The panel's figure as an SVG document: its title, then each plot, canvas and table in page order. */
 export async function figureSvg(section, { subtitle = "" } = {}) {
-  const { plotOf } = await import("./plot.js");
+  const plots = await import("./plot.js"); // loaded with the first plot
+  const { plotOf } = plots;
   const host = section.querySelector(".figure-host") ?? section;
   const parts = [];
   const seen = new Set();
@@ -231,7 +244,7 @@ export async function figureSvg(section, { subtitle = "" } = {}) {
     if ([...seen].some((done) => done.contains(node)) || node.closest("[hidden]") || node.getClientRects().length === 0) continue;
     const entry = node.classList.contains("plot") ? plotOf(node) : null;
     if (entry?.chart) {
-      parts.push(plotGroup(entry, node.getAttribute("aria-label")));
+      parts.push(plotGroup(entry, node.getAttribute("aria-label"), plots));
       seen.add(node);
     } else if (node.tagName === "CANVAS" && !node.closest(".plot")) {
       parts.push(canvasGroup(node));

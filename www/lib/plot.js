@@ -120,6 +120,71 @@ function drawMarkers(u, markers) {
   }
 }
 
+/**
+ * The outline of each band at `steps + 1` points across the x scale, [[x, lower, upper], …] in
+ * values (the x scale's own spacing, so a log axis samples evenly on the page). Shared with the
+ * figure exports (lib/export.js).
+ */
+export function bandOutline(u, band, steps = 48) {
+  const { min, max } = u.scales.x;
+  const log = u.scales.x.distr === 3;
+  const points = [];
+  for (let i = 0; i <= steps; i += 1) {
+    const f = i / steps;
+    const x = log ? 10 ** (Math.log10(min) + f * (Math.log10(max) - Math.log10(min))) : min + f * (max - min);
+    points.push([x, band.lower(x), band.upper(x)]);
+  }
+  return points;
+}
+
+/**
+ * Where a band's label goes: the rightmost sampled point whose middle, placed by `toPixel(x, y)`
+ * ({ x, y } in pixels), is `inside(y)` the plot; or null.
+ */
+export function bandLabelAt(points, log, toPixel, inside) {
+  for (let i = points.length - 2; i >= 1; i -= 1) {
+    const [x, lower, upper] = points[i];
+    const at = toPixel(x, log ? Math.sqrt(lower * upper) : (lower + upper) / 2);
+    if (inside(at.y)) return at;
+  }
+  return null;
+}
+
+/** Shaded bands between two curves (ISO 8608's road classes), drawn under the lines and labelled. */
+function drawBands(u, bands) {
+  if (!bands?.length || !u.scales.x || !Number.isFinite(u.scales.x.min)) return;
+  const { ctx } = u;
+  const { left, top, width, height } = u.bbox;
+  const ratio = devicePixelRatio || 1;
+  const log = u.scales.y.distr === 3;
+  ctx.save();
+  ctx.beginPath();
+  ctx.rect(left, top, width, height);
+  ctx.clip();
+  ctx.font = `${11 * ratio}px system-ui, sans-serif`;
+  ctx.textAlign = "right";
+  ctx.textBaseline = "middle";
+  bands.forEach((band) => {
+    const points = bandOutline(u, band).filter(([, lower, upper]) => !log || (lower > 0 && upper > 0));
+    if (points.length < 2) return;
+    ctx.beginPath();
+    points.forEach(([x, , upper], i) => ctx[i ? "lineTo" : "moveTo"](u.valToPos(x, "x", true), u.valToPos(upper, "y", true)));
+    for (const [x, lower] of [...points].reverse()) ctx.lineTo(u.valToPos(x, "x", true), u.valToPos(lower, "y", true));
+    ctx.closePath();
+    ctx.fillStyle = resolveColor(band.color) || cssColor("--fg-muted");
+    ctx.globalAlpha = band.alpha ?? 0.08;
+    ctx.fill();
+    ctx.globalAlpha = 0.9;
+    const toPixel = (x, y) => ({ x: u.valToPos(x, "x", true), y: u.valToPos(y, "y", true) });
+    const at = band.label ? bandLabelAt(points, log, toPixel, (y) => y > top + 8 * ratio && y < top + height - 6 * ratio) : null;
+    if (at) {
+      ctx.fillStyle = cssColor("--fg-muted");
+      ctx.fillText(band.label, at.x, at.y);
+    }
+  });
+  ctx.restore();
+}
+
 /** Overlay points: an independent computation drawn as open circles over the lines. */
 function drawOverlays(u, config) {
   const { ctx } = u;
@@ -158,7 +223,7 @@ function yScale(config) {
 }
 
 /** uPlot's options for a plot's config: scales, axes in the theme's colours, series, cursor sync, hooks. */
-function chartOptions(config, width, drawDecorations) {
+function chartOptions(config, width, drawDecorations, drawUnder) {
   const fg = cssColor("--fg-muted", "#555");
   const grid = cssColor("--grid", "#ddd");
   const axisCommon = {
@@ -198,6 +263,7 @@ function chartOptions(config, width, drawDecorations) {
     focus: { alpha: 0.35 },
     legend: { live: true },
     hooks: {
+      drawAxes: [drawUnder],
       draw: [drawDecorations],
       setScale: [(u, key) => propagateZoom(u, key, config.syncKey)],
     },
@@ -217,6 +283,7 @@ let plotCount = 0;
  * Create a plot in `host`.
  * options: { xLabel, yLabel, height, xLog, yLog, xRange, yRange, series: [{ key, label, color, width, dash, format }],
  *            xFormat, markers: [{ x, label, color }], overlays: [{ x, y, color, label }],
+ *            bands: [{ lower(x), upper(x), label, color, alpha }] (shaded under the lines),
  *            syncKey, ariaLabel, yZero }
  * Returns { update(partial), element, destroy() }.
  */
@@ -288,7 +355,7 @@ export function createPlot(host, options) {
     chart = null;
     const values = prepared();
     if (!values) return;
-    const opts = chartOptions(config, Math.max(200, canvasHost.clientWidth || wrapper.clientWidth || 600), drawDecorations);
+    const opts = chartOptions(config, Math.max(200, canvasHost.clientWidth || wrapper.clientWidth || 600), drawDecorations, (u) => drawBands(u, config.bands));
     if (chart) zoomGroups.get(config.syncKey)?.delete(chart);
     chart = new uPlot(opts, values, canvasHost);
     if (config.syncKey) {

@@ -40,6 +40,7 @@ const RESULT_NAMES = {
   designCoarse: "the design map", designMap: "the design map", designLqr: "the LQR front",
   controlFrf: "the controlled frequency response", controlBump: "the controlled bump run", controlRide: "the controlled ride",
   controlPoles: "the closed loop's poles", controlQuarter: "the quarter car's response",
+  profileRating: "the profile's ratings", profileDrive: "the drive over the profile",
 };
 
 /**
@@ -243,7 +244,9 @@ export class Scheduler {
     const start = performance.now();
     let progressive = false;
     try {
-      let value = fn({ car: this.#car, text: this.#text, params: this.#params, view, model: this.#hooks.model, previous: slot.value, get: (other) => this.#get(other) });
+      // `solver` is the module itself, for the analyses that need no car (a road profile's ratings):
+      // computed here like every other result, so this stays the one place that calls the solver.
+      let value = fn({ car: this.#car, solver: this.#hooks.solver, text: this.#text, params: this.#params, view, model: this.#hooks.model, previous: slot.value, get: (other) => this.#get(other) });
       // A generator yields its result in parts (a design map, a band of rows at a time): the
       // first part now, the rest a few milliseconds per frame (#progress), so input is never held up.
       if (typeof value?.next === "function" && typeof value[Symbol.iterator] === "function") {
