@@ -20,10 +20,13 @@ export function describeProfile(profile) {
   const every = length(profile.length / (profile.points - 1));
   if (profile.origin === "ready") {
     return `The ready profile: ${length(profile.length)} of an ISO 8608 class ${profile.roadClass} road, ${tracks} every ${every}. `
-      + "It was made by this project's road generator, not measured: a generated road with coherent tracks, so that the ratings below have a known answer.";
+      + "It was made by this project's road generator, not measured: a generated road with coherent tracks, whose class and coherence are known beforehand.";
   }
-  return `Your file “${profile.name}”: ${formatNumber(profile.points, 7)} points over ${length(profile.length)}, ${tracks}, about every ${every}.`;
+  return `Your file “${profile.name}”: ${count(profile.points)} points over ${length(profile.length)}, ${tracks}, about every ${every}.`;
 }
+
+/** A count with thin-space thousands, however large ("1 000 000", not "1×10⁶"). */
+const count = (n) => new Intl.NumberFormat("en-US").format(n).replace(/,/g, "\u2009");
 
 /** A file's size in words. */
 const size = (bytes) => (bytes >= 1024 * 1024 ? `${fixed(bytes / (1024 * 1024), 1)} MB` : `${Math.max(1, Math.round(bytes / 1024))} KB`);

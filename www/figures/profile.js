@@ -330,7 +330,7 @@ export function mount(container, ctx) {
   container.append(root);
 
   let drawnRating = null;
-  const follow = (profile) => ctx.setView({ profile });
+  const follow = (profile) => ctx.setView({ profile }, { link: false });
   const stop = onProfileChange(follow);
   ensureProfile().then((profile) => { if (view.profile !== profile) follow(profile); })
     .catch((failure) => source.fail(`The ready profile could not be loaded: ${failure?.message ?? failure}. Choose a file instead.`));

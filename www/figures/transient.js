@@ -415,14 +415,14 @@ export function mount(container, ctx) {
   // The page's road profile: the composer shows it, the run drives it; the ready one loads when first asked for.
   const source = profileSource();
   const stopProfile = onProfileChange((profile) => {
-    if (usesProfile(ui)) ctx.setView({ profile });
+    if (usesProfile(ui)) ctx.setView({ profile }, { link: false });
     else ui.profile = profile; // for when the profile input is chosen
   });
   let asked = false; // the ready profile is asked for once (a failure is said, not retried on every redraw)
   const wantProfile = () => {
     if (!usesProfile(ui) || ui.profile || asked) return;
     asked = true;
-    ensureProfile().then((profile) => { if (ui.profile !== profile) ctx.setView({ profile }); })
+    ensureProfile().then((profile) => { if (ui.profile !== profile) ctx.setView({ profile }, { link: false }); })
       .catch((failure) => source.fail(`The ready profile could not be loaded: ${failure?.message ?? failure}. Choose a file instead.`));
   };
   rebuildComposer();

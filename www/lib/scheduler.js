@@ -401,11 +401,13 @@ export class Scheduler {
     return {
       model: this.#hooks.model,
       view,
-      setView: (patch) => {
+      // `{ link: false }`: a patch the link does not carry (data the figure reads, such as a road
+      // profile that has loaded), which recomputes the figure's results but leaves the link alone.
+      setView: (patch, { link = true } = {}) => {
         Object.assign(view, patch);
         this.#markStale([...own, ...needs.filter((n) => this.#computations[n]?.view)]);
         this.redraw(name);
-        this.#onViewChange(name);
+        if (link) this.#onViewChange(name);
       },
       params: () => this.#params,
       setParams: this.#hooks.setParams,
