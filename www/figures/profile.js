@@ -170,9 +170,10 @@ function spectrumPart(model) {
       const key = tracks.map((t) => t.side).join();
       if (key !== shape) {
         plot?.destroy();
+        const name = (side) => (rating.right ? `${side} track` : "the one track");
         const series = tracks.flatMap(({ side, color }) => [
-          { key: side, label: `${side} track`, color },
-          { key: `${side}-fit`, label: `${side} fit`, color, dash: [6, 4], width: 1.25 },
+          { key: side, label: name(side), color },
+          { key: `${side}-fit`, label: `${name(side)}, ISO fit`, color, dash: [6, 4], width: 1.25 },
         ]);
         plot = createPlot(host, { height: 240, xLog: true, yLog: true, xLabel: "wavenumber n (cycles/m)", yLabel: "G_d(n) (m³)", xFormat: (v) => `${sig(v, 3)} cycles/m`, series, bands, ariaLabel: "Displacement PSD of the profile against wavenumber, on the ISO 8608 class bands" });
         shape = key;
@@ -319,7 +320,7 @@ export function mount(container, ctx) {
   const { n0, band } = model.info.roads;
   const explainClass = el("p", { class: "note" },
     `ISO 8608 rates a road by its displacement PSD G_d(n): the line G_d(n₀)·(n/n₀)^−w fitted over ${sig(band[0], 2)}–${sig(band[1], 3)} cycles/m gives its class from G_d(n₀) at n₀ = ${n0} cycles/m, `
-    + "each class four times rougher than the one before (A very good … H very poor), and its waviness w (2 for the standard's roads).");
+    + "each class with four times the PSD of the one before, twice its amplitude (A very good … H very poor), and its waviness w (2 for the standard's roads).");
   const explainIri = el("p", { class: "note" },
     "The IRI (International Roughness Index, ASTM E1926) drives the standard's golden quarter car over the profile at 80 km/h and adds up how far its suspension moves, "
     + "in and out, per kilometre driven: metres per kilometre. It rates how a road rides, whatever the car that later drives it.");
