@@ -161,13 +161,36 @@ pub fn detect_groups(matrices: &[&PolyMatrix]) -> Vec<Vec<usize>> {
 }
 
 /// The connected components of the first `n` coordinates, joined wherever an off-diagonal entry
-/// of any of the numeric matrices is not zero.
+/// of any of the numeric matrices is not zero, in order of first index (as `detect_groups`).
 pub fn numeric_groups(matrices: &[&Mat7], n: usize) -> Vec<Vec<usize>> {
-    let structure: Vec<PolyMatrix> = matrices
-        .iter()
-        .map(|m| (0..n).map(|i| (0..n).map(|j| if m[(i, j)] != 0.0 { Poly::constant(1.0) } else { Poly::zero() }).collect()).collect())
-        .collect();
-    detect_groups(&structure.iter().collect::<Vec<_>>())
+    // Each coordinate's group label, merged by relabelling (n ≤ 8: no union-find needed).
+    let mut label: [usize; MAX_DOF] = std::array::from_fn(|i| i);
+    for m in matrices {
+        for i in 0..n {
+            for j in 0..n {
+                if i != j && m[(i, j)] != 0.0 && label[i] != label[j] {
+                    let (keep, drop) = (label[i].min(label[j]), label[i].max(label[j]));
+                    for l in label.iter_mut().take(n) {
+                        if *l == drop {
+                            *l = keep;
+                        }
+                    }
+                }
+            }
+        }
+    }
+    let mut groups: Vec<Vec<usize>> = Vec::new();
+    let mut labels: Vec<usize> = Vec::new();
+    for i in 0..n {
+        match labels.iter().position(|&l| l == label[i]) {
+            Some(g) => groups[g].push(i),
+            None => {
+                labels.push(label[i]);
+                groups.push(vec![i]);
+            }
+        }
+    }
+    groups
 }
 
 /// The paper's model, assembled once.
