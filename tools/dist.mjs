@@ -196,8 +196,13 @@ const leftovers = [...page.replace(/<script type="module" src="app\.js"><\/scrip
 if (leftovers.length) fail(`the single file would still request: ${leftovers.join(", ")}`);
 const scriptTag = /<script type="module" src="app\.js"><\/script>/;
 if (!scriptTag.test(page)) fail("index.html no longer loads app.js the way dist.mjs expects");
+// The measured-ride panel's ready record, which the page otherwise fetches: as text beside the
+// wasm blocks (a <script> of a type the browser does not run), read by figures/measured.js.
+const sampleRide = fs.readFileSync(path.join(www, "data", "sample-ride.csv"), "utf8");
+if (/<\/script/i.test(sampleRide)) fail("www/data/sample-ride.csv holds \"</script\", which would end its block early");
 page = page.replace(scriptTag, () =>
   blocks.map((block) => `<script type="application/wasm;base64" id="${block.id}">${block.base64}</script>\n  `).join("")
+  + `<script type="text/csv" id="fullcar-sample-ride">${sampleRide}</script>\n  `
   + `<script type="module">${script}</script>\n  ${guardStyle}`);
 if (!/<body\b[^>]*>/.test(page)) fail("index.html has no <body> tag for the start-up message");
 page = page.replace(/<body\b[^>]*>/, (tag) => `${tag}\n  ${guardHtml}`);

@@ -14,5 +14,6 @@ export const FIGURES = {
   ride: () => import("./ride.js"),
   design: () => import("./design.js"),
   control: () => import("./control.js"),
+  measured: () => import("./measured.js"),
   builder: () => import("./builder.js"),
 };

@@ -14,7 +14,12 @@
 // every other result waits (and asks for the solver module, loadSolver) until setSolver() hands
 // over the solver, whose `Car` answers everything.
 
-/** The results every figure can ask for; figure modules add their own (`export const computations`). */
+/**
+ * The results every figure can ask for; figure modules add their own (`export const computations`).
+ * A computation marked `constant` does not depend on the car (it is not rerun when the car
+ * changes, only when its figure's view does); `text` ones need the text module, `structural` ones
+ * change only with the car's structure, `deferred` ones wait until the input settles.
+ */
 export const SHARED = {
   matrices: ({ car }) => car.systemMatrices(),
   modes: ({ car }) => car.naturalModes(),
@@ -40,6 +45,7 @@ const RESULT_NAMES = {
   designCoarse: "the design map", designMap: "the design map", designLqr: "the LQR front",
   controlFrf: "the controlled frequency response", controlBump: "the controlled bump run", controlRide: "the controlled ride",
   controlPoles: "the closed loop's poles", controlQuarter: "the quarter car's response",
+  measuredEvaluation: "the evaluation of the record", measuredModel: "the model's ride on the chosen road", measuredEstimate: "the estimates from the record",
 };
 
 /**
@@ -243,7 +249,9 @@ export class Scheduler {
     const start = performance.now();
     let progressive = false;
     try {
-      let value = fn({ car: this.#car, text: this.#text, params: this.#params, view, model: this.#hooks.model, previous: slot.value, get: (other) => this.#get(other) });
+      // `solver` is the module itself, for its functions that need no car (evaluateVibration,
+      // roadAnalysis); such a computation is `constant`, so that a new car does not rerun it.
+      let value = fn({ car: this.#car, solver: this.#hooks.solver, text: this.#text, params: this.#params, view, model: this.#hooks.model, previous: slot.value, get: (other) => this.#get(other, view) });
       // A generator yields its result in parts (a design map, a band of rows at a time): the
       // first part now, the rest a few milliseconds per frame (#progress), so input is never held up.
       if (typeof value?.next === "function" && typeof value[Symbol.iterator] === "function") {
@@ -292,9 +300,9 @@ export class Scheduler {
     }
   }
 
-  /** A result another computation reads (computed first if stale). */
-  #get(name) {
-    if (this.#stale.has(name)) this.#compute(name);
+  /** A result another computation reads (computed first if stale, with the reader's view: a figure's own results share it). */
+  #get(name, view) {
+    if (this.#stale.has(name)) this.#compute(name, view);
     return this.#results[name]?.value;
   }
 
