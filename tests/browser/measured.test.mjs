@@ -75,7 +75,7 @@ test("the sample record's measures are the solver's for the same samples, with t
   assert.ok(close(Number(modelCell), model.rms.weightedBodyAcceleration, 1e-3), `the model's a_w ${modelCell}, rideSpectrum's ${model.rms.weightedBodyAcceleration}`);
   // The section's generic SVG export carries its plots and tables.
   const svg = await page.evaluate(async () => (await (await import("./lib/export.js")).figureSvg(document.getElementById("measured"))).text);
-  for (const text of ["Running RMS against time", "One-third-octave", "Weighted RMS acceleration a_w", "Body bounce frequency"]) assert.ok(svg.includes(text), `the SVG holds “${text}”`);
+  for (const text of ["Running RMS against time", "one-third-octave band", "Weighted RMS acceleration", "Body bounce frequency"]) assert.ok(svg.includes(text), `the SVG holds “${text}”`);
   await page.waitForTimeout(300);
   await screenshot(page, "measured-laptop", { fullPage: true });
   assert.deepEqual([...record.consoleErrors, ...record.pageErrors], [], "no console or page error");
@@ -141,7 +141,7 @@ test("a drive recorded from devicemotion events of a tilted phone gives the vert
   await waitForMeasures(page, weighted);
   const unweighted = (await shownMeasures(page)).rms.value;
   assert.ok(close(unweighted, amplitude / Math.SQRT2, 0.01), `RMS ${unweighted} m/s², the sine's ${amplitude / Math.SQRT2}`);
-  assert.match(await page.evaluate(() => location.hash), /measw=none/, "the weighting is in the link");
+  await page.waitForFunction(() => /measw=none/.test(location.hash)); // the weighting is in the link
   // Save as CSV gives a file the record reader reads back: the same samples.
   const [download] = await Promise.all([page.waitForEvent("download"), page.getByRole("button", { name: "Save as CSV" }).click()]);
   const saved = parseRecordCsv(fs.readFileSync(await download.path(), "utf8"));

@@ -399,8 +399,9 @@ function bandOutline(bands) {
 function plotsPart(parent) {
   const timeGrid = el("div", { class: "plot-grid" });
   const spectrumGrid = el("div", { class: "plot-grid" });
-  const cards = { weighted: card("Weighted acceleration", "a_w(t), m/s²"), running: card("Running RMS", "1 s linear integration, MTVV marked"), psd: card("Power spectral density", "the record beside the model"), bands: card("One-third-octave bands", "weighted RMS per band, m/s²") };
+  const cards = { weighted: card("Weighted acceleration", "a_w(t), m/s²"), running: card("Running RMS", "1 s linear integration"), psd: card("Power spectral density", "the record beside the model"), bands: card("One-third-octave bands", "weighted RMS per band, m/s²") };
   timeGrid.append(cards.weighted, cards.running);
+  const runningSub = cards.running.querySelector(".sub");
   spectrumGrid.append(cards.psd, cards.bands);
   parent.append(timeGrid, spectrumGrid);
   const time = { height: 200, xLabel: "time (s)", xFormat: (v) => `${fixed(v, 2)} s` };
@@ -418,13 +419,14 @@ function plotsPart(parent) {
       plots.weighted.update({ data: [t, evaluation.weighted] });
       let at = 0;
       for (let k = 1; k < evaluation.runningRms.length; k += 1) if (evaluation.runningRms[k] > evaluation.runningRms[at]) at = k;
-      plots.running.update({ data: [t, evaluation.runningRms, t.map(() => evaluation.rms)], markers: [{ x: at / rate, label: `MTVV ${sig(evaluation.mtvv, 3)} m/s² at ${fixed(at / rate, 1)} s`, color: "--c-pitch" }] });
+      plots.running.update({ data: [t, evaluation.runningRms, t.map(() => evaluation.rms)], markers: [{ x: at / rate, label: "MTVV", color: "--c-pitch" }] });
+      runningSub.textContent = `1 s linear integration; its largest value, the MTVV, ${sig(evaluation.mtvv, 3)} m/s² at ${fixed(at / rate, 1)} s, is marked`;
       const weighted = evaluation.weighting !== "none";
       const onGrid = model?.grid && model.grid.length === evaluation.frequencyHz.length;
       const series = [
         { key: "record", label: "record", color: "--fg-muted", values: evaluation.recordPsd },
         ...(weighted ? [{ key: "weighted", label: `record, ${evaluation.weighting}`, color: "--c-body", values: evaluation.psd }] : []),
-        ...(onGrid ? [{ key: "model", label: `model, class ${view.roadClass} at ${fixed(view.speedKmh, 0)} km/h`, color: "--c-front", values: [NaN, ...model.spectrum.psd.bodyAcceleration] }] : []),
+        ...(onGrid ? [{ key: "model", label: `model, class ${view.roadClass} at ${fixed(view.speedKmh, 0)} km/h`, color: "--c-front", values: [0, ...model.spectrum.psd.bodyAcceleration] }] : []),
         ...(estimate && estimate.frequencyHz.length === evaluation.frequencyHz.length ? [{ key: "fit", label: `model, fitted class ${estimate.road.roadClass}`, color: "--c-rear", dash: [5, 4], values: estimate.modelPsd }] : []),
       ];
       const kind = series.map((s) => s.label).join("|");
@@ -434,7 +436,8 @@ function plotsPart(parent) {
         psdKind = kind;
       }
       const markers = (modes ?? []).filter((m) => m.group === 1 && m.frequencyHz < rate / 2).map((m) => ({ x: m.frequencyHz, label: m.id, color: `--group${m.group}` }));
-      plots.psd.update({ data: [evaluation.frequencyHz, ...series.map((s) => s.values)], markers });
+      // Without the 0 Hz bin, which a logarithmic axis cannot place.
+      plots.psd.update({ data: [evaluation.frequencyHz.subarray(1), ...series.map((s) => s.values.slice(1))], markers });
       plots.bands.update({ data: bandOutline(evaluation.thirdOctave) });
     },
     destroy() {
@@ -458,12 +461,12 @@ function measuresTable(evaluation, model, view) {
     el("caption", { class: "caption", style: { "text-align": "left" } }, `ISO 2631-1 measures of the record (${w === "none" ? "unweighted" : `${w}-weighted`}), beside the model's body acceleration at G₃ on a class ${view.roadClass} road at ${fixed(view.speedKmh, 0)} km/h`),
     el("thead", {}, el("tr", {}, ...["Measure", "This record", "The model"].map((h) => el("th", { scope: "col" }, h)))),
     el("tbody", {},
-      row("rms", w === "none" ? "RMS acceleration" : "Weighted RMS acceleration a_w", evaluation.rms, `${sig(evaluation.rms, 3)} m/s²`,
+      row("rms", w === "none" ? "RMS acceleration" : ["Weighted RMS acceleration a", el("sub", {}, "w")], evaluation.rms, `${sig(evaluation.rms, 3)} m/s²`,
         valueCell(modelRms, modelRms === undefined ? "— (the model gives Wk-weighted and unweighted values)" : `${sig(modelRms, 3)} m/s²`)),
-      row("vdv", "Vibration dose value VDV", evaluation.vdv, `${sig(evaluation.vdv, 3)} m/s^1.75`),
+      row("vdv", "Vibration dose value VDV", evaluation.vdv, `${sig(evaluation.vdv, 3)} m/s¹·⁷⁵`),
       row("mtvv", "Largest 1 s running RMS (MTVV)", evaluation.mtvv, `${sig(evaluation.mtvv, 3)} m/s²`),
       row("crest", "Crest factor (peak ÷ RMS)", evaluation.crestFactor, evaluation.crestFactor === null ? "—" : sig(evaluation.crestFactor, 3)),
-      row("peak", "Peak |a_w|", evaluation.peak, `${sig(evaluation.peak, 3)} m/s²`),
+      row("peak", ["Peak |a", el("sub", {}, w === "none" ? "" : "w"), "|"], evaluation.peak, `${sig(evaluation.peak, 3)} m/s²`),
       el("tr", { dataset: { measure: "comfort" } }, el("th", { scope: "row" }, "ISO 2631-1 comfort band (annex C)"),
         el("td", {}, evaluation.comfort ? band(evaluation.comfort) : "— (the bands are for Wk)"),
         el("td", {}, w === "Wk" && !seated && model ? band(model.spectrum.comfort) : "—"))));
@@ -481,7 +484,7 @@ function estimatesTable(estimate, modes, view) {
     el("tbody", {},
       row("frequency", "Body bounce frequency", bounce.frequencyHz, `${sig(bounce.frequencyHz, 3)} ± ${sig(bounce.frequencyUncertaintyHz, 2)} Hz`, `${sig(bounce.model.frequencyHz, 3)} Hz (${label})`),
       row("damping", "Bounce damping ratio ζ", bounce.dampingRatio, `${fixed(bounce.dampingRatio, 3)} ± ${fixed(bounce.dampingRatioUncertainty, 3)}`, fixed(bounce.model.dampingRatio, 3)),
-      row("road", "Road roughness G_d(n₀)", road.gd0, `${micro(road.gd0)} ± ${micro(road.gd0Uncertainty)} ×10⁻⁶ m³`, `class ${view.roadClass} chosen`),
+      row("road", ["Road roughness G", el("sub", {}, "d"), "(n₀)"], road.gd0, `${micro(road.gd0)} ± ${micro(road.gd0Uncertainty)} ×10⁻⁶ m³`, `class ${view.roadClass} chosen`),
       row("class", "ISO 8608 road class", null, `${road.roadClass}${road.classRange[0] !== road.classRange[1] ? ` (${road.classRange[0]} to ${road.classRange[1]} within 2σ)` : ""}`, "")));
 }
 
@@ -525,12 +528,13 @@ export function mount(container, ctx) {
     "The model's line is what this car would feel on an ISO 8608 road of the chosen class at that speed; the estimates read the car's bounce and the road's roughness from the record itself.");
   const measuresHost = el("div", { class: "table-wrap" });
   const estimatesHost = el("div", { class: "table-wrap" });
-  const useClass = el("button", { type: "button", hidden: true }, "Use the fitted class for the model");
+  const useClass = el("button", { type: "button" }, "Use the fitted class for the model");
+  const useClassBox = el("p", { hidden: true }, useClass);
   const csvSeries = el("button", { type: "button" }, "⬇ CSV (series)");
   const csvSpectra = el("button", { type: "button" }, "⬇ CSV (spectra and bands)");
   root.append(el("h3", {}, "The record"), records.box, phone.box, el("h3", {}, "Evaluation"), settings.box, explain, message, measuresHost);
   const plots = plotsPart(root);
-  root.append(el("div", { class: "toolbar" }, csvSeries, csvSpectra), el("h3", {}, "What the record says about the car and the road"), estimatesHost, el("div", { class: "toolbar" }, useClass));
+  root.append(el("div", { class: "toolbar" }, csvSeries, csvSpectra), el("h3", {}, "What the record says about the car and the road"), estimatesHost, useClassBox);
   container.append(root);
   csvSeries.addEventListener("click", () => last.evaluation && exportCsv("series", last.evaluation, last.estimate, last.model, ctx));
   csvSpectra.addEventListener("click", () => last.evaluation && exportCsv("spectra", last.evaluation, last.estimate, last.model, ctx));
@@ -561,7 +565,7 @@ export function mount(container, ctx) {
     const estimateFailed = results.errors.measuredEstimate && !results.errors.measuredEvaluation;
     estimatesHost.replaceChildren(estimateFailed ? el("p", { class: "figure-error" }, `The estimates could not be read from ${recordName(measured.record)} at ${fixed(view.speedKmh, 0)} km/h: ${results.errors.measuredEstimate}.`)
       : estimate ? estimatesTable({ ...estimate.estimate, speedKmh: estimate.speedKmh }, results.modes, view) : el("p", { class: "note" }, "The estimates follow."));
-    useClass.hidden = !estimate || estimate.estimate.road.roadClass === view.roadClass;
+    useClassBox.hidden = !estimate || estimate.estimate.road.roadClass === view.roadClass;
   }
 
   return {
