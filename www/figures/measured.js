@@ -134,6 +134,12 @@ function refusalOf(record, info) {
   return { at: "general", text: `The solver refused ${name}: ${info?.message ?? "it could not be evaluated"}.` };
 }
 
+/** Why the estimates could not be read from a record the evaluation took, as a sentence. */
+function estimateRefusal(record, view, info) {
+  const why = info?.field === "samples" && info.expected ? `it needs ${info.expected} (here: ${info.value})` : info?.message ?? "the solver refused it";
+  return `The estimates could not be read from ${recordName(record)} at ${fixed(view.speedKmh, 0)} km/h: ${why}. The evaluation above does not need them.`;
+}
+
 /** The record box: the file input and drop zone, the sample, what the record is, and refusals at their lines. */
 function recordPart(ctx, accept) {
   const inputId = uid("measfile");
@@ -563,7 +569,7 @@ export function mount(container, ctx) {
     measuresHost.replaceChildren(measuresTable(measured.evaluation, model, view));
     plots.draw({ evaluation: measured.evaluation, model, estimate: estimate?.estimate ?? null, view, modes: results.modes });
     const estimateFailed = results.errors.measuredEstimate && !results.errors.measuredEvaluation;
-    estimatesHost.replaceChildren(estimateFailed ? el("p", { class: "figure-error" }, `The estimates could not be read from ${recordName(measured.record)} at ${fixed(view.speedKmh, 0)} km/h: ${results.errors.measuredEstimate}.`)
+    estimatesHost.replaceChildren(estimateFailed ? el("p", { class: "figure-error" }, estimateRefusal(measured.record, view, results.errorInfo.measuredEstimate))
       : estimate ? estimatesTable({ ...estimate.estimate, speedKmh: estimate.speedKmh }, results.modes, view) : el("p", { class: "note" }, "The estimates follow."));
     useClassBox.hidden = !estimate || estimate.estimate.road.roadClass === view.roadClass;
   }
