@@ -418,15 +418,20 @@ function plotsPart(parent) {
     bands: createPlot(cards.bands, { height: 220, xLog: true, yZero: true, xLabel: "frequency (Hz)", xFormat: (v) => `${sig(v, 3)} Hz`, yLabel: "m/s²", series: [{ key: "b", label: "band RMS", color: "--c-body" }], ariaLabel: "Weighted RMS in each one-third-octave band" }),
   };
   let psdKind = null;
+  let drawn = null; // the evaluation the time plots and the bands show: a new car changes only the model's lines
   return {
     draw({ evaluation, model, estimate, view, modes }) {
       const rate = evaluation.sampleRateHz;
-      const t = timeOf(evaluation.weighted, rate);
-      plots.weighted.update({ data: [t, evaluation.weighted] });
-      let at = 0;
-      for (let k = 1; k < evaluation.runningRms.length; k += 1) if (evaluation.runningRms[k] > evaluation.runningRms[at]) at = k;
-      plots.running.update({ data: [t, evaluation.runningRms, t.map(() => evaluation.rms)], markers: [{ x: at / rate, label: "MTVV", color: "--c-pitch" }] });
-      runningSub.textContent = `1 s linear integration; its largest value, the MTVV, ${sig(evaluation.mtvv, 3)} m/s² at ${fixed(at / rate, 1)} s, is marked`;
+      if (evaluation !== drawn) {
+        drawn = evaluation;
+        const t = timeOf(evaluation.weighted, rate);
+        plots.weighted.update({ data: [t, evaluation.weighted] });
+        let at = 0;
+        for (let k = 1; k < evaluation.runningRms.length; k += 1) if (evaluation.runningRms[k] > evaluation.runningRms[at]) at = k;
+        plots.running.update({ data: [t, evaluation.runningRms, t.map(() => evaluation.rms)], markers: [{ x: at / rate, label: "MTVV", color: "--c-pitch" }] });
+        runningSub.textContent = `1 s linear integration; its largest value, the MTVV, ${sig(evaluation.mtvv, 3)} m/s² at ${fixed(at / rate, 1)} s, is marked`;
+        plots.bands.update({ data: bandOutline(evaluation.thirdOctave) });
+      }
       const weighted = evaluation.weighting !== "none";
       const onGrid = model?.grid && model.grid.length === evaluation.frequencyHz.length;
       const series = [
@@ -444,7 +449,6 @@ function plotsPart(parent) {
       const markers = (modes ?? []).filter((m) => m.group === 1 && m.frequencyHz < rate / 2).map((m) => ({ x: m.frequencyHz, label: m.id, color: `--group${m.group}` }));
       // Without the 0 Hz bin, which a logarithmic axis cannot place.
       plots.psd.update({ data: [evaluation.frequencyHz.subarray(1), ...series.map((s) => s.values.slice(1))], markers });
-      plots.bands.update({ data: bandOutline(evaluation.thirdOctave) });
     },
     destroy() {
       for (const plot of Object.values(plots)) plot?.destroy();
