@@ -78,6 +78,14 @@ test("the sample record's measures are the solver's for the same samples, with t
   for (const text of ["Running RMS against time", "one-third-octave band", "Weighted RMS acceleration", "Body bounce frequency"]) assert.ok(svg.includes(text), `the SVG holds “${text}”`);
   await page.waitForTimeout(300);
   await screenshot(page, "measured-laptop", { fullPage: true });
+  // A link sets the view (speed, class, weighting), never the data: the sample is evaluated with Wd.
+  await page.evaluate(() => { location.hash = "measkmh=90&measclass=D&measw=Wd"; });
+  await waitForMeasures(page, shown.rms.value);
+  const wd = fc.evaluateVibration(sampleValues, { sampleRateHz: sample.sampleRateHz, weighting: "Wd" });
+  assert.ok(close((await shownMeasures(page)).rms.value, wd.rms, 1e-12), "the Wd evaluation of the same samples");
+  assert.match(await page.locator("#measured table.measured-measures caption").textContent(), /Wd-weighted.*class D road at 90 km\/h/);
+  await page.evaluate(() => { location.hash = "measkmh=72&measclass=C&measw=Wk"; });
+  await waitForMeasures(page, wd.rms);
   assert.deepEqual([...record.consoleErrors, ...record.pageErrors], [], "no console or page error");
   assert.deepEqual(record.foreignRequests, [], "no request leaves the origin");
 });
@@ -106,7 +114,7 @@ test("a malformed file is refused at its line and column, a record the solver re
   assert.deepEqual([...session.record.consoleErrors, ...session.record.pageErrors], []);
 });
 
-test("a drive recorded from devicemotion events of a tilted phone gives the vertical sine's a_w and RMS within 1 %", async () => {
+test("a drive recorded from devicemotion events of a tilted phone gives the vertical sine's a_w and RMS within 1 %", async (t) => {
   const { page } = session;
   const [rate, seconds, amplitude, frequency] = [100, 20, 1, 1.5];
   assert.equal(await page.evaluate(() => window.isSecureContext), true, "the test page is a secure context");
@@ -141,6 +149,7 @@ test("a drive recorded from devicemotion events of a tilted phone gives the vert
   await waitForMeasures(page, weighted);
   const unweighted = (await shownMeasures(page)).rms.value;
   assert.ok(close(unweighted, amplitude / Math.SQRT2, 0.01), `RMS ${unweighted} m/s², the sine's ${amplitude / Math.SQRT2}`);
+  t.diagnostic(`recorded a_w ${weighted} (the sine's ${want}), RMS ${unweighted} (the sine's ${amplitude / Math.SQRT2}) m/s²`);
   await page.waitForFunction(() => /measw=none/.test(location.hash)); // the weighting is in the link
   // Save as CSV gives a file the record reader reads back: the same samples.
   const [download] = await Promise.all([page.waitForEvent("download"), page.getByRole("button", { name: "Save as CSV" }).click()]);

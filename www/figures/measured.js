@@ -49,17 +49,19 @@ function chosen(view) {
 const comparisonBand = (sampleRateHz) => [0.5, Math.min(50, sampleRateHz / 2)];
 
 /**
- * The record needs no car (evaluateVibration is a function of the solver module, and the
- * computation is `constant`: a new car does not rerun it); the model's prediction and the
- * estimates do. Each result carries the record it was computed from, so the panel can keep the
- * last good one when the solver refuses a new one.
+ * The record needs no car: evaluateVibration is a function of the solver module, and a new car
+ * (or a link that changes only the speed or the class) keeps the last evaluation of the same
+ * samples and weighting. The model's prediction and the estimates need the car. Each result
+ * carries the record it was computed from, so the panel can keep the last good one when the
+ * solver refuses a new one.
  */
 export const computations = {
-  measuredEvaluation: Object.assign(({ solver, view }) => {
+  measuredEvaluation: ({ solver, view, previous }) => {
     const c = chosen(view);
     if (!c) return null;
+    if (previous && previous.record === c.record && previous.column === c.column && previous.evaluation.weighting === view.weighting) return previous;
     return { record: c.record, column: c.column, evaluation: solver.evaluateVibration(c.samples, { sampleRateHz: c.sampleRateHz, weighting: view.weighting }) };
-  }, { constant: true }),
+  },
   measuredModel: ({ car, view, get }) => {
     const v = defaults(view);
     const measured = get("measuredEvaluation");

@@ -16,9 +16,9 @@
 
 /**
  * The results every figure can ask for; figure modules add their own (`export const computations`).
- * A computation marked `constant` does not depend on the car (it is not rerun when the car
- * changes, only when its figure's view does); `text` ones need the text module, `structural` ones
- * change only with the car's structure, `deferred` ones wait until the input settles.
+ * A computation marked `constant` is not rerun when the car changes; `text` ones need the text
+ * module, `structural` ones change only with the car's structure, `deferred` ones wait until the
+ * input settles.
  */
 export const SHARED = {
   matrices: ({ car }) => car.systemMatrices(),
@@ -250,7 +250,7 @@ export class Scheduler {
     let progressive = false;
     try {
       // `solver` is the module itself, for its functions that need no car (evaluateVibration,
-      // roadAnalysis); such a computation is `constant`, so that a new car does not rerun it.
+      // roadAnalysis); `previous` lets such a computation keep its last value for a new car.
       let value = fn({ car: this.#car, solver: this.#hooks.solver, text: this.#text, params: this.#params, view, model: this.#hooks.model, previous: slot.value, get: (other) => this.#get(other, view) });
       // A generator yields its result in parts (a design map, a band of rows at a time): the
       // first part now, the rest a few milliseconds per frame (#progress), so input is never held up.
