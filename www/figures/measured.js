@@ -143,7 +143,7 @@ function estimateRefusal(record, view, info) {
 }
 
 /** The record box: the file input and drop zone, the sample, what the record is, and refusals at their lines. */
-function recordPart(ctx, accept) {
+function recordPart(ctx, accept, readFailed) {
   const inputId = uid("measfile");
   const file = el("input", { type: "file", id: inputId, accept: ".csv,.txt,.tsv,text/csv,text/plain", "aria-describedby": `${inputId}-error` });
   const sampleButton = el("button", { type: "button" }, "Load the sample record");
@@ -161,23 +161,25 @@ function recordPart(ctx, accept) {
   async function readFile(chosenFile) {
     if (!chosenFile) return;
     try {
-      const record = recordFromCsv(await chosenFile.text(), { source: "file", name: chosenFile.name });
-      readError.textContent = "";
-      accept(record);
+      accept(recordFromCsv(await chosenFile.text(), { source: "file", name: chosenFile.name }));
     } catch (error) {
       const where = error instanceof RecordCsvError ? error.message : String(error?.message ?? error);
+      readFailed(); // only this message stands: an earlier refusal is no longer news
       readError.textContent = `“${chosenFile.name}” could not be read: ${where}. The panel keeps ${recordName(ctx.view.record)}.`;
     }
   }
   async function loadSample() {
     try {
       accept(recordFromCsv(await sampleText(), { source: "sample", name: "sample-ride.csv" }));
-      readError.textContent = "";
     } catch (error) {
+      readFailed();
       readError.textContent = `The sample record could not be loaded (${error?.message ?? error}); choose a CSV file instead.`;
     }
   }
-  file.addEventListener("change", () => readFile(file.files?.[0]));
+  file.addEventListener("change", async () => {
+    await readFile(file.files?.[0]);
+    file.value = ""; // so that the same file, corrected, can be chosen again
+  });
   sampleButton.addEventListener("click", loadSample);
   drop.addEventListener("dragover", (event) => {
     event.preventDefault();
@@ -210,6 +212,10 @@ function recordPart(ctx, accept) {
         ? `This record was not measured: it was made by the model, the paper's car driven over a generated road, plus noise. Its first line: ${record.note}`
         : record.source === "phone" ? "Recorded by this device's accelerometer: the vertical from the gravity direction, gravity removed." : "";
       warnings.replaceChildren(...record.warnings.map((w) => el("li", {}, `The reader assumed: ${w}.`)));
+    },
+    /** A record came in: the last read error no longer applies. */
+    clearReadError() {
+      readError.textContent = "";
     },
     /** A refusal at its line ("samples", "rate" or "general"), or none. */
     refuse(refusal) {
@@ -528,9 +534,13 @@ export function mount(container, ctx) {
   let last = {}; // the last good results, for the exports
   const accept = (record) => {
     refusal = null;
+    records.clearReadError();
     ctx.setView({ record, column: Math.min(view.column, record.columns.length) });
   };
-  const records = recordPart(ctx, accept);
+  const records = recordPart(ctx, accept, () => {
+    refusal = null;
+    records.refuse(null);
+  });
   const phone = phonePart(accept);
   const settings = settingsPart(ctx);
   const message = el("p", { class: "figure-error", role: "alert" });
