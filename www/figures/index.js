@@ -15,5 +15,6 @@ export const FIGURES = {
   profile: () => import("./profile.js"),
   design: () => import("./design.js"),
   control: () => import("./control.js"),
+  measured: () => import("./measured.js"),
   builder: () => import("./builder.js"),
 };

@@ -14,7 +14,12 @@
 // every other result waits (and asks for the solver module, loadSolver) until setSolver() hands
 // over the solver, whose `Car` answers everything.
 
-/** The results every figure can ask for; figure modules add their own (`export const computations`). */
+/**
+ * The results every figure can ask for; figure modules add their own (`export const computations`).
+ * A computation marked `constant` is not rerun when the car changes; `text` ones need the text
+ * module, `structural` ones change only with the car's structure, `deferred` ones wait until the
+ * input settles.
+ */
 export const SHARED = {
   matrices: ({ car }) => car.systemMatrices(),
   modes: ({ car }) => car.naturalModes(),
@@ -41,6 +46,7 @@ const RESULT_NAMES = {
   controlFrf: "the controlled frequency response", controlBump: "the controlled bump run", controlRide: "the controlled ride",
   controlPoles: "the closed loop's poles", controlQuarter: "the quarter car's response",
   profileRating: "the profile's ratings", profileDrive: "the drive over the profile",
+  measuredEvaluation: "the evaluation of the record", measuredModel: "the model's ride on the chosen road", measuredEstimate: "the estimates from the record",
 };
 
 /**
@@ -244,9 +250,9 @@ export class Scheduler {
     const start = performance.now();
     let progressive = false;
     try {
-      // `solver` is the module itself, for the analyses that need no car (a road profile's ratings):
-      // computed here like every other result, so this stays the one place that calls the solver.
-      let value = fn({ car: this.#car, solver: this.#hooks.solver, text: this.#text, params: this.#params, view, model: this.#hooks.model, previous: slot.value, get: (other) => this.#get(other) });
+      // `solver` is the module itself, for its functions that need no car (evaluateVibration,
+      // roadAnalysis); `previous` lets such a computation keep its last value for a new car.
+      let value = fn({ car: this.#car, solver: this.#hooks.solver, text: this.#text, params: this.#params, view, model: this.#hooks.model, previous: slot.value, get: (other) => this.#get(other, view) });
       // A generator yields its result in parts (a design map, a band of rows at a time): the
       // first part now, the rest a few milliseconds per frame (#progress), so input is never held up.
       if (typeof value?.next === "function" && typeof value[Symbol.iterator] === "function") {
@@ -295,9 +301,9 @@ export class Scheduler {
     }
   }
 
-  /** A result another computation reads (computed first if stale). */
-  #get(name) {
-    if (this.#stale.has(name)) this.#compute(name);
+  /** A result another computation reads (computed first if stale, with the reader's view: a figure's own results share it). */
+  #get(name, view) {
+    if (this.#stale.has(name)) this.#compute(name, view);
     return this.#results[name]?.value;
   }
 
