@@ -531,6 +531,7 @@ pub struct Mode<'a> {
     dominant: &'a str,
     energy_share: &'a [f64],
     paper_frequency_hz: Option<f64>,
+    paper_mode: Option<&'static str>,
     modal_damping_ratio: f64,
     damped: Option<Paired>,
 }
@@ -552,6 +553,7 @@ pub fn modes(table: &ModeTable) -> Vec<Mode<'_>> {
             dominant: m.dominant,
             energy_share: &m.energy_share[..table.coordinates],
             paper_frequency_hz: m.paper_frequency_hz,
+            paper_mode: m.paper_mode,
             modal_damping_ratio: m.modal_damping_ratio,
             damped: m.damped.as_ref().map(|d| Paired {
                 natural_frequency_hz: d.natural_frequency_hz,

@@ -75,6 +75,8 @@ pub struct PaperRow {
     pub id: &'static str,
     /// Hz.
     pub frequency_hz: f64,
+    /// What moves in that mode of the paper's car ("front axle bounce"): the motion the value is paired by.
+    pub name: String,
 }
 
 /// The paper's table by group, Hz.
@@ -199,7 +201,7 @@ pub fn model_info() -> ModelInfo {
         dofs,
         inputs,
         groups,
-        paper_table: PAPER_TABLE.iter().map(|&(id, frequency_hz)| PaperRow { id, frequency_hz }).collect(),
+        paper_table: crate::analysis::modal::identity::paper_modes().iter().map(|p| PaperRow { id: p.id, frequency_hz: p.frequency_hz, name: p.name.clone() }).collect(),
         paper_frequencies: PaperFrequencies { group1: of_group("1."), group2: of_group("2.") },
         roads: RoadInfo {
             track_models: ["independent", "identical", "coherent"],

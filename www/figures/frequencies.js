@@ -14,6 +14,34 @@ function groupTitle(model, number) {
   return group ? `Group ${number} · ${group.name} (${group.dofs.map((name) => model.dof(name).plain).join(", ")})` : `Group ${number}`;
 }
 
+/** "1.3 front axle bounce (11.290 Hz)", a row of the paper's table. */
+function paperRowText(row) {
+  return `${row.id} ${row.name} (${fixed(row.frequencyHz, 3)} Hz)`;
+}
+
+/** "a, b and c". */
+function listed(items) {
+  return items.length < 2 ? items.join("") : `${items.slice(0, -1).join(", ")} and ${items.at(-1)}`;
+}
+
+/**
+ * What the paper's column means for a car that is not the paper's: each printed value stands beside
+ * the mode that moves as the paper's mode of that value did (the solver pairs them by mode shape);
+ * a printed value no mode moves like is named, and so is a car with none paired at all.
+ */
+function changedCarNote(model, modes) {
+  const claimed = new Set(modes.map((mode) => mode.paperMode).filter(Boolean));
+  if (!claimed.size) {
+    return "The printed values belong to the paper's car, and this car's modes are not the paper's (its coordinates or groups differ), so no frequency is compared with them and the difference column is empty.";
+  }
+  const moved = modes.filter((mode) => mode.paperMode && mode.paperMode !== mode.id).map((mode) => `${mode.id} takes the paper's ${mode.paperMode}`);
+  const lost = (model.paperTable ?? []).filter((row) => !claimed.has(row.id)).map(paperRowText);
+  let text = "The printed values belong to the paper's car; this car differs, so the difference column shows how far the change has moved each frequency. Each printed value stands beside this car's mode of the same motion, whatever its rank";
+  text += moved.length ? ` (${listed(moved)}).` : ".";
+  if (lost.length) text += ` No mode of this car moves as the paper's ${listed(lost)}, so ${lost.length > 1 ? "these values are" : "this value is"} compared with none.`;
+  return text;
+}
+
 /** Mount the tables. */
 export function mount(container, ctx) {
   const { model } = ctx;
@@ -70,6 +98,7 @@ export function mount(container, ctx) {
         body.append(el("tr", { class: `group-row g${mode.group}` }, el("th", { colspan: 4, scope: "rowgroup" }, groupTitle(model, mode.group))));
         dampedBody.append(el("tr", { class: `group-row g${mode.group}` }, el("th", { colspan: 5, scope: "rowgroup" }, groupTitle(model, mode.group))));
       }
+      // The solver pairs each printed value with the mode of the same motion, whatever its rank.
       const printed = mode.paperFrequencyHz;
       const difference = Number.isFinite(printed) ? ((mode.frequencyHz - printed) / printed) * 100 : NaN;
       if (Number.isFinite(difference)) worst = Math.max(worst, Math.abs(difference));
@@ -78,7 +107,8 @@ export function mount(container, ctx) {
       body.append(el("tr", { dataset: { group: mode.group, order: mode.order, mode: mode.id } },
         label(),
         el("td", { class: "ours", dataset: { hz: mode.frequencyHz } }, fixed(mode.frequencyHz, 3)),
-        el("td", { class: "paper" }, Number.isFinite(printed) ? fixed(printed, 3) : "—"),
+        el("td", { class: "paper", dataset: { paperMode: mode.paperMode ?? "" } }, Number.isFinite(printed) ? fixed(printed, 3) : "—",
+          Number.isFinite(printed) && mode.paperMode !== mode.id ? el("span", { class: "muted" }, ` (the paper's ${mode.paperMode})`) : null),
         el("td", { class: Math.abs(difference) <= 0.2 ? "good" : Math.abs(difference) > 2 ? "far" : "" }, percent(difference, 2)),
       ));
       if (d && d.naturalFrequencyHz > mode.frequencyHz) higher.push(mode.id);
@@ -98,7 +128,7 @@ export function mount(container, ctx) {
     note.className = isPaperCar ? "note" : "note warning";
     note.textContent = isPaperCar
       ? `For the paper's car the computed frequencies agree with the printed ones within ${fixed(worst, 2)} %.${overdamped}`
-      : `The printed values belong to the paper's car; this car differs, so the difference column shows how far the change has moved each frequency.${overdamped}`;
+      : `${changedCarNote(model, modes)}${overdamped}`;
     dampedSummary.textContent = higher.length
       ? `For mode${higher.length > 1 ? "s" : ""} ${higher.join(", ")} the damped |s|/2π is higher than the undamped frequency: damping that couples the modes can raise a mode's frequency as well as lower it.`
       : "Every damped |s|/2π here is at or below its undamped frequency.";

@@ -6,7 +6,15 @@ use super::{damped_modes, natural_modes, DampedMode, NaturalMode};
 use crate::linalg::sort_small;
 use crate::error::ModelError;
 use crate::model::assembly::System;
-use crate::model::{paper_frequency, Model, MAX_DOF};
+use crate::model::{Model, MAX_DOF, PAPER_DOF, PAPER_TABLE};
+
+/// A mode of this car and one of the paper's car move alike when the modal assurance criterion of
+/// their shapes (over the paper's coordinates, with this car's masses) reaches this. The paper's two
+/// axle bounces are close (11.29 and 11.45 Hz) and mix: each is about 2/3 one axle, so a bounce of one
+/// axle alone scores about 0.66 with the paper's mode led by that axle. Its two axle rolls are the
+/// equal axles rolling in phase and in opposition, so a roll of one axle alone scores 0.5 with
+/// each: neither is the same motion.
+const SAME_MOTION: f64 = 0.6;
 
 /// A second coordinate holding more than this share of the kinetic energy is named beside the first.
 const SECOND_SHARE: f64 = 0.3;
@@ -28,8 +36,11 @@ pub struct IdentifiedMode {
     pub dominant: &'static str,
     /// Kinetic-energy shares mᵢφᵢ² / Σ mⱼφⱼ², summing to 1, in coordinate order.
     pub energy_share: [f64; MAX_DOF],
-    /// The paper's tabulated frequency for this id (section 3), Hz, if there is one.
+    /// The paper's tabulated frequency of the mode of the same motion (section 3), Hz, if one
+    /// moves as this mode does (see [`paper_modes`]).
     pub paper_frequency_hz: Option<f64>,
+    /// The id in the paper's table of that mode.
+    pub paper_mode: Option<&'static str>,
     /// φᵀCφ / (2ω) with the mass-normalised φ: the damping ratio the mode would have if C did
     /// not couple it to the others.
     pub modal_damping_ratio: f64,
@@ -102,6 +113,97 @@ pub fn mode_name(model: &Model, shape: &[f64; MAX_DOF], share: &[f64; MAX_DOF]) 
     (first, format!("{common}, {}", if together { "in phase" } else { "in opposition" }))
 }
 
+/// One row of the paper's table (section 3) with the mode of the paper's car it belongs to.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PaperMode {
+    /// Its id in the paper's car, "1.3".
+    pub id: &'static str,
+    /// The printed frequency, Hz.
+    pub frequency_hz: f64,
+    /// Its group in the paper's car.
+    pub group: usize,
+    /// What moves in it, as [`mode_name`] says it.
+    pub name: String,
+    /// The paper's car's mass-normalised shape.
+    pub shape: [f64; MAX_DOF],
+}
+
+/// The paper's table by motion: each printed frequency with the shape and name of the paper's car's
+/// mode of that id (the table's order is the modes' rank there), computed once.
+pub fn paper_modes() -> &'static [PaperMode] {
+    static MODES: std::sync::OnceLock<Vec<PaperMode>> = std::sync::OnceLock::new();
+    MODES.get_or_init(|| {
+        let Ok(system) = System::new(&crate::Parameters::default()) else { return Vec::new() };
+        let Ok(natural) = natural_modes(&system) else { return Vec::new() };
+        let order = orders(&natural, &|m| m.group, &|m| m.frequency_hz);
+        PAPER_TABLE
+            .iter()
+            .filter_map(|&(id, frequency_hz)| {
+                let (mode, _) = natural.iter().zip(&order).find(|(m, &o)| format!("{}.{o}", m.group) == id)?;
+                let (_, name) = mode_name(system.model, &mode.shape, &energy_shares(&system, &mode.shape));
+                Some(PaperMode { id, frequency_hz, group: mode.group, name, shape: mode.shape })
+            })
+            .collect()
+    })
+}
+
+/// The modal assurance criterion (aᵀMb)² / (aᵀMa · bᵀMb) over the paper's coordinates, M this
+/// car's (diagonal) mass matrix: 1 for the same shape, 0 for M-orthogonal ones.
+fn assurance(system: &System, a: &[f64; MAX_DOF], b: &[f64; MAX_DOF]) -> f64 {
+    let n = system.n().min(PAPER_DOF);
+    let product = |x: &[f64; MAX_DOF], y: &[f64; MAX_DOF]| (0..n).map(|i| system.mass[(i, i)] * x[i] * y[i]).sum::<f64>();
+    let norm = product(a, a) * product(b, b);
+    if norm > 0.0 && norm.is_finite() { product(a, b).powi(2) / norm } else { 0.0 }
+}
+
+/// Which row of the paper's table each mode takes (`None` where no row moves as it does): within
+/// each group, the one-to-one pairing of the modes with the paper's modes of that group that
+/// maximises the summed assurance, each pair kept only if it reaches [`SAME_MOTION`].
+fn pair_with_paper(system: &System, natural: &[NaturalMode]) -> Vec<Option<&'static PaperMode>> {
+    let paper = paper_modes();
+    let mut paired = vec![None; natural.len()];
+    let groups = natural.iter().map(|m| m.group).max().unwrap_or(0);
+    for g in 1..=groups {
+        let ours: Vec<usize> = (0..natural.len()).filter(|&i| natural[i].group == g).collect();
+        let theirs: Vec<&PaperMode> = paper.iter().filter(|p| p.group == g).collect();
+        let score: Vec<Vec<f64>> = ours.iter().map(|&i| theirs.iter().map(|p| assurance(system, &natural[i].shape, &p.shape)).collect()).collect();
+        // Groups hold at most 5 modes: try every assignment (permutations of the paper's rows, or of
+        // ours where the paper has fewer).
+        let mut best: (f64, Vec<Option<usize>>) = (f64::NEG_INFINITY, vec![None; ours.len()]);
+        let mut choice = vec![None; ours.len()];
+        fn search(k: usize, used: &mut Vec<bool>, choice: &mut Vec<Option<usize>>, score: &[Vec<f64>], total: f64, best: &mut (f64, Vec<Option<usize>>)) {
+            if k == choice.len() {
+                if total > best.0 {
+                    *best = (total, choice.clone());
+                }
+                return;
+            }
+            let free = used.iter().filter(|u| !**u).count();
+            // Leave mode k without a row only if the rows left still fit the modes left.
+            if free < choice.len() - k {
+                choice[k] = None;
+                search(k + 1, used, choice, score, total, best);
+            }
+            for j in 0..used.len() {
+                if !used[j] {
+                    used[j] = true;
+                    choice[k] = Some(j);
+                    search(k + 1, used, choice, score, total + score[k][j], best);
+                    used[j] = false;
+                }
+            }
+            choice[k] = None;
+        }
+        search(0, &mut vec![false; theirs.len()], &mut choice, &score, 0.0, &mut best);
+        for (k, j) in best.1.into_iter().enumerate() {
+            if let Some(j) = j.filter(|&j| score[k][j] >= SAME_MOTION) {
+                paired[ours[k]] = Some(theirs[j]);
+            }
+        }
+    }
+    paired
+}
+
 /// φᵀCφ / (2ω) for a mass-normalised shape.
 fn modal_damping_ratio(system: &System, mode: &NaturalMode) -> f64 {
     let phi = nalgebra::SVector::<f64, MAX_DOF>::from_column_slice(&mode.shape);
@@ -124,13 +226,15 @@ pub fn identify(system: &System, natural: Vec<NaturalMode>, damped: Vec<DampedMo
     // one) has other modes under the same ids, so none is compared with the table.
     let papers_groups = system.groups == crate::model::assembly::full_car_symbolic().groups;
     let order = orders(&natural, &|m| m.group, &|m| m.frequency_hz);
+    let paper = if papers_groups { pair_with_paper(system, &natural) } else { vec![None; natural.len()] };
     // Overdamped roots rank after every oscillatory one and so pair with nothing.
     let damped_order = orders(&damped, &|d| d.group, &|d| if d.oscillatory { d.natural_frequency_hz } else { f64::INFINITY });
     let id = |group: usize, order: usize| format!("{group}.{order}");
     let modes: Vec<IdentifiedMode> = natural
         .into_iter()
         .zip(order)
-        .map(|(mode, order)| {
+        .zip(paper)
+        .map(|((mode, order), paper)| {
             let energy_share = energy_shares(system, &mode.shape);
             let (first, name) = mode_name(model, &mode.shape, &energy_share);
             let id = id(mode.group, order);
@@ -138,7 +242,8 @@ pub fn identify(system: &System, natural: Vec<NaturalMode>, damped: Vec<DampedMo
             IdentifiedMode {
                 order,
                 label: format!("{id} {name}"),
-                paper_frequency_hz: if papers_groups { paper_frequency(&id) } else { None },
+                paper_frequency_hz: paper.map(|p| p.frequency_hz),
+                paper_mode: paper.map(|p| p.id),
                 modal_damping_ratio: modal_damping_ratio(system, &mode),
                 dominant: model.coordinates[first].name,
                 energy_share,
@@ -191,6 +296,27 @@ mod tests {
         assert!((table.find(2, 2).unwrap().mode.frequency_hz - opposed).abs() < 1e-9 * opposed);
         assert_eq!(table.find(2, 2).unwrap().name, "front and rear axle roll, in opposition");
         assert_eq!(table.find(2, 3).unwrap().name, "front and rear axle roll, in phase");
+    }
+
+    #[test]
+    fn the_papers_values_pair_by_motion_not_by_rank() {
+        // The paper's car: each mode takes its own id's row.
+        let table = mode_table(&System::new(&Parameters::default()).unwrap()).unwrap();
+        assert!(table.modes.iter().all(|m| m.paper_mode == Some(m.id.as_str())));
+        let names: Vec<(&str, &str)> = paper_modes().iter().map(|p| (p.id, p.name.as_str())).collect();
+        assert_eq!(names[..4], [("1.1", "body bounce"), ("1.2", "body pitch"), ("1.3", "front axle bounce"), ("1.4", "rear axle bounce")]);
+        // A stiffer front spring (k2 = 60 000 N/m) lifts front axle bounce above rear axle bounce, so
+        // 1.3 is the rear axle's: it takes the paper's rear value 11.446 Hz, 1.4 the front's 11.290 Hz.
+        let stiff = Parameters { k2: 60000.0, ..Parameters::default() };
+        let table = mode_table(&System::new(&stiff).unwrap()).unwrap();
+        let rear = table.find(1, 3).unwrap();
+        assert_eq!((rear.dominant, rear.paper_mode, rear.paper_frequency_hz), ("x2", Some("1.4"), Some(11.446)));
+        let front = table.find(1, 4).unwrap();
+        assert_eq!((front.dominant, front.paper_mode, front.paper_frequency_hz), ("x1", Some("1.3"), Some(11.290)));
+        // Both of its axle rolls now move one axle each: neither is the paper's in-phase or opposed
+        // roll, so neither takes a printed value.
+        assert!([2, 3].iter().all(|&o| table.find(2, o).unwrap().paper_mode.is_none()));
+        assert_eq!(table.find(2, 1).unwrap().paper_mode, Some("2.1"));
     }
 
     #[test]

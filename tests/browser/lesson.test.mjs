@@ -1,0 +1,82 @@
+// What a student or an instructor found wrong or lost (issue 26's first list), checked in Chromium:
+// the paper's column beside the mode of the same motion, the address that keeps the car through a
+// section jump, ?preset= in the query, the frequencies' note with a seat, the printed handout's
+// controls and instructions, and the matrix cells' accessible names.
+import path from "node:path";
+import { test, before, after } from "node:test";
+import assert from "node:assert/strict";
+import { launch, serve, openPage, root, waitForFrequencies } from "./harness.mjs";
+
+const AXE = path.join(root, "node_modules", "axe-core", "axe.min.js");
+
+let browser;
+let server;
+before(async () => {
+  browser = await launch();
+  server = await serve();
+});
+after(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+/** The frequency table's rows: { id: { name, ours, paper, difference } }. */
+function frequencyRows(page) {
+  return page.$$eval("#frequencies tr[data-mode]", (rows) => Object.fromEntries(rows.map((row) => {
+    const cells = row.querySelectorAll("td");
+    return [row.dataset.mode, { name: cells[0].textContent.trim(), ours: Number(cells[1].textContent), paper: cells[2].textContent.trim(), difference: cells[3].textContent.trim() }];
+  })));
+}
+
+const noteText = (page) => page.locator("#frequencies .frequencies > p.note").first().textContent();
+const bannerText = (page) => page.evaluate(() => { const b = document.getElementById("banner"); return b && !b.hidden ? b.textContent : ""; });
+
+test("with k2 = 60000 the paper's values stand beside the modes of the same motion, not of the same rank", async () => {
+  const { page, context, record } = await openPage(browser);
+  await page.goto(`${server.url}#k2=60000`);
+  await waitForFrequencies(page);
+  const rows = await frequencyRows(page);
+  // Paper, section 3 (DOMAIN.md): 11.290 Hz is front axle bounce, 11.446 Hz rear axle bounce.
+  const rear = Object.values(rows).find((r) => /^1\.\d rear axle bounce$/.test(r.name));
+  const front = Object.values(rows).find((r) => /^1\.\d front axle bounce$/.test(r.name));
+  assert.ok(rear && front, JSON.stringify(rows));
+  assert.match(rear.paper, /^11\.446\b/, `rear axle bounce beside ${rear.paper}`);
+  assert.match(front.paper, /^11\.290\b/, `front axle bounce beside ${front.paper}`);
+  // The differences are the change of each motion's frequency: rear −0.2 %, front +2.4 %.
+  const percent = (text) => Number(text.replace("−", "-").replace(/[^0-9.+-]/g, ""));
+  assert.ok(Math.abs(percent(rear.difference) - (100 * (rear.ours - 11.446)) / 11.446) < 0.01, rear.difference);
+  assert.ok(Math.abs(percent(front.difference) - (100 * (front.ours - 11.29)) / 11.29) < 0.01, front.difference);
+  assert.ok(percent(front.difference) > 2 && percent(rear.difference) < 0, `${front.difference}, ${rear.difference}`);
+  // Each axle now rolls on its own: neither is the paper's pair of axles rolling in phase or in
+  // opposition, so 18.873 and 18.904 Hz stand beside no mode, and the note says so.
+  const rolls = Object.values(rows).filter((r) => /axle roll/.test(r.name));
+  assert.equal(rolls.length, 2);
+  for (const roll of rolls) assert.equal(roll.paper, "—", `${roll.name}: ${roll.paper}`);
+  const note = await noteText(page);
+  assert.match(note, /18\.873 Hz/, note);
+  assert.match(note, /18\.904 Hz/, note);
+  assert.match(note, /compared with none/, note);
+  // The paper's car still compares every mode with its own row.
+  await page.goto(`${server.url}#`);
+  await page.reload();
+  await waitForFrequencies(page);
+  const paper = await frequencyRows(page);
+  const printed = { "1.1": "1.795", "1.2": "3.869", "1.3": "11.290", "1.4": "11.446", "2.1": "2.129", "2.2": "18.873", "2.3": "18.904" };
+  for (const [id, value] of Object.entries(printed)) assert.equal(paper[id].paper, value, id);
+  assert.deepEqual(record.pageErrors, []);
+  await context.close();
+});
+
+test("with a seat, the frequencies' note says what the difference column shows", async () => {
+  const { page, context, record } = await openPage(browser);
+  await page.goto(`${server.url}#preset=seat`);
+  await page.waitForFunction(() => document.querySelectorAll("#frequencies td.ours").length === 8, null, { timeout: 15000 });
+  const rows = Object.values(await frequencyRows(page));
+  const note = await noteText(page);
+  const differences = rows.filter((r) => r.difference !== "—");
+  // The note may say the column shows how far the change moved each frequency only if it shows one.
+  if (/difference column shows how far/.test(note)) assert.ok(differences.length > 0, note);
+  else assert.match(note, /no frequency is compared/, note);
+  assert.deepEqual(record.pageErrors, []);
+  await context.close();
+});
