@@ -33,7 +33,31 @@ const state = {
   exerciseCar: null, // the car the exercise panel set (the student's own), kept for applyHash
   views: {}, // figure name → its view object (persisted through its viewKeys)
   linkPairs: new Map(), // link keys no loaded figure has claimed yet: key → raw value
+  place: null, // the id of the place on the page the reader last jumped to (a section link), kept in the address
 };
+
+/** The query's keys that are the car's (the preset and the parameters): read as if they were in the hash. */
+const carQueryKeys = () => new Set(["preset", ...state.model.parameters.map((p) => p.name)]);
+
+/** The page's query without the car's keys, which the hash carries once the page has read them. */
+function pageQuery() {
+  const query = new URLSearchParams(location.search);
+  if (state.model) for (const key of carQueryKeys()) query.delete(key);
+  const text = query.toString().replace(/=(?=&|$)/g, ""); // "?panel=frf&print", as it was typed
+  return text ? `?${text}` : "";
+}
+
+/** The whole address of this state: the page, its query, and the hash with the place first. */
+function addressOf(text) {
+  return `${location.pathname}${pageQuery()}${text ? `#${text}` : ""}`;
+}
+
+/** The hash that keeps the place the reader jumped to before the car and the view ("transient&k2=60000"). */
+function addressHash() {
+  const text = currentHash();
+  if (!state.place) return text;
+  return text ? `${encodeURIComponent(state.place)}&${text}` : encodeURIComponent(state.place);
+}
 
 let scheduler = null;
 const visible = new Set();
@@ -160,22 +184,42 @@ function currentHash() {
   return buildHash({ preset: state.presetId, defaultPreset: state.model.presets[0]?.id, params: scheduler.params() ?? {}, base: state.base, view, viewDefaults }); // no car: one the solver refused
 }
 
+/** Put the state in the address now (replacing the entry, so that Back leaves the page as before). */
+function writeAddress() {
+  const text = addressHash();
+  lastWrittenHash = text;
+  const url = addressOf(text);
+  if (url !== `${location.pathname}${location.search}${location.hash}`) history.replaceState(null, "", url);
+}
+
 function scheduleHashWrite() {
   clearTimeout(hashTimer);
   hashTimer = setTimeout(() => {
-    const text = currentHash();
-    lastWrittenHash = text;
-    const url = `${location.pathname}${location.search}${text ? `#${text}` : ""}`;
-    if (`#${text}` !== location.hash && !(text === "" && location.hash === "")) history.replaceState(null, "", url);
+    writeAddress();
     updateEmbedLink();
   }, 250);
 }
 
-/** Apply a link: preset first, then each parameter, each validated by the solver on its own; view keys go to their figures. */
-function applyHash(hash) {
+/**
+ * Apply a link: preset first, then each parameter, each validated by the solver on its own; view keys
+ * go to their figures. `query` holds the query's car keys (preset, parameters), read before the hash's,
+ * so that the hash wins where both set one; a query preset the hash overrides is reported.
+ */
+function applyHash(hash, query = new URLSearchParams()) {
   const parameters = state.model.parameters.map((p) => p.name);
-  const parsed = parseHash(hash, { parameters, presets: state.model.presets.map((p) => p.id), view: {}, keepUnknown: true });
+  const carKeys = carQueryKeys();
+  const fromQuery = [...query].filter(([key]) => carKeys.has(key));
+  const queryText = fromQuery.map(([key, value]) => `${encodeURIComponent(key)}=${encodeURIComponent(value)}`).join("&");
+  const hashText = String(hash || "").replace(/^#/, "");
+  const parsed = parseHash([queryText, hashText].filter(Boolean).join("&"), { parameters, presets: state.model.presets.map((p) => p.id), view: {}, keepUnknown: true });
   const problems = [...parsed.problems];
+  const queryPreset = fromQuery.findLast(([key]) => key === "preset")?.[1];
+  const hashPreset = parseHash(hashText, { parameters, presets: state.model.presets.map((p) => p.id), view: {}, keepUnknown: true }).preset;
+  if (queryPreset !== undefined && hashPreset && queryPreset !== hashPreset) {
+    problems.push(`The address names two presets: “${queryPreset.length > 40 ? `${queryPreset.slice(0, 37)}…` : queryPreset}” before the # and “${hashPreset}” after it; the one after the # is used.`);
+  }
+  // The place: the first bare key that names an element of the page ("#transient&k2=60000").
+  state.place = parsed.unknown.find(([key, value]) => value === "" && /^[\w-]+$/.test(key) && document.getElementById(key))?.[0] ?? null;
   const preset = state.model.presets.find((p) => p.id === parsed.preset) ?? state.model.presets[0];
   state.presetId = preset.id;
   state.base = { ...preset.params };
@@ -189,7 +233,7 @@ function applyHash(hash) {
     }
   }
   // A bare panel id ("#ride", from the section links) is a place on the page, not a setting.
-  state.linkPairs = new Map(parsed.unknown.filter(([key, value]) => !(value === "" && sections.has(key))));
+  state.linkPairs = new Map(parsed.unknown.filter(([key, value]) => !(value === "" && (sections.has(key) || key === state.place))));
   for (const [name, keys] of loadedKeys) claimLinkPairs(name, keys);
   state.paramErrors = {};
   pendingEdits = {};
@@ -286,8 +330,8 @@ function setupCopyLink() {
   if (!copy) return;
   copy.dataset.label = "Copy link";
   copyOnClick(copy, copy.querySelector(".label"), () => {
-    const text = currentHash();
-    return `${pageAddress()}${location.search}${text ? `#${text}` : ""}`;
+    const text = addressHash();
+    return `${pageAddress()}${pageQuery()}${text ? `#${text}` : ""}`;
   }, "Link copied");
 }
 
@@ -632,16 +676,21 @@ async function start() {
   learnModel();
   setupPause();
   const exerciseProblem = await readExerciseQuery(query);
-  applyHash(location.hash);
+  applyHash(location.hash, query);
   if (exerciseProblem) showBanner([exerciseProblem], { append: true });
   if (!state.exercise) readPanelQuery(query);
   addEventListener("hashchange", () => {
     const text = location.hash.replace(/^#/, "");
     if (text === lastWrittenHash) return;
-    // A jump to a place on the page ("Skip to the content", a panel link) is not a setting: the car stays
-    // (and the address keeps the place; Copy link still gives the car's state).
-    if (/^[\w-]+$/.test(text) && document.getElementById(text)) return;
-    applyHash(location.hash);
+    // A jump to a place on the page ("Skip to the content", a panel link) is not a setting: the car stays,
+    // and the address keeps the place beside the car and the view at once, so that a reload or a copied
+    // address brings back both.
+    if (/^[\w-]+$/.test(text) && document.getElementById(text)) {
+      state.place = text;
+      writeAddress();
+      return;
+    }
+    applyHash(location.hash, new URLSearchParams(location.search));
   });
   addEventListener("pagehide", (event) => {
     if (!event.persisted) for (const name of sections.keys()) scheduler.remove(name);
@@ -657,8 +706,9 @@ async function start() {
   performance.mark("fullcar-first-mounted");
   // The first panels are taken as visible here (the observer reports only after the next frame),
   // unless the address names a panel further down; the observer corrects this when it reports.
-  const fragment = location.hash.slice(1); // panel ids are plain words; anything else is state
-  if (!(/^[\w-]+$/.test(fragment) && document.getElementById(fragment))) for (const section of first) visible.add(section.dataset.panel);
+  if (!state.place) for (const section of first) visible.add(section.dataset.panel);
+  // The browser scrolls to a bare "#transient" itself; "#transient&k2=60000" names no element, so the page does.
+  const toPlace = keepPlaceInView(state.place && location.hash.slice(1) !== state.place ? document.getElementById(state.place) : null);
   scheduler.flush();
   // The solver module follows once this frame is painted, before the idle mounting of the rest.
   requestAnimationFrame(() => setTimeout(loadSolver, 0));
@@ -669,8 +719,28 @@ async function start() {
   // An LMS frames the lesson or opens it in a window of its own (findScormApi searches both); a page
   // neither framed nor opened has none, so it does not load the module.
   if (!state.exercise && (window.parent !== window || window.opener)) import("./lib/scorm.js").then(({ reportVisit }) => reportVisit());
+  toPlace();
+  setTimeout(toPlace, 400); // again, once the panels above it have drawn
   document.documentElement.dataset.ready = "true";
   window.fullcarTimings = scheduler.timings;
+}
+
+/**
+ * Scroll to the place the address names, and back to it whenever the page's height changes while the
+ * panels above it mount and draw (for 10 s at most), until the reader scrolls, types or touches.
+ * The returned function scrolls again.
+ */
+function keepPlaceInView(target) {
+  if (!target) return () => {};
+  let moved = false;
+  const stop = () => { moved = true; watcher.disconnect(); };
+  for (const type of ["wheel", "touchstart", "keydown", "pointerdown"]) addEventListener(type, stop, { once: true, passive: true });
+  const go = () => { if (!moved) target.scrollIntoView({ block: "start", behavior: "instant" }); }; // not smooth: it follows the layout
+  const watcher = new ResizeObserver(go);
+  watcher.observe(document.body);
+  setTimeout(stop, 10000);
+  go();
+  return go;
 }
 
 start();

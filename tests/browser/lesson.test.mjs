@@ -67,6 +67,47 @@ test("with k2 = 60000 the paper's values stand beside the modes of the same moti
   await context.close();
 });
 
+test("a section link keeps the car and the place in the address: a reload brings back both", async () => {
+  const { page, context, record } = await openPage(browser);
+  await page.goto(`${server.url}#k2=60000`);
+  await waitForFrequencies(page);
+  await page.locator(".site-nav a[href='#transient']").click();
+  await page.waitForFunction(() => /k2=60000/.test(location.hash) && /(^#|&)transient(&|$)/.test(location.hash), null, { timeout: 5000 });
+  const address = await page.evaluate(() => location.href);
+  assert.equal(await bannerText(page), "", "the place is not reported as a setting");
+  // A copied address opened afresh: the car is the changed one and the transient panel is in view.
+  const fresh = await openPage(browser);
+  await fresh.page.goto(address);
+  await waitForFrequencies(fresh.page);
+  await fresh.page.waitForFunction(() => window.fullcarState.scheduler.params()?.k2 === 60000, null, { timeout: 5000 });
+  await fresh.page.waitForFunction(() => { const top = document.getElementById("transient").getBoundingClientRect().top; return top > -50 && top < 200; }, null, { timeout: 10000 });
+  assert.equal(await bannerText(fresh.page), "");
+  await fresh.context.close();
+  // The skip link (a place that is not a section) keeps the car too.
+  await page.focus(".skip-link");
+  await page.keyboard.press("Enter");
+  await page.waitForFunction(() => /(^#|&)main(&|$)/.test(location.hash) && /k2=60000/.test(location.hash), null, { timeout: 5000 });
+  assert.deepEqual([...record.pageErrors, ...record.consoleErrors], []);
+  await context.close();
+});
+
+test("?preset=seat in the query is the seat's car, and ?preset=bogus is reported", async () => {
+  const { page, context, record } = await openPage(browser);
+  await page.goto(`${server.url}?preset=seat`);
+  await page.waitForFunction(() => document.querySelectorAll("#frequencies td.ours").length === 8, null, { timeout: 15000 });
+  assert.equal(await bannerText(page), "");
+  await page.goto(`${server.url}?preset=bogus`);
+  await waitForFrequencies(page);
+  const banner = await bannerText(page);
+  assert.match(banner, /bogus/, `the banner names the refused preset: “${banner}”`);
+  // Both places: the hash's preset is used, and the query's is said to be left unread.
+  await page.goto(`${server.url}?preset=seat#preset=${await page.evaluate(() => window.fullcarState.model.presets[0].id)}`);
+  await waitForFrequencies(page);
+  assert.match(await bannerText(page), /seat/, "the unread preset is reported");
+  assert.deepEqual(record.pageErrors, []);
+  await context.close();
+});
+
 test("with a seat, the frequencies' note says what the difference column shows", async () => {
   const { page, context, record } = await openPage(browser);
   await page.goto(`${server.url}#preset=seat`);
