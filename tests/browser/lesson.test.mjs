@@ -121,3 +121,24 @@ test("with a seat, the frequencies' note says what the difference column shows",
   assert.deepEqual(record.pageErrors, []);
   await context.close();
 });
+
+test("the transient handout prints each choice made beside its heading, and no hover or drag instructions", async () => {
+  const { page, context, record } = await openPage(browser);
+  await page.goto(`${server.url}?panel=transient&print#k2=60000`);
+  await page.waitForFunction(() => document.documentElement.dataset.ready === "true", null, { timeout: 20000 });
+  await page.waitForFunction(() => document.querySelector("#transient .figure-host")?.dataset.car, null, { timeout: 20000 });
+  await page.emulateMedia({ media: "print" });
+  const facts = await page.evaluate(() => {
+    const shown = (node) => node.getClientRects().length > 0 && getComputedStyle(node).visibility !== "hidden";
+    const text = (node) => node.innerText.replace(/\s+/g, " ").trim();
+    const choices = Object.fromEntries([...document.querySelectorAll("#transient .control > span:first-child")].filter(shown)
+      .map((heading) => [text(heading), text(heading.parentElement).slice(text(heading).length).trim()]));
+    const instructions = [...document.querySelectorAll("#transient *")].filter((n) => shown(n) && [...n.childNodes].some((c) => c.nodeType === 3 && /\b(hover|drag|double-click)/i.test(c.textContent))).map(text);
+    return { choices, instructions };
+  });
+  assert.match(facts.choices.Integration ?? "", /exact|RK4/i, `Integration: “${facts.choices.Integration}”`);
+  assert.match(facts.choices.Tyres ?? "", /linear|lift/i, `Tyres: “${facts.choices.Tyres}”`);
+  assert.deepEqual(facts.instructions, [], "no instruction for a mouse on paper");
+  assert.deepEqual(record.pageErrors, []);
+  await context.close();
+});

@@ -302,7 +302,7 @@ export function mount(container, ctx) {
 
   function refreshDetail() {
     if (!activeCell) {
-      detail.replaceChildren(el("span", { class: "fig-hint", text: "Hover over or focus an entry (Tab into the matrix, then arrow keys) to see which springs and dampers make it up." }));
+      detail.replaceChildren(el("span", { class: "fig-hint interaction-hint", text: "Hover over or focus an entry (Tab into the matrix, then arrow keys) to see which springs and dampers make it up." }));
       return;
     }
     const { key, i, j } = activeCell;

@@ -384,7 +384,7 @@ export function mount(container, ctx) {
   const warnings = el("ul", { class: "warnings" });
   const stats = el("p", { class: "note" });
   const grid = el("div", { class: "plot-grid" });
-  root.append(message, warnings, el("p", { class: "caption" }, "Hover to read values at one instant on every plot; drag across a plot to zoom all of them in time, double-click to zoom out."), grid, el("div", { class: "toolbar" }, csvButton, stats));
+  root.append(message, warnings, el("p", { class: "caption interaction-hint" }, "Hover to read values at one instant on every plot; drag across a plot to zoom all of them in time, double-click to zoom out."), grid, el("div", { class: "toolbar" }, csvButton, stats));
   const rideHost = el("div", { class: "ride" });
   root.append(rideHost);
   container.append(root);
