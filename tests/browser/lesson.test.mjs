@@ -142,3 +142,27 @@ test("the transient handout prints each choice made beside its heading, and no h
   assert.deepEqual(record.pageErrors, []);
   await context.close();
 });
+
+test("every matrix cell's accessible name contains its visible text (axe label-content-name-mismatch)", async () => {
+  const context = await browser.newContext({ viewport: { width: 1400, height: 900 }, bypassCSP: true });
+  const page = await context.newPage();
+  await page.goto(`${server.url}?panel=matrices`);
+  await page.waitForFunction(() => document.querySelector("#matrices .figure-host")?.dataset.car, null, { timeout: 20000 });
+  await page.waitForFunction(() => document.querySelectorAll("#matrices td[role='gridcell'] .katex").length > 0, null, { timeout: 20000 });
+  await page.waitForTimeout(300);
+  await page.addScriptTag({ path: AXE });
+  const failing = async () => page.evaluate(async () => {
+    const result = await window.axe.run(document.getElementById("matrices"), { runOnly: { type: "rule", values: ["label-content-name-mismatch"] }, resultTypes: ["violations"] });
+    return result.violations.flatMap((v) => v.nodes.map((n) => n.target.join(" ")));
+  });
+  // Every matrix, symbolic and numeric.
+  const problems = [];
+  for (const choice of await page.locator("#matrices fieldset.fig-segmented label").all()) {
+    await choice.click();
+    await page.waitForTimeout(150);
+    problems.push(...(await failing()));
+  }
+  problems.push(...(await failing()));
+  assert.deepEqual([...new Set(problems)], []);
+  await context.close();
+});
