@@ -133,6 +133,11 @@ test("scorm-again accepts every value the exercise writes, and a relaunch gets t
   const first = await page.evaluate(() => window.calls);
   assert.deepEqual(refused(first), [], "the runtime refused nothing");
   assert.deepEqual(first[0].slice(0, 2), ["LMSInitialize", ""]);
+  // On leaving: how long the session lasted (CMITimespan) and a normal exit, the attempt being passed.
+  const setOf = (calls, key) => calls.filter((c) => c[0] === "LMSSetValue" && c[1] === key).map((c) => c[2]);
+  assert.match(setOf(first, "cmi.core.session_time").at(-1) ?? "", /^\d{2,4}:\d{2}:\d{2}(\.\d{1,2})?$/);
+  assert.deepEqual(setOf(first, "cmi.core.exit"), [""]);
+  assert.ok(first.findIndex((c) => c[1] === "cmi.core.exit") < first.findIndex((c) => c[0] === "LMSFinish"), "set before LMSFinish");
   const cmi = await page.evaluate(() => window.storedCmi());
   assert.equal(cmi.core.lesson_status, "passed");
   assert.equal(String(cmi.core.score.raw), "100");
@@ -163,6 +168,22 @@ test("scorm-again accepts what the whole page writes when visited as a SCO", asy
   await page.waitForFunction(() => window.calls.some((c) => c[0] === "LMSFinish"));
   assert.deepEqual(refused(await page.evaluate(() => window.calls)), []);
   assert.equal(await page.evaluate(() => window.storedCmi().core.lesson_status), "completed");
+  assert.deepEqual(record.pageErrors, []);
+  await context.close();
+});
+
+test("an exercise left half done ends its session as suspended, so that the LMS keeps the attempt", async () => {
+  const { page, context, record } = await openPage(browser);
+  const frame = await launchExercise(page);
+  await frame.fill("#exercise-q1 input", (1.795 * 10 * 3.6).toFixed(1));
+  await frame.click("#exercise-q1 .exercise-check");
+  await page.waitForFunction(() => window.calls.some((c) => c[0] === "LMSSetValue" && c[1] === "cmi.core.lesson_status" && c[2] === "incomplete"));
+  await page.evaluate(() => { document.getElementById("sco").src = "about:blank"; });
+  await page.waitForFunction(() => window.calls.some((c) => c[0] === "LMSFinish"));
+  const calls = await page.evaluate(() => window.calls);
+  assert.deepEqual(refused(calls), []);
+  assert.deepEqual(calls.filter((c) => c[1] === "cmi.core.exit").map((c) => c[2]), ["suspend"]);
+  assert.equal(await page.evaluate(() => window.storedCmi().core.exit), "suspend");
   assert.deepEqual(record.pageErrors, []);
   await context.close();
 });

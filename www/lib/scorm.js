@@ -3,7 +3,17 @@
 // outside one there is no API and every call does nothing, so the same file works everywhere.
 // The calls and the data model elements are those of SCORM 1.2's run-time environment
 // (ADL, SCORM 1.2 RTE: LMSInitialize, LMSSetValue, LMSCommit, LMSFinish; cmi.core.score.raw,
-// cmi.core.score.min/max, cmi.core.lesson_status).
+// cmi.core.score.min/max, cmi.core.lesson_status, and on leaving cmi.core.session_time and cmi.core.exit).
+
+/** A duration as SCORM 1.2's CMITimespan, HHHH:MM:SS.SS (hours of two to four digits). */
+export function timespan(milliseconds) {
+  const centiseconds = Math.min(Math.max(0, Math.round(milliseconds / 10)), 9999 * 360000 + 359999);
+  const hours = Math.floor(centiseconds / 360000);
+  const minutes = Math.floor((centiseconds % 360000) / 6000);
+  const seconds = (centiseconds % 6000) / 100;
+  const two = (n) => String(n).padStart(2, "0");
+  return `${two(hours)}:${two(minutes)}:${seconds.toFixed(2).padStart(5, "0")}`;
+}
 
 /** The SCORM 1.2 API of the LMS around this window, or null: searched up the frames, then the opener's. */
 export function findScormApi(start = window) {
@@ -36,10 +46,13 @@ const STATUS_RANK = { "not attempted": 0, browsed: 0, incomplete: 1, failed: 2, 
  * status ("incomplete", "passed", "failed", "completed") and commits; finish() ends the session.
  * The LMS's stored result (LMSGetValue of cmi.core.lesson_status and cmi.core.score.raw, read at
  * start) is never lowered: a relaunched exercise cannot overwrite a passed result with a lower one.
+ * finish() tells the LMS how long the session lasted and how it ends: "suspend" while the attempt is
+ * unfinished (so that the LMS keeps it for a relaunch), a normal exit once it is passed, failed or completed.
  * Without an LMS, `connected` is false and the calls do nothing.
  */
 export function connectScorm(start = window) {
   const api = findScormApi(start);
+  const startedAt = Date.now();
   let open = false;
   if (api) {
     try {
@@ -89,6 +102,8 @@ export function connectScorm(start = window) {
     },
     finish() {
       if (!open) return false;
+      call("LMSSetValue", "cmi.core.session_time", timespan(Date.now() - startedAt));
+      call("LMSSetValue", "cmi.core.exit", best.rank >= STATUS_RANK.completed ? "" : "suspend");
       const done = call("LMSFinish", "");
       open = false;
       return done;
