@@ -138,6 +138,14 @@ test("scorm-again accepts every value the exercise writes, and a relaunch gets t
   assert.match(setOf(first, "cmi.core.session_time").at(-1) ?? "", /^\d{2,4}:\d{2}:\d{2}(\.\d{1,2})?$/);
   assert.deepEqual(setOf(first, "cmi.core.exit"), [""]);
   assert.ok(first.findIndex((c) => c[1] === "cmi.core.exit") < first.findIndex((c) => c[0] === "LMSFinish"), "set before LMSFinish");
+  // Each question checked is an interaction the gradebook can show: its id, the answer typed and the result.
+  const interactions = (calls) => calls.filter((c) => c[0] === "LMSSetValue" && c[1].startsWith("cmi.interactions.")).map((c) => [c[1], c[2]]);
+  const written = Object.fromEntries(interactions(first));
+  assert.equal(written["cmi.interactions.0.id"], "q1");
+  assert.equal(written["cmi.interactions.0.result"], "correct");
+  assert.equal(written["cmi.interactions.0.student_response"], (1.795 * 10 * 3.6).toFixed(1));
+  assert.equal(written["cmi.interactions.1.id"], "q2");
+  assert.equal(written["cmi.interactions.1.result"], "correct");
   const cmi = await page.evaluate(() => window.storedCmi());
   assert.equal(cmi.core.lesson_status, "passed");
   assert.equal(String(cmi.core.score.raw), "100");
@@ -153,6 +161,8 @@ test("scorm-again accepts every value the exercise writes, and a relaunch gets t
   await page.waitForFunction(() => window.calls.some((c) => c[0] === "LMSFinish"));
   const second = await page.evaluate(() => window.calls);
   assert.deepEqual(refused(second), [], "the runtime refused nothing on relaunch");
+  // The wrong answer is the next record of the journal, after those the LMS holds.
+  assert.ok(interactions(second).some(([key, value]) => /^cmi\.interactions\.\d+\.result$/.test(key) && value === "wrong"), JSON.stringify(interactions(second)));
   assert.deepEqual(await page.evaluate(() => [window.storedCmi().core.lesson_status, String(window.storedCmi().core.score.raw)]), ["passed", "100"], "the stored result is not lowered");
   assert.deepEqual(record.pageErrors, []);
   await context.close();

@@ -243,6 +243,7 @@ export function mount(container, ctx) {
       }
       if (verdict.verdict !== "invalid") state.tries += 1;
       if (verdict.verdict === "right") state.right = true;
+      if (verdict.verdict !== "invalid") scorm.interaction({ id: `q${index + 1}`, response: field.value, correct: verdict.verdict === "right" });
       feedback.textContent = verdict.message;
       feedback.dataset.verdict = verdict.verdict;
       item.dataset.verdict = verdict.verdict;

@@ -77,7 +77,11 @@ export function connectScorm(start = window) {
     }
   };
   let best = { score: -Infinity, rank: 0 };
+  // Interactions are a journal in SCORM 1.2: each answer is a new record at the next index.
+  let interactions = 0;
   if (open) {
+    const count = Number(read("cmi.interactions._count"));
+    interactions = Number.isInteger(count) && count > 0 ? count : 0;
     const raw = read("cmi.core.score.raw");
     best = { score: raw.trim() === "" ? -Infinity : Number(raw), rank: STATUS_RANK[read("cmi.core.lesson_status")] ?? 0 };
     if (!Number.isFinite(best.score)) best.score = -Infinity;
@@ -99,6 +103,25 @@ export function connectScorm(start = window) {
         call("LMSSetValue", "cmi.core.lesson_status", status);
       }
       return call("LMSCommit", "");
+    },
+    /**
+     * One answer checked, as the next cmi.interactions record (so that the gradebook shows which
+     * questions were right): its id ("q1"), the answer as typed (fill-in, at most 255 characters),
+     * the result and the time of day. The next report() commits it.
+     */
+    interaction({ id, response, correct }) {
+      if (!open) return false;
+      const base = `cmi.interactions.${interactions}`;
+      interactions += 1;
+      const now = new Date();
+      const two = (n) => String(n).padStart(2, "0");
+      return [
+        call("LMSSetValue", `${base}.id`, id),
+        call("LMSSetValue", `${base}.type`, "fill-in"),
+        call("LMSSetValue", `${base}.student_response`, String(response).trim().slice(0, 255)),
+        call("LMSSetValue", `${base}.result`, correct ? "correct" : "wrong"),
+        call("LMSSetValue", `${base}.time`, `${two(now.getHours())}:${two(now.getMinutes())}:${two(now.getSeconds())}`),
+      ].every(Boolean);
     },
     finish() {
       if (!open) return false;
