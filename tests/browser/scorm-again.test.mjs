@@ -197,3 +197,36 @@ test("an exercise left half done ends its session as suspended, so that the LMS 
   assert.deepEqual(record.pageErrors, []);
   await context.close();
 });
+
+test("with the learner's id from the LMS the car is drawn from it, and a relaunch in another browser resumes the attempt from cmi.suspend_data", async () => {
+  const seeded = readManifest().find((item) => /Natural frequencies and mode identification/.test(item.title));
+  assert.ok(seeded?.parameters.startsWith("?exercise="));
+  const open = async (stored) => {
+    const session = await openPage(browser); // a fresh browser context each time: no session storage carries over
+    await session.page.goto(`${origin}/lms.html?stored=${encodeURIComponent(JSON.stringify(stored))}&src=${encodeURIComponent(`/package/fullcar.html${seeded.parameters}`)}`);
+    const frame = await (await session.page.waitForSelector("#sco")).contentFrame();
+    await frame.waitForFunction(() => document.documentElement.dataset.ready === "true", null, { timeout: 30000 });
+    return { ...session, frame };
+  };
+  const first = await open({ core: { student_id: "s1001", student_name: "Doe, Jane" } });
+  assert.equal(await first.frame.locator(".exercise-student input").count(), 0, "no id to type");
+  assert.match(await first.frame.locator(".exercise-lms-student").textContent(), /s1001/);
+  assert.match(await first.frame.locator(".exercise-parameters caption").textContent(), /s1001/);
+  const car = await first.frame.$$eval(".exercise-parameters tr[data-parameter] .value", (cells) => cells.map((c) => c.textContent));
+  // A wrong answer: one try, kept by the LMS.
+  await first.frame.fill("#exercise-q1 input", "1");
+  await first.frame.click("#exercise-q1 .exercise-check");
+  await first.frame.locator("#exercise-q1 .exercise-tries").filter({ hasText: "1 try" }).waitFor();
+  await first.page.evaluate(() => { document.getElementById("sco").src = "about:blank"; });
+  await first.page.waitForFunction(() => window.calls.some((c) => c[0] === "LMSFinish"));
+  assert.deepEqual(refused(await first.page.evaluate(() => window.calls)), []);
+  const cmi = await first.page.evaluate(() => window.storedCmi());
+  assert.ok(cmi.suspend_data.length > 0, "the attempt is in cmi.suspend_data");
+  assert.deepEqual([...first.record.pageErrors], []);
+  await first.context.close();
+  const again = await open(cmi);
+  assert.equal(await again.frame.locator("#exercise-q1 .exercise-tries").textContent(), "1 try", "the attempt resumes");
+  assert.deepEqual(await again.frame.$$eval(".exercise-parameters tr[data-parameter] .value", (cells) => cells.map((c) => c.textContent)), car, "the same car");
+  assert.deepEqual(again.record.pageErrors, []);
+  await again.context.close();
+});

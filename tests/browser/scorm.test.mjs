@@ -147,7 +147,7 @@ test("a relaunched exercise never lowers the LMS's stored result, and reports no
   await page.goto(`${origin}/lms.html?stored=${encodeURIComponent(JSON.stringify(stored))}&src=${encodeURIComponent(`/package/fullcar.html${road.parameters}`)}`);
   const frame = await (await page.waitForSelector("#sco")).contentFrame();
   await frame.waitForFunction(() => document.documentElement.dataset.ready === "true", null, { timeout: 30000 });
-  const sets = () => page.evaluate(() => window.calls.filter((c) => c[0] === "LMSSetValue" && !c[1].startsWith("cmi.interactions.")));
+  const sets = () => page.evaluate(() => window.calls.filter((c) => c[0] === "LMSSetValue" && /^cmi\.core\.(score|lesson_status)/.test(c[1])));
   assert.deepEqual(await page.evaluate(() => window.calls.filter((c) => c[0] === "LMSSetValue")), [], "opening the exercise reports nothing");
   assert.ok((await page.evaluate(() => window.calls)).some((c) => c[0] === "LMSGetValue" && c[1] === "cmi.core.lesson_status"), "the stored status is read");
   // One right answer of two: 50 and incomplete, both below what is stored.

@@ -37,7 +37,9 @@ export function mount(container, ctx) {
   const scorm = connectScorm();
   let acted = false; // whether the student has checked an answer or asked for a solution on this page
   const drawn = Object.keys(spec.random).length > 0;
-  let student = drawn ? storedStudent() : "";
+  // Inside an LMS that names the learner, the car is drawn from that id: there is none to type.
+  const lmsStudent = scorm.connected ? scorm.studentId : "";
+  let student = drawn ? lmsStudent || storedStudent() : "";
   const states = spec.questions.map(() => ({ right: false, revealed: false, revealedFirst: false, tries: 0 }));
   // Each attempt (this exercise, this student) is kept for the browser session: typing the same id
   // again or reloading the page continues it, so a shown solution stays shown and counted.
@@ -52,6 +54,16 @@ export function mount(container, ctx) {
     } catch {
       saved = null; // no storage, or not ours: a fresh attempt
     }
+    // The LMS keeps the attempt across sessions (cmi.suspend_data): a relaunch resumes it, even in
+    // another browser. Only an attempt at this exercise by this student is taken.
+    if (!saved && scorm.suspendData) {
+      try {
+        const kept = JSON.parse(scorm.suspendData);
+        if (kept?.exercise === exerciseKey && String(kept.student ?? "").toLowerCase() === id.trim().toLowerCase()) saved = kept.states;
+      } catch {
+        // not ours: a fresh attempt
+      }
+    }
     states.forEach((state, i) => {
       const was = Array.isArray(saved) && saved.length === states.length ? saved[i] : {};
       Object.assign(state, { right: was?.right === true, revealed: was?.revealed === true, revealedFirst: was?.revealedFirst === true, tries: Number.isInteger(was?.tries) && was.tries >= 0 ? was.tries : 0 });
@@ -64,6 +76,7 @@ export function mount(container, ctx) {
     } catch {
       // no storage (a sandboxed frame): the attempt lasts as long as the page
     }
+    if (acted) scorm.suspend(JSON.stringify({ exercise: exerciseKey, student: student.trim(), states }));
   }
   loadAttempt(student);
 
@@ -100,7 +113,8 @@ export function mount(container, ctx) {
     useCar();
     renderQuestions();
   });
-  if (drawn) root.append(idForm);
+  if (drawn && lmsStudent) root.append(el("p", { class: "note exercise-lms-student" }, `Your car is drawn from your id in the course, ${lmsStudent}.`));
+  else if (drawn) root.append(idForm);
 
   const carBox = el("div", { class: "exercise-car" });
   const list = el("ol", { class: "exercise-questions" });
@@ -138,8 +152,8 @@ export function mount(container, ctx) {
     score.textContent = `Score: ${result.right} of ${result.total} right (${result.score} %)${result.done ? ` — finished, ${result.status === "passed" ? "passed" : "not passed"}` : ""}.`;
     // The LMS hears of this attempt only once the student has done something in it (a check, a
     // solution asked for): opening the exercise again does not report a fresh 0.
+    saveAttempt(); // before the report, whose commit then keeps the attempt in the LMS too
     if (acted) scorm.report({ score: result.score, status: result.status });
-    saveAttempt();
   }
 
   /** The answer now, from the solver, for the exercise's car (never kept in the page). */

@@ -79,7 +79,11 @@ export function connectScorm(start = window) {
   let best = { score: -Infinity, rank: 0 };
   // Interactions are a journal in SCORM 1.2: each answer is a new record at the next index.
   let interactions = 0;
+  let studentId = "";
+  let suspendData = "";
   if (open) {
+    studentId = read("cmi.core.student_id").trim();
+    suspendData = read("cmi.suspend_data");
     const count = Number(read("cmi.interactions._count"));
     interactions = Number.isInteger(count) && count > 0 ? count : 0;
     const raw = read("cmi.core.score.raw");
@@ -88,6 +92,15 @@ export function connectScorm(start = window) {
   }
   return {
     connected: open,
+    /** The learner's id as the LMS knows it (cmi.core.student_id), or "". */
+    studentId,
+    /** What the last session of this SCO left in cmi.suspend_data, or "". */
+    suspendData,
+    /** Keep `text` for the next session (cmi.suspend_data, at most 4096 characters; a longer one is not sent). */
+    suspend(text) {
+      if (!open || String(text).length > 4096) return false;
+      return call("LMSSetValue", "cmi.suspend_data", String(text));
+    },
     report({ score, status }) {
       if (!open) return false;
       const higherScore = Number.isFinite(score) && score > best.score;
