@@ -6,6 +6,7 @@ import path from "node:path";
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import { launch, serve, openPage, root, waitForFrequencies } from "./harness.mjs";
+import { READY_EXERCISES, exerciseLink } from "../../www/lib/exercise.js";
 
 const AXE = path.join(root, "node_modules", "axe-core", "axe.min.js");
 
@@ -164,5 +165,22 @@ test("every matrix cell's accessible name contains its visible text (axe label-c
   }
   problems.push(...(await failing()));
   assert.deepEqual([...new Set(problems)], []);
+  await context.close();
+});
+
+test("a right answer after the worked solution was shown says that it does not count, and why", async () => {
+  const { page, context, record } = await openPage(browser);
+  const road = READY_EXERCISES.find((spec) => /10 m wave/.test(spec.title));
+  await page.goto(exerciseLink(server.url, road));
+  await page.waitForFunction(() => document.documentElement.dataset.ready === "true", null, { timeout: 20000 });
+  await page.click("#exercise-q1 .exercise-solution-button");
+  // The paper's 1.795 Hz body bounce on a 10 m wave: V = f·L = 64.6 km/h (eq. 21).
+  await page.fill("#exercise-q1 input", (1.795 * 10 * 3.6).toFixed(1));
+  await page.click("#exercise-q1 .exercise-check");
+  const feedback = await page.locator("#exercise-q1 .exercise-feedback").textContent();
+  assert.match(feedback, /^Right/, feedback);
+  assert.match(feedback, /does not count toward your score, because the answer was shown/, feedback);
+  assert.match(await page.locator(".exercise-score").textContent(), /0 of 2 right/);
+  assert.deepEqual(record.pageErrors, []);
   await context.close();
 });

@@ -259,6 +259,8 @@ export function mount(container, ctx) {
       if (verdict.verdict === "right") state.right = true;
       if (verdict.verdict !== "invalid") scorm.interaction({ id: `q${index + 1}`, response: field.value, correct: verdict.verdict === "right" });
       feedback.textContent = verdict.message;
+      // Right after the answer was shown: say why the score does not move.
+      if (verdict.verdict === "right" && state.revealedFirst) feedback.textContent += " It does not count toward your score, because the answer was shown to you (the worked solution, or a panel that gives it) before you gave it.";
       feedback.dataset.verdict = verdict.verdict;
       item.dataset.verdict = verdict.verdict;
       tries.textContent = state.tries ? `${state.tries} ${state.tries === 1 ? "try" : "tries"}` : "";
