@@ -168,7 +168,7 @@ test("every matrix cell's accessible name contains its visible text (axe label-c
   await context.close();
 });
 
-test("a right answer after the worked solution was shown says that it does not count, and why", async () => {
+test("a right answer after the worked solution was shown says that it does not count, and why; a locked car is said to be locked", async () => {
   const { page, context, record } = await openPage(browser);
   const road = READY_EXERCISES.find((spec) => /10 m wave/.test(spec.title));
   await page.goto(exerciseLink(server.url, road));
@@ -181,6 +181,10 @@ test("a right answer after the worked solution was shown says that it does not c
   assert.match(feedback, /^Right/, feedback);
   assert.match(feedback, /does not count toward your score, because the answer was shown/, feedback);
   assert.match(await page.locator(".exercise-score").textContent(), /0 of 2 right/);
+  // This exercise locks the car: the sidebar says so in words.
+  assert.equal(road.lock, true);
+  assert.match(await page.locator("#parameters .lock-note").textContent(), /fixes the car/);
+  assert.ok(await page.locator("#parameters .lock-note").isVisible());
   assert.deepEqual(record.pageErrors, []);
   await context.close();
 });

@@ -66,9 +66,11 @@ export function mount(container, ctx) {
     ctx.selectPreset(ctx.car().presetId);
   });
   const presetDescription = el("p", { class: "preset-description", id: `${presetId}-description` });
+  const lockNote = el("p", { class: "note lock-note", role: "status", hidden: true });
   root.append(
     el("div", { class: "preset-row" }, el("label", { for: presetId }, "Preset car", presetSelect), reset),
     presetDescription,
+    lockNote,
   );
 
   const slidersId = uid("sliders");
@@ -160,6 +162,15 @@ export function mount(container, ctx) {
     // An exercise may lock the car (or some of its values): those fields are shown but not editable.
     const locked = new Set(current.locked ?? []);
     presetSelect.disabled = locked.size === rows.size;
+    if (locked.size === rows.size) reset.disabled = true;
+    // Said in words, not only by greyed fields.
+    const lockedNames = [...rows.keys()].filter((name) => locked.has(name));
+    lockNote.hidden = lockedNames.length === 0;
+    lockNote.textContent = locked.size === rows.size
+      ? "This exercise fixes the car: its values are shown here, but they cannot be changed."
+      : lockedNames.length
+        ? `This exercise fixes ${lockedNames.join(", ")}: ${lockedNames.length > 1 ? "those values cannot" : "that value cannot"} be changed here; the others can.`
+        : "";
     const baseChanged = lastBase !== current.base;
     lastBase = current.base;
     for (const [name, entry] of rows) {
