@@ -66,6 +66,9 @@ pub struct ParameterInfo {
     /// Present only with the extension it belongs to: absent from a caller's object it takes its
     /// default, and its default leaves the paper's car unchanged.
     pub optional: bool,
+    /// For an extension's parameter, the parameter whose non-zero value brings it into the model:
+    /// itself (kr1, kr2, e, ms) or the seat's mass (ks, cs, ls, bs); none for the paper's 16.
+    pub in_play_with: Option<&'static str>,
     /// The values a road car can have, [low, high] in the SI unit: outside them the solver still
     /// answers (it accepts far wider values, see `validate_value`), but no car is built so.
     pub physical_range: [f64; 2],
@@ -169,6 +172,9 @@ parameter_table! {
 /// The parameter whose zero value removes the seat and its coordinate.
 pub const SEAT_MASS: &str = "ms";
 
+/// The seat's own parameters: part of the model only while it has the seat (ms > 0).
+pub const SEAT_PARAMETERS: [&str; 4] = ["ks", "cs", "ls", "bs"];
+
 /// Descriptions of all parameters, in order.
 pub fn parameter_info() -> Vec<ParameterInfo> {
     TABLE
@@ -182,6 +188,7 @@ pub fn parameter_info() -> Vec<ParameterInfo> {
             description: row.description,
             assumed: row.assumed,
             optional: i >= PAPER_PARAMETER_COUNT,
+            in_play_with: (i >= PAPER_PARAMETER_COUNT).then(|| if SEAT_PARAMETERS.contains(&row.name) { SEAT_MASS } else { row.name }),
             physical_range: row.physical_range,
         })
         .collect()
@@ -293,6 +300,17 @@ pub fn validate_value(index: usize, value: f64) -> Result<(), ModelError> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn each_extension_parameter_names_what_brings_it_into_the_model() {
+        let info = parameter_info();
+        let with = |name: &str| info.iter().find(|p| p.name == name).unwrap().in_play_with;
+        assert_eq!(with("m1"), None);
+        assert_eq!(with("kr1"), Some("kr1"));
+        assert_eq!(with("e"), Some("e"));
+        assert_eq!((with("ms"), with("ks"), with("cs"), with("ls"), with("bs")), (Some("ms"), Some("ms"), Some("ms"), Some("ms"), Some("ms")));
+        assert!(info.iter().all(|p| p.optional == p.in_play_with.is_some()));
+    }
 
     #[test]
     fn every_preset_lies_within_the_physical_ranges_which_lie_within_the_accepted_ones() {

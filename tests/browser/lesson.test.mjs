@@ -188,3 +188,23 @@ test("a right answer after the worked solution was shown says that it does not c
   assert.deepEqual(record.pageErrors, []);
   await context.close();
 });
+
+test("an exercise's car table lists only the parameters of that car's model", async () => {
+  const { page, context, record } = await openPage(browser);
+  const road = READY_EXERCISES.find((spec) => /10 m wave/.test(spec.title));
+  await page.goto(exerciseLink(server.url, road));
+  await page.waitForFunction(() => document.documentElement.dataset.ready === "true", null, { timeout: 20000 });
+  const listed = await page.$$eval(".exercise-parameters tr[data-parameter]", (rows) => rows.map((r) => r.dataset.parameter));
+  // The paper's car: its 16 parameters (paper, section 2), no extension's.
+  assert.deepEqual(listed, ["m1", "m2", "m3", "I1", "I2", "I3", "I4", "k1", "k2", "k3", "c1", "c2", "c3", "L1", "L2", "B"].filter((name) => listed.includes(name)));
+  assert.equal(listed.length, 16, listed.join(" "));
+  // A seated car lists the seat's five.
+  const seated = { ...road, params: { ms: 80 } };
+  await page.goto(exerciseLink(server.url, seated));
+  await page.waitForFunction(() => document.documentElement.dataset.ready === "true", null, { timeout: 20000 });
+  const withSeat = await page.$$eval(".exercise-parameters tr[data-parameter]", (rows) => rows.map((r) => r.dataset.parameter));
+  for (const name of ["ms", "ks", "cs", "ls", "bs"]) assert.ok(withSeat.includes(name), `${name} in ${withSeat.join(" ")}`);
+  assert.ok(!withSeat.includes("kr1") && !withSeat.includes("e"), withSeat.join(" "));
+  assert.deepEqual(record.pageErrors, []);
+  await context.close();
+});

@@ -139,10 +139,13 @@ export function mount(container, ctx) {
       return;
     }
     const own = new Set([...Object.keys(spec.random), ...Object.keys(spec.params)]);
+    // Only the parameters of this car's model: an extension's (a seat's ks, an anti-roll bar) only
+    // when the car has it, or when the exercise sets it.
+    const inPlay = (p) => own.has(p.name) || !p.inPlayWith || params[p.inPlayWith] !== 0;
     const table = el("table", { class: "data exercise-parameters" },
       el("caption", {}, drawn ? `The car for student ${student}` : "The car"),
       el("thead", {}, el("tr", {}, el("th", { scope: "col" }, "Parameter"), el("th", { scope: "col" }, "Value"), el("th", { scope: "col" }, "Unit"), el("th", { scope: "col" }, "What"))),
-      el("tbody", {}, model.parameters.map((p) => el("tr", { class: own.has(p.name) ? "exercise-own" : "", dataset: { parameter: p.name } },
+      el("tbody", {}, model.parameters.filter(inPlay).map((p) => el("tr", { class: own.has(p.name) ? "exercise-own" : "", dataset: { parameter: p.name } },
         el("td", {}, symbol(p.latex)), el("td", { class: "value" }, formatNumber(params[p.name], 6)), el("td", {}, p.unit), el("td", {}, p.description)))));
     carBox.append(el("div", { class: "table-wrap" }, table));
   }
