@@ -19,9 +19,9 @@ function paperRowText(row) {
   return `${row.id} ${row.name} (${fixed(row.frequencyHz, 3)} Hz)`;
 }
 
-/** "a, b and c". */
-function listed(items) {
-  return items.length < 2 ? items.join("") : `${items.slice(0, -1).join(", ")} and ${items.at(-1)}`;
+/** "a, b and c" (or "a, b or c"). */
+function listed(items, conjunction = "and") {
+  return items.length < 2 ? items.join("") : `${items.slice(0, -1).join(", ")} ${conjunction} ${items.at(-1)}`;
 }
 
 /**
@@ -38,7 +38,7 @@ function changedCarNote(model, modes) {
   const lost = (model.paperTable ?? []).filter((row) => !claimed.has(row.id)).map(paperRowText);
   let text = "The printed values belong to the paper's car; this car differs, so the difference column shows how far the change has moved each frequency. Each printed value stands beside this car's mode of the same motion, whatever its rank";
   text += moved.length ? ` (${listed(moved)}).` : ".";
-  if (lost.length) text += ` No mode of this car moves as the paper's ${listed(lost)}, so ${lost.length > 1 ? "these values are" : "this value is"} compared with none.`;
+  if (lost.length) text += ` No mode of this car moves as the paper's ${listed(lost, "or")}, so ${lost.length > 1 ? "these values are" : "this value is"} compared with none.`;
   return text;
 }
 
