@@ -84,7 +84,9 @@ test("a seeded exercise: two students get two cars, a right answer is right and 
   const b = await openExercise(spec, "s1002");
   const carA = await studentCar(a.page);
   const carB = await studentCar(b.page);
-  assert.equal(Object.keys(carA).length, 24, "the panel lists the car's parameters: the paper's sixteen (its section 3) and the extensions' eight (kr1, kr2, e, ms, ks, cs, ls, bs)");
+  // The parameters in play: the paper's sixteen (its section 3); an extension's only when the car
+  // has it or the exercise sets it, and this exercise's car has none.
+  assert.deepEqual(Object.keys(carA).sort(), ["B", "I1", "I2", "I3", "I4", "L1", "L2", "c1", "c2", "c3", "k1", "k2", "k3", "m1", "m2", "m3"], "the panel lists the parameters in play");
   assert.notDeepEqual(carA, carB, "two students, two cars");
   for (const name of Object.keys(spec.random)) assert.ok(carA[name] >= spec.random[name][0] && carA[name] <= spec.random[name][1], `${name} within its range`);
   await b.context.close();
@@ -179,7 +181,8 @@ test("the builder gives the link of the exercise it shows, and that link opens i
 test("jumping within an exercise page (the skip link, a panel link) keeps the student's car", async () => {
   const { page, context, record } = await openExercise(READY_EXERCISES[0], "s1001");
   const car = await studentCar(page);
-  const shown = () => page.$$eval("#parameters input[type='number'][data-parameter]", (inputs) => Object.fromEntries(inputs.map((i) => [i.dataset.parameter, Number(i.value)])));
+  // The sidebar's values of the parameters the exercise's car table lists (those in play).
+  const shown = () => page.$$eval("#parameters input[type='number'][data-parameter]", (inputs, names) => Object.fromEntries(inputs.filter((i) => names.includes(i.dataset.parameter)).map((i) => [i.dataset.parameter, Number(i.value)])), Object.keys(car));
   await page.waitForFunction((m3) => Number(document.querySelector("#parameters input[type='number'][data-parameter='m3']")?.value) === m3, car.m3, { timeout: 10000 });
   assert.deepEqual(await shown(), car, "the figures show the student's car");
   const version = await page.$eval("#matrices .figure-host", (host) => host.dataset.car);
