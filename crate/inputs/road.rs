@@ -251,39 +251,10 @@ pub fn track_seeds(seed: u64) -> (u64, u64) {
 mod tests {
     use super::*;
 
-    /// Radix-2 FFT (test-only, independent of the generator): in place, n a power of two.
+    /// The crate's radix-2 FFT (checked against the direct DFT in `crate::spectrum`), independent
+    /// of the generator: in place, n a power of two.
     fn fft(re: &mut [f64], im: &mut [f64]) {
-        let n = re.len();
-        let mut j = 0;
-        for i in 1..n {
-            let mut bit = n >> 1;
-            while j & bit != 0 {
-                j ^= bit;
-                bit >>= 1;
-            }
-            j |= bit;
-            if i < j {
-                re.swap(i, j);
-                im.swap(i, j);
-            }
-        }
-        let mut len = 2;
-        while len <= n {
-            let ang = -2.0 * PI / len as f64;
-            for start in (0..n).step_by(len) {
-                for k in 0..len / 2 {
-                    let (s, c) = (ang * k as f64).sin_cos();
-                    let (a, b) = (start + k, start + k + len / 2);
-                    let tr = re[b] * c - im[b] * s;
-                    let ti = re[b] * s + im[b] * c;
-                    re[b] = re[a] - tr;
-                    im[b] = im[a] - ti;
-                    re[a] += tr;
-                    im[a] += ti;
-                }
-            }
-            len <<= 1;
-        }
+        crate::spectrum::fft_in_place(re, im);
     }
 
     #[test]
