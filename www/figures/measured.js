@@ -5,7 +5,7 @@
 // what the record says about the car and the road (its bounce frequency and damping, the ISO 8608
 // class that explains it at the speed driven). The record stays in the browser: it is in the
 // figure's view, never in the link.
-import { el, uid } from "../lib/dom.js";
+import { el, uid, dropZone } from "../lib/dom.js";
 import { createPlot } from "../lib/plot.js";
 import { sig, fixed, formatNumber, kmhPerMps } from "../lib/format.js";
 import { toCsv, download, parameterComment } from "../lib/csv.js";
@@ -181,16 +181,7 @@ function recordPart(ctx, accept, readFailed) {
     file.value = ""; // so that the same file, corrected, can be chosen again
   });
   sampleButton.addEventListener("click", loadSample);
-  drop.addEventListener("dragover", (event) => {
-    event.preventDefault();
-    drop.classList.add("dragging");
-  });
-  drop.addEventListener("dragleave", () => drop.classList.remove("dragging"));
-  drop.addEventListener("drop", (event) => {
-    event.preventDefault();
-    drop.classList.remove("dragging");
-    readFile(event.dataTransfer?.files?.[0]);
-  });
+  dropZone(drop, readFile);
   const box = el("div", { class: "measured-source" }, drop,
     el("div", { class: "measured-about" }, description,
       el("p", { class: "measured-lines" }, samplesLine, lines.samples, el("br"), rateLine, lines.rate, lines.general), provenance, warnings));

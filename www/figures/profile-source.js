@@ -3,7 +3,7 @@
 // came from, a file chooser, a drop zone, a way back to the ready profile, and the reader's
 // refusal of a bad file at its line (the profile in use stays). The profile itself is the page's
 // one profile (lib/profiles.js): a file chosen here is the one every panel uses.
-import { el, uid } from "../lib/dom.js";
+import { el, uid, dropZone } from "../lib/dom.js";
 import { fixed, formatNumber } from "../lib/format.js";
 import { readProfileFile, useProfile, useReadyProfile } from "../lib/profiles.js";
 
@@ -75,16 +75,7 @@ export function profileSource() {
   }
 
   input.addEventListener("change", () => read(input.files?.[0]));
-  drop.addEventListener("dragover", (event) => {
-    event.preventDefault();
-    drop.classList.add("dragging");
-  });
-  drop.addEventListener("dragleave", () => drop.classList.remove("dragging"));
-  drop.addEventListener("drop", (event) => {
-    event.preventDefault();
-    drop.classList.remove("dragging");
-    read(event.dataTransfer?.files?.[0]);
-  });
+  dropZone(drop, read);
   ready.addEventListener("click", () => {
     error.textContent = "";
     useReadyProfile().catch((failure) => { error.textContent = `The ready profile could not be loaded: ${failure?.message ?? failure}.`; });

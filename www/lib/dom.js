@@ -43,6 +43,20 @@ export function clear(node) {
   return node;
 }
 
+/** Makes `zone` take a dropped file: marked "dragging" while a file is over it, `onFile(file)` on a drop. */
+export function dropZone(zone, onFile) {
+  zone.addEventListener("dragover", (event) => {
+    event.preventDefault();
+    zone.classList.add("dragging");
+  });
+  zone.addEventListener("dragleave", () => zone.classList.remove("dragging"));
+  zone.addEventListener("drop", (event) => {
+    event.preventDefault();
+    zone.classList.remove("dragging");
+    onFile(event.dataTransfer?.files?.[0]);
+  });
+}
+
 let uniqueCounter = 0;
 /** A document-unique id with a readable prefix, for label/for and aria-describedby pairs. */
 export function uid(prefix = "id") {
