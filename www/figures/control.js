@@ -299,7 +299,7 @@ export function mount(container, ctx) {
   const controls = controlsView(ctx, view);
   const message = el("p", { class: "figure-error", role: "alert" });
   const explain = el("p", { class: "note" },
-    "Each corner gets a force actuator beside its spring and damper, pushing the body corner up and the axle end down: M q̈ + C q̇ + K q = K_y y + C_y ẏ + B_u F. ",
+    "Each corner gets a force actuator beside its spring and damper, pushing the body corner up and the axle end down: M q̈ + C q̇ + K q = Ky y + Cy ẏ + Bu F. ",
     "Skyhook pushes against the body's absolute velocity (a damper to the sky), groundhook against the wheel's, LQR feeds back every coordinate with the gain that minimises a weighted sum of accelerations, travel, tyre deflection and force. ",
     "A semi-active damper can only change how hard it damps: it dissipates, never pushes.");
   const frfGrid = el("div", { class: "plot-grid" });
