@@ -714,6 +714,8 @@ async function start() {
   requestAnimationFrame(() => setTimeout(loadSolver, 0));
   await mountTheRest(new Set(wanted.filter((section) => !first.includes(section))));
   updateEmbedLink();
+  // The reading aids: the lesson path and the glossary (lib/lesson.js, lib/glossary.js), not in the first view.
+  if (!state.exercise) import("./lib/glossary.js").then(({ setupGlossary }) => setupGlossary({ root: document.body, embed: state.embed })).catch((error) => console.warn("glossary:", error));
   scheduler.schedule();
   // Inside an LMS, the page itself as a lesson: seen is completed (an exercise reports its own score).
   // An LMS frames the lesson or opens it in a window of its own (findScormApi searches both); a page
