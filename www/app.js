@@ -675,6 +675,11 @@ async function start() {
   performance.mark("fullcar-first-loaded");
   learnModel();
   setupPause();
+  // The lesson's navigation, "Try it" buttons and "Next" links (not on an exercise page: its car is the exercise's).
+  if (!query.has("exercise")) {
+    import("./lib/lesson.js").then(({ setupLesson }) => setupLesson({ applyEdits: setParams, params: () => scheduler.params(), embed: query.has("panel") }))
+      .catch((error) => console.warn("lesson:", error));
+  }
   const exerciseProblem = await readExerciseQuery(query);
   applyHash(location.hash, query);
   if (exerciseProblem) showBanner([exerciseProblem], { append: true });
@@ -714,7 +719,7 @@ async function start() {
   requestAnimationFrame(() => setTimeout(loadSolver, 0));
   await mountTheRest(new Set(wanted.filter((section) => !first.includes(section))));
   updateEmbedLink();
-  // The reading aids: the lesson path and the glossary (lib/lesson.js, lib/glossary.js), not in the first view.
+  // The glossary (lib/glossary.js), once the panels have mounted.
   if (!state.exercise) import("./lib/glossary.js").then(({ setupGlossary }) => setupGlossary({ root: document.body, embed: state.embed })).catch((error) => console.warn("glossary:", error));
   scheduler.schedule();
   // Inside an LMS, the page itself as a lesson: seen is completed (an exercise reports its own score).

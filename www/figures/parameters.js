@@ -10,14 +10,24 @@ export const id = "parameters";
 export const title = "The car's parameters";
 export const needs = [];
 
+/**
+ * The panel's groups: the paper's sixteen parameters by kind first, then each extension of the model
+ * (modelInfo marks them `optional`, with the parameter that switches them on in `inPlayWith`),
+ * collapsed until the car uses it. An optional parameter no extension group names still gets a group.
+ */
 const GROUPS = [
-  { kind: "mass", title: "Masses" },
-  { kind: "inertia", title: "Inertias" },
-  { kind: "stiffness", title: "Stiffness" },
-  { kind: "damping", title: "Damping" },
-  { kind: "torsionalStiffness", title: "Anti-roll bars" },
-  { kinds: ["length", "offset"], title: "Geometry" },
+  { title: "Masses", has: (p) => !p.optional && p.kind === "mass" },
+  { title: "Inertias", has: (p) => !p.optional && p.kind === "inertia" },
+  { title: "Stiffness", has: (p) => !p.optional && p.kind === "stiffness" },
+  { title: "Damping", has: (p) => !p.optional && p.kind === "damping" },
+  { title: "Geometry", has: (p) => !p.optional && (p.kind === "length" || p.kind === "offset") },
+  { title: "Anti-roll bars", extension: true, has: (p) => p.optional && p.kind === "torsionalStiffness" },
+  { title: "Mass centre off the centre line", extension: true, has: (p) => p.optional && p.inPlayWith === "e" },
+  { title: "Driver's seat", extension: true, has: (p) => p.optional && p.inPlayWith === "ms" },
 ];
+const OTHER_EXTENSIONS = { title: "Other extensions", extension: true };
+/** Below this width the sidebar stands above the results (style.css): its groups start closed there. */
+const NARROW = "(max-width: 980px)";
 
 const SLIDER_STEPS = 1000;
 /**
@@ -26,13 +36,23 @@ const SLIDER_STEPS = 1000;
  */
 export const TYPING_PAUSE_MS = 900;
 
-/** Slider range for a parameter around the preset's value: log for wide positive ranges. */
-function sliderRange(kind, base, physical = [0, 1]) {
-  if (kind === "damping") return { log: false, min: 0, max: Math.max(5 * base, 10) };
-  // A part that zero switches off (a bar, an offset) slides linearly over the road cars' range.
-  if (kind === "torsionalStiffness" || kind === "offset") return { log: false, min: Math.min(physical[0], base), max: Math.max(physical[1], base) };
-  if (kind === "length") return { log: false, min: Math.max(0.05, base * 0.2), max: base * 3 };
-  return { log: true, min: base / 10, max: base * 10 };
+/** The most one pixel of a slider may move its value: 1 %. */
+const PIXEL_STEP = 0.01;
+
+/**
+ * A slider's range around `value`, as wide as a slider of `widthPx` pixels allows at PIXEL_STEP per
+ * pixel (a factor 1.01^(width/2) either way, log; at most two), and re-centred on the value each time
+ * the slider is let go, so a few strokes reach any value. A damper slides linearly (down to zero at
+ * most: undamped); a part that zero switches off (a bar, an offset) slides linearly over the road
+ * cars' range. Without a width (a folded group) the range is provisional: re-made at first touch.
+ */
+export function sliderRange(kind, value, physical = [0, 1], widthPx = 0) {
+  const provisional = !(widthPx > 0);
+  const factor = provisional ? 2 : Math.min(2, (1 + PIXEL_STEP) ** (widthPx / 2));
+  if (kind === "torsionalStiffness" || kind === "offset") return { log: false, min: Math.min(physical[0], value), max: Math.max(physical[1], value), provisional: false };
+  if (!(value > 0)) return { log: false, min: 0, max: Math.max(physical[1], 1), provisional: false };
+  if (kind === "damping") return { log: false, min: Math.max(0, value * (2 - factor)), max: value * factor, provisional };
+  return { log: true, min: value / factor, max: value * factor, provisional };
 }
 
 function toSlider(value, range) {
@@ -78,10 +98,24 @@ export function mount(container, ctx) {
   slidersToggle.addEventListener("change", () => root.classList.toggle("hide-sliders", !slidersToggle.checked));
   root.append(el("div", { class: "sliders-toggle" }, slidersToggle, el("label", { for: slidersId }, "Show sliders")));
 
-  for (const group of GROUPS) {
-    const parameters = model.parameters.filter((p) => (group.kinds ?? [group.kind]).includes(p.kind));
+  const narrow = typeof matchMedia === "function" && matchMedia(NARROW).matches;
+  const claimed = new Set();
+  const groups = []; // { details, state, parameters, extension, touched }
+  const groupList = GROUPS.map((group) => ({ ...group, parameters: model.parameters.filter((p) => group.has(p)) }));
+  for (const group of groupList) for (const p of group.parameters) claimed.add(p.name);
+  groupList.push({ ...OTHER_EXTENSIONS, parameters: model.parameters.filter((p) => !claimed.has(p.name)) });
+  for (const group of groupList) {
+    const { parameters } = group;
     if (!parameters.length) continue;
-    const fieldset = el("fieldset", { class: "param-group" }, el("legend", {}, group.title));
+    const state = el("span", { class: "group-state" });
+    const details = el("details", { class: "param-group-details", open: !narrow && !group.extension },
+      el("summary", {}, el("span", { class: "group-title" }, group.title), state));
+    const fieldset = el("fieldset", { class: "param-group" }, el("legend", { class: "visually-hidden" }, group.title));
+    details.append(fieldset);
+    const entry = { details, state, parameters, extension: Boolean(group.extension), touched: false };
+    // Once the reader opens or closes a group, the page leaves it so.
+    details.querySelector("summary").addEventListener("click", () => { entry.touched = true; });
+    groups.push(entry);
     for (const parameter of parameters) {
       const id = uid(`param-${parameter.name}`);
       const descriptionId = `${id}-description`;
@@ -140,12 +174,23 @@ export function mount(container, ctx) {
         input.dataset.userText = "";
         ctx.setParams({ [parameter.name]: value });
       });
+      // Let go: the range re-centres on the value reached (see sliderRange).
+      const recentre = (value) => {
+        const entry = rows.get(parameter.name);
+        entry.range = sliderRange(parameter.kind, value, parameter.physicalRange, slider.getBoundingClientRect().width);
+        slider.value = String(toSlider(value, entry.range));
+      };
+      slider.addEventListener("change", () => recentre(fromSlider(Number(slider.value), rows.get(parameter.name).range)));
+      // A range made while its group was folded is re-made, for the slider's width, at first touch.
+      const firstTouch = () => { if (rows.get(parameter.name).range?.provisional) recentre(ctx.params()[parameter.name]); };
+      slider.addEventListener("pointerdown", firstTouch);
+      slider.addEventListener("focus", firstTouch);
       rows.set(parameter.name, { row, input, slider, error, warning, parameter, range: null });
     }
-    if (group.kind === "damping" && model.dampingSource) {
+    if (!group.extension && parameters.some((p) => p.kind === "damping") && model.dampingSource) {
       fieldset.append(el("p", { class: "damping-source" }, el("strong", {}, "Assumed damping. "), model.dampingSource));
     }
-    root.append(fieldset);
+    root.append(details);
   }
   container.append(root);
 
@@ -173,9 +218,15 @@ export function mount(container, ctx) {
         : "";
     const baseChanged = lastBase !== current.base;
     lastBase = current.base;
+    // The sliders' widths, read at once before anything is written (a new car re-makes every range).
+    const widths = baseChanged ? new Map([...rows].map(([name, entry]) => [name, entry.slider.getBoundingClientRect().width])) : null;
     for (const [name, entry] of rows) {
       const value = current.params[name];
-      if (baseChanged || !entry.range) entry.range = sliderRange(entry.parameter.kind, current.base[name], entry.parameter.physicalRange);
+      // A new car, or a value beyond the slider's reach (typed, from a link): the range follows it.
+      const outside = entry.range && (value < entry.range.min || value > entry.range.max);
+      if (baseChanged || !entry.range || (outside && document.activeElement !== entry.slider)) {
+        entry.range = sliderRange(entry.parameter.kind, value, entry.parameter.physicalRange, widths?.get(name) ?? entry.slider.getBoundingClientRect().width);
+      }
       const message = current.errors[name] || "";
       entry.error.textContent = message;
       entry.input.setAttribute("aria-invalid", message ? "true" : "false");
@@ -192,6 +243,16 @@ export function mount(container, ctx) {
       if (!editing && entry.input.value === "") entry.input.value = inputValue(value);
       if (document.activeElement !== entry.slider) entry.slider.value = String(toSlider(value, entry.range));
       entry.slider.setAttribute("aria-valuetext", `${sig(value, 4)} ${entry.parameter.unit}`);
+    }
+    // Each group says what in it differs from the preset; an extension opens when the car uses it.
+    for (const group of groups) {
+      const changed = group.parameters.filter((p) => current.params[p.name] !== current.base[p.name]).length;
+      const switches = group.parameters.filter((p) => p.inPlayWith === p.name);
+      const inPlay = switches.some((p) => current.params[p.name] !== 0);
+      const said = [group.extension && switches.length ? (inPlay ? "on" : "off") : "", changed ? `${changed} changed` : ""].filter(Boolean).join(", ");
+      const words = said ? `· ${said}` : "";
+      if (group.state.textContent !== words) group.state.textContent = words;
+      if (group.extension && !group.touched && group.details.open !== inPlay) group.details.open = inPlay;
     }
   }
 
