@@ -4,6 +4,8 @@
 // (20). "Substitute numbers" swaps each equation for the same one with the current values.
 // Where the paper prints an equation differently, its printed form is shown beside the derived
 // one with the erratum. Equations are rendered lazily, when they come near the viewport.
+// Each step is shown in two layers: its result (title, first sentence, result equations) and, on
+// request, its working (the rest of the prose and the other equations); print shows both.
 
 import { setMath, setProse, copyButton, equationBlock } from "../lib/math.js";
 import { fitDisplayMath } from "../lib/fit-math.js";
@@ -34,7 +36,7 @@ function badge(kind, equationLabel) {
 }
 
 function structureKey(derivation) {
-  return (derivation?.steps ?? []).map((s) => `${s.id}:${(s.equations ?? []).map((e) => e.id).join(",")}`).join("|")
+  return (derivation?.steps ?? []).map((s) => `${s.id}:${(s.equations ?? []).map((e) => e.id).join(",")}:${layersOf(s).paragraphs.length}`).join("|")
     + `#${(derivation?.errata ?? []).length}`;
 }
 
@@ -83,6 +85,10 @@ function createRenderQueue(wanted, onApply) {
       byElement.set(item.block.element, item);
       nearViewport.observe(item.block.element);
       onScreen.observe(item.block.element);
+    },
+    /** Renders every waiting equation now (before printing, when nothing may stay blank). */
+    flush() {
+      for (const item of items) if (stale(item)) onApply(item);
     },
     clear() {
       for (const item of items) {
@@ -142,7 +148,7 @@ function printedColumn(equation, errata) {
   return printed;
 }
 
-/** The closing errata list: every difference between the printed equations and the derivation. */
+/** The closing errata list: every difference between the printed equations and the derivation, on request. */
 function errataSection(errata, headingId) {
   const heading = el("h3", { id: headingId, text: "Errata: where the printed equations differ from the derivation" });
   const counts = errata.reduce((c, e) => ({ ...c, [e.kind]: (c[e.kind] ?? 0) + 1 }), {});
@@ -157,7 +163,73 @@ function errataSection(errata, headingId) {
     item.append(pair);
     list.append(item);
   }
-  return [heading, summary, list];
+  const details = el("details", { class: "fig-working fig-errata-working", open: handout() },
+    el("summary", {}, `The ${errata.length} difference${errata.length === 1 ? "" : "s"}, each printed beside the derived form`), list);
+  return [heading, summary, details];
+}
+
+/**
+ * The equations that are a step's result, shown before its working: the paper's first numbered
+ * equation in the step with the others of the same number (9a with 9b, 20a with 20b), or, in a
+ * step the paper numbers none of, its first equation.
+ */
+function resultEquations(step) {
+  const equations = step.equations ?? [];
+  const number = (equation) => /^\((\d+)/.exec(equation.label ?? "")?.[1];
+  const first = equations.find(number);
+  return first ? equations.filter((equation) => number(equation) === number(first)) : equations.slice(0, 1);
+}
+
+/** `text` cut after its first sentence (a full stop outside inline math, then a capital): [first, rest]. */
+function firstSentence(text) {
+  let math = false;
+  for (let i = 0; i < text.length; i += 1) {
+    const c = text[i];
+    if (c === "$") math = !math;
+    else if (c === "\\" && (text[i + 1] === "(" || text[i + 1] === ")")) {
+      math = text[i + 1] === "(";
+      i += 1;
+    } else if (!math && c === "." && /^\s+\p{Lu}/u.test(text.slice(i + 1, i + 4))) {
+      return [text.slice(0, i + 1), text.slice(i + 1).trim()];
+    }
+  }
+  return [text, ""];
+}
+
+/**
+ * A step in its two layers: the summary (the first sentence of its prose) and result equations
+ * always shown; the rest of its prose and its other equations, the working, on request. The
+ * order of the pieces here is the order of their nodes (build and refreshContent rely on it).
+ */
+function layersOf(step) {
+  const [summary, rest] = firstSentence(step.prose?.[0] ?? "");
+  const results = resultEquations(step);
+  return {
+    summary,
+    paragraphs: [rest, ...(step.prose ?? []).slice(1)].filter(Boolean),
+    results,
+    working: (step.equations ?? []).filter((equation) => !results.includes(equation)),
+  };
+}
+
+/** What a step's working holds, in words: "2 paragraphs and 13 equations". */
+function workingContents({ paragraphs, working }) {
+  const count = (n, word) => (n ? `${n} ${word}${n === 1 ? "" : "s"}` : "");
+  return [count(paragraphs.length, "paragraph"), count(working.length, "equation")].filter(Boolean).join(" and ");
+}
+
+/**
+ * The whole of a step as LaTeX, whatever is open: its title and prose as comments, then every
+ * equation (as shown: with numbers when they are substituted) with the paper's number as its tag.
+ */
+function stepLatex(step, k, numeric) {
+  const lines = [`% Step ${k + 1}: ${step.title}`, ...(step.prose ?? []).map((paragraph) => `% ${paragraph}`)];
+  for (const equation of step.equations ?? []) {
+    const latex = numeric && equation.numeric ? equation.numeric : equation.latex;
+    const tag = equation.label ? ` \\tag{${equation.label.replace(/^\(|\)$/g, "")}}` : "";
+    lines.push(`\\[ ${latex}${tag} \\]`);
+  }
+  return lines.join("\n\n");
 }
 
 /** A link in the list of steps that scrolls to its step and moves the focus there. */
@@ -179,7 +251,10 @@ function buildFigure(id) {
     "Lagrange's equations, step by step: from the car's energies to its equations of motion (section 2, eqs. 1–20)");
   const numericButton = el("button", { type: "button", class: "fig-toggle", "aria-pressed": "false", text: "Substitute numbers" });
   const printedButton = el("button", { type: "button", class: "fig-toggle", "aria-pressed": "true", text: "Show the paper's printed forms" });
-  const toolbar = el("div", { class: "fig-toolbar" }, numericButton, printedButton);
+  const openAllButton = el("button", { type: "button", class: "fig-open-all", text: "Open all steps" });
+  const closeAllButton = el("button", { type: "button", class: "fig-close-all", text: "Close all steps" });
+  const layerButtons = el("div", { class: "fig-layer-buttons", role: "group", "aria-label": "The working of every step" }, openAllButton, closeAllButton);
+  const toolbar = el("div", { class: "fig-toolbar" }, numericButton, printedButton, layerButtons);
   const contents = el("nav", { class: "fig-contents", "aria-label": "Steps of the derivation" });
   const stepsHolder = el("div", { class: "fig-steps" });
   const errataHolder = el("section", { class: "fig-errata", "aria-labelledby": `${id}-errata` });
@@ -188,7 +263,7 @@ function buildFigure(id) {
   // The Copy LaTeX buttons are one stop per step for Tab; the arrow keys move between a step's.
   const keysHint = el("p", { class: "fig-note", id: `${id}-copy-keys`, text: "Each step's Copy LaTeX buttons are one stop for the Tab key: the up and down arrow keys move between them." });
   figure.append(title, sketchHolder, toolbar, keysHint, contents, stepsHolder, errataHolder, unavailable);
-  return { figure, numericButton, printedButton, toolbar, contents, stepsHolder, errataHolder, unavailable, sketchHolder, keysHint };
+  return { figure, numericButton, printedButton, openAllButton, closeAllButton, toolbar, contents, stepsHolder, errataHolder, unavailable, sketchHolder, keysHint };
 }
 
 /** Mounts the derivation figure into `container`. */
@@ -238,15 +313,29 @@ export function mount(container, ctx) {
     (derivation?.steps ?? []).forEach((step, k) => {
       const stepId = `${id}-step-${k + 1}`;
       list.append(stepLink(stepId, step.title));
+      const layers = layersOf(step);
+      const copyStep = copyButton(() => stepLatex(derivation.steps[k], k, numeric), { label: "Copy the step's LaTeX", what: "step's LaTeX" });
+      copyStep.classList.add("fig-copy-step");
       const section = el("section", { class: "fig-step", id: stepId, tabindex: "-1", "aria-labelledby": `${stepId}-h`, dataset: { step: step.id } },
-        el("h3", { id: `${stepId}-h` }, el("span", { class: "fig-step-number", text: `Step ${k + 1}` }), " ", step.title));
-      for (const paragraph of step.prose ?? []) {
-        const p = el("p");
-        setProse(p, paragraph);
-        section.append(p);
-        proseNodes.push({ element: p, text: paragraph });
+        el("div", { class: "fig-step-head" },
+          el("h3", { id: `${stepId}-h` }, el("span", { class: "fig-step-number", text: `Step ${k + 1}` }), " ", step.title),
+          copyStep));
+      const prose = (text, className) => {
+        const p = el("p", { class: className });
+        setProse(p, text);
+        proseNodes.push({ element: p, text });
+        return p;
+      };
+      if (layers.summary) section.append(prose(layers.summary, "fig-step-summary"));
+      if (layers.results.length) section.append(el("div", { class: "fig-step-result" }, layers.results.map(buildEquation)));
+      if (layers.paragraphs.length || layers.working.length) {
+        // The working stays closed until asked for, except in the printed handout, which shows it all.
+        const working = el("details", { class: "fig-working fig-step-working", open: handout() },
+          el("summary", {}, "The working", el("span", { class: "fig-sr-only", text: ` of step ${k + 1}` }), `: ${workingContents(layers)}`));
+        for (const paragraph of layers.paragraphs) working.append(prose(paragraph));
+        for (const equation of layers.working) working.append(buildEquation(equation));
+        section.append(working);
       }
-      for (const equation of step.equations ?? []) section.append(buildEquation(equation));
       dom.stepsHolder.append(section);
     });
     dom.contents.append(el("span", { class: "fig-note", text: "Steps: " }), list);
@@ -263,7 +352,10 @@ export function mount(container, ctx) {
     block.element.setAttribute("aria-label", `Equation ${equation.label || equation.id}`);
     derived.append(block.element);
     row.append(derived);
-    queue.add({ block, symbolic: equation.latex, numeric: equation.numeric ?? "", near: false, onScreen: false, id: equation.id, label: equation.label || "" });
+    const item = { block, symbolic: equation.latex, numeric: equation.numeric ?? "", near: false, onScreen: false, id: equation.id, label: equation.label || "" };
+    // Its Copy LaTeX copies what the equation shows, also before it has been typeset (in a closed step).
+    block.element.querySelector(".fig-copy").replaceWith(copyButton(() => wanted(item), { label: "Copy LaTeX" }));
+    queue.add(item);
     if (equation.printed || equation.erratum) {
       row.classList.add("fig-has-printed");
       derived.prepend(el("div", { class: "fig-eq-caption", text: "Derived" }));
@@ -274,14 +366,15 @@ export function mount(container, ctx) {
 
   // Numbers change with every parameter change; the structure only with the model.
   function refreshContent() {
-    const prose = (derivation?.steps ?? []).flatMap((step) => step.prose ?? []);
+    const layers = (derivation?.steps ?? []).map(layersOf);
+    const prose = layers.flatMap((step) => [step.summary, ...step.paragraphs].filter(Boolean));
     prose.forEach((paragraph, p) => {
       const node = proseNodes[p];
       if (!node || node.text === paragraph) return;
       setProse(node.element, paragraph);
       node.text = paragraph;
     });
-    const equations = (derivation?.steps ?? []).flatMap((step) => step.equations ?? []);
+    const equations = layers.flatMap((step) => [...step.results, ...step.working]);
     equations.forEach((equation, k) => {
       const item = queue.items[k];
       if (!item) return;
@@ -329,6 +422,54 @@ export function mount(container, ctx) {
 
   dom.stepsHolder.addEventListener("keydown", (event) => moveBetweenCopyButtons(event));
 
+  const workings = (selector = ".fig-step-working") => [...dom.figure.querySelectorAll(selector)];
+  dom.openAllButton.addEventListener("click", () => { for (const working of workings()) working.open = true; });
+  dom.closeAllButton.addEventListener("click", () => { for (const working of workings()) working.open = false; });
+  // An opened working (by its summary, Open all, a jump to its step or find-in-page) is typeset
+  // first: the render queue sees it come into view. The printed forms in it are fitted to the
+  // width again, now that it is laid out; a closed one gives its Tab stop back to its step.
+  dom.figure.addEventListener("toggle", (event) => {
+    const working = event.target;
+    if (!working.matches?.(".fig-working")) return;
+    if (working.open) {
+      for (const math of working.querySelectorAll(".fig-eq-printed .fig-equation-math, .fig-erratum-pair .fig-equation-math")) {
+        if (math.dataset.latex) fitDisplayMath(math, math.dataset.latex, { label: "Printed equation" });
+      }
+      queue.pump();
+    } else {
+      keepTabStopVisible(working.closest(".fig-step"));
+    }
+  }, true);
+  // A jump to a step (its link in the list of steps, an exercise's hint) moves the focus to the
+  // step, which opens its working; a click inside the step, which focuses it too, does not.
+  let pointerFocus = false;
+  dom.stepsHolder.addEventListener("pointerdown", () => {
+    pointerFocus = true;
+    setTimeout(() => { pointerFocus = false; });
+  });
+  dom.stepsHolder.addEventListener("focusin", (event) => {
+    if (pointerFocus || !event.target.matches?.(".fig-step")) return;
+    const working = event.target.querySelector(":scope > .fig-step-working");
+    if (working) working.open = true;
+  });
+  // Printing shows every working (figures.css) with every equation typeset. Where the browser
+  // cannot show a closed <details>' content by CSS, the closed ones are opened for the print.
+  const reopened = [];
+  const printMedia = matchMedia("print");
+  const typesetForPrint = (event) => { if (event.matches) queue.flush(); };
+  const beforePrint = () => {
+    queue.flush();
+    for (const working of workings(".fig-working")) {
+      if (working.open || CSS.supports("selector(::details-content)")) continue;
+      working.open = true;
+      reopened.push(working);
+    }
+  };
+  const afterPrint = () => { for (const working of reopened.splice(0)) working.open = false; };
+  printMedia.addEventListener("change", typesetForPrint);
+  window.addEventListener("beforeprint", beforePrint);
+  window.addEventListener("afterprint", afterPrint);
+
   return {
     update(results) {
       refresh(results);
@@ -338,6 +479,9 @@ export function mount(container, ctx) {
       queue.destroy();
       resize.disconnect();
       clearTimeout(refitTimer);
+      printMedia.removeEventListener("change", typesetForPrint);
+      window.removeEventListener("beforeprint", beforePrint);
+      window.removeEventListener("afterprint", afterPrint);
       dom.figure.remove();
     },
   };
@@ -351,6 +495,19 @@ export function mount(container, ctx) {
     dom.sketchHolder.dataset.key = key;
     dom.sketchHolder.replaceChildren(carSketch(ctx.model, params));
   }
+}
+
+/** The page's printed handout (?panel=…&print) shows every step's working. */
+const handout = () => document.body.classList.contains("handout");
+
+/** Whether a button can be seen (not in a closed step's working). */
+const shown = (button) => (button.checkVisibility ? button.checkVisibility() : button.offsetParent !== null);
+
+/** A step whose Tab stop was in a working just closed takes it back on its first Copy button. */
+function keepTabStopVisible(step) {
+  const buttons = [...(step?.querySelectorAll(".fig-copy") ?? [])];
+  if (!buttons.length || buttons.some((button) => button.tabIndex === 0 && shown(button))) return;
+  buttons.forEach((button, k) => { button.tabIndex = k === 0 ? 0 : -1; });
 }
 
 /** In each step only the first Copy LaTeX button is in the Tab order (see moveBetweenCopyButtons). */
@@ -368,7 +525,7 @@ function moveBetweenCopyButtons(event) {
   const button = event.target.closest?.(".fig-copy");
   if (!button || !["ArrowDown", "ArrowUp", "Home", "End"].includes(event.key)) return;
   const step = button.closest(".fig-step");
-  const buttons = [...(step ?? document).querySelectorAll(".fig-copy")].filter((b) => b.offsetParent !== null);
+  const buttons = [...(step ?? document).querySelectorAll(".fig-copy")].filter(shown);
   const k = buttons.indexOf(button);
   const next = event.key === "Home" ? 0 : event.key === "End" ? buttons.length - 1 : k + (event.key === "ArrowDown" ? 1 : -1);
   if (next < 0 || next >= buttons.length || next === k) return;
