@@ -42,6 +42,8 @@ async function mountEverything(page) {
   await page.waitForFunction(() => [...document.querySelectorAll(".figure-host[data-figure]")].every((h) => h.dataset.car), null, { timeout: 30000 });
   // The derivation typesets its equations a few milliseconds per frame: wait until all are done.
   await page.waitForFunction(() => [...document.querySelectorAll("#derivation .fig-equation-math")].every((m) => m.dataset.latex), null, { timeout: 60000 });
+  // Every step of the derivation open, so that its working is checked too (?panel= checks it closed).
+  await page.locator("#derivation .fig-open-all").click();
   await page.waitForTimeout(600);
 }
 

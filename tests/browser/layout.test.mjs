@@ -28,6 +28,8 @@ async function mountEverything(page) {
   }
   await page.waitForFunction(() => [...document.querySelectorAll(".figure-host[data-figure]")].every((h) => h.dataset.car), null, { timeout: 30000 });
   await page.waitForFunction(() => [...document.querySelectorAll("#derivation .fig-equation-math")].every((m) => m.dataset.latex), null, { timeout: 60000 });
+  // Every step of the derivation open, so that the equations of its working are laid out and checked.
+  await page.locator("#derivation .fig-open-all").click();
   await page.waitForTimeout(800);
   return names;
 }

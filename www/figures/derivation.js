@@ -149,7 +149,7 @@ function printedColumn(equation, errata) {
 }
 
 /** The closing errata list: every difference between the printed equations and the derivation, on request. */
-function errataSection(errata, headingId) {
+function errataSection(errata, headingId, open) {
   const heading = el("h3", { id: headingId, text: "Errata: where the printed equations differ from the derivation" });
   const counts = errata.reduce((c, e) => ({ ...c, [e.kind]: (c[e.kind] ?? 0) + 1 }), {});
   const summary = el("p", { class: "fig-note", text: `${errata.length} difference${errata.length === 1 ? "" : "s"}: ${counts.substance ?? 0} in substance, ${counts.typesetting ?? 0} typesetting (OCR damage or misprints whose meaning is clear)${counts.notReproduced ? `, ${counts.notReproduced} not reproduced (claims about a figure the text lacks, resting on assumed damping)` : ""}.` });
@@ -163,7 +163,7 @@ function errataSection(errata, headingId) {
     item.append(pair);
     list.append(item);
   }
-  const details = el("details", { class: "fig-working fig-errata-working", open: handout() },
+  const details = el("details", { class: "fig-working fig-errata-working", open: handout() || open },
     el("summary", {}, `The ${errata.length} difference${errata.length === 1 ? "" : "s"}, each printed beside the derived form`), list);
   return [heading, summary, details];
 }
@@ -304,6 +304,8 @@ export function mount(container, ctx) {
   resize.observe(dom.stepsHolder);
 
   function build() {
+    // A new structure (an extension switched on) keeps open the workings that were open.
+    const wasOpen = new Set([...dom.figure.querySelectorAll(".fig-working[open]")].map((working) => working.closest("[data-step]")?.dataset.step ?? "errata"));
     queue.clear();
     proseNodes.length = 0;
     dom.stepsHolder.replaceChildren();
@@ -330,7 +332,7 @@ export function mount(container, ctx) {
       if (layers.results.length) section.append(el("div", { class: "fig-step-result" }, layers.results.map(buildEquation)));
       if (layers.paragraphs.length || layers.working.length) {
         // The working stays closed until asked for, except in the printed handout, which shows it all.
-        const working = el("details", { class: "fig-working fig-step-working", open: handout() },
+        const working = el("details", { class: "fig-working fig-step-working", open: handout() || wasOpen.has(step.id) },
           el("summary", {}, "The working", el("span", { class: "fig-sr-only", text: ` of step ${k + 1}` }), `: ${workingContents(layers)}`));
         for (const paragraph of layers.paragraphs) working.append(prose(paragraph));
         for (const equation of layers.working) working.append(buildEquation(equation));
@@ -341,7 +343,7 @@ export function mount(container, ctx) {
     dom.contents.append(el("span", { class: "fig-note", text: "Steps: " }), list);
     rovingCopyButtons(dom.stepsHolder, dom.keysHint.id);
     const errata = derivation?.errata ?? [];
-    if (errata.length) dom.errataHolder.append(...errataSection(errata, `${id}-errata`));
+    if (errata.length) dom.errataHolder.append(...errataSection(errata, `${id}-errata`, wasOpen.has("errata")));
   }
 
   function buildEquation(equation) {
@@ -426,14 +428,16 @@ export function mount(container, ctx) {
   dom.openAllButton.addEventListener("click", () => { for (const working of workings()) working.open = true; });
   dom.closeAllButton.addEventListener("click", () => { for (const working of workings()) working.open = false; });
   // An opened working (by its summary, Open all, a jump to its step or find-in-page) is typeset
-  // first: the render queue sees it come into view. The printed forms in it are fitted to the
-  // width again, now that it is laid out; a closed one gives its Tab stop back to its step.
+  // first: the render queue sees it come into view. Its equations were fitted to the width while
+  // closed (a closed <details> still lays out on request); a browser that gave them no width then
+  // fits them now. A closed one gives its Tab stop back to its step.
   dom.figure.addEventListener("toggle", (event) => {
     const working = event.target;
     if (!working.matches?.(".fig-working")) return;
     if (working.open) {
-      for (const math of working.querySelectorAll(".fig-eq-printed .fig-equation-math, .fig-erratum-pair .fig-equation-math")) {
-        if (math.dataset.latex) fitDisplayMath(math, math.dataset.latex, { label: "Printed equation" });
+      for (const math of working.querySelectorAll(".fig-equation-math[data-latex]:not([data-fitted])")) {
+        const label = math.closest(".fig-eq-printed, .fig-erratum-pair") ? "Printed equation" : math.closest(".fig-equation")?.getAttribute("aria-label");
+        fitDisplayMath(math, math.dataset.latex, { label: label ?? "Equation" });
       }
       queue.pump();
     } else {
