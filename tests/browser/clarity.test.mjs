@@ -41,7 +41,8 @@ test("typing 1e-12 into m3 never applies a prefix of it, and the refusal is said
   assert.deepEqual(applied, [before], "the car keeps its m3 while the refused value is typed");
   const message = await page.locator('#parameters .param-row[data-parameter="m3"] .field-error').textContent();
   assert.match(message, /m3 = 1e-12 kg is refused/, message);
-  assert.match(message, /must be at least/, message);
+  assert.match(message, /it must be between 1×10⁻⁹ and 1×10¹² kg\./, message);
+  assert.ok(!/≤|≥/.test(message), `no symbols: ${message}`);
   assert.match(message, new RegExp(`still show m3 = ${before} kg`), message);
   // Said once: no other element on the page repeats it.
   const copies = await page.evaluate((text) => [...document.querySelectorAll("body *")].filter((n) => [...n.childNodes].some((c) => c.nodeType === 3 && c.textContent.includes("1e-12"))).length, "1e-12");
@@ -62,6 +63,24 @@ test("an RK4 time step beyond the stability limit is refused once, at the time-s
   const texts = await page.evaluate(() => [...document.querySelectorAll("#transient *")].filter((n) => [...n.childNodes].some((c) => c.nodeType === 3 && /stability limit|too long|refused/.test(c.textContent))).map((n) => n.textContent));
   assert.equal(texts.length, 1, `one message: ${texts.join(" | ")}`);
   assert.match(texts[0], /^Time step 0\.05 s is too long for RK4 on this car \(it must be below [\d.]+ s\): use a shorter step or the exact method\./);
+  await context.close();
+});
+
+test("a car the exact method cannot follow (B = 1e6) is said once, at the time-step field, as what is wrong with the car", async () => {
+  const { page, context, record } = await openPage(browser);
+  await page.goto(`${server.url}#B=1e6`);
+  await waitForFrequencies(page);
+  await page.locator("#transient").scrollIntoViewIfNeeded();
+  await page.waitForFunction(() => [...document.querySelectorAll("#transient .field-error")].some((e) => /exact method/.test(e.textContent)), null, { timeout: 30000 });
+  const texts = await page.evaluate(() => [...document.querySelectorAll("#transient *")].filter((n) => [...n.childNodes].some((c) => c.nodeType === 3 && /exact method cannot|refused|too many orders/.test(c.textContent))).map((n) => n.textContent));
+  assert.equal(texts.length, 1, `one message: ${texts.join(" | ")}`);
+  const [message] = texts;
+  assert.match(message, /^The exact method cannot compute this car accurately with a time step of 0\.001 s: /, message);
+  // The parameter beyond road cars, with the range modelInfo() gives for it.
+  const [low, high] = await page.evaluate(() => window.fullcarState.model.parameters.find((p) => p.name === "B").physicalRange);
+  assert.ok(message.includes(`B = 1×10⁶ m, where road cars have ${low} to ${high} m`), message);
+  for (const words of ["matrix exponential", "it must be a car whose", "≤"]) assert.ok(!message.includes(words), `no “${words}”: ${message}`);
+  assert.deepEqual([...record.consoleErrors, ...record.pageErrors], []);
   await context.close();
 });
 

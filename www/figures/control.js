@@ -8,6 +8,7 @@ import { createPlot } from "../lib/plot.js";
 import { sig, fixed, kmhPerMps } from "../lib/format.js";
 import { toCsv, download, parameterComment } from "../lib/csv.js";
 import { ROAD_CLASSES } from "../lib/signals.js";
+import { solverRefusal } from "../lib/messages.js";
 
 export const id = "control";
 export const title = "Active and semi-active suspension";
@@ -191,7 +192,7 @@ function controlsView(ctx, view) {
       const fields = { "control.gain": gain, "control.alpha": alpha, "control.cMin": cMin, "control.cMax": cMax, "control.weights.travel": weights[0], "control.weights.tyre": weights[1], "control.weights.force": weights[2] };
       const target = fields[info?.field];
       for (const c of [gain, alpha, cMin, cMax, ...weights]) if (c !== target) c.error.textContent = c.error.textContent.startsWith("The solver") ? "" : c.error.textContent;
-      if (target) target.error.textContent = `The solver refused this value: ${info.message}`;
+      if (target) target.error.textContent = `The solver says: ${solverRefusal(info)}`;
       return Boolean(target);
     },
   };
@@ -376,7 +377,7 @@ export function mount(container, ctx) {
     controls.update(view);
     const errors = reportsErrors.map((name) => [results.errors?.[name], results.errorInfo?.[name]]).filter(([e]) => e);
     const atField = errors.some(([, info]) => controls.refuse(info));
-    message.textContent = errors.length && !atField ? `The solver refused these settings: ${errors[0][0]}. The panel shows the last good result.` : "";
+    message.textContent = errors.length && !atField ? `${solverRefusal(errors[0][1])} The panel shows the last good result.` : "";
     if (!errors.length) controls.refuse(null);
     if (results.controlFrf) {
       lastFrf = results.controlFrf;

@@ -4,23 +4,29 @@
 // current car and the best setting that meets both limits marked, and the Pareto front of
 // comfort against road holding beside it. The spectra are exact, so the map has no random noise.
 import { el, uid } from "../lib/dom.js";
-import { createPlot } from "../lib/plot.js";
+import { createPlot, roundLogTicks } from "../lib/plot.js";
 import { sig, fixed, formatNumber, kmhPerMps } from "../lib/format.js";
 import { cssColor } from "../lib/theme.js";
 import { toCsv, download, parameterComment } from "../lib/csv.js";
 import { ROAD_CLASSES } from "../lib/signals.js";
+import { solverRefusal } from "../lib/messages.js";
 
 export const id = "design";
 export const title = "Design map: comfort against road holding";
 export const needs = ["designCoarse", "designMap", "designLqr"];
+/** The refusals this figure says itself, once, above the map. */
+export const reportsErrors = ["designCoarse", "designMap"];
 
 /** Cells per axis: a coarse map within the frame, the fine one once the input settles, drawn as
  * it comes in, a band of rows at a time, so that no frame waits for the whole map. */
 const COARSE = 3;
 const FINE = 40;
 const BAND_ROWS = 1;
-/** The map spans the current value divided and multiplied by this factor, log-spaced. */
+/** The map spans its centre divided and multiplied by this factor, log-spaced. */
 const SPAN = 4;
+/** The limits the reader may set (the inputs' and the link's range). */
+const LIFT_RANGE = [0.001, 50]; // % of the time
+const TRAVEL_RANGE = [0.1, 500]; // mm
 
 function defaults(view) {
   view.x ??= "k2";
@@ -32,20 +38,37 @@ function defaults(view) {
   return view;
 }
 
-/** Log-spaced values around the current one. */
+/** Log-spaced values around the centre. */
 function axisValues(centre, count) {
   const low = centre / SPAN;
   return Array.from({ length: count }, (_, i) => low * SPAN ** ((2 * i) / (count - 1)));
 }
 
+/**
+ * The map's centre [x, y]: the one the reader fixed (view.centre, set by *Use the best setting*
+ * and the re-centring buttons), else the car's own values. A fixed centre does not move when the
+ * car does, so that the map, and so its best setting, stay the same once the car has taken it.
+ */
+function mapCentre(view, params) {
+  const v = defaults(view);
+  return v.centre ?? [params[v.x], params[v.y]];
+}
+
 function mapOptions(view, params, count) {
   const v = defaults(view);
+  const [cx, cy] = mapCentre(v, params);
   return {
     roadClass: v.roadClass,
     speedMps: v.speedKmh / kmhPerMps,
-    x: { name: v.x, values: axisValues(params[v.x], count) },
-    y: { name: v.y, values: axisValues(params[v.y], count) },
+    x: { name: v.x, values: axisValues(cx, count) },
+    y: { name: v.y, values: axisValues(cy, count) },
   };
+}
+
+/** The ride of the car itself (a map of one cell at its own values), for the trade-off plot. */
+function carCell(car, view, params) {
+  const v = defaults(view);
+  return car.rideMap({ roadClass: v.roadClass, speedMps: v.speedKmh / kmhPerMps, x: { name: v.x, values: [params[v.x]] }, y: { name: v.y, values: [params[v.y]] } });
 }
 
 const MEASURES = ["weightedBodyAcceleration", "tyreLoadRatio", "suspensionTravel", "wheelLiftProbability"];
@@ -87,7 +110,7 @@ function* lqrFront({ car, view }) {
 }
 
 export const computations = {
-  designCoarse: ({ car, view, params }) => car.rideMap(mapOptions(view, params, COARSE)),
+  designCoarse: ({ car, view, params }) => Object.assign(car.rideMap(mapOptions(view, params, COARSE)), { car: carCell(car, view, params) }),
   designMap: Object.assign(fineMap, { deferred: true }),
   designLqr: Object.assign(lqrFront, { deferred: true }),
 };
@@ -101,7 +124,37 @@ export const viewKeys = (model) => ({
   mapy: { rule: { values: mapChoices(model).map((p) => p.name) }, get: (view) => view.y, set: (view, v) => { view.y = v; }, fallback: "c2" },
   mapclass: { rule: { values: ROAD_CLASSES }, get: (view) => view.roadClass, set: (view, v) => { view.roadClass = v; }, fallback: "C" },
   mapkmh: { rule: { number: true, min: 1, max: 700 }, get: (view) => view.speedKmh, set: (view, v) => { view.speedKmh = v; }, fallback: 72 },
+  maplift: { rule: { number: true, min: LIFT_RANGE[0], max: LIFT_RANGE[1] }, get: (view) => view.maxLift, set: (view, v) => { view.maxLift = v; }, fallback: 1 },
+  maptravel: { rule: { number: true, min: TRAVEL_RANGE[0], max: TRAVEL_RANGE[1] }, get: (view) => view.maxTravel, set: (view, v) => { view.maxTravel = v; }, fallback: 30 },
+  // The fixed centre, when there is one (absent: the map is centred on the car).
+  mapcentre: {
+    rule: { tuple: [{ number: true, min: Number.MIN_VALUE }, { number: true, min: Number.MIN_VALUE }] },
+    get: (view) => view.centre,
+    set: (view, v) => { view.centre = v; },
+    fallback: undefined,
+  },
 });
+
+/** Where value v sits across a map axis of log-spaced cell centres: 0 at the first cell's outer edge, 1 at the last's. */
+function axisFraction(values, v) {
+  const n = values.length;
+  if (n < 2) return 0.5;
+  const step = Math.log(values[n - 1] / values[0]) / (n - 1);
+  return (Math.log(v / values[0]) / step + 0.5) / n;
+}
+
+/** The values at an axis's outer edges (fractions 0 and 1). */
+function axisExtent(values) {
+  const n = values.length;
+  const half = n < 2 ? Math.sqrt(SPAN) : Math.sqrt(values[n - 1] / values[0]) ** (1 / (n - 1));
+  return [values[0] / half, values[n - 1] * half];
+}
+
+/** The map's edges a cell lies on: for each axis, "low", "high" or null. */
+function edgesOf(k, nx, ny) {
+  const [i, j] = [k % nx, Math.floor(k / nx)];
+  return { x: i === 0 ? "low" : i === nx - 1 ? "high" : null, y: j === 0 ? "low" : j === ny - 1 ? "high" : null };
+}
 
 /** The cells that meet both limits, and the one of them with the least a_w. */
 function bestCell(map, maxLift, maxTravel) {
@@ -168,11 +221,22 @@ function rampColour(t) {
   return `rgb(${c[0]}, ${c[1]}, ${c[2]})`;
 }
 
+/** Show or hide a node (hidden, and out of the layout whatever the stylesheet gives its kind). */
+function showIf(node, visible) {
+  node.hidden = !visible;
+  node.style.display = visible ? "" : "none";
+}
+
+/** A setting as the page applies it: four significant figures, as the parameter fields show it. */
+const applied = (value) => Number(value.toPrecision(4));
+
 export function mount(container, ctx) {
   const { model } = ctx;
   const view = defaults(ctx.view);
   const root = el("div", { class: "design" });
-  let shown = null; // { map, nx, ny, options, best, front }
+  let shown = null; // { map, nx, ny, options, best, front, centre, ready, carCell }
+  const unitOf = (name) => model.parameters.find((p) => p.name === name)?.unit ?? "";
+  const amount = (name, value) => `${name} = ${formatNumber(value, 4)} ${unitOf(name)}`.trim();
 
   const choices = mapChoices(model);
   const paramSelect = (key, label) => {
@@ -180,7 +244,8 @@ export function mount(container, ctx) {
     const select = el("select", { id: selectId }, choices.map((p) => el("option", { value: p.name }, `${p.name} — ${p.description}`)));
     select.addEventListener("change", () => {
       const other = key === "x" ? "y" : "x";
-      const patch = { [key]: select.value };
+      // A fixed centre belongs to the pair it was fixed for: a new pair is centred on the car.
+      const patch = { [key]: select.value, centre: undefined };
       if (view[other] === select.value) patch[other] = view[key];
       ctx.setView(patch);
     });
@@ -202,33 +267,52 @@ export function mount(container, ctx) {
     return { input, control: el("div", { class: "control" }, el("label", { for: inputId }, `${label} (${unit})`), input) };
   };
   const speed = number("Speed", "speedKmh", 1, 700, "km/h");
-  const maxLift = number("Wheel lift at most", "maxLift", 0.001, 50, "% of the time");
-  const maxTravel = number("RMS suspension travel at most", "maxTravel", 0.1, 500, "mm");
-  for (const { input } of [maxLift, maxTravel]) input.addEventListener("change", () => ctx.requestUpdate());
+  const maxLift = number("Wheel lift at most", "maxLift", ...LIFT_RANGE, "% of the time");
+  const maxTravel = number("RMS suspension travel at most", "maxTravel", ...TRAVEL_RANGE, "mm");
   root.append(el("div", { class: "controls" }, xChoice.control, yChoice.control,
     el("div", { class: "control" }, el("label", { for: classId }, "ISO 8608 road class"), classSelect),
     speed.control, maxLift.control, maxTravel.control));
 
   const message = el("p", { class: "figure-error", role: "alert" });
-  const canvas = el("canvas", { class: "design-carpet", role: "img", tabindex: "0", "aria-describedby": uid("carpet") });
-  const legend = el("p", { class: "note" });
+  const legendId = uid("carpet-legend");
+  const canvas = el("canvas", { class: "design-carpet", role: "img", tabindex: "0", "aria-describedby": legendId });
+  const legend = el("p", { class: "note", id: legendId });
   const best = el("div", { class: "design-best", "aria-live": "polite" });
   const applyButton = el("button", { type: "button" }, "Use the best setting");
+  const recentreButton = el("button", { type: "button", hidden: true }, "Re-centre the map on the best setting");
+  const followButton = el("button", { type: "button", hidden: true }, "Centre the map on this car");
+  // What the map's range means for its best setting: on its edge, or held while the car moves.
+  const edgeNote = el("p", { class: "design-edge note warning", hidden: true });
+  const heldNote = el("p", { class: "design-held note", hidden: true });
+  for (const node of [recentreButton, followButton, edgeNote, heldNote]) showIf(node, false);
   const lqrNote = el("p", { class: "note" });
   const csvButton = el("button", { type: "button" }, "⬇ CSV");
   const paretoCard = el("div", { class: "plot-card" }, el("h3", {}, "Trade-off", el("span", { class: "sub" }, "comfort a_w against road holding: every setting (grey), this car (red) and the Pareto front")));
   const grid = el("div", { class: "plot-grid" }, el("div", { class: "plot-card" }, el("h3", {}, "Comfort map", el("span", { class: "sub" }, "Wk-weighted RMS body acceleration")), canvas, legend), paretoCard);
-  root.append(message, grid, best, el("div", { class: "toolbar" }, applyButton, csvButton),
+  root.append(message, grid, best,
+    el("div", { class: "design-actions", "aria-live": "polite" }, el("div", { class: "toolbar" }, applyButton, recentreButton, followButton, csvButton), edgeNote, heldNote),
     el("p", { class: "note" }, "Softer springs and dampers isolate the body but let the wheels bounce: the tyre load varies more and the wheel lifts more often. ",
       "The Pareto front lists the settings for which no other setting on the map is better in both comfort and road holding; the engineer's choice lies on it."), lqrNote);
   container.append(root);
-  const pareto = createPlot(paretoCard, { height: 300, xLabel: "largest RMS tyre load ÷ static load (%)", yLabel: "a_w (m/s²)", series: [{ key: "front", label: "Pareto front", color: "--c-w1" }], ariaLabel: "Comfort against road holding" });
+  const pareto = createPlot(paretoCard, { height: 300, xLabel: "largest RMS tyre load ÷ static load (%)", yLabel: "a_w (m/s²)", series: [{ key: "front", label: "Pareto front", color: "--c-w1" }], ariaLabel: "Comfort against road holding", roundTicks: true });
+
+  /** The best cell's values [x, y] on the map shown. */
+  const bestValues = () => [shown.options.x.values[shown.best % shown.nx], shown.options.y.values[Math.floor(shown.best / shown.nx)]];
 
   applyButton.addEventListener("click", () => {
-    if (!shown || shown.best < 0) return;
-    const { options, best: k, nx } = shown;
-    ctx.setParams({ [options.x.name]: Number(options.x.values[k % nx].toPrecision(4)), [options.y.name]: Number(options.y.values[Math.floor(k / nx)].toPrecision(4)) });
+    if (!shown?.ready || shown.best < 0) return;
+    const { options } = shown;
+    const [x, y] = bestValues();
+    // The map is held where it is, so that the car taking its best setting leaves the map, and so
+    // the best, unchanged: a second click finds the same setting.
+    ctx.setView({ centre: shown.centre });
+    ctx.setParams({ [options.x.name]: applied(x), [options.y.name]: applied(y) });
   });
+  recentreButton.addEventListener("click", () => {
+    if (!shown?.ready || shown.best < 0) return;
+    ctx.setView({ centre: bestValues().map(applied) });
+  });
+  followButton.addEventListener("click", () => ctx.setView({ centre: undefined }));
   csvButton.addEventListener("click", () => {
     if (!shown) return;
     const { map, options, nx } = shown;
@@ -241,6 +325,13 @@ export function mount(container, ctx) {
       { name: "suspension_travel_m", values: map.suspensionTravel }, { name: "wheel_lift_probability", values: map.wheelLiftProbability },
     ], [`Design map on an ISO 8608 class ${options.roadClass} road at ${view.speedKmh} km/h`, parameterComment(ctx.params())]));
   });
+
+  /** Where this car sits on the map, as fractions across and up (outside 0…1: off the map). */
+  function carPlace() {
+    const params = ctx.params();
+    const { options } = shown;
+    return { fx: axisFraction(options.x.values, params[options.x.name]), fy: axisFraction(options.y.values, params[options.y.name]) };
+  }
 
   function drawCarpet(growing) {
     const { map, nx, ny, options, best: k } = shown;
@@ -289,22 +380,57 @@ export function mount(container, ctx) {
     g.fillStyle = fg;
     g.strokeStyle = fg;
     g.font = "12px system-ui, sans-serif";
+    g.lineWidth = 1;
+    // Round ticks (1, 2 and 5 × 10ⁿ) at their places on the log axes, a label skipped where it
+    // would run into the one before.
     g.textAlign = "center";
-    for (const i of [0, Math.floor((nx - 1) / 2), nx - 1]) g.fillText(sig(options.x.values[i], 3), cx(i), height - 22);
-    g.fillText(`${options.x.name} (${model.parameters.find((p) => p.name === options.x.name)?.unit ?? ""})`, pad.left + w / 2, height - 6);
+    let right = -Infinity;
+    for (const v of roundLogTicks(...axisExtent(options.x.values))) {
+      const px = pad.left + axisFraction(options.x.values, v) * w;
+      const label = formatNumber(v, 3);
+      g.beginPath();
+      g.moveTo(px, pad.top + h);
+      g.lineTo(px, pad.top + h + 4);
+      g.stroke();
+      const half = g.measureText(label).width / 2;
+      if (px - half < right + 6) continue;
+      g.fillText(label, px, height - 22);
+      right = px + half;
+    }
+    g.fillText(`${options.x.name} (${unitOf(options.x.name)})`, pad.left + w / 2, height - 6);
     g.textAlign = "right";
-    for (const j of [0, Math.floor((ny - 1) / 2), ny - 1]) g.fillText(sig(options.y.values[j], 3), pad.left - 6, cy(j) + 4);
+    let top = Infinity;
+    for (const v of roundLogTicks(...axisExtent(options.y.values))) {
+      const py = pad.top + h - axisFraction(options.y.values, v) * h;
+      g.beginPath();
+      g.moveTo(pad.left - 4, py);
+      g.lineTo(pad.left, py);
+      g.stroke();
+      if (py + 6 > top - 4) continue;
+      g.fillText(formatNumber(v, 3), pad.left - 6, py + 4);
+      top = py - 6;
+    }
     g.save();
     g.translate(12, pad.top + h / 2);
     g.rotate(-Math.PI / 2);
     g.textAlign = "center";
-    g.fillText(`${options.y.name} (${model.parameters.find((p) => p.name === options.y.name)?.unit ?? ""})`, 0, 0);
+    g.fillText(`${options.y.name} (${unitOf(options.y.name)})`, 0, 0);
     g.restore();
-    // The current car sits at the centre of the map (the axes span it ÷ and × SPAN).
+    // This car: a circle where it sits, or at the edge it lies beyond, with an arrow outwards.
+    const { fx, fy } = carPlace();
+    const clamp = (f) => Math.min(1, Math.max(0, f));
+    const [px, py] = [pad.left + clamp(fx) * w, pad.top + h - clamp(fy) * h];
     g.lineWidth = 2;
     g.beginPath();
-    g.arc(pad.left + w / 2, pad.top + h / 2, 7, 0, 2 * Math.PI);
+    g.arc(px, py, 7, 0, 2 * Math.PI);
     g.stroke();
+    if (clamp(fx) !== fx || clamp(fy) !== fy) {
+      const angle = Math.atan2(-(fy - clamp(fy)), fx - clamp(fx));
+      g.beginPath();
+      g.moveTo(px + 9 * Math.cos(angle), py + 9 * Math.sin(angle));
+      g.lineTo(px + 17 * Math.cos(angle), py + 17 * Math.sin(angle));
+      g.stroke();
+    }
     if (k >= 0) {
       g.beginPath();
       const [bx, by] = [cx(k % nx), cy(Math.floor(k / nx))];
@@ -319,18 +445,22 @@ export function mount(container, ctx) {
       g.stroke();
     }
     const progress = growing ? `Refining: ${growing.rows} of ${growing.y.values.length} rows of the ${growing.x.values.length} × ${growing.y.values.length} map. ` : "";
-    legend.textContent = `${progress}Light is comfortable: a_w from ${sig(low, 3)} to ${sig(high, 3)} m/s². Solid line: wheel lift ${view.maxLift} % of the time; dashed: RMS suspension travel ${view.maxTravel} mm. Circle: this car; star: the most comfortable setting within both limits.`;
+    const [x0, x1] = [options.x.values[0], options.x.values[nx - 1]];
+    const [y0, y1] = [options.y.values[0], options.y.values[ny - 1]];
+    legend.textContent = `${progress}The map spans ${options.x.name} from ${formatNumber(x0, 4)} to ${formatNumber(x1, 4)} ${unitOf(options.x.name)} and ${options.y.name} from ${formatNumber(y0, 4)} to ${formatNumber(y1, 4)} ${unitOf(options.y.name)}, on log scales. Light is comfortable: a_w from ${sig(low, 3)} to ${sig(high, 3)} m/s². Solid line: wheel lift ${view.maxLift} % of the time; dashed: RMS suspension travel ${view.maxTravel} mm. Circle: this car${clamp(fx) !== fx || clamp(fy) !== fy ? " (off the map: the circle sits at the edge it lies beyond)" : ""}; star: the most comfortable setting within both limits.`;
     canvas.setAttribute("aria-label", `Map of a_w over ${options.x.name} and ${options.y.name}, ${nx} by ${ny} settings`);
   }
 
-  function drawPareto(lqr) {
-    const { map, front, nx, ny } = shown;
+  function drawPareto(lqr, car) {
+    const { map, front } = shown;
     const active = lqr ? lqrParetoFront(lqr.points) : [];
-    const centre = Math.floor(ny / 2) * nx + Math.floor(nx / 2);
     const percentOf = (k) => map.tyreLoadRatio[k] * 100;
     const all = Array.from(map.tyreLoadRatio.keys()).filter((k) => k % 5 === 0); // a sample, so the front stays visible
-    const comfort = [...map.weightedBodyAcceleration.filter(Number.isFinite), ...active.map((p) => p.aw)];
-    const holding = [...Array.from(map.tyreLoadRatio).filter(Number.isFinite).map((r) => r * 100), ...active.map((p) => p.tyreLoadRatio * 100)];
+    const own = car ? { x: car.tyreLoadRatio[0] * 100, y: car.weightedBodyAcceleration[0] } : null;
+    const mine = own && Number.isFinite(own.x) && Number.isFinite(own.y) ? [own] : [];
+    // The axes span every point drawn: the map's, this car's (on the map or not) and the LQR front's.
+    const comfort = [...map.weightedBodyAcceleration.filter(Number.isFinite), ...active.map((p) => p.aw), ...mine.map((p) => p.y)];
+    const holding = [...Array.from(map.tyreLoadRatio).filter(Number.isFinite).map((r) => r * 100), ...active.map((p) => p.tyreLoadRatio * 100), ...mine.map((p) => p.x)];
     const [lo, hi] = [Math.min(...holding), Math.max(...holding)];
     pareto.update({
       data: [front.map(percentOf), front.map((k) => map.weightedBodyAcceleration[k])],
@@ -338,8 +468,10 @@ export function mount(container, ctx) {
       yRange: [Math.min(...comfort) * 0.95, Math.max(...comfort) * 1.02],
       overlays: [
         { x: all.map(percentOf), y: all.map((k) => map.weightedBodyAcceleration[k]), color: "--fg-muted", label: "every setting on the map" },
-        { x: [percentOf(centre)], y: [map.weightedBodyAcceleration[centre]], color: "--c-body", label: "this car" },
+        // The front's own points over the grey ones, so that the front is never hidden under them.
+        { x: front.map(percentOf), y: front.map((k) => map.weightedBodyAcceleration[k]), color: "--c-w1", label: "Pareto front" },
         ...(active.length ? [{ x: active.map((p) => p.tyreLoadRatio * 100), y: active.map((p) => p.aw), color: "--c-front", label: "LQR front (active, over its weights)" }] : []),
+        { x: mine.map((p) => p.x), y: mine.map((p) => p.y), color: "--c-body", label: "this car" },
       ],
     });
     lqrNote.textContent = lqr?.done
@@ -347,18 +479,51 @@ export function mount(container, ctx) {
       : "The LQR front follows once the input settles.";
   }
 
+  /** The edges the best lies on, in words: "the smallest k2 the map shows (k2 = 12 500 N/m)". */
+  function edgeWords(edges, x, y) {
+    const { options } = shown;
+    const side = (edge, name, value) => `${edge === "low" ? "the smallest" : "the largest"} ${name} the map shows (${amount(name, value)})`;
+    return [edges.x && side(edges.x, options.x.name, x), edges.y && side(edges.y, options.y.name, y)].filter(Boolean);
+  }
+
   function describeBest() {
-    const { map, options, best: k, nx } = shown;
+    const { map, options, best: k, nx, ny, ready } = shown;
+    const params = ctx.params();
+    const held = Boolean(view.centre);
+    const { fx, fy } = carPlace();
+    const offMap = !(fx >= 0 && fx <= 1 && fy >= 0 && fy <= 1);
+    showIf(followButton, held);
+    showIf(heldNote, held);
+    heldNote.textContent = held
+      ? `The map is held centred on ${amount(options.x.name, view.centre[0])} and ${amount(options.y.name, view.centre[1])}: it no longer follows the car, so that its best setting stays the best once the car takes it.${offMap ? ` This car (${amount(options.x.name, params[options.x.name])}, ${amount(options.y.name, params[options.y.name])}) lies off the map.` : ""} Centre the map on this car to follow the car again.`
+      : "";
+    if (!ready) {
+      best.replaceChildren(el("p", {}, "Finding the best setting: the map is being refined."));
+      applyButton.disabled = true;
+      showIf(recentreButton, false);
+      showIf(edgeNote, false);
+      return;
+    }
     if (k < 0) {
       best.replaceChildren(el("p", { class: "note warning" }, "No setting on the map meets both limits: relax a limit or choose another pair of parameters."));
       applyButton.disabled = true;
+      showIf(recentreButton, false);
+      showIf(edgeNote, false);
       return;
     }
     applyButton.disabled = false;
-    const x = options.x.values[k % nx];
-    const y = options.y.values[Math.floor(k / nx)];
-    best.replaceChildren(el("p", {}, `Best within the limits: ${options.x.name} = ${sig(x, 4)}, ${options.y.name} = ${sig(y, 4)}, giving a_w = ${sig(map.weightedBodyAcceleration[k], 3)} m/s², `,
-      `RMS tyre load ${fixed(map.tyreLoadRatio[k] * 100, 1)} % of static, wheel lift ${formatNumber(map.wheelLiftProbability[k] * 100, 2)} % of the time, RMS travel ${sig(map.suspensionTravel[k] * 1000, 3)} mm.`));
+    const [x, y] = bestValues();
+    const taken = params[options.x.name] === applied(x) && params[options.y.name] === applied(y);
+    best.replaceChildren(el("p", {}, `Best within the limits: ${options.x.name} = ${sig(applied(x), 4)}, ${options.y.name} = ${sig(applied(y), 4)}, giving a_w = ${sig(map.weightedBodyAcceleration[k], 3)} m/s², `,
+      `RMS tyre load ${fixed(map.tyreLoadRatio[k] * 100, 1)} % of static, wheel lift ${formatNumber(map.wheelLiftProbability[k] * 100, 2)} % of the time, RMS travel ${sig(map.suspensionTravel[k] * 1000, 3)} mm.${taken ? " This car has that setting." : ""}`));
+    // On the map's edge the best is only the best of what the map shows: a better setting within
+    // the limits may lie beyond it, which a map centred on the best would show.
+    const edges = edgeWords(edgesOf(k, nx, ny), x, y);
+    showIf(edgeNote, edges.length > 0);
+    showIf(recentreButton, edges.length > 0);
+    edgeNote.textContent = edges.length
+      ? `The best lies on the map's edge: it is ${edges.join(", and ")}. A better setting within the limits may lie beyond ${edges.length > 1 ? "those edges" : "that edge"}: re-centre the map on the best setting to search further.`
+      : "";
   }
 
   function update(results) {
@@ -369,16 +534,21 @@ export function mount(container, ctx) {
     const fine = results.designMap;
     const complete = fine && fine.rows === fine.y.values.length && !results.pending?.designMap;
     const map = complete ? fine : results.designCoarse;
-    const refused = results.errors.designCoarse || results.errors.designMap;
-    message.textContent = refused ? `The solver refused these settings: ${refused}. The map shows the last good result.` : "";
+    const refusedBy = results.errors.designCoarse ? "designCoarse" : results.errors.designMap ? "designMap" : null;
+    message.textContent = refusedBy ? `${solverRefusal(results.errorInfo[refusedBy])} The map shows the last good result.` : "";
     if (!map) return;
     const nx = map.x.values.length;
     const ny = map.y.values.length;
-    shown = { map, nx, ny, options: { x: map.x, y: map.y, roadClass: view.roadClass }, best: bestCell(map, view.maxLift / 100, view.maxTravel / 1000), front: paretoFront(map) };
+    // The centre of the map shown (exact: the first value is the centre ÷ SPAN, a power of two).
+    const centre = [map.x.values[0] * SPAN, map.y.values[0] * SPAN];
+    // The best is offered once the map is fine (or the fine map was refused and the coarse one is all there is).
+    const ready = Boolean(complete || (results.errors.designMap && !results.pending?.designMap));
+    shown = { map, nx, ny, centre, ready, options: { x: map.x, y: map.y, roadClass: view.roadClass }, best: bestCell(map, view.maxLift / 100, view.maxTravel / 1000), front: paretoFront(map) };
+    root.dataset.state = ready ? "ready" : "refining";
     // While the fine map comes in, its rows are drawn over the coarse one.
-    const growing = !complete && fine && fine.x.name === map.x.name && fine.y.name === map.y.name ? fine : null;
+    const growing = !complete && fine && fine.x.name === map.x.name && fine.y.name === map.y.name && fine.x.values[0] === map.x.values[0] && fine.y.values[0] === map.y.values[0] ? fine : null;
     drawCarpet(growing);
-    drawPareto(results.designLqr);
+    drawPareto(results.designLqr, results.designCoarse?.car);
     describeBest();
   }
 

@@ -7,6 +7,7 @@ import { createPlot } from "../lib/plot.js";
 import { fixed, sig, symbol, inputValue } from "../lib/format.js";
 import { toCsv, download, parameterComment } from "../lib/csv.js";
 import { defaultHarmonics } from "../lib/signals.js";
+import { solverRefusal } from "../lib/messages.js";
 
 export const id = "frf";
 export const title = "Frequency response";
@@ -145,7 +146,7 @@ function wheelControls(model, ui, invalidate, redraw) {
       ui.drive = model.wheelNames.filter((w) => rows[w].check.checked);
       invalidate();
     });
-    onNumber(amplitude, `${wheel}.amplitude`, (v) => v >= 0, () => `${wheel} amplitude must be a number ≥ 0 (mm); the plot keeps ${fixed(ui.wheels[wheel].amplitude * 1000, 2)} mm.`, (v) => { ui.wheels[wheel].amplitude = v / 1000; });
+    onNumber(amplitude, `${wheel}.amplitude`, (v) => v >= 0, () => `${wheel} amplitude must be a number of at least 0 mm; the plot keeps ${fixed(ui.wheels[wheel].amplitude * 1000, 2)} mm.`, (v) => { ui.wheels[wheel].amplitude = v / 1000; });
     onNumber(phase, `${wheel}.phase`, () => true, () => `${wheel} phase must be a number of degrees; the plot keeps ${fixed(ui.wheels[wheel].phaseDeg, 1)}°.`, (v) => { ui.wheels[wheel].phaseDeg = v; });
     rows[wheel] = { check, amplitude, phase, error };
     body.append(el("tr", {},
@@ -329,7 +330,7 @@ export function mount(container, ctx) {
       message.textContent = "Choose at least one driven wheel.";
       return;
     }
-    message.textContent = results.errors.frf ? `The solver refused these settings: ${results.errors.frf}. The plot shows the last good response.` : "";
+    message.textContent = results.errors.frf ? `${solverRefusal(results.errorInfo.frf)} The plot shows the last good response.` : "";
     if (!result) return;
     last = result;
     drawPlots(results, result);

@@ -12,6 +12,7 @@ import { toCsv, download, parameterComment } from "../lib/csv.js";
 import { ROAD_CLASSES } from "../lib/signals.js";
 import { parseRecordCsv, RecordCsvError } from "../lib/record-csv.js";
 import { fromDeviceMotionEvent, verticalAcceleration, DEFAULT_RATE_HZ } from "../lib/motion.js";
+import { solverRefusal } from "../lib/messages.js";
 
 export const id = "measured";
 export const title = "A measured ride";
@@ -133,12 +134,12 @@ function refusalOf(record, info) {
   }
   if (field === "samples") return { at: "samples", text: `The solver refused ${name}: it has ${info.value}, and it needs ${info.expected}.` };
   if (field === "sampleRateHz" || field === "timeStep") return { at: "rate", text: `The solver refused ${name}: its sample rate is ${formatNumber(record.sampleRateHz, 4)} Hz, and it needs ${info.expected}.` };
-  return { at: "general", text: `The solver refused ${name}: ${info?.message ?? "it could not be evaluated"}.` };
+  return { at: "general", text: `The solver refused ${name}. ${info ? solverRefusal(info) : "It could not be evaluated."}` };
 }
 
 /** Why the estimates could not be read from a record the evaluation took, as a sentence. */
 function estimateRefusal(record, view, info) {
-  const why = info?.field === "samples" && info.expected ? `it needs ${info.expected} (here: ${info.value})` : info?.message ?? "the solver refused it";
+  const why = info?.field === "samples" && info.expected ? `it needs ${info.expected} (here: ${info.value})` : info ? solverRefusal(info).replace(/\.$/, "") : "the solver refused it";
   return `The estimates could not be read from ${recordName(record)} at ${fixed(view.speedKmh, 0)} km/h: ${why}. The evaluation above does not need them.`;
 }
 
@@ -567,7 +568,7 @@ export function mount(container, ctx) {
     const model = results.measuredModel;
     const estimate = results.measuredEstimate?.record === measured?.record ? results.measuredEstimate : null;
     const modelFailed = results.errors.measuredModel && !results.errors.measuredEvaluation;
-    message.textContent = modelFailed ? `The solver refused the model's road: ${results.errors.measuredModel}. The panel shows the last good result.` : "";
+    message.textContent = modelFailed ? `The solver refused the model's road. ${solverRefusal(results.errorInfo.measuredModel)} The panel shows the last good result.` : "";
     if (!measured) {
       measuresHost.replaceChildren(el("p", { class: "note" }, "Load a record to evaluate it."));
       return;

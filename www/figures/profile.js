@@ -8,6 +8,7 @@ import { createPlot } from "../lib/plot.js";
 import { sig, fixed, formatNumber, kmhPerMps } from "../lib/format.js";
 import { ensureProfile, onProfileChange, currentProfile, decimate, stretch } from "../lib/profiles.js";
 import { profileSource } from "./profile-source.js";
+import { solverRefusal } from "../lib/messages.js";
 
 export const id = "profile";
 export const title = "Real roads: a road profile rated and driven";
@@ -342,8 +343,8 @@ export function mount(container, ctx) {
     const rated = results.profileRating;
     const current = rated && rated.profileId === view.profile?.id;
     pending.textContent = view.profile && !current ? "Rating the profile…" : "";
-    const refused = [["the ratings", results.errors.profileRating], ["the drive", results.errors.profileDrive]].filter(([, e]) => e);
-    message.textContent = refused.map(([what, e]) => `The solver refused ${what}: ${e}. The panel shows the last good result.`).join(" ");
+    const refused = [["the ratings", "profileRating"], ["the drive", "profileDrive"]].filter(([, need]) => results.errors[need]);
+    message.textContent = refused.map(([what, need]) => `The solver refused ${what}. ${solverRefusal(results.errorInfo[need])} The panel shows the last good result.`).join(" ");
     if (rated && rated !== drawnRating) {
       drawnRating = rated; // a drive's change leaves the ratings as they are
       ratingHost.replaceChildren(ratingTable(rated.rating, model));

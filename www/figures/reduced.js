@@ -3,6 +3,7 @@
 // A frequency "ladder" on a log axis shows where each model puts its natural frequencies.
 import { el } from "../lib/dom.js";
 import { fixed, percent } from "../lib/format.js";
+import { solverRefusal } from "../lib/messages.js";
 
 export const id = "reduced";
 export const title = "Simpler models: quarter car and half car";
@@ -124,7 +125,7 @@ export function mount(container, ctx) {
 
   function update(results) {
     const { reduced, modes } = results;
-    message.textContent = results.errors.reduced ? `The solver refused: ${results.errors.reduced}` : "";
+    message.textContent = results.errors.reduced ? `The solver refused the simpler models. ${solverRefusal(results.errorInfo.reduced)}` : "";
     if (!reduced || !modes) return;
     const group = (g) => modes.filter((m) => m.group === g).sort((a, b) => a.order - b.order).map((m) => m.frequencyHz);
     const rows = [

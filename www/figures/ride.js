@@ -8,6 +8,7 @@ import { createPlot } from "../lib/plot.js";
 import { fixed, sig, percent, formatNumber, kmhPerMps } from "../lib/format.js";
 import { toCsv, download, parameterComment } from "../lib/csv.js";
 import { ROAD_CLASSES } from "../lib/signals.js";
+import { solverRefusal } from "../lib/messages.js";
 
 export const id = "ride";
 export const title = "Ride on a rough road";
@@ -298,8 +299,8 @@ export function mount(container, ctx) {
     speed.setAttribute("aria-invalid", String(Boolean(view.errors.speed)));
     for (const [value, button] of trackButtons) button.setAttribute("aria-pressed", String(view.tracks === value));
     tracksNote.textContent = tracksSentence(view.tracks, defaultCoherence);
-    const refused = results.errors.ride || results.errors.rideSpeed;
-    message.textContent = refused ? `The solver refused these settings: ${refused}. The panel shows the last good result.` : "";
+    const refused = results.errors.ride ? results.errorInfo.ride : results.errors.rideSpeed ? results.errorInfo.rideSpeed : null;
+    message.textContent = refused ? `${solverRefusal(refused)} The panel shows the last good result.` : "";
     if (results.ride) {
       last = results.ride;
       drawSpectra(results.ride, results.modes);

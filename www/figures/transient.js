@@ -6,7 +6,7 @@
 import { el, uid } from "../lib/dom.js";
 import { createPlot } from "../lib/plot.js";
 import { fixed, sig, kmhPerMps } from "../lib/format.js";
-import { numberAfter } from "../lib/messages.js";
+import { solverRefusal, beyondRoadCars } from "../lib/messages.js";
 import { toCsv, download, parameterComment } from "../lib/csv.js";
 import {
   SIGNAL_FIELDS, ROAD_CLASSES, SIGNAL_RULE, BUMP_RULE, ISO_RULE, defaultSignals, defaultBump, defaultIso,
@@ -230,15 +230,6 @@ function rideTables(r, corners) {
   return [el("div", { class: "table-wrap" }, summary), el("div", { class: "table-wrap" }, cornerTable), staticLoads].filter(Boolean);
 }
 
-/** A refusal of the transient's options said as a student would read it; the solver's limits quoted. */
-function studentWords(info, fallback) {
-  if (info?.field === "timeStep" && /RK4/.test(info.expected ?? "")) {
-    const limit = numberAfter(info.expected, "limit");
-    return `Time step ${info.value} s is too long for RK4 on this car${Number.isFinite(limit) ? ` (it must be below ${sig(limit, 3)} s)` : ""}: use a shorter step or the exact method.`;
-  }
-  return info?.expected ? `${info.field} = ${info.value} is refused: it must be ${info.expected}.` : `${fallback}.`;
-}
-
 /**
  * A factory of labelled number fields that check their range, keep a refused value's message under
  * the solver's field path (ui.errors) and register in `fieldInputs` (so a solver error finds its field).
@@ -252,7 +243,9 @@ function numberFields(ui, fieldInputs, invalidate, redraw) {
     input.addEventListener("input", () => {
       const value = input.value.trim() === "" ? NaN : Number(input.value);
       if (!Number.isFinite(value) || value < min || value > max || (integer && !Number.isInteger(value))) {
-        ui.errors[path] = `${label} must be ${integer ? "an integer" : "a number"}${Number.isFinite(min) ? ` ≥ ${min}` : ""}${Number.isFinite(max) ? ` and ≤ ${max}` : ""}${unit ? ` (${unit})` : ""}; the plots keep ${get()}.`;
+        const [low, high] = [Number.isFinite(min), Number.isFinite(max)];
+        const range = low && high ? ` from ${min} to ${max}` : low ? ` of at least ${min}` : high ? ` of at most ${max}` : "";
+        ui.errors[path] = `${label} must be ${integer ? "a whole number" : "a number"}${range}${unit ? ` ${unit}` : ""}; the plots keep ${get()}${unit ? ` ${unit}` : ""}.`;
       } else {
         delete ui.errors[path];
         set(value);
@@ -260,7 +253,7 @@ function numberFields(ui, fieldInputs, invalidate, redraw) {
       }
       redraw();
     });
-    fieldInputs.set(path, { input, error, get });
+    fieldInputs.set(path, { input, error, get, label, unit });
     return { input, error, node: el("label", { class: "control", for: id }, el("span", {}, `${label}${unit ? ` (${unit})` : ""}`), input, error) };
   };
 }
@@ -468,9 +461,11 @@ export function mount(container, ctx) {
     const info = results.errorInfo.transient;
     const path = solverError ? info?.field : null;
     const target = path && fieldInputs.get(path.replace(/\[\d+\]/g, ""));
-    message.textContent = solverError && !target ? `The solver refused these settings: ${solverError}. The plots show the last good run.` : "";
+    const beyond = solverError ? beyondRoadCars(model.parameters, ctx.params()) : [];
+    const kept = results.transient ? "The plots show the last good run." : "No run is shown until then.";
+    message.textContent = solverError && !target ? `${solverRefusal(info, { beyond })} ${kept}` : "";
     if (target) {
-      target.error.textContent = `${studentWords(info, solverError)} The plots show the last good run.`;
+      target.error.textContent = `${solverRefusal(info, { label: target.label, unit: target.unit, beyond })} ${kept}`;
       target.input.setAttribute("aria-invalid", "true");
     }
     const r = results.transient;

@@ -53,6 +53,29 @@ function logTickLabels(u, splits) {
   });
 }
 
+/** Steps of 1, 2 and 5 × 10ⁿ, as numbers that print exactly (2e-7, not 2.0000000000000002e-7). */
+const ROUND_INCREMENTS = Array.from({ length: 33 }, (_, k) => k - 16).flatMap((e) => [1, 2, 5].map((m) => Number(`${m}e${e}`)));
+
+/**
+ * Round ticks for a logarithmic axis from `low` to `high`: the 1, 2 and 5 × 10ⁿ within it, or
+ * every 1 to 9 × 10ⁿ when those are fewer than two (a range narrower than a factor 2.5).
+ */
+export function roundLogTicks(low, high) {
+  if (!(low > 0 && high > low && Number.isFinite(high))) return [];
+  const within = (mantissas) => {
+    const ticks = [];
+    for (let e = Math.floor(Math.log10(low)); e <= Math.ceil(Math.log10(high)); e += 1) {
+      for (const m of mantissas) {
+        const v = Number(`${m}e${e}`);
+        if (v >= low * (1 - 1e-12) && v <= high * (1 + 1e-12)) ticks.push(v);
+      }
+    }
+    return ticks;
+  };
+  const round = within([1, 2, 5]);
+  return round.length >= 2 ? round : within([1, 2, 3, 4, 5, 6, 7, 8, 9]);
+}
+
 /** Tick labels for a linear axis: few significant figures, real minus signs. */
 function linearTickLabels(u, splits) {
   const step = splits.length > 1 ? Math.abs(splits[1] - splits[0]) : 1;
@@ -240,8 +263,8 @@ function chartOptions(config, width, drawDecorations, drawUnder) {
     pxAlign: false,
     scales: { x: config.xLog ? { time: false, distr: 3, log: 10 } : config.xRange ? { time: false, range: config.xRange } : { time: false }, y: yScale(config) },
     axes: [
-      { ...axisCommon, label: config.xLabel, values: config.xLog ? logTickLabels : linearTickLabels, size: 40, labelSize: 20 },
-      { ...axisCommon, label: config.yLabel, values: config.yLog ? logTickLabels : linearTickLabels, size: axisSize, labelSize: 20, ...(config.ySplits ? { splits: () => config.ySplits } : {}) },
+      { ...axisCommon, label: config.xLabel, values: config.xLog ? logTickLabels : linearTickLabels, size: 40, labelSize: 20, ...(config.roundTicks && !config.xLog ? { incrs: ROUND_INCREMENTS } : {}) },
+      { ...axisCommon, label: config.yLabel, values: config.yLog ? logTickLabels : linearTickLabels, size: axisSize, labelSize: 20, ...(config.roundTicks && !config.yLog ? { incrs: ROUND_INCREMENTS } : {}), ...(config.ySplits ? { splits: () => config.ySplits } : {}) },
     ],
     series: [
       { label: config.xName || config.xLabel || "x", value: shown(config.xFormat) },
@@ -284,7 +307,7 @@ let plotCount = 0;
  * options: { xLabel, yLabel, height, xLog, yLog, xRange, yRange, series: [{ key, label, color, width, dash, format }],
  *            xFormat, markers: [{ x, label, color }], overlays: [{ x, y, color, label }],
  *            bands: [{ lower(x), upper(x), label, color, alpha }] (shaded under the lines),
- *            syncKey, ariaLabel, yZero }
+ *            syncKey, ariaLabel, yZero, roundTicks (linear axes step by 1, 2 or 5 × 10ⁿ only) }
  * Returns { update(partial), element, destroy() }.
  */
 export function createPlot(host, options) {

@@ -14,6 +14,8 @@
 // every other result waits (and asks for the solver module, loadSolver) until setSolver() hands
 // over the solver, whose `Car` answers everything.
 
+import { solverRefusal } from "./messages.js";
+
 /**
  * The results every figure can ask for; figure modules add their own (`export const computations`).
  * A computation marked `constant` is not rerun when the car changes; `text` ones need the text
@@ -66,7 +68,7 @@ const QUIET_MS = 120;
 /** The message of a thrown value, and the solver's structured fields when it has them. */
 function describeError(error) {
   const message = String(error?.message ?? error);
-  return { message, field: error?.field, value: error?.value, expected: error?.expected, kind: error?.kind, parameter: error?.parameter };
+  return { message, field: error?.field, value: error?.value, expected: error?.expected, kind: error?.kind, parameter: error?.parameter, min: error?.min, max: error?.max, unit: error?.unit };
 }
 
 /** The results object update() receives: every need's last good value, with errors and pending flags. */
@@ -88,7 +90,7 @@ function resultsFor(results, needs) {
 function errorText(out, needs) {
   return needs.filter((need) => out.errors[need]).map((need) => {
     const kept = out[need] !== undefined ? "the last good result is shown" : "nothing to show yet";
-    return `Could not compute ${RESULT_NAMES[need] || need} (${kept}): ${out.errors[need]}`;
+    return out.errorInfo[need] ? `Could not compute ${RESULT_NAMES[need] || need} (${kept}). ${solverRefusal(out.errorInfo[need])}` : `Could not compute ${RESULT_NAMES[need] || need} (${kept}): ${out.errors[need]}`;
   }).join(" · ");
 }
 
