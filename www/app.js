@@ -229,7 +229,8 @@ function applyHash(hash, query = new URLSearchParams()) {
     try {
       params = fc.validateParameters(trial);
     } catch (error) {
-      problems.push(`${name} = ${value} from the link was not applied: ${error?.message || error}`);
+      const parameter = state.model.parameters.find((p) => p.name === name);
+      problems.push(parameter && error?.field ? parameterRefused(parameter, error, params[name], { fromLink: true }) : `${name} = ${value} from the link was not applied: ${error?.message || error}`);
     }
   }
   // A bare panel id ("#ride", from the section links) is a place on the page, not a setting.

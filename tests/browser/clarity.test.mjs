@@ -84,6 +84,25 @@ test("a car the exact method cannot follow (B = 1e6) is said once, at the time-s
   await context.close();
 });
 
+test("a value the link brings and the solver refuses is said in the banner as a sentence with the solver's range", async () => {
+  const { page, context, record } = await openPage(browser);
+  await page.goto(`${server.url}#m3=-1`);
+  await waitForFrequencies(page);
+  const banner = await page.locator("#banner").textContent();
+  // The solver refuses it with its range as numbers on the Error (min, max), which the sentence words.
+  const refusal = await page.evaluate(async () => {
+    const fc = await import("./pkg/fullcar.js");
+    await fc.default();
+    try { fc.validateParameters({ ...fc.defaultParameters(), m3: -1 }); } catch (error) { return { min: error.min, max: error.max, unit: error.unit }; }
+    return null;
+  });
+  assert.ok(refusal && refusal.min > 0 && refusal.max > refusal.min, "the solver refuses m3 = -1 with a range");
+  assert.match(banner, /m3 = -1 kg from the link was not applied \(body mass[^)]*\): it must be between \S+ and \S+ kg\. The figures still show m3 = 1000 kg\./, banner);
+  for (const words of ["≤", "is invalid", "expected"]) assert.ok(!banner.includes(words), `no “${words}”: ${banner}`);
+  assert.deepEqual([...record.consoleErrors, ...record.pageErrors], []);
+  await context.close();
+});
+
 test("the frequency panel explains damped against undamped and shows φᵀCφ/2ω beside the eigenvalue's ζ", async () => {
   const { page, context } = await openPage(browser);
   await page.goto(server.url);

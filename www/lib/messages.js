@@ -63,13 +63,14 @@ function valueWithUnit(value, unit) {
 /**
  * A refused parameter: "m3 = -5 kg is refused (body mass: …): it must be between 1×10⁻⁹ and
  * 1×10¹² kg. The figures still show m3 = 1000 kg." `parameter` is modelInfo()'s entry, `error`
- * the solver's.
+ * the solver's; `fromLink` says it came with the page's address.
  */
-export function parameterRefused(parameter, error, kept) {
+export function parameterRefused(parameter, error, kept, { fromLink = false } = {}) {
   const unit = parameter.unit ? ` ${parameter.unit}` : "";
   const range = rangeWords(error ?? {});
   const rule = range ? `it must be ${range}` : error?.expected ? `it must be ${plainExpected(error.expected)}` : String(error?.message ?? error);
-  return `${parameter.name} = ${valueWithUnit(error?.value, parameter.unit)} is refused (${parameter.description}): ${rule}. The figures still show ${parameter.name} = ${typed(kept)}${unit}.`;
+  const refused = fromLink ? "from the link was not applied" : "is refused";
+  return `${parameter.name} = ${valueWithUnit(error?.value, parameter.unit)} ${refused} (${parameter.description}): ${rule}. The figures still show ${parameter.name} = ${typed(kept)}${unit}.`;
 }
 
 /** What was typed is not a number yet (empty, or "1e-"). */
