@@ -48,6 +48,38 @@ async function exported(panel, kind) {
   return { name: download.suggestedFilename(), bytes: fs.readFileSync(await download.path()) };
 }
 
+test("close marker labels stack in rows instead of overlapping or vanishing, on the page and in the SVG", async () => {
+  const { page } = session;
+  // Three labels 2 px apart need three rows; a fourth as close has none and is left out; a label at
+  // the right edge is written left of its line (widths 20 px, pad 3, gap 4, plot 0–200 px).
+  const places = await page.evaluate(async () => {
+    const { placeMarkerLabels } = await import("./lib/plot.js");
+    return placeMarkerLabels([{ x: 10, width: 20 }, { x: 12, width: 20 }, { x: 14, width: 20 }, { x: 16, width: 20 }, { x: 60, width: 20 }, { x: 190, width: 20 }], { left: 0, right: 200 });
+  });
+  assert.deepEqual(places, [{ x: 13, row: 0 }, { x: 15, row: 1 }, { x: 17, row: 2 }, null, { x: 63, row: 0 }, { x: 167, row: 0 }]);
+  // The FRF's natural frequencies with k2 = 60000: the axle pair at 11.42 and 11.56 Hz lies closer than
+  // a label's width, and every label is in the SVG, none over another.
+  await page.locator("#frf").scrollIntoViewIfNeeded();
+  await page.waitForFunction(() => document.querySelectorAll("#frf .plot canvas").length > 0, null, { timeout: 20000 });
+  const markerLabels = await page.evaluate(async () => {
+    const { plotOf } = await import("./lib/plot.js");
+    const entry = plotOf(document.querySelector("#frf .plot"));
+    return entry.config.markers.filter((m) => m.label && m.x >= entry.chart.scales.x.min && m.x <= entry.chart.scales.x.max).map((m) => m.label);
+  });
+  assert.ok(markerLabels.includes("11.42 Hz") && markerLabels.includes("11.56 Hz"), `the axle pair marked (${markerLabels})`);
+  const svg = await exported("frf", "svg");
+  const boxes = await page.evaluate((text) => {
+    const doc = new DOMParser().parseFromString(text, "image/svg+xml");
+    const groups = [...doc.querySelectorAll("g")];
+    return [...doc.querySelectorAll("text")].filter((t) => / Hz$/.test(t.textContent)).map((t) => ({ plot: groups.indexOf(t.parentNode), label: t.textContent, x: Number(t.getAttribute("x")), y: Number(t.getAttribute("y")), width: 5.6 * t.textContent.length }));
+  }, svg.bytes.toString("utf8"));
+  for (const label of markerLabels) assert.ok(boxes.some((b) => b.label === label), `${label} is labelled in the SVG`);
+  for (const a of boxes) for (const b of boxes) {
+    if (a === b || a.plot !== b.plot || a.y !== b.y) continue;
+    assert.ok(a.x + a.width <= b.x || b.x + b.width <= a.x, `${a.label} and ${b.label} do not overlap`);
+  }
+});
+
 test("a plot's SVG parses with its title, axes and legend as text, and its PNG is twice its size", async () => {
   const { page } = session;
   await page.locator("#frf").scrollIntoViewIfNeeded();

@@ -7,6 +7,7 @@
 import { el } from "./dom.js";
 import { download, downloadBlob } from "./csv.js";
 import { cssColor } from "./theme.js";
+import { placeMarkerLabels } from "./plot.js";
 
 const SVG_NS = "http://www.w3.org/2000/svg";
 
@@ -182,14 +183,15 @@ function plotGroup({ chart, config }, title, { bandOutline, bandLabelAt }) {
     const spec = config.series[index - 1] ?? {};
     lines.append(svg("path", { d: parts.join(""), fill: "none", stroke: colour(spec.color), "stroke-width": spec.width ?? 1.75, "stroke-dasharray": spec.dash?.join(" ") }));
   });
-  let labelRight = -Infinity; // labels that would overlap the one before are left out, as on the page
-  for (const marker of [...(config.markers ?? [])].sort((a, b) => a.x - b.x)) {
-    if (!Number.isFinite(marker.x) || marker.x < chart.scales.x.min || marker.x > chart.scales.x.max) continue;
+  // The labels where the page puts them (placeMarkerLabels), at the SVG's text size.
+  const markers = [...(config.markers ?? [])].sort((a, b) => a.x - b.x).filter((m) => Number.isFinite(m.x) && m.x >= chart.scales.x.min && m.x <= chart.scales.x.max);
+  const labelled = markers.filter((m) => m.label);
+  const places = placeMarkerLabels(labelled.map((m) => ({ x: left + chart.valToPos(m.x, "x"), width: 5.6 * m.label.length })), { left, right: left + width });
+  for (const marker of markers) {
     const x = left + chart.valToPos(marker.x, "x");
     lines.append(svg("line", { x1: x, x2: x, y1: top, y2: top + height, stroke: colour(marker.color, muted), "stroke-dasharray": "4 3" }));
-    if (!marker.label || x + 3 <= labelRight + 4) continue;
-    labelRight = x + 3 + 5.6 * marker.label.length;
-    if (marker.label) lines.append(svg("text", { x: x + 3, y: top + 12, "font-size": 10, fill: colour(marker.color, muted), "font-family": FONT }, marker.label));
+    const place = marker.label ? places[labelled.indexOf(marker)] : null;
+    if (place) lines.append(svg("text", { x: place.x, y: top + 12 + 13 * place.row, "font-size": 10, fill: colour(marker.color, muted), "font-family": FONT }, marker.label));
   }
   plot.append(lines);
   // The legend: each series' colour and label, in one row under the axis label.

@@ -106,14 +106,40 @@ function axisSize(self, values, axisIndex, cycle) {
   return Math.ceil(size) + 4;
 }
 
-/** Vertical marker lines (e.g. the natural frequencies) with labels that skip when they would overlap. */
+/** Rows of marker labels: a label that would overlap the one before it drops to the next row. */
+const MARKER_LABEL_ROWS = 3;
+
+/**
+ * Where marker labels go: for each label (its line's x and its text's width, in x order) the left
+ * edge of its text and its row, or null where no row has room. Close markers (the axle modes 1.3
+ * and 1.4 lie 0.16 Hz apart) stack in up to three rows rather than overlap; a label that would pass
+ * the plot's right edge is written left of its line. The page's plots and their SVG export share it.
+ */
+export function placeMarkerLabels(labels, { left, right, pad = 3, gap = 4, rows = MARKER_LABEL_ROWS }) {
+  const rowRight = new Array(rows).fill(-Infinity);
+  return labels.map(({ x, width }) => {
+    const tx = x + pad + width < right ? x + pad : x - pad - width;
+    const row = rowRight.findIndex((edge) => tx > edge + gap);
+    if (row < 0 || tx < left) return null;
+    rowRight[row] = tx + width;
+    return { x: tx, row };
+  });
+}
+
+/** Vertical marker lines (e.g. the natural frequencies) with their labels (placeMarkerLabels). */
 function drawMarkers(u, markers) {
   const { ctx } = u;
   const { left, top, width, height } = u.bbox;
   const ratio = devicePixelRatio || 1;
-  let lastLabelRight = -Infinity;
-  for (const marker of [...markers].sort((a, b) => a.x - b.x)) {
-    if (!Number.isFinite(marker.x) || marker.x < u.scales.x.min || marker.x > u.scales.x.max) continue;
+  const rowHeight = 14 * ratio;
+  const shown = [...markers].sort((a, b) => a.x - b.x).filter((m) => Number.isFinite(m.x) && m.x >= u.scales.x.min && m.x <= u.scales.x.max);
+  ctx.save();
+  ctx.font = `${11 * ratio}px system-ui, sans-serif`;
+  const labelled = shown.filter((m) => m.label);
+  const places = placeMarkerLabels(labelled.map((m) => ({ x: Math.round(u.valToPos(m.x, "x", true)) + 0.5, width: ctx.measureText(m.label).width })),
+    { left, right: left + width, pad: 3 * ratio, gap: 4 * ratio, rows: Math.max(1, Math.min(MARKER_LABEL_ROWS, Math.floor(height / rowHeight))) });
+  const placeOf = new Map(labelled.map((m, i) => [m, places[i]]));
+  for (const marker of shown) {
     const px = Math.round(u.valToPos(marker.x, "x", true)) + 0.5;
     const color = resolveColor(marker.color) || cssColor("--fg-muted");
     ctx.strokeStyle = color;
@@ -124,23 +150,21 @@ function drawMarkers(u, markers) {
     ctx.moveTo(px, top);
     ctx.lineTo(px, top + height);
     ctx.stroke();
-    if (!marker.label) continue;
+    const place = placeOf.get(marker);
+    if (!place) continue;
     ctx.setLineDash([]);
-    ctx.globalAlpha = 1;
-    ctx.font = `${11 * ratio}px system-ui, sans-serif`;
     const textWidth = ctx.measureText(marker.label).width;
-    const tx = px + 3 * ratio;
-    if (tx <= lastLabelRight + 4 * ratio || tx + textWidth >= left + width) continue;
+    const ty = top + 2 * ratio + place.row * rowHeight;
     ctx.fillStyle = cssColor("--plot-bg", "#fff");
     ctx.globalAlpha = 0.8;
-    ctx.fillRect(tx - 1 * ratio, top + 2 * ratio, textWidth + 2 * ratio, 13 * ratio);
+    ctx.fillRect(place.x - 1 * ratio, ty, textWidth + 2 * ratio, 13 * ratio);
     ctx.globalAlpha = 1;
     ctx.fillStyle = color;
     ctx.textBaseline = "top";
     ctx.textAlign = "left";
-    ctx.fillText(marker.label, tx, top + 3 * ratio);
-    lastLabelRight = tx + textWidth;
+    ctx.fillText(marker.label, place.x, ty + 1 * ratio);
   }
+  ctx.restore();
 }
 
 /**
