@@ -79,7 +79,7 @@ export function buildDom(id, choices, count = 7) {
   const modeButtons = h("div", { class: "fig-mode-buttons", role: "group", "aria-label": "Mode to animate" });
   // Buttons are named by their visible text (with a hidden tail), so speech input finds them by what they show.
   const forcedButton = h("button", { type: "button", class: "fig-mode-button fig-forced-button", "aria-pressed": "false", title: "Forced response to a sinusoidal road" },
-    h("span", { class: "fig-mode-number", text: "forced" }), h("span", { class: "fig-mode-f", text: "response" }),
+    h("span", { class: "fig-mode-number", text: "forced" }), h("span", { class: "fig-mode-name", text: "response" }),
     h("span", { class: "fig-sr-only", text: " to a sinusoidal road" }));
   const playbar = buildPlaybar(id);
   const forced = buildForcedControls(id, choices);

@@ -12,6 +12,7 @@ export function readColours(element) {
   return {
     fg: get("--fig-fg", "#1d2125"),
     muted: get("--fig-muted", "#5b636b"),
+    bg: get("--fig-bg", "#ffffff"),
     faint: get("--fig-faint", "#9aa1a8"),
     border: get("--fig-border", "#d5d9dd"),
     g1: get("--fig-g1", "#1f77b4"),
@@ -73,7 +74,28 @@ function painter(ctx, camera, ratio) {
     ctx.textBaseline = "middle";
     ctx.fillText(label, T[0], T[1]);
   };
-  return { ctx, P, line, polygon, text, ratio, px: camera.pixelsPerMetre };
+  /**
+   * A label that nothing drawn before it hides: on a halo of the background, and kept inside the
+   * canvas (a wheel's label at an extreme view or car would otherwise leave it).
+   */
+  const label = (p, words, colour, halo, size = 11) => {
+    const T = P(p);
+    ctx.font = `${Math.round(size * ratio)}px system-ui, sans-serif`;
+    const width = ctx.measureText(words).width;
+    const height = size * ratio * 1.3;
+    const inset = 3 * ratio;
+    const x = Math.min(Math.max(T[0], inset + width / 2), ctx.canvas.width - inset - width / 2);
+    const y = Math.min(Math.max(T[1], inset + height / 2), ctx.canvas.height - inset - height / 2);
+    ctx.globalAlpha = 0.85;
+    ctx.fillStyle = halo;
+    ctx.fillRect(x - width / 2 - 2 * ratio, y - height / 2, width + 4 * ratio, height);
+    ctx.globalAlpha = 1;
+    ctx.fillStyle = colour;
+    ctx.textAlign = "center";
+    ctx.textBaseline = "middle";
+    ctx.fillText(words, x, y);
+  };
+  return { ctx, P, line, polygon, text, label, ratio, px: camera.pixelsPerMetre };
 }
 
 /** Both ends of a segment on screen, the segment between them and its unit normal. */
@@ -149,8 +171,13 @@ function drawRoad(p, kind, wheels, frame) {
     const driven = frame.driven(w.index);
     p.polygon(patch, driven ? colours.accent : colours.faint, colours.muted, driven ? 0.7 : 0.35);
     if (Math.abs(z) > 1e-6) p.line([w.x, w.y, 0], [w.x, w.y, z], colours.muted, 1, [3, 3]);
-    if (kind === "main") p.text([w.x + 0.5 * Math.sign(w.x), w.y * 1.55, z], w.label, colours.muted, "center", 11);
   }
+}
+
+/** Each wheel's name beside its road patch, drawn last so that no part of the car covers it. */
+function drawWheelLabels(p, kind, wheels, colours) {
+  if (kind !== "main") return;
+  for (const w of wheels) p.label([w.x + 0.5 * Math.sign(w.x), w.y * 1.55, w.road], w.label, colours.muted, colours.bg, 11);
 }
 
 /** One wheel: a disc at the axle end and the tyre spring k1 from the road to the axle end. */
@@ -306,4 +333,5 @@ export function drawView(canvas, kind, frame) {
   drawSeat(p, scene, frame.bodyColour, colours);
   drawRestOutline(p, kind, scene, colours);
   drawLabels(p, kind, scene, frame);
+  drawWheelLabels(p, kind, wheels, colours);
 }
