@@ -503,8 +503,8 @@ export function setupGlossary({ root = document.body, embed = false } = {}) {
   function place() {
     const box = popover.element;
     if (!current) return;
-    const rects = current.getClientRects();
-    const rect = rects[0];
+    // The term's whole box: a term broken over two lines keeps both parts in view.
+    const rect = current.getClientRects().length ? current.getBoundingClientRect() : null;
     const viewWidth = doc.documentElement.clientWidth;
     const viewHeight = win.innerHeight;
     if (!rect || rect.bottom < 0 || rect.top > viewHeight) {
@@ -581,6 +581,12 @@ export function setupGlossary({ root = document.body, embed = false } = {}) {
     }
     if (current && !popover.element.contains(event.target)) hide();
   };
+  // A press outside the term and its popover closes it (on a touch screen too, where a tap on
+  // plain text may neither move the focus nor send a click to the document).
+  const onPointerDown = (event) => {
+    if (!current || event.target.closest?.(".term[data-term]") || popover.element.contains(event.target)) return;
+    hide();
+  };
   const onKeyDown = (event) => {
     const term = event.target.closest?.(".term[data-term]");
     if (term && (event.key === "Enter" || event.key === " ") && !event.repeat) {
@@ -630,6 +636,7 @@ export function setupGlossary({ root = document.body, embed = false } = {}) {
   doc.addEventListener("focusin", onFocusIn);
   doc.addEventListener("focusout", onFocusOut);
   doc.addEventListener("click", onClick);
+  doc.addEventListener("pointerdown", onPointerDown);
   doc.addEventListener("keydown", onKeyDown);
   doc.addEventListener("keyup", onKeyUp);
   win.addEventListener("scroll", onScroll, { capture: true, passive: true });
@@ -668,6 +675,7 @@ export function setupGlossary({ root = document.body, embed = false } = {}) {
       doc.removeEventListener("focusin", onFocusIn);
       doc.removeEventListener("focusout", onFocusOut);
       doc.removeEventListener("click", onClick);
+      doc.removeEventListener("pointerdown", onPointerDown);
       doc.removeEventListener("keydown", onKeyDown);
       doc.removeEventListener("keyup", onKeyUp);
       win.removeEventListener("scroll", onScroll, { capture: true });
