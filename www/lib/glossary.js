@@ -194,7 +194,7 @@ export const GLOSSARY = [
   },
   {
     id: "state-space", name: "State space", match: ["[Ss]tate[- ]space", "[Ss]tate matrix"],
-    text: "The seven second-order equations written as fourteen first-order ones, ż = Az + (road terms), with the state z = (q, q̇). The eigenvalues of the state matrix A are the damped modes' s, and its matrix exponential steps the exact method.",
+    text: "The car's second-order equations written as twice as many first-order ones (fourteen for the paper's car), ż = Az + (road terms), with the state z = (q, q̇). The eigenvalues of the state matrix A are the damped modes' s, and its matrix exponential steps the exact method.",
   },
   {
     id: "suspension-travel", name: "Suspension travel (working space)", match: ["[Ss]uspension travel", "[Ww]orking space"],
