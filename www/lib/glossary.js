@@ -352,13 +352,19 @@ export function setupGlossary({ root = document.body, embed = false } = {}) {
     scanQueued = true;
     idleHandle = win.requestIdleCallback ? win.requestIdleCallback(runScans, { timeout: 400 }) : win.setTimeout(() => runScans(null), 40);
   }
-  /** Rescan the panels that changed, within the idle time given (one at least). */
+  /**
+   * Rescan the panels that changed: one at least, then more while the idle time lasts, and never
+   * more than 4 ms of work at once (a timed-out idle callback runs inside a busy frame, as when a
+   * slider is dragged); the rest wait for the next idle time.
+   */
   function runScans(deadline) {
     scanQueued = false;
+    const start = performance.now();
     let first = true;
     for (const state of states) {
       if (!state.dirty) continue;
-      if (!first && deadline && !deadline.didTimeout && deadline.timeRemaining() < 3) {
+      const spent = performance.now() - start;
+      if (!first && (spent > 4 || (deadline && !deadline.didTimeout && deadline.timeRemaining() < 3))) {
         scheduleScan();
         break;
       }
