@@ -20,7 +20,7 @@ test("the frequencies, modes and iteration panels show the same label for each m
   await page.goto(server.url);
   await waitForFrequencies(page);
   for (const id of ["modes", "iteration"]) await page.locator(`#${id}`).scrollIntoViewIfNeeded();
-  await page.waitForFunction(() => document.querySelectorAll("#modes .fig-mode-button .fig-mode-name").length === 7
+  await page.waitForFunction(() => document.querySelectorAll("#modes .fig-mode-button:not(.fig-forced-button) .fig-mode-name").length === 7
     && document.querySelectorAll("#iteration tbody tr").length === 7, null, { timeout: 20000 });
   const labels = await page.evaluate(() => {
     const text = (node) => node.textContent.replace(/\s+/g, " ").trim();
