@@ -52,9 +52,14 @@ function popoverState(page) {
   });
 }
 
-/** The on-screen box of the term marked `id` in `panel`. */
-function termBox(page, panel, id) {
-  return page.$eval(`#${panel} .term[data-term="${id}"]`, (t) => { const r = t.getClientRects()[0]; return { left: r.left, top: r.top, right: r.right, bottom: r.bottom }; });
+/** The on-screen box of the term marked `id` in `panel` (waiting for it while a figure rewrites its sentence). */
+async function termBox(page, panel, id) {
+  const handle = await page.waitForFunction((selector) => {
+    const term = document.querySelector(selector);
+    const r = term?.getBoundingClientRect();
+    return r && { left: r.left, top: r.top, right: r.right, bottom: r.bottom };
+  }, `#${panel} .term[data-term="${id}"]`, { timeout: 10000 });
+  return handle.jsonValue();
 }
 
 const overlaps = (a, b) => a.left < b.right && b.left < a.right && a.top < b.bottom && b.top < a.bottom;
@@ -313,10 +318,11 @@ test("an embedded panel has its marks and popovers but no Glossary list; the pri
   await page.locator('#frf .term[data-term="ym"]').waitFor({ timeout: 60000 });
   await page.locator('#frf .term[data-term="ym"]').focus();
   await page.emulateMedia({ media: "print" });
-  const printed = await page.evaluate(() => ({
-    term: getComputedStyle(document.querySelector('#frf .term[data-term="ym"]')).display,
-    popover: getComputedStyle(document.querySelector(".glossary-popover")).display,
-  }));
+  // (The figure may be rewriting the term's sentence just now: its mark is back in the next idle time.)
+  const printed = await (await page.waitForFunction(() => {
+    const term = document.querySelector('#frf .term[data-term="ym"]');
+    return term && { term: getComputedStyle(term).display, popover: getComputedStyle(document.querySelector(".glossary-popover")).display };
+  }, null, { timeout: 10000 })).jsonValue();
   assert.equal(printed.term, "inline", "a term prints as its word, in the line");
   assert.equal(printed.popover, "none", "no popover on paper");
   await page.emulateMedia({ media: "screen" });
