@@ -840,7 +840,7 @@ function buildPopover(root, embed) {
       text.replaceChildren(...rich(entry.text));
       if (link) {
         link.href = `#${entryId(entry)}`;
-        link.textContent = `${entry.name.split(",")[0]} in the glossary`;
+        link.replaceChildren(...rich(entry.name.split(",")[0]), " in the glossary");
       }
     },
   };
