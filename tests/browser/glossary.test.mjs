@@ -304,7 +304,8 @@ test("an embedded panel has its marks and popovers but no Glossary list; the pri
   await page.waitForFunction(() => document.documentElement.dataset.ready === "true", null, { timeout: 60000 });
   const term = page.locator('#frf .term[data-term="ym"]');
   await term.waitFor({ timeout: 60000 });
-  assert.equal(await page.locator("#glossary").count(), 0, "no list in an embed");
+  assert.equal(await page.locator("#glossary .glossary-list").count(), 0, "no list in an embed");
+  assert.equal(await page.locator("#glossary").isVisible(), false, "the Glossary section is not shown in an embed");
   await term.focus();
   // The focus scrolls the term into view; its popover shows once the term is there.
   await page.waitForFunction(() => !document.querySelector(".glossary-popover").hidden, null, { timeout: 5000 });

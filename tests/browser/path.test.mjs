@@ -74,7 +74,7 @@ test("the Start here list follows the navigation; every panel of the path has a 
     const next = facts.nav.slice(index + 1).find((entry) => !entry.aside)?.id ?? null;
     assert.equal(facts.sections[id].next, next, `${id} leads to ${next}`);
     if (next) assert.ok(facts.sections[id].last, `${id}'s link to the next section is its last element`);
-    if (id === "intro" || id === "builder") continue;
+    if (id === "intro" || id === "builder" || id === "glossary") continue;
     assert.match(facts.sections[id].tryThis ?? "", /^Try this: \S/, `${id} has a Try this (${aside ? "side trip" : "path"})`);
     assert.ok((facts.sections[id].expectation ?? "").length > 40, `${id}'s Try this says what to expect`);
   }
@@ -100,7 +100,7 @@ test("on a laptop the navigation stays at the top from every section and marks t
     assert.ok(where.sectionTop >= where.navBottom - 1, `${id} starts below the navigation (${where.sectionTop} ≥ ${where.navBottom})`);
   }
   // The address keeps the place (and the car) after a jump.
-  assert.match(await page.evaluate(() => location.hash), /^#builder/);
+  assert.match(await page.evaluate(() => location.hash), /^#glossary/);
   assertClean(record);
   await context.close();
 });

@@ -860,11 +860,21 @@ function buildList(root) {
     entries.set(entry.id, { item, where, panels: "" });
     return item;
   }));
-  const element = el("section", { id: "glossary", class: "panel glossary", "aria-labelledby": "glossary-title" },
-    el("header", { class: "panel-header" }, el("h2", { id: "glossary-title" }, "Glossary"), lede), dl);
-  const footer = root.querySelector("main#main > footer.site-footer, main#main footer.site-footer");
-  if (footer) footer.before(element);
-  else (root.querySelector("main#main") ?? root).append(element);
+  // The page's own section (index.html has it, so the navigation and the address can name it),
+  // else one made before the footer.
+  let element = root.querySelector("section#glossary");
+  if (element) {
+    const header = element.querySelector(".panel-header") ?? element;
+    header.querySelector(".lede")?.remove();
+    header.append(lede);
+    element.append(dl);
+  } else {
+    element = el("section", { id: "glossary", class: "panel glossary", "aria-labelledby": "glossary-title" },
+      el("header", { class: "panel-header" }, el("h2", { id: "glossary-title" }, "Glossary"), lede), dl);
+    const footer = root.querySelector("main#main > footer.site-footer, main#main footer.site-footer");
+    if (footer) footer.before(element);
+    else (root.querySelector("main#main") ?? root).append(element);
+  }
   let highlighted = null;
   return {
     element,
