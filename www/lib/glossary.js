@@ -862,15 +862,18 @@ function buildList(root) {
   }));
   // The page's own section (index.html has it, so the navigation and the address can name it),
   // else one made before the footer.
+  // The list folds (a page of terms is read one at a time, from a marked term); print opens it.
+  const all = el("details", { class: "glossary-all" }, el("summary", {}, `All ${entries.size} terms, A to Z`), dl);
+  addEventListener("beforeprint", () => { all.open = true; });
   let element = root.querySelector("section#glossary");
   if (element) {
     const header = element.querySelector(".panel-header") ?? element;
     header.querySelector(".lede")?.remove();
     header.append(lede);
-    element.append(dl);
+    element.append(all);
   } else {
     element = el("section", { id: "glossary", class: "panel glossary", "aria-labelledby": "glossary-title" },
-      el("header", { class: "panel-header" }, el("h2", { id: "glossary-title" }, "Glossary"), lede), dl);
+      el("header", { class: "panel-header" }, el("h2", { id: "glossary-title" }, "Glossary"), lede), all);
     const footer = root.querySelector("main#main > footer.site-footer, main#main footer.site-footer");
     if (footer) footer.before(element);
     else (root.querySelector("main#main") ?? root).append(element);
@@ -885,6 +888,7 @@ function buildList(root) {
     focusEntry(entry) {
       const item = entries.get(entry.id)?.item;
       if (!item) return;
+      all.open = true;
       highlighted?.classList.remove("glossary-current");
       highlighted = item;
       item.classList.add("glossary-current");
