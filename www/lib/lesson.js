@@ -65,7 +65,7 @@ function setupMenu(nav) {
 
 /**
  * Where the reader is: the last section whose top has passed a line a third of the way down the
- * viewport (below the navigation). Its link carries aria-current="location"; the phone's button
+ * viewport (below the navigation), or at the page's end the last whose top is in view. Its link carries aria-current="location"; the phone's button
  * names it. Read from the sections' boxes once per frame while the page scrolls or grows.
  */
 function trackCurrent(nav, entries) {
@@ -84,10 +84,13 @@ function trackCurrent(nav, entries) {
   const measure = () => {
     queued = 0;
     const line = nav.getBoundingClientRect().bottom + (innerHeight - nav.getBoundingClientRect().bottom) / 3;
+    // At the page's end the last sections cannot scroll up to the line: the last one whose top is
+    // in view is then the one being read (a jump to it ends there).
+    const atEnd = scrollY + innerHeight >= document.documentElement.scrollHeight - 2;
     let found = placed[0]?.entry ?? null;
     for (const { entry, element } of placed) {
       const box = element.getBoundingClientRect();
-      if (box.height > 0 && box.top <= line) found = entry;
+      if (box.height > 0 && (box.top <= line || (atEnd && box.top < innerHeight))) found = entry;
     }
     show(found);
   };
