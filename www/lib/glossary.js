@@ -226,7 +226,7 @@ export const GLOSSARY = [
   },
   {
     id: "wheel-hop", name: "Wheel hop", match: ["[Ww]heel[- ]hop"],
-    text: "An axle bouncing or rolling between its tyres and springs while the body stays nearly still: near 11 Hz for the paper's car (modes 1.3 and 1.4), and near 19 Hz in roll (2.2 and 2.3).",
+    text: "An axle bouncing or rolling between its tyres and springs while the body stays nearly still: the axles' modes (1.3 and 1.4 in bounce, 2.2 and 2.3 in roll for the paper's car), several times faster than the body's, since a light axle sits on stiff tyres.",
   },
   {
     id: "wk", name: "Wk, a frequency weighting", match: ["Wk", "W_k"],
