@@ -306,9 +306,14 @@ test("an embedded panel has its marks and popovers but no Glossary list; the pri
   await term.waitFor({ timeout: 60000 });
   assert.equal(await page.locator("#glossary .glossary-list").count(), 0, "no list in an embed");
   assert.equal(await page.locator("#glossary").isVisible(), false, "the Glossary section is not shown in an embed");
-  await term.focus();
-  // The focus scrolls the term into view; its popover shows once the term is there.
-  await page.waitForFunction(() => !document.querySelector(".glossary-popover").hidden, null, { timeout: 5000 });
+  // The focus scrolls the term into view; its popover shows once the term is there. The figure may
+  // rewrite the term's sentence meanwhile (its mark is back in the next idle time): focus the mark
+  // that is there until its popover shows.
+  await page.waitForFunction(() => {
+    const mark = document.querySelector('#frf .term[data-term="ym"]');
+    if (mark && document.activeElement !== mark) mark.focus();
+    return Boolean(mark) && !document.querySelector(".glossary-popover").hidden;
+  }, null, { timeout: 20000, polling: 250 });
   const shown = await popoverState(page);
   assert.ok(shown.shown && /road amplitude/.test(shown.text), JSON.stringify(shown));
   assert.equal(await page.locator(".glossary-popover a").count(), 0, "no link to a list that is not there");
