@@ -101,10 +101,11 @@ impl ModelError {
         }
     }
 
-    /// For an error about one of the car's parameters, its name.
-    pub fn parameter(&self) -> Option<&str> {
+    /// For an error about the car's parameters, the field it names (a parameter's name, or a path
+    /// such as "params" for the car as a whole: the model's list of names tells them apart).
+    pub fn parameter_field(&self) -> Option<&str> {
         match self {
-            ModelError::InvalidParameter { field, .. } if crate::model::params::PARAMETER_NAMES.contains(&field.as_str()) => Some(field),
+            ModelError::InvalidParameter { field, .. } => Some(field),
             _ => None,
         }
     }
@@ -123,7 +124,7 @@ pub struct ErrorParts<'a> {
     pub kind: &'static str,
 }
 
-/// A value quoted in an error message: numbers are written by [`crate::text::numfmt::number`] (as a
+/// A value quoted in an error message: numbers are written by [`crate::numfmt::number`] (as a
 /// JavaScript caller wrote them), text as it is.
 pub trait MessageValue {
     /// The value as the message shows it.
@@ -132,7 +133,7 @@ pub trait MessageValue {
 
 impl MessageValue for f64 {
     fn message_text(self) -> String {
-        crate::text::numfmt::number(self)
+        crate::numfmt::number(self)
     }
 }
 

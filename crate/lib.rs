@@ -6,8 +6,9 @@
 //! The folders are the layers: `model` (the car as data, its parameters, symbolic algebra and
 //! assembly), `analysis` (modes, frequency and transient responses, reduced models), `inputs`
 //! (road signals, profiles and road events), `measures` (ride comfort, road holding and road
-//! ratings), `spectrum` (the FFT and Welch's spectra), `text`
-//! (the derivation and number writing), and `wasm`, the boundary. Between the boundary and the
+//! ratings), `spectrum` (the FFT and Welch's spectra), `text` (the derivation), and `wasm`, the
+//! boundary. Below them all, `error` (the one error type) and `numfmt` (how messages and equations
+//! write numbers). Between the boundary and the
 //! analyses, `options` turns a caller's input (a value tree) into each analysis' typed options,
 //! naming every refusal by the caller's field path, and `output` lays out each result in the
 //! JS API's names.
@@ -18,6 +19,7 @@ pub mod inputs;
 pub mod linalg;
 pub mod measures;
 pub mod model;
+pub mod numfmt;
 pub mod options;
 pub mod output;
 pub mod spectrum;

@@ -47,7 +47,7 @@ impl Value {
             Value::Undefined => "undefined".into(),
             Value::Null => "null".into(),
             Value::Bool(b) => format!("the boolean {b}"),
-            Value::Number(n) => crate::text::numfmt::number(*n),
+            Value::Number(n) => crate::numfmt::number(*n),
             Value::Text(s) => {
                 let short: String = s.chars().take(40).collect();
                 format!("the string {}", crate::error::quoted(&short))

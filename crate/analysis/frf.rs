@@ -100,7 +100,7 @@ pub fn validate_frequencies(frequencies: &[f64]) -> Result<(), ModelError> {
     }
     for (i, &f) in frequencies.iter().enumerate() {
         if !(f.is_finite() && (0.0..=MAX_FREQUENCY_HZ).contains(&f)) {
-            return Err(ModelError::option(format!("frequenciesHz[{i}]"), f, format!("a frequency from 0 to {} Hz", crate::text::numfmt::number(MAX_FREQUENCY_HZ))));
+            return Err(ModelError::option(format!("frequenciesHz[{i}]"), f, format!("a frequency from 0 to {} Hz", crate::numfmt::number(MAX_FREQUENCY_HZ))));
         }
     }
     Ok(())
@@ -329,7 +329,7 @@ pub fn road_wheels(system: &System, wavelength: f64, amplitude: f64, tracks: Tra
         return Err(ModelError::option(
             "wavelength",
             wavelength,
-            format!("a wavelength ≥ {} m for this car's wheelbase of {} m (the rear wheels' phase lag 360°·(L1 + L2)/L stays within 1e6°)", crate::text::numfmt::exponential(shortest, 3), crate::text::numfmt::number(wheelbase)),
+            format!("a wavelength ≥ {} m for this car's wheelbase of {} m (the rear wheels' phase lag 360°·(L1 + L2)/L stays within 1e6°)", crate::numfmt::exponential(shortest, 3), crate::numfmt::number(wheelbase)),
         ));
     }
     let left = match tracks {
@@ -357,7 +357,7 @@ pub struct ForcedShape {
 /// The steady motion at `frequency_hz` under the given wheel inputs.
 pub fn forced_shape(system: &System, frequency_hz: f64, wheels: &WheelHarmonics) -> Result<ForcedShape, ModelError> {
     if !(frequency_hz.is_finite() && (0.0..=MAX_FREQUENCY_HZ).contains(&frequency_hz)) {
-        return Err(ModelError::option("frequencyHz", frequency_hz, format!("a frequency from 0 to {} Hz", crate::text::numfmt::number(MAX_FREQUENCY_HZ))));
+        return Err(ModelError::option("frequencyHz", frequency_hz, format!("a frequency from 0 to {} Hz", crate::numfmt::number(MAX_FREQUENCY_HZ))));
     }
     let r = frequency_response(system, &[frequency_hz], wheels)?;
     Ok(ForcedShape { frequency_hz, amplitude: r.magnitude.iter().map(|m| m[0]).collect(), phase_deg: r.phase_deg.iter().map(|p| p[0]).collect(), unbounded: !r.unbounded.is_empty() })
@@ -422,7 +422,7 @@ pub fn road_speed_response(system: &System, options: &RoadSpeedOptions, modes: &
         return Err(ModelError::option(
             format!("speedsMps[{i}]"),
             speeds_mps[i],
-            format!("a speed whose excitation V/L stays within {} Hz on this {} m wavelength", crate::text::numfmt::number(MAX_FREQUENCY_HZ), crate::text::numfmt::number(wavelength)),
+            format!("a speed whose excitation V/L stays within {} Hz on this {} m wavelength", crate::numfmt::number(MAX_FREQUENCY_HZ), crate::numfmt::number(wavelength)),
         ));
     }
     let response = frequency_response(system, &frequencies, &wheels)?;

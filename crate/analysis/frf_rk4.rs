@@ -50,7 +50,7 @@ pub fn frequency_response_rk4(system: &System, frequencies_hz: &[f64], wheels: &
     if !(slowest_decay > 1e-3) {
         return Err(ModelError::option(
             "params",
-            format!("slowest decay rate {} 1/s", crate::text::numfmt::exponential(slowest_decay, 3)),
+            format!("slowest decay rate {} 1/s", crate::numfmt::exponential(slowest_decay, 3)),
             "damping (c1, c2, c3) that makes every mode decay: without it the free vibration never dies out and there is no steady state to read",
         ));
     }

@@ -61,7 +61,7 @@ fn squared_frequencies(masses: &[f64], springs: Springs) -> Result<Vec<f64>, Mod
     let values: Vec<f64> = sigma.iter().map(|s| s * s).collect();
     match values.iter().position(|w2| !(w2.is_finite() && *w2 > 0.0)) {
         // D is invertible and every k > 0, so G is nonsingular: a zero here is a numerical failure.
-        Some(c) => Err(ModelError::numerical("reduced models", format!("mode {} came out as ω² = {}", c + 1, crate::text::numfmt::number(values[c])))),
+        Some(c) => Err(ModelError::numerical("reduced models", format!("mode {} came out as ω² = {}", c + 1, crate::numfmt::number(values[c])))),
         None => Ok(values),
     }
 }

@@ -164,7 +164,7 @@ impl Band {
         if !(self.low.is_finite() && self.low >= 0.01 && self.low < self.high && self.high <= 1000.0) {
             return Err(ModelError::option(
                 "bandHz",
-                format!("[{}, {}]", crate::text::numfmt::number(self.low), crate::text::numfmt::number(self.high)),
+                format!("[{}, {}]", crate::numfmt::number(self.low), crate::numfmt::number(self.high)),
                 "[low, high] with 0.01 ≤ low < high ≤ 1000 Hz",
             ));
         }
@@ -560,7 +560,7 @@ pub fn ride_spectrum(system: &System, road: &RoadSpectrum, band: Band, frequenci
     }
     for (i, &f) in frequencies_hz.iter().enumerate() {
         if !(f.is_finite() && f > 0.0 && f <= MAX_FREQUENCY_HZ) {
-            return Err(ModelError::option(format!("frequenciesHz[{i}]"), f, format!("a frequency > 0 and ≤ {} Hz", crate::text::numfmt::number(MAX_FREQUENCY_HZ))));
+            return Err(ModelError::option(format!("frequenciesHz[{i}]"), f, format!("a frequency > 0 and ≤ {} Hz", crate::numfmt::number(MAX_FREQUENCY_HZ))));
         }
     }
     let measures = ride_rms(system, road, band)?;

@@ -101,7 +101,7 @@ pub fn expm(a: &DMatrix<f64>) -> Result<DMatrix<f64>, ModelError> {
     }
     let squarings = if norm > 0.25 { (norm / 0.25).log2().ceil() as i32 } else { 0 };
     if squarings > 200 {
-        return Err(ModelError::numerical("matrix exponential", format!("the step is too long for the model's time scales (‖A·h‖₁ = {})", crate::text::numfmt::exponential(norm, 3))));
+        return Err(ModelError::numerical("matrix exponential", format!("the step is too long for the model's time scales (‖A·h‖₁ = {})", crate::numfmt::exponential(norm, 3))));
     }
     let scaled = a / 2f64.powi(squarings);
     let mut result = DMatrix::<f64>::identity(n, n);

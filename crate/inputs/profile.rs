@@ -71,7 +71,7 @@ pub fn validate(prefix: &str, distance: &[f64], tracks: &[(&str, &[f64])]) -> Re
             return Err(ModelError::option(format!("{field}[{i}]"), d, "a finite distance, |x| ≤ 1e7 m"));
         }
         if i > 0 && d <= distance[i - 1] {
-            return Err(ModelError::option(format!("{field}[{i}]"), d, format!("a distance greater than the one before ({} m): distances increase", crate::text::numfmt::number(distance[i - 1]))));
+            return Err(ModelError::option(format!("{field}[{i}]"), d, format!("a distance greater than the one before ({} m): distances increase", crate::numfmt::number(distance[i - 1]))));
         }
     }
     for (name, values) in tracks {

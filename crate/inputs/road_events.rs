@@ -20,7 +20,7 @@ pub fn bump(length: f64, height: f64, speed: f64, sides: Sides, shape: BumpShape
     // past the limit, which is the speed's doing, not a field the caller wrote.
     if start + wheelbase / speed > MAX_SIGNAL_TIME {
         let slowest = wheelbase / (MAX_SIGNAL_TIME - start).max(f64::MIN_POSITIVE);
-        return Err(ModelError::option("road.speed", speed, format!("a speed at which the rear wheels meet the bump within 1e6 s (at least {} m/s for this wheelbase)", crate::text::numfmt::exponential(slowest, 3))));
+        return Err(ModelError::option("road.speed", speed, format!("a speed at which the rear wheels meet the bump within 1e6 s (at least {} m/s for this wheelbase)", crate::numfmt::exponential(slowest, 3))));
     }
     Ok(wheels)
 }
@@ -84,7 +84,7 @@ pub fn profile(distance: &[f64], left: &[f64], right: Option<&[f64]>, speed: f64
     let length = distance[distance.len() - 1] - distance[0];
     let end = start + length / speed;
     if duration.is_finite() && duration > end * (1.0 + 1e-12) {
-        use crate::text::numfmt::{fixed, number};
+        use crate::numfmt::{fixed, number};
         return Err(ModelError::option(
             "duration",
             duration,

@@ -186,9 +186,9 @@ pub fn ride_measures_with(system: &System, t: &Trajectory, tyre_force: Option<&[
     if weighted.is_none() && count > 1 {
         warnings.push(format!(
             "the time step {} s is too coarse for the ISO 2631-1 Wk weighting (at most {} s, a sampling of {} Hz): no weighted measures",
-            crate::text::numfmt::number(dt),
-            crate::text::numfmt::number(weighting::longest_step()),
-            crate::text::numfmt::number(weighting::MIN_SAMPLE_RATE_HZ)
+            crate::numfmt::number(dt),
+            crate::numfmt::number(weighting::longest_step()),
+            crate::numfmt::number(weighting::MIN_SAMPLE_RATE_HZ)
         ));
     }
     let weighted = weighted.unwrap_or_default();

@@ -9,7 +9,7 @@ use crate::measures::ride::comfort_band;
 use crate::measures::weighting::{self, peak, rms, running_rms, vibration_dose_value, Filter, Hold, Weighting, RUNNING_RMS_SECONDS};
 use crate::model::assembly::System;
 use crate::spectrum::welch;
-use crate::text::numfmt;
+use crate::numfmt;
 
 /// Most samples of one record (an hour at 500 Hz, 200 s at 10 kHz).
 pub const MAX_RECORD_SAMPLES: usize = 2_000_000;

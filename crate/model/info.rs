@@ -304,11 +304,11 @@ pub fn structure(system: &crate::model::assembly::System) -> Structure {
         let mut reasons = Vec::new();
         if system.extensions.offset {
             let side = if p.e > 0.0 { "left" } else { "right" };
-            reasons.push(format!("the body's mass centre G₃ lies e = {} m to the {side} of the centre line, so its right corners are B + e and its left corners B − e from it", crate::text::numfmt::number(p.e)));
+            reasons.push(format!("the body's mass centre G₃ lies e = {} m to the {side} of the centre line, so its right corners are B + e and its left corners B − e from it", crate::numfmt::number(p.e)));
         }
         if system.extensions.seat_aside {
             let side = if p.bs > 0.0 { "left" } else { "right" };
-            reasons.push(format!("the seat stands bs = {} m to the {side} of G₃, so its spring pulls on the body's roll as well as its bounce", crate::text::numfmt::number(p.bs)));
+            reasons.push(format!("the seat stands bs = {} m to the {side} of G₃, so its spring pulls on the body's roll as well as its bounce", crate::numfmt::number(p.bs)));
         }
         let reasons = if reasons.is_empty() { "the model is not symmetric about the centre line".to_string() } else { reasons.join("; ") };
         format!(

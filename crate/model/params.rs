@@ -287,14 +287,14 @@ pub fn validate_value(index: usize, value: f64) -> Result<(), ModelError> {
     // The message is written only for a value that fails (validation runs on every recompute).
     let unit = kind.unit();
     let expected = if kind.allows_negative() {
-        format!("a finite number with |value| ≤ {} {unit}", crate::text::numfmt::exponential(MAX_PARAMETER_VALUE, 3))
+        format!("a finite number with |value| ≤ {} {unit}", crate::numfmt::exponential(MAX_PARAMETER_VALUE, 3))
     } else if allows_zero {
-        format!("a finite number ≥ 0 and ≤ {} {unit}", crate::text::numfmt::exponential(MAX_PARAMETER_VALUE, 3))
+        format!("a finite number ≥ 0 and ≤ {} {unit}", crate::numfmt::exponential(MAX_PARAMETER_VALUE, 3))
     } else {
-        format!("a finite number > 0 ({} at least) and ≤ {} {unit}", crate::text::numfmt::exponential(MIN_POSITIVE_VALUE, 3), crate::text::numfmt::exponential(MAX_PARAMETER_VALUE, 3))
+        format!("a finite number > 0 ({} at least) and ≤ {} {unit}", crate::numfmt::exponential(MIN_POSITIVE_VALUE, 3), crate::numfmt::exponential(MAX_PARAMETER_VALUE, 3))
     };
     let least = if kind.allows_negative() { -MAX_PARAMETER_VALUE } else if allows_zero { 0.0 } else { MIN_POSITIVE_VALUE };
-    Err(ModelError::InvalidParameter { field: name.to_string(), value: crate::text::numfmt::number(value), expected, limits: None }.with_range(least, MAX_PARAMETER_VALUE, unit))
+    Err(ModelError::InvalidParameter { field: name.to_string(), value: crate::numfmt::number(value), expected, limits: None }.with_range(least, MAX_PARAMETER_VALUE, unit))
 }
 
 #[cfg(test)]

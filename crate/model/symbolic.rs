@@ -326,7 +326,7 @@ pub fn format_number(x: f64) -> String {
     if (x - x.round()).abs() < 1e-9 && x.abs() < 1e15 {
         format!("{}", x.round() as i64)
     } else {
-        let s = crate::text::numfmt::fixed(x, 6);
+        let s = crate::numfmt::fixed(x, 6);
         s.trim_end_matches('0').trim_end_matches('.').to_string()
     }
 }

@@ -5,7 +5,7 @@
 use crate::model::assembly::{full_car_symbolic, model_for, symbolic_for, PolyMatrix, SymbolicSystem};
 use crate::model::{append_signed_term, ElementKind, Extensions, LinearForm, Model, DOF_LATEX, INPUTS, INPUT_LATEX, PAPER_DOF};
 use crate::model::params::{Parameters, PARAMETER_COUNT};
-use crate::text::numfmt::fixed;
+use crate::numfmt::fixed;
 use crate::model::symbolic::Poly;
 use serde::Serialize;
 
@@ -88,12 +88,12 @@ pub fn latex_number(x: f64) -> String {
     let a = x.abs();
     if (1e-3..1e4).contains(&a) {
         let digits = (3 - a.log10().floor() as i32).max(0) as u32;
-        let s = crate::text::numfmt::fixed(x, digits);
+        let s = crate::numfmt::fixed(x, digits);
         let s = if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.').to_string() } else { s };
         return s;
     }
     // Four significant digits in exponent form, "2.5e5", rewritten as 2.5×10⁵.
-    let written = crate::text::numfmt::exponential(x, 4);
+    let written = crate::numfmt::exponential(x, 4);
     let (m, exponent) = written.split_once('e').unwrap_or((&written, "0"));
     if m == "1" {
         format!("10^{{{exponent}}}")

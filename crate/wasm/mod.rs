@@ -46,7 +46,7 @@ fn js_error(e: ModelError) -> JsValue {
     set(&error, "value", &JsValue::from_str(parts.value));
     set(&error, "expected", &JsValue::from_str(&parts.expected));
     set(&error, "kind", &JsValue::from_str(parts.kind));
-    if let Some(name) = e.parameter() {
+    if let Some(name) = e.parameter_field().filter(|name| crate::model::params::PARAMETER_NAMES.contains(name)) {
         set(&error, "parameter", &JsValue::from_str(name));
     }
     // The range's numbers, so that the page writes its message without reading `expected`.

@@ -190,7 +190,7 @@ impl Reader {
             Some(n) if n >= 0.0 && n.fract() == 0.0 => n,
             _ => return Err(self.refuse(path, "an array without a length", "an array")),
         };
-        let too_many = |reader: &Self, most: usize| reader.refuse(path, format!("{} values", crate::text::numfmt::number(length)), format!("at most {most} values ({} if all are numbers)", reader.max_numbers));
+        let too_many = |reader: &Self, most: usize| reader.refuse(path, format!("{} values", crate::numfmt::number(length)), format!("at most {most} values ({} if all are numbers)", reader.max_numbers));
         if length > self.max_numbers as f64 || length as usize > self.budget {
             return Err(too_many(self, MAX_ENTRIES));
         }

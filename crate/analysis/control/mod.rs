@@ -190,7 +190,7 @@ impl Control {
                 gain(s.c_min, "control.cMin")?;
                 gain(s.c_max, "control.cMax")?;
                 if s.c_max < s.c_min {
-                    return Err(ModelError::option("control.cMax", s.c_max, format!("at least cMin = {} N·s/m", crate::text::numfmt::number(s.c_min))).with_range(s.c_min, MAX_GAIN, "N·s/m"));
+                    return Err(ModelError::option("control.cMax", s.c_max, format!("at least cMin = {} N·s/m", crate::numfmt::number(s.c_min))).with_range(s.c_min, MAX_GAIN, "N·s/m"));
                 }
                 Ok(())
             }

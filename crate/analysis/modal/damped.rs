@@ -11,7 +11,7 @@ use std::f64::consts::PI;
 /// A complex root for a message: `-1.234e0 + 5.678e1i`.
 fn complex_text(s: &Complex<f64>) -> String {
     let sign = if s.im < 0.0 { '-' } else { '+' };
-    format!("{} {sign} {}i", crate::text::numfmt::exponential(s.re, 4), crate::text::numfmt::exponential(s.im.abs(), 4))
+    format!("{} {sign} {}i", crate::numfmt::exponential(s.re, 4), crate::numfmt::exponential(s.im.abs(), 4))
 }
 
 /// One damped mode: a pair of complex-conjugate eigenvalues of the state matrix, or one real one.

@@ -208,7 +208,7 @@ pub fn natural_modes(system: &System) -> Result<Vec<NaturalMode>, ModelError> {
             if !(w2 > 0.0) || !w2.is_finite() {
                 return Err(ModelError::numerical(
                     "modal analysis",
-                    format!("eigenvalue ω² = {} of group {} is not positive: the stiffness matrix is not positive definite", crate::text::numfmt::number(w2), g + 1),
+                    format!("eigenvalue ω² = {} of group {} is not positive: the stiffness matrix is not positive definite", crate::numfmt::number(w2), g + 1),
                 ));
             }
             let mut shape = [0.0; MAX_DOF];

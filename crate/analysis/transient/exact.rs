@@ -83,13 +83,13 @@ pub(super) fn stepper<'g, const N: usize, const S: usize>(
     // needs fewer squarings and is more accurate still, so the whole step's map is the one checked.
     match energy_gain(&d.phi, &checks.norm) {
         Some(gain) if gain <= 1.0 + 1e-8 => {}
-        Some(gain) => return Err(refusal(h, &format!("a step would raise the free car's energy by a factor {}, which a passive car cannot do", crate::text::numfmt::exponential(gain, 3)))),
+        Some(gain) => return Err(refusal(h, &format!("a step would raise the free car's energy by a factor {}, which a passive car cannot do", crate::numfmt::exponential(gain, 3)))),
         None => return Err(refusal(h, "its energy norm cannot be formed in floating point")),
     }
     match equilibrium_residual(group.model, &d, &checks.stiffness, &checks.mass, &checks.loop_stiffness, &checks.input_stiffness) {
         // Each step may drift by r; over the run that must stay below 1e-5 of the equilibrium.
         Some(r) if r * steps as f64 <= 1e-5 => {}
-        Some(r) => return Err(refusal(h, &format!("a step would drift from the static equilibrium under a constant road by {} of it, {} over the {steps} steps", crate::text::numfmt::exponential(r, 3), crate::text::numfmt::exponential(r * steps as f64, 3)))),
+        Some(r) => return Err(refusal(h, &format!("a step would drift from the static equilibrium under a constant road by {} of it, {} over the {steps} steps", crate::numfmt::exponential(r, 3), crate::numfmt::exponential(r * steps as f64, 3)))),
         None => return Err(refusal(h, "its stiffness matrix is not positive definite")),
     }
     let whole = Map::<S>::new(&d);

@@ -111,17 +111,17 @@ pub struct Trajectory {
 /// Validates the options and returns the number of steps.
 pub fn step_count(duration: f64, time_step: f64) -> Result<usize, ModelError> {
     if !(duration.is_finite() && duration > 0.0 && duration <= MAX_DURATION) {
-        return Err(ModelError::option("duration", duration, format!("a duration > 0 and ≤ {} s", crate::text::numfmt::number(MAX_DURATION))));
+        return Err(ModelError::option("duration", duration, format!("a duration > 0 and ≤ {} s", crate::numfmt::number(MAX_DURATION))));
     }
     if !(time_step.is_finite() && time_step >= MIN_TIME_STEP && time_step <= duration) {
-        return Err(ModelError::option("timeStep", time_step, format!("a step ≥ {} s and ≤ the duration ({} s)", crate::text::numfmt::exponential(MIN_TIME_STEP, 3), crate::text::numfmt::number(duration))));
+        return Err(ModelError::option("timeStep", time_step, format!("a step ≥ {} s and ≤ the duration ({} s)", crate::numfmt::exponential(MIN_TIME_STEP, 3), crate::numfmt::number(duration))));
     }
     let steps = (duration / time_step - 1e-9).ceil();
     if steps > MAX_STEPS as f64 {
         return Err(ModelError::option(
             "timeStep",
             time_step,
-            format!("a step giving at most {MAX_STEPS} steps (duration/timeStep = {}); use a step ≥ {} s", crate::text::numfmt::fixed(steps, 0), crate::text::numfmt::exponential(duration / MAX_STEPS as f64, 4)),
+            format!("a step giving at most {MAX_STEPS} steps (duration/timeStep = {}); use a step ≥ {} s", crate::numfmt::fixed(steps, 0), crate::numfmt::exponential(duration / MAX_STEPS as f64, 4)),
         ));
     }
     Ok(steps as usize)
@@ -307,9 +307,9 @@ fn check_step(options: &TransientOptions, limit: f64, fastest: f64, highest: f64
             h,
             format!(
                 "a step within RK4's stability limit {limit} s for this car, set by its fastest eigenvalue (|s|/2π = {} Hz; highest undamped natural frequency {} Hz); use timeStep ≤ {limit} s or method \"exact\"",
-                crate::text::numfmt::fixed(fastest, 3),
-                crate::text::numfmt::fixed(highest, 3),
-                limit = crate::text::numfmt::exponential(limit, 5),
+                crate::numfmt::fixed(fastest, 3),
+                crate::numfmt::fixed(highest, 3),
+                limit = crate::numfmt::exponential(limit, 5),
             ),
         ));
     }
@@ -317,9 +317,9 @@ fn check_step(options: &TransientOptions, limit: f64, fastest: f64, highest: f64
     if h * fastest * 2.0 > 1.0 {
         warnings.push(format!(
             "timeStep {} s samples the fastest mode (|s|/2π = {} Hz) fewer than twice per period: the samples alias it; use timeStep ≤ {} s to resolve it",
-            crate::text::numfmt::number(h),
-            crate::text::numfmt::fixed(fastest, 2),
-            crate::text::numfmt::exponential(0.5 / fastest, 3)
+            crate::numfmt::number(h),
+            crate::numfmt::fixed(fastest, 2),
+            crate::numfmt::exponential(0.5 / fastest, 3)
         ));
     }
     Ok(warnings)
@@ -473,8 +473,8 @@ fn check_passive(out: &Trajectory, wheels: &WheelSignals, schedule: &Schedule, h
             h,
             format!(
                 "a car whose matrix exponential over the step can be computed accurately; for this car's parameters, whose time scales lie too many orders apart, the answer gains {} J of energy while the road holds still (peak {} J), which a passive car cannot do: check the parameters",
-                crate::text::numfmt::exponential(gained, 3),
-                crate::text::numfmt::exponential(peak, 3)
+                crate::numfmt::exponential(gained, 3),
+                crate::numfmt::exponential(peak, 3)
             ),
         ));
     }
