@@ -644,7 +644,7 @@ function learnModel() {
   // The transient cases come with the solver module (loadSolver), before any figure that reads them loads.
   state.model = createModel({ info: fc.modelInfo(), presets: fc.presets(), transientPresets: [], defaults: fc.defaultParameters() });
   scheduler = createScheduler({
-    solver: fc, loadSolver, model: state.model, loadText, isShown, carInfo, setParams, beforeFrame: applyPendingEdits,
+    solver: fc, loadSolver, model: state.model, loadText, isShown, carInfo, setParams, beforeFrame: applyPendingEdits, panels: Object.keys(FIGURES),
     nearViewport: (name) => !state.embed && nearViewport(sections.get(name)),
   });
   scheduler.onViewChange(scheduleHashWrite);
@@ -705,7 +705,7 @@ async function start() {
   observeVisibility();
   if (!state.embed && !state.exercise) {
     addEmbedButtons();
-    import("./lib/export.js").then(({ setupExports }) => setupExports({ sections, scheduler, model: state.model, loadText, carInfo, pageAddress }));
+    import("./lib/export.js").then(({ setupExports }) => setupExports({ sections, figureModule: loadFigure, scheduler, model: state.model, loadText, carInfo, pageAddress }));
   }
   const first = wanted.filter((section) => FIRST_PANELS.includes(section.dataset.panel) || section.dataset.panel === "exercise");
   await Promise.all(first.map((section) => mountFigure(section.dataset.panel)));

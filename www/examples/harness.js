@@ -79,6 +79,7 @@ async function runExample(name) {
   const scheduler = createScheduler({
     solver: fc,
     model,
+    panels: Object.keys(FIGURES),
     loadText: () => loadText(scheduler),
     carInfo: () => {
       const params = scheduler.params();

@@ -4,12 +4,13 @@
 // exercise's link and an embed snippet. The link holds the questions only; the page computes every
 // answer when the student checks (lib/exercise.js).
 import { el, clear, RESIZE_SNIPPET } from "../lib/dom.js";
-import { FIGURES } from "./index.js";
 import { KINDS, TRANSIENT_MEASURES, RIDE_MEASURES, CONTROLLERS, CONTROL_MEASURES, READY_EXERCISES, VERSION, validateExercise, exerciseLink, questionText } from "../lib/exercise.js";
 
 export const id = "builder";
 export const title = "Exercise builder";
 export const needs = ["modes"];
+/** No Export menu: the builder draws no figure (lib/export.js). */
+export const exportFormats = null;
 
 /** The fields of each question kind: [key, label, type, options(model, modes)]. */
 function fieldsOf(kind, model, modes) {
@@ -128,10 +129,10 @@ export function mount(container, ctx) {
     form.append(questions);
     // What the student sees.
     const shown = el("fieldset", { class: "builder-panels" }, el("legend", {}, "Panels shown beside the exercise"));
-    for (const name of Object.keys(FIGURES).filter((n) => n !== "builder")) {
+    for (const name of ctx.panels.filter((n) => n !== "builder")) {
       const box = el("input", { type: "checkbox", checked: (spec.panels ?? []).includes(name) });
       box.addEventListener("change", () => {
-        spec.panels = Object.keys(FIGURES).filter((n) => (n === name ? box.checked : (spec.panels ?? []).includes(n)));
+        spec.panels = ctx.panels.filter((n) => (n === name ? box.checked : (spec.panels ?? []).includes(n)));
         refresh();
       });
       shown.append(el("label", { class: "builder-check" }, box, ` ${name}`));
@@ -176,7 +177,7 @@ export function mount(container, ctx) {
   /** Validate and show the link and snippet (or what is wrong). */
   function refresh() {
     clear(output);
-    const checked = validateExercise(spec, { parameters: model.parameters.map((p) => p.name), panels: Object.keys(FIGURES), dofs: model.dofNames, matrices: model.matrixColumns() });
+    const checked = validateExercise(spec, { parameters: model.parameters.map((p) => p.name), panels: ctx.panels, dofs: model.dofNames, matrices: model.matrixColumns() });
     if (checked.error) {
       output.append(el("p", { class: "field-error", role: "alert" }, checked.error));
       return;

@@ -13,6 +13,8 @@ import { solverRefusal } from "../lib/messages.js";
 export const id = "control";
 export const title = "Active and semi-active suspension";
 export const needs = ["modes", "controlFrf", "controlBump", "controlRide", "controlPoles", "controlQuarter"];
+/** What this figure's own results are called in its error line. */
+export const resultNames = { controlFrf: "the controlled frequency response", controlBump: "the controlled bump run", controlRide: "the controlled ride", controlPoles: "the closed loop's poles", controlQuarter: "the quarter car's response" };
 
 /** 300 log-spaced frequencies, 0.3–30 Hz: the body's, the axles' and the tyres' resonances. */
 const GRID = Array.from({ length: 300 }, (_, i) => 0.3 * 100 ** (i / 299));

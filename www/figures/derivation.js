@@ -15,6 +15,14 @@ import { carSketch } from "./car-sketch.js";
 export const id = "derivation";
 export const title = "The derivation, step by step";
 export const needs = ["derivation"];
+/**
+ * This figure's result: the derivation's symbols change only with the car's structure; its numbers
+ * are only worth recomputing while they are shown (view.numbers).
+ */
+export const computations = {
+  derivation: Object.assign(({ text, params, view, previous }) => (previous && !view?.numbers ? previous : text.derivation(params)), { text: true, view: true, structural: true }),
+};
+export const resultNames = { derivation: "the derivation" };
 
 let mountCount = 0;
 

@@ -14,6 +14,8 @@ import { solverRefusal } from "../lib/messages.js";
 export const id = "design";
 export const title = "Design map: comfort against road holding";
 export const needs = ["designCoarse", "designMap", "designLqr"];
+/** What this figure's own results are called in its error line. */
+export const resultNames = { designCoarse: "the design map", designMap: "the design map", designLqr: "the LQR front" };
 /** The refusals this figure says itself, once, above the map. */
 export const reportsErrors = ["designCoarse", "designMap"];
 

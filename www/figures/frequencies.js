@@ -7,6 +7,13 @@ import { fixed, percent } from "../lib/format.js";
 export const id = "frequencies";
 export const title = "Natural frequencies";
 export const needs = ["modes"];
+/** The Export menu's item besides SVG and PNG (lib/export.js): a Python script that finds these frequencies. */
+export const exportFormats = [
+  {
+    id: "python", label: "Reproduce in Python (.py)", file: "fullcar_frequencies.py", type: "text/x-python;charset=utf-8",
+    text: async ({ code, symbolic, params, model, pageAddress }) => code.pythonScript({ params: params(), symbolic: await symbolic(), dofs: model.dofNames, address: pageAddress() }),
+  },
+];
 
 /** "Group 1 · bounce and pitch (x₁, x₂, x₃, λ)", from the model. */
 function groupTitle(model, number) {

@@ -12,6 +12,8 @@ import { solverRefusal } from "../lib/messages.js";
 export const id = "frf";
 export const title = "Frequency response";
 export const needs = ["modes", "frf", "frfRk4"];
+/** What this figure's own results are called in its error line. */
+export const resultNames = { frf: "the frequency response", frfRk4: "the RK4 cross-check" };
 
 /** The quick choices of driven wheels, each wheel with its phase (°), from the model's axles and sides. */
 function patterns(model) {

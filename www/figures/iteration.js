@@ -10,6 +10,9 @@ import { el } from "../lib/dom.js";
 export const id = "iteration";
 export const title = "Matrix iteration with sweeping";
 export const needs = ["iteration", "modes"];
+/** This figure's result: the paper's iteration, run step by step by the solver. */
+export const computations = { iteration: ({ car }) => car.matrixIteration({}) };
+export const resultNames = { iteration: "the matrix iteration" };
 
 let mountCount = 0;
 

@@ -11,6 +11,14 @@ import { el } from "../lib/dom.js";
 export const id = "matrices";
 export const title = "Mass, damping and stiffness matrices";
 export const needs = ["matrices", "symbolic"];
+/** The Export menu's items besides SVG and PNG (lib/export.js): the matrices as code, to paste. */
+export const exportFormats = [
+  { id: "numpy", label: "Copy as NumPy", copy: "NumPy matrices", text: ({ code, result }) => code.matricesAsNumpy(result("matrices")) },
+  { id: "matlab", label: "Copy as MATLAB/Octave", copy: "MATLAB matrices", text: ({ code, result }) => code.matricesAsMatlab(result("matrices")) },
+  { id: "julia", label: "Copy as Julia", copy: "Julia matrices", text: ({ code, result }) => code.matricesAsJulia(result("matrices")) },
+  { id: "csv", label: "Copy as CSV", copy: "CSV matrices", text: ({ code, result }) => code.matricesAsCsv(result("matrices")) },
+  { id: "sympy", label: "Copy as SymPy (symbolic)", copy: "SymPy matrices", text: async ({ code, symbolic, model }) => code.matricesAsSympy(await symbolic(), model.parameters.map((p) => p.name)) },
+];
 
 /** The paper's equation numbers of each group's equations. */
 const GROUP_EQUATIONS = { 1: "eqs. (10)–(14)", 2: "eqs. (15)–(19)" };

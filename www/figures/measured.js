@@ -17,6 +17,8 @@ import { solverRefusal } from "../lib/messages.js";
 export const id = "measured";
 export const title = "A measured ride";
 export const needs = ["modes", "measuredEvaluation", "measuredModel", "measuredEstimate"];
+/** What this figure's own results are called in its error line. */
+export const resultNames = { measuredEvaluation: "the evaluation of the record", measuredModel: "the model's ride on the chosen road", measuredEstimate: "the estimates from the record" };
 
 /** The weightings of ISO 8041-1 the solver applies, and what each is for. */
 const WEIGHTINGS = [

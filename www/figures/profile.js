@@ -13,6 +13,8 @@ import { solverRefusal } from "../lib/messages.js";
 export const id = "profile";
 export const title = "Real roads: a road profile rated and driven";
 export const needs = ["profileRating", "profileDrive"];
+/** What this figure's own results are called in its error line. */
+export const resultNames = { profileRating: "the profile's ratings", profileDrive: "the drive over the profile" };
 export const reportsErrors = ["profileRating", "profileDrive"];
 
 /** The drive: at most this long (s), at this step (s), and at least this long once all four wheels are on the profile. */

@@ -8,6 +8,9 @@ import { solverRefusal } from "../lib/messages.js";
 export const id = "reduced";
 export const title = "Simpler models: quarter car and half car";
 export const needs = ["reduced", "modes"];
+/** This figure's result: the quarter and half cars built from the same parameters. */
+export const computations = { reduced: ({ car }) => car.reducedModels() };
+export const resultNames = { reduced: "the simpler models" };
 
 const SVG = "http://www.w3.org/2000/svg";
 function svg(tag, attributes = {}, ...children) {

@@ -13,6 +13,8 @@ import { solverRefusal } from "../lib/messages.js";
 export const id = "ride";
 export const title = "Ride on a rough road";
 export const needs = ["modes", "ride", "rideSpeed", "rideCheck"];
+/** What this figure's own results are called in its error line. */
+export const resultNames = { ride: "the ride spectrum", rideSpeed: "the ride against speed", rideCheck: "the time-domain cross-check" };
 
 /** Speeds of the sweep, km/h (10–150, as a road test would drive). */
 const SWEEP_KMH = Array.from({ length: 29 }, (_, i) => 10 + 5 * i);

@@ -10,6 +10,8 @@ import { toCsv, download, parameterComment } from "../lib/csv.js";
 export const id = "road";
 export const title = "Driving over a wavy road";
 export const needs = ["road", "modes"];
+/** What this figure's own results are called in its error line. */
+export const resultNames = { road: "the road-speed response" };
 
 const TRACKS = [
   ["inPhase", "Both tracks in phase", "Left and right wheels meet the same crests: only bounce and pitch (group 1) are excited."],

@@ -20,6 +20,8 @@ export const id = "transient";
 export const reportsErrors = ["transient"];
 export const title = "Transient response and ride comfort";
 export const needs = ["transient"];
+/** What this figure's own results are called in its error line. */
+export const resultNames = { transient: "the transient response" };
 
 const SIGNAL_NAMES = { none: "none", step: "step", pulse: "rectangular pulse", halfSine: "half-sine bump", harmonic: "harmonic", impulse: "velocity impulse" };
 

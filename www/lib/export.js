@@ -315,12 +315,19 @@ export async function svgToPng({ text, width, height }, scale = 2) {
 
 // ---------------------------------------------------------------- the page's buttons
 
+/** The code writers a figure's export formats receive (as `code`). */
+const CODE = { matricesAsNumpy, matricesAsMatlab, matricesAsJulia, matricesAsCsv, matricesAsSympy, pythonScript };
+
 /**
- * Add the Export menu to each panel's header (beside Embed): SVG and PNG of its figure; the
- * matrices panel adds the code formats, the frequencies panel the Python script.
- * sections: name → <section>; scheduler: lib/scheduler.js; loadText(): the text module's promise.
+ * Add the Export menu to each panel's header (beside Embed), once the panel's module has loaded:
+ * SVG and PNG of its figure, then the items its module declares in `exportFormats` (none to leave
+ * the menu out). A format is { id, label, text(tools) } and either `copy` (what the copied text
+ * is called) or `file` and `type` (a download); `tools` holds { code, result(name), params(),
+ * symbolic() (the car's symbolic matrices), model, pageAddress() }.
+ * sections: name → <section>; figureModule(name): the promise of a panel's module;
+ * scheduler: lib/scheduler.js; loadText(): the text module's promise.
  */
-export function setupExports({ sections, scheduler, model, loadText, carInfo, pageAddress }) {
+export function setupExports({ sections, figureModule, scheduler, model, loadText, carInfo, pageAddress }) {
   MATRICES = model.matrices;
   const subtitle = () => {
     const info = carInfo();
@@ -341,9 +348,17 @@ export function setupExports({ sections, scheduler, model, loadText, carInfo, pa
       status(menu, `${what} downloaded (the clipboard was refused)`);
     }
   };
-  for (const [name, section] of sections) {
+  const tools = {
+    code: CODE,
+    result: (name) => scheduler.result(name),
+    params: () => scheduler.params(),
+    symbolic: async () => (await loadText()).symbolicMatrices(scheduler.params()).symbolic,
+    model,
+    pageAddress,
+  };
+  const addMenu = (name, section, formats) => {
     const header = section.querySelector(".panel-header");
-    if (!header || name === "builder") continue;
+    if (!header || formats === null) return;
     const items = el("div", { class: "export-items" });
     const menu = el("details", { class: "export-menu" }, el("summary", { title: "Download this figure as SVG or PNG, or copy its numbers as code" }, "Export"), items,
       el("span", { class: "export-status", role: "status" }));
@@ -366,26 +381,18 @@ export function setupExports({ sections, scheduler, model, loadText, carInfo, pa
       const figure = await figureSvg(section, { subtitle: subtitle() });
       downloadBlob(`fullcar-${name}.png`, await svgToPng(figure, 2));
     }, { dataset: { export: "png" } });
-    if (name === "matrices") {
-      const numeric = () => scheduler.result("matrices");
-      button("Copy as NumPy", () => copy(menu, matricesAsNumpy(numeric()), "NumPy matrices"), { dataset: { export: "numpy" } });
-      button("Copy as MATLAB/Octave", () => copy(menu, matricesAsMatlab(numeric()), "MATLAB matrices"), { dataset: { export: "matlab" } });
-      button("Copy as Julia", () => copy(menu, matricesAsJulia(numeric()), "Julia matrices"), { dataset: { export: "julia" } });
-      button("Copy as CSV", () => copy(menu, matricesAsCsv(numeric()), "CSV matrices"), { dataset: { export: "csv" } });
-      button("Copy as SymPy (symbolic)", async () => {
-        const text = await loadText();
-        await copy(menu, matricesAsSympy(text.symbolicMatrices(scheduler.params()).symbolic, model.parameters.map((p) => p.name)), "SymPy matrices");
-      }, { dataset: { export: "sympy" } });
-    }
-    if (name === "frequencies") {
-      button("Reproduce in Python (.py)", async () => {
-        const text = await loadText();
-        const script = pythonScript({ params: scheduler.params(), symbolic: text.symbolicMatrices(scheduler.params()).symbolic, dofs: model.dofNames, address: pageAddress() });
-        download("fullcar_frequencies.py", script, "text/x-python;charset=utf-8");
-      }, { dataset: { export: "python" } });
+    for (const format of formats ?? []) {
+      button(format.label, async () => {
+        const text = await format.text(tools);
+        if (format.file) download(format.file, text, format.type);
+        else await copy(menu, text, format.copy);
+      }, { dataset: { export: format.id } });
     }
     const embed = header.querySelector(".embed-button");
     if (embed) embed.after(menu);
     else header.prepend(menu);
+  };
+  for (const [name, section] of sections) {
+    figureModule(name).then((module) => addMenu(name, section, module.exportFormats), () => {}); // a figure that failed to load says so in its panel
   }
 }

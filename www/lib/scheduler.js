@@ -17,7 +17,8 @@
 import { solverRefusal } from "./messages.js";
 
 /**
- * The results every figure can ask for; figure modules add their own (`export const computations`).
+ * The results several figures ask for; figure modules add their own (`export const computations`,
+ * named in their error lines by `export const resultNames`).
  * A computation marked `constant` is not rerun when the car changes; `text` ones need the text
  * module, `structural` ones change only with the car's structure, `deferred` ones wait until the
  * input settles.
@@ -26,30 +27,15 @@ export const SHARED = {
   matrices: ({ car }) => car.systemMatrices(),
   modes: ({ car }) => car.naturalModes(),
   damped: ({ car }) => car.dampedModes(),
-  iteration: ({ car }) => car.matrixIteration({}),
-  reduced: ({ car }) => car.reducedModels(),
   // The symbols change only with the car's structure (a seat, a bar, an offset switched on or off).
   symbolic: Object.assign(({ text, params }) => text.symbolicMatrices(params), { text: true, constant: true, structural: true }),
-  // The derivation's symbols change only with the structure; its numbers are only worth
-  // recomputing while they are shown (the derivation figure's view.numbers).
-  derivation: Object.assign(({ text, params, view, previous }) => (previous && !view?.numbers ? previous : text.derivation(params)), { text: true, view: true, structural: true }),
 };
 
 /** The results the first-view module's `Car` answers (systemMatrices, naturalModes, dampedModes). */
 export const FIRST_VIEW_RESULTS = new Set(["matrices", "modes", "damped"]);
 
-/** What each result is called in a figure's error line. */
-const RESULT_NAMES = {
-  matrices: "the matrices", modes: "the natural modes", damped: "the damped modes", iteration: "the matrix iteration",
-  derivation: "the derivation", symbolic: "the symbolic matrices", reduced: "the simpler models", frf: "the frequency response",
-  frfRk4: "the RK4 cross-check", road: "the road-speed response", transient: "the transient response",
-  ride: "the ride spectrum", rideSpeed: "the ride against speed", rideCheck: "the time-domain cross-check",
-  designCoarse: "the design map", designMap: "the design map", designLqr: "the LQR front",
-  controlFrf: "the controlled frequency response", controlBump: "the controlled bump run", controlRide: "the controlled ride",
-  controlPoles: "the closed loop's poles", controlQuarter: "the quarter car's response",
-  profileRating: "the profile's ratings", profileDrive: "the drive over the profile",
-  measuredEvaluation: "the evaluation of the record", measuredModel: "the model's ride on the chosen road", measuredEstimate: "the estimates from the record",
-};
+/** What each shared result is called in a figure's error line (a figure names its own in `resultNames`). */
+const SHARED_NAMES = { matrices: "the matrices", modes: "the natural modes", damped: "the damped modes", symbolic: "the symbolic matrices" };
 
 /**
  * A computation slower than this (ms) waits until the input settles instead of running every frame;
@@ -87,10 +73,10 @@ function resultsFor(results, needs) {
 }
 
 /** One line per refused result: what failed, why (the solver's message), and what is shown instead. */
-function errorText(out, needs) {
+function errorText(out, needs, names) {
   return needs.filter((need) => out.errors[need]).map((need) => {
     const kept = out[need] !== undefined ? "the last good result is shown" : "nothing to show yet";
-    return out.errorInfo[need] ? `Could not compute ${RESULT_NAMES[need] || need} (${kept}). ${solverRefusal(out.errorInfo[need])}` : `Could not compute ${RESULT_NAMES[need] || need} (${kept}): ${out.errors[need]}`;
+    return out.errorInfo[need] ? `Could not compute ${names[need] || need} (${kept}). ${solverRefusal(out.errorInfo[need])}` : `Could not compute ${names[need] || need} (${kept}): ${out.errors[need]}`;
   }).join(" · ");
 }
 
@@ -102,11 +88,13 @@ function errorText(out, needs) {
  * figure is on screen, as last reported (cheap); nearViewport(name): the same asked of the layout
  * now (asked only of stale figures, before anything is drawn); carInfo(): the snapshot ctx.car()
  * returns; setParams(edits): the parameters figure's edits (app.js validates and commits them);
- * beforeFrame(): runs first in each frame.
+ * beforeFrame(): runs first in each frame; panels: the names of the page's panels, in page order
+ * (ctx.panels, for the exercise builder).
  */
 export class Scheduler {
   #hooks;
   #computations = { ...SHARED };
+  #resultNames = { ...SHARED_NAMES }; // result name → what a figure's error line calls it
   #results = {}; // name → { value, error, info, pending }
   #stale = new Set(Object.keys(SHARED));
   #deferredTimers = {};
@@ -127,8 +115,8 @@ export class Scheduler {
   /** Computation name → last duration, figure name → last update() duration (ms). */
   timings = { compute: {}, redraw: {} };
 
-  constructor({ solver, loadSolver = null, model, loadText = () => {}, isShown = () => true, nearViewport = () => false, carInfo = () => ({}), setParams = () => {}, beforeFrame = () => {} }) {
-    this.#hooks = { solver, loadSolver, model, loadText, isShown, nearViewport, carInfo, setParams, beforeFrame };
+  constructor({ solver, loadSolver = null, model, loadText = () => {}, isShown = () => true, nearViewport = () => false, carInfo = () => ({}), setParams = () => {}, beforeFrame = () => {}, panels = [] }) {
+    this.#hooks = { solver, loadSolver, model, loadText, isShown, nearViewport, carInfo, setParams, beforeFrame, panels };
     this.#full = !loadSolver;
     this.frame = this.frame.bind(this);
   }
@@ -338,7 +326,7 @@ export class Scheduler {
     const started = performance.now();
     try {
       entry.instance.update(out, entry.view);
-      if (entry.status) entry.status.textContent = errorText(out, entry.needs.filter((need) => !entry.module.reportsErrors?.includes(need)));
+      if (entry.status) entry.status.textContent = errorText(out, entry.needs.filter((need) => !entry.module.reportsErrors?.includes(need)), this.#resultNames);
     } catch (error) {
       if (entry.status) entry.status.textContent = `This figure could not redraw: ${error?.message || error}`;
       console.warn(`figure ${name}:`, error);
@@ -426,6 +414,7 @@ export class Scheduler {
         return () => this.#pauseListeners.delete(callback);
       },
       requestUpdate: () => this.redraw(name),
+      panels: this.#hooks.panels,
       ...extra,
     };
   }
@@ -440,6 +429,7 @@ export class Scheduler {
       this.#computations[result] = fn;
       this.#stale.add(result);
     }
+    Object.assign(this.#resultNames, module.resultNames);
     const needs = [...(module.needs || [])];
     // A figure may read its results as it mounts: compute the quick ones first.
     for (const need of needs) if (this.#stale.has(need) && !this.#computations[need]?.deferred) this.#compute(need, view);
