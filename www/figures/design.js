@@ -232,14 +232,8 @@ function showIf(node, visible) {
 /** A setting as the page applies it: four significant figures, as the parameter fields show it. */
 const applied = (value) => Number(value.toPrecision(4));
 
-export function mount(container, ctx) {
-  const { model } = ctx;
-  const view = defaults(ctx.view);
-  const root = el("div", { class: "design" });
-  let shown = null; // { map, nx, ny, options, best, front, centre, ready, carCell }
-  const unitOf = (name) => model.parameters.find((p) => p.name === name)?.unit ?? "";
-  const amount = (name, value) => `${name} = ${formatNumber(value, 4)} ${unitOf(name)}`.trim();
-
+/** The map's controls: the two parameters, the road, the speed and the two limits; sync() shows the view's values. */
+function mapControls(model, view, ctx) {
   const choices = mapChoices(model);
   const paramSelect = (key, label) => {
     const selectId = uid(`map${key}`);
@@ -271,9 +265,258 @@ export function mount(container, ctx) {
   const speed = number("Speed", "speedKmh", 1, 700, "km/h");
   const maxLift = number("Wheel lift at most", "maxLift", ...LIFT_RANGE, "% of the time");
   const maxTravel = number("RMS suspension travel at most", "maxTravel", ...TRAVEL_RANGE, "mm");
-  root.append(el("div", { class: "controls" }, xChoice.control, yChoice.control,
+  const node = el("div", { class: "controls" }, xChoice.control, yChoice.control,
     el("div", { class: "control" }, el("label", { for: classId }, "ISO 8608 road class"), classSelect),
-    speed.control, maxLift.control, maxTravel.control));
+    speed.control, maxLift.control, maxTravel.control);
+  const sync = () => {
+    xChoice.select.value = view.x;
+    yChoice.select.value = view.y;
+    classSelect.value = view.roadClass;
+    for (const [{ input }, key] of [[speed, "speedKmh"], [maxLift, "maxLift"], [maxTravel, "maxTravel"]]) if (document.activeElement !== input) input.value = String(view[key]);
+  };
+  return { node, sync };
+}
+
+/** The best cell's values [x, y] on the map shown. */
+const bestValues = (shown) => [shown.options.x.values[shown.best % shown.nx], shown.options.y.values[Math.floor(shown.best / shown.nx)]];
+
+/** Where this car sits on the map, as fractions across and up (outside 0…1: off the map). */
+function carPlace(shown, params) {
+  const { options } = shown;
+  return { fx: axisFraction(options.x.values, params[options.x.name]), fy: axisFraction(options.y.values, params[options.y.name]) };
+}
+
+/** The map shown as CSV: each setting's two parameters and four measures. */
+function mapCsv({ map, options, nx }, view, params) {
+  const cells = map.weightedBodyAcceleration.length;
+  const xs = Array.from({ length: cells }, (_, k) => options.x.values[k % nx]);
+  const ys = Array.from({ length: cells }, (_, k) => options.y.values[Math.floor(k / nx)]);
+  return toCsv([
+    { name: options.x.name, values: xs }, { name: options.y.name, values: ys },
+    { name: "weighted_rms_m_s2", values: map.weightedBodyAcceleration }, { name: "tyre_load_ratio", values: map.tyreLoadRatio },
+    { name: "suspension_travel_m", values: map.suspensionTravel }, { name: "wheel_lift_probability", values: map.wheelLiftProbability },
+  ], [`Design map on an ISO 8608 class ${options.roadClass} road at ${view.speedKmh} km/h`, parameterComment(params)]);
+}
+
+/**
+ * The carpet: each setting's a_w as a colour (the fine map's rows over the coarse one while it
+ * grows), the contours of the two limits, the log axes, this car and the best setting.
+ */
+function drawCarpet({ canvas, legend }, shown, { view, params, unitOf }, growing) {
+  const { map, nx, ny, options, best: k } = shown;
+  const width = Math.max(240, canvas.parentElement.clientWidth - 24);
+  const height = Math.round(width * 0.75);
+  const ratio = window.devicePixelRatio || 1;
+  canvas.width = width * ratio;
+  canvas.height = height * ratio;
+  canvas.style.width = `${width}px`;
+  canvas.style.height = `${height}px`;
+  const g = canvas.getContext("2d");
+  g.setTransform(ratio, 0, 0, ratio, 0, 0);
+  const pad = { left: 56, bottom: 40, top: 8, right: 32 };
+  const w = width - pad.left - pad.right;
+  const h = height - pad.top - pad.bottom;
+  const values = map.weightedBodyAcceleration.filter(Number.isFinite);
+  const low = Math.min(...values);
+  const high = Math.max(...values);
+  const cx = (i) => pad.left + ((i + 0.5) / nx) * w;
+  const cy = (j) => pad.top + h - ((j + 0.5) / ny) * h;
+  const cells = (m, columns, rows, count) => {
+    for (let j = 0; j < count; j += 1) {
+      for (let i = 0; i < columns; i += 1) {
+        g.fillStyle = rampColour((Math.log(m.weightedBodyAcceleration[j * columns + i]) - Math.log(low)) / (Math.log(high / low) || 1));
+        g.fillRect(pad.left + (i / columns) * w, pad.top + h - ((j + 1) / rows) * h, w / columns + 0.5, h / rows + 0.5);
+      }
+    }
+  };
+  cells(map, nx, ny, ny);
+  if (growing) cells(growing, growing.x.values.length, growing.y.values.length, growing.rows);
+  const line = (field, level, colour, dash) => {
+    g.strokeStyle = colour;
+    g.lineWidth = 2;
+    g.setLineDash(dash);
+    g.beginPath();
+    for (const [[i0, j0], [i1, j1]] of contour(field, nx, ny, level)) {
+      g.moveTo(cx(i0), cy(j0));
+      g.lineTo(cx(i1), cy(j1));
+    }
+    g.stroke();
+    g.setLineDash([]);
+  };
+  line(map.wheelLiftProbability, view.maxLift / 100, cssColor("--c-w1"), []);
+  line(map.suspensionTravel, view.maxTravel / 1000, cssColor("--c-front"), [6, 4]);
+  drawAxes(g, options, { pad, w, h, height }, unitOf);
+  const { fx, fy } = carPlace(shown, params);
+  const clamp = (f) => Math.min(1, Math.max(0, f));
+  drawMarks(g, { fx, fy }, k >= 0 ? [cx(k % nx), cy(Math.floor(k / nx))] : null, { pad, w, h });
+  const progress = growing ? `Refining: ${growing.rows} of ${growing.y.values.length} rows of the ${growing.x.values.length} × ${growing.y.values.length} map. ` : "";
+  const [x0, x1] = [options.x.values[0], options.x.values[nx - 1]];
+  const [y0, y1] = [options.y.values[0], options.y.values[ny - 1]];
+  legend.textContent = `${progress}The map spans ${options.x.name} from ${formatNumber(x0, 4)} to ${formatNumber(x1, 4)} ${unitOf(options.x.name)} and ${options.y.name} from ${formatNumber(y0, 4)} to ${formatNumber(y1, 4)} ${unitOf(options.y.name)}, on log scales. Light is comfortable: a_w from ${sig(low, 3)} to ${sig(high, 3)} m/s². Solid line: wheel lift ${view.maxLift} % of the time; dashed: RMS suspension travel ${view.maxTravel} mm. Circle: this car${clamp(fx) !== fx || clamp(fy) !== fy ? " (off the map: the circle sits at the edge it lies beyond)" : ""}; star: the most comfortable setting within both limits.`;
+  canvas.setAttribute("aria-label", `Map of a_w over ${options.x.name} and ${options.y.name}, ${nx} by ${ny} settings`);
+}
+
+/** The carpet's log axes: round ticks, each axis's parameter and unit. */
+function drawAxes(g, options, { pad, w, h, height }, unitOf) {
+  const fg = cssColor("--fg");
+  g.fillStyle = fg;
+  g.strokeStyle = fg;
+  g.font = "12px system-ui, sans-serif";
+  g.lineWidth = 1;
+  // Round ticks (1, 2 and 5 × 10ⁿ) at their places on the log axes, a label skipped where it
+  // would run into the one before.
+  g.textAlign = "center";
+  let right = -Infinity;
+  for (const v of roundLogTicks(...axisExtent(options.x.values))) {
+    const px = pad.left + axisFraction(options.x.values, v) * w;
+    const label = formatNumber(v, 3);
+    g.beginPath();
+    g.moveTo(px, pad.top + h);
+    g.lineTo(px, pad.top + h + 4);
+    g.stroke();
+    const half = g.measureText(label).width / 2;
+    if (px - half < right + 6) continue;
+    g.fillText(label, px, height - 22);
+    right = px + half;
+  }
+  g.fillText(`${options.x.name} (${unitOf(options.x.name)})`, pad.left + w / 2, height - 6);
+  g.textAlign = "right";
+  let top = Infinity;
+  for (const v of roundLogTicks(...axisExtent(options.y.values))) {
+    const py = pad.top + h - axisFraction(options.y.values, v) * h;
+    g.beginPath();
+    g.moveTo(pad.left - 4, py);
+    g.lineTo(pad.left, py);
+    g.stroke();
+    if (py + 6 > top - 4) continue;
+    g.fillText(formatNumber(v, 3), pad.left - 6, py + 4);
+    top = py - 6;
+  }
+  g.save();
+  g.translate(12, pad.top + h / 2);
+  g.rotate(-Math.PI / 2);
+  g.textAlign = "center";
+  g.fillText(`${options.y.name} (${unitOf(options.y.name)})`, 0, 0);
+  g.restore();
+}
+
+/** This car's circle at (fx, fy) of the map (at the edge, with an arrow, when off it) and the best setting's star at `star`. */
+function drawMarks(g, { fx, fy }, star, { pad, w, h }) {
+  // This car: a circle where it sits, or at the edge it lies beyond, with an arrow outwards.
+  const clamp = (f) => Math.min(1, Math.max(0, f));
+  const [px, py] = [pad.left + clamp(fx) * w, pad.top + h - clamp(fy) * h];
+  g.lineWidth = 2;
+  g.beginPath();
+  g.arc(px, py, 7, 0, 2 * Math.PI);
+  g.stroke();
+  if (clamp(fx) !== fx || clamp(fy) !== fy) {
+    const angle = Math.atan2(-(fy - clamp(fy)), fx - clamp(fx));
+    g.beginPath();
+    g.moveTo(px + 9 * Math.cos(angle), py + 9 * Math.sin(angle));
+    g.lineTo(px + 17 * Math.cos(angle), py + 17 * Math.sin(angle));
+    g.stroke();
+  }
+  if (star) {
+    g.beginPath();
+    const [bx, by] = star;
+    for (let s = 0; s < 10; s += 1) {
+      const r = s % 2 ? 4 : 10;
+      const a = -Math.PI / 2 + (s * Math.PI) / 5;
+      g.lineTo(bx + r * Math.cos(a), by + r * Math.sin(a));
+    }
+    g.closePath();
+    g.fillStyle = "#ffffff";
+    g.fill();
+    g.stroke();
+  }
+}
+
+/** The trade-off plot: every setting, the map's Pareto front, the LQR front and this car, and the LQR note. */
+function drawPareto({ pareto, lqrNote }, shown, lqr, car) {
+  const { map, front } = shown;
+  const active = lqr ? lqrParetoFront(lqr.points) : [];
+  const percentOf = (k) => map.tyreLoadRatio[k] * 100;
+  const all = Array.from(map.tyreLoadRatio.keys()).filter((k) => k % 5 === 0); // a sample, so the front stays visible
+  const own = car ? { x: car.tyreLoadRatio[0] * 100, y: car.weightedBodyAcceleration[0] } : null;
+  const mine = own && Number.isFinite(own.x) && Number.isFinite(own.y) ? [own] : [];
+  // The axes span every point drawn: the map's, this car's (on the map or not) and the LQR front's.
+  const comfort = [...map.weightedBodyAcceleration.filter(Number.isFinite), ...active.map((p) => p.aw), ...mine.map((p) => p.y)];
+  const holding = [...Array.from(map.tyreLoadRatio).filter(Number.isFinite).map((r) => r * 100), ...active.map((p) => p.tyreLoadRatio * 100), ...mine.map((p) => p.x)];
+  const [lo, hi] = [Math.min(...holding), Math.max(...holding)];
+  pareto.update({
+    data: [front.map(percentOf), front.map((k) => map.weightedBodyAcceleration[k])],
+    xRange: [lo - 0.03 * (hi - lo), hi + 0.03 * (hi - lo)],
+    yRange: [Math.min(...comfort) * 0.95, Math.max(...comfort) * 1.02],
+    overlays: [
+      { x: all.map(percentOf), y: all.map((k) => map.weightedBodyAcceleration[k]), color: "--fg-muted", label: "every setting on the map" },
+      // The front's own points over the grey ones, so that the front is never hidden under them.
+      { x: front.map(percentOf), y: front.map((k) => map.weightedBodyAcceleration[k]), color: "--c-w1", label: "Pareto front" },
+      ...(active.length ? [{ x: active.map((p) => p.tyreLoadRatio * 100), y: active.map((p) => p.aw), color: "--c-front", label: "LQR front (active, over its weights)" }] : []),
+      { x: mine.map((p) => p.x), y: mine.map((p) => p.y), color: "--c-body", label: "this car" },
+    ],
+  });
+  lqrNote.textContent = lqr?.done
+    ? `Active control: the ${active.length} LQR designs of ${lqr.points.length} (travel, tyre and force weights swept, the body's accelerations weighing 1) that no other design beats in both measures; the most comfortable reaches a_w = ${sig(active.reduce((m, p) => Math.min(m, p.aw), Infinity), 3)} m/s² where the passive map's best is ${sig(Math.min(...map.weightedBodyAcceleration.filter(Number.isFinite)), 3)} m/s². The gains feed back the car's absolute motion, so they are what an ideal actuator with every state measured could buy.`
+    : "The LQR front follows once the input settles.";
+}
+
+/** The edges the best lies on, in words: "the smallest k2 the map shows (k2 = 12 500 N/m)". */
+function edgeWords(shown, amount, edges, x, y) {
+  const { options } = shown;
+  const side = (edge, name, value) => `${edge === "low" ? "the smallest" : "the largest"} ${name} the map shows (${amount(name, value)})`;
+  return [edges.x && side(edges.x, options.x.name, x), edges.y && side(edges.y, options.y.name, y)].filter(Boolean);
+}
+
+/** The best setting in words, the notes on a held map and on the map's edge, and which buttons apply. */
+function describeBest(parts, shown, { view, params, amount }) {
+  const { best, applyButton, recentreButton, followButton, edgeNote, heldNote } = parts;
+  const { map, options, best: k, nx, ny, ready } = shown;
+  const held = Boolean(view.centre);
+  const { fx, fy } = carPlace(shown, params);
+  const offMap = !(fx >= 0 && fx <= 1 && fy >= 0 && fy <= 1);
+  showIf(followButton, held);
+  showIf(heldNote, held);
+  heldNote.textContent = held
+    ? `The map is held centred on ${amount(options.x.name, view.centre[0])} and ${amount(options.y.name, view.centre[1])}: it no longer follows the car, so that its best setting stays the best once the car takes it.${offMap ? ` This car (${amount(options.x.name, params[options.x.name])}, ${amount(options.y.name, params[options.y.name])}) lies off the map.` : ""} Centre the map on this car to follow the car again.`
+    : "";
+  if (!ready) {
+    best.replaceChildren(el("p", {}, "Finding the best setting: the map is being refined."));
+    applyButton.disabled = true;
+    showIf(recentreButton, false);
+    showIf(edgeNote, false);
+    return;
+  }
+  if (k < 0) {
+    best.replaceChildren(el("p", { class: "note warning" }, "No setting on the map meets both limits: relax a limit or choose another pair of parameters."));
+    applyButton.disabled = true;
+    showIf(recentreButton, false);
+    showIf(edgeNote, false);
+    return;
+  }
+  applyButton.disabled = false;
+  const [x, y] = bestValues(shown);
+  const taken = params[options.x.name] === applied(x) && params[options.y.name] === applied(y);
+  best.replaceChildren(el("p", {}, `Best within the limits: ${options.x.name} = ${sig(applied(x), 4)}, ${options.y.name} = ${sig(applied(y), 4)}, giving a_w = ${sig(map.weightedBodyAcceleration[k], 3)} m/s², `,
+    `RMS tyre load ${fixed(map.tyreLoadRatio[k] * 100, 1)} % of static, wheel lift ${formatNumber(map.wheelLiftProbability[k] * 100, 2)} % of the time, RMS travel ${sig(map.suspensionTravel[k] * 1000, 3)} mm.${taken ? " This car has that setting." : ""}`));
+  // On the map's edge the best is only the best of what the map shows: a better setting within
+  // the limits may lie beyond it, which a map centred on the best would show.
+  const edges = edgeWords(shown, amount, edgesOf(k, nx, ny), x, y);
+  showIf(edgeNote, edges.length > 0);
+  showIf(recentreButton, edges.length > 0);
+  edgeNote.textContent = edges.length
+    ? `The best lies on the map's edge: it is ${edges.join(", and ")}. A better setting within the limits may lie beyond ${edges.length > 1 ? "those edges" : "that edge"}: re-centre the map on the best setting to search further.`
+    : "";
+}
+
+export function mount(container, ctx) {
+  const { model } = ctx;
+  const view = defaults(ctx.view);
+  const root = el("div", { class: "design" });
+  let shown = null; // { map, nx, ny, options, best, front, centre, ready, carCell }
+  const unitOf = (name) => model.parameters.find((p) => p.name === name)?.unit ?? "";
+  const amount = (name, value) => `${name} = ${formatNumber(value, 4)} ${unitOf(name)}`.trim();
+  const controls = mapControls(model, view, ctx);
+  root.append(controls.node);
 
   const message = el("p", { class: "figure-error", role: "alert" });
   const legendId = uid("carpet-legend");
@@ -297,14 +540,12 @@ export function mount(container, ctx) {
       "The Pareto front lists the settings for which no other setting on the map is better in both comfort and road holding; the engineer's choice lies on it."), lqrNote);
   container.append(root);
   const pareto = createPlot(paretoCard, { height: 300, xLabel: "largest RMS tyre load ÷ static load (%)", yLabel: "a_w (m/s²)", series: [{ key: "front", label: "Pareto front", color: "--c-w1" }], ariaLabel: "Comfort against road holding", roundTicks: true });
-
-  /** The best cell's values [x, y] on the map shown. */
-  const bestValues = () => [shown.options.x.values[shown.best % shown.nx], shown.options.y.values[Math.floor(shown.best / shown.nx)]];
+  const parts = { best, applyButton, recentreButton, followButton, edgeNote, heldNote };
 
   applyButton.addEventListener("click", () => {
     if (!shown?.ready || shown.best < 0) return;
     const { options } = shown;
-    const [x, y] = bestValues();
+    const [x, y] = bestValues(shown);
     // The map is held where it is, so that the car taking its best setting leaves the map, and so
     // the best, unchanged: a second click finds the same setting.
     ctx.setView({ centre: shown.centre });
@@ -312,227 +553,15 @@ export function mount(container, ctx) {
   });
   recentreButton.addEventListener("click", () => {
     if (!shown?.ready || shown.best < 0) return;
-    ctx.setView({ centre: bestValues().map(applied) });
+    ctx.setView({ centre: bestValues(shown).map(applied) });
   });
   followButton.addEventListener("click", () => ctx.setView({ centre: undefined }));
   csvButton.addEventListener("click", () => {
-    if (!shown) return;
-    const { map, options, nx } = shown;
-    const cells = map.weightedBodyAcceleration.length;
-    const xs = Array.from({ length: cells }, (_, k) => options.x.values[k % nx]);
-    const ys = Array.from({ length: cells }, (_, k) => options.y.values[Math.floor(k / nx)]);
-    download("fullcar-design-map.csv", toCsv([
-      { name: options.x.name, values: xs }, { name: options.y.name, values: ys },
-      { name: "weighted_rms_m_s2", values: map.weightedBodyAcceleration }, { name: "tyre_load_ratio", values: map.tyreLoadRatio },
-      { name: "suspension_travel_m", values: map.suspensionTravel }, { name: "wheel_lift_probability", values: map.wheelLiftProbability },
-    ], [`Design map on an ISO 8608 class ${options.roadClass} road at ${view.speedKmh} km/h`, parameterComment(ctx.params())]));
+    if (shown) download("fullcar-design-map.csv", mapCsv(shown, view, ctx.params()));
   });
 
-  /** Where this car sits on the map, as fractions across and up (outside 0…1: off the map). */
-  function carPlace() {
-    const params = ctx.params();
-    const { options } = shown;
-    return { fx: axisFraction(options.x.values, params[options.x.name]), fy: axisFraction(options.y.values, params[options.y.name]) };
-  }
-
-  function drawCarpet(growing) {
-    const { map, nx, ny, options, best: k } = shown;
-    const width = Math.max(240, canvas.parentElement.clientWidth - 24);
-    const height = Math.round(width * 0.75);
-    const ratio = window.devicePixelRatio || 1;
-    canvas.width = width * ratio;
-    canvas.height = height * ratio;
-    canvas.style.width = `${width}px`;
-    canvas.style.height = `${height}px`;
-    const g = canvas.getContext("2d");
-    g.setTransform(ratio, 0, 0, ratio, 0, 0);
-    const pad = { left: 56, bottom: 40, top: 8, right: 32 };
-    const w = width - pad.left - pad.right;
-    const h = height - pad.top - pad.bottom;
-    const values = map.weightedBodyAcceleration.filter(Number.isFinite);
-    const low = Math.min(...values);
-    const high = Math.max(...values);
-    const cx = (i) => pad.left + ((i + 0.5) / nx) * w;
-    const cy = (j) => pad.top + h - ((j + 0.5) / ny) * h;
-    const cells = (m, columns, rows, count) => {
-      for (let j = 0; j < count; j += 1) {
-        for (let i = 0; i < columns; i += 1) {
-          g.fillStyle = rampColour((Math.log(m.weightedBodyAcceleration[j * columns + i]) - Math.log(low)) / (Math.log(high / low) || 1));
-          g.fillRect(pad.left + (i / columns) * w, pad.top + h - ((j + 1) / rows) * h, w / columns + 0.5, h / rows + 0.5);
-        }
-      }
-    };
-    cells(map, nx, ny, ny);
-    if (growing) cells(growing, growing.x.values.length, growing.y.values.length, growing.rows);
-    const line = (field, level, colour, dash) => {
-      g.strokeStyle = colour;
-      g.lineWidth = 2;
-      g.setLineDash(dash);
-      g.beginPath();
-      for (const [[i0, j0], [i1, j1]] of contour(field, nx, ny, level)) {
-        g.moveTo(cx(i0), cy(j0));
-        g.lineTo(cx(i1), cy(j1));
-      }
-      g.stroke();
-      g.setLineDash([]);
-    };
-    line(map.wheelLiftProbability, view.maxLift / 100, cssColor("--c-w1"), []);
-    line(map.suspensionTravel, view.maxTravel / 1000, cssColor("--c-front"), [6, 4]);
-    const fg = cssColor("--fg");
-    g.fillStyle = fg;
-    g.strokeStyle = fg;
-    g.font = "12px system-ui, sans-serif";
-    g.lineWidth = 1;
-    // Round ticks (1, 2 and 5 × 10ⁿ) at their places on the log axes, a label skipped where it
-    // would run into the one before.
-    g.textAlign = "center";
-    let right = -Infinity;
-    for (const v of roundLogTicks(...axisExtent(options.x.values))) {
-      const px = pad.left + axisFraction(options.x.values, v) * w;
-      const label = formatNumber(v, 3);
-      g.beginPath();
-      g.moveTo(px, pad.top + h);
-      g.lineTo(px, pad.top + h + 4);
-      g.stroke();
-      const half = g.measureText(label).width / 2;
-      if (px - half < right + 6) continue;
-      g.fillText(label, px, height - 22);
-      right = px + half;
-    }
-    g.fillText(`${options.x.name} (${unitOf(options.x.name)})`, pad.left + w / 2, height - 6);
-    g.textAlign = "right";
-    let top = Infinity;
-    for (const v of roundLogTicks(...axisExtent(options.y.values))) {
-      const py = pad.top + h - axisFraction(options.y.values, v) * h;
-      g.beginPath();
-      g.moveTo(pad.left - 4, py);
-      g.lineTo(pad.left, py);
-      g.stroke();
-      if (py + 6 > top - 4) continue;
-      g.fillText(formatNumber(v, 3), pad.left - 6, py + 4);
-      top = py - 6;
-    }
-    g.save();
-    g.translate(12, pad.top + h / 2);
-    g.rotate(-Math.PI / 2);
-    g.textAlign = "center";
-    g.fillText(`${options.y.name} (${unitOf(options.y.name)})`, 0, 0);
-    g.restore();
-    // This car: a circle where it sits, or at the edge it lies beyond, with an arrow outwards.
-    const { fx, fy } = carPlace();
-    const clamp = (f) => Math.min(1, Math.max(0, f));
-    const [px, py] = [pad.left + clamp(fx) * w, pad.top + h - clamp(fy) * h];
-    g.lineWidth = 2;
-    g.beginPath();
-    g.arc(px, py, 7, 0, 2 * Math.PI);
-    g.stroke();
-    if (clamp(fx) !== fx || clamp(fy) !== fy) {
-      const angle = Math.atan2(-(fy - clamp(fy)), fx - clamp(fx));
-      g.beginPath();
-      g.moveTo(px + 9 * Math.cos(angle), py + 9 * Math.sin(angle));
-      g.lineTo(px + 17 * Math.cos(angle), py + 17 * Math.sin(angle));
-      g.stroke();
-    }
-    if (k >= 0) {
-      g.beginPath();
-      const [bx, by] = [cx(k % nx), cy(Math.floor(k / nx))];
-      for (let s = 0; s < 10; s += 1) {
-        const r = s % 2 ? 4 : 10;
-        const a = -Math.PI / 2 + (s * Math.PI) / 5;
-        g.lineTo(bx + r * Math.cos(a), by + r * Math.sin(a));
-      }
-      g.closePath();
-      g.fillStyle = "#ffffff";
-      g.fill();
-      g.stroke();
-    }
-    const progress = growing ? `Refining: ${growing.rows} of ${growing.y.values.length} rows of the ${growing.x.values.length} × ${growing.y.values.length} map. ` : "";
-    const [x0, x1] = [options.x.values[0], options.x.values[nx - 1]];
-    const [y0, y1] = [options.y.values[0], options.y.values[ny - 1]];
-    legend.textContent = `${progress}The map spans ${options.x.name} from ${formatNumber(x0, 4)} to ${formatNumber(x1, 4)} ${unitOf(options.x.name)} and ${options.y.name} from ${formatNumber(y0, 4)} to ${formatNumber(y1, 4)} ${unitOf(options.y.name)}, on log scales. Light is comfortable: a_w from ${sig(low, 3)} to ${sig(high, 3)} m/s². Solid line: wheel lift ${view.maxLift} % of the time; dashed: RMS suspension travel ${view.maxTravel} mm. Circle: this car${clamp(fx) !== fx || clamp(fy) !== fy ? " (off the map: the circle sits at the edge it lies beyond)" : ""}; star: the most comfortable setting within both limits.`;
-    canvas.setAttribute("aria-label", `Map of a_w over ${options.x.name} and ${options.y.name}, ${nx} by ${ny} settings`);
-  }
-
-  function drawPareto(lqr, car) {
-    const { map, front } = shown;
-    const active = lqr ? lqrParetoFront(lqr.points) : [];
-    const percentOf = (k) => map.tyreLoadRatio[k] * 100;
-    const all = Array.from(map.tyreLoadRatio.keys()).filter((k) => k % 5 === 0); // a sample, so the front stays visible
-    const own = car ? { x: car.tyreLoadRatio[0] * 100, y: car.weightedBodyAcceleration[0] } : null;
-    const mine = own && Number.isFinite(own.x) && Number.isFinite(own.y) ? [own] : [];
-    // The axes span every point drawn: the map's, this car's (on the map or not) and the LQR front's.
-    const comfort = [...map.weightedBodyAcceleration.filter(Number.isFinite), ...active.map((p) => p.aw), ...mine.map((p) => p.y)];
-    const holding = [...Array.from(map.tyreLoadRatio).filter(Number.isFinite).map((r) => r * 100), ...active.map((p) => p.tyreLoadRatio * 100), ...mine.map((p) => p.x)];
-    const [lo, hi] = [Math.min(...holding), Math.max(...holding)];
-    pareto.update({
-      data: [front.map(percentOf), front.map((k) => map.weightedBodyAcceleration[k])],
-      xRange: [lo - 0.03 * (hi - lo), hi + 0.03 * (hi - lo)],
-      yRange: [Math.min(...comfort) * 0.95, Math.max(...comfort) * 1.02],
-      overlays: [
-        { x: all.map(percentOf), y: all.map((k) => map.weightedBodyAcceleration[k]), color: "--fg-muted", label: "every setting on the map" },
-        // The front's own points over the grey ones, so that the front is never hidden under them.
-        { x: front.map(percentOf), y: front.map((k) => map.weightedBodyAcceleration[k]), color: "--c-w1", label: "Pareto front" },
-        ...(active.length ? [{ x: active.map((p) => p.tyreLoadRatio * 100), y: active.map((p) => p.aw), color: "--c-front", label: "LQR front (active, over its weights)" }] : []),
-        { x: mine.map((p) => p.x), y: mine.map((p) => p.y), color: "--c-body", label: "this car" },
-      ],
-    });
-    lqrNote.textContent = lqr?.done
-      ? `Active control: the ${active.length} LQR designs of ${lqr.points.length} (travel, tyre and force weights swept, the body's accelerations weighing 1) that no other design beats in both measures; the most comfortable reaches a_w = ${sig(active.reduce((m, p) => Math.min(m, p.aw), Infinity), 3)} m/s² where the passive map's best is ${sig(Math.min(...map.weightedBodyAcceleration.filter(Number.isFinite)), 3)} m/s². The gains feed back the car's absolute motion, so they are what an ideal actuator with every state measured could buy.`
-      : "The LQR front follows once the input settles.";
-  }
-
-  /** The edges the best lies on, in words: "the smallest k2 the map shows (k2 = 12 500 N/m)". */
-  function edgeWords(edges, x, y) {
-    const { options } = shown;
-    const side = (edge, name, value) => `${edge === "low" ? "the smallest" : "the largest"} ${name} the map shows (${amount(name, value)})`;
-    return [edges.x && side(edges.x, options.x.name, x), edges.y && side(edges.y, options.y.name, y)].filter(Boolean);
-  }
-
-  function describeBest() {
-    const { map, options, best: k, nx, ny, ready } = shown;
-    const params = ctx.params();
-    const held = Boolean(view.centre);
-    const { fx, fy } = carPlace();
-    const offMap = !(fx >= 0 && fx <= 1 && fy >= 0 && fy <= 1);
-    showIf(followButton, held);
-    showIf(heldNote, held);
-    heldNote.textContent = held
-      ? `The map is held centred on ${amount(options.x.name, view.centre[0])} and ${amount(options.y.name, view.centre[1])}: it no longer follows the car, so that its best setting stays the best once the car takes it.${offMap ? ` This car (${amount(options.x.name, params[options.x.name])}, ${amount(options.y.name, params[options.y.name])}) lies off the map.` : ""} Centre the map on this car to follow the car again.`
-      : "";
-    if (!ready) {
-      best.replaceChildren(el("p", {}, "Finding the best setting: the map is being refined."));
-      applyButton.disabled = true;
-      showIf(recentreButton, false);
-      showIf(edgeNote, false);
-      return;
-    }
-    if (k < 0) {
-      best.replaceChildren(el("p", { class: "note warning" }, "No setting on the map meets both limits: relax a limit or choose another pair of parameters."));
-      applyButton.disabled = true;
-      showIf(recentreButton, false);
-      showIf(edgeNote, false);
-      return;
-    }
-    applyButton.disabled = false;
-    const [x, y] = bestValues();
-    const taken = params[options.x.name] === applied(x) && params[options.y.name] === applied(y);
-    best.replaceChildren(el("p", {}, `Best within the limits: ${options.x.name} = ${sig(applied(x), 4)}, ${options.y.name} = ${sig(applied(y), 4)}, giving a_w = ${sig(map.weightedBodyAcceleration[k], 3)} m/s², `,
-      `RMS tyre load ${fixed(map.tyreLoadRatio[k] * 100, 1)} % of static, wheel lift ${formatNumber(map.wheelLiftProbability[k] * 100, 2)} % of the time, RMS travel ${sig(map.suspensionTravel[k] * 1000, 3)} mm.${taken ? " This car has that setting." : ""}`));
-    // On the map's edge the best is only the best of what the map shows: a better setting within
-    // the limits may lie beyond it, which a map centred on the best would show.
-    const edges = edgeWords(edgesOf(k, nx, ny), x, y);
-    showIf(edgeNote, edges.length > 0);
-    showIf(recentreButton, edges.length > 0);
-    edgeNote.textContent = edges.length
-      ? `The best lies on the map's edge: it is ${edges.join(", and ")}. A better setting within the limits may lie beyond ${edges.length > 1 ? "those edges" : "that edge"}: re-centre the map on the best setting to search further.`
-      : "";
-  }
-
   function update(results) {
-    xChoice.select.value = view.x;
-    yChoice.select.value = view.y;
-    classSelect.value = view.roadClass;
-    for (const [{ input }, key] of [[speed, "speedKmh"], [maxLift, "maxLift"], [maxTravel, "maxTravel"]]) if (document.activeElement !== input) input.value = String(view[key]);
+    controls.sync();
     const fine = results.designMap;
     const complete = fine && fine.rows === fine.y.values.length && !results.pending?.designMap;
     const map = complete ? fine : results.designCoarse;
@@ -549,9 +578,10 @@ export function mount(container, ctx) {
     root.dataset.state = ready ? "ready" : "refining";
     // While the fine map comes in, its rows are drawn over the coarse one.
     const growing = !complete && fine && fine.x.name === map.x.name && fine.y.name === map.y.name && fine.x.values[0] === map.x.values[0] && fine.y.values[0] === map.y.values[0] ? fine : null;
-    drawCarpet(growing);
-    drawPareto(results.designLqr, results.designCoarse?.car);
-    describeBest();
+    const params = ctx.params();
+    drawCarpet({ canvas, legend }, shown, { view, params, unitOf }, growing);
+    drawPareto({ pareto, lqrNote }, shown, results.designLqr, results.designCoarse?.car);
+    describeBest(parts, shown, { view, params, amount });
   }
 
   return {
