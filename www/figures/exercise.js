@@ -28,18 +28,11 @@ const HINTS = {
 /** Where a hint leads, by the panel it opens. */
 const HINT_TARGET = { derivation: "Open the derivation step", road: "Open the road-speed panel", frf: "Open the frequency response", transient: "Open the transient panel", ride: "Open the ride panel" };
 
-/** Mount the exercise panel. ctx.exercise holds the exercise; ctx.solveWith, ctx.setExerciseCar, ctx.revealPanel and ctx.loadText come from the page. */
-export function mount(container, ctx) {
-  const { model } = ctx;
-  const spec = ctx.exercise;
-  const root = el("div", { class: "exercise" });
-  container.append(root);
-  const scorm = connectScorm();
-  let acted = false; // whether the student has checked an answer or asked for a solution on this page
-  const drawn = Object.keys(spec.random).length > 0;
-  // Inside an LMS that names the learner, the car is drawn from that id: there is none to type.
-  const lmsStudent = scorm.connected ? scorm.studentId : "";
-  let student = drawn ? lmsStudent || storedStudent() : "";
+/**
+ * The attempts at an exercise, one per student: kept for the browser session (typing the same id
+ * again or reloading continues one) and in the LMS. `states` is the attempt in use, one per question.
+ */
+function attemptStore(spec, scorm) {
   const states = spec.questions.map(() => ({ right: false, revealed: false, revealedFirst: false, tries: 0 }));
   // Each attempt (this exercise, this student) is kept for the browser session: typing the same id
   // again or reloading the page continues it, so a shown solution stays shown and counted.
@@ -47,7 +40,7 @@ export function mount(container, ctx) {
   const attemptKey = (id) => `fullcar-attempt:${exerciseKey}:${id.trim().toLowerCase()}`;
 
   /** This student's attempt as it was left, or a fresh one. */
-  function loadAttempt(id) {
+  function load(id) {
     let saved = null;
     try {
       saved = JSON.parse(sessionStorage.getItem(attemptKey(id)) ?? "null");
@@ -70,7 +63,7 @@ export function mount(container, ctx) {
     });
   }
 
-  function saveAttempt() {
+  function save(student, acted) {
     try {
       sessionStorage.setItem(attemptKey(student), JSON.stringify(states));
     } catch {
@@ -78,15 +71,205 @@ export function mount(container, ctx) {
     }
     if (acted) scorm.suspend(JSON.stringify({ exercise: exerciseKey, student: student.trim(), states }));
   }
-  loadAttempt(student);
+  return { states, load, save };
+}
 
-  function storedStudent() {
-    try {
-      return sessionStorage.getItem(`fullcar-student:${spec.seed}`) ?? "";
-    } catch {
-      return "";
-    }
+/** The student id typed earlier in this browser session for this exercise. */
+function storedStudent(spec) {
+  try {
+    return sessionStorage.getItem(`fullcar-student:${spec.seed}`) ?? "";
+  } catch {
+    return "";
   }
+}
+
+/** The exercise's car, as a table of its parameters (the exercise's own marked), in `carBox`. */
+function renderCar(carBox, params, { spec, model, student, drawn }) {
+  clear(carBox);
+  if (drawn && !student) {
+    carBox.append(el("p", { class: "note" }, "Type your student id to get your car and the questions."));
+    return;
+  }
+  const own = new Set([...Object.keys(spec.random), ...Object.keys(spec.params)]);
+  // Only the parameters of this car's model: an extension's (a seat's ks, an anti-roll bar) only
+  // when the car has it, or when the exercise sets it.
+  const inPlay = (p) => own.has(p.name) || !p.inPlayWith || params[p.inPlayWith] !== 0;
+  const table = el("table", { class: "data exercise-parameters" },
+    el("caption", {}, drawn ? `The car for student ${student}` : "The car"),
+    el("thead", {}, el("tr", {}, el("th", { scope: "col" }, "Parameter"), el("th", { scope: "col" }, "Value"), el("th", { scope: "col" }, "Unit"), el("th", { scope: "col" }, "What"))),
+    el("tbody", {}, model.parameters.filter(inPlay).map((p) => el("tr", { class: own.has(p.name) ? "exercise-own" : "", dataset: { parameter: p.name } },
+      el("td", {}, symbol(p.latex)), el("td", { class: "value" }, formatNumber(params[p.name], 6)), el("td", {}, p.unit), el("td", {}, p.description)))));
+  carBox.append(el("div", { class: "table-wrap" }, table));
+}
+
+/** A question's answer field: a choice of coordinate, or text (a number, or an expression). */
+function answerField(question, index, model, itemId) {
+  if (question.kind === "dominant") {
+    return el("select", { "aria-labelledby": `${itemId}-prompt`, name: `answer-${index + 1}` },
+      el("option", { value: "" }, "choose a coordinate"), model.dofs.map((d) => el("option", { value: d.name }, `${d.plain} ${d.description}`)));
+  }
+  return el("input", { type: "text", inputmode: question.form === "symbolic" ? "text" : "decimal", autocomplete: "off", spellcheck: "false", "aria-labelledby": `${itemId}-prompt`, name: `answer-${index + 1}`, class: question.form === "symbolic" ? "exercise-expression" : "" });
+}
+
+/** A question's hint: what to do, and a button that opens the step or panel behind it (at a cost, where that panel shows the answer). */
+function hintBox(question, { spec, states, report, ctx }) {
+  const hint = el("div", { class: "exercise-hint", hidden: true }, el("p", {}, HINTS[question.kind]));
+  const target = KINDS[question.kind].hint;
+  if (target?.panel) {
+    // A panel the exercise hides that shows the answer itself is a solution seen: opening it from the
+    // hint costs every unanswered question it answers (the hint says so), as showing the solution does.
+    const costly = target.shows && !spec.panels.includes(target.panel);
+    const open = el("button", { type: "button", class: "link-button" }, HINT_TARGET[target.panel] ?? `Open ${target.panel}`);
+    open.addEventListener("click", () => {
+      if (costly) {
+        spec.questions.forEach((other, i) => {
+          const where = KINDS[other.kind].hint;
+          if (where?.panel === target.panel && where.shows && !states[i].right) states[i].revealedFirst = true;
+        });
+        report();
+      }
+      ctx.revealPanel(target.panel, target.step);
+    });
+    hint.append(open);
+    if (costly) hint.append(el("p", { class: "note" }, "That panel shows the answer: a question it answers then scores nothing."));
+  }
+  return hint;
+}
+
+/**
+ * One question: its prompt, answer field and check, the feedback, the hint and the worked solution.
+ * page: { spec, model, states, ctx, answer(question), judge(question, input), report(), act() }.
+ */
+function questionItem(question, index, page) {
+  const { spec, model, ctx, answer, judge, report } = page;
+  const state = page.states[index];
+  const itemId = `exercise-q${index + 1}`;
+  const item = el("li", { class: "exercise-question", id: itemId, dataset: { kind: question.kind } });
+  item.append(el("p", { class: "exercise-prompt", id: `${itemId}-prompt` }, questionText(question, model)));
+  const feedback = el("p", { class: "exercise-feedback", role: "status", "aria-live": "polite" });
+  const solution = el("div", { class: "exercise-solution", hidden: true });
+  const tries = el("span", { class: "exercise-tries" });
+  const field = answerField(question, index, model, itemId);
+  const unit = unitOf(question);
+  const check = el("button", { type: "button", class: "exercise-check" }, "Check");
+  const form = el("div", { class: "exercise-answer" }, field, unit && unit !== "SI" ? el("span", { class: "unit" }, unit) : null, check, tries);
+  const hint = hintBox(question, page);
+  const hintButton = el("button", { type: "button", class: "exercise-hint-button", "aria-expanded": "false" }, "Hint");
+  hintButton.addEventListener("click", () => {
+    hint.hidden = !hint.hidden;
+    hintButton.setAttribute("aria-expanded", String(!hint.hidden));
+  });
+  const solutionButton = spec.solution ? el("button", { type: "button", class: "exercise-solution-button" }, "Show the worked solution") : null;
+  solutionButton?.addEventListener("click", () => {
+    page.act();
+    showSolution();
+  });
+  item.append(form, feedback, el("div", { class: "exercise-help" }, hintButton, solutionButton), hint, solution);
+
+  function showSolution() {
+    if (!state.right && !state.revealed) state.revealedFirst = true;
+    state.revealed = true;
+    let worked;
+    try {
+      worked = answer(question);
+    } catch (error) {
+      feedback.textContent = `The solver could not compute this question for the car: ${error.message}`;
+      return;
+    }
+    clear(solution);
+    solution.append(el("h4", {}, "Worked solution"), el("ol", {}, worked.steps.map((line) => el("li", {}, line))),
+      el("p", { class: "exercise-result" }, "Answer: ", answerText(worked, question, model)));
+    solution.hidden = false;
+    if (solutionButton) solutionButton.disabled = true;
+    if (question.kind === "matrix" && question.form === "symbolic" && !worked.expression) {
+      ctx.loadText().then((text) => {
+        const symbolic = text.symbolicMatrices(ctx.params()).symbolic[question.matrix].text[worked.index[0]][worked.index[1]];
+        solution.querySelector(".exercise-result").append(` = ${symbolic}`);
+      }).catch(() => {});
+    }
+    report();
+  }
+
+  check.addEventListener("click", () => {
+    page.act();
+    let verdict;
+    try {
+      verdict = judge(question, field.value);
+    } catch (error) {
+      feedback.textContent = `The solver could not compute this question for the car: ${error.message}`;
+      feedback.dataset.verdict = "error";
+      return;
+    }
+    if (verdict.verdict !== "invalid") state.tries += 1;
+    if (verdict.verdict === "right") state.right = true;
+    if (verdict.verdict !== "invalid") page.scorm.interaction({ id: `q${index + 1}`, response: field.value, correct: verdict.verdict === "right" });
+    feedback.textContent = verdict.message;
+    // Right after the answer was shown: say why the score does not move.
+    if (verdict.verdict === "right" && state.revealedFirst) feedback.textContent += " It does not count toward your score, because the answer was shown to you (the worked solution, or a panel that gives it) before you gave it.";
+    feedback.dataset.verdict = verdict.verdict;
+    item.dataset.verdict = verdict.verdict;
+    tries.textContent = state.tries ? `${state.tries} ${state.tries === 1 ? "try" : "tries"}` : "";
+    if (!state.right && spec.tries > 0 && state.tries >= spec.tries && !state.revealed) {
+      feedback.textContent += ` After ${spec.tries} tries, here is the worked solution.`;
+      showSolution();
+    }
+    report();
+  });
+  field.addEventListener("keydown", (event) => {
+    if (event.key === "Enter") check.click();
+  });
+  // A kept attempt shows where it was left.
+  tries.textContent = state.tries ? `${state.tries} ${state.tries === 1 ? "try" : "tries"}` : "";
+  if (state.right) {
+    feedback.textContent = "Answered right earlier.";
+    feedback.dataset.verdict = "right";
+  }
+  if (state.revealed) showSolution();
+  return item;
+}
+
+/** Judge an answer with the solver, now (theCar(): the exercise's car for this student). */
+function judge(question, input, { answer, theCar, model, solveWith }) {
+  if (question.kind === "dominant") {
+    if (!input) return { verdict: "invalid", message: "Choose a coordinate." };
+    const { choice } = answer(question);
+    return input === choice ? { verdict: "right", message: "Right." } : { verdict: "wrong", message: "Not that one: compare the energy shares of the coordinates in this mode." };
+  }
+  if (question.kind === "matrix" && question.form === "symbolic") {
+    const params = theCar();
+    const names = model.parameters.map((p) => p.name);
+    const [i, j] = answer(question).index;
+    return checkExpression(input, { names, cars: probeCars(params), entryAt: (car) => solveWith(car, (c) => c.systemMatrices()[question.matrix][i][j]) });
+  }
+  const { value } = answer(question);
+  return checkNumber(input, value, { tol: question.tol, unit: unitOf(question) === "SI" ? "" : unitOf(question) });
+}
+
+/** The worked answer in words: the coordinate, or the number with its unit and expression. */
+function answerText(worked, question, model) {
+  if (question.kind === "dominant") {
+    const dof = model.dof(worked.choice);
+    return `${dof.plain}, the ${dof.description}`;
+  }
+  const unit = worked.unit && worked.unit !== "SI" ? ` ${worked.unit}` : "";
+  return `${formatNumber(worked.value, 5)}${unit}${worked.expression ? ` = ${worked.expression}` : ""}`;
+}
+
+/** Mount the exercise panel. ctx.exercise holds the exercise; ctx.solveWith, ctx.setExerciseCar, ctx.revealPanel and ctx.loadText come from the page. */
+export function mount(container, ctx) {
+  const { model } = ctx;
+  const spec = ctx.exercise;
+  const root = el("div", { class: "exercise" });
+  container.append(root);
+  const scorm = connectScorm();
+  let acted = false; // whether the student has checked an answer or asked for a solution on this page
+  const drawn = Object.keys(spec.random).length > 0;
+  // Inside an LMS that names the learner, the car is drawn from that id: there is none to type.
+  const lmsStudent = scorm.connected ? scorm.studentId : "";
+  let student = drawn ? lmsStudent || storedStudent(spec) : "";
+  const attempt = attemptStore(spec, scorm);
+  const { states } = attempt;
+  attempt.load(student);
 
   root.append(el("h3", { class: "exercise-title" }, spec.title));
   if (spec.intro) root.append(el("p", { class: "exercise-intro" }, spec.intro));
@@ -103,7 +286,7 @@ export function mount(container, ctx) {
       idInput.focus();
       return;
     }
-    if (typed.toLowerCase() !== student.trim().toLowerCase()) loadAttempt(typed); // another student: their own attempt
+    if (typed.toLowerCase() !== student.trim().toLowerCase()) attempt.load(typed); // another student: their own attempt
     student = typed;
     try {
       sessionStorage.setItem(`fullcar-student:${spec.seed}`, student);
@@ -129,25 +312,7 @@ export function mount(container, ctx) {
   function useCar() {
     const params = theCar();
     ctx.setExerciseCar(params);
-    renderCar(params);
-  }
-
-  function renderCar(params) {
-    clear(carBox);
-    if (drawn && !student) {
-      carBox.append(el("p", { class: "note" }, "Type your student id to get your car and the questions."));
-      return;
-    }
-    const own = new Set([...Object.keys(spec.random), ...Object.keys(spec.params)]);
-    // Only the parameters of this car's model: an extension's (a seat's ks, an anti-roll bar) only
-    // when the car has it, or when the exercise sets it.
-    const inPlay = (p) => own.has(p.name) || !p.inPlayWith || params[p.inPlayWith] !== 0;
-    const table = el("table", { class: "data exercise-parameters" },
-      el("caption", {}, drawn ? `The car for student ${student}` : "The car"),
-      el("thead", {}, el("tr", {}, el("th", { scope: "col" }, "Parameter"), el("th", { scope: "col" }, "Value"), el("th", { scope: "col" }, "Unit"), el("th", { scope: "col" }, "What"))),
-      el("tbody", {}, model.parameters.filter(inPlay).map((p) => el("tr", { class: own.has(p.name) ? "exercise-own" : "", dataset: { parameter: p.name } },
-        el("td", {}, symbol(p.latex)), el("td", { class: "value" }, formatNumber(params[p.name], 6)), el("td", {}, p.unit), el("td", {}, p.description)))));
-    carBox.append(el("div", { class: "table-wrap" }, table));
+    renderCar(carBox, params, { spec, model, student, drawn });
   }
 
   function report() {
@@ -155,7 +320,7 @@ export function mount(container, ctx) {
     score.textContent = `Score: ${result.right} of ${result.total} right (${result.score} %)${result.done ? ` — finished, ${result.status === "passed" ? "passed" : "not passed"}` : ""}.`;
     // The LMS hears of this attempt only once the student has done something in it (a check, a
     // solution asked for): opening the exercise again does not report a fresh 0.
-    saveAttempt(); // before the report, whose commit then keeps the attempt in the LMS too
+    attempt.save(student, acted); // before the report, whose commit then keeps the attempt in the LMS too
     if (acted) scorm.report({ score: result.score, status: result.status });
   }
 
@@ -164,158 +329,26 @@ export function mount(container, ctx) {
     return answerOf(question, { params: theCar(), model, solve: ctx.solveWith });
   }
 
+  const page = {
+    spec, model, states, ctx, scorm, answer, report,
+    judge: (question, input) => judge(question, input, { answer, theCar, model, solveWith: ctx.solveWith }),
+    act: () => { acted = true; },
+  };
+
   function renderQuestions() {
     clear(list);
     if (drawn && !student) {
       score.textContent = "";
       return;
     }
-    spec.questions.forEach((question, index) => list.append(questionItem(question, index)));
+    spec.questions.forEach((question, index) => list.append(questionItem(question, index, page)));
     report();
-  }
-
-  function questionItem(question, index) {
-    const state = states[index];
-    const itemId = `exercise-q${index + 1}`;
-    const item = el("li", { class: "exercise-question", id: itemId, dataset: { kind: question.kind } });
-    item.append(el("p", { class: "exercise-prompt", id: `${itemId}-prompt` }, questionText(question, model)));
-    const feedback = el("p", { class: "exercise-feedback", role: "status", "aria-live": "polite" });
-    const solution = el("div", { class: "exercise-solution", hidden: true });
-    const tries = el("span", { class: "exercise-tries" });
-    let field;
-    if (question.kind === "dominant") {
-      field = el("select", { "aria-labelledby": `${itemId}-prompt`, name: `answer-${index + 1}` },
-        el("option", { value: "" }, "choose a coordinate"), model.dofs.map((d) => el("option", { value: d.name }, `${d.plain} ${d.description}`)));
-    } else {
-      field = el("input", { type: "text", inputmode: question.form === "symbolic" ? "text" : "decimal", autocomplete: "off", spellcheck: "false", "aria-labelledby": `${itemId}-prompt`, name: `answer-${index + 1}`, class: question.form === "symbolic" ? "exercise-expression" : "" });
-    }
-    const unit = unitOf(question);
-    const check = el("button", { type: "button", class: "exercise-check" }, "Check");
-    const form = el("div", { class: "exercise-answer" }, field, unit && unit !== "SI" ? el("span", { class: "unit" }, unit) : null, check, tries);
-    const hint = el("div", { class: "exercise-hint", hidden: true }, el("p", {}, HINTS[question.kind]));
-    const target = KINDS[question.kind].hint;
-    if (target?.panel) {
-      // A panel the exercise hides that shows the answer itself is a solution seen: opening it from the
-      // hint costs every unanswered question it answers (the hint says so), as showing the solution does.
-      const costly = target.shows && !spec.panels.includes(target.panel);
-      const open = el("button", { type: "button", class: "link-button" }, HINT_TARGET[target.panel] ?? `Open ${target.panel}`);
-      open.addEventListener("click", () => {
-        if (costly) {
-          spec.questions.forEach((other, i) => {
-            const where = KINDS[other.kind].hint;
-            if (where?.panel === target.panel && where.shows && !states[i].right) states[i].revealedFirst = true;
-          });
-          report();
-        }
-        ctx.revealPanel(target.panel, target.step);
-      });
-      hint.append(open);
-      if (costly) hint.append(el("p", { class: "note" }, "That panel shows the answer: a question it answers then scores nothing."));
-    }
-    const hintButton = el("button", { type: "button", class: "exercise-hint-button", "aria-expanded": "false" }, "Hint");
-    hintButton.addEventListener("click", () => {
-      hint.hidden = !hint.hidden;
-      hintButton.setAttribute("aria-expanded", String(!hint.hidden));
-    });
-    const solutionButton = spec.solution ? el("button", { type: "button", class: "exercise-solution-button" }, "Show the worked solution") : null;
-    solutionButton?.addEventListener("click", () => {
-      acted = true;
-      showSolution();
-    });
-    item.append(form, feedback, el("div", { class: "exercise-help" }, hintButton, solutionButton), hint, solution);
-
-    function showSolution() {
-      if (!state.right && !state.revealed) state.revealedFirst = true;
-      state.revealed = true;
-      let worked;
-      try {
-        worked = answer(question);
-      } catch (error) {
-        feedback.textContent = `The solver could not compute this question for the car: ${error.message}`;
-        return;
-      }
-      clear(solution);
-      solution.append(el("h4", {}, "Worked solution"), el("ol", {}, worked.steps.map((line) => el("li", {}, line))),
-        el("p", { class: "exercise-result" }, "Answer: ", answerText(worked, question)));
-      solution.hidden = false;
-      if (solutionButton) solutionButton.disabled = true;
-      if (question.kind === "matrix" && question.form === "symbolic" && !worked.expression) {
-        ctx.loadText().then((text) => {
-          const symbolic = text.symbolicMatrices(ctx.params()).symbolic[question.matrix].text[worked.index[0]][worked.index[1]];
-          solution.querySelector(".exercise-result").append(` = ${symbolic}`);
-        }).catch(() => {});
-      }
-      report();
-    }
-
-    check.addEventListener("click", () => {
-      acted = true;
-      let verdict;
-      try {
-        verdict = judge(question, field.value);
-      } catch (error) {
-        feedback.textContent = `The solver could not compute this question for the car: ${error.message}`;
-        feedback.dataset.verdict = "error";
-        return;
-      }
-      if (verdict.verdict !== "invalid") state.tries += 1;
-      if (verdict.verdict === "right") state.right = true;
-      if (verdict.verdict !== "invalid") scorm.interaction({ id: `q${index + 1}`, response: field.value, correct: verdict.verdict === "right" });
-      feedback.textContent = verdict.message;
-      // Right after the answer was shown: say why the score does not move.
-      if (verdict.verdict === "right" && state.revealedFirst) feedback.textContent += " It does not count toward your score, because the answer was shown to you (the worked solution, or a panel that gives it) before you gave it.";
-      feedback.dataset.verdict = verdict.verdict;
-      item.dataset.verdict = verdict.verdict;
-      tries.textContent = state.tries ? `${state.tries} ${state.tries === 1 ? "try" : "tries"}` : "";
-      if (!state.right && spec.tries > 0 && state.tries >= spec.tries && !state.revealed) {
-        feedback.textContent += ` After ${spec.tries} tries, here is the worked solution.`;
-        showSolution();
-      }
-      report();
-    });
-    field.addEventListener("keydown", (event) => {
-      if (event.key === "Enter") check.click();
-    });
-    // A kept attempt shows where it was left.
-    tries.textContent = state.tries ? `${state.tries} ${state.tries === 1 ? "try" : "tries"}` : "";
-    if (state.right) {
-      feedback.textContent = "Answered right earlier.";
-      feedback.dataset.verdict = "right";
-    }
-    if (state.revealed) showSolution();
-    return item;
-  }
-
-  /** Judge an answer with the solver, now. */
-  function judge(question, input) {
-    if (question.kind === "dominant") {
-      if (!input) return { verdict: "invalid", message: "Choose a coordinate." };
-      const { choice } = answer(question);
-      return input === choice ? { verdict: "right", message: "Right." } : { verdict: "wrong", message: "Not that one: compare the energy shares of the coordinates in this mode." };
-    }
-    if (question.kind === "matrix" && question.form === "symbolic") {
-      const params = theCar();
-      const names = model.parameters.map((p) => p.name);
-      const [i, j] = answer(question).index;
-      return checkExpression(input, { names, cars: probeCars(params), entryAt: (car) => ctx.solveWith(car, (c) => c.systemMatrices()[question.matrix][i][j]) });
-    }
-    const { value } = answer(question);
-    return checkNumber(input, value, { tol: question.tol, unit: unitOf(question) === "SI" ? "" : unitOf(question) });
-  }
-
-  function answerText(worked, question) {
-    if (question.kind === "dominant") {
-      const dof = model.dof(worked.choice);
-      return `${dof.plain}, the ${dof.description}`;
-    }
-    const unit = worked.unit && worked.unit !== "SI" ? ` ${worked.unit}` : "";
-    return `${formatNumber(worked.value, 5)}${unit}${worked.expression ? ` = ${worked.expression}` : ""}`;
   }
 
   const onLeave = () => scorm.finish();
   addEventListener("pagehide", onLeave);
   if (!drawn || student) useCar();
-  else renderCar(null);
+  else renderCar(carBox, null, { spec, model, student, drawn });
   renderQuestions();
 
   return {
