@@ -240,7 +240,7 @@ pub fn road_speed(value: &Value) -> Result<RoadSpeedOptions, ModelError> {
     let f = Fields::new(value, "", &["wavelength", "speedsMps", "amplitude", "tracks", "control"])?;
     let wavelength = f.number("wavelength")?;
     let amplitude = f.optional_number("amplitude")?.unwrap_or(0.01);
-    let tracks = [Tracks::InPhase, Tracks::AntiPhase, Tracks::RightOnly][f.choice("tracks", &["inPhase", "antiPhase", "rightOnly"])?.unwrap_or(0)];
+    let tracks = [Tracks::InPhase, Tracks::AntiPhase, Tracks::RightOnly][f.choice("tracks", &frf::TRACK_PATTERNS)?.unwrap_or(0)];
     let speeds_mps = numbers(f.get("speedsMps"), "speedsMps", frf::MAX_FREQUENCIES, "speeds")?;
     Ok(RoadSpeedOptions { wavelength, speeds_mps, amplitude, tracks })
 }
@@ -273,7 +273,7 @@ fn coherence(value: &Value, path: &str) -> Result<Coherence, ModelError> {
 /// `tracks: "independent" | "identical" | "coherent"` with, for coherent tracks only, an optional
 /// `coherence`; `path` is the object's own path ("" or "road").
 fn tracks(f: &Fields) -> Result<TrackModel, ModelError> {
-    let model = f.choice("tracks", &["independent", "identical", "coherent"])?.unwrap_or(0);
+    let model = f.choice("tracks", &crate::inputs::road::TRACK_MODELS)?.unwrap_or(0);
     let given = f.get("coherence");
     if model != 2 && !given.is_absent() {
         return Err(ModelError::option(f.path("coherence"), "given", "no coherence unless tracks is \"coherent\""));
@@ -340,7 +340,10 @@ pub fn ride_map(value: &Value) -> Result<(RoadSpectrum, MapAxis, MapAxis, Band),
     Ok((road, map_axis(f.get("x"), "x")?, map_axis(f.get("y"), "y")?, band(&f)?))
 }
 
-const SIGNAL_KINDS: &str = "one of step, pulse, halfSine, harmonic, impulse";
+/// "one of step, pulse, …": the kinds `wheels` takes, from the signal table.
+fn signal_kinds() -> String {
+    format!("one of {}", crate::inputs::signals::SIGNAL_KINDS.iter().map(|k| k.kind).collect::<Vec<_>>().join(", "))
+}
 
 /// One signal object at `path`, by its `kind`, validated.
 fn signal(value: &Value, path: &str) -> Result<Signal, ModelError> {
@@ -350,20 +353,15 @@ fn signal(value: &Value, path: &str) -> Result<Signal, ModelError> {
     };
     let kind = match kind {
         Value::Text(s) => s.as_str(),
-        v if v.is_absent() => return Err(ModelError::option(join(path, "kind"), "missing", SIGNAL_KINDS)),
+        v if v.is_absent() => return Err(ModelError::option(join(path, "kind"), "missing", signal_kinds())),
         v => return Err(ModelError::option(join(path, "kind"), v.describe(), "a string")),
     };
-    let keys: &[&str] = match kind {
-        "step" => &["kind", "height", "delay"],
-        "pulse" | "halfSine" => &["kind", "height", "duration", "delay"],
-        "harmonic" => &["kind", "amplitude", "frequencyHz", "phaseDeg", "delay"],
-        "impulse" => &["kind", "velocity", "width", "delay"],
-        other => {
-            let short: String = other.chars().take(40).collect();
-            return Err(ModelError::option(join(path, "kind"), crate::error::quoted(&short), SIGNAL_KINDS));
-        }
+    let Some(spec) = crate::inputs::signals::signal_kind(kind) else {
+        let short: String = kind.chars().take(40).collect();
+        return Err(ModelError::option(join(path, "kind"), crate::error::quoted(&short), signal_kinds()));
     };
-    let f = Fields::new(value, path, keys)?;
+    let keys: Vec<&str> = std::iter::once("kind").chain(spec.fields.iter().map(|field| field.key)).collect();
+    let f = Fields::new(value, path, &keys)?;
     let delay = f.optional_number("delay")?.unwrap_or(0.0);
     let signal = match kind {
         "step" => Signal::Step { height: f.number("height")?, delay },
@@ -437,8 +435,8 @@ fn road(value: &Value, system: &System, duration: f64) -> Result<WheelSignals, M
     match kind {
         Value::Text(k) if k == "bump" => {
             let f = Fields::new(value, "road", &["kind", "length", "height", "speed", "sides", "shape", "start"])?;
-            let sides = [Sides::Both, Sides::Right, Sides::Left][f.choice("sides", &["both", "right", "left"])?.unwrap_or(0)];
-            let shape = [BumpShape::HalfSine, BumpShape::Pulse][f.choice("shape", &["halfSine", "pulse"])?.unwrap_or(0)];
+            let sides = [Sides::Both, Sides::Right, Sides::Left][f.choice("sides", &crate::inputs::signals::BUMP_SIDES)?.unwrap_or(0)];
+            let shape = [BumpShape::HalfSine, BumpShape::Pulse][f.choice("shape", &crate::inputs::signals::BUMP_SHAPES)?.unwrap_or(0)];
             let start = f.optional_number("start")?.unwrap_or(0.0);
             crate::inputs::road_events::bump(f.number("length")?, f.number("height")?, f.number("speed")?, sides, shape, start, wheelbase)
         }

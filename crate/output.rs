@@ -94,6 +94,7 @@ pub fn forced_shape(r: &ForcedShape) -> Out<'_> {
         field("frequencyHz", Out::Number(r.frequency_hz)),
         field("amplitude", series(&r.amplitude)),
         field("phaseDeg", series(&r.phase_deg)),
+        field("nondimensional", series(&r.nondimensional)),
         field("unbounded", Out::Flag(r.unbounded)),
     ])
 }

@@ -302,6 +302,9 @@ pub fn frequency_response(system: &System, frequencies_hz: &[f64], wheels: &Whee
 
 /// The wheel phases of a sinusoidal road of wavelength L (eq. 21: f = V/L): the rear wheels meet
 /// the same crest (L1 + L2)/V later, a phase lag of 360°·(L1 + L2)/L whatever the speed.
+/// The names of the sinusoidal road's track patterns as `tracks` takes them, in `Tracks`'s order.
+pub const TRACK_PATTERNS: [&str; 3] = ["inPhase", "antiPhase", "rightOnly"];
+
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Tracks {
     /// Left and right tracks identical: bounce and pitch only.
@@ -350,6 +353,8 @@ pub struct ForcedShape {
     pub amplitude: Vec<f64>,
     /// Phase of each coordinate relative to the sine input, degrees.
     pub phase_deg: Vec<f64>,
+    /// Nondimensional amplitude of each coordinate (eq. 24): x/ym, λ·L2/ym, B·γ/ym.
+    pub nondimensional: Vec<f64>,
     /// True at an undamped resonance (the amplitudes are then +∞).
     pub unbounded: bool,
 }
@@ -360,7 +365,7 @@ pub fn forced_shape(system: &System, frequency_hz: f64, wheels: &WheelHarmonics)
         return Err(ModelError::option("frequencyHz", frequency_hz, format!("a frequency from 0 to {} Hz", crate::numfmt::number(MAX_FREQUENCY_HZ))));
     }
     let r = frequency_response(system, &[frequency_hz], wheels)?;
-    Ok(ForcedShape { frequency_hz, amplitude: r.magnitude.iter().map(|m| m[0]).collect(), phase_deg: r.phase_deg.iter().map(|p| p[0]).collect(), unbounded: !r.unbounded.is_empty() })
+    Ok(ForcedShape { frequency_hz, amplitude: r.magnitude.iter().map(|m| m[0]).collect(), phase_deg: r.phase_deg.iter().map(|p| p[0]).collect(), nondimensional: r.amplitude.iter().map(|a| a[0]).collect(), unbounded: !r.unbounded.is_empty() })
 }
 
 /// A sinusoidal road of one wavelength crossed at a range of speeds.

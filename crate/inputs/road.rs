@@ -169,6 +169,9 @@ impl RoadProfile {
     }
 }
 
+/// The names of the track models as `tracks` takes them, in `TrackModel`'s order.
+pub const TRACK_MODELS: [&str; 3] = ["independent", "identical", "coherent"];
+
 /// How the left and right tracks of a road relate.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum TrackModel {

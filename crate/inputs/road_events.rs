@@ -37,7 +37,7 @@ pub fn iso8608(class: &str, speed: f64, seed: f64, tracks: TrackModel, wheelbase
         return Err(ModelError::option("road.roadClass", crate::error::quoted(&short), "one letter A..H"));
     };
     let gd0 = class_gd0(letter)?;
-    if !(speed > 0.0 && speed <= 200.0) {
+    if !(speed > 0.0 && speed <= crate::inputs::signals::MAX_SPEED) {
         return Err(ModelError::option("road.speed", speed, "a speed > 0 and ≤ 200 m/s"));
     }
     if !((0.0..=9.007_199_254_740_991e15).contains(&seed) && seed.fract() == 0.0) {
@@ -74,7 +74,7 @@ pub fn profile(distance: &[f64], left: &[f64], right: Option<&[f64]>, speed: f64
         tracks.push(("right", right));
     }
     profile::validate("road", distance, &tracks)?;
-    if !(speed.is_finite() && speed > 0.0 && speed <= 200.0) {
+    if !(speed.is_finite() && speed > 0.0 && speed <= crate::inputs::signals::MAX_SPEED) {
         return Err(ModelError::option("road.speed", speed, "a speed > 0 and ≤ 200 m/s"));
     }
     if !(start.is_finite() && start.abs() <= MAX_SIGNAL_TIME) {

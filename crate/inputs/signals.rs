@@ -12,6 +12,77 @@ pub const MAX_SIGNAL_TIME: f64 = 1.0e6;
 /// Largest displacement height accepted, m.
 pub const MAX_HEIGHT: f64 = 10.0;
 
+/// The fastest road speed accepted, m/s (720 km/h).
+pub const MAX_SPEED: f64 = 200.0;
+
+/// One number of a signal kind: its key in the options, its label, unit and the value a new
+/// signal of that kind starts from.
+#[derive(Debug, Clone, Copy, serde::Serialize)]
+pub struct SignalField {
+    /// Its key in a signal object ("height", "frequencyHz").
+    pub key: &'static str,
+    /// Its name in words ("height", "frequency").
+    pub label: &'static str,
+    /// Its unit ("m", "s", "Hz", "°", "m/s").
+    pub unit: &'static str,
+    /// The value a new signal of this kind starts from.
+    pub default: f64,
+    /// Whether it may be left out (it then takes 0).
+    pub optional: bool,
+}
+
+/// One kind of wheel signal, as `wheels` takes it: `{ kind, …fields }`.
+#[derive(Debug, Clone, Copy, serde::Serialize)]
+pub struct SignalKind {
+    /// Its `kind` ("step", "halfSine", …).
+    pub kind: &'static str,
+    /// What y(t) is, in words.
+    pub description: &'static str,
+    /// Its numbers, in the order a link lists them.
+    pub fields: &'static [SignalField],
+}
+
+const fn field(key: &'static str, label: &'static str, unit: &'static str, default: f64, optional: bool) -> SignalField {
+    SignalField { key, label, unit, default, optional }
+}
+
+/// Every signal kind with its fields: the one list the options reader and `modelInfo()` share.
+/// The starting values are the paper's pulse (0.1 m for 0.05 s) and its impulse (500 m/s), a 5 cm
+/// step or hump and a 1 cm sine near the body's bounce frequency.
+pub const SIGNAL_KINDS: [SignalKind; 5] = [
+    SignalKind { kind: "step", description: "y = h from the delay on", fields: &[field("height", "height", "m", 0.05, false), field("delay", "delay", "s", 0.0, true)] },
+    SignalKind {
+        kind: "pulse",
+        description: "y = h for a duration from the delay on",
+        fields: &[field("height", "height", "m", 0.1, false), field("duration", "duration", "s", 0.05, false), field("delay", "delay", "s", 0.0, true)],
+    },
+    SignalKind {
+        kind: "halfSine",
+        description: "y = h·sin(π(t − delay)/duration) for a duration from the delay on",
+        fields: &[field("height", "height", "m", 0.05, false), field("duration", "duration", "s", 0.1, false), field("delay", "delay", "s", 0.0, true)],
+    },
+    SignalKind {
+        kind: "harmonic",
+        description: "y = a·sin(2πf(t − delay) + φ) from the delay on",
+        fields: &[field("amplitude", "amplitude", "m", 0.01, false), field("frequencyHz", "frequency", "Hz", 1.8, false), field("phaseDeg", "phase", "°", 0.0, true), field("delay", "delay", "s", 0.0, true)],
+    },
+    SignalKind {
+        kind: "impulse",
+        description: "a road velocity v fed to the tyre damper for a short width while y stays 0 (the paper's ẏ1(0) = 500 m/s)",
+        fields: &[field("velocity", "velocity", "m/s", 500.0, false), field("width", "width", "s", 0.001, false), field("delay", "delay", "s", 0.0, true)],
+    },
+];
+
+/// The signal kind of that name, if there is one.
+pub fn signal_kind(kind: &str) -> Option<&'static SignalKind> {
+    SIGNAL_KINDS.iter().find(|k| k.kind == kind)
+}
+
+/// The sides a bump can be met by, as `road.sides` takes them, in `Sides`'s order.
+pub const BUMP_SIDES: [&str; 3] = ["both", "right", "left"];
+/// The shapes of a bump, as `road.shape` takes them, in `BumpShape`'s order.
+pub const BUMP_SHAPES: [&str; 2] = ["halfSine", "pulse"];
+
 /// One input signal y(t) of a wheel.
 #[derive(Debug, Clone)]
 pub enum Signal {
@@ -213,7 +284,7 @@ impl Signal {
                 time("delay", delay, false)
             }
             Signal::Road { speed, offset, .. } => {
-                if !(speed.is_finite() && speed > 0.0 && speed <= 200.0) {
+                if !(speed.is_finite() && speed > 0.0 && speed <= MAX_SPEED) {
                     return Err(ModelError::option(format!("{path}.speed"), speed, "a speed > 0 and ≤ 200 m/s"));
                 }
                 if !offset.is_finite() {
@@ -280,7 +351,7 @@ pub fn bump(length: f64, height: f64, speed: f64, sides: Sides, shape: BumpShape
     if !(height.is_finite() && height.abs() <= 1.0 && height != 0.0) {
         return Err(ModelError::option("road.height", height, "a non-zero height from −1 to 1 m (negative: a pothole)"));
     }
-    if !(speed.is_finite() && speed >= 0.01 && speed <= 200.0) {
+    if !(speed.is_finite() && speed >= 0.01 && speed <= MAX_SPEED) {
         return Err(ModelError::option("road.speed", speed, "a speed from 0.01 to 200 m/s"));
     }
     let duration = length / speed;

@@ -34,6 +34,14 @@ pub struct DofInfo {
     /// Present only with its extension (the seat's xs with ms > 0); the car's `structure()` says
     /// which coordinates it has.
     pub optional: bool,
+    /// The body it moves ("front axle", "body", "driver's seat").
+    pub body: &'static str,
+    /// What that body is in the car: "axle", "body" or "seat".
+    pub role: &'static str,
+    /// For an axle's coordinate, which axle: "front" or "rear".
+    pub axle: Option<&'static str>,
+    /// The parameter that is its inertia ("m1", "I4").
+    pub inertia: &'static str,
 }
 
 /// One wheel (road input).
@@ -54,6 +62,18 @@ pub struct InputInfo {
     pub side: &'static str,
     /// "FR", "FL", "RR", "RL".
     pub short: &'static str,
+    /// The parameter of the tyre spring under it ("k1").
+    pub tyre_spring: &'static str,
+    /// The parameter of the tyre damping under it ("c1").
+    pub tyre_damper: &'static str,
+    /// The parameter of the suspension spring above it ("k2" front, "k3" rear).
+    pub spring: &'static str,
+    /// The parameter of the suspension damper above it ("c2" front, "c3" rear).
+    pub damper: &'static str,
+    /// The parameter that is its distance along the car from G3 ("L1" ahead, "L2" behind).
+    pub axle_distance: &'static str,
+    /// The parameter that is its distance across the car from the centre line ("B").
+    pub half_track: &'static str,
 }
 
 /// One group of coordinates that the paper's car decouples.
@@ -133,6 +153,12 @@ pub struct RoadInfo {
     pub band: [f64; 2],
     /// The names `tracks` takes.
     pub track_models: [&'static str; 3],
+    /// The track patterns of a sinusoidal road, as `roadSpeedResponse`'s `tracks` takes them.
+    pub track_patterns: [&'static str; 3],
+    /// The sides a bump can be met by, as a bump's `sides` takes them.
+    pub bump_sides: [&'static str; 3],
+    /// The shapes of a bump, as a bump's `shape` takes them.
+    pub bump_shapes: [&'static str; 2],
     /// The coherence presets, classes A–E.
     pub coherence_presets: Vec<CoherencePreset>,
     /// The preset coherent tracks take without `coherence`.
@@ -167,6 +193,48 @@ pub struct ModelInfo {
     pub matrices: [super::MatrixInfo; 6],
     /// The actuators of a controlled car, one per corner: `{ name, latex, plain, corner }`.
     pub actuators: Vec<ActuatorInfo>,
+    /// The kinds of wheel signal with their fields, units and starting values.
+    pub signals: [crate::inputs::signals::SignalKind; 5],
+    /// Which parameter switches which extension on (the rule `Extensions::of` evaluates).
+    pub extensions: [super::ExtensionSwitch; 6],
+    /// The ranges the page's fields keep to.
+    pub ranges: Ranges,
+}
+
+/// One range a field of the page keeps to.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct Range {
+    /// Smallest value.
+    pub min: f64,
+    /// Largest value.
+    pub max: f64,
+    /// Its unit.
+    pub unit: &'static str,
+}
+
+/// The ranges the page's fields keep to, each inside what the solver accepts.
+#[derive(Debug, Clone, Copy, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct Ranges {
+    /// A driving speed, km/h: 1 km/h up to 700 km/h, below the solver's 200 m/s (720 km/h).
+    pub speed_kmh: Range,
+    /// The highest frequency of the frequency response's plot, Hz: well past the paper's highest
+    /// mode (18.9 Hz), and the solver takes up to 10 kHz.
+    pub plot_frequency_hz: Range,
+}
+
+/// The ranges the page's fields keep to.
+pub const RANGES: Ranges = Ranges {
+    speed_kmh: Range { min: 1.0, max: 700.0, unit: "km/h" },
+    plot_frequency_hz: Range { min: 1.0, max: 200.0, unit: "Hz" },
+};
+
+/// The parameter that a position is (`L1`, or `−L2` for a point behind G3), if it is one.
+fn parameter_of(position: &super::symbolic::Poly) -> Option<&'static str> {
+    params::PARAMETER_NAMES.iter().copied().find(|&name| {
+        let p = super::symbolic::Poly::param(name);
+        *position == p || *position == -&p
+    })
 }
 
 /// One actuator of a controlled car.
@@ -204,11 +272,41 @@ pub fn model_info() -> ModelInfo {
             motion: c.motion.name(),
             group: group_of(i),
             optional: i >= super::PAPER_DOF,
+            body: model.bodies[c.body].name,
+            role: model.bodies[c.body].role.name(),
+            axle: model.bodies[c.body].role.axle().map(super::Axle::name),
+            inertia: c.inertia,
         })
         .collect();
+    // Each wheel's springs and dampers, and where it stands, from the model's elements and points.
+    let element = |r: usize, kind: super::ElementKind, tyre: bool| {
+        model
+            .elements
+            .iter()
+            .find(|e| e.kind == kind && if tyre { e.lower == super::points::road(r) } else { e.upper == super::points::body_corner(r) })
+            .map_or("", |e| e.coefficient)
+    };
     let inputs = WHEELS
         .iter()
-        .map(|w| InputInfo { name: w.name, latex: w.latex, plain: w.plain, corner: w.corner, axle: w.axle.name(), side: w.side.name(), short: w.short })
+        .enumerate()
+        .map(|(r, w)| {
+            let road = &model.points[super::points::road(r)];
+            InputInfo {
+                name: w.name,
+                latex: w.latex,
+                plain: w.plain,
+                corner: w.corner,
+                axle: w.axle.name(),
+                side: w.side.name(),
+                short: w.short,
+                tyre_spring: element(r, super::ElementKind::Spring, true),
+                tyre_damper: element(r, super::ElementKind::Damper, true),
+                spring: element(r, super::ElementKind::Spring, false),
+                damper: element(r, super::ElementKind::Damper, false),
+                axle_distance: parameter_of(&road.along).unwrap_or(""),
+                half_track: parameter_of(&road.lateral).unwrap_or(""),
+            }
+        })
         .collect();
     let groups = groups
         .iter()
@@ -233,7 +331,10 @@ pub fn model_info() -> ModelInfo {
             n0: crate::inputs::road::N0,
             waviness: crate::inputs::road::WAVINESS,
             band: [crate::inputs::road::BAND.0, crate::inputs::road::BAND.1],
-            track_models: ["independent", "identical", "coherent"],
+            track_models: crate::inputs::road::TRACK_MODELS,
+            track_patterns: crate::analysis::frf::TRACK_PATTERNS,
+            bump_sides: crate::inputs::signals::BUMP_SIDES,
+            bump_shapes: crate::inputs::signals::BUMP_SHAPES,
             coherence_presets: crate::inputs::road::COHERENCE_PRESETS
                 .iter()
                 .filter_map(|&(class, _, _)| crate::inputs::road::Coherence::preset(class).map(|c| CoherencePreset { class: class.to_string(), omega_p: c.omega_p, p: c.p, a: c.a, w: c.w }))
@@ -243,6 +344,9 @@ pub fn model_info() -> ModelInfo {
         },
         matrices: super::MATRICES,
         actuators: (0..4).map(|a| ActuatorInfo { name: super::ACTUATOR_NAMES[a], latex: super::ACTUATOR_LATEX[a], plain: super::ACTUATOR_PLAIN[a], corner: super::CORNER_NAMES[a] }).collect(),
+        signals: crate::inputs::signals::SIGNAL_KINDS,
+        extensions: super::EXTENSION_SWITCHES,
+        ranges: RANGES,
     }
 }
 
@@ -365,6 +469,87 @@ mod tests {
         assert_eq!(shorts, ["FR", "FL", "RR", "RL"]);
         assert_eq!(info.dofs[3].unit, "rad");
         assert_eq!(info.dofs[0].unit, "m");
+    }
+
+    #[test]
+    fn the_coordinates_are_the_papers_in_its_order_on_its_bodies() {
+        // Domain brief: x1, x2, x3, λ, γ1, γ2, γ (the paper's X1..X7); x1, γ1 the front axle, x2, γ2 the
+        // rear axle, x3, λ, γ the body; I1, I2 the axles' roll, I3 the body's roll, I4 its pitch.
+        let info = model_info();
+        let facts: Vec<(&str, &str, Option<&str>, &str, &str)> = info.dofs.iter().map(|d| (d.name, d.role, d.axle, d.motion, d.inertia)).collect();
+        assert_eq!(
+            facts,
+            [
+                ("x1", "axle", Some("front"), "bounce", "m1"),
+                ("x2", "axle", Some("rear"), "bounce", "m2"),
+                ("x3", "body", None, "bounce", "m3"),
+                ("lambda", "body", None, "pitch", "I4"),
+                ("gamma1", "axle", Some("front"), "roll", "I1"),
+                ("gamma2", "axle", Some("rear"), "roll", "I2"),
+                ("gamma", "body", None, "roll", "I3"),
+                ("xs", "seat", None, "bounce", "ms"),
+            ]
+        );
+        assert_eq!(info.dofs.iter().map(|d| d.body).collect::<Vec<_>>(), ["front axle", "rear axle", "body", "body", "front axle", "rear axle", "body", "driver's seat"]);
+    }
+
+    #[test]
+    fn the_wheels_are_the_papers_with_their_springs_dampers_and_positions() {
+        // Domain brief: y1 front right, y2 front left, y3 rear right, y4 rear left; every tyre k1, c1;
+        // front corners k2, c2 and rear corners k3, c3; G3 L1 behind the front axle and L2 ahead of
+        // the rear one; tyres and springs at ±B.
+        let wheels: Vec<(&str, &str, &str, &str, &str, &str, &str, &str, &str)> =
+            model_info().inputs.iter().map(|w| (w.name, w.axle, w.side, w.tyre_spring, w.tyre_damper, w.spring, w.damper, w.axle_distance, w.half_track)).collect();
+        assert_eq!(
+            wheels,
+            [
+                ("y1", "front", "right", "k1", "c1", "k2", "c2", "L1", "B"),
+                ("y2", "front", "left", "k1", "c1", "k2", "c2", "L1", "B"),
+                ("y3", "rear", "right", "k1", "c1", "k3", "c3", "L2", "B"),
+                ("y4", "rear", "left", "k1", "c1", "k3", "c3", "L2", "B"),
+            ]
+        );
+    }
+
+    #[test]
+    fn the_extension_rule_switches_each_part_on_by_its_parameter() {
+        use crate::model::{params::Parameters, Extensions};
+        let switches: Vec<(&str, &str, Option<&str>)> = model_info().extensions.iter().map(|x| (x.name, x.parameter, x.requires)).collect();
+        assert_eq!(switches, [("frontBar", "kr1", None), ("rearBar", "kr2", None), ("offset", "e", None), ("seat", "ms", None), ("seatAhead", "ls", Some("seat")), ("seatAside", "bs", Some("seat"))]);
+        // The paper's car has none; a negative offset is an offset; the seat's position counts only with
+        // the seat (the defaults put it 0.3 m ahead of G3 and 0.35 m to its left).
+        let of = |p: Parameters| Extensions::of(&p);
+        assert!(of(Parameters::default()).is_none());
+        assert_eq!(of(Parameters { e: -0.05, ..Parameters::default() }), Extensions { offset: true, ..Default::default() });
+        assert_eq!(of(Parameters { kr2: 1.0, ..Parameters::default() }), Extensions { rear_bar: true, ..Default::default() });
+        let seated = Extensions { seat: true, seat_ahead: true, seat_aside: true, ..Default::default() };
+        assert_eq!(of(Parameters { ms: 80.0, ..Parameters::default() }), seated);
+        assert_eq!(of(Parameters { ms: 80.0, bs: 0.0, ..Parameters::default() }), Extensions { seat_aside: false, ..seated });
+    }
+
+    #[test]
+    fn the_signal_kinds_carry_the_papers_cases_and_si_units() {
+        let kinds = model_info().signals;
+        let field = |kind: &str, key: &str| *kinds.iter().find(|k| k.kind == kind).unwrap().fields.iter().find(|f| f.key == key).unwrap();
+        // Domain brief: the pulse y1(0) = 0.1 m and the impulse ẏ1(0) = 500 m/s.
+        assert_eq!((field("pulse", "height").default, field("pulse", "height").unit), (0.1, "m"));
+        assert_eq!((field("impulse", "velocity").default, field("impulse", "velocity").unit), (500.0, "m/s"));
+        assert_eq!(field("harmonic", "frequencyHz").unit, "Hz");
+        assert_eq!(field("harmonic", "phaseDeg").unit, "°");
+        for kind in &kinds {
+            assert!(kind.fields.iter().any(|f| f.key == "delay" && f.unit == "s" && f.optional), "{} has an optional delay in s", kind.kind);
+        }
+    }
+
+    #[test]
+    fn the_pages_ranges_lie_inside_what_the_solver_accepts() {
+        let ranges = model_info().ranges;
+        // 3.6 km/h per m/s.
+        assert!(ranges.speed_kmh.max / 3.6 <= crate::inputs::signals::MAX_SPEED);
+        assert!(crate::inputs::road_events::iso8608("C", ranges.speed_kmh.max / 3.6, 1.0, crate::inputs::road::TrackModel::Independent, 3.5, 1.5).is_ok());
+        assert!(crate::inputs::road_events::iso8608("C", ranges.speed_kmh.min / 3.6, 1.0, crate::inputs::road::TrackModel::Independent, 3.5, 1.5).is_ok());
+        // The plot reaches past the paper's highest natural frequency, 18.904 Hz.
+        assert!(ranges.plot_frequency_hz.max > 18.904 && ranges.plot_frequency_hz.max <= crate::analysis::frf::MAX_FREQUENCY_HZ);
     }
 
     #[test]

@@ -212,6 +212,36 @@ pub fn group_name(coordinates: &[Coordinate], indices: &[usize]) -> String {
     }
 }
 
+/// What a rigid body is in the car: one of the axles, the body itself, or the driver's seat.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BodyRole {
+    /// A rigid axle with its wheels and tyres (m1 front, m2 rear).
+    Axle(Axle),
+    /// The body m3: chassis, engine, body and passengers.
+    Body,
+    /// The driver's seat with the driver (ms).
+    Seat,
+}
+
+impl BodyRole {
+    /// "axle", "body" or "seat".
+    pub fn name(self) -> &'static str {
+        match self {
+            BodyRole::Axle(_) => "axle",
+            BodyRole::Body => "body",
+            BodyRole::Seat => "seat",
+        }
+    }
+
+    /// The axle, for an axle.
+    pub fn axle(self) -> Option<Axle> {
+        match self {
+            BodyRole::Axle(axle) => Some(axle),
+            _ => None,
+        }
+    }
+}
+
 /// A rigid body of the model.
 #[derive(Debug, Clone)]
 pub struct Body {
@@ -219,6 +249,8 @@ pub struct Body {
     pub name: &'static str,
     /// Centre-of-mass label in the paper.
     pub centre: &'static str,
+    /// What it is in the car.
+    pub role: BodyRole,
 }
 
 /// A linear form in the coordinates and road inputs with polynomial coefficients:
@@ -408,6 +440,44 @@ fn p(name: &str) -> Poly {
     Poly::param(name)
 }
 
+/// When a parameter's value switches an extension on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "camelCase")]
+pub enum SwitchWhen {
+    /// Any value but zero (either sign).
+    NonZero,
+    /// A value above zero.
+    Positive,
+}
+
+/// The rule that brings one extension into the model: its parameter's value, and the extension
+/// it needs as well (the seat's position only matters with the seat).
+#[derive(Debug, Clone, Copy, serde::Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct ExtensionSwitch {
+    /// The extension's name ("frontBar", "seat", …), as `Extensions`'s field in camelCase.
+    pub name: &'static str,
+    /// The parameter that switches it.
+    pub parameter: &'static str,
+    /// The values of that parameter that switch it on.
+    pub when: SwitchWhen,
+    /// The extension it needs as well, if any.
+    pub requires: Option<&'static str>,
+    /// What it adds to the model, in a few words.
+    pub adds: &'static str,
+}
+
+/// The one rule of which parameter switches which extension on, in the order of `Extensions`'s
+/// fields (and of the bits of `Extensions::index`); `Extensions::of` evaluates it.
+pub const EXTENSION_SWITCHES: [ExtensionSwitch; 6] = [
+    ExtensionSwitch { name: "frontBar", parameter: "kr1", when: SwitchWhen::NonZero, requires: None, adds: "a front anti-roll bar" },
+    ExtensionSwitch { name: "rearBar", parameter: "kr2", when: SwitchWhen::NonZero, requires: None, adds: "a rear anti-roll bar" },
+    ExtensionSwitch { name: "offset", parameter: "e", when: SwitchWhen::NonZero, requires: None, adds: "the body's mass centre off the centre line" },
+    ExtensionSwitch { name: "seat", parameter: "ms", when: SwitchWhen::Positive, requires: None, adds: "the driver's seat, an eighth coordinate" },
+    ExtensionSwitch { name: "seatAhead", parameter: "ls", when: SwitchWhen::NonZero, requires: Some("seat"), adds: "the seat ahead of or behind G3" },
+    ExtensionSwitch { name: "seatAside", parameter: "bs", when: SwitchWhen::NonZero, requires: Some("seat"), adds: "the seat to one side of G3" },
+];
+
 /// Which of the model's extensions a car has: each is present where its parameter is not zero,
 /// so that with every extension at zero the model is exactly the paper's.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -432,8 +502,19 @@ impl Extensions {
 
     /// The extensions a car's parameters switch on.
     pub fn of(p: &params::Parameters) -> Self {
-        let seat = p.ms > 0.0;
-        Extensions { front_bar: p.kr1 != 0.0, rear_bar: p.kr2 != 0.0, offset: p.e != 0.0, seat, seat_ahead: seat && p.ls != 0.0, seat_aside: seat && p.bs != 0.0 }
+        let mut on = [false; EXTENSION_SWITCHES.len()];
+        for (i, switch) in EXTENSION_SWITCHES.iter().enumerate() {
+            let value = p.get(switch.parameter).unwrap_or(0.0);
+            let switched = match switch.when {
+                SwitchWhen::NonZero => value != 0.0,
+                SwitchWhen::Positive => value > 0.0,
+            };
+            // A required extension comes earlier in the table, so its bit is already known.
+            let required = switch.requires.is_none_or(|name| EXTENSION_SWITCHES.iter().position(|s| s.name == name).is_some_and(|j| on[j]));
+            on[i] = switched && required;
+        }
+        let [front_bar, rear_bar, offset, seat, seat_ahead, seat_aside] = on;
+        Extensions { front_bar, rear_bar, offset, seat, seat_ahead, seat_aside }
     }
 
     /// A distinct index below `COUNT`, for caching each set's model.
@@ -461,10 +542,10 @@ pub fn full_car() -> Model {
 pub fn full_car_with(extensions: Extensions) -> Model {
     use ElementKind::{Damper, Spring};
     let bodies = vec![
-        Body { name: "front axle", centre: "G_1" },
-        Body { name: "rear axle", centre: "G_2" },
-        Body { name: "body", centre: "G_3" },
-        Body { name: "driver's seat", centre: "G_s" },
+        Body { name: "front axle", centre: "G_1", role: BodyRole::Axle(Axle::Front) },
+        Body { name: "rear axle", centre: "G_2", role: BodyRole::Axle(Axle::Rear) },
+        Body { name: "body", centre: "G_3", role: BodyRole::Body },
+        Body { name: "driver's seat", centre: "G_s", role: BodyRole::Seat },
     ];
     let coordinates = vec![
         coordinate("x1", "x_1", 0, Motion::Bounce, "m1", "front axle bounce", ["x₁", "x̃₁", "\\tilde{x}_1"]),
