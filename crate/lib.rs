@@ -24,6 +24,7 @@ pub mod options;
 pub mod output;
 pub mod spectrum;
 pub mod text;
+pub mod weighting;
 
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;

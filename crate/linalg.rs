@@ -1,7 +1,9 @@
 //! The small linear algebra the analyses share: a complex Gaussian elimination for the frequency
 //! response and the damped modes' Newton polish, the companion matrix of a quadratic eigenproblem
-//! for the state space, and a sort for the short lists of modes and roots.
+//! for the state space, the matrix exponential (the exact method's step and the weighting filters'
+//! discretisation), and a sort for the short lists of modes and roots.
 
+use crate::error::ModelError;
 use nalgebra::{Complex, DMatrix};
 
 type C64 = Complex<f64>;
@@ -121,6 +123,35 @@ pub fn sort_small<T>(v: &mut [T], key: &dyn Fn(&T) -> f64) {
             v.swap(j, j - 1);
             j -= 1;
         }
+    }
+}
+
+/// The matrix exponential by scaling and squaring with a degree-18 Taylor polynomial after
+/// scaling the 1-norm below 1/4 (truncation error below 1e-28 relative before squaring).
+pub fn expm(a: &DMatrix<f64>) -> Result<DMatrix<f64>, ModelError> {
+    let n = a.nrows();
+    let norm = (0..n).map(|j| a.column(j).iter().map(|v| v.abs()).sum::<f64>()).fold(0.0, f64::max);
+    if !norm.is_finite() {
+        return Err(ModelError::numerical("matrix exponential", "the matrix has non-finite entries"));
+    }
+    let squarings = if norm > 0.25 { (norm / 0.25).log2().ceil() as i32 } else { 0 };
+    if squarings > 200 {
+        return Err(ModelError::numerical("matrix exponential", format!("the step is too long for the model's time scales (‖A·h‖₁ = {})", crate::numfmt::exponential(norm, 3))));
+    }
+    let scaled = a / 2f64.powi(squarings);
+    let mut result = DMatrix::<f64>::identity(n, n);
+    let mut term = DMatrix::<f64>::identity(n, n);
+    for k in 1..=18 {
+        term = &term * &scaled / k as f64;
+        result += &term;
+    }
+    for _ in 0..squarings {
+        result = &result * &result;
+    }
+    if result.iter().all(|v| v.is_finite()) {
+        Ok(result)
+    } else {
+        Err(ModelError::numerical("matrix exponential", "the result overflowed"))
     }
 }
 

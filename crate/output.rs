@@ -677,3 +677,29 @@ impl Serialize for ReducedSet<'_> {
         map.end()
     }
 }
+
+// ---------------------------------------------------------------------------------------------
+// The numbers the text quotes, computed here so that the text runs no analysis of its own.
+
+/// The paper's car's answers that the errata on section 4 quote: its fundamental mode's x1/x3, and
+/// the peaks of its frequency response over 0.01–4 Hz to a 0.01 m sinusoidal road at y1. NaN
+/// where an analysis fails (it does not for the paper's car). Computed once.
+pub fn paper_findings() -> crate::text::derivation::Findings {
+    static FINDINGS: std::sync::OnceLock<crate::text::derivation::Findings> = std::sync::OnceLock::new();
+    *FINDINGS.get_or_init(compute_paper_findings)
+}
+
+fn compute_paper_findings() -> crate::text::derivation::Findings {
+    use crate::text::derivation::Findings;
+    let Ok(system) = System::new(&crate::model::params::Parameters::default()) else { return Findings::UNKNOWN };
+    let mode = crate::analysis::modal::natural_modes(&system).ok().and_then(|m| m.into_iter().next());
+    let frequencies: Vec<f64> = (1..=400).map(|i| i as f64 * 0.01).collect();
+    let wheels = [Some(crate::analysis::frf::Harmonic { amplitude: 0.01, phase_deg: 0.0 }), None, None, None];
+    let response = crate::analysis::frf::frequency_response(&system, &frequencies, &wheels).ok();
+    let peak = |i: usize| response.as_ref().map_or(f64::NAN, |r| r.amplitude[i].iter().fold(0.0, |m: f64, &a| if a > m { a } else { m }));
+    Findings {
+        mode_axle_to_body: mode.map_or(f64::NAN, |m| m.shape[0] / m.shape[2]),
+        peak_axle_to_body: peak(0) / peak(2),
+        peak_pitch_to_body: peak(3) / peak(2),
+    }
+}

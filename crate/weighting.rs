@@ -246,7 +246,7 @@ fn step_and_ramp(a: &DMatrix<f64>, b: &[f64], tau: f64) -> Result<(Vec<f64>, Vec
         e[(r, n)] = br * tau;
     }
     e[(n, n + 1)] = 1.0;
-    let x = crate::analysis::statespace::expm(&e)?;
+    let x = crate::linalg::expm(&e)?;
     Ok(((0..n).map(|r| x[(r, n)]).collect(), (0..n).map(|r| tau * x[(r, n + 1)]).collect()))
 }
 
@@ -271,7 +271,7 @@ impl Filter {
             e[(r, n)] = filter.b[r] * step;
         }
         e[(n, n + 1)] = 1.0;
-        let x = crate::analysis::statespace::expm(&e)?;
+        let x = crate::linalg::expm(&e)?;
         for r in 0..n {
             for k in 0..n {
                 filter.phi[r][k] = x[(r, k)];
@@ -420,13 +420,34 @@ pub fn running_rms(a: &[f64], dt: f64, tau: f64) -> Vec<f64> {
 /// The running RMS's time constant for the MTVV, s (ISO 2631-1, 6.3.1: τ = 1 s).
 pub const RUNNING_RMS_SECONDS: f64 = 1.0;
 
+/// ISO 2631-1 annex C: the comfort band(s) of a weighted RMS acceleration (the bands overlap).
+pub fn comfort_band(a: f64) -> String {
+    const BANDS: [(f64, f64, &str); 6] = [
+        (0.0, 0.315, "not uncomfortable"),
+        (0.315, 0.63, "a little uncomfortable"),
+        (0.5, 1.0, "fairly uncomfortable"),
+        (0.8, 1.6, "uncomfortable"),
+        (1.25, 2.5, "very uncomfortable"),
+        (2.0, f64::INFINITY, "extremely uncomfortable"),
+    ];
+    let names: Vec<&str> = BANDS.iter().filter(|(lo, hi, _)| a >= *lo && a < *hi).map(|b| b.2).collect();
+    names.join(" to ")
+}
+
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn comfort_bands_follow_annex_c() {
+        assert_eq!(comfort_band(0.2), "not uncomfortable");
+        assert_eq!(comfort_band(0.55), "a little uncomfortable to fairly uncomfortable");
+        assert_eq!(comfort_band(3.0), "extremely uncomfortable");
+    }
+
     use super::*;
 
     /// The standard's numbers, read from the independent reference `tests/reference/weighting.py`.
     fn reference(key: &str) -> Vec<Vec<f64>> {
-        let text = include_str!("../../tests/reference/weighting.txt");
+        let text = include_str!("../tests/reference/weighting.txt");
         let prefix = format!("{key} ");
         text.lines().filter_map(|l| l.strip_prefix(prefix.as_str())).map(|rest| rest.split(' ').map(|v| v.parse().unwrap_or_else(|_| panic!("{key}: {v}"))).collect()).collect()
     }

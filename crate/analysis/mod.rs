@@ -11,4 +11,5 @@ pub mod modal;
 pub mod reduced;
 pub mod spectral;
 pub mod statespace;
+pub mod statics;
 pub mod transient;

@@ -10,8 +10,9 @@ use crate::analysis::control::{Control, Feedback, Kinematics};
 use crate::analysis::frf::{MAX_FREQUENCIES, MAX_FREQUENCY_HZ};
 use crate::error::ModelError;
 use crate::inputs::road::N0;
-use crate::measures::ride::{comfort_band, point_row, static_tyre_loads};
-use crate::measures::weighting::Weighting;
+use crate::analysis::statics::static_tyre_loads;
+use crate::weighting::comfort_band;
+use crate::weighting::Weighting;
 use crate::model::assembly::System;
 use crate::model::params::Parameters;
 use crate::model::{points, MAX_DOF, DOF_NAMES, INPUTS};
@@ -182,8 +183,8 @@ struct Outputs {
 
 impl Outputs {
     fn new(system: System) -> Outputs {
-        let corner = std::array::from_fn(|r| point_row(&system, points::body_corner(r)));
-        let axle = std::array::from_fn(|r| point_row(&system, points::axle_end(r)));
+        let corner = std::array::from_fn(|r| system.point_row(points::body_corner(r)));
+        let axle = std::array::from_fn(|r| system.point_row(points::axle_end(r)));
         Outputs { system, corner, axle }
     }
 

@@ -91,34 +91,7 @@ pub fn discretise(model: &GroupModel, h: f64) -> Result<Discretised, ModelError>
     Ok(Discretised { phi, gamma0: integral - &gamma1, gamma1, gamma_velocity })
 }
 
-/// The matrix exponential by scaling and squaring with a degree-18 Taylor polynomial after
-/// scaling the 1-norm below 1/4 (truncation error below 1e-28 relative before squaring).
-pub fn expm(a: &DMatrix<f64>) -> Result<DMatrix<f64>, ModelError> {
-    let n = a.nrows();
-    let norm = (0..n).map(|j| a.column(j).iter().map(|v| v.abs()).sum::<f64>()).fold(0.0, f64::max);
-    if !norm.is_finite() {
-        return Err(ModelError::numerical("matrix exponential", "the matrix has non-finite entries"));
-    }
-    let squarings = if norm > 0.25 { (norm / 0.25).log2().ceil() as i32 } else { 0 };
-    if squarings > 200 {
-        return Err(ModelError::numerical("matrix exponential", format!("the step is too long for the model's time scales (‖A·h‖₁ = {})", crate::numfmt::exponential(norm, 3))));
-    }
-    let scaled = a / 2f64.powi(squarings);
-    let mut result = DMatrix::<f64>::identity(n, n);
-    let mut term = DMatrix::<f64>::identity(n, n);
-    for k in 1..=18 {
-        term = &term * &scaled / k as f64;
-        result += &term;
-    }
-    for _ in 0..squarings {
-        result = &result * &result;
-    }
-    if result.iter().all(|v| v.is_finite()) {
-        Ok(result)
-    } else {
-        Err(ModelError::numerical("matrix exponential", "the result overflowed"))
-    }
-}
+pub use crate::linalg::expm;
 
 /// The free passive car's energy E = ½qᵀKq + ½vᵀMv as a quadratic form ½zᵀPz, P = blockdiag(K, M).
 pub fn energy_norm(stiffness: &DMatrix<f64>, mass: &DMatrix<f64>) -> DMatrix<f64> {

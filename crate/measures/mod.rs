@@ -8,4 +8,3 @@ pub mod record;
 pub mod ride;
 pub mod road_rating;
 pub mod vibration;
-pub mod weighting;

@@ -5,8 +5,7 @@
 
 use crate::analysis::spectral::{self, Band, RoadSpectrum, TrackModel, BODY_ACCELERATION};
 use crate::error::ModelError;
-use crate::measures::ride::comfort_band;
-use crate::measures::weighting::{self, peak, rms, running_rms, vibration_dose_value, Filter, Hold, Weighting, RUNNING_RMS_SECONDS};
+use crate::weighting::{self, comfort_band, peak, rms, running_rms, vibration_dose_value, Filter, Hold, Weighting, RUNNING_RMS_SECONDS};
 use crate::model::assembly::System;
 use crate::spectrum::welch;
 use crate::numfmt;

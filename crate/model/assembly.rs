@@ -221,6 +221,46 @@ pub type Mat7 = SMatrix<f64, MAX_DOF, MAX_DOF>;
 /// The input matrices, MAX_DOF × 4, likewise padded.
 pub type Mat7x4 = SMatrix<f64, MAX_DOF, INPUTS>;
 
+/// The rows of the corners and the axle ends, and Bu, of a car.
+#[derive(Debug, Clone, Copy)]
+pub struct Kinematics {
+    /// z_i = corner[i]·q, the body corner above wheel i.
+    pub corner: [[f64; MAX_DOF]; INPUTS],
+    /// u_i = axle[i]·q, the axle end above wheel i.
+    pub axle: [[f64; MAX_DOF]; INPUTS],
+    /// Bu's column i = corner[i] − axle[i]: the actuator's extension s_i = z_i − u_i.
+    pub bu: [[f64; MAX_DOF]; INPUTS],
+}
+
+impl Kinematics {
+    /// The car's corner and axle-end rows.
+    pub fn of(system: &System) -> Kinematics {
+        let corner = std::array::from_fn(|r| system.point_row(crate::model::points::body_corner(r)));
+        let axle = std::array::from_fn(|r| system.point_row(crate::model::points::axle_end(r)));
+        let bu = std::array::from_fn(|r: usize| std::array::from_fn(|i| corner[r][i] - axle[r][i]));
+        Kinematics { corner, axle, bu }
+    }
+}
+
+/// The actuators' linear feedback F = −Gq q − Gv q̇ with their kinematics: designed by the
+/// controllers (`crate::analysis::control`), carried by the closed-loop car (`System::with_feedback`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Feedback {
+    /// Bu's columns, one per actuator (corner, in wheel order y1…y4), over the coordinates.
+    pub bu: [[f64; MAX_DOF]; INPUTS],
+    /// Gq: each actuator's row over the displacements.
+    pub gain_q: [[f64; MAX_DOF]; INPUTS],
+    /// Gv: each actuator's row over the velocities.
+    pub gain_v: [[f64; MAX_DOF]; INPUTS],
+}
+
+impl Feedback {
+    /// The actuators' forces at one state, N.
+    pub fn forces(&self, q: &[f64], v: &[f64]) -> [f64; INPUTS] {
+        std::array::from_fn(|a| -(0..q.len()).map(|i| self.gain_q[a][i] * q[i] + self.gain_v[a][i] * v[i]).sum::<f64>())
+    }
+}
+
 /// The numeric system for one parameter set.
 #[derive(Debug, Clone)]
 pub struct System {
@@ -240,7 +280,7 @@ pub struct System {
     /// The damping of the equations of motion: C, plus Bu·Gv where actuators feed back the velocities.
     pub loop_damping: Mat7,
     /// The actuators' linear feedback F = −Gq q − Gv q̇, where the car is controlled.
-    pub feedback: Option<Box<crate::analysis::control::Feedback>>,
+    pub feedback: Option<Box<Feedback>>,
     /// The decoupled groups (coordinate indices) of the equations of motion.
     pub groups: Vec<Vec<usize>>,
     /// The parameters it was built from.
@@ -303,7 +343,7 @@ impl System {
     /// its equations of motion gain Bu·Gq and Bu·Gv (Bu's column i the corner's kinematic row
     /// minus the axle end's), and its groups are those of the closed loop. The passive matrices,
     /// which the modes and energies read, stay as they are.
-    pub fn with_feedback(&self, feedback: crate::analysis::control::Feedback) -> System {
+    pub fn with_feedback(&self, feedback: Feedback) -> System {
         let n = self.n();
         let bu = feedback.bu;
         let mut added_stiffness = Mat7::zeros();

@@ -265,29 +265,23 @@ const PRINTED: [&str; PAPER_DOF] = [
     "I_{4}\\ddot{\\lambda} - (2k_{2}L_{1})x_{1} + (2k_{3}L_{2})x_{2} + 2(k_{2}L_{1} - k_{3}L_{2})x_{3} - (2k_{2}L_{1}^{2} +)\\lambda - (2c_{2}L_{1})\\dot{x}_{1} + (2c_{3}L_{2})\\dot{x}_{2} - (2c_{2}L_{1} - c_{3}L_{2})\\dot{x}_{3} + 2(c_{2}L_{1}^{2} + c_{3}L_{2}^{2})\\dot{\\lambda} = 0",
 ];
 
-/// The numbers behind the errata on the paper's section 4 findings, computed for its car.
-struct Findings {
-    mode_axle_to_body: f64,
-    tyre_to_spring: f64,
-    peak_axle_to_body: f64,
-    peak_pitch_to_body: f64,
+/// The numbers behind the errata on the paper's section 4 findings, computed for the paper's car
+/// by the caller (the modal analysis and the frequency response), so that the text runs no analysis
+/// of its own. A number that could not be computed is NaN and reads as such.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Findings {
+    /// x1/x3 in the fundamental (lowest) natural mode's shape.
+    pub mode_axle_to_body: f64,
+    /// The peak x1 amplitude over the peak x3 amplitude, both over 0.01–4 Hz, for a sinusoidal
+    /// road at the front right wheel (y1).
+    pub peak_axle_to_body: f64,
+    /// The peak λ amplitude (rad) over the peak x3 amplitude (m) of the same response.
+    pub peak_pitch_to_body: f64,
 }
 
-fn findings() -> Findings {
-    let p = Parameters::default();
-    let fallback = Findings { mode_axle_to_body: f64::NAN, tyre_to_spring: p.k1 / p.k2, peak_axle_to_body: f64::NAN, peak_pitch_to_body: f64::NAN };
-    let Ok(system) = crate::model::assembly::System::new(&p) else { return fallback };
-    let Some(mode) = crate::analysis::modal::natural_modes(&system).ok().and_then(|m| m.into_iter().next()) else { return fallback };
-    let frequencies: Vec<f64> = (1..=400).map(|i| i as f64 * 0.01).collect();
-    let wheels = [Some(crate::analysis::frf::Harmonic { amplitude: 0.01, phase_deg: 0.0 }), None, None, None];
-    let Ok(r) = crate::analysis::frf::frequency_response(&system, &frequencies, &wheels) else { return fallback };
-    let peak = |i: usize| r.amplitude[i].iter().fold(0.0, |m: f64, &a| if a > m { a } else { m });
-    Findings {
-        mode_axle_to_body: mode.shape[0] / mode.shape[2],
-        tyre_to_spring: p.k1 / p.k2,
-        peak_axle_to_body: peak(0) / peak(2),
-        peak_pitch_to_body: peak(3) / peak(2),
-    }
+impl Findings {
+    /// No numbers: every ratio NaN.
+    pub const UNKNOWN: Findings = Findings { mode_axle_to_body: f64::NAN, peak_axle_to_body: f64::NAN, peak_pitch_to_body: f64::NAN };
 }
 
 /// The paper's printed eqs. (18) and (19), with their misprints.
@@ -307,10 +301,10 @@ fn erratum_note(errata: &[Erratum], label: &str) -> Option<ErratumNote> {
 }
 
 /// Every difference between the paper's print and the derivation, with the derived fragment
-/// generated from the assembled matrices.
-pub fn errata() -> Vec<Erratum> {
+/// generated from the assembled matrices and the section 4 claims read against `findings`.
+pub fn errata(findings: &Findings) -> Vec<Erratum> {
     let mut all = equation_errata();
-    all.extend(section_errata());
+    all.extend(section_errata(findings));
     all
 }
 
@@ -410,8 +404,9 @@ fn equation_errata() -> Vec<Erratum> {
 }
 
 /// The differences in eqs. (22), (23) and in section 4's claims, checked against this model's answers.
-fn section_errata() -> Vec<Erratum> {
-    let findings = findings();
+fn section_errata(findings: &Findings) -> Vec<Erratum> {
+    let paper = Parameters::default();
+    let tyre_to_spring = paper.k1 / paper.k2;
     vec![
         Erratum {
             equation: "(22), (23)",
@@ -425,7 +420,7 @@ fn section_errata() -> Vec<Erratum> {
             printed: "\\tilde{x}_1 \\approx \\tilde{x}_3 \\text{ at resonance}",
             derived: format!("\\tilde{{x}}_1 \\approx {}\\,\\tilde{{x}}_3 \\text{{ in the fundamental mode}}", fixed(findings.mode_axle_to_body, 2)),
             kind: "notReproduced",
-            note: format!("Not reproduced. With the paper's own matrices the fundamental mode moves the front axle {} times as much as the body (the tyre, {} times stiffer than the spring, compresses little), and the computed frequency response to the front right wheel gives a peak x̃₁ of {} times the peak x̃₃ with this project's damping. The figure is missing from the text, so the claim cannot be checked against it.", fixed(findings.mode_axle_to_body, 2), fixed(findings.tyre_to_spring, 0), fixed(findings.peak_axle_to_body, 2)),
+            note: format!("Not reproduced. With the paper's own matrices the fundamental mode moves the front axle {} times as much as the body (the tyre, {} times stiffer than the spring, compresses little), and the computed frequency response to the front right wheel gives a peak x̃₁ of {} times the peak x̃₃ with this project's damping. The figure is missing from the text, so the claim cannot be checked against it.", fixed(findings.mode_axle_to_body, 2), fixed(tyre_to_spring, 0), fixed(findings.peak_axle_to_body, 2)),
         },
         Erratum {
             equation: "Section 4, Fig. 4(e)",
@@ -453,12 +448,13 @@ fn coordinate_vector(model: &Model) -> String {
 }
 
 /// The derivation for the given parameters: the symbolic text is that of the model with the
-/// extensions the parameters switch on, and the numbers enter only the numeric forms.
-pub fn derivation(p: &Parameters) -> Derivation {
+/// extensions the parameters switch on, and the numbers enter only the numeric forms; the errata
+/// read section 4's claims against `findings` (the paper's car's, the same for every car).
+pub fn derivation(p: &Parameters, findings: &Findings) -> Derivation {
     static TEMPLATES: [std::sync::OnceLock<Derivation>; Extensions::COUNT] = [const { std::sync::OnceLock::new() }; Extensions::COUNT];
     let extensions = Extensions::of(p);
-    let template = TEMPLATES[extensions.index()].get_or_init(|| build(p, Mode { symbolic: true, numeric: false }));
-    let numbers = build(p, Mode { symbolic: false, numeric: true });
+    let template = TEMPLATES[extensions.index()].get_or_init(|| build(p, Mode { symbolic: true, numeric: false }, findings));
+    let numbers = build(p, Mode { symbolic: false, numeric: true }, findings);
     let mut out = template.clone();
     for (step, numeric_step) in out.steps.iter_mut().zip(numbers.steps) {
         for (e, n) in step.equations.iter_mut().zip(numeric_step.equations) {
@@ -524,8 +520,8 @@ impl Context<'_> {
     }
 }
 
-fn build(p: &Parameters, mode: Mode) -> Derivation {
-    let errata = if mode.symbolic { errata() } else { Vec::new() };
+fn build(p: &Parameters, mode: Mode, findings: &Findings) -> Derivation {
+    let errata = if mode.symbolic { errata(findings) } else { Vec::new() };
     let extensions = Extensions::of(p);
     let c = Context { p, values: p.values(), mode, extensions, model: model_for(extensions), s: symbolic_for(extensions), errata };
     let steps = vec![coordinates_step(&c), points_step(&c), deflections_step(&c), energies_step(&c), lagrange_step(&c), matrix_step(&c), groups_step(&c), eigenproblem_step(&c), actuators_step(&c)];
@@ -913,7 +909,7 @@ mod tests {
 
     #[test]
     fn every_erratum_differs_from_its_derivation_and_the_known_ones_are_found() {
-        let list = errata();
+        let list = errata(&crate::output::paper_findings());
         for e in &list {
             assert_ne!(e.printed.replace(['{', '}'], ""), e.derived.replace(['{', '}'], ""), "{}", e.equation);
         }
@@ -937,7 +933,7 @@ mod tests {
     #[test]
     fn derivation_has_the_eight_steps_and_all_seven_equations() {
         // The paper's eight steps, then the actuators of the control panel.
-        let d = derivation(&Parameters::default());
+        let d = derivation(&Parameters::default(), &Findings::UNKNOWN);
         assert_eq!(d.steps.len(), 9);
         assert_eq!(d.steps[8].id, "actuators");
         let labels: Vec<&str> = d.steps[4].equations.iter().map(|e| e.label.as_str()).filter(|l| !l.is_empty()).collect();
@@ -954,15 +950,15 @@ mod tests {
         let s = crate::model::assembly::full_car_symbolic();
         let column: Vec<String> = s.actuators.iter().map(|row| row[0].text()).collect();
         assert_eq!(column, ["-1", "0", "1", "L1", "B", "0", "-B"]);
-        let step = derivation(&Parameters::default()).steps.into_iter().find(|s| s.id == "actuators").unwrap();
+        let step = derivation(&Parameters::default(), &Findings::UNKNOWN).steps.into_iter().find(|s| s.id == "actuators").unwrap();
         let bu = step.equations.iter().find(|e| e.id == "Bu").unwrap();
         assert!(bu.latex.starts_with("B_u = \\begin{bmatrix} -1 & -1 & 0 & 0"), "{}", bu.latex);
     }
 
     #[test]
     fn numbers_follow_the_car_and_the_symbols_do_not() {
-        let a = derivation(&Parameters::default());
-        let b = derivation(&Parameters { k2: 60_000.0, ..Parameters::default() });
+        let a = derivation(&Parameters::default(), &Findings::UNKNOWN);
+        let b = derivation(&Parameters { k2: 60_000.0, ..Parameters::default() }, &Findings::UNKNOWN);
         let eq1 = |d: &Derivation| d.steps[4].equations.iter().find(|e| e.label == "(1)").unwrap().clone();
         assert_eq!(eq1(&a).latex, eq1(&b).latex);
         // 2k2 = 1.2e5 couples x1 to x3 in the numeric form of eq. (1).
@@ -976,7 +972,7 @@ mod tests {
         // tests/reference/fullcar_extended.py derives every coefficient from the energies; each
         // equation written from those coefficients must read exactly as the derivation's.
         let p = Parameters { kr1: 20_000.0, kr2: 10_000.0, e: 0.1, ms: 80.0, ks: 40_000.0, cs: 800.0, ls: 0.3, bs: 0.35, ..Parameters::default() };
-        let d = derivation(&p);
+        let d = derivation(&p, &Findings::UNKNOWN);
         let lagrange = d.steps.iter().find(|s| s.id == "lagrange").unwrap();
         let n = 8;
         let reference = |key: &str, columns: usize| -> PolyMatrix { (0..n).map(|i| (0..columns).map(|j| crate::model::reference::term(key, i, j).0).collect()).collect() };

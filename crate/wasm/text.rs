@@ -18,13 +18,13 @@ pub fn symbolic_matrices(params: JsValue) -> JsResult {
 /// The derivation of the equations of motion, step by step, with the paper's errata.
 #[wasm_bindgen]
 pub fn derivation(params: JsValue) -> JsResult {
-    to_js(&crate::text::derivation::derivation(&parameters(&params)?))
+    to_js(&crate::text::derivation::derivation(&parameters(&params)?, &crate::output::paper_findings()))
 }
 
 /// Every difference found between the paper's printed equations and the derivation.
 #[wasm_bindgen]
 pub fn errata() -> JsResult {
-    to_js(&crate::text::derivation::errata())
+    to_js(&crate::text::derivation::errata(&crate::output::paper_findings()))
 }
 
 

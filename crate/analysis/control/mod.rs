@@ -21,52 +21,14 @@ mod reference;
 
 use crate::error::ModelError;
 use crate::model::assembly::System;
-use crate::model::{points, INPUTS, MAX_DOF};
+use crate::model::{INPUTS, MAX_DOF};
 
+pub use crate::model::assembly::{Feedback, Kinematics};
 pub use lqr::{LqrDesign, LqrWeights};
 
 /// The largest gain or damping coefficient a controller accepts, N·s/m: a hundred times the
 /// stiffest damper of a road car, still finite in every product the analyses form.
 pub const MAX_GAIN: f64 = 1.0e6;
-
-/// The actuators' linear feedback F = −Gq q − Gv q̇ with their kinematics.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Feedback {
-    /// Bu's columns, one per actuator (corner, in wheel order y1…y4), over the coordinates.
-    pub bu: [[f64; MAX_DOF]; INPUTS],
-    /// Gq: each actuator's row over the displacements.
-    pub gain_q: [[f64; MAX_DOF]; INPUTS],
-    /// Gv: each actuator's row over the velocities.
-    pub gain_v: [[f64; MAX_DOF]; INPUTS],
-}
-
-impl Feedback {
-    /// The actuators' forces at one state, N.
-    pub fn forces(&self, q: &[f64], v: &[f64]) -> [f64; INPUTS] {
-        std::array::from_fn(|a| -(0..q.len()).map(|i| self.gain_q[a][i] * q[i] + self.gain_v[a][i] * v[i]).sum::<f64>())
-    }
-}
-
-/// The rows of the corners and the axle ends, and Bu, of a car.
-#[derive(Debug, Clone, Copy)]
-pub struct Kinematics {
-    /// z_i = corner[i]·q, the body corner above wheel i.
-    pub corner: [[f64; MAX_DOF]; INPUTS],
-    /// u_i = axle[i]·q, the axle end above wheel i.
-    pub axle: [[f64; MAX_DOF]; INPUTS],
-    /// Bu's column i = corner[i] − axle[i]: the actuator's extension s_i = z_i − u_i.
-    pub bu: [[f64; MAX_DOF]; INPUTS],
-}
-
-impl Kinematics {
-    /// The car's corner and axle-end rows.
-    pub fn of(system: &System) -> Kinematics {
-        let corner = std::array::from_fn(|r| system.point_row(points::body_corner(r)));
-        let axle = std::array::from_fn(|r| system.point_row(points::axle_end(r)));
-        let bu = std::array::from_fn(|r: usize| std::array::from_fn(|i| corner[r][i] - axle[r][i]));
-        Kinematics { corner, axle, bu }
-    }
-}
 
 /// Which motion a semi-active damper's law follows.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -32,7 +32,7 @@
 use super::{Trajectory, TransientOptions};
 use crate::analysis::control::{Kinematics, SemiActive, SemiActiveLaw, Switching};
 use crate::error::ModelError;
-use crate::measures::ride::{point_row, static_tyre_loads};
+use crate::analysis::statics::static_tyre_loads;
 use crate::model::assembly::System;
 use crate::model::{points, ElementKind, INPUTS, MAX_DOF};
 
@@ -144,7 +144,7 @@ impl Split {
             // The model's mass matrix is diagonal: every coordinate is referred to its body's centre.
             inverse_mass[i] = 1.0 / system.mass[(i, i)];
         }
-        let axle: [[f64; MAX_DOF]; INPUTS] = std::array::from_fn(|r| point_row(system, points::axle_end(r)));
+        let axle: [[f64; MAX_DOF]; INPUTS] = std::array::from_fn(|r| system.point_row(points::axle_end(r)));
         // The tyres' springs and dampers are the elements that stand on the road.
         let on_road = |kind: ElementKind| system.model.elements.iter().filter(move |e| e.kind == kind && system.model.points[e.lower].body.is_none()).count();
         if on_road(ElementKind::Spring) != INPUTS || on_road(ElementKind::Damper) != INPUTS {

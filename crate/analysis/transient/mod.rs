@@ -13,7 +13,7 @@ mod schedule;
 use crate::analysis::statespace::{rk4_step_limit, GroupModel};
 use crate::error::ModelError;
 use crate::inputs::signals::{Signal, WheelSignals};
-use crate::measures::weighting::Break;
+use crate::weighting::Break;
 use crate::model::assembly::System;
 use crate::model::{ElementKind, MAX_DOF, INPUTS};
 use grid::input_grid;
@@ -223,9 +223,9 @@ pub fn integrate_with_contact(system: &System, options: &TransientOptions, conta
 /// below zero.
 fn pulls(system: &System, options: &TransientOptions, t: &Trajectory) -> bool {
     let p = &system.params;
-    let static_load = crate::measures::ride::static_tyre_loads(system);
+    let static_load = crate::analysis::statics::static_tyre_loads(system);
     (0..INPUTS).any(|r| {
-        let row = crate::measures::ride::point_row(system, crate::model::points::axle_end(r));
+        let row = system.point_row(crate::model::points::axle_end(r));
         (0..t.time.len()).any(|k| {
             let time = t.time[k];
             let u: f64 = (0..system.n()).map(|i| row[i] * t.displacement[i][k]).sum();
