@@ -12,7 +12,7 @@ use crate::error::ModelError;
 use crate::inputs::road::{Coherence, TrackModel};
 use crate::inputs::signals::{BumpShape, Sides, Signal, WheelSignals};
 use crate::measures::vibration::EstimateOptions;
-use crate::measures::weighting::{Weighting, WEIGHTING_NAMES};
+use crate::weighting::{Weighting, WEIGHTING_NAMES};
 use crate::model::params::{Parameters, PAPER_PARAMETER_COUNT, PARAMETER_NAMES};
 use crate::model::{MAX_DOF, DOF_NAMES, INPUT_NAMES};
 use crate::System;

@@ -216,7 +216,7 @@ pub fn frequency_response(system: &System, frequencies_hz: &[f64], wheels: &Whee
     let mut rhs = [C64::new(0.0, 0.0); MAX_DOF];
     let resonances = undamped_resonances(system);
     let actuators = if system.feedback.is_some() { INPUTS } else { 0 };
-    let kinematics = crate::analysis::control::Kinematics::of(system);
+    let kinematics = crate::model::assembly::Kinematics::of(system);
     let (k1, c1) = (system.params.k1, system.params.c1);
     let mut body_acceleration = vec![0.0; count];
     let mut weighted_body_acceleration = vec![0.0; count];
@@ -262,7 +262,7 @@ pub fn frequency_response(system: &System, frequencies_hz: &[f64], wheels: &Whee
         } else {
             let a = (x_all[BODY_BOUNCE] * (omega * omega)).norm();
             body_acceleration[k] = a;
-            weighted_body_acceleration[k] = a * crate::measures::weighting::Weighting::Wk.magnitude(f);
+            weighted_body_acceleration[k] = a * crate::weighting::Weighting::Wk.magnitude(f);
             let tyre = C64::new(k1, omega * c1);
             for r in 0..INPUTS {
                 let (mut s, mut u) = (C64::new(0.0, 0.0), C64::new(0.0, 0.0));
