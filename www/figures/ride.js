@@ -95,13 +95,8 @@ function tracksSentence(tracks, preset) {
   return `Independent tracks are unrelated: a wave under one side meets none under the other, which rolls the car most. ${roll}`;
 }
 
-/** Mount the panel. */
-export function mount(container, ctx) {
-  const { model } = ctx;
-  const view = defaults(ctx.view);
-  const root = el("div", { class: "ride" });
-  let last = null;
-
+/** The panel's controls: the road class, the speed (a field and a slider), the tracks and the spectrum shown; sync() shows the view. */
+function rideControls(model, view, ctx) {
   const classId = uid("rideclass");
   const classSelect = el("select", { id: classId }, ROAD_CLASSES.map((c) => el("option", { value: c }, `${c}${c === "A" ? " (very good)" : c === "C" ? " (average)" : c === "E" ? " (very poor)" : ""}`)));
   classSelect.addEventListener("change", () => ctx.setView({ roadClass: classSelect.value }));
@@ -135,14 +130,130 @@ export function mount(container, ctx) {
   const quantityId = uid("rideq");
   const quantitySelect = el("select", { id: quantityId }, QUANTITIES.map(([value, label]) => el("option", { value }, label)));
   quantitySelect.addEventListener("change", () => ctx.setView({ quantity: quantitySelect.value }));
-  const csvButton = el("button", { type: "button" }, "⬇ CSV");
-
-  root.append(el("div", { class: "controls" },
+  const node = el("div", { class: "controls" },
     el("div", { class: "control" }, el("label", { for: classId }, "ISO 8608 road class"), classSelect),
     el("div", { class: "control" }, el("label", { for: speedId }, "Speed (km/h)"), el("div", { class: "toolbar" }, speed, el("span", { style: { width: "10rem", display: "inline-block" } }, speedSlider)), speedError),
     el("div", { class: "control" }, el("span", {}, "Left and right"), el("div", { class: "segmented", role: "group", "aria-label": "Left and right tracks" }, trackButtons.map(([, b]) => b))),
     el("div", { class: "control" }, el("label", { for: quantityId }, "Response spectrum"), quantitySelect),
-  ));
+  );
+  const sync = () => {
+    classSelect.value = view.roadClass;
+    quantitySelect.value = view.quantity;
+    if (document.activeElement !== speed && !view.errors.speed) speed.value = String(view.speedKmh);
+    if (document.activeElement !== speedSlider) speedSlider.value = String(Math.min(150, Math.max(10, view.speedKmh)));
+    speedError.textContent = view.errors.speed || "";
+    speed.setAttribute("aria-invalid", String(Boolean(view.errors.speed)));
+    for (const [value, button] of trackButtons) button.setAttribute("aria-pressed", String(view.tracks === value));
+    tracksNote.textContent = tracksSentence(view.tracks, defaultCoherence);
+  };
+  return { node, tracksNote, sync };
+}
+
+/** The response series of the chosen kind: [{ key, label, colour, values }], with the y label. */
+function responseSeries(result, view, model) {
+  const psd = result.psd;
+  const wheels = model.wheels;
+  switch (view.quantity) {
+    case "travel":
+      return { yLabel: "travel PSD (m²/Hz)", series: wheels.map((w) => ({ key: w.name, label: `s at ${w.short}`, color: model.colour(w.name), values: psd.suspensionTravel[w.name] })) };
+    case "tyre":
+      return { yLabel: "tyre load PSD (N²/Hz)", series: wheels.map((w) => ({ key: w.name, label: `F at ${w.short}`, color: model.colour(w.name), values: psd.tyreLoad[w.name] })) };
+    case "group1":
+    case "group2": {
+      const group = model.group(view.quantity === "group1" ? 1 : 2);
+      return { yLabel: "PSD (m²/Hz or rad²/Hz)", series: (group?.dofs ?? []).map((name) => ({ key: name, label: model.dof(name).plain, color: model.colour(name), values: psd[name] })) };
+    }
+    default:
+      return { yLabel: "acceleration PSD ((m/s²)²/Hz)", series: [
+        { key: "a", label: "ẍ₃", color: "--c-body", values: psd.bodyAcceleration },
+        { key: "aw", label: "Wk-weighted", color: "--c-pitch", values: psd.weightedBodyAcceleration },
+      ] };
+  }
+}
+
+/** The RMS measures at the chosen speed, as a table. */
+function rmsTable(result, view, model) {
+  const { rms } = result;
+  // Two columns, the remark under the value, so that a phone shows the table whole.
+  const row = (label, value, extra = "") => el("tr", {}, el("th", { scope: "row" }, label), el("td", {}, el("span", { class: "ride-value" }, value), extra ? el("span", { class: "ride-remark" }, extra) : null));
+  // With a seat ISO 2631-1 assesses the rider there, and the comfort band is the seat's.
+  const seated = rms.weightedSeatAcceleration !== undefined;
+  const rows = [
+    ...(seated ? [
+      row("Wk-weighted seat acceleration a_w", `${sig(rms.weightedSeatAcceleration, 3)} m/s²`, `ISO 2631-1: ${result.comfort}`),
+      row("Seat acceleration ẍₛ (unweighted)", `${sig(rms.seatAcceleration, 3)} m/s²`),
+    ] : []),
+    row("Wk-weighted body acceleration a_w", `${sig(rms.weightedBodyAcceleration, 3)} m/s²`, seated ? "at the body's G₃" : `ISO 2631-1: ${result.comfort}`),
+    row("Body acceleration ẍ₃ (unweighted)", `${sig(rms.bodyAcceleration, 3)} m/s²`),
+    ...model.dofs.map((dof) => row(`${dof.description} ${dof.plain}`, `${sig(rms[dof.name] * 1000, 3)} ${dof.unit === "rad" ? "mrad" : "mm"}`)),
+    ...model.wheels.map((w) => row(`Suspension travel, ${w.corner}`, `${sig(rms.suspensionTravel[w.name] * 1000, 3)} mm`)),
+    ...model.wheels.map((w) => {
+      const ratio = rms.tyreLoad[w.name] / result.staticLoad[w.name];
+      return row(`Dynamic tyre load, ${w.corner}`, `${sig(rms.tyreLoad[w.name], 3)} N (${fixed(ratio * 100, 1)} % of ${sig(result.staticLoad[w.name], 4)} N static)`,
+        `the wheel lifts ${formatNumber(result.wheelLiftProbability[w.name] * 100, 2)} % of the time`);
+    }),
+  ];
+  return el("table", { class: "data wrap ride-rms" },
+    el("caption", { class: "caption", style: { "text-align": "left" } }, `RMS over ${sig(result.band[0], 3)}–${sig(result.band[1], 3)} Hz, class ${view.roadClass} at ${fixed(view.speedKmh, 0)} km/h`),
+    el("thead", {}, el("tr", {}, el("th", { scope: "col" }, "Measure"), el("th", { scope: "col" }, "RMS"))),
+    el("tbody", {}, rows));
+}
+
+/** The time-domain cross-check beside the spectrum's values (or a note while it waits). */
+function drawCheck({ checkNote, checkHost }, check, model) {
+  if (!check) {
+    checkNote.textContent = "The time-domain run follows once the input settles.";
+    checkHost.replaceChildren();
+    return;
+  }
+  const { ride, spectrum } = check;
+  const scatter = (psd) => rmsScatter(spectrum.frequencyHz, psd, CHECK_DURATION);
+  const lines = [];
+  if (ride.weightedRms !== null) lines.push(["Wk-weighted body acceleration", ride.weightedRms, spectrum.rms.weightedBodyAcceleration, scatter(spectrum.psd.weightedBodyAcceleration), "m/s²", 1]);
+  lines.push(["Body acceleration", ride.unweightedRms, spectrum.rms.bodyAcceleration, scatter(spectrum.psd.bodyAcceleration), "m/s²", 1]);
+  model.wheels.forEach((w, i) => {
+    lines.push([`Suspension travel, ${w.short}`, ride.suspensionTravelRms[i], spectrum.rms.suspensionTravel[w.name], scatter(spectrum.psd.suspensionTravel[w.name]), "mm", 1000]);
+  });
+  checkHost.replaceChildren(el("table", { class: "data wrap ride-check" },
+    el("caption", { class: "caption", style: { "text-align": "left" } }, `A ${CHECK_DURATION} s run of the transient solver on a class ${check.roadClass} road at ${fixed(check.speed * kmhPerMps, 0)} km/h (exact method, ${CHECK_STEP * 1000} ms step), beside the spectrum of the same tracks (${TRACK_LABELS[check.tracks]?.toLowerCase() ?? check.tracks}) over the band the generated road covers (${sig(spectrum.band[0], 3)}–${sig(spectrum.band[1], 3)} Hz)`),
+    el("thead", {}, el("tr", {}, ...["Measure", "Time domain", "Spectral", "Difference", "Expected scatter (1σ)"].map((h) => el("th", { scope: "col" }, h)))),
+    el("tbody", {}, lines.map(([label, time, spectral, sigma, unit, scale]) => el("tr", {},
+      el("th", { scope: "row" }, label),
+      el("td", {}, `${sig(time * scale, 3)} ${unit}`),
+      el("td", {}, `${sig(spectral * scale, 3)} ${unit}`),
+      el("td", {}, percent(((time - spectral) / spectral) * 100, 1)),
+      el("td", {}, `±${fixed(sigma * 100, 1)} %`))))));
+  checkNote.textContent = "Both describe the same car on the same kind of road: the spectrum gives the exact mean square of the stationary random response, "
+    + "while the time-domain run measures one finite record of one random road, so its RMS scatters around the spectral value. "
+    + "The scatter shrinks as 1/√T; narrow resonant peaks (slow decay, long memory) make it larger, which is why displacements scatter more than accelerations.";
+}
+
+/** The spectra at the chosen speed as CSV. */
+function spectrumCsv(last, view, model, params) {
+  const { psd } = last;
+  const columns = [
+    { name: "frequency_Hz", values: last.frequencyHz },
+    { name: "road_psd_m2_per_Hz", values: last.roadPsd },
+    { name: "body_acceleration_psd", values: psd.bodyAcceleration },
+    { name: "weighted_body_acceleration_psd", values: psd.weightedBodyAcceleration },
+    ...model.dofs.map((dof) => ({ name: `${dof.name}_psd`, values: psd[dof.name] })),
+    ...model.wheels.map((w) => ({ name: `travel_${w.name}_psd`, values: psd.suspensionTravel[w.name] })),
+    ...model.wheels.map((w) => ({ name: `tyre_load_${w.name}_psd`, values: psd.tyreLoad[w.name] })),
+  ];
+  return toCsv(columns, [`Full-car model on an ISO 8608 class ${view.roadClass} road at ${view.speedKmh} km/h, ${view.tracks} tracks; a_w = ${last.rms.weightedBodyAcceleration} m/s²`, parameterComment(params)]);
+}
+
+/** Mount the panel. */
+export function mount(container, ctx) {
+  const { model } = ctx;
+  const view = defaults(ctx.view);
+  const root = el("div", { class: "ride" });
+  let last = null;
+
+  const controls = rideControls(model, view, ctx);
+  const { tracksNote } = controls;
+  const csvButton = el("button", { type: "button" }, "⬇ CSV");
+  root.append(controls.node);
   const message = el("p", { class: "figure-error", role: "alert" });
   const explain = el("p", { class: "note" },
     "The road is random, so the car's response is too, but its spectrum is not: each response's power spectral density is |H(f)|² times the road's, ",
@@ -175,33 +286,11 @@ export function mount(container, ctx) {
   let responseKind = null;
   const sweepPlots = sweepCards.map(({ key, card }) => ({ key, plot: createPlot(card, { height: 180, xLabel: "speed (km/h)", xFormat: (v) => `${fixed(v, 0)} km/h`, yZero: true, series: [{ key, label: key, color: key === "weighted" ? "--c-body" : key === "tyre" ? "--c-w1" : "--c-front" }], ariaLabel: `${key} against speed` }) }));
 
-  /** The response series of the chosen kind: [{ key, label, colour, values }], with the y label. */
-  function responseSeries(result) {
-    const psd = result.psd;
-    const wheels = model.wheels;
-    switch (view.quantity) {
-      case "travel":
-        return { yLabel: "travel PSD (m²/Hz)", series: wheels.map((w) => ({ key: w.name, label: `s at ${w.short}`, color: model.colour(w.name), values: psd.suspensionTravel[w.name] })) };
-      case "tyre":
-        return { yLabel: "tyre load PSD (N²/Hz)", series: wheels.map((w) => ({ key: w.name, label: `F at ${w.short}`, color: model.colour(w.name), values: psd.tyreLoad[w.name] })) };
-      case "group1":
-      case "group2": {
-        const group = model.group(view.quantity === "group1" ? 1 : 2);
-        return { yLabel: "PSD (m²/Hz or rad²/Hz)", series: (group?.dofs ?? []).map((name) => ({ key: name, label: model.dof(name).plain, color: model.colour(name), values: psd[name] })) };
-      }
-      default:
-        return { yLabel: "acceleration PSD ((m/s²)²/Hz)", series: [
-          { key: "a", label: "ẍ₃", color: "--c-body", values: psd.bodyAcceleration },
-          { key: "aw", label: "Wk-weighted", color: "--c-pitch", values: psd.weightedBodyAcceleration },
-        ] };
-    }
-  }
-
   function drawSpectra(result, modes) {
     const markers = (modes ?? []).filter((m) => m.frequencyHz >= result.frequencyHz[0] && m.frequencyHz <= result.frequencyHz[result.frequencyHz.length - 1])
       .map((m) => ({ x: m.frequencyHz, label: m.id, color: `--group${m.group}` }));
     roadPlot.update({ data: [result.frequencyHz, result.roadPsd], markers });
-    const { yLabel, series } = responseSeries(result);
+    const { yLabel, series } = responseSeries(result, view, model);
     const kind = `${view.quantity}:${series.length}`;
     if (kind !== responseKind) {
       responsePlot?.destroy();
@@ -209,33 +298,6 @@ export function mount(container, ctx) {
       responseKind = kind;
     }
     responsePlot.update({ data: [result.frequencyHz, ...series.map((s) => s.values)], markers });
-  }
-
-  function rmsTable(result) {
-    const { rms } = result;
-    // Two columns, the remark under the value, so that a phone shows the table whole.
-    const row = (label, value, extra = "") => el("tr", {}, el("th", { scope: "row" }, label), el("td", {}, el("span", { class: "ride-value" }, value), extra ? el("span", { class: "ride-remark" }, extra) : null));
-    // With a seat ISO 2631-1 assesses the rider there, and the comfort band is the seat's.
-    const seated = rms.weightedSeatAcceleration !== undefined;
-    const rows = [
-      ...(seated ? [
-        row("Wk-weighted seat acceleration a_w", `${sig(rms.weightedSeatAcceleration, 3)} m/s²`, `ISO 2631-1: ${result.comfort}`),
-        row("Seat acceleration ẍₛ (unweighted)", `${sig(rms.seatAcceleration, 3)} m/s²`),
-      ] : []),
-      row("Wk-weighted body acceleration a_w", `${sig(rms.weightedBodyAcceleration, 3)} m/s²`, seated ? "at the body's G₃" : `ISO 2631-1: ${result.comfort}`),
-      row("Body acceleration ẍ₃ (unweighted)", `${sig(rms.bodyAcceleration, 3)} m/s²`),
-      ...model.dofs.map((dof) => row(`${dof.description} ${dof.plain}`, `${sig(rms[dof.name] * 1000, 3)} ${dof.unit === "rad" ? "mrad" : "mm"}`)),
-      ...model.wheels.map((w) => row(`Suspension travel, ${w.corner}`, `${sig(rms.suspensionTravel[w.name] * 1000, 3)} mm`)),
-      ...model.wheels.map((w) => {
-        const ratio = rms.tyreLoad[w.name] / result.staticLoad[w.name];
-        return row(`Dynamic tyre load, ${w.corner}`, `${sig(rms.tyreLoad[w.name], 3)} N (${fixed(ratio * 100, 1)} % of ${sig(result.staticLoad[w.name], 4)} N static)`,
-          `the wheel lifts ${formatNumber(result.wheelLiftProbability[w.name] * 100, 2)} % of the time`);
-      }),
-    ];
-    return el("table", { class: "data wrap ride-rms" },
-      el("caption", { class: "caption", style: { "text-align": "left" } }, `RMS over ${sig(result.band[0], 3)}–${sig(result.band[1], 3)} Hz, class ${view.roadClass} at ${fixed(view.speedKmh, 0)} km/h`),
-      el("thead", {}, el("tr", {}, el("th", { scope: "col" }, "Measure"), el("th", { scope: "col" }, "RMS"))),
-      el("tbody", {}, rows));
   }
 
   function drawSweep(sweep) {
@@ -249,67 +311,21 @@ export function mount(container, ctx) {
     for (const { key, plot } of sweepPlots) plot.update({ data: [kmh, values[key]], markers: marker });
   }
 
-  function drawCheck(check) {
-    if (!check) {
-      checkNote.textContent = "The time-domain run follows once the input settles.";
-      checkHost.replaceChildren();
-      return;
-    }
-    const { ride, spectrum } = check;
-    const scatter = (psd) => rmsScatter(spectrum.frequencyHz, psd, CHECK_DURATION);
-    const lines = [];
-    if (ride.weightedRms !== null) lines.push(["Wk-weighted body acceleration", ride.weightedRms, spectrum.rms.weightedBodyAcceleration, scatter(spectrum.psd.weightedBodyAcceleration), "m/s²", 1]);
-    lines.push(["Body acceleration", ride.unweightedRms, spectrum.rms.bodyAcceleration, scatter(spectrum.psd.bodyAcceleration), "m/s²", 1]);
-    model.wheels.forEach((w, i) => {
-      lines.push([`Suspension travel, ${w.short}`, ride.suspensionTravelRms[i], spectrum.rms.suspensionTravel[w.name], scatter(spectrum.psd.suspensionTravel[w.name]), "mm", 1000]);
-    });
-    checkHost.replaceChildren(el("table", { class: "data wrap ride-check" },
-      el("caption", { class: "caption", style: { "text-align": "left" } }, `A ${CHECK_DURATION} s run of the transient solver on a class ${check.roadClass} road at ${fixed(check.speed * kmhPerMps, 0)} km/h (exact method, ${CHECK_STEP * 1000} ms step), beside the spectrum of the same tracks (${TRACK_LABELS[check.tracks]?.toLowerCase() ?? check.tracks}) over the band the generated road covers (${sig(spectrum.band[0], 3)}–${sig(spectrum.band[1], 3)} Hz)`),
-      el("thead", {}, el("tr", {}, ...["Measure", "Time domain", "Spectral", "Difference", "Expected scatter (1σ)"].map((h) => el("th", { scope: "col" }, h)))),
-      el("tbody", {}, lines.map(([label, time, spectral, sigma, unit, scale]) => el("tr", {},
-        el("th", { scope: "row" }, label),
-        el("td", {}, `${sig(time * scale, 3)} ${unit}`),
-        el("td", {}, `${sig(spectral * scale, 3)} ${unit}`),
-        el("td", {}, percent(((time - spectral) / spectral) * 100, 1)),
-        el("td", {}, `±${fixed(sigma * 100, 1)} %`))))));
-    checkNote.textContent = "Both describe the same car on the same kind of road: the spectrum gives the exact mean square of the stationary random response, "
-      + "while the time-domain run measures one finite record of one random road, so its RMS scatters around the spectral value. "
-      + "The scatter shrinks as 1/√T; narrow resonant peaks (slow decay, long memory) make it larger, which is why displacements scatter more than accelerations.";
-  }
-
   csvButton.addEventListener("click", () => {
-    if (!last) return;
-    const { psd } = last;
-    const columns = [
-      { name: "frequency_Hz", values: last.frequencyHz },
-      { name: "road_psd_m2_per_Hz", values: last.roadPsd },
-      { name: "body_acceleration_psd", values: psd.bodyAcceleration },
-      { name: "weighted_body_acceleration_psd", values: psd.weightedBodyAcceleration },
-      ...model.dofs.map((dof) => ({ name: `${dof.name}_psd`, values: psd[dof.name] })),
-      ...model.wheels.map((w) => ({ name: `travel_${w.name}_psd`, values: psd.suspensionTravel[w.name] })),
-      ...model.wheels.map((w) => ({ name: `tyre_load_${w.name}_psd`, values: psd.tyreLoad[w.name] })),
-    ];
-    download("fullcar-ride-spectrum.csv", toCsv(columns, [`Full-car model on an ISO 8608 class ${view.roadClass} road at ${view.speedKmh} km/h, ${view.tracks} tracks; a_w = ${last.rms.weightedBodyAcceleration} m/s²`, parameterComment(ctx.params())]));
+    if (last) download("fullcar-ride-spectrum.csv", spectrumCsv(last, view, model, ctx.params()));
   });
 
   function update(results) {
-    classSelect.value = view.roadClass;
-    quantitySelect.value = view.quantity;
-    if (document.activeElement !== speed && !view.errors.speed) speed.value = String(view.speedKmh);
-    if (document.activeElement !== speedSlider) speedSlider.value = String(Math.min(150, Math.max(10, view.speedKmh)));
-    speedError.textContent = view.errors.speed || "";
-    speed.setAttribute("aria-invalid", String(Boolean(view.errors.speed)));
-    for (const [value, button] of trackButtons) button.setAttribute("aria-pressed", String(view.tracks === value));
-    tracksNote.textContent = tracksSentence(view.tracks, defaultCoherence);
+    controls.sync();
     const refused = results.errors.ride ? results.errorInfo.ride : results.errors.rideSpeed ? results.errorInfo.rideSpeed : null;
     message.textContent = refused ? `${solverRefusal(refused)} The panel shows the last good result.` : "";
     if (results.ride) {
       last = results.ride;
       drawSpectra(results.ride, results.modes);
-      tableHost.replaceChildren(rmsTable(results.ride));
+      tableHost.replaceChildren(rmsTable(results.ride, view, model));
     }
     if (results.rideSpeed) drawSweep(results.rideSpeed);
-    drawCheck(results.pending?.rideCheck ? null : results.rideCheck);
+    drawCheck({ checkNote, checkHost }, results.pending?.rideCheck ? null : results.rideCheck, model);
   }
 
   return {
