@@ -42,9 +42,9 @@ build: setup
 	cargo build --profile release-first --target wasm32-unknown-unknown --lib --no-default-features --features first,small-alloc
 	cargo build --release --target wasm32-unknown-unknown --lib --no-default-features --features solver
 	cargo build --profile release-text --target wasm32-unknown-unknown --lib --no-default-features --features text
-	wasm-bindgen --target web --out-dir www/pkg --out-name fullcar_first --no-typescript $(WASM_FIRST)
-	wasm-bindgen --target web --out-dir www/pkg --no-typescript $(WASM_SOLVER)
-	wasm-bindgen --target web --out-dir www/pkg --out-name fullcar_text --no-typescript $(WASM_TEXT)
+	wasm-bindgen --target web --out-dir www/pkg --out-name fullcar_first $(WASM_FIRST)
+	wasm-bindgen --target web --out-dir www/pkg $(WASM_SOLVER)
+	wasm-bindgen --target web --out-dir www/pkg --out-name fullcar_text $(WASM_TEXT)
 	node tools/inline-snippets.mjs www/pkg/fullcar_first.js www/pkg/fullcar.js www/pkg/fullcar_text.js
 	node tools/optimize-wasm.mjs www/pkg/fullcar_first_bg.wasm --size
 	node tools/optimize-wasm.mjs www/pkg/fullcar_bg.wasm
@@ -64,7 +64,7 @@ test-node: build
 	node --test tests/node/
 
 test-browser: build setup-browser setup-python
-	node --test tests/browser/
+	node tests/browser/run.mjs
 
 test: setup test-native test-wasm test-node test-browser
 

@@ -2,7 +2,9 @@
 // page's first module needs no second request, found only once the glue has arrived (a browser's
 // modulepreload fetches a module, not its imports: on a phone over 3G that cost one round trip
 // before the frequencies could be drawn). Each snippet may only define the functions the glue
-// imports from it, as `export function NAME`; anything else fails the build.
+// imports from it, as `export function NAME`; anything else fails the build. The glue's first line,
+// wasm-bindgen's `/* @ts-self-types="./NAME.d.ts" */`, is dropped: TypeScript finds the declarations
+// beside the glue by name alone, and the page need not download the comment.
 //   node tools/inline-snippets.mjs www/pkg/fullcar_first.js www/pkg/fullcar.js …
 import fs from "node:fs";
 import path from "node:path";
@@ -14,7 +16,7 @@ if (!files.length) {
 }
 const importLine = /^import \{ ([\w, ]+) \} from '(\.\/snippets\/[^']+)';\n/gm;
 for (const file of files) {
-  const source = fs.readFileSync(file, "utf8");
+  const source = fs.readFileSync(file, "utf8").replace(/^\/\* @ts-self-types="[^"]*" \*\/\n/, "");
   let inlined = 0;
   const out = source.replace(importLine, (line, names, relative) => {
     const snippet = fs.readFileSync(path.join(path.dirname(file), relative), "utf8");
