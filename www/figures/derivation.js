@@ -274,165 +274,52 @@ function buildFigure(id) {
   return { figure, numericButton, printedButton, openAllButton, closeAllButton, toolbar, contents, stepsHolder, errataHolder, unavailable, sketchHolder, keysHint };
 }
 
-/** Mounts the derivation figure into `container`. */
-export function mount(container, ctx) {
-  const id = `fig-derivation-${++mountCount}`;
-  let numeric = Boolean(ctx.view.numbers);
-  let showPrinted = true;
-  let derivation = null;
-  let key = "";
-  const proseNodes = []; // { element, text }
-  const dom = buildFigure(id);
-  container.append(dom.figure);
-  const wanted = (item) => (numeric && item.numeric ? item.numeric : item.symbolic);
-  const fit = (item) => fitDisplayMath(item.block.math, wanted(item), { label: `Equation ${item.label || ""}`.trim() });
-  const queue = createRenderQueue(wanted, (item) => {
-    item.block.set(wanted(item));
-    fit(item);
-    item.block.element.classList.toggle("fig-is-numeric", numeric && Boolean(item.numeric));
-  });
-  // A new width fits every typeset equation again (after the resize settles).
-  let lastWidth = 0;
-  let refitTimer = 0;
-  const resize = new ResizeObserver(() => {
-    const width = dom.stepsHolder.clientWidth;
-    if (Math.abs(width - lastWidth) < 2) return;
-    lastWidth = width;
-    refitSoon();
-  });
-  function refitSoon() {
-    clearTimeout(refitTimer);
-    refitTimer = setTimeout(() => {
-      for (const item of queue.items) if (item.block.math.dataset.latex) fit(item);
-      for (const math of dom.figure.querySelectorAll(".fig-eq-printed .fig-equation-math, .fig-erratum-pair .fig-equation-math")) {
-        if (math.dataset.latex) fitDisplayMath(math, math.dataset.latex, { label: "Printed equation" });
-      }
-    }, 120);
+/** One equation's row: the derived equation, typeset when it nears the viewport, and the paper's printed form beside it. */
+function buildEquation(equation, { queue, wanted, errata }) {
+  const row = el("div", { class: "fig-eq-row" });
+  const derived = el("div", { class: "fig-eq-derived" });
+  // Rendered for real when it nears the viewport (see createRenderQueue); empty until then.
+  const block = equationBlock("", { label: equation.label ?? "" });
+  block.element.setAttribute("aria-label", `Equation ${equation.label || equation.id}`);
+  derived.append(block.element);
+  row.append(derived);
+  const item = { block, symbolic: equation.latex, numeric: equation.numeric ?? "", near: false, onScreen: false, id: equation.id, label: equation.label || "" };
+  // Its Copy LaTeX copies what the equation shows, also before it has been typeset (in a closed step).
+  block.element.querySelector(".fig-copy").replaceWith(copyButton(() => wanted(item), { label: "Copy LaTeX" }));
+  queue.add(item);
+  if (equation.printed || equation.erratum) {
+    row.classList.add("fig-has-printed");
+    derived.prepend(el("div", { class: "fig-eq-caption", text: "Derived" }));
+    row.append(printedColumn(equation, errata));
   }
-  resize.observe(dom.stepsHolder);
+  return row;
+}
 
-  function build() {
-    // A new structure (an extension switched on) keeps open the workings that were open.
-    const wasOpen = new Set([...dom.figure.querySelectorAll(".fig-working[open]")].map((working) => working.closest("[data-step]")?.dataset.step ?? "errata"));
-    queue.clear();
-    proseNodes.length = 0;
-    dom.stepsHolder.replaceChildren();
-    dom.contents.replaceChildren();
-    dom.errataHolder.replaceChildren();
-    const list = el("ol");
-    (derivation?.steps ?? []).forEach((step, k) => {
-      const stepId = `${id}-step-${k + 1}`;
-      list.append(stepLink(stepId, step.title));
-      const layers = layersOf(step);
-      const copyStep = copyButton(() => stepLatex(derivation.steps[k], k, numeric), { label: "Copy the step's LaTeX", what: "step's LaTeX" });
-      copyStep.classList.add("fig-copy-step");
-      const section = el("section", { class: "fig-step", id: stepId, tabindex: "-1", "aria-labelledby": `${stepId}-h`, dataset: { step: step.id } },
-        el("div", { class: "fig-step-head" },
-          el("h3", { id: `${stepId}-h` }, el("span", { class: "fig-step-number", text: `Step ${k + 1}` }), " ", step.title),
-          copyStep));
-      const prose = (text, className) => {
-        const p = el("p", { class: className });
-        setProse(p, text);
-        proseNodes.push({ element: p, text });
-        return p;
-      };
-      if (layers.summary) section.append(prose(layers.summary, "fig-step-summary"));
-      if (layers.results.length) section.append(el("div", { class: "fig-step-result" }, layers.results.map(buildEquation)));
-      if (layers.paragraphs.length || layers.working.length) {
-        // The working stays closed until asked for, except in the printed handout, which shows it all.
-        const working = el("details", { class: "fig-working fig-step-working", open: handout() || wasOpen.has(step.id) },
-          el("summary", {}, "The working", el("span", { class: "fig-sr-only", text: ` of step ${k + 1}` }), `: ${workingContents(layers)}`));
-        for (const paragraph of layers.paragraphs) working.append(prose(paragraph));
-        for (const equation of layers.working) working.append(buildEquation(equation));
-        section.append(working);
-      }
-      dom.stepsHolder.append(section);
-    });
-    dom.contents.append(el("span", { class: "fig-note", text: "Steps: " }), list);
-    rovingCopyButtons(dom.stepsHolder, dom.keysHint.id);
-    const errata = derivation?.errata ?? [];
-    if (errata.length) dom.errataHolder.append(...errataSection(errata, `${id}-errata`, wasOpen.has("errata")));
+/** One step's section: its title and Copy button, its result, and its working folded under it. */
+function stepSection(step, k, { stepId, numeric, derivation, prose, equationRow, open }) {
+  const layers = layersOf(step);
+  const copyStep = copyButton(() => stepLatex(derivation.steps[k], k, numeric()), { label: "Copy the step's LaTeX", what: "step's LaTeX" });
+  copyStep.classList.add("fig-copy-step");
+  const section = el("section", { class: "fig-step", id: stepId, tabindex: "-1", "aria-labelledby": `${stepId}-h`, dataset: { step: step.id } },
+    el("div", { class: "fig-step-head" },
+      el("h3", { id: `${stepId}-h` }, el("span", { class: "fig-step-number", text: `Step ${k + 1}` }), " ", step.title),
+      copyStep));
+  if (layers.summary) section.append(prose(layers.summary, "fig-step-summary"));
+  if (layers.results.length) section.append(el("div", { class: "fig-step-result" }, layers.results.map(equationRow)));
+  if (layers.paragraphs.length || layers.working.length) {
+    // The working stays closed until asked for, except in the printed handout, which shows it all.
+    const working = el("details", { class: "fig-working fig-step-working", open },
+      el("summary", {}, "The working", el("span", { class: "fig-sr-only", text: ` of step ${k + 1}` }), `: ${workingContents(layers)}`));
+    for (const paragraph of layers.paragraphs) working.append(prose(paragraph));
+    for (const equation of layers.working) working.append(equationRow(equation));
+    section.append(working);
   }
+  return section;
+}
 
-  function buildEquation(equation) {
-    const row = el("div", { class: "fig-eq-row" });
-    const derived = el("div", { class: "fig-eq-derived" });
-    // Rendered for real when it nears the viewport (see createRenderQueue); empty until then.
-    const block = equationBlock("", { label: equation.label ?? "" });
-    block.element.setAttribute("aria-label", `Equation ${equation.label || equation.id}`);
-    derived.append(block.element);
-    row.append(derived);
-    const item = { block, symbolic: equation.latex, numeric: equation.numeric ?? "", near: false, onScreen: false, id: equation.id, label: equation.label || "" };
-    // Its Copy LaTeX copies what the equation shows, also before it has been typeset (in a closed step).
-    block.element.querySelector(".fig-copy").replaceWith(copyButton(() => wanted(item), { label: "Copy LaTeX" }));
-    queue.add(item);
-    if (equation.printed || equation.erratum) {
-      row.classList.add("fig-has-printed");
-      derived.prepend(el("div", { class: "fig-eq-caption", text: "Derived" }));
-      row.append(printedColumn(equation, derivation?.errata ?? []));
-    }
-    return row;
-  }
-
-  // Numbers change with every parameter change; the structure only with the model.
-  function refreshContent() {
-    const layers = (derivation?.steps ?? []).map(layersOf);
-    const prose = layers.flatMap((step) => [step.summary, ...step.paragraphs].filter(Boolean));
-    prose.forEach((paragraph, p) => {
-      const node = proseNodes[p];
-      if (!node || node.text === paragraph) return;
-      setProse(node.element, paragraph);
-      node.text = paragraph;
-    });
-    const equations = layers.flatMap((step) => [...step.results, ...step.working]);
-    equations.forEach((equation, k) => {
-      const item = queue.items[k];
-      if (!item) return;
-      item.symbolic = equation.latex;
-      item.numeric = equation.numeric ?? "";
-    });
-  }
-
-  function refresh(results) {
-    const next = results.derivation;
-    const available = Boolean(next?.steps);
-    const error = results.errors.derivation;
-    dom.unavailable.hidden = available && !error;
-    dom.unavailable.textContent = error ? `The derivation could not be computed: ${error}` : "Loading the derivation…";
-    dom.toolbar.hidden = !available;
-    dom.contents.hidden = !available;
-    derivation = available ? next : null;
-    const nextKey = structureKey(derivation);
-    if (nextKey !== key) {
-      key = nextKey;
-      build();
-      refitSoon();
-    }
-    refreshContent();
-    queue.pump();
-  }
-
-  const showNumeric = () => {
-    dom.numericButton.setAttribute("aria-pressed", String(numeric));
-    dom.figure.classList.toggle("fig-numeric", numeric);
-  };
-  dom.numericButton.addEventListener("click", () => {
-    numeric = !numeric;
-    showNumeric();
-    // The scheduler skips the numbers while they are hidden: this brings them up to date.
-    ctx.setView({ numbers: numeric });
-    queue.pump();
-  });
-  dom.printedButton.addEventListener("click", () => {
-    showPrinted = !showPrinted;
-    dom.printedButton.setAttribute("aria-pressed", String(showPrinted));
-    dom.figure.classList.toggle("fig-hide-printed", !showPrinted);
-  });
-  showNumeric();
-
-  dom.stepsHolder.addEventListener("keydown", (event) => moveBetweenCopyButtons(event));
-
-  const workings = (selector = ".fig-step-working") => [...dom.figure.querySelectorAll(selector)];
+/** The workings' behaviour: Open all and Close all, typesetting one as it opens, and opening a step's when the step is jumped to. */
+function watchWorkings(dom, queue) {
+  const workings = () => [...dom.figure.querySelectorAll(".fig-step-working")];
   dom.openAllButton.addEventListener("click", () => { for (const working of workings()) working.open = true; });
   dom.closeAllButton.addEventListener("click", () => { for (const working of workings()) working.open = false; });
   // An opened working (by its summary, Open all, a jump to its step or find-in-page) is typeset
@@ -464,6 +351,10 @@ export function mount(container, ctx) {
     const working = event.target.querySelector(":scope > .fig-step-working");
     if (working) working.open = true;
   });
+}
+
+/** Printing shows every working typeset; returns the function that stops listening. */
+function preparePrint(dom, queue) {
   // Printing shows every working (figures.css) with every equation typeset. Where the browser
   // cannot show a closed <details>' content by CSS, the closed ones are opened for the print.
   const reopened = [];
@@ -471,7 +362,7 @@ export function mount(container, ctx) {
   const typesetForPrint = (event) => { if (event.matches) queue.flush(); };
   const beforePrint = () => {
     queue.flush();
-    for (const working of workings(".fig-working")) {
+    for (const working of dom.figure.querySelectorAll(".fig-working")) {
       if (working.open || CSS.supports("selector(::details-content)")) continue;
       working.open = true;
       reopened.push(working);
@@ -481,32 +372,172 @@ export function mount(container, ctx) {
   printMedia.addEventListener("change", typesetForPrint);
   window.addEventListener("beforeprint", beforePrint);
   window.addEventListener("afterprint", afterPrint);
+  return () => {
+    printMedia.removeEventListener("change", typesetForPrint);
+    window.removeEventListener("beforeprint", beforePrint);
+    window.removeEventListener("afterprint", afterPrint);
+  };
+}
+
+/** A new width fits every typeset equation again, once the resize settles; refitSoon() does so on request. */
+function watchWidth(dom, queue, fit) {
+  let lastWidth = 0;
+  let refitTimer = 0;
+  const resize = new ResizeObserver(() => {
+    const width = dom.stepsHolder.clientWidth;
+    if (Math.abs(width - lastWidth) < 2) return;
+    lastWidth = width;
+    refitSoon();
+  });
+  function refitSoon() {
+    clearTimeout(refitTimer);
+    refitTimer = setTimeout(() => {
+      for (const item of queue.items) if (item.block.math.dataset.latex) fit(item);
+      for (const math of dom.figure.querySelectorAll(".fig-eq-printed .fig-equation-math, .fig-erratum-pair .fig-equation-math")) {
+        if (math.dataset.latex) fitDisplayMath(math, math.dataset.latex, { label: "Printed equation" });
+      }
+    }, 120);
+  }
+  resize.observe(dom.stepsHolder);
+  return {
+    refitSoon,
+    destroy() {
+      resize.disconnect();
+      clearTimeout(refitTimer);
+    },
+  };
+}
+
+/** The numbers in place: they change with every parameter change, the structure only with the model. */
+function refreshContent(derivation, proseNodes, queue) {
+  const layers = (derivation?.steps ?? []).map(layersOf);
+  const prose = layers.flatMap((step) => [step.summary, ...step.paragraphs].filter(Boolean));
+  prose.forEach((paragraph, p) => {
+    const node = proseNodes[p];
+    if (!node || node.text === paragraph) return;
+    setProse(node.element, paragraph);
+    node.text = paragraph;
+  });
+  const equations = layers.flatMap((step) => [...step.results, ...step.working]);
+  equations.forEach((equation, k) => {
+    const item = queue.items[k];
+    if (!item) return;
+    item.symbolic = equation.latex;
+    item.numeric = equation.numeric ?? "";
+  });
+}
+
+/** The labelled sketch of the car, drawn from the model and this car's L1, L2 and B. */
+function drawSketch(dom, ctx) {
+  const params = ctx.params?.();
+  if (!params) return;
+  const key = ["L1", "L2", "B"].map((name) => params[name]).join(",");
+  if (dom.sketchHolder.dataset.key === key) return;
+  dom.sketchHolder.dataset.key = key;
+  dom.sketchHolder.replaceChildren(carSketch(ctx.model, params));
+}
+
+/** Mounts the derivation figure into `container`. */
+export function mount(container, ctx) {
+  const id = `fig-derivation-${++mountCount}`;
+  let numeric = Boolean(ctx.view.numbers);
+  let showPrinted = true;
+  let derivation = null;
+  let key = "";
+  const proseNodes = []; // { element, text }
+  const dom = buildFigure(id);
+  container.append(dom.figure);
+  const wanted = (item) => (numeric && item.numeric ? item.numeric : item.symbolic);
+  const fit = (item) => fitDisplayMath(item.block.math, wanted(item), { label: `Equation ${item.label || ""}`.trim() });
+  const queue = createRenderQueue(wanted, (item) => {
+    item.block.set(wanted(item));
+    fit(item);
+    item.block.element.classList.toggle("fig-is-numeric", numeric && Boolean(item.numeric));
+  });
+  const refit = watchWidth(dom, queue, fit);
+
+  function build() {
+    // A new structure (an extension switched on) keeps open the workings that were open.
+    const wasOpen = new Set([...dom.figure.querySelectorAll(".fig-working[open]")].map((working) => working.closest("[data-step]")?.dataset.step ?? "errata"));
+    queue.clear();
+    proseNodes.length = 0;
+    dom.stepsHolder.replaceChildren();
+    dom.contents.replaceChildren();
+    dom.errataHolder.replaceChildren();
+    const list = el("ol");
+    const prose = (text, className) => {
+      const p = el("p", { class: className });
+      setProse(p, text);
+      proseNodes.push({ element: p, text });
+      return p;
+    };
+    const equationRow = (equation) => buildEquation(equation, { queue, wanted, errata: derivation?.errata ?? [] });
+    const isNumeric = () => numeric;
+    (derivation?.steps ?? []).forEach((step, k) => {
+      const stepId = `${id}-step-${k + 1}`;
+      list.append(stepLink(stepId, step.title));
+      dom.stepsHolder.append(stepSection(step, k, { stepId, numeric: isNumeric, derivation, prose, equationRow, open: handout() || wasOpen.has(step.id) }));
+    });
+    dom.contents.append(el("span", { class: "fig-note", text: "Steps: " }), list);
+    rovingCopyButtons(dom.stepsHolder, dom.keysHint.id);
+    const errata = derivation?.errata ?? [];
+    if (errata.length) dom.errataHolder.append(...errataSection(errata, `${id}-errata`, wasOpen.has("errata")));
+  }
+
+  function refresh(results) {
+    const next = results.derivation;
+    const available = Boolean(next?.steps);
+    const error = results.errors.derivation;
+    dom.unavailable.hidden = available && !error;
+    dom.unavailable.textContent = error ? `The derivation could not be computed: ${error}` : "Loading the derivation…";
+    dom.toolbar.hidden = !available;
+    dom.contents.hidden = !available;
+    derivation = available ? next : null;
+    const nextKey = structureKey(derivation);
+    if (nextKey !== key) {
+      key = nextKey;
+      build();
+      refit.refitSoon();
+    }
+    refreshContent(derivation, proseNodes, queue);
+    queue.pump();
+  }
+
+  const showNumeric = () => {
+    dom.numericButton.setAttribute("aria-pressed", String(numeric));
+    dom.figure.classList.toggle("fig-numeric", numeric);
+  };
+  dom.numericButton.addEventListener("click", () => {
+    numeric = !numeric;
+    showNumeric();
+    // The scheduler skips the numbers while they are hidden: this brings them up to date.
+    ctx.setView({ numbers: numeric });
+    queue.pump();
+  });
+  dom.printedButton.addEventListener("click", () => {
+    showPrinted = !showPrinted;
+    dom.printedButton.setAttribute("aria-pressed", String(showPrinted));
+    dom.figure.classList.toggle("fig-hide-printed", !showPrinted);
+  });
+  showNumeric();
+
+  dom.stepsHolder.addEventListener("keydown", (event) => moveBetweenCopyButtons(event));
+
+  watchWorkings(dom, queue);
+  const printing = preparePrint(dom, queue);
 
   return {
     update(results) {
       refresh(results);
-      drawSketch();
+      drawSketch(dom, ctx);
     },
     destroy() {
       queue.destroy();
-      resize.disconnect();
-      clearTimeout(refitTimer);
-      printMedia.removeEventListener("change", typesetForPrint);
-      window.removeEventListener("beforeprint", beforePrint);
-      window.removeEventListener("afterprint", afterPrint);
+      refit.destroy();
+      printing();
       dom.figure.remove();
     },
   };
-
-  /** The labelled sketch of the car, drawn from the model and this car's L1, L2 and B. */
-  function drawSketch() {
-    const params = ctx.params?.();
-    if (!params) return;
-    const key = ["L1", "L2", "B"].map((name) => params[name]).join(",");
-    if (dom.sketchHolder.dataset.key === key) return;
-    dom.sketchHolder.dataset.key = key;
-    dom.sketchHolder.replaceChildren(carSketch(ctx.model, params));
-  }
 }
 
 /** The page's printed handout (?panel=…&print) shows every step's working. */
