@@ -56,6 +56,117 @@ function pageAddress() {
   return location.href.split(/[?#]/)[0];
 }
 
+/** The builder's fields: input() and select() with a label; an input's edit refreshes the link, a choice renders the form again. */
+function fieldMakers(refresh, render) {
+  const input = (labelText, value, onInput, attributes = {}) => {
+    const field = el(attributes.rows ? "textarea" : "input", { value: value ?? "", ...attributes });
+    if (attributes.rows) field.value = value ?? "";
+    field.addEventListener("input", () => { onInput(field.value); refresh(); });
+    return el("label", { class: "builder-field" }, el("span", {}, labelText), field);
+  };
+  const select = (labelText, options, value, onChange) => {
+    const field = el("select", {}, options.map(([v, text]) => el("option", { value: v }, text)));
+    field.value = value ?? "";
+    field.addEventListener("change", () => { onChange(field.value); render(); });
+    return el("label", { class: "builder-field" }, el("span", {}, labelText), field);
+  };
+  return { input, select };
+}
+
+/** The car's fieldset: the preset, this page's car, the values drawn for each student, the seed and the lock. */
+function carFieldset(spec, model, ctx, { input, select }, render) {
+  const car = el("fieldset", { class: "builder-car" }, el("legend", {}, "The car"));
+  car.append(select("Preset", model.presets.map((p) => [p.id, p.name]), spec.preset ?? model.presets[0].id, (v) => { spec.preset = v; }));
+  const useThis = el("button", { type: "button", title: "The values where this page's car differs from its preset" }, "Use this page's car");
+  useThis.addEventListener("click", () => {
+    const info = ctx.car();
+    spec.preset = info.presetId;
+    spec.params = Object.fromEntries(Object.entries(info.params).filter(([name, value]) => value !== info.base[name]));
+    render();
+  });
+  car.append(useThis, el("p", { class: "note" }, `Set values: ${Object.entries(spec.params ?? {}).map(([k, v]) => `${k} = ${v}`).join(", ") || "none (the preset's car)"}.`));
+  car.append(input("Each student's own values (one per line: name low high)", Object.entries(spec.random ?? {}).map(([k, [a, b]]) => `${k} ${a} ${b}`).join("\n"), (v) => {
+    spec.random = {};
+    for (const line of v.split("\n")) {
+      const [name, low, high] = line.trim().split(/\s+/);
+      if (name) spec.random[name] = [Number(low), Number(high)];
+    }
+  }, { rows: 3, spellcheck: "false" }));
+  car.append(input("Seed (any word; with the student id it picks each car)", spec.seed ?? "", (v) => { spec.seed = v; }));
+  car.append(select("Students may change", [["none", "nothing (the car is locked)"], ["all", "every value"]], spec.lock === true ? "none" : "all", (v) => { spec.lock = v === "none" ? true : []; }));
+  return car;
+}
+
+/** Which panels the student sees beside the exercise, one checkbox each (the builder itself is never one). */
+function panelsFieldset(spec, panels, refresh) {
+  const shown = el("fieldset", { class: "builder-panels" }, el("legend", {}, "Panels shown beside the exercise"));
+  for (const name of panels.filter((n) => n !== "builder")) {
+    const box = el("input", { type: "checkbox", checked: (spec.panels ?? []).includes(name) });
+    box.addEventListener("change", () => {
+      spec.panels = panels.filter((n) => (n === name ? box.checked : (spec.panels ?? []).includes(n)));
+      refresh();
+    });
+    shown.append(el("label", { class: "builder-check" }, box, ` ${name}`));
+  }
+  return shown;
+}
+
+/** The tries before the worked solution, the pass mark, and whether the solution may be asked for. */
+function rulesFieldset(spec, { input }, refresh) {
+  const rules = el("fieldset", { class: "builder-rules" }, el("legend", {}, "Tries and solutions"));
+  rules.append(
+    input("Worked solution after this many wrong tries (0: never by itself)", String(spec.tries ?? 3), (v) => { spec.tries = Number(v); }, { type: "number", min: "0", max: "20", step: "1" }),
+    input("Pass mark (%)", String(spec.pass ?? 80), (v) => { spec.pass = Number(v); }, { type: "number", min: "0", max: "100" }),
+  );
+  const allow = el("input", { type: "checkbox", checked: spec.solution !== false });
+  allow.addEventListener("change", () => { spec.solution = allow.checked; refresh(); });
+  rules.append(el("label", { class: "builder-check" }, allow, " Students may ask for the worked solution"));
+  return rules;
+}
+
+/** One question's editor: its kind, its fields, the tolerance, a changed car and Remove. */
+function questionEditor(q, index, { spec, model, modes, fields: { input, select }, render }) {
+  const box = el("div", { class: "builder-question" }, el("p", { class: "builder-question-text" }, `${index + 1}. ${questionText(q, model)}`));
+  box.append(select("Kind", Object.entries(KINDS).map(([k, kind]) => [k, kind.name]), q.kind, (v) => { spec.questions[index] = blankQuestion(v, model); }));
+  for (const [key, label, type, options] of fieldsOf(q.kind, model, modes)) {
+    if (type === "select") box.append(select(label, options(), q[key], (v) => { q[key] = v; }));
+    else if (type === "number") box.append(input(label, String(q[key]), (v) => { q[key] = Number(v); }, { type: "number", step: "any" }));
+    else box.append(input(label, (q[key] ?? []).join(","), (v) => { q[key] = v.split(",").map((w) => w.trim()).filter(Boolean); }));
+  }
+  q.tol ??= { rel: 0.01 };
+  const tolKind = q.tol.sig ? "sig" : "rel";
+  if (q.kind !== "dominant") box.append(select("Tolerance", [["rel", "relative (%)"], ["sig", "significant figures"]], tolKind, (v) => { q.tol = v === "sig" ? { sig: 3 } : { rel: 0.01 }; }));
+  if (q.kind !== "dominant") box.append(input(tolKind === "sig" ? "Significant figures" : "Relative tolerance (%)", String(tolKind === "sig" ? q.tol.sig : q.tol.rel * 100),
+    (v) => { q.tol = tolKind === "sig" ? { sig: Math.round(Number(v)) } : { rel: Number(v) / 100 }; }, { type: "number", step: "any", min: "0" }));
+  box.append(input("For a changed car only (e.g. c1=0 c2=0)", Object.entries(q.car ?? {}).map(([k, v]) => `${k}=${v}`).join(" "), (v) => {
+    const pairs = v.split(/[\s,]+/).filter(Boolean).map((pair) => pair.split("="));
+    if (pairs.length) q.car = Object.fromEntries(pairs.map(([k, x]) => [k, Number(x)]));
+    else delete q.car;
+  }));
+  const remove = el("button", { type: "button" }, "Remove");
+  remove.addEventListener("click", () => { spec.questions.splice(index, 1); render(); });
+  box.append(remove);
+  return box;
+}
+
+/** A read-only text (the link, the snippet) with a button that copies it. */
+function copyField(labelText, text, name) {
+  const area = el("textarea", { readonly: true, rows: name === "link" ? 3 : 5, class: `builder-${name}`, spellcheck: "false" });
+  area.value = text;
+  const button = el("button", { type: "button" }, `Copy the ${name}`);
+  button.addEventListener("click", async () => {
+    try {
+      await navigator.clipboard.writeText(text);
+      button.textContent = "Copied";
+    } catch {
+      area.select();
+      button.textContent = "Select and copy";
+    }
+    setTimeout(() => { button.textContent = `Copy the ${name}`; }, 1500);
+  });
+  return el("div", { class: "builder-copy" }, el("label", {}, labelText, area), button);
+}
+
 /** Mount the builder. */
 export function mount(container, ctx) {
   const { model } = ctx;
@@ -76,18 +187,8 @@ export function mount(container, ctx) {
   const output = el("div", { class: "builder-output" });
   root.append(el("label", { class: "builder-start" }, "Start from ", start), form, output);
 
-  const input = (labelText, value, onInput, attributes = {}) => {
-    const field = el(attributes.rows ? "textarea" : "input", { value: value ?? "", ...attributes });
-    if (attributes.rows) field.value = value ?? "";
-    field.addEventListener("input", () => { onInput(field.value); refresh(); });
-    return el("label", { class: "builder-field" }, el("span", {}, labelText), field);
-  };
-  const select = (labelText, options, value, onChange) => {
-    const field = el("select", {}, options.map(([v, text]) => el("option", { value: v }, text)));
-    field.value = value ?? "";
-    field.addEventListener("change", () => { onChange(field.value); render(); });
-    return el("label", { class: "builder-field" }, el("span", {}, labelText), field);
-  };
+  const fields = fieldMakers(() => refresh(), () => render());
+  const { input } = fields;
 
   function render() {
     clear(form);
@@ -95,30 +196,10 @@ export function mount(container, ctx) {
       input("Title", spec.title, (v) => { spec.title = v; }),
       input("Introduction", spec.intro, (v) => { spec.intro = v; }, { rows: 2 }),
     );
-    // The car.
-    const car = el("fieldset", { class: "builder-car" }, el("legend", {}, "The car"));
-    car.append(select("Preset", model.presets.map((p) => [p.id, p.name]), spec.preset ?? model.presets[0].id, (v) => { spec.preset = v; }));
-    const useThis = el("button", { type: "button", title: "The values where this page's car differs from its preset" }, "Use this page's car");
-    useThis.addEventListener("click", () => {
-      const info = ctx.car();
-      spec.preset = info.presetId;
-      spec.params = Object.fromEntries(Object.entries(info.params).filter(([name, value]) => value !== info.base[name]));
-      render();
-    });
-    car.append(useThis, el("p", { class: "note" }, `Set values: ${Object.entries(spec.params ?? {}).map(([k, v]) => `${k} = ${v}`).join(", ") || "none (the preset's car)"}.`));
-    car.append(input("Each student's own values (one per line: name low high)", Object.entries(spec.random ?? {}).map(([k, [a, b]]) => `${k} ${a} ${b}`).join("\n"), (v) => {
-      spec.random = {};
-      for (const line of v.split("\n")) {
-        const [name, low, high] = line.trim().split(/\s+/);
-        if (name) spec.random[name] = [Number(low), Number(high)];
-      }
-    }, { rows: 3, spellcheck: "false" }));
-    car.append(input("Seed (any word; with the student id it picks each car)", spec.seed ?? "", (v) => { spec.seed = v; }));
-    car.append(select("Students may change", [["none", "nothing (the car is locked)"], ["all", "every value"]], spec.lock === true ? "none" : "all", (v) => { spec.lock = v === "none" ? true : []; }));
-    form.append(car);
+    form.append(carFieldset(spec, model, ctx, fields, render));
     // The questions.
     const questions = el("fieldset", { class: "builder-questions" }, el("legend", {}, "Questions"));
-    spec.questions.forEach((q, index) => questions.append(questionEditor(q, index)));
+    spec.questions.forEach((q, index) => questions.append(questionEditor(q, index, { spec, model, modes, fields, render })));
     const add = el("select", { "aria-label": "Add a question" }, el("option", { value: "" }, "Add a question…"), Object.entries(KINDS).map(([k, kind]) => el("option", { value: k }, kind.name)));
     add.addEventListener("change", () => {
       if (!add.value) return;
@@ -128,50 +209,9 @@ export function mount(container, ctx) {
     questions.append(add);
     form.append(questions);
     // What the student sees.
-    const shown = el("fieldset", { class: "builder-panels" }, el("legend", {}, "Panels shown beside the exercise"));
-    for (const name of ctx.panels.filter((n) => n !== "builder")) {
-      const box = el("input", { type: "checkbox", checked: (spec.panels ?? []).includes(name) });
-      box.addEventListener("change", () => {
-        spec.panels = ctx.panels.filter((n) => (n === name ? box.checked : (spec.panels ?? []).includes(n)));
-        refresh();
-      });
-      shown.append(el("label", { class: "builder-check" }, box, ` ${name}`));
-    }
-    form.append(shown);
-    const rules = el("fieldset", { class: "builder-rules" }, el("legend", {}, "Tries and solutions"));
-    rules.append(
-      input("Worked solution after this many wrong tries (0: never by itself)", String(spec.tries ?? 3), (v) => { spec.tries = Number(v); }, { type: "number", min: "0", max: "20", step: "1" }),
-      input("Pass mark (%)", String(spec.pass ?? 80), (v) => { spec.pass = Number(v); }, { type: "number", min: "0", max: "100" }),
-    );
-    const allow = el("input", { type: "checkbox", checked: spec.solution !== false });
-    allow.addEventListener("change", () => { spec.solution = allow.checked; refresh(); });
-    rules.append(el("label", { class: "builder-check" }, allow, " Students may ask for the worked solution"));
-    form.append(rules);
+    form.append(panelsFieldset(spec, ctx.panels, refresh));
+    form.append(rulesFieldset(spec, fields, refresh));
     refresh();
-  }
-
-  function questionEditor(q, index) {
-    const box = el("div", { class: "builder-question" }, el("p", { class: "builder-question-text" }, `${index + 1}. ${questionText(q, model)}`));
-    box.append(select("Kind", Object.entries(KINDS).map(([k, kind]) => [k, kind.name]), q.kind, (v) => { spec.questions[index] = blankQuestion(v, model); }));
-    for (const [key, label, type, options] of fieldsOf(q.kind, model, modes)) {
-      if (type === "select") box.append(select(label, options(), q[key], (v) => { q[key] = v; }));
-      else if (type === "number") box.append(input(label, String(q[key]), (v) => { q[key] = Number(v); }, { type: "number", step: "any" }));
-      else box.append(input(label, (q[key] ?? []).join(","), (v) => { q[key] = v.split(",").map((w) => w.trim()).filter(Boolean); }));
-    }
-    q.tol ??= { rel: 0.01 };
-    const tolKind = q.tol.sig ? "sig" : "rel";
-    if (q.kind !== "dominant") box.append(select("Tolerance", [["rel", "relative (%)"], ["sig", "significant figures"]], tolKind, (v) => { q.tol = v === "sig" ? { sig: 3 } : { rel: 0.01 }; }));
-    if (q.kind !== "dominant") box.append(input(tolKind === "sig" ? "Significant figures" : "Relative tolerance (%)", String(tolKind === "sig" ? q.tol.sig : q.tol.rel * 100),
-      (v) => { q.tol = tolKind === "sig" ? { sig: Math.round(Number(v)) } : { rel: Number(v) / 100 }; }, { type: "number", step: "any", min: "0" }));
-    box.append(input("For a changed car only (e.g. c1=0 c2=0)", Object.entries(q.car ?? {}).map(([k, v]) => `${k}=${v}`).join(" "), (v) => {
-      const pairs = v.split(/[\s,]+/).filter(Boolean).map((pair) => pair.split("="));
-      if (pairs.length) q.car = Object.fromEntries(pairs.map(([k, x]) => [k, Number(x)]));
-      else delete q.car;
-    }));
-    const remove = el("button", { type: "button" }, "Remove");
-    remove.addEventListener("click", () => { spec.questions.splice(index, 1); render(); });
-    box.append(remove);
-    return box;
   }
 
   /** Validate and show the link and snippet (or what is wrong). */
@@ -184,22 +224,6 @@ export function mount(container, ctx) {
     }
     const link = exerciseLink(pageAddress(), checked.spec);
     const snippet = `<iframe src="${link}" title="${checked.spec.title.replace(/"/g, "&quot;")}" width="100%" height="900" style="border:0"></iframe>\n${RESIZE_SNIPPET}`;
-    const copyField = (labelText, text, name) => {
-      const area = el("textarea", { readonly: true, rows: name === "link" ? 3 : 5, class: `builder-${name}`, spellcheck: "false" });
-      area.value = text;
-      const button = el("button", { type: "button" }, `Copy the ${name}`);
-      button.addEventListener("click", async () => {
-        try {
-          await navigator.clipboard.writeText(text);
-          button.textContent = "Copied";
-        } catch {
-          area.select();
-          button.textContent = "Select and copy";
-        }
-        setTimeout(() => { button.textContent = `Copy the ${name}`; }, 1500);
-      });
-      return el("div", { class: "builder-copy" }, el("label", {}, labelText, area), button);
-    };
     output.append(
       copyField("The exercise's link (it holds the questions, never the answers)", link, "link"),
       copyField("Embed snippet (an iframe that fits its exercise)", snippet, "snippet"),
