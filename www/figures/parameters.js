@@ -69,6 +69,133 @@ function fromSlider(position, range) {
   return raw === 0 ? 0 : Number(raw.toPrecision(3));
 }
 
+/**
+ * One parameter's row: its symbol, slider, number field, unit, description, error and warning, with
+ * the field applied as typed (TYPING_PAUSE_MS) and the slider re-centred when let go; its entry is
+ * kept in `rows` for update().
+ */
+function parameterRow(parameter, ctx, rows) {
+  const id = uid(`param-${parameter.name}`);
+  const descriptionId = `${id}-description`;
+  const errorId = `${id}-error`;
+  const input = el("input", {
+    type: "number", id, name: parameter.name, step: "any", inputmode: "decimal",
+    "aria-describedby": `${descriptionId} ${errorId} ${errorId}-physical`, autocomplete: "off", spellcheck: "false",
+    dataset: { parameter: parameter.name },
+  });
+  const slider = el("input", {
+    type: "range", min: 0, max: SLIDER_STEPS, step: 1,
+    "aria-label": `${parameter.name}, ${parameter.description} (slider)`,
+    dataset: { parameter: parameter.name },
+  });
+  const label = el("label", { class: "symbol", for: id, title: parameter.description }, symbol(parameter.latex),
+    el("span", { class: "visually-hidden" }, ` (${parameter.name}), ${parameter.unit}`));
+  const error = el("p", { class: "field-error", id: errorId, role: "alert", "aria-live": "polite" });
+  const warning = el("p", { class: "field-warning", id: `${errorId}-physical`, "aria-live": "polite" });
+  const description = el("p", { class: "description", id: descriptionId }, parameter.description,
+    parameter.assumed ? el("span", { class: "assumed-tag", title: "The paper gives no value; this one is assumed (see below)" }, "assumed") : null);
+  const row = el("div", { class: "param-row", dataset: { parameter: parameter.name } }, label, slider, input, el("span", { class: "unit" }, parameter.unit), description, error, warning);
+
+  // Apply what is typed on a pause, on Enter or on leaving the field (see TYPING_PAUSE_MS).
+  let pause = 0;
+  let applied = null; // the text last applied, so a pause and a blur do not apply it twice
+  const apply = () => {
+    clearTimeout(pause);
+    pause = 0;
+    const text = input.value.trim();
+    if (text === applied && !input.validity.badInput) return;
+    applied = text;
+    const value = text === "" || input.validity.badInput ? NaN : Number(text);
+    if (!Number.isFinite(value)) {
+      ctx.setParamError(parameter.name, notANumber(parameter, input.validity.badInput ? input.value || "?" : text, ctx.params()[parameter.name]));
+      return;
+    }
+    ctx.setParams({ [parameter.name]: value });
+  };
+  input.addEventListener("input", () => {
+    input.dataset.userText = "1";
+    applied = null;
+    clearTimeout(pause);
+    pause = setTimeout(apply, TYPING_PAUSE_MS);
+  });
+  input.addEventListener("keydown", (event) => {
+    if (event.key === "Enter") apply();
+  });
+  input.addEventListener("blur", () => {
+    // A refused value's text stays in the field (update() keeps it) so the reader can correct it.
+    if (pause || input.dataset.userText === "1") apply();
+  });
+  slider.addEventListener("input", () => {
+    const value = fromSlider(Number(slider.value), rows.get(parameter.name).range);
+    input.value = inputValue(value);
+    input.dataset.userText = "";
+    ctx.setParams({ [parameter.name]: value });
+  });
+  // Let go: the range re-centres on the value reached (see sliderRange).
+  const recentre = (value) => {
+    const entry = rows.get(parameter.name);
+    entry.range = sliderRange(parameter.kind, value, parameter.physicalRange, slider.getBoundingClientRect().width);
+    slider.value = String(toSlider(value, entry.range));
+  };
+  slider.addEventListener("change", () => recentre(fromSlider(Number(slider.value), rows.get(parameter.name).range)));
+  // A range made while its group was folded is re-made, for the slider's width, at first touch.
+  const firstTouch = () => { if (rows.get(parameter.name).range?.provisional) recentre(ctx.params()[parameter.name]); };
+  slider.addEventListener("pointerdown", firstTouch);
+  slider.addEventListener("focus", firstTouch);
+  rows.set(parameter.name, { row, input, slider, error, warning, parameter, range: null });
+  return row;
+}
+
+/**
+ * One row as the car has it: its slider's range (made anew for a new car, whose sliders' widths
+ * come as `width`, or when the value leaves it), the refusal or the warning, and the value shown.
+ */
+function showRow(entry, value, current, { name, locked, width }) {
+  // A new car, or a value beyond the slider's reach (typed, from a link): the range follows it.
+  const outside = entry.range && (value < entry.range.min || value > entry.range.max);
+  if (width !== undefined || !entry.range || (outside && document.activeElement !== entry.slider)) {
+    entry.range = sliderRange(entry.parameter.kind, value, entry.parameter.physicalRange, width ?? entry.slider.getBoundingClientRect().width);
+  }
+  const message = current.errors[name] || "";
+  entry.error.textContent = message;
+  entry.input.setAttribute("aria-invalid", message ? "true" : "false");
+  // Accepted but beyond every road car: said beside the field, the figures follow it anyway.
+  const [low, high] = entry.parameter.physicalRange;
+  entry.warning.textContent = !message && (value < low || value > high)
+    ? `Beyond road cars (${formatNumber(low, 3)} to ${formatNumber(high, 3)} ${entry.parameter.unit}): the model still computes, but no car is built like this.`
+    : "";
+  entry.row.classList.toggle("changed", value !== current.base[name]);
+  entry.input.disabled = entry.slider.disabled = locked.has(name);
+  // Keep what the reader is typing; otherwise show the value in effect.
+  const editing = document.activeElement === entry.input || (message && entry.input.dataset.userText === "1");
+  if (!editing && Number(entry.input.value) !== value) entry.input.value = inputValue(value);
+  if (!editing && entry.input.value === "") entry.input.value = inputValue(value);
+  if (document.activeElement !== entry.slider) entry.slider.value = String(toSlider(value, entry.range));
+  entry.slider.setAttribute("aria-valuetext", `${sig(value, 4)} ${entry.parameter.unit}`);
+}
+
+/** Each group says what in it differs from the preset; an extension opens when the car uses it (unless the reader opened or closed it). */
+function showGroups(groups, current) {
+  for (const group of groups) {
+    const changed = group.parameters.filter((p) => current.params[p.name] !== current.base[p.name]).length;
+    const switches = group.parameters.filter((p) => p.inPlayWith === p.name);
+    const inPlay = switches.some((p) => current.params[p.name] !== 0);
+    const said = [group.extension && switches.length ? (inPlay ? "on" : "off") : "", changed ? `${changed} changed` : ""].filter(Boolean).join(", ");
+    const words = said ? `· ${said}` : "";
+    if (group.state.textContent !== words) group.state.textContent = words;
+    if (group.extension && !group.touched && group.details.open !== inPlay) group.details.open = inPlay;
+  }
+}
+
+/** What an exercise's lock fixes, in words. */
+function lockWords(lockedNames, all) {
+  return all
+    ? "This exercise fixes the car: its values are shown here, but they cannot be changed."
+    : lockedNames.length
+      ? `This exercise fixes ${lockedNames.join(", ")}: ${lockedNames.length > 1 ? "those values cannot" : "that value cannot"} be changed here; the others can.`
+      : "";
+}
+
 /** Mount the panel. */
 export function mount(container, ctx) {
   const { model } = ctx;
@@ -117,75 +244,7 @@ export function mount(container, ctx) {
     details.querySelector("summary").addEventListener("click", () => { entry.touched = true; });
     groups.push(entry);
     for (const parameter of parameters) {
-      const id = uid(`param-${parameter.name}`);
-      const descriptionId = `${id}-description`;
-      const errorId = `${id}-error`;
-      const input = el("input", {
-        type: "number", id, name: parameter.name, step: "any", inputmode: "decimal",
-        "aria-describedby": `${descriptionId} ${errorId} ${errorId}-physical`, autocomplete: "off", spellcheck: "false",
-        dataset: { parameter: parameter.name },
-      });
-      const slider = el("input", {
-        type: "range", min: 0, max: SLIDER_STEPS, step: 1,
-        "aria-label": `${parameter.name}, ${parameter.description} (slider)`,
-        dataset: { parameter: parameter.name },
-      });
-      const label = el("label", { class: "symbol", for: id, title: parameter.description }, symbol(parameter.latex),
-        el("span", { class: "visually-hidden" }, ` (${parameter.name}), ${parameter.unit}`));
-      const error = el("p", { class: "field-error", id: errorId, role: "alert", "aria-live": "polite" });
-      const warning = el("p", { class: "field-warning", id: `${errorId}-physical`, "aria-live": "polite" });
-      const description = el("p", { class: "description", id: descriptionId }, parameter.description,
-        parameter.assumed ? el("span", { class: "assumed-tag", title: "The paper gives no value; this one is assumed (see below)" }, "assumed") : null);
-      const row = el("div", { class: "param-row", dataset: { parameter: parameter.name } }, label, slider, input, el("span", { class: "unit" }, parameter.unit), description, error, warning);
-      fieldset.append(row);
-
-      // Apply what is typed on a pause, on Enter or on leaving the field (see TYPING_PAUSE_MS).
-      let pause = 0;
-      let applied = null; // the text last applied, so a pause and a blur do not apply it twice
-      const apply = () => {
-        clearTimeout(pause);
-        pause = 0;
-        const text = input.value.trim();
-        if (text === applied && !input.validity.badInput) return;
-        applied = text;
-        const value = text === "" || input.validity.badInput ? NaN : Number(text);
-        if (!Number.isFinite(value)) {
-          ctx.setParamError(parameter.name, notANumber(parameter, input.validity.badInput ? input.value || "?" : text, ctx.params()[parameter.name]));
-          return;
-        }
-        ctx.setParams({ [parameter.name]: value });
-      };
-      input.addEventListener("input", () => {
-        input.dataset.userText = "1";
-        applied = null;
-        clearTimeout(pause);
-        pause = setTimeout(apply, TYPING_PAUSE_MS);
-      });
-      input.addEventListener("keydown", (event) => {
-        if (event.key === "Enter") apply();
-      });
-      input.addEventListener("blur", () => {
-        // A refused value's text stays in the field (update() keeps it) so the reader can correct it.
-        if (pause || input.dataset.userText === "1") apply();
-      });
-      slider.addEventListener("input", () => {
-        const value = fromSlider(Number(slider.value), rows.get(parameter.name).range);
-        input.value = inputValue(value);
-        input.dataset.userText = "";
-        ctx.setParams({ [parameter.name]: value });
-      });
-      // Let go: the range re-centres on the value reached (see sliderRange).
-      const recentre = (value) => {
-        const entry = rows.get(parameter.name);
-        entry.range = sliderRange(parameter.kind, value, parameter.physicalRange, slider.getBoundingClientRect().width);
-        slider.value = String(toSlider(value, entry.range));
-      };
-      slider.addEventListener("change", () => recentre(fromSlider(Number(slider.value), rows.get(parameter.name).range)));
-      // A range made while its group was folded is re-made, for the slider's width, at first touch.
-      const firstTouch = () => { if (rows.get(parameter.name).range?.provisional) recentre(ctx.params()[parameter.name]); };
-      slider.addEventListener("pointerdown", firstTouch);
-      slider.addEventListener("focus", firstTouch);
-      rows.set(parameter.name, { row, input, slider, error, warning, parameter, range: null });
+      fieldset.append(parameterRow(parameter, ctx, rows));
     }
     if (!group.extension && parameters.some((p) => p.kind === "damping") && model.dampingSource) {
       fieldset.append(el("p", { class: "damping-source" }, el("strong", {}, "Assumed damping. "), model.dampingSource));
@@ -211,49 +270,15 @@ export function mount(container, ctx) {
     // Said in words, not only by greyed fields.
     const lockedNames = [...rows.keys()].filter((name) => locked.has(name));
     lockNote.hidden = lockedNames.length === 0;
-    lockNote.textContent = locked.size === rows.size
-      ? "This exercise fixes the car: its values are shown here, but they cannot be changed."
-      : lockedNames.length
-        ? `This exercise fixes ${lockedNames.join(", ")}: ${lockedNames.length > 1 ? "those values cannot" : "that value cannot"} be changed here; the others can.`
-        : "";
+    lockNote.textContent = lockWords(lockedNames, locked.size === rows.size);
     const baseChanged = lastBase !== current.base;
     lastBase = current.base;
     // The sliders' widths, read at once before anything is written (a new car re-makes every range).
     const widths = baseChanged ? new Map([...rows].map(([name, entry]) => [name, entry.slider.getBoundingClientRect().width])) : null;
     for (const [name, entry] of rows) {
-      const value = current.params[name];
-      // A new car, or a value beyond the slider's reach (typed, from a link): the range follows it.
-      const outside = entry.range && (value < entry.range.min || value > entry.range.max);
-      if (baseChanged || !entry.range || (outside && document.activeElement !== entry.slider)) {
-        entry.range = sliderRange(entry.parameter.kind, value, entry.parameter.physicalRange, widths?.get(name) ?? entry.slider.getBoundingClientRect().width);
-      }
-      const message = current.errors[name] || "";
-      entry.error.textContent = message;
-      entry.input.setAttribute("aria-invalid", message ? "true" : "false");
-      // Accepted but beyond every road car: said beside the field, the figures follow it anyway.
-      const [low, high] = entry.parameter.physicalRange;
-      entry.warning.textContent = !message && (value < low || value > high)
-        ? `Beyond road cars (${formatNumber(low, 3)} to ${formatNumber(high, 3)} ${entry.parameter.unit}): the model still computes, but no car is built like this.`
-        : "";
-      entry.row.classList.toggle("changed", value !== current.base[name]);
-      entry.input.disabled = entry.slider.disabled = locked.has(name);
-      // Keep what the reader is typing; otherwise show the value in effect.
-      const editing = document.activeElement === entry.input || (message && entry.input.dataset.userText === "1");
-      if (!editing && Number(entry.input.value) !== value) entry.input.value = inputValue(value);
-      if (!editing && entry.input.value === "") entry.input.value = inputValue(value);
-      if (document.activeElement !== entry.slider) entry.slider.value = String(toSlider(value, entry.range));
-      entry.slider.setAttribute("aria-valuetext", `${sig(value, 4)} ${entry.parameter.unit}`);
+      showRow(entry, current.params[name], current, { name, locked, width: widths?.get(name) });
     }
-    // Each group says what in it differs from the preset; an extension opens when the car uses it.
-    for (const group of groups) {
-      const changed = group.parameters.filter((p) => current.params[p.name] !== current.base[p.name]).length;
-      const switches = group.parameters.filter((p) => p.inPlayWith === p.name);
-      const inPlay = switches.some((p) => current.params[p.name] !== 0);
-      const said = [group.extension && switches.length ? (inPlay ? "on" : "off") : "", changed ? `${changed} changed` : ""].filter(Boolean).join(", ");
-      const words = said ? `· ${said}` : "";
-      if (group.state.textContent !== words) group.state.textContent = words;
-      if (group.extension && !group.touched && group.details.open !== inPlay) group.details.open = inPlay;
-    }
+    showGroups(groups, current);
   }
 
   return {
