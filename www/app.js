@@ -492,6 +492,7 @@ async function readExerciseQuery(query) {
   const matrices = state.model.matrixColumns();
   const decoded = decodeExercise(query.get("exercise"), {
     parameters: state.model.parameters.map((p) => p.name), panels: Object.keys(FIGURES), dofs: state.model.dofNames, matrices,
+    wheels: state.model.wheelNames, roads: state.model.roads,
   });
   const carProblem = decoded.error ? null : exerciseCarProblem(decoded.spec, exercisePreset(decoded.spec), (params) => fc.validateParameters(params));
   if (decoded.error || carProblem) {

@@ -7,11 +7,11 @@
 import { test } from "node:test";
 import assert from "node:assert/strict";
 import fs from "node:fs";
-import { initSync, transientResponse, defaultParameters } from "../../www/pkg/fullcar.js";
+import { initSync, transientResponse, defaultParameters, modelInfo } from "../../www/pkg/fullcar.js";
 
 initSync({ module: fs.readFileSync(new URL("../../www/pkg/fullcar_bg.wasm", import.meta.url)) });
 const car = defaultParameters();
-const WHEELS = ["y1", "y2", "y3", "y4"];
+const WHEELS = modelInfo().inputs.map((wheel) => wheel.name);
 
 test("a 2 cm hump lifts no wheel: the unilateral answer is the linear one exactly", () => {
   const road = { kind: "bump", length: 0.9, height: 0.02, speed: 20 / 3.6, sides: "right", shape: "halfSine" };

@@ -17,7 +17,7 @@ const root = fileURLToPath(new URL("../../", import.meta.url));
 solver.initSync({ module: fs.readFileSync(root + "www/pkg/fullcar_bg.wasm") });
 const model = createModel({ info: solver.modelInfo(), presets: solver.presets(), transientPresets: solver.transientPresets(), defaults: solver.defaultParameters() });
 const names = model.parameters.map((p) => p.name);
-const schema = { parameters: names, panels: ["parameters", "frequencies", "matrices", "road", "transient"], dofs: model.dofNames, matrices: model.matrixColumns() };
+const schema = { parameters: names, panels: ["parameters", "frequencies", "matrices", "road", "transient"], dofs: model.dofNames, matrices: model.matrixColumns(), wheels: model.wheelNames, roads: model.roads };
 const solve = (params, fn) => {
   const car = new solver.Car(params);
   try {

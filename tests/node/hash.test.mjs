@@ -3,10 +3,15 @@
 import { test } from "node:test";
 import assert from "node:assert/strict";
 import { parseHash, buildHash } from "../../www/lib/hash.js";
+import fs from "node:fs";
+import { initSync, modelInfo } from "../../www/pkg/fullcar_first.js";
+import { createModel } from "../../www/lib/model.js";
 import { SIGNAL_RULE, BUMP_RULE, ISO_RULE, signalToList, signalFromList, bumpToList, bumpFromList, defaultSignals, defaultBump } from "../../www/lib/signals.js";
 
-// The model's wheels, in its order (the page learns them from modelInfo()).
-const WHEELS = ["y1", "y2", "y3", "y4"];
+// The rules hold the solver's vocabulary (signal kinds, bump sides and shapes, road classes) once
+// the model is built from modelInfo(), as the page builds it; the wheels are the model's.
+initSync({ module: fs.readFileSync(new URL("../../www/pkg/fullcar_first_bg.wasm", import.meta.url)) });
+const WHEELS = createModel({ info: modelInfo() }).wheelNames;
 const schema = { parameters: ["k2", "m3"], presets: ["paper"], view: { bump: BUMP_RULE, iso: ISO_RULE, y1: SIGNAL_RULE, y2: SIGNAL_RULE, T: { number: true, min: 0.01, max: 120 } } };
 
 test("a composed input is read from its list form", () => {

@@ -217,7 +217,7 @@ export function mount(container, ctx) {
   /** Validate and show the link and snippet (or what is wrong). */
   function refresh() {
     clear(output);
-    const checked = validateExercise(spec, { parameters: model.parameters.map((p) => p.name), panels: ctx.panels, dofs: model.dofNames, matrices: model.matrixColumns() });
+    const checked = validateExercise(spec, { parameters: model.parameters.map((p) => p.name), panels: ctx.panels, dofs: model.dofNames, matrices: model.matrixColumns(), wheels: model.wheelNames, roads: model.roads });
     if (checked.error) {
       output.append(el("p", { class: "field-error", role: "alert" }, checked.error));
       return;

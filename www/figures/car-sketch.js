@@ -1,7 +1,8 @@
 // The derivation's figure: a labelled sketch of the car seen from the side and from the front,
 // drawn to this car's proportions (L1, L2, B) with the model's own symbols for the masses, springs,
-// dampers, lengths and coordinates. Which spring or damper sits where is read from the model's
-// description of each parameter ("front", "rear", "tyre"), so nothing here is typed in twice.
+// dampers, lengths and coordinates. Which spring, damper, mass and length belongs where is the
+// model's (modelInfo(): each wheel's springs, dampers and positions, each coordinate's body and
+// inertia), so nothing here is typed in twice.
 
 import { el } from "../lib/dom.js";
 
@@ -19,15 +20,28 @@ function plain(latex) {
   return String(latex).replace(/_\{?(\d+)\}?/g, (_, digits) => digits.split("").map((d) => SUBSCRIPTS[d]).join(""));
 }
 
-/** The model's parameter of a kind whose description matches `pattern`, as plain text ("?" if none). */
-function find(model, kind, pattern) {
-  const parameter = model.parameters.find((p) => p.kind === kind && pattern.test(p.description));
+/** A parameter's symbol as plain text, by its name ("?" if the model has none). */
+function symbolOf(model, name) {
+  const parameter = model.parameters.find((p) => p.name === name);
   return parameter ? plain(parameter.latex) : "?";
 }
 
-/** The model's coordinate of a motion whose description matches `pattern`. */
-function coordinate(model, motion, pattern) {
-  return model.dofs.find((d) => d.motion === motion && pattern.test(d.description))?.plain ?? "?";
+/** The symbols the views label: each axle's wheel (its springs, dampers, distance from G3), masses and coordinates. */
+function symbols(model) {
+  const wheel = (axle) => model.wheels.find((w) => w.axle === axle) ?? {};
+  const [front, rear] = [wheel("front"), wheel("rear")];
+  const mass = (facts) => symbolOf(model, model.coordinateWhere({ ...facts, motion: "bounce" })?.inertia);
+  const plainOf = (facts) => model.coordinateWhere(facts)?.plain ?? "?";
+  return {
+    tyreK: symbolOf(model, front.tyreSpring), tyreC: symbolOf(model, front.tyreDamper),
+    frontK: symbolOf(model, front.spring), frontC: symbolOf(model, front.damper),
+    rearK: symbolOf(model, rear.spring), rearC: symbolOf(model, rear.damper),
+    frontM: mass({ role: "axle", axle: "front" }), rearM: mass({ role: "axle", axle: "rear" }), bodyM: mass({ role: "body" }),
+    L1: symbolOf(model, front.axleDistance), L2: symbolOf(model, rear.axleDistance), B: symbolOf(model, front.halfTrack),
+    x1: plainOf({ role: "axle", axle: "front", motion: "bounce" }), x2: plainOf({ role: "axle", axle: "rear", motion: "bounce" }), x3: plainOf({ role: "body", motion: "bounce" }),
+    pitch: plainOf({ role: "body", motion: "pitch" }),
+    bodyRoll: plainOf({ role: "body", motion: "roll" }), axleRoll: plainOf({ role: "axle", axle: "front", motion: "roll" }),
+  };
 }
 
 function text(x, y, content, attributes = {}) {
@@ -107,15 +121,7 @@ function sideView(model, { L1, L2 }) {
   const axleY = 182;
   const bodyBottom = 120;
   const bodyTop = 82;
-  const names = {
-    tyreK: find(model, "stiffness", /tyre/), tyreC: find(model, "damping", /tyre/),
-    frontK: find(model, "stiffness", /front/), frontC: find(model, "damping", /front/),
-    rearK: find(model, "stiffness", /rear/), rearC: find(model, "damping", /rear/),
-    frontM: find(model, "mass", /front/), rearM: find(model, "mass", /rear/), bodyM: find(model, "mass", /body/),
-    L1: find(model, "length", /front axle/), L2: find(model, "length", /rear axle/),
-    x1: coordinate(model, "bounce", /^front/), x2: coordinate(model, "bounce", /^rear/), x3: coordinate(model, "bounce", /^body/),
-    pitch: coordinate(model, "pitch", /body/),
-  };
+  const names = symbols(model);
   const chart = svg("svg", { viewBox: `0 0 ${width} ${height}`, class: "fig-sketch-svg", role: "img",
     "aria-label": `Side view: the body ${names.bodyM} with its centre of mass G₃, ${names.L1} behind the front axle and ${names.L2} ahead of the rear axle; front struts ${names.frontK}, ${names.frontC}; rear struts ${names.rearK}, ${names.rearC}; axles ${names.frontM} and ${names.rearM} on tyres ${names.tyreK}, ${names.tyreC}; coordinates ${names.x1}, ${names.x2}, ${names.x3} up and ${names.pitch} front up.` });
   chart.append(
@@ -135,7 +141,7 @@ function sideView(model, { L1, L2 }) {
       strut(x, bodyBottom, axleY - 8, k, c, side),
       svg("rect", { x: x - 22, y: axleY - 8, width: 44, height: 16, rx: 4, class: "fig-sketch-axle" }),
       text(x, axleY + 4, m, { "text-anchor": "middle", class: "fig-sketch-text fig-sketch-on-fill" }),
-      strut(x, axleY + 8, ground, k === names.frontK ? names.tyreK : names.tyreK, names.tyreC, side),
+      strut(x, axleY + 8, ground, names.tyreK, names.tyreC, side),
       upArrow(x + side * 34, axleY - 4, q, side > 0 ? "start" : "end"),
     );
   }
@@ -157,12 +163,7 @@ function frontView(model, { B }) {
   const axleY = 182;
   const bodyBottom = 120;
   const bodyTop = 82;
-  const names = {
-    tyreK: find(model, "stiffness", /tyre/), tyreC: find(model, "damping", /tyre/),
-    frontK: find(model, "stiffness", /front/), frontC: find(model, "damping", /front/),
-    B: find(model, "length", /track/), frontM: find(model, "mass", /front/),
-    bodyRoll: coordinate(model, "roll", /^body/), axleRoll: coordinate(model, "roll", /^front/),
-  };
+  const names = symbols(model);
   const wheel = (side) => model.wheels.find((w) => w.axle === "front" && w.side === side);
   const chart = svg("svg", { viewBox: `0 0 ${width} ${height}`, class: "fig-sketch-svg", role: "img",
     "aria-label": `Front view from ahead: springs ${names.frontK} and dampers ${names.frontC} and tyres ${names.tyreK}, ${names.tyreC} at ${names.B} either side of the centre line; the front axle ${names.frontM} rolls by ${names.axleRoll}, the body by ${names.bodyRoll} (left up); road inputs ${wheel("right")?.plain ?? ""} on the right and ${wheel("left")?.plain ?? ""} on the left.` });

@@ -7,7 +7,7 @@ import { el, uid } from "../lib/dom.js";
 import { createPlot } from "../lib/plot.js";
 import { sig, fixed, kmhPerMps } from "../lib/format.js";
 import { toCsv, download, parameterComment } from "../lib/csv.js";
-import { ROAD_CLASSES } from "../lib/signals.js";
+import { ROAD_CLASSES, SPEED_KMH, SPEED_RULE } from "../lib/signals.js";
 import { solverRefusal } from "../lib/messages.js";
 
 export const id = "control";
@@ -109,7 +109,7 @@ export const viewKeys = {
   ctlcmin: { rule: { number: true, min: 0, max: 1e6 }, get: (view) => view.cMin, set: (view, v) => { view.cMin = v; }, fallback: 300 },
   ctlcmax: { rule: { number: true, min: 0, max: 1e6 }, get: (view) => view.cMax, set: (view, v) => { view.cMax = v; }, fallback: 5000 },
   ctlclass: { rule: { values: ROAD_CLASSES }, get: (view) => view.roadClass, set: (view, v) => { view.roadClass = v; }, fallback: "C" },
-  ctlkmh: { rule: { number: true, min: 1, max: 700 }, get: (view) => view.speedKmh, set: (view, v) => { view.speedKmh = v; }, fallback: 72 },
+  ctlkmh: { rule: SPEED_RULE, get: (view) => view.speedKmh, set: (view, v) => { view.speedKmh = v; }, fallback: 72 },
 };
 /** The results whose refusals this panel shows at its own fields. */
 export const reportsErrors = ["controlFrf", "controlBump", "controlRide", "controlPoles", "controlQuarter"];
@@ -167,7 +167,7 @@ function controlsView(ctx, view) {
   const cMin = numberControl({ label: "Least damping cMin", unit: "N·s/m", min: 0, max: 1e6, onChange: (v) => ctx.setView({ cMin: v }) });
   const cMax = numberControl({ label: "Largest damping cMax", unit: "N·s/m", min: 0, max: 1e6, onChange: (v) => ctx.setView({ cMax: v }) });
   const roadClass = select("ISO 8608 road class", ROAD_CLASSES.map((c) => [c, c]), "roadClass");
-  const speed = numberControl({ label: "Speed", unit: "km/h", min: 1, max: 700, slider: { min: 10, max: 150, step: 1, ...identity }, onChange: (v) => ctx.setView({ speedKmh: v }) });
+  const speed = numberControl({ label: "Speed", unit: "km/h", min: SPEED_KMH.min, max: SPEED_KMH.max, slider: { min: 10, max: 150, step: 1, ...identity }, onChange: (v) => ctx.setView({ speedKmh: v }) });
   const box = el("div", { class: "controls" }, el("div", { class: "control" }, el("label", { for: kindId }, "Controller"), kind),
     gain.box, alpha.box, ...weights.map((w) => w.box), law.box, switching.box, cMin.box, cMax.box, roadClass.box, speed.box);
   return {

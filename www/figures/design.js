@@ -8,7 +8,7 @@ import { createPlot, roundLogTicks } from "../lib/plot.js";
 import { sig, fixed, formatNumber, kmhPerMps } from "../lib/format.js";
 import { cssColor } from "../lib/theme.js";
 import { toCsv, download, parameterComment } from "../lib/csv.js";
-import { ROAD_CLASSES } from "../lib/signals.js";
+import { ROAD_CLASSES, SPEED_KMH, SPEED_RULE } from "../lib/signals.js";
 import { solverRefusal } from "../lib/messages.js";
 
 export const id = "design";
@@ -125,7 +125,7 @@ export const viewKeys = (model) => ({
   mapx: { rule: { values: mapChoices(model).map((p) => p.name) }, get: (view) => view.x, set: (view, v) => { view.x = v; }, fallback: "k2" },
   mapy: { rule: { values: mapChoices(model).map((p) => p.name) }, get: (view) => view.y, set: (view, v) => { view.y = v; }, fallback: "c2" },
   mapclass: { rule: { values: ROAD_CLASSES }, get: (view) => view.roadClass, set: (view, v) => { view.roadClass = v; }, fallback: "C" },
-  mapkmh: { rule: { number: true, min: 1, max: 700 }, get: (view) => view.speedKmh, set: (view, v) => { view.speedKmh = v; }, fallback: 72 },
+  mapkmh: { rule: SPEED_RULE, get: (view) => view.speedKmh, set: (view, v) => { view.speedKmh = v; }, fallback: 72 },
   maplift: { rule: { number: true, min: LIFT_RANGE[0], max: LIFT_RANGE[1] }, get: (view) => view.maxLift, set: (view, v) => { view.maxLift = v; }, fallback: 1 },
   maptravel: { rule: { number: true, min: TRAVEL_RANGE[0], max: TRAVEL_RANGE[1] }, get: (view) => view.maxTravel, set: (view, v) => { view.maxTravel = v; }, fallback: 30 },
   // The fixed centre, when there is one (absent: the map is centred on the car).
@@ -262,7 +262,7 @@ function mapControls(model, view, ctx) {
     });
     return { input, control: el("div", { class: "control" }, el("label", { for: inputId }, `${label} (${unit})`), input) };
   };
-  const speed = number("Speed", "speedKmh", 1, 700, "km/h");
+  const speed = number("Speed", "speedKmh", SPEED_KMH.min, SPEED_KMH.max, "km/h");
   const maxLift = number("Wheel lift at most", "maxLift", ...LIFT_RANGE, "% of the time");
   const maxTravel = number("RMS suspension travel at most", "maxTravel", ...TRAVEL_RANGE, "mm");
   const node = el("div", { class: "controls" }, xChoice.control, yChoice.control,

@@ -110,7 +110,7 @@ export function viewKeys(model) {
       set: (view, v) => { wheels.forEach((w, i) => { harmonics(view)[w].phaseDeg = v[i]; }); },
       fallback: wheels.map(() => 0),
     },
-    fmax: { rule: { number: true, min: 1, max: 200 }, get: (view) => view.fMax, set: (view, v) => { view.fMax = v; }, fallback: 25 },
+    fmax: { rule: { number: true, min: model.ranges.plotFrequencyHz.min, max: model.ranges.plotFrequencyHz.max }, get: (view) => view.fMax, set: (view, v) => { view.fMax = v; }, fallback: 25 },
     frfq: choice("quantity", ["amplitude", "magnitude"], "amplitude"),
     frfx: scale("xLog", "lin"),
     frfy: scale("yLog", "lin"),
@@ -201,8 +201,8 @@ function patternControls(model, ui, invalidate) {
   return { node: el("div", { class: "toolbar" }, buttons.map(([, b]) => b)), sync };
 }
 
-/** The axes, the quantity, the highest frequency and what to show. `show(recompute)` redraws. */
-function displayControls(ui, invalidate, show) {
+/** The axes, the quantity, the highest frequency (within `band`, the model's plot range) and what to show. `show(recompute)` redraws. */
+function displayControls(ui, invalidate, show, band) {
   const segmented = (label, options, get, set) => {
     const buttons = options.map(([value, text]) => {
       const button = el("button", { type: "button", "aria-pressed": "false" }, text);
@@ -218,11 +218,11 @@ function displayControls(ui, invalidate, show) {
   const yAxis = segmented("Amplitude axis", [[false, "Linear"], [true, "Log"]], () => ui.yLog, (v) => { ui.yLog = v; });
   const quantity = segmented("Quantity", [["amplitude", "Nondimensional (eq. 24)"], ["magnitude", "Per metre of input"]], () => ui.quantity, (v) => { ui.quantity = v; });
   const errorId = uid("frf-fmax-error");
-  const fMaxInput = el("input", { type: "number", min: 1, max: 200, step: "any", value: ui.fMax, "aria-describedby": errorId });
+  const fMaxInput = el("input", { type: "number", min: band.min, max: band.max, step: "any", value: ui.fMax, "aria-describedby": errorId });
   const fMaxError = el("span", { class: "field-error", id: errorId, role: "alert" });
   fMaxInput.addEventListener("input", () => {
     const value = Number(fMaxInput.value);
-    if (!(value >= 1 && value <= 200)) ui.errors.fMax = `Highest frequency must be between 1 and 200 Hz; the plot keeps ${ui.fMax} Hz.`;
+    if (!(value >= band.min && value <= band.max)) ui.errors.fMax = `Highest frequency must be between ${band.min} and ${band.max} Hz; the plot keeps ${ui.fMax} Hz.`;
     else {
       delete ui.errors.fMax;
       ui.fMax = value;
@@ -280,7 +280,7 @@ export function mount(container, ctx) {
 
   const wheels = wheelControls(model, ui, invalidate, () => ctx.requestUpdate());
   const choices = patternControls(model, ui, invalidate);
-  const display = displayControls(ui, invalidate, (recompute) => (recompute ? ctx.setView({}) : ctx.requestUpdate()));
+  const display = displayControls(ui, invalidate, (recompute) => (recompute ? ctx.setView({}) : ctx.requestUpdate()), model.ranges.plotFrequencyHz);
   const csvButton = el("button", { type: "button" }, "⬇ CSV");
   const rk4Status = el("span", { class: "note", "aria-live": "polite" });
   root.append(

@@ -49,7 +49,7 @@ function unitOf(matrixKey, rowRotational, columnRotational) {
   const force = rowRotational ? "N·m" : "N";
   // An actuator's lever: a force of 1 N is a moment of so many N·m about an angle's axis.
   if (MATRICES.find((m) => m.key === matrixKey)?.quantity === "lever") return rowRotational ? "m" : "";
-  if (matrixKey === "M") {
+  if (MATRICES.find((m) => m.key === matrixKey)?.quantity === "mass") {
     if (rowRotational && columnRotational) return "kg·m²";
     return rowRotational || columnRotational ? "kg·m" : "kg";
   }
@@ -110,7 +110,7 @@ function matrixLatex(result, key, form) {
 function offBlockNonzero(result) {
   const groupOf = groupIndex(result);
   let count = 0;
-  for (const key of ["M", "C", "K"]) {
+  for (const key of MATRICES.filter((m) => m.columns === "dofs").map((m) => m.key)) {
     const scale = maxAbs(result[key]);
     result[key].forEach((row, i) => row.forEach((v, j) => {
       if (groupOf[i] !== groupOf[j] && !isZero(v, scale)) count += 1;

@@ -9,7 +9,7 @@ import { el, uid, dropZone } from "../lib/dom.js";
 import { createPlot } from "../lib/plot.js";
 import { sig, fixed, formatNumber, kmhPerMps } from "../lib/format.js";
 import { toCsv, download, parameterComment } from "../lib/csv.js";
-import { ROAD_CLASSES } from "../lib/signals.js";
+import { ROAD_CLASSES, SPEED_KMH, SPEED_RULE } from "../lib/signals.js";
 import { parseRecordCsv, RecordCsvError } from "../lib/record-csv.js";
 import { fromDeviceMotionEvent, verticalAcceleration, DEFAULT_RATE_HZ } from "../lib/motion.js";
 import { solverRefusal } from "../lib/messages.js";
@@ -84,7 +84,7 @@ export const computations = {
 
 /** The link keys this figure owns: the view, never the data. */
 export const viewKeys = {
-  measkmh: { rule: { number: true, min: 1, max: 700 }, get: (view) => view.speedKmh, set: (view, v) => { view.speedKmh = v; }, fallback: 72 },
+  measkmh: { rule: SPEED_RULE, get: (view) => view.speedKmh, set: (view, v) => { view.speedKmh = v; }, fallback: 72 },
   measclass: { rule: { values: ROAD_CLASSES }, get: (view) => view.roadClass, set: (view, v) => { view.roadClass = v; }, fallback: "C" },
   measw: { rule: { values: WEIGHTINGS.map(([w]) => w) }, get: (view) => view.weighting, set: (view, v) => { view.weighting = v; }, fallback: "Wk" },
   meascol: { rule: { number: true, min: 1, max: 3, integer: true }, get: (view) => view.column, set: (view, v) => { view.column = v; }, fallback: 1 },
@@ -339,12 +339,12 @@ function phonePart(accept) {
 /** Speed, road class, weighting and column. */
 function settingsPart(ctx) {
   const speedId = uid("measkmh");
-  const speed = el("input", { type: "number", id: speedId, min: 1, max: 700, step: "any", "aria-describedby": `${speedId}-error` });
+  const speed = el("input", { type: "number", id: speedId, min: SPEED_KMH.min, max: SPEED_KMH.max, step: "any", "aria-describedby": `${speedId}-error` });
   const speedError = el("span", { class: "field-error", id: `${speedId}-error`, role: "alert" });
   speed.addEventListener("change", () => {
     const value = speed.value.trim() === "" ? NaN : Number(speed.value);
-    if (!(value >= 1 && value <= 700)) {
-      speedError.textContent = `The speed must be a number from 1 to 700 km/h; the panel keeps ${ctx.view.speedKmh} km/h.`;
+    if (!(value >= SPEED_KMH.min && value <= SPEED_KMH.max)) {
+      speedError.textContent = `The speed must be a number from ${SPEED_KMH.min} to ${SPEED_KMH.max} km/h; the panel keeps ${ctx.view.speedKmh} km/h.`;
       speed.setAttribute("aria-invalid", "true");
       return;
     }

@@ -7,7 +7,7 @@ import { el, uid } from "../lib/dom.js";
 import { createPlot } from "../lib/plot.js";
 import { fixed, sig, percent, formatNumber, kmhPerMps } from "../lib/format.js";
 import { toCsv, download, parameterComment } from "../lib/csv.js";
-import { ROAD_CLASSES } from "../lib/signals.js";
+import { ROAD_CLASSES, SPEED_KMH, SPEED_RULE } from "../lib/signals.js";
 import { solverRefusal } from "../lib/messages.js";
 
 export const id = "ride";
@@ -63,7 +63,7 @@ export const computations = {
 export function viewKeys(model) {
   return {
     rideclass: { rule: { values: ROAD_CLASSES }, get: (view) => view.roadClass, set: (view, v) => { view.roadClass = v; }, fallback: "C" },
-    ridekmh: { rule: { number: true, min: 1, max: 700 }, get: (view) => view.speedKmh, set: (view, v) => { view.speedKmh = v; }, fallback: 72 },
+    ridekmh: { rule: SPEED_RULE, get: (view) => view.speedKmh, set: (view, v) => { view.speedKmh = v; }, fallback: 72 },
     ridetracks: { rule: { values: [...model.info.roads.trackModels] }, get: (view) => view.tracks, set: (view, v) => { view.tracks = v; }, fallback: "independent" },
     rideq: { rule: { values: QUANTITIES.map(([v]) => v) }, get: (view) => view.quantity, set: (view, v) => { view.quantity = v; }, fallback: "acceleration" },
   };
@@ -102,12 +102,12 @@ function rideControls(model, view, ctx) {
   classSelect.addEventListener("change", () => ctx.setView({ roadClass: classSelect.value }));
 
   const speedId = uid("ridespeed");
-  const speed = el("input", { type: "number", id: speedId, min: 1, max: 700, step: "any", "aria-describedby": `${speedId}-error` });
+  const speed = el("input", { type: "number", id: speedId, min: SPEED_KMH.min, max: SPEED_KMH.max, step: "any", "aria-describedby": `${speedId}-error` });
   const speedSlider = el("input", { type: "range", min: 10, max: 150, step: 1, "aria-label": "Speed (slider, 10 to 150 km/h)" });
   const speedError = el("span", { class: "field-error", id: `${speedId}-error`, role: "alert" });
   const setSpeed = (value, fromText) => {
-    if (!(value >= 1 && value <= 700)) {
-      view.errors.speed = `Speed must be a number from 1 to 700 km/h; the panel keeps ${view.speedKmh} km/h.`;
+    if (!(value >= SPEED_KMH.min && value <= SPEED_KMH.max)) {
+      view.errors.speed = `Speed must be a number from ${SPEED_KMH.min} to ${SPEED_KMH.max} km/h; the panel keeps ${view.speedKmh} km/h.`;
       ctx.requestUpdate();
       return;
     }

@@ -6,6 +6,7 @@ import { el, uid } from "../lib/dom.js";
 import { createPlot } from "../lib/plot.js";
 import { fixed, sig, kmhPerMps } from "../lib/format.js";
 import { toCsv, download, parameterComment } from "../lib/csv.js";
+import { SPEED_KMH } from "../lib/signals.js";
 
 export const id = "road";
 export const title = "Driving over a wavy road";
@@ -85,11 +86,11 @@ export function mount(container, ctx) {
   wavelengthSlider.addEventListener("input", () => setWavelength(fromSlider(Number(wavelengthSlider.value)), false));
 
   const maxId = uid("maxkmh");
-  const maxSpeed = el("input", { type: "number", id: maxId, min: 10, max: 1000, step: "any", value: ui.maxKmh, "aria-describedby": `${maxId}-error` });
+  const maxSpeed = el("input", { type: "number", id: maxId, min: 10, max: SPEED_KMH.max, step: "any", value: ui.maxKmh, "aria-describedby": `${maxId}-error` });
   const maxError = el("span", { class: "field-error", id: `${maxId}-error`, role: "alert" });
   maxSpeed.addEventListener("input", () => {
     const value = Number(maxSpeed.value);
-    if (!(value >= 10 && value <= 1000)) ui.errors.maxKmh = `Top speed must be from 10 to 1000 km/h; the plot keeps ${ui.maxKmh} km/h.`;
+    if (!(value >= 10 && value <= SPEED_KMH.max)) ui.errors.maxKmh = `Top speed must be from 10 to ${SPEED_KMH.max} km/h; the plot keeps ${ui.maxKmh} km/h.`;
     else {
       delete ui.errors.maxKmh;
       ui.maxKmh = value;

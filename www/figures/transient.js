@@ -154,8 +154,8 @@ function plotSpecs(model) {
   const cornerSeries = (prefix) => model.wheels.map((w, i) => ({ key: `${prefix}${i + 1}`, label: cornerLabel(prefix, i), color: model.cornerColour(i) }));
   const bounce = coordinates("m");
   const rotation = coordinates("rad");
-  // The body's bounce: the bounce coordinate of neither axle; its acceleration is written with two dots.
-  const body = model.dofs.find((d) => d.unit === "m" && !/^(front|rear)\b/.test(d.description));
+  // The body's bounce (the model's coordinate of the body's bounce); its acceleration is written with two dots.
+  const body = model.coordinateWhere({ role: "body", motion: "bounce" });
   const accelerationSymbol = `${body.plain[0]}\u0308${body.plain.slice(1)}`;
   return [
     { id: "bounce", title: "Bounce", sub: "axles and body (m)", yLabel: "m", series: coordinateSeries(bounce), data: (r) => bounce.map((k) => r.response[k]) },

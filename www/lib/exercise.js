@@ -70,7 +70,7 @@ const MAX_LINK = 8000;
  * Read an exercise from its link text. Returns { spec } or { error } naming what is wrong; nothing
  * in the text is run or rendered as markup, and only the known fields of known shapes are kept.
  */
-export function decodeExercise(text, { parameters = [], panels = [], dofs = [], matrices = {} } = {}) {
+export function decodeExercise(text, { parameters = [], panels = [], dofs = [], matrices = {}, wheels = [], roads = null } = {}) {
   if (typeof text !== "string" || !text.length) return { error: "The exercise link is empty." };
   if (text.length > MAX_LINK) return { error: `The exercise link is ${text.length} characters long; at most ${MAX_LINK} are read.` };
   let raw;
@@ -80,15 +80,19 @@ export function decodeExercise(text, { parameters = [], panels = [], dofs = [], 
   } catch {
     return { error: "The exercise link is damaged (it is not the base64 text of an exercise); ask for the link again." };
   }
-  return validateExercise(raw, { parameters, panels, dofs, matrices });
+  return validateExercise(raw, { parameters, panels, dofs, matrices, wheels, roads });
 }
 
 const isObject = (x) => x !== null && typeof x === "object" && !Array.isArray(x);
 const finite = (x) => typeof x === "number" && Number.isFinite(x);
 const shortText = (x, max = 400) => (typeof x === "string" ? x.slice(0, max) : "");
 
-/** Check an exercise's shape against the model; returns { spec } (a clean copy) or { error }. */
-export function validateExercise(raw, { parameters = [], panels = [], dofs = [], matrices = {} } = {}) {
+/**
+ * Check an exercise's shape against the model: its parameters, panels, coordinates, matrices' columns,
+ * wheels (model.wheelNames) and road vocabulary (modelInfo().roads: its classes and track patterns).
+ * Returns { spec } (a clean copy) or { error }.
+ */
+export function validateExercise(raw, { parameters = [], panels = [], dofs = [], matrices = {}, wheels = [], roads = null } = {}) {
   if (!isObject(raw)) return { error: "The exercise is not an object." };
   if (raw.v !== VERSION) return { error: `The exercise is of version ${String(raw.v).slice(0, 10)}; this page reads version ${VERSION}.` };
   const known = new Set(parameters);
@@ -113,7 +117,7 @@ export function validateExercise(raw, { parameters = [], panels = [], dofs = [],
   if (!questions.length) return { error: "The exercise asks no question." };
   spec.questions = [];
   for (const [index, q] of questions.entries()) {
-    const checked = validateQuestion(q, { dofs, matrices, known });
+    const checked = validateQuestion(q, { dofs, matrices, known, wheels, roads });
     if (checked.error) return { error: `Question ${index + 1}: ${checked.error}` };
     spec.questions.push(checked.question);
   }
@@ -121,7 +125,7 @@ export function validateExercise(raw, { parameters = [], panels = [], dofs = [],
 }
 
 /** Check one question; returns { question } or { error }. */
-function validateQuestion(q, { dofs, matrices, known }) {
+function validateQuestion(q, { dofs, matrices, known, wheels, roads }) {
   if (!isObject(q) || !Object.hasOwn(KINDS, q.kind)) return { error: `the kind must be one of ${Object.keys(KINDS).join(", ")}.` };
   const out = { kind: q.kind };
   if (q.text !== undefined) out.text = shortText(q.text, 400);
@@ -136,6 +140,10 @@ function validateQuestion(q, { dofs, matrices, known }) {
     }
   }
   const modeId = (x) => typeof x === "string" && /^\d{1,2}\.\d{1,2}$/.test(x);
+  const classes = (roads?.classes ?? []).map((c) => c.class);
+  const roadClass = (x) => classes.includes(x);
+  const classError = { error: `its road class must be one of ${classes.join(", ")}.` };
+  const patterns = roads?.trackPatterns ?? [];
   switch (q.kind) {
     case "frequency":
     case "dominant":
@@ -152,12 +160,12 @@ function validateQuestion(q, { dofs, matrices, known }) {
     case "criticalSpeed":
       if (!modeId(q.mode)) return { error: "it names no mode." };
       if (!finite(q.wavelength) || q.wavelength <= 0 || q.wavelength > 1000) return { error: "its wavelength must be a positive number of metres." };
-      Object.assign(out, { mode: q.mode, wavelength: q.wavelength, unit: q.unit === "m/s" ? "m/s" : "km/h", tracks: ["inPhase", "antiPhase", "rightOnly"].includes(q.tracks) ? q.tracks : "inPhase" });
+      Object.assign(out, { mode: q.mode, wavelength: q.wavelength, unit: q.unit === "m/s" ? "m/s" : "km/h", tracks: patterns.includes(q.tracks) ? q.tracks : patterns[0] });
       break;
     case "amplitudeRatio":
       if (!dofs.includes(q.coordinate)) return { error: "its coordinate is not one of the model's." };
       if (!finite(q.frequencyHz) || q.frequencyHz <= 0 || q.frequencyHz > 1000) return { error: "its frequency must be positive (Hz)." };
-      if (!Array.isArray(q.wheels) || !q.wheels.length || !q.wheels.every((w) => /^y\d$/.test(w))) return { error: "it drives no wheel (y1 … y4)." };
+      if (!Array.isArray(q.wheels) || !q.wheels.length || !q.wheels.every((w) => wheels.includes(w))) return { error: `it drives no wheel (${wheels.join(", ")}).` };
       Object.assign(out, { coordinate: q.coordinate, frequencyHz: q.frequencyHz, wheels: [...new Set(q.wheels)] });
       break;
     case "transient":
@@ -168,13 +176,13 @@ function validateQuestion(q, { dofs, matrices, known }) {
     case "control":
       if (!Object.hasOwn(CONTROLLERS, q.controller)) return { error: `its controller must be one of ${Object.keys(CONTROLLERS).join(", ")}.` };
       if (!finite(q.gain) || q.gain < 0 || q.gain > 1e5) return { error: "its gain must be a number from 0 to 100 000 N·s/m." };
-      if (!/^[A-H]$/.test(q.roadClass ?? "")) return { error: "its road class must be A … H." };
+      if (!roadClass(q.roadClass)) return classError;
       if (!finite(q.speedKmh) || q.speedKmh <= 0 || q.speedKmh > 300) return { error: "its speed must be positive (km/h)." };
       if (!Object.hasOwn(CONTROL_MEASURES, q.measure)) return { error: `its measure must be one of ${Object.keys(CONTROL_MEASURES).join(", ")}.` };
       Object.assign(out, { controller: q.controller, gain: q.gain, roadClass: q.roadClass, speedKmh: q.speedKmh, measure: q.measure });
       break;
     case "ride":
-      if (!/^[A-H]$/.test(q.roadClass ?? "")) return { error: "its road class must be A … H." };
+      if (!roadClass(q.roadClass)) return classError;
       if (!finite(q.speedKmh) || q.speedKmh <= 0 || q.speedKmh > 300) return { error: "its speed must be positive (km/h)." };
       if (!Object.hasOwn(RIDE_MEASURES, q.measure)) return { error: `its measure must be one of ${Object.keys(RIDE_MEASURES).join(", ")}.` };
       Object.assign(out, { roadClass: q.roadClass, speedKmh: q.speedKmh, measure: q.measure });

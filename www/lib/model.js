@@ -3,11 +3,13 @@
 // that knows the car's vocabulary; figures ask it for names, symbols, groups and wheel patterns,
 // so a model that grows (another coordinate, another wheel) changes no figure.
 
+import { learnSignals } from "./signals.js";
+
 /** The line colour of a part of the car, by the body it belongs to (style.css defines these). */
 function colourOfCoordinate(dof) {
   if (dof.motion === "pitch") return "--c-pitch";
-  if (/^front\b/.test(dof.description)) return "--c-front";
-  if (/^rear\b/.test(dof.description)) return "--c-rear";
+  if (dof.axle === "front") return "--c-front";
+  if (dof.axle === "rear") return "--c-rear";
   return "--c-body";
 }
 
@@ -17,6 +19,7 @@ function colourOfCoordinate(dof) {
  * `defaults` = defaultParameters().
  */
 export function createModel({ info, presets = [], transientPresets = [], defaults = null }) {
+  learnSignals(info);
   // Every coordinate the model can have (modelInfo lists them all); `dofs` are the current car's.
   const allDofs = info.dofs.map((dof) => ({ ...dof }));
   const byName = new Map(allDofs.map((dof) => [dof.name, dof]));
@@ -31,9 +34,18 @@ export function createModel({ info, presets = [], transientPresets = [], default
     groups.splice(0, groups.length, ...next.groups.map((group) => ({ ...group, indices: group.dofs.map((name) => byName.get(name)?.index ?? -1) })));
   }
   follow({ dofs: info.dofs.filter((dof) => !dof.optional).map((dof) => dof.name), groups: info.groups });
-  // The parameters whose zero value removes part of the model (a seat, a bar, an offset): the
-  // car's structure can only change when one of them turns zero or non-zero.
-  const switches = info.parameters.filter((p) => p.optional).map((p) => p.name);
+  // The extensions a car's parameters switch on, by the solver's rule (modelInfo().extensions, the
+  // table Extensions::of evaluates): the car's structure changes only when one of them does. A
+  // parameter left out takes its default, as it does in the solver.
+  function extensionsOf(params) {
+    const on = new Set();
+    for (const x of info.extensions) {
+      const value = Number(params?.[x.parameter] ?? defaults?.[x.parameter] ?? 0);
+      const switched = x.when === "positive" ? value > 0 : value !== 0;
+      if (switched && (!x.requires || on.has(x.requires))) on.add(x.name);
+    }
+    return on;
+  }
   const wheels = info.inputs.map((input, index) => ({ ...input, index }));
   const wheelByName = new Map(wheels.map((wheel) => [wheel.name, wheel]));
   const colours = new Map([
@@ -57,10 +69,22 @@ export function createModel({ info, presets = [], transientPresets = [], default
       follow(next);
       this.structure = next;
     },
-    /** A key that changes whenever a car's structure may: which switch parameters are non-zero. */
-    structureKey: (params) => switches.map((name) => (params?.[name] ? 1 : 0)).join(""),
+    /** A key that changes whenever a car's structure may: which extensions its parameters switch on. */
+    structureKey: (params) => {
+      const on = extensionsOf(params);
+      return info.extensions.map((x) => (on.has(x.name) ? 1 : 0)).join("");
+    },
+    /** The names of the extensions a car's parameters switch on ("seat", "frontBar", …), as a Set. */
+    extensionsOf,
     /** One coordinate's facts by name. */
     dof: (name) => byName.get(name),
+    /** The first coordinate (of every one a car can have) with the given facts, e.g. { role: "axle", axle: "front", motion: "bounce" }. */
+    coordinateWhere: (facts) => allDofs.find((dof) => Object.entries(facts).every(([key, value]) => dof[key] === value)),
+    /** The ranges the page's fields keep to: { speedKmh, plotFrequencyHz }, each { min, max, unit }. */
+    ranges: info.ranges,
+    /** ISO 8608's classes, "A" …, and the road's other names (modelInfo().roads). */
+    roadClasses: info.roads.classes.map((c) => c.class),
+    roads: info.roads,
     groups,
     /** One group by number (1, 2, …). */
     group: (number) => groups.find((g) => g.group === number),

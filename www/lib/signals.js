@@ -1,27 +1,60 @@
 // The road inputs' vocabulary, shared by the figures that edit them and the page's link (which
 // carries them, so a link reproduces a view): the transient composer's signal kinds with their
 // fields, its starting values and the list form a link writes, and the frequency response's
-// harmonic input per wheel. The wheels are the model's (lib/model.js's `wheelNames`), in its order.
+// harmonic input per wheel. The kinds, their fields, units and starting values, the bump's sides
+// and shapes, the road classes and the driving speeds are the solver's (modelInfo().signals, .roads
+// and .ranges), learnt once by learnSignals when lib/model.js builds the model; the wheels are the
+// model's (`wheelNames`).
 
-/** Fields of each signal kind, in the order a link lists them: [key, label, unit, default]. */
-export const SIGNAL_FIELDS = {
-  step: [["height", "height", "m", 0.05], ["delay", "delay", "s", 0]],
-  pulse: [["height", "height", "m", 0.1], ["duration", "duration", "s", 0.05], ["delay", "delay", "s", 0]],
-  halfSine: [["height", "height", "m", 0.05], ["duration", "duration", "s", 0.1], ["delay", "delay", "s", 0]],
-  harmonic: [["amplitude", "amplitude", "m", 0.01], ["frequencyHz", "frequency", "Hz", 1.8], ["phaseDeg", "phase", "°", 0], ["delay", "delay", "s", 0]],
-  impulse: [["velocity", "velocity", "m/s", 500], ["width", "width", "s", 0.001], ["delay", "delay", "s", 0]],
-};
+/** Fields of each signal kind, in the order a link lists them: { kind: [[key, label, unit, default]] }. */
+export const SIGNAL_FIELDS = {};
+/** The sides a bump can be met by, and its shapes (modelInfo().roads.bumpSides, .bumpShapes). */
+export const BUMP_SIDES = [];
+export const BUMP_SHAPES = [];
+/** ISO 8608's road classes, "A" … (modelInfo().roads.classes). */
+export const ROAD_CLASSES = [];
 
-export const BUMP_SIDES = ["both", "right", "left"];
-export const BUMP_SHAPES = ["halfSine", "pulse"];
-export const ROAD_CLASSES = ["A", "B", "C", "D", "E", "F", "G", "H"];
+/** The driving speeds the page's speed fields take, km/h (modelInfo().ranges.speedKmh). */
+export const SPEED_KMH = { min: NaN, max: NaN, unit: "km/h" };
+/** A link's speed in km/h, within SPEED_KMH. */
+export const SPEED_RULE = { number: true, min: NaN, max: NaN };
+
+const number = { number: true };
+
+/**
+ * Link rules (see lib/hash.js), with the ranges the composer's own fields enforce: a signal is its
+ * kind and then its fields' numbers; a bump is length (m), height (m), speed (km/h), sides, shape;
+ * a random road is class, speed (km/h), seed. The solver checks the rest and the transient panel
+ * reports what it refuses at the field. They hold the lists above, so they follow learnSignals.
+ */
+export const SIGNAL_RULE = { variant: { none: [] } };
+export const BUMP_RULE = { tuple: [{ number: true, min: 0.01 }, number, { number: true, min: 0.1 }, { values: BUMP_SIDES }, { values: BUMP_SHAPES }] };
+export const ISO_RULE = { tuple: [{ values: ROAD_CLASSES }, { number: true, min: 0.1 }, { number: true, min: 0, integer: true }] };
+
+/** Take the vocabulary from the solver's modelInfo(), in place. */
+export function learnSignals(info) {
+  for (const kind of Object.keys(SIGNAL_FIELDS)) delete SIGNAL_FIELDS[kind];
+  for (const kind of info.signals) SIGNAL_FIELDS[kind.kind] = kind.fields.map((f) => [f.key, f.label, f.unit, f.default]);
+  SIGNAL_RULE.variant = Object.fromEntries([["none", []], ...Object.entries(SIGNAL_FIELDS).map(([kind, fields]) => [kind, fields.map(() => number)])]);
+  BUMP_SIDES.splice(0, BUMP_SIDES.length, ...info.roads.bumpSides);
+  BUMP_SHAPES.splice(0, BUMP_SHAPES.length, ...info.roads.bumpShapes);
+  ROAD_CLASSES.splice(0, ROAD_CLASSES.length, ...info.roads.classes.map((c) => c.class));
+  Object.assign(SPEED_KMH, info.ranges.speedKmh);
+  Object.assign(SPEED_RULE, { min: SPEED_KMH.min, max: SPEED_KMH.max });
+}
+
+/** A new signal of a kind at its starting values ({ kind: "none" } for an unknown kind). */
+export function newSignal(kind) {
+  if (!Object.hasOwn(SIGNAL_FIELDS, kind)) return { kind: "none" };
+  return signalFromList([kind, ...SIGNAL_FIELDS[kind].map(([, , , fallback]) => fallback)]);
+}
 
 /** The composer's starting input: the paper's pulse under the first wheel (the front right), nothing under the others. */
 export function defaultSignals(wheels) {
-  return Object.fromEntries(wheels.map((w, i) => [w, i === 0 ? { kind: "pulse", height: 0.1, duration: 0.05, delay: 0 } : { kind: "none" }]));
+  return Object.fromEntries(wheels.map((w, i) => [w, i === 0 ? newSignal("pulse") : { kind: "none" }]));
 }
 export function defaultBump() {
-  return { length: 0.9, height: 0.07, speedKmh: 20, sides: "both", shape: "halfSine" };
+  return { length: 0.9, height: 0.07, speedKmh: 20, sides: BUMP_SIDES[0], shape: BUMP_SHAPES[0] };
 }
 export function defaultIso() {
   return { roadClass: "C", speedKmh: 72, seed: 1 };
@@ -31,18 +64,6 @@ export function defaultIso() {
 export function defaultHarmonics(wheels) {
   return Object.fromEntries(wheels.map((w) => [w, { amplitude: 0.01, phaseDeg: 0 }]));
 }
-
-const number = { number: true };
-
-/**
- * Link rules (see lib/hash.js), with the ranges the composer's own fields enforce: a signal is its
- * kind and then its fields' numbers; a bump is length (m), height (m), speed (km/h), sides, shape;
- * a random road is class, speed (km/h), seed. The solver checks the rest and the transient panel
- * reports what it refuses at the field.
- */
-export const SIGNAL_RULE = { variant: Object.fromEntries([["none", []], ...Object.entries(SIGNAL_FIELDS).map(([kind, fields]) => [kind, fields.map(() => number)])]) };
-export const BUMP_RULE = { tuple: [{ number: true, min: 0.01 }, number, { number: true, min: 0.1 }, { values: BUMP_SIDES }, { values: BUMP_SHAPES }] };
-export const ISO_RULE = { tuple: [{ values: ROAD_CLASSES }, { number: true, min: 0.1 }, { number: true, min: 0, integer: true }] };
 
 /** A signal as a link lists it: ["pulse", 0.1, 0.05, 0]. */
 export function signalToList(signal) {

@@ -51,20 +51,3 @@ export function cssColor(name, fallback = "#888") {
   const value = getComputedStyle(document.documentElement).getPropertyValue(name).trim();
   return value || fallback;
 }
-
-/** The CSS variable holding each coordinate's and road input's line colour. */
-export const seriesVariable = {
-  x1: "--c-front", gamma1: "--c-front",
-  x2: "--c-rear", gamma2: "--c-rear",
-  x3: "--c-body", gamma: "--c-body",
-  lambda: "--c-pitch",
-  y1: "--c-w1", y2: "--c-w2", y3: "--c-w3", y4: "--c-w4",
-  z1: "--c-w1", z2: "--c-w2", z3: "--c-w3", z4: "--c-w4",
-  s1: "--c-w1", s2: "--c-w2", s3: "--c-w3", s4: "--c-w4",
-  f1: "--c-w1", f2: "--c-w2", f3: "--c-w3", f4: "--c-w4",
-};
-
-/** The line colour for a coordinate, wheel or corner name. */
-export function seriesColor(name) {
-  return cssColor(seriesVariable[name] || "--fg-muted");
-}

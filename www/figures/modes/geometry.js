@@ -24,26 +24,22 @@ const PITCH = "pitch";
 const ROLL = "roll";
 
 /**
- * The position of each coordinate the drawing needs in the model's list `dofs` ([{ motion, optional }]):
+ * The position of each coordinate the drawing needs in the model's list `dofs` ([{ role, axle, motion }]):
  * { frontBounce, rearBounce, bodyBounce, pitch, frontRoll, rearRoll, bodyRoll, seatBounce }, the
- * seat's bounce being the one optional bounce (-1 without a seat).
- * Throws if the model is not the full car of three bounces, one pitch and three rolls.
+ * seat's bounce -1 without a seat.
+ * Throws if the model lacks one of the axles' or the body's coordinates.
  */
 export function coordinateRoles(dofs) {
-  const of = (motion) => dofs.map((d, i) => (d.motion === motion && !d.optional ? i : -1)).filter((i) => i >= 0);
-  const seatBounce = dofs.findIndex((d) => d.motion === BOUNCE && d.optional);
-  const bounce = of(BOUNCE);
-  const pitch = of(PITCH);
-  const roll = of(ROLL);
-  if (bounce.length !== 3 || pitch.length !== 1 || roll.length !== 3) {
-    throw new Error(`the mode view draws a car of 3 bounce, 1 pitch and 3 roll coordinates; the model has ${bounce.length}, ${pitch.length} and ${roll.length}`);
-  }
-  return {
-    frontBounce: bounce[0], rearBounce: bounce[1], bodyBounce: bounce[2],
-    pitch: pitch[0],
-    frontRoll: roll[0], rearRoll: roll[1], bodyRoll: roll[2],
-    seatBounce,
+  // Each part by the model's own facts: the body a coordinate moves (its role and axle) and how.
+  const find = (role, axle, motion) => dofs.findIndex((d) => d.role === role && (d.axle ?? null) === axle && d.motion === motion);
+  const roles = {
+    frontBounce: find("axle", "front", BOUNCE), rearBounce: find("axle", "rear", BOUNCE), bodyBounce: find("body", null, BOUNCE),
+    pitch: find("body", null, PITCH),
+    frontRoll: find("axle", "front", ROLL), rearRoll: find("axle", "rear", ROLL), bodyRoll: find("body", null, ROLL),
   };
+  const missing = Object.entries(roles).filter(([, index]) => index < 0).map(([name]) => name);
+  if (missing.length) throw new Error(`the mode view draws each axle's and the body's bounce and roll and the body's pitch; the model has no ${missing.join(", ")}`);
+  return { ...roles, seatBounce: find("seat", null, BOUNCE) };
 }
 
 /**

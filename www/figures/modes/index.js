@@ -186,7 +186,7 @@ function refreshInfo(s) {
     const choice = facts.choices.find((c) => c.key === s.drivenKey) ?? facts.choices[0];
     dom.infoPanel.replaceChildren(...forcedInfo(s.forcedHz, choice.label.replace(/ \(.*\)$/, ""), error, modesOf(s)));
     dom.main.setAttribute("aria-label", `3-D view of the car's steady forced motion at ${hz(s.forcedHz)} hertz`);
-    showForcedShape(s.table, dom.shapeCaption, result, s.ctx.params());
+    showForcedShape(s.table, dom.shapeCaption, result);
   }
 }
 

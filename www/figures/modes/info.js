@@ -109,23 +109,18 @@ export function showModeShape(table, caption, mode) {
   });
 }
 
-/** eq. (24)'s factor for a coordinate: 1 for a bounce, L2 for the pitch, B for a roll. */
-function nondimensionalFactor(dof, params) {
-  if (dof.motion === "pitch") return params.L2;
-  return dof.motion === "roll" ? params.B : 1;
-}
-
-/** The table for the forced response: amplitude, phase and eq. (24)'s nondimensional value. */
-export function showForcedShape(table, caption, forced, params) {
+/** The table for the forced response: amplitude, phase and eq. (24)'s nondimensional value (the solver's). */
+export function showForcedShape(table, caption, forced) {
   caption.textContent = "Steady-state amplitude and phase of each coordinate (phase relative to the road at the driven wheel), and the paper's nondimensional response, eq. (24): x/y₀, λ·L₂/y₀, B·γ/y₀ with y₀ = 1 cm.";
   table.setHead(["", "coordinate", "amplitude", "phase", "eq. (24)"]);
   table.rows.forEach((r, i) => {
-    const rotational = (r.dof.unit ?? (r.dof.motion === "bounce" ? "m" : "rad")) === "rad";
+    const rotational = r.dof.unit === "rad";
     const a = forced ? forced.amplitude[i] : NaN;
     const p = forced ? forced.phaseDeg[i] : NaN;
+    const nondimensional = forced ? forced.nondimensional[i] : NaN;
     r.cells[0].textContent = Number.isFinite(a) ? `${sig(a * 1000, 3)} ${rotational ? "mrad" : "mm"}` : "—";
     r.cells[1].textContent = Number.isFinite(p) ? `${fixed(p, 0)}°` : "—";
-    r.cells[2].textContent = Number.isFinite(a) ? sig((a * nondimensionalFactor(r.dof, params)) / FORCED_ROAD, 3) : "—";
+    r.cells[2].textContent = Number.isFinite(nondimensional) ? sig(nondimensional, 3) : "—";
     r.barCell.hidden = true;
     r.row.classList.remove("fig-inactive");
   });
