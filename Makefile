@@ -54,8 +54,11 @@ build: setup
 serve: build
 	node tools/serve.mjs --port $(PORT)
 
+# The unit and integration tests, then the examples in the doc comments (each checks its numbers
+# against the paper or a closed form).
 test-native:
 	cargo test --lib --tests
+	cargo test --doc
 
 test-wasm: setup-rust
 	cargo test --target wasm32-unknown-unknown --test '*'

@@ -1,11 +1,11 @@
-// Accessibility in Chromium with axe-core (the standard accessibility engine, from npm): the full
-// page in the light and the dark theme with every panel mounted and scrolled into view, and each
-// panel alone (?panel=), must show no serious or critical violation of WCAG 2.x A/AA; so must the
-// full page and an exercise (hint and worked solution open) on a phone, where tables and equations scroll.
+// Accessibility in Chromium with axe-core (the standard accessibility engine, from npm): each panel
+// alone (?panel=) and an exercise on a phone (hint and worked solution open) must show no serious or
+// critical violation of WCAG 2.x A/AA. The full page's audits (light, dark, phone) run on the one
+// mount per device of full-page.test.mjs.
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import path from "node:path";
-import { launch, serve, waitForFrequencies, root } from "./harness.mjs";
+import { launch, serve, root } from "./harness.mjs";
 import { FIGURES } from "../../www/figures/index.js";
 import { READY_EXERCISES, exerciseLink } from "../../www/lib/exercise.js";
 
@@ -32,21 +32,6 @@ async function open(url, colorScheme, viewport = { width: 1400, height: 900 }) {
   return { page, context };
 }
 
-/** Scroll every panel into view and wait until each has drawn (its host carries the car it shows). */
-async function mountEverything(page) {
-  await page.waitForFunction(() => document.documentElement.dataset.ready === "true", null, { timeout: 30000 });
-  for (const name of await page.$$eval("section.panel[data-panel]", (s) => s.map((x) => x.dataset.panel))) {
-    await page.locator(`section[data-panel="${name}"]`).scrollIntoViewIfNeeded();
-    await page.waitForTimeout(200);
-  }
-  await page.waitForFunction(() => [...document.querySelectorAll(".figure-host[data-figure]")].every((h) => h.dataset.car), null, { timeout: 30000 });
-  // The derivation typesets its equations a few milliseconds per frame: wait until all are done.
-  await page.waitForFunction(() => [...document.querySelectorAll("#derivation .fig-equation-math")].every((m) => m.dataset.latex), null, { timeout: 60000 });
-  // Every step of the derivation open, so that its working is checked too (?panel= checks it closed).
-  await page.locator("#derivation .fig-open-all").click();
-  await page.waitForTimeout(600);
-}
-
 /** axe's serious and critical violations, as "rule: target — summary" lines. */
 async function seriousViolations(page) {
   await page.addScriptTag({ path: AXE });
@@ -60,38 +45,21 @@ async function seriousViolations(page) {
     .flatMap((v) => v.nodes.map((n) => `${v.id} (${v.impact}): ${n.target.join(" ")} — ${n.failureSummary?.split("\n")[1]?.trim() ?? ""}`));
 }
 
-for (const colorScheme of ["light", "dark"]) {
-  test(`the full page in the ${colorScheme} theme, every panel mounted: no serious or critical axe violation`, { timeout: 240000 }, async () => {
-    const { page, context } = await open(server.url, colorScheme);
-    await waitForFrequencies(page);
-    await mountEverything(page);
-    const violations = await seriousViolations(page);
-    assert.deepEqual(violations, [], violations.join("\n"));
-    await context.close();
-  });
-}
+const PHONE = { width: 390, height: 844 };
 
 test("each panel alone (?panel=): no serious or critical axe violation", { timeout: 400000 }, async () => {
+  // One context for the sweep, so the modules come from its cache after the first panel.
+  const context = await browser.newContext({ viewport: { width: 1400, height: 900 }, colorScheme: "light", bypassCSP: true });
+  const page = await context.newPage();
   const problems = [];
   for (const name of FIGURE_NAMES) {
-    const { page, context } = await open(`${server.url}?panel=${name}`, "light");
+    await page.goto(`${server.url}?panel=${name}`);
     await page.waitForFunction((n) => document.querySelector(`.figure-host[data-figure="${n}"]`)?.dataset.car, name, { timeout: 30000 });
     await page.waitForTimeout(800);
     problems.push(...(await seriousViolations(page)).map((line) => `${name}: ${line}`));
-    await context.close();
   }
-  assert.deepEqual(problems, [], problems.join("\n"));
-});
-
-const PHONE = { width: 390, height: 844 };
-
-test("the full page on a phone (390 × 844), every panel mounted: no serious or critical axe violation", { timeout: 300000 }, async () => {
-  const { page, context } = await open(server.url, "light", PHONE);
-  await waitForFrequencies(page);
-  await mountEverything(page);
-  const violations = await seriousViolations(page);
-  assert.deepEqual(violations, [], violations.join("\n"));
   await context.close();
+  assert.deepEqual(problems, [], problems.join("\n"));
 });
 
 test("an exercise on a phone with a hint and a worked solution open: no serious or critical axe violation", { timeout: 120000 }, async () => {

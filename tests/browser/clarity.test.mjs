@@ -35,7 +35,8 @@ test("typing 1e-12 into m3 never applies a prefix of it, and the refusal is said
   await m3.click();
   await m3.fill("");
   await m3.pressSequentially("1e-12", { delay: 60 });
-  await page.locator('#parameters .param-row[data-parameter="m3"] .field-error:not(:empty)').waitFor();
+  // The emptied field's own note may show first while the keys go in: wait for the typed value's.
+  await page.locator('#parameters .param-row[data-parameter="m3"] .field-error', { hasText: "1e-12" }).waitFor();
   const applied = await page.evaluate(() => { cancelAnimationFrame(window.sampling); return [...new Set(window.appliedM3)]; });
   for (const prefix of [1, 0.1, 1e-1]) assert.ok(!applied.includes(prefix), `m3 = ${prefix} (a prefix of 1e-12) was applied: ${applied}`);
   assert.deepEqual(applied, [before], "the car keeps its m3 while the refused value is typed");

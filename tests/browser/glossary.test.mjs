@@ -7,7 +7,7 @@
 import path from "node:path";
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
-import { launch, serve, openPage, root, waitForFrequencies, parameterInput, screenshot } from "./harness.mjs";
+import { launch, serve, openPage, root, waitForFrequencies, parameterInput, screenshot, mountEverything } from "./harness.mjs";
 
 const AXE = path.join(root, "node_modules", "axe-core", "axe.min.js");
 const PHONE = { width: 390, height: 844 };
@@ -31,14 +31,9 @@ after(async () => {
   await server?.close();
 });
 
-/** Wait for the page, scroll every panel into view so that each mounts and draws, and wait for its marks. */
-async function mountEverything(page) {
-  await page.waitForFunction(() => document.documentElement.dataset.ready === "true", null, { timeout: 60000 });
-  for (const name of await page.$$eval("section.panel[data-panel]", (s) => s.map((x) => x.dataset.panel))) {
-    await page.locator(`section[data-panel="${name}"]`).scrollIntoViewIfNeeded();
-    await page.waitForTimeout(250);
-  }
-  await page.waitForFunction(() => [...document.querySelectorAll(".figure-host[data-figure]")].every((h) => h.dataset.car), null, { timeout: 90000 });
+/** Mount every panel (the harness's sweep) and wait for the marks of the required terms. */
+async function mountAndMark(page) {
+  await mountEverything(page, { timeout: 90000 });
   await page.waitForFunction((ids) => ids.every((id) => document.querySelector(`.term[data-term="${id}"]`)), Object.keys(REQUIRED), { timeout: 30000 }).catch(() => {});
 }
 
@@ -74,7 +69,7 @@ test("every required term is marked on the full page, at most once per panel, an
   const { page, context, record } = await openPage(browser);
   await page.goto(server.url);
   await waitForFrequencies(page);
-  await mountEverything(page);
+  await mountAndMark(page);
   const marks = await page.$$eval("section.panel[data-panel] .term", (terms) => terms.map((t) => ({ panel: t.closest("section.panel").dataset.panel, id: t.dataset.term, text: t.textContent, inside: Boolean(t.closest(".katex, svg, button, a, input, select, option, code")) })));
   for (const [id, form] of Object.entries(REQUIRED)) {
     const found = marks.filter((m) => m.id === id);

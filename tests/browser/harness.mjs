@@ -15,14 +15,29 @@ const CHROMIUM = process.env.CHROMIUM || "/usr/bin/chromium";
 const ARGS = ["--headless=new", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
   "--disable-background-networking", "--disable-component-update", "--disable-sync"];
 
-/** Launch Chromium (never downloads one: playwright-core uses the system binary). */
-export async function launch() {
+function checkChromium() {
   if (!fs.existsSync(CHROMIUM)) throw new Error(`Chromium not found at ${CHROMIUM} (make setup-browser installs Debian's)`);
+}
+
+/**
+ * Chromium (never downloads one: playwright-core uses the system binary). Under tests/browser/run.mjs
+ * this connects to the run's shared browser, whose `close()` then only disconnects this file.
+ */
+export async function launch() {
+  if (process.env.FULLCAR_BROWSER_WS) return chromium.connect(process.env.FULLCAR_BROWSER_WS);
+  checkChromium();
   return chromium.launch({ executablePath: CHROMIUM, args: ARGS });
 }
 
-/** Serve www/ on a free port. */
+/** A Chromium browser server that test files connect to (tests/browser/run.mjs). */
+export async function launchServer() {
+  checkChromium();
+  return chromium.launchServer({ executablePath: CHROMIUM, args: ARGS });
+}
+
+/** www/ served on a free port; under tests/browser/run.mjs the run's shared server (close() leaves it up). */
 export async function serve() {
+  if (process.env.FULLCAR_SERVER_URL) return { url: process.env.FULLCAR_SERVER_URL, close: async () => {} };
   return startServer({ root: path.join(root, "www"), port: 0 });
 }
 
@@ -79,4 +94,27 @@ export async function screenshot(page, name, options = {}) {
 /** The input element of a parameter in the parameters panel. */
 export function parameterInput(page, name) {
   return page.locator(`#parameters input[type="number"][data-parameter="${name}"]`);
+}
+
+/**
+ * Scroll every panel into view until each has mounted and drawn (its host carries the car it
+ * shows); with `typeset`, wait until the derivation's equations are typeset, and with
+ * `openDerivation`, open every step of the derivation so that its working is on the page too.
+ * Resolves to the panels' names in the page's order.
+ */
+export async function mountEverything(page, { typeset = false, openDerivation = false, timeout = 60000 } = {}) {
+  await page.waitForFunction(() => document.documentElement.dataset.ready === "true", null, { timeout });
+  const names = await page.$$eval("section.panel[data-panel]", (s) => s.map((x) => x.dataset.panel));
+  for (const name of names) {
+    await page.locator(`section[data-panel="${name}"]`).scrollIntoViewIfNeeded();
+    await page.waitForTimeout(200);
+  }
+  await page.waitForFunction(() => [...document.querySelectorAll(".figure-host[data-figure]")].every((h) => h.dataset.car), null, { timeout });
+  if (typeset || openDerivation) {
+    // The derivation typesets its equations a few milliseconds per frame: wait until all are done.
+    await page.waitForFunction(() => [...document.querySelectorAll("#derivation .fig-equation-math")].every((m) => m.dataset.latex), null, { timeout });
+  }
+  if (openDerivation) await page.locator("#derivation .fig-open-all").click();
+  await page.waitForTimeout(800);
+  return names;
 }

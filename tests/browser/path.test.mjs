@@ -5,7 +5,7 @@
 // and sliders whose one pixel is about 1 % of the value.
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
-import { launch, serve, openPage, waitForFrequencies, parameterInput, screenshot } from "./harness.mjs";
+import { launch, serve, openPage, waitForFrequencies, parameterInput, screenshot, mountEverything } from "./harness.mjs";
 
 let browser;
 let server;
@@ -34,17 +34,6 @@ async function open(url, viewport = LAPTOP) {
   await opened.page.waitForFunction(() => document.documentElement.dataset.ready === "true", null, { timeout: 60000 });
   await opened.page.waitForFunction(() => document.querySelectorAll(".lesson-next").length > 0, null, { timeout: 20000 });
   return opened;
-}
-
-/** Scroll every panel into view until each has drawn: the page's height is then its own. */
-async function mountEverything(page) {
-  const names = await page.$$eval("section.panel[data-panel]", (s) => s.map((x) => x.dataset.panel));
-  for (const name of names) {
-    await page.locator(`section[data-panel="${name}"]`).scrollIntoViewIfNeeded();
-    await page.waitForTimeout(200);
-  }
-  await page.waitForFunction(() => [...document.querySelectorAll(".figure-host[data-figure]")].every((h) => h.dataset.car), null, { timeout: 60000 });
-  await page.waitForTimeout(800);
 }
 
 test("the Start here list follows the navigation; every panel of the path has a Try this and ends with a link to the next", async () => {

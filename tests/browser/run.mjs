@@ -1,0 +1,29 @@
+// Runs the browser tests against one Chromium and one static server shared by every test file:
+// the browser is started once as a playwright browser server and each file connects to it (its
+// contexts stay isolated), and www/ is served once. `node --test tests/browser/<file>` alone still
+// works: the harness then starts a browser and a server of its own.
+//
+// usage: node tests/browser/run.mjs [test files…]   (default: every tests/browser/*.test.mjs)
+import { spawn } from "node:child_process";
+import fs from "node:fs";
+import path from "node:path";
+import { launchServer, serve, root } from "./harness.mjs";
+
+const here = path.join(root, "tests", "browser");
+const files = process.argv.slice(2).length
+  ? process.argv.slice(2)
+  : fs.readdirSync(here).filter((f) => f.endsWith(".test.mjs")).sort().map((f) => path.join("tests", "browser", f));
+
+const browserServer = await launchServer();
+const server = await serve();
+const started = Date.now();
+const child = spawn(process.execPath, ["--test", `--test-concurrency=${process.env.BROWSER_TEST_CONCURRENCY || 1}`, ...files], {
+  cwd: root,
+  stdio: "inherit",
+  env: { ...process.env, FULLCAR_BROWSER_WS: browserServer.wsEndpoint(), FULLCAR_SERVER_URL: server.url },
+});
+const code = await new Promise((resolve) => child.on("exit", (status, signal) => resolve(signal ? 1 : status)));
+await server.close();
+await browserServer.close();
+console.log(`browser tests: ${files.length} files in ${((Date.now() - started) / 1000).toFixed(1)} s, one shared browser and server`);
+process.exit(code);
