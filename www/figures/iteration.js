@@ -80,6 +80,81 @@ function pairs(results) {
     });
 }
 
+/** One row of the table, its radio button named `name` (a click anywhere on the row picks it); onPick() when it is picked. */
+function tableRow(name, onPick) {
+  const radio = el("input", { type: "radio", name });
+  radio.addEventListener("change", () => {
+    if (radio.checked) onPick();
+  });
+  const cells = Array.from({ length: 7 }, () => el("td"));
+  const modeCell = el("td", { class: "fig-left" });
+  const tr = el("tr", {}, el("td", { class: "fig-left" }, radio), modeCell, ...cells);
+  tr.addEventListener("click", (event) => {
+    if (event.target !== radio) {
+      radio.checked = true;
+      radio.dispatchEvent(new Event("change"));
+    }
+  });
+  return { tr, radio, modeCell, cells };
+}
+
+/** A row of the table as the iteration found its mode: iterations, convergence, the estimate beside the exact value and the paper's, the rate. */
+function showRow(e, row) {
+  const { result, exact, rate, paper } = row;
+  const label = result.label;
+  if (e.modeCell.textContent !== label) {
+    e.modeCell.replaceChildren(el("span", { class: `fig-chip fig-group${result.group}`, text: result.id }), ` ${label.slice(result.id.length + 1)}`);
+  }
+  e.radio.setAttribute("aria-label", `Plot ${label}`);
+  const difference = Number.isFinite(exact) ? (result.frequencyHz - exact) / exact : NaN;
+  const values = [
+    String(result.iterations),
+    result.converged ? "yes" : "no",
+    fixed(result.frequencyHz, 5),
+    fixed(exact, 5),
+    relative(difference),
+    Number.isFinite(paper) ? String(paper) : "—",
+    Number.isFinite(rate) ? fixed(rate, 4) : "— (last)",
+  ];
+  values.forEach((value, j) => { if (e.cells[j].textContent !== value) e.cells[j].textContent = value; });
+  e.cells[1].className = result.converged ? "" : "fig-not-converged";
+  e.tr.classList.toggle("fig-slow", result.iterations > 100);
+}
+
+/** The chosen mode's iterates against the iteration number (the estimate, or its relative error), with the summary in words. */
+function drawIteration({ canvas, summary, sampledNote }, row, plotKind, colours) {
+  const plot = preparePlot(canvas);
+  if (!row) return;
+  const { result, exact } = row;
+  const history = result.history ?? [];
+  const reference = Number.isFinite(exact) ? exact : result.frequencyHz;
+  const xMax = Math.max(2, ...history.map((p) => p.iteration));
+  const xs = (i) => plot.left + ((i - 1) / (xMax - 1 || 1)) * (plot.right - plot.left);
+  const scale = plotKind === "estimate" ? estimateScale(history, reference, plot) : errorScale(history, reference, plot);
+  drawAxes(plot, colours, scale, xs, xMax);
+  if (plotKind === "estimate") drawReference(plot, colours, scale.ys(reference), reference);
+  drawIterates(plot, result.group === 2 ? colours.g2 : colours.g1, history, xs, scale);
+  summary.textContent = summaryText(row, history, reference);
+  canvas.setAttribute("aria-label", `Plot of the ${plotKind === "estimate" ? "frequency estimate" : "relative error"} against iteration. ${summary.textContent}`);
+  sampledNote.textContent = history.length && history.length < result.iterations
+    ? `The history holds ${history.length} of the ${result.iterations} iterations (the solver thins long histories).`
+    : "";
+}
+
+/** Call onTheme() whenever the theme changes (the system's, the page's toggle); returns the function that stops. */
+function watchTheme(onTheme) {
+  const darkQuery = window.matchMedia?.("(prefers-color-scheme: dark)");
+  darkQuery?.addEventListener?.("change", onTheme);
+  document.addEventListener("themechange", onTheme);
+  const themeObserver = new MutationObserver(onTheme);
+  themeObserver.observe(document.documentElement, { attributes: true, attributeFilter: ["data-theme", "class"] });
+  return () => {
+    themeObserver.disconnect();
+    document.removeEventListener("themechange", onTheme);
+    darkQuery?.removeEventListener?.("change", onTheme);
+  };
+}
+
 /** Mounts the matrix-iteration figure into `container`. */
 export function mount(container, ctx) {
   const id = `fig-iteration-${++mountCount}`;
@@ -108,52 +183,20 @@ export function mount(container, ctx) {
     body.replaceChildren();
     rowElements = [];
     for (let k = 0; k < count; k += 1) {
-      const radio = el("input", { type: "radio", name: `${id}-mode` });
-      radio.addEventListener("change", () => {
-        if (!radio.checked) return;
+      const entry = tableRow(`${id}-mode`, () => {
         selected = rows[k].result.id;
         refreshSelection();
         draw();
       });
-      const cells = Array.from({ length: 7 }, () => el("td"));
-      const modeCell = el("td", { class: "fig-left" });
-      const tr = el("tr", {}, el("td", { class: "fig-left" }, radio), modeCell, ...cells);
-      tr.addEventListener("click", (event) => {
-        if (event.target !== radio) {
-          radio.checked = true;
-          radio.dispatchEvent(new Event("change"));
-        }
-      });
-      body.append(tr);
-      rowElements.push({ tr, radio, modeCell, cells });
+      body.append(entry.tr);
+      rowElements.push(entry);
     }
   }
 
   function refreshTable(results) {
     rows = pairs(results);
     if (rowElements.length !== rows.length) buildRows(rows.length);
-    rows.forEach((row, k) => {
-      const { result, exact, rate, paper } = row;
-      const e = rowElements[k];
-      const label = result.label;
-      if (e.modeCell.textContent !== label) {
-        e.modeCell.replaceChildren(el("span", { class: `fig-chip fig-group${result.group}`, text: result.id }), ` ${label.slice(result.id.length + 1)}`);
-      }
-      e.radio.setAttribute("aria-label", `Plot ${label}`);
-      const difference = Number.isFinite(exact) ? (result.frequencyHz - exact) / exact : NaN;
-      const values = [
-        String(result.iterations),
-        result.converged ? "yes" : "no",
-        fixed(result.frequencyHz, 5),
-        fixed(exact, 5),
-        relative(difference),
-        Number.isFinite(paper) ? String(paper) : "—",
-        Number.isFinite(rate) ? fixed(rate, 4) : "— (last)",
-      ];
-      values.forEach((value, j) => { if (e.cells[j].textContent !== value) e.cells[j].textContent = value; });
-      e.cells[1].className = result.converged ? "" : "fig-not-converged";
-      e.tr.classList.toggle("fig-slow", result.iterations > 100);
-    });
+    rows.forEach((row, k) => showRow(rowElements[k], row));
     refreshSelection();
   }
 
@@ -171,33 +214,12 @@ export function mount(container, ctx) {
   }
 
   function draw() {
-    const row = current();
-    const plot = preparePlot(canvas);
-    if (!row) return;
-    const { result, exact } = row;
-    const history = result.history ?? [];
-    const reference = Number.isFinite(exact) ? exact : result.frequencyHz;
-    const xMax = Math.max(2, ...history.map((p) => p.iteration));
-    const xs = (i) => plot.left + ((i - 1) / (xMax - 1 || 1)) * (plot.right - plot.left);
-    const scale = plotKind === "estimate" ? estimateScale(history, reference, plot) : errorScale(history, reference, plot);
-    drawAxes(plot, colours, scale, xs, xMax);
-    if (plotKind === "estimate") drawReference(plot, colours, scale.ys(reference), reference);
-    drawIterates(plot, result.group === 2 ? colours.g2 : colours.g1, history, xs, scale);
-    summary.textContent = summaryText(row, history, reference);
-    canvas.setAttribute("aria-label", `Plot of the ${plotKind === "estimate" ? "frequency estimate" : "relative error"} against iteration. ${summary.textContent}`);
-    sampledNote.textContent = history.length && history.length < result.iterations
-      ? `The history holds ${history.length} of the ${result.iterations} iterations (the solver thins long histories).`
-      : "";
+    drawIteration({ canvas, summary, sampledNote }, current(), plotKind, colours);
   }
 
   const resize = new ResizeObserver(() => draw());
   resize.observe(canvas);
-  const onTheme = () => { refreshColours(); draw(); };
-  const darkQuery = window.matchMedia?.("(prefers-color-scheme: dark)");
-  darkQuery?.addEventListener?.("change", onTheme);
-  document.addEventListener("themechange", onTheme);
-  const themeObserver = new MutationObserver(onTheme);
-  themeObserver.observe(document.documentElement, { attributes: true, attributeFilter: ["data-theme", "class"] });
+  const stopWatchingTheme = watchTheme(() => { refreshColours(); draw(); });
 
   refreshColours();
 
@@ -209,9 +231,7 @@ export function mount(container, ctx) {
     },
     destroy() {
       resize.disconnect();
-      themeObserver.disconnect();
-      document.removeEventListener("themechange", onTheme);
-      darkQuery?.removeEventListener?.("change", onTheme);
+      stopWatchingTheme();
       figure.remove();
     },
   };
