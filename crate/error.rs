@@ -2,17 +2,32 @@
 
 use std::fmt;
 
-/// The numbers of a refusal's range, so that a caller can write its own message: the least and
-/// the largest value accepted (either may be absent, as for a limit), in `unit`.
+/// The numbers of a refusal, so that a caller can write its own message: the least and the largest
+/// value accepted (either may be absent), or the limit that the value, or a quantity it decides,
+/// went past (a step beyond RK4's stability limit), in `unit`; and for a refusal by one of the
+/// solver's own limits, which one (`kind`).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Limits {
     /// The least value accepted.
     pub min: Option<f64>,
     /// The largest value accepted.
     pub max: Option<f64>,
-    /// The unit of both ("" for a pure number).
+    /// The limit passed, where the refusal is by a limit the car sets rather than the field's range.
+    pub limit: Option<f64>,
+    /// The unit of the numbers ("" for a pure number).
     pub unit: &'static str,
+    /// Which of the solver's limits refused it ([`RK4_STEP_LIMIT`], [`EXACT_ACCURACY`]); `None` for
+    /// a range.
+    pub kind: Option<&'static str>,
 }
+
+/// The kind of a time step beyond RK4's stability limit for the car (`limit`: that step, s).
+pub const RK4_STEP_LIMIT: &str = "rk4StepLimit";
+/// The kind of a car whose matrix exponential cannot be computed accurately enough for the exact
+/// method (`limit`, where the check has one, a pure number: the largest factor by which a step may
+/// raise the free car's energy, or the largest drift from equilibrium or energy gained over the
+/// run, as a fraction of the equilibrium or of the peak energy).
+pub const EXACT_ACCURACY: &str = "exactAccuracy";
 
 /// Everything that can go wrong in the core, with the field, the value and what was expected.
 #[derive(Debug, Clone, PartialEq)]
@@ -36,17 +51,22 @@ impl ModelError {
 
     /// The same refusal carrying the range it was checked against, as numbers.
     pub fn with_range(self, min: f64, max: f64, unit: &'static str) -> Self {
-        self.with_limits(Limits { min: Some(min), max: Some(max), unit })
+        self.with_limits(Limits { min: Some(min), max: Some(max), limit: None, unit, kind: None })
     }
 
     /// The same refusal carrying its largest accepted value (a limit), as a number.
     pub fn with_max(self, max: f64, unit: &'static str) -> Self {
-        self.with_limits(Limits { min: None, max: Some(max), unit })
+        self.with_limits(Limits { min: None, max: Some(max), limit: None, unit, kind: None })
     }
 
     /// The same refusal carrying its least accepted value, as a number.
     pub fn with_min(self, min: f64, unit: &'static str) -> Self {
-        self.with_limits(Limits { min: Some(min), max: None, unit })
+        self.with_limits(Limits { min: Some(min), max: None, limit: None, unit, kind: None })
+    }
+
+    /// The same refusal as one by the solver's limit `kind`, with the limit passed where it has one.
+    pub fn with_limit(self, kind: &'static str, limit: Option<f64>, unit: &'static str) -> Self {
+        self.with_limits(Limits { min: None, max: None, limit, unit, kind: Some(kind) })
     }
 
     fn with_limits(mut self, new: Limits) -> Self {
@@ -90,10 +110,12 @@ impl ModelError {
     }
 
     /// The error's parts for a structured report: field path, the value as quoted, what was
-    /// expected, and its kind ("parameter", "unknownField", "option" or "numerical"). A
-    /// numerical failure is about the car as a whole, the field "params".
+    /// expected, and its kind ("parameter", "unknownField", "option" or "numerical", or for an
+    /// option refused by one of the solver's limits that limit's kind). A numerical failure is
+    /// about the car as a whole, the field "params".
     pub fn parts(&self) -> ErrorParts<'_> {
         match self {
+            ModelError::InvalidOption { field, value, expected, limits: Some(Limits { kind: Some(kind), .. }) } => ErrorParts { field, value, expected: expected.clone(), kind },
             ModelError::InvalidParameter { field, value, expected, .. } => ErrorParts { field, value, expected: expected.clone(), kind: "parameter" },
             ModelError::UnknownField { field, expected, .. } => ErrorParts { field, value: field, expected: format!("one of {expected}"), kind: "unknownField" },
             ModelError::InvalidOption { field, value, expected, .. } => ErrorParts { field, value, expected: expected.clone(), kind: "option" },
@@ -120,7 +142,7 @@ pub struct ErrorParts<'a> {
     pub value: &'a str,
     /// What was expected.
     pub expected: String,
-    /// "parameter", "unknownField", "option" or "numerical".
+    /// "parameter", "unknownField", "option" or "numerical", or a limit's kind ([`Limits::kind`]).
     pub kind: &'static str,
 }
 

@@ -38,7 +38,8 @@ static ALLOCATOR: lol_alloc::AssumeSingleThreaded<lol_alloc::FreeListAllocator> 
 
 /// The one conversion of a core error: a JS `Error` with the core's message and, as own
 /// properties, `field` (the path the caller passed), `value`, `expected`, `kind`, for a car
-/// parameter `parameter`, and where the refusal has a range its numbers `min` and/or `max` with `unit`.
+/// parameter `parameter`, and where the refusal has numbers its range `min` and/or `max`, or the
+/// `limit` it went past, with `unit` (a refusal by one of the solver's limits has that limit's `kind`).
 fn js_error(e: ModelError) -> JsValue {
     let error = js_sys::Error::new(&e.to_string());
     let parts = e.parts();
@@ -51,7 +52,7 @@ fn js_error(e: ModelError) -> JsValue {
     }
     // The range's numbers, so that the page writes its message without reading `expected`.
     if let Some(limits) = e.limits() {
-        for (key, bound) in [("min", limits.min), ("max", limits.max)] {
+        for (key, bound) in [("min", limits.min), ("max", limits.max), ("limit", limits.limit)] {
             if let Some(v) = bound {
                 set(&error, key, &JsValue::from_f64(v));
             }

@@ -27,7 +27,8 @@ function refusal(call, label) {
       assert.equal(typeof e[key], "string", `${label}: ${key} is ${typeof e[key]} (${e.message})`);
       assert.ok(Object.hasOwn(e, key), `${label}: ${key} is an own property`);
     }
-    assert.ok(["parameter", "unknownField", "option", "numerical"].includes(e.kind), `${label}: kind ${e.kind}`);
+    // The four kinds of refusal, and the solver's named limits (an option refused by one of them).
+    assert.ok(["parameter", "unknownField", "option", "numerical", "rk4StepLimit", "exactAccuracy"].includes(e.kind), `${label}: kind ${e.kind}`);
     return e;
   }
   assert.fail(`${label}: answered instead of refusing`);
@@ -111,7 +112,7 @@ const withOptions = {
     [{ duration: 1, timeStep: 1e-3, initial: { displacement: [1] } }, "initial.displacement"],
     [{ duration: 1, timeStep: 1e-3, initial: { velocity: [0, 0, 0, 0, 0, 0, 1e9] } }, "initial.velocity[6]"],
     [Object.assign(Object.create(null), { duration: 1, timeStep: 1e-3, metod: "rk4" }), "metod", "unknownField"],
-    [{ duration: 1, timeStep: 0.05, method: "rk4", wheels: { y1: { kind: "step", height: 0.01 } } }, "timeStep"],
+    [{ duration: 1, timeStep: 0.05, method: "rk4", wheels: { y1: { kind: "step", height: 0.01 } } }, "timeStep", "rk4StepLimit"],
   ],
   rideSpectrum: [
     [{ roadClass: "Z", speedMps: 20 }, "roadClass"],

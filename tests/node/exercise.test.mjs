@@ -134,8 +134,12 @@ test("an exercise whose car the solver refuses is named with the parameter, befo
   assert.equal(exerciseCarProblem({ ...base, random: { m3: [850, 1250] } }, paper, validate), null);
   assert.match(exerciseCarProblem({ ...base, params: { m3: 1e308 } }, paper, validate), /m3/);
   assert.match(exerciseCarProblem({ ...base, random: { m3: [-1e308, 1e308] } }, paper, validate), /range for m3.*too wide/);
-  assert.match(exerciseCarProblem({ ...base, random: { k2: [-1, 5e4] } }, paper, validate), /k2 = -1 is refused/);
-  assert.match(exerciseCarProblem({ ...base, questions: [{ kind: "frequency", mode: "1.1", car: { m1: 0 } }] }, paper, validate), /question 1/);
+  // The solver's refusal is worded from its fields (its range in numbers, in the unit), never quoted raw.
+  const end = exerciseCarProblem({ ...base, random: { k2: [-1, 5e4] } }, paper, validate);
+  assert.match(end, /^The exercise draws k2 from \[-1, 50000\], but the solver refuses one end of that range\. k2 = -1 N\/m is refused: it must be between 1×10⁻⁹ and 1×10¹² N\/m\.$/, end);
+  const question = exerciseCarProblem({ ...base, questions: [{ kind: "frequency", mode: "1.1", car: { m1: 0 } }] }, paper, validate);
+  assert.match(question, /^The exercise's question 1 sets a car that cannot be built\. m1 = 0 kg is refused: it must be between/, question);
+  for (const message of [end, question]) assert.ok(!/is invalid|expected |≤/.test(message), `no raw solver text: ${message}`);
 });
 
 test("the worked solutions of a frequency and of a critical speed do not say what moves (another question asks that)", () => {

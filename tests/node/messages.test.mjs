@@ -90,6 +90,65 @@ test("B = 1e6 on the exact method: the car, not the step, is the cause, and B is
   assert.ok(!/matrix exponential/.test(message), "no matrix exponential in a student's message");
 });
 
+/**
+ * RK4's stability limit from its definition: the longest step h for which every eigenvalue s of the
+ * damped car (dampedModes: s = real ± i·imag) has |R(hs)| ≤ 1, R(z) = 1 + z + z²/2 + z³/6 + z⁴/24
+ * the method's amplification, found by bisection on that inequality alone.
+ */
+function rk4LimitByDefinition(params) {
+  const modes = solver.dampedModes(params);
+  assert.ok(modes.length === 7 && modes.every((m) => m.oscillatory), "every mode of the paper's car is a conjugate pair, so one of each pair stands for both");
+  const amplification = (re, im) => {
+    // R(z) for z = re + i·im, by Horner's rule in complex arithmetic.
+    let [a, b] = [1 / 24, 0];
+    for (const c of [1 / 6, 1 / 2, 1, 1]) [a, b] = [a * re - b * im + c, a * im + b * re];
+    return Math.hypot(a, b);
+  };
+  const stable = (h) => modes.every((m) => amplification(h * m.real, h * m.imag) <= 1);
+  let [lo, hi] = [0, 1];
+  while (stable(hi)) [lo, hi] = [hi, 2 * hi];
+  for (let i = 0; i < 200 && hi - lo > 1e-15 * hi; i++) {
+    const mid = (lo + hi) / 2;
+    if (stable(mid)) lo = mid;
+    else hi = mid;
+  }
+  return lo;
+}
+
+/** The Error's own fields as a plain object, without its message and `expected` text. */
+const fieldsOnly = ({ field, value, kind, min, max, limit, unit, parameter }) => ({ field, value, kind, min, max, limit, unit, parameter });
+
+test("the RK4 refusal carries its kind and its limit, the step RK4's stability region allows, in seconds", () => {
+  const error = refusal(() => solver.transientResponse(paper, { duration: 1, timeStep: 0.05, method: "rk4", wheels: step }));
+  assert.equal(error.field, "timeStep");
+  assert.equal(error.kind, "rk4StepLimit");
+  assert.equal(error.unit, "s");
+  const limit = rk4LimitByDefinition(paper);
+  assert.ok(Math.abs(error.limit / limit - 1) < 1e-6, `the limit ${error.limit} s is RK4's ${limit} s`);
+  assert.equal(error.min, undefined, "a limit, not a range");
+  assert.equal(error.max, undefined, "a limit, not a range");
+  // The page words it from the fields alone: the same sentence without the solver's English.
+  const options = { label: "Time step", unit: "s" };
+  assert.equal(solverRefusal(fieldsOnly(error), options), solverRefusal(error, options));
+  assert.ok(solverRefusal(error, options).includes(`it must be below ${limit.toPrecision(3)} s`), solverRefusal(error, options));
+  // Just within the limit RK4 runs.
+  assert.ok(solver.transientResponse(paper, { duration: 0.2, timeStep: limit * 0.999, method: "rk4", wheels: step }).time.length > 1);
+});
+
+test("the exact method's refusal carries its kind, and its limit is one of the method's stated bounds", () => {
+  const car = { ...paper, B: 1e6 };
+  const error = refusal(() => solver.transientResponse(car, { duration: 1, timeStep: 1e-3, method: "exact", wheels: step }));
+  assert.equal(error.kind, "exactAccuracy");
+  // The bounds the README states: a step may raise the free car's energy by a factor 1 + 1e-8 at
+  // most, drift from equilibrium by 1e-5 of it over the run, gain 1e-6 of its peak energy.
+  if (error.limit !== undefined) {
+    assert.ok([1 + 1e-8, 1e-5, 1e-6].includes(error.limit), `limit ${error.limit}`);
+    assert.equal(error.unit, "");
+  }
+  const beyond = beyondRoadCars(parameters, car);
+  assert.equal(solverRefusal(fieldsOnly(error), { label: "Time step", unit: "s", beyond }), solverRefusal(error, { label: "Time step", unit: "s", beyond }));
+});
+
 test("an RK4 step beyond the stability limit quotes the solver's limit", () => {
   const run = solver.transientResponse(paper, { duration: 0.2, timeStep: 1e-3, method: "rk4", wheels: step });
   const limit = run.stats.stabilityLimit;

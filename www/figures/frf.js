@@ -7,7 +7,7 @@ import { createPlot } from "../lib/plot.js";
 import { fixed, sig, symbol, inputValue } from "../lib/format.js";
 import { toCsv, download, parameterComment } from "../lib/csv.js";
 import { defaultHarmonics } from "../lib/signals.js";
-import { solverRefusal } from "../lib/messages.js";
+import { solverRefusal, beyondRoadCars } from "../lib/messages.js";
 
 export const id = "frf";
 export const title = "Frequency response";
@@ -175,7 +175,14 @@ function wheelControls(model, ui, invalidate, redraw) {
       row.phase.setAttribute("aria-invalid", String(Boolean(phaseError)));
     }
   };
-  return { node, sync };
+  /** Where a solver refusal of `wheels.<wheel>.<key>` is shown: that wheel's row and input. */
+  const fieldOf = (path) => {
+    const [, wheel, key] = /^wheels\.([^.]+)\.(amplitude|phaseDeg)$/.exec(path ?? "") ?? [];
+    const row = rows[wheel];
+    if (!row) return null;
+    return key === "amplitude" ? { input: row.amplitude, error: row.error, label: `${wheel} amplitude`, unit: "m" } : { input: row.phase, error: row.error, label: `${wheel} phase`, unit: "°" };
+  };
+  return { node, sync, fieldOf };
 }
 
 /** The quick choices of driven wheels (see patterns), each pressed while it is what is driven. */
@@ -251,7 +258,9 @@ function displayControls(ui, invalidate, show, band) {
     fMaxInput.setAttribute("aria-invalid", String(Boolean(ui.errors.fMax)));
     for (const control of [xAxis, yAxis, quantity]) control.sync();
   };
-  return { node, sync };
+  /** The frequencies come from the highest frequency: a refusal of one is shown at that field. */
+  const fieldOf = (path) => (/^frequenciesHz(\[\d+\])?$/.test(path ?? "") ? { input: fMaxInput, error: fMaxError, label: "Highest frequency" } : null);
+  return { node, sync, fieldOf };
 }
 
 /** The response as a CSV file: each coordinate's nondimensional amplitude, phase and magnitude. */
@@ -332,7 +341,16 @@ export function mount(container, ctx) {
       message.textContent = "Choose at least one driven wheel.";
       return;
     }
-    message.textContent = results.errors.frf ? `${solverRefusal(results.errorInfo.frf)} The plot shows the last good response.` : "";
+    // A solver refusal is shown at the field it names (a wheel's amplitude or phase, the frequency
+    // range), as the transient panel does; one about the car as a whole above the plots.
+    const refusal = results.errors.frf ? results.errorInfo.frf : null;
+    const target = refusal && (wheels.fieldOf(refusal.field) ?? display.fieldOf(refusal.field));
+    const kept = "The plot shows the last good response.";
+    message.textContent = refusal && !target ? `${solverRefusal(refusal, { beyond: beyondRoadCars(model.parameters, ctx.params()) })} ${kept}` : "";
+    if (target) {
+      target.error.textContent = `${solverRefusal(refusal, { label: target.label, unit: target.unit })} ${kept}`;
+      target.input.setAttribute("aria-invalid", "true");
+    }
     if (!result) return;
     last = result;
     drawPlots(results, result);

@@ -4,6 +4,8 @@
 // answer: every answer is computed with the solver when the student asks for a check (answerOf), so
 // neither the address nor the page's markup holds it before then. This module knows no DOM.
 
+import { solverRefusal } from "./messages.js";
+
 /** The exercise format's version; a link of another version is refused with the reason. */
 export const VERSION = 1;
 
@@ -203,11 +205,12 @@ function validateQuestion(q, { dofs, matrices, known, wheels, roads }) {
  */
 export function exerciseCarProblem(spec, presetParams, validate) {
   const fixed = { ...presetParams, ...spec.params };
-  const reason = (error) => error?.message || String(error);
+  // The solver's refusal in the page's words, from its fields (messages.js), not its raw message.
+  const reason = (error) => (error?.field ? solverRefusal(error) : `${String(error?.message ?? error).replace(/\.$/, "")}.`);
   try {
     validate(fixed);
   } catch (error) {
-    return `The exercise's car cannot be built: ${reason(error)}`;
+    return `The exercise's car cannot be built. ${reason(error)}`;
   }
   for (const [name, [low, high]] of Object.entries(spec.random)) {
     if (!Number.isFinite(high - low)) return `The exercise's range for ${name} [${low}, ${high}] is too wide to draw from.`;
@@ -215,7 +218,7 @@ export function exerciseCarProblem(spec, presetParams, validate) {
       try {
         validate({ ...fixed, [name]: end });
       } catch (error) {
-        return `The exercise draws ${name} from [${low}, ${high}], but ${name} = ${end} is refused: ${reason(error)}`;
+        return `The exercise draws ${name} from [${low}, ${high}], but the solver refuses one end of that range. ${reason(error)}`;
       }
     }
   }
@@ -224,7 +227,7 @@ export function exerciseCarProblem(spec, presetParams, validate) {
     try {
       validate({ ...fixed, ...q.car });
     } catch (error) {
-      return `The exercise's question ${index + 1} sets a car that cannot be built: ${reason(error)}`;
+      return `The exercise's question ${index + 1} sets a car that cannot be built. ${reason(error)}`;
     }
   }
   return null;

@@ -1,7 +1,9 @@
 // The solver's refusals said in a student's words: what was typed, what the field takes, and what
 // the page shows meanwhile. The solver's Error carries `field`, `value`, `expected` and `kind`, and
-// for a range refusal its bounds as numbers, `min` and/or `max`, with `unit` (see the README); this
-// module only rewords them, so every limit it quotes is the solver's own.
+// for a range refusal its bounds as numbers, `min` and/or `max`, or for a refusal by one of the
+// solver's limits (`kind` "rk4StepLimit", "exactAccuracy") the `limit` passed, with `unit` (see the
+// README); this module words them from those fields, never from the solver's English, so every
+// limit it quotes is the solver's own.
 
 import { inputValue, formatNumber } from "./format.js";
 
@@ -80,12 +82,6 @@ export function notANumber(parameter, text, kept) {
   return `${parameter.name} ${what}: type a number in${unit || " its unit"} (such as ${typed(kept)}). The figures still show ${parameter.name} = ${typed(kept)}${unit}.`;
 }
 
-/** The first number in a solver's `expected` text after `word` ("limit 0.0219 s" → 0.0219), or NaN. */
-export function numberAfter(text, word) {
-  const match = new RegExp(`${word}\\s+([-+]?\\d[\\d.]*(?:e[-+]?\\d+)?)`).exec(String(text ?? ""));
-  return match ? Number(match[1]) : NaN;
-}
-
 /**
  * The parameters of a car that lie beyond road cars' values (modelInfo()'s physicalRange), each as
  * "B = 1×10⁶ m, where road cars have 0.4 to 1.2 m": the likely cause of a car the solver cannot
@@ -110,16 +106,16 @@ export function solverRefusal(info, { label, unit, beyond = [] } = {}) {
   const expected = String(info.expected ?? "");
   const value = valueWithUnit(info.value, info.unit || unit);
   const check = beyond.length ? `check the car's parameters (${beyond.join("; ")})` : "check the car's parameters for a value far from a road car's";
-  if (info.field === "timeStep" && /matrix exponential/.test(expected)) {
+  if (info.kind === "exactAccuracy") {
     // The exact method's step map loses its accuracy when the car's time scales lie many orders
     // apart (crate/analysis/transient/exact.rs): the car is the cause. A shorter step only adds
     // steps, each with its rounding, and RK4 would have to step within the fastest of those
     // scales, far more steps than a run may take.
     return `The exact method cannot compute this car accurately with a time step of ${value}: the car's fastest and slowest motions lie too many orders of magnitude apart. This comes from the car, not from the step, and neither a shorter step nor RK4 gets round it: ${check}.`;
   }
-  if (info.field === "timeStep" && /RK4/.test(expected)) {
-    const limit = numberAfter(expected, "limit");
-    return `${label ?? "Time step"} ${value} is too long for RK4 on this car${Number.isFinite(limit) ? ` (it must be below ${formatNumber(limit, 3)} s)` : ""}: use a shorter step or the exact method.`;
+  if (info.kind === "rk4StepLimit") {
+    const limit = Number.isFinite(info.limit) ? ` (it must be below ${formatNumber(info.limit, 3)}${info.unit ? ` ${info.unit}` : ""})` : "";
+    return `${label ?? "Time step"} ${value} is too long for RK4 on this car${limit}: use a shorter step or the exact method.`;
   }
   if (info.kind === "unknownField") {
     return `“${info.field}” is not a setting the solver knows here: it takes ${plainExpected(expected).replace(/^one of /, "one of ")}.`;

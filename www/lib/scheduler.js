@@ -54,7 +54,7 @@ const QUIET_MS = 120;
 /** The message of a thrown value, and the solver's structured fields when it has them. */
 function describeError(error) {
   const message = String(error?.message ?? error);
-  return { message, field: error?.field, value: error?.value, expected: error?.expected, kind: error?.kind, parameter: error?.parameter, min: error?.min, max: error?.max, unit: error?.unit };
+  return { message, field: error?.field, value: error?.value, expected: error?.expected, kind: error?.kind, parameter: error?.parameter, min: error?.min, max: error?.max, limit: error?.limit, unit: error?.unit };
 }
 
 /** The results object update() receives: every need's last good value, with errors and pending flags. */

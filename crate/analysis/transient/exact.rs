@@ -74,7 +74,7 @@ pub(super) fn stepper<'g, const N: usize, const S: usize>(
     active: [bool; INPUTS],
     checks: Checks,
 ) -> Result<impl FnMut(&mut [f64; S], &Span) -> Result<(), ModelError> + 'g, ModelError> {
-    let discretised = move |length: f64| discretise(group.model, length).map_err(|e| refusal(h, &e.to_string()));
+    let discretised = move |length: f64| discretise(group.model, length).map_err(|e| refusal(h, &e.to_string(), None));
     let d = discretised(h)?;
     // The free car is passive (or, controlled, has a Lyapunov function), and a constant road holds
     // it in its static equilibrium: a step that raises that form or drifts from that equilibrium
@@ -82,15 +82,15 @@ pub(super) fn stepper<'g, const N: usize, const S: usize>(
     // would answer noise. The spans cut at breakpoints are shorter than h, where the exponential
     // needs fewer squarings and is more accurate still, so the whole step's map is the one checked.
     match energy_gain(&d.phi, &checks.norm) {
-        Some(gain) if gain <= 1.0 + 1e-8 => {}
-        Some(gain) => return Err(refusal(h, &format!("a step would raise the free car's energy by a factor {}, which a passive car cannot do", crate::numfmt::exponential(gain, 3)))),
-        None => return Err(refusal(h, "its energy norm cannot be formed in floating point")),
+        Some(gain) if gain <= MAX_ENERGY_GAIN => {}
+        Some(gain) => return Err(refusal(h, &format!("a step would raise the free car's energy by a factor {}, which a passive car cannot do", crate::numfmt::exponential(gain, 3)), Some(MAX_ENERGY_GAIN))),
+        None => return Err(refusal(h, "its energy norm cannot be formed in floating point", None)),
     }
     match equilibrium_residual(group.model, &d, &checks.stiffness, &checks.mass, &checks.loop_stiffness, &checks.input_stiffness) {
         // Each step may drift by r; over the run that must stay below 1e-5 of the equilibrium.
-        Some(r) if r * steps as f64 <= 1e-5 => {}
-        Some(r) => return Err(refusal(h, &format!("a step would drift from the static equilibrium under a constant road by {} of it, {} over the {steps} steps", crate::numfmt::exponential(r, 3), crate::numfmt::exponential(r * steps as f64, 3)))),
-        None => return Err(refusal(h, "its stiffness matrix is not positive definite")),
+        Some(r) if r * steps as f64 <= MAX_DRIFT => {}
+        Some(r) => return Err(refusal(h, &format!("a step would drift from the static equilibrium under a constant road by {} of it, {} over the {steps} steps", crate::numfmt::exponential(r, 3), crate::numfmt::exponential(r * steps as f64, 3)), Some(MAX_DRIFT))),
+        None => return Err(refusal(h, "its stiffness matrix is not positive definite", None)),
     }
     let whole = Map::<S>::new(&d);
     Ok(move |z: &mut [f64; S], span: &Span| {
@@ -104,10 +104,18 @@ pub(super) fn stepper<'g, const N: usize, const S: usize>(
 }
 
 /// The refusal of a car the matrix exponential cannot represent, with the reason.
-fn refusal(h: f64, reason: &str) -> ModelError {
+/// The largest factor by which one step's map may raise the free car's energy (rounding only).
+const MAX_ENERGY_GAIN: f64 = 1.0 + 1e-8;
+/// The largest drift from the static equilibrium under a constant road over a run, as a fraction of it.
+const MAX_DRIFT: f64 = 1e-5;
+
+/// `limit` is the check's own bound where it has one: the energy's gain factor per step, or the
+/// drift from equilibrium over the run as a fraction of it.
+fn refusal(h: f64, reason: &str, limit: Option<f64>) -> ModelError {
     ModelError::option(
         "timeStep",
         h,
         format!("a car whose matrix exponential over the step can be computed accurately; for this car's parameters, whose time scales lie too many orders apart, {reason}: check the parameters"),
     )
+    .with_limit(crate::error::EXACT_ACCURACY, limit, "")
 }

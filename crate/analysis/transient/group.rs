@@ -2,8 +2,8 @@
 //! outputs it records at each sample, and the loop that hands each integrator the spans between
 //! breakpoints.
 
-use super::schedule::{Schedule, Span};
-use super::{Method, TransientOptions, Trajectory};
+use super::schedule::Span;
+use super::{Method, Run, TransientOptions, Trajectory};
 use crate::analysis::statespace::GroupModel;
 use crate::error::ModelError;
 use crate::model::assembly::System;
@@ -138,25 +138,16 @@ impl<'m, const N: usize, const S: usize> Group<'m, N, S> {
         }
     }
 
-    /// Integrates the group from t = 0 over `steps` steps: each step whole when no breakpoint
+    /// Integrates the group from t = 0 over the run's steps: each step whole when no breakpoint
     /// falls inside it, else span by span, cut at its breakpoints. `advance` is the integrator.
-    #[allow(clippy::too_many_arguments)]
-    pub fn drive(
-        &self,
-        options: &TransientOptions,
-        schedule: &Schedule,
-        grid: &[[f64; INPUTS]],
-        pre_road: &[f64; INPUTS],
-        steps: usize,
-        out: &mut Trajectory,
-        mut advance: impl FnMut(&mut [f64; S], &Span) -> Result<(), ModelError>,
-    ) -> Result<(), ModelError> {
+    pub fn drive(&self, run: &Run, out: &mut Trajectory, mut advance: impl FnMut(&mut [f64; S], &Span) -> Result<(), ModelError>) -> Result<(), ModelError> {
+        let Run { start: options, schedule, grid, pre_road, steps } = run;
         let h = options.time_step;
         let mut z = self.initial_state(options, pre_road);
         self.record(&z, &grid[0], &schedule.velocity(0.0), 0, out);
         let mut irregular = schedule.irregular_steps().iter().peekable();
         let mut spans = 0;
-        for k in 0..steps {
+        for k in 0..*steps {
             match irregular.next_if(|(step, _)| *step == k) {
                 None => {
                     let span = Span {

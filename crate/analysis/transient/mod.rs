@@ -168,6 +168,31 @@ pub(crate) fn spectrum(system: &System) -> Result<Spectrum, ModelError> {
 }
 
 /// Integrates the motion.
+///
+/// A 0.05 m step under all four wheels at t = 0: the tyre dampers pass the step's impulse to the
+/// axles at once, m1·Δẋ1 = 2c1·Δy (two tyres per axle); once the motion has died away the car stands
+/// 0.05 m higher as a whole, in static equilibrium on the raised road.
+///
+/// ```
+/// use fullcar::analysis::transient::{integrate, Method, TransientOptions};
+/// use fullcar::inputs::signals::{Signal, WheelSignals};
+/// use fullcar::model::MAX_DOF;
+/// use fullcar::{Parameters, System};
+/// let p = Parameters::default();
+/// let car = System::new(&p).unwrap();
+/// let mut wheels = WheelSignals::none();
+/// for wheel in wheels.0.iter_mut() {
+///     wheel.push(Signal::Step { height: 0.05, delay: 0.0 });
+/// }
+/// let options = TransientOptions { duration: 10.0, time_step: 1e-3, method: Method::Exact, wheels, initial_displacement: [0.0; MAX_DOF], initial_velocity: [0.0; MAX_DOF] };
+/// let run = integrate(&car, &options).unwrap();
+/// assert!((run.velocity[0][0] - 2.0 * p.c1 * 0.05 / p.m1).abs() < 1e-12);
+/// let last = run.time.len() - 1;
+/// assert!((run.time[last] - 10.0).abs() < 1e-9);
+/// for bounce in 0..3 {
+///     assert!((run.displacement[bounce][last] - 0.05).abs() < 1e-6); // x1, x2, x3
+/// }
+/// ```
 pub fn integrate(system: &System, options: &TransientOptions) -> Result<Trajectory, ModelError> {
     integrate_with_spectrum(system, options, &spectrum(system)?)
 }
@@ -311,7 +336,8 @@ fn check_step(options: &TransientOptions, limit: f64, fastest: f64, highest: f64
                 crate::numfmt::fixed(highest, 3),
                 limit = crate::numfmt::exponential(limit, 5),
             ),
-        ));
+        )
+        .with_limit(crate::error::RK4_STEP_LIMIT, Some(limit), "s"));
     }
     let mut warnings = Vec::new();
     if h * fastest * 2.0 > 1.0 {
@@ -330,15 +356,21 @@ fn road_before_start(wheels: &WheelSignals) -> [f64; INPUTS] {
     std::array::from_fn(|r| wheels.0[r].iter().filter(|s| matches!(s, Signal::Road { .. })).map(|s| s.value(0.0)).sum())
 }
 
-/// A run made ready: the trajectory's samples allocated (time, road), the input grid and the
-/// breakpoint schedule, and the options with the state the car starts from.
-struct Prepared<'w> {
-    out: Trajectory,
+/// One run laid out, what each group's integration reads: the options with the state the car
+/// starts from, the inputs sampled at the steps (and their midpoints, for RK4), the breakpoint
+/// schedule, the road already under the wheels at t = 0⁻, and the number of steps.
+struct Run<'w> {
+    start: TransientOptions,
     grid: Vec<[f64; INPUTS]>,
     schedule: Schedule<'w>,
     pre_road: [f64; INPUTS],
-    start: TransientOptions,
     steps: usize,
+}
+
+/// A run made ready: the trajectory's samples allocated (time, road), and the run laid out.
+struct Prepared<'w> {
+    out: Trajectory,
+    run: Run<'w>,
 }
 
 /// Validates the options against the car's spectrum and lays the run out.
@@ -387,7 +419,7 @@ fn prepare<'w>(system: &System, options: &'w TransientOptions, spectrum: &Spectr
             start.initial_displacement[i] += offset[i];
         }
     }
-    Ok(Prepared { out, grid, schedule, pre_road, start, steps })
+    Ok(Prepared { out, run: Run { start, grid, schedule, pre_road, steps } })
 }
 
 /// Refuses a run whose solution is not finite.
@@ -401,17 +433,17 @@ fn check_finite(out: &Trajectory) -> Result<(), ModelError> {
 /// Integrates the motion with the car's spectrum already known, for callers that integrate the
 /// same car many times.
 pub(crate) fn integrate_with_spectrum(system: &System, options: &TransientOptions, spectrum: &Spectrum) -> Result<Trajectory, ModelError> {
-    let Prepared { mut out, grid, schedule, pre_road, start, steps } = prepare(system, options, spectrum)?;
+    let Prepared { mut out, run } = prepare(system, options, spectrum)?;
     for idx in &system.groups {
         let model = GroupModel::new(system, idx)?;
-        integrate_group(system, &model, &start, &schedule, &grid, &pre_road, steps, &mut out)?;
+        integrate_group(system, &model, &run, &mut out)?;
     }
     road_energy(system, &mut out);
     check_finite(&out)?;
     // A controlled car's actuators work on it, so its energy may rise between breakpoints; its
     // steps were checked against a Lyapunov function of the closed loop instead.
     if options.method == Method::Exact && system.feedback.is_none() {
-        check_passive(&out, &options.wheels, &schedule, options.time_step)?;
+        check_passive(&out, &options.wheels, &run.schedule, options.time_step)?;
     }
     Ok(out)
 }
@@ -435,9 +467,9 @@ fn semi_active_within(system: &System, options: &TransientOptions, tyres: TyreCo
     let limit = rk4_step_limit(&least.0).min(rk4_step_limit(&most.0));
     // Laid out as an exact run, which no step length refuses: RK4 is sub-stepped below.
     let layout = TransientOptions { method: Method::Exact, ..options.clone() };
-    let Prepared { mut out, schedule, start, .. } = prepare(system, &layout, if most.1 >= least.1 { &most } else { &least })?;
+    let Prepared { mut out, run } = prepare(system, &layout, if most.1 >= least.1 { &most } else { &least })?;
     out.stats.stability_limit = limit;
-    let record = contact::integrate(system, &start, schedule.irregular_steps(), limit, &mut out, tyres == TyreContact::Unilateral, Some(semi), cap)?;
+    let record = contact::integrate(system, &run.start, run.schedule.irregular_steps(), limit, &mut out, tyres == TyreContact::Unilateral, Some(semi), cap)?;
     // The dampers' laws (and a wheel that lifts) make jumps and kinks of their own, which no input lists.
     out.body_acceleration_breaks = None;
     out.seat_acceleration_breaks = None;
@@ -449,10 +481,13 @@ fn semi_active_within(system: &System, options: &TransientOptions, tyres: TyreCo
     Ok((out, record))
 }
 
+/// The most energy a passive car's exact run may gain while the road holds still, as a fraction of its peak.
+const MAX_PASSIVE_GAIN: f64 = 1e-6;
+
 /// With inputs that are constant between breakpoints (steps, pulses, potholes, impulses) a
 /// passive car cannot gain energy between them: the exact method's answer is refused when its
-/// energy rises by more than 1e-6 of its peak over the steps where the road holds still, the
-/// sign of a car whose time scales lie too many orders apart for the matrix exponential.
+/// energy rises by more than `MAX_PASSIVE_GAIN` of its peak over the steps where the road holds
+/// still, the sign of a car whose time scales lie too many orders apart for the matrix exponential.
 fn check_passive(out: &Trajectory, wheels: &WheelSignals, schedule: &Schedule, h: f64) -> Result<(), ModelError> {
     let constant_between_breakpoints = wheels.0.iter().flatten().all(|s| matches!(s, Signal::Step { .. } | Signal::Pulse { .. } | Signal::Impulse { .. }));
     if !constant_between_breakpoints {
@@ -467,7 +502,7 @@ fn check_passive(out: &Trajectory, wheels: &WheelSignals, schedule: &Schedule, h
         gained += (out.energy[k + 1] - out.energy[k]).max(0.0);
     }
     let peak = out.energy.iter().fold(0.0f64, |m, e| m.max(e.abs()));
-    if gained > 1e-6 * peak {
+    if gained > MAX_PASSIVE_GAIN * peak {
         return Err(ModelError::option(
             "timeStep",
             h,
@@ -476,7 +511,8 @@ fn check_passive(out: &Trajectory, wheels: &WheelSignals, schedule: &Schedule, h
                 crate::numfmt::exponential(gained, 3),
                 crate::numfmt::exponential(peak, 3)
             ),
-        ));
+        )
+        .with_limit(crate::error::EXACT_ACCURACY, Some(MAX_PASSIVE_GAIN), ""));
     }
     Ok(())
 }
@@ -505,42 +541,24 @@ fn road_energy(system: &System, out: &mut Trajectory) {
     }
 }
 
-#[allow(clippy::too_many_arguments)]
-fn integrate_group(
-    system: &System,
-    model: &GroupModel,
-    options: &TransientOptions,
-    schedule: &Schedule,
-    grid: &[[f64; INPUTS]],
-    pre_road: &[f64; INPUTS],
-    steps: usize,
-    out: &mut Trajectory,
-) -> Result<(), ModelError> {
+/// Integrates one group of the run into `out`.
+fn integrate_group(system: &System, model: &GroupModel, run: &Run, out: &mut Trajectory) -> Result<(), ModelError> {
     // The paper's car splits into groups of 4 and 3 (its matrices' structure does not depend on
     // the numbers), each run in its own fully unrolled copy of the stepper. The extensions' groups
     // (the seat joining bounce and pitch: 5; an asymmetric car: 7, or 8 with the seat) share one
     // copy of the largest size, their spare coordinates at rest, to keep the module small.
     match model.size() {
-        3 => run_group::<3, 6>(system, model, options, schedule, grid, pre_road, steps, out),
-        4 => run_group::<4, 8>(system, model, options, schedule, grid, pre_road, steps, out),
-        5..=MAX_DOF => run_group::<MAX_DOF, { 2 * MAX_DOF }>(system, model, options, schedule, grid, pre_road, steps, out),
+        3 => run_group::<3, 6>(system, model, run, out),
+        4 => run_group::<4, 8>(system, model, run, out),
+        5..=MAX_DOF => run_group::<MAX_DOF, { 2 * MAX_DOF }>(system, model, run, out),
         other => Err(ModelError::numerical("transient response", format!("a group of {other} coordinates is not supported"))),
     }
 }
 
 /// Integrates one group of N coordinates (state size S = 2N) with the chosen integrator.
-#[allow(clippy::too_many_arguments)]
-fn run_group<const N: usize, const S: usize>(
-    system: &System,
-    model: &GroupModel,
-    options: &TransientOptions,
-    schedule: &Schedule,
-    grid: &[[f64; INPUTS]],
-    pre_road: &[f64; INPUTS],
-    steps: usize,
-    out: &mut Trajectory,
-) -> Result<(), ModelError> {
+fn run_group<const N: usize, const S: usize>(system: &System, model: &GroupModel, run: &Run, out: &mut Trajectory) -> Result<(), ModelError> {
     let group = group::Group::<N, S>::new(system, model);
+    let options = &run.start;
     match options.method {
         Method::Exact => {
             // Wheels with no displacement signal contribute nothing: their columns are skipped.
@@ -556,9 +574,9 @@ fn run_group<const N: usize, const S: usize>(
                 passive
             };
             let checks = exact::Checks { loop_stiffness: System::block(&system.loop_stiffness, idx), input_stiffness: System::input_block(&system.input_stiffness, idx), stiffness, mass, norm };
-            group.drive(options, schedule, grid, pre_road, steps, out, exact::stepper(&group, options.time_step, steps, active, checks)?)
+            group.drive(run, out, exact::stepper(&group, options.time_step, run.steps, active, checks)?)
         }
-        Method::Rk4 => group.drive(options, schedule, grid, pre_road, steps, out, rk4::stepper(&group)),
+        Method::Rk4 => group.drive(run, out, rk4::stepper(&group)),
     }
 }
 
