@@ -201,6 +201,25 @@ fn undamped_resonances(system: &System) -> Vec<Option<Vec<f64>>> {
 }
 
 /// The steady-state frequency response at the given frequencies (Hz).
+///
+/// The same road under all four wheels, in phase, at 0 Hz: no spring changes its length, so the
+/// car rises as a whole by the road's amplitude and neither pitches nor rolls.
+///
+/// ```
+/// use fullcar::analysis::frf::{frequency_response, Harmonic};
+/// use fullcar::{Parameters, System};
+/// let car = System::new(&Parameters::default()).unwrap();
+/// let road = Some(Harmonic { amplitude: 0.01, phase_deg: 0.0 });
+/// let response = frequency_response(&car, &[0.0], &[road; 4]).unwrap();
+/// for bounce in 0..3 {
+///     // x1, x2, x3: 0.01 m, and eq. (24)'s x/ym = 1.
+///     assert!((response.magnitude[bounce][0] - 0.01).abs() < 1e-12);
+///     assert!((response.amplitude[bounce][0] - 1.0).abs() < 1e-9);
+/// }
+/// for rotation in 3..7 {
+///     assert!(response.magnitude[rotation][0] < 1e-12); // λ, γ1, γ2, γ
+/// }
+/// ```
 pub fn frequency_response(system: &System, frequencies_hz: &[f64], wheels: &WheelHarmonics) -> Result<FrequencyResponse, ModelError> {
     validate_frequencies(frequencies_hz)?;
     let (reference_wheel, reference_amplitude) = validate_wheels(wheels)?;

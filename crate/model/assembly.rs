@@ -300,6 +300,19 @@ fn evaluate<const R: usize, const C: usize>(m: &PolyMatrix, values: &[f64; PARAM
 impl System {
     /// Evaluates the symbolic matrices of the full car, with the extensions its parameters switch
     /// on, for validated parameters.
+    ///
+    /// The paper's car (section 2): M holds the masses and inertias on its diagonal in the
+    /// coordinates' order x1, x2, x3, λ, γ1, γ2, γ, and eq. (1)'s x1 coefficient is 2(k1 + k2).
+    ///
+    /// ```
+    /// use fullcar::{Parameters, System};
+    /// let car = System::new(&Parameters::default()).unwrap();
+    /// // m1, m2, m3 (kg); I4 the body's pitch, I1, I2 the axles' roll, I3 the body's roll (kg·m²).
+    /// let diagonal: Vec<f64> = (0..car.n()).map(|i| car.mass[(i, i)]).collect();
+    /// assert_eq!(diagonal, [100.0, 100.0, 1000.0, 1000.0, 20.0, 20.0, 500.0]);
+    /// // k1 = 2×10⁵ N/m, k2 = 0.5×10⁵ N/m.
+    /// assert_eq!(car.stiffness[(0, 0)], 2.0 * (2.0e5 + 0.5e5));
+    /// ```
     pub fn new(params: &Parameters) -> Result<System, crate::ModelError> {
         params.validate()?;
         let extensions = Extensions::of(params);

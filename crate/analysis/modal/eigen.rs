@@ -198,6 +198,23 @@ fn substitute(lu: &[f64], pivots: &[usize], x: &mut [f64], n: usize) {
 }
 
 /// The undamped natural modes of every group, ascending by frequency.
+///
+/// The paper's car against its printed table (section 3), which an exact eigen-solution matches to
+/// about 0.15 %:
+///
+/// ```
+/// use fullcar::analysis::modal::natural_modes;
+/// use fullcar::{Parameters, System};
+/// let modes = natural_modes(&System::new(&Parameters::default()).unwrap()).unwrap();
+/// // Printed, Hz: group 1 (bounce and pitch) 1.795, 3.869, 11.290, 11.446; group 2 (roll) 2.129,
+/// // 18.873, 18.904; here in ascending order with their groups.
+/// let printed = [(1.795, 1), (2.129, 2), (3.869, 1), (11.290, 1), (11.446, 1), (18.873, 2), (18.904, 2)];
+/// assert_eq!(modes.len(), printed.len());
+/// for (mode, (hz, group)) in modes.iter().zip(printed) {
+///     assert!((mode.frequency_hz / hz - 1.0).abs() < 2e-3, "{} Hz against the printed {hz} Hz", mode.frequency_hz);
+///     assert_eq!(mode.group, group);
+/// }
+/// ```
 pub fn natural_modes(system: &System) -> Result<Vec<NaturalMode>, ModelError> {
     let mut modes = Vec::with_capacity(MAX_DOF);
     for (g, idx) in system.groups.iter().enumerate() {
