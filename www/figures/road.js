@@ -57,14 +57,8 @@ export const viewKeys = {
   tracks: { rule: { values: TRACKS.map(([value]) => value) }, get: (view) => view.tracks, set: (view, v) => { view.tracks = v; }, fallback: "inPhase" },
 };
 
-/** Mount the figure. */
-export function mount(container, ctx) {
-  const { model } = ctx;
-  const ui = defaults(ctx.view);
-  const root = el("div", { class: "road" });
-  const invalidate = () => ctx.setView({});
-  let last = null; // the last results drawn (for the CSV)
-
+/** The figure's controls: the wavelength (a field and a log slider), the tracks and the top speed; sync() shows the view. */
+function roadControls(ui, ctx, invalidate) {
   const wavelengthId = uid("wavelength");
   const wavelength = el("input", { type: "number", id: wavelengthId, min: 0.1, max: 1000, step: "any", "aria-describedby": `${wavelengthId}-error` });
   const wavelengthSlider = el("input", { type: "range", min: 0, max: 1000, step: 1, "aria-label": "Wavelength (slider, logarithmic from 0.5 to 100 m)" });
@@ -104,13 +98,62 @@ export function mount(container, ctx) {
     button.addEventListener("click", () => { ui.tracks = value; invalidate(); });
     return [value, button];
   });
-  const csvButton = el("button", { type: "button" }, "⬇ CSV");
-
-  root.append(el("div", { class: "controls" },
+  const node = el("div", { class: "controls" },
     el("div", { class: "control" }, el("label", { for: wavelengthId }, "Wavelength L (m)"), el("div", { class: "toolbar" }, wavelength, el("span", { style: { width: "10rem", display: "inline-block" } }, wavelengthSlider)), wavelengthError),
     el("div", { class: "control" }, el("span", {}, "Tracks"), el("div", { class: "segmented", role: "group", "aria-label": "Tracks" }, trackButtons.map(([, b]) => b))),
     el("div", { class: "control" }, el("label", { for: maxId }, "Top speed (km/h)"), maxSpeed, maxError),
-  ));
+   );
+  const sync = () => {
+    if (document.activeElement !== wavelength && !ui.errors.wavelength) wavelength.value = String(ui.wavelength);
+    if (document.activeElement !== wavelengthSlider) wavelengthSlider.value = String(toSlider(ui.wavelength));
+    wavelengthError.textContent = ui.errors.wavelength || "";
+    wavelength.setAttribute("aria-invalid", String(Boolean(ui.errors.wavelength)));
+    maxError.textContent = ui.errors.maxKmh || "";
+    maxSpeed.setAttribute("aria-invalid", String(Boolean(ui.errors.maxKmh)));
+    for (const [value, button] of trackButtons) button.setAttribute("aria-pressed", String(ui.tracks === value));
+  };
+  return { node, sync };
+}
+
+/** The critical speeds V = f·L (eq. 21) of every mode, those beyond the top speed greyed. */
+function criticalSpeedTable(result, ui) {
+  const body = el("tbody");
+  for (const c of result.criticalSpeeds) {
+    const speed = c.speedMps * kmhPerMps;
+    body.append(el("tr", { class: speed > ui.maxKmh ? "muted" : "" },
+      el("td", { class: "mode-label" }, el("span", { class: `group-chip g${c.group}` }, c.id), ` ${c.label.slice(c.id.length + 1)}`),
+      el("td", {}, `${fixed(c.frequencyHz, 3)} Hz`),
+      el("td", {}, `${sig(speed, 3)} km/h`),
+      el("td", {}, `${sig(c.speedMps, 3)} m/s`)));
+  }
+  return el("table", { class: "data", style: { "max-width": "34rem" } },
+    el("caption", { class: "caption", style: { "text-align": "left" } }, `Critical speeds V = f·L for L = ${ui.wavelength} m (eq. 21)`),
+    el("thead", {}, el("tr", {}, el("th", { scope: "col" }, "Mode"), el("th", { scope: "col" }, "Natural frequency"), el("th", { scope: "col" }, "Critical speed"), el("th", { scope: "col" }, "(SI)"))),
+    body);
+}
+
+/** The response against speed as CSV. */
+function roadCsv(result, ui, model, params) {
+  const columns = [
+    { name: "speed_kmh", values: Array.from(result.speedMps, (v) => v * kmhPerMps) },
+    { name: "speed_mps", values: result.speedMps },
+    { name: "frequency_Hz", values: result.frequencyHz },
+    ...model.dofNames.map((k) => ({ name: `${k}_amplitude_nondim`, values: result.amplitude[k] })),
+  ];
+  return toCsv(columns, [`Full-car model on a sinusoidal road: wavelength ${ui.wavelength} m, tracks ${ui.tracks}`, parameterComment(params)]);
+}
+
+/** Mount the figure. */
+export function mount(container, ctx) {
+  const { model } = ctx;
+  const ui = defaults(ctx.view);
+  const root = el("div", { class: "road" });
+  const invalidate = () => ctx.setView({});
+  let last = null; // the last results drawn (for the CSV)
+
+  const controls = roadControls(ui, ctx, invalidate);
+  const csvButton = el("button", { type: "button" }, "⬇ CSV");
+  root.append(controls.node);
   const trackNote = el("p", { class: "note" });
   const message = el("p", { class: "figure-error", role: "alert" });
   const grid = el("div", { class: "plot-grid" });
@@ -129,25 +172,11 @@ export function mount(container, ctx) {
   });
 
   csvButton.addEventListener("click", () => {
-    const result = last;
-    if (!result) return;
-    const columns = [
-      { name: "speed_kmh", values: Array.from(result.speedMps, (v) => v * kmhPerMps) },
-      { name: "speed_mps", values: result.speedMps },
-      { name: "frequency_Hz", values: result.frequencyHz },
-      ...model.dofNames.map((k) => ({ name: `${k}_amplitude_nondim`, values: result.amplitude[k] })),
-    ];
-    download("fullcar-road-speed.csv", toCsv(columns, [`Full-car model on a sinusoidal road: wavelength ${ui.wavelength} m, tracks ${ui.tracks}`, parameterComment(ctx.params())]));
+    if (last) download("fullcar-road-speed.csv", roadCsv(last, ui, model, ctx.params()));
   });
 
   function update(results) {
-    if (document.activeElement !== wavelength && !ui.errors.wavelength) wavelength.value = String(ui.wavelength);
-    if (document.activeElement !== wavelengthSlider) wavelengthSlider.value = String(toSlider(ui.wavelength));
-    wavelengthError.textContent = ui.errors.wavelength || "";
-    wavelength.setAttribute("aria-invalid", String(Boolean(ui.errors.wavelength)));
-    maxError.textContent = ui.errors.maxKmh || "";
-    maxSpeed.setAttribute("aria-invalid", String(Boolean(ui.errors.maxKmh)));
-    for (const [value, button] of trackButtons) button.setAttribute("aria-pressed", String(ui.tracks === value));
+    controls.sync();
     message.textContent = results.errors.road ? `The solver refused these settings: ${results.errors.road}. The plot shows the last good response.` : "";
     const result = results.road;
     if (!result) return;
@@ -165,19 +194,7 @@ export function mount(container, ctx) {
     const lag = Number.isFinite(result.rearLagDeg) ? ` The rear wheels meet each crest (L₁ + L₂)/V later, a phase lag of ${fixed(result.rearLagDeg, 0)}° at this wavelength — the same at every speed, so some modes are excited more than others.` : "";
     trackNote.textContent = `${TRACKS.find(([v]) => v === ui.tracks)?.[2] ?? ""}${lag}`;
 
-    const body = el("tbody");
-    for (const c of result.criticalSpeeds) {
-      const speed = c.speedMps * kmhPerMps;
-      body.append(el("tr", { class: speed > ui.maxKmh ? "muted" : "" },
-        el("td", { class: "mode-label" }, el("span", { class: `group-chip g${c.group}` }, c.id), ` ${c.label.slice(c.id.length + 1)}`),
-        el("td", {}, `${fixed(c.frequencyHz, 3)} Hz`),
-        el("td", {}, `${sig(speed, 3)} km/h`),
-        el("td", {}, `${sig(c.speedMps, 3)} m/s`)));
-    }
-    tableHost.replaceChildren(el("table", { class: "data", style: { "max-width": "34rem" } },
-      el("caption", { class: "caption", style: { "text-align": "left" } }, `Critical speeds V = f·L for L = ${ui.wavelength} m (eq. 21)`),
-      el("thead", {}, el("tr", {}, el("th", { scope: "col" }, "Mode"), el("th", { scope: "col" }, "Natural frequency"), el("th", { scope: "col" }, "Critical speed"), el("th", { scope: "col" }, "(SI)"))),
-      body));
+    tableHost.replaceChildren(criticalSpeedTable(result, ui));
   }
 
   return {
