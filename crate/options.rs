@@ -17,6 +17,127 @@ use crate::model::params::{Parameters, PAPER_PARAMETER_COUNT, PARAMETER_NAMES};
 use crate::model::{MAX_DOF, DOF_NAMES, INPUT_NAMES};
 use crate::System;
 
+/// `"?"`: the mark of an optional field in the option tables' TypeScript.
+macro_rules! optional_mark {
+    (optional) => {
+        "?"
+    };
+}
+
+/// The option objects, each one table: a constant of the keys the reader accepts (anything else is
+/// refused as an unknown key) and, from the same rows, its TypeScript interface, all of them in
+/// `OPTIONS_TYPESCRIPT` (with the type aliases after `@types`) for the wasm modules' declarations.
+/// A row is `key: "type"` for a field the reader requires, `key: optional "type"` for one it does not.
+macro_rules! option_objects {
+    ($( $(#[doc = $doc:literal])* $keys:ident = $interface:ident { $( $key:ident : $($optional:ident)? $type:literal ),* $(,)? } )* @types { $( $alias:literal )* }) => {
+        $( $(#[doc = $doc])* pub const $keys: &[&str] = &[$( stringify!($key) ),*]; )*
+
+        /// The TypeScript declarations of every option object, from the tables the reader checks keys against.
+        pub const OPTIONS_TYPESCRIPT: &str = concat!(
+            $( $( "/**", $doc, " */\n", )* "export interface ", stringify!($interface), " {\n", $( "  ", stringify!($key), $( optional_mark!($optional), )? ": ", $type, ";\n", )* "}\n", )*
+            $( $alias, "\n", )*
+        );
+    };
+}
+
+option_objects! {
+    /// `matrixIteration`'s options (absent ones take the defaults).
+    ITERATION_KEYS = IterationOptions { tolerance: optional "number", maxIterations: optional "number" }
+    /// One wheel's harmonic input: amplitude in m, phase in degrees.
+    HARMONIC_KEYS = Harmonic { amplitude: "number", phaseDeg: optional "number" }
+    /// The harmonic inputs by wheel (`INPUT_NAMES`); a wheel left out has none.
+    WHEEL_HARMONIC_KEYS = WheelHarmonics { y1: optional "Harmonic", y2: optional "Harmonic", y3: optional "Harmonic", y4: optional "Harmonic" }
+    /// `frequencyResponse`'s and `frequencyResponseRk4`'s options.
+    FREQUENCY_RESPONSE_KEYS = FrequencyResponseOptions { frequenciesHz: "NumberList", wheels: "WheelHarmonics", control: optional "Control" }
+    /// `forcedShape`'s options.
+    FORCED_SHAPE_KEYS = ForcedShapeOptions { frequencyHz: "number", wheels: "WheelHarmonics", control: optional "Control" }
+    /// `roadSpeedResponse`'s options: a sinusoidal road of one wavelength (m) at each speed (m/s).
+    ROAD_SPEED_KEYS = RoadSpeedOptions { wavelength: "number", speedsMps: "NumberList", amplitude: optional "number", tracks: optional "\"inPhase\" | \"antiPhase\" | \"rightOnly\"", control: optional "Control" }
+    /// The coherence of the two tracks: one of Chrono's class presets, or the model's parameters.
+    COHERENCE_KEYS = Coherence { preset: optional "\"A\" | \"B\" | \"C\" | \"D\" | \"E\"", omegaP: optional "number", p: optional "number", a: optional "number", w: optional "number" }
+    /// `rideSpectrum`'s options: an ISO 8608 road (`roadClass` or `gd0`) at one speed.
+    RIDE_SPECTRUM_KEYS = RideSpectrumOptions {
+        roadClass: optional "RoadClass", gd0: optional "number", waviness: optional "number", speedMps: "number", bandHz: optional "[number, number]",
+        frequenciesHz: optional "NumberList", tracks: optional "TrackModel", coherence: optional "Coherence", control: optional "Control",
+    }
+    /// `rideVsSpeed`'s options: the road at each speed.
+    RIDE_VS_SPEED_KEYS = RideVsSpeedOptions {
+        roadClass: optional "RoadClass", gd0: optional "number", waviness: optional "number", speedsMps: "NumberList", bandHz: optional "[number, number]",
+        tracks: optional "TrackModel", coherence: optional "Coherence", control: optional "Control",
+    }
+    /// One axis of `rideMap`: a car parameter and its values.
+    MAP_AXIS_KEYS = MapAxis { name: "keyof CarParameters", values: "NumberList" }
+    /// `rideMap`'s options: the road at one speed over a grid of two parameters.
+    RIDE_MAP_KEYS = RideMapOptions {
+        roadClass: optional "RoadClass", gd0: optional "number", waviness: optional "number", speedMps: "number", x: "MapAxis", y: "MapAxis",
+        bandHz: optional "[number, number]", tracks: optional "TrackModel", coherence: optional "Coherence", control: optional "Control",
+    }
+    /// A step of height h (m) from the delay (s) on.
+    STEP_KEYS = StepSignal { kind: "\"step\"", height: "number", delay: optional "number" }
+    /// A rectangular pulse of height h for a duration.
+    PULSE_KEYS = PulseSignal { kind: "\"pulse\"", height: "number", duration: "number", delay: optional "number" }
+    /// A half sine of height h for a duration.
+    HALF_SINE_KEYS = HalfSineSignal { kind: "\"halfSine\"", height: "number", duration: "number", delay: optional "number" }
+    /// A sine of amplitude a (m) and frequency f (Hz).
+    HARMONIC_SIGNAL_KEYS = HarmonicSignal { kind: "\"harmonic\"", amplitude: "number", frequencyHz: "number", phaseDeg: optional "number", delay: optional "number" }
+    /// A road velocity (m/s) fed to the tyre damper for a short width (s).
+    IMPULSE_KEYS = ImpulseSignal { kind: "\"impulse\"", velocity: "number", width: "number", delay: optional "number" }
+    /// The signals by wheel (`INPUT_NAMES`): one or a list each.
+    WHEEL_SIGNAL_KEYS = WheelSignals { y1: optional "Signal | Signal[]", y2: optional "Signal | Signal[]", y3: optional "Signal | Signal[]", y4: optional "Signal | Signal[]" }
+    /// A bump of a length (m) and height (m) met at a speed (m/s).
+    BUMP_ROAD_KEYS = BumpRoad {
+        kind: "\"bump\"", length: "number", height: "number", speed: "number", sides: optional "\"both\" | \"right\" | \"left\"",
+        shape: optional "\"halfSine\" | \"pulse\"", start: optional "number",
+    }
+    /// An ISO 8608 random road of a class at a speed (m/s).
+    ISO8608_ROAD_KEYS = Iso8608Road { kind: "\"iso8608\"", roadClass: "RoadClass", speed: "number", seed: optional "number", tracks: optional "TrackModel", coherence: optional "Coherence" }
+    /// A measured road: distances (m) with the left track's elevations (m), the right's if it differs.
+    PROFILE_ROAD_KEYS = ProfileRoad { kind: "\"profile\"", distance: "NumberList", left: "NumberList", right: optional "NumberList", speed: "number", start: optional "number" }
+    /// The initial state, one number per coordinate.
+    INITIAL_KEYS = InitialState { displacement: optional "NumberList", velocity: optional "NumberList" }
+    /// `transientResponse`'s options.
+    TRANSIENT_KEYS = TransientOptions {
+        duration: "number", timeStep: "number", method: optional "\"exact\" | \"rk4\"", wheels: optional "WheelSignals", road: optional "Road",
+        initial: optional "InitialState", outputs: optional "TransientSeries[]", tyreContact: optional "\"linear\" | \"unilateral\"", control: optional "Control",
+    }
+    /// No controller: the passive car.
+    PASSIVE_KEYS = PassiveControl { kind: "\"passive\"" }
+    /// A skyhook or groundhook damper of a gain (N·s/m).
+    HOOK_KEYS = HookControl { kind: "\"skyhook\" | \"groundhook\"", gain: "number" }
+    /// A blend of skyhook (alpha) and groundhook (1 − alpha).
+    HYBRID_KEYS = HybridControl { kind: "\"hybrid\"", gain: "number", alpha: "number" }
+    /// The LQ-optimal actuator of the weights.
+    LQR_KEYS = LqrControl { kind: "\"lqr\"", weights: optional "LqrWeights" }
+    /// A semi-active damper between cMin and cMax (N·s/m).
+    SEMI_ACTIVE_KEYS = SemiActiveControl {
+        kind: "\"semiActive\"", law: optional "\"skyhook\" | \"groundhook\"", gain: optional "number", cMin: "number", cMax: "number",
+        switching: optional "\"continuous\" | \"onOff\"",
+    }
+    /// The LQR cost's weights (`LqrWeights::NAMES`); absent ones take the defaults.
+    LQR_WEIGHT_KEYS = LqrWeights { heave: optional "number", pitch: optional "number", roll: optional "number", travel: optional "number", tyre: optional "number", force: optional "number" }
+    /// `dampedModes`' options.
+    DAMPED_MODES_KEYS = DampedModesOptions { control: optional "Control" }
+    /// `quarterCarResponse`'s options.
+    QUARTER_CAR_KEYS = QuarterCarOptions { frequenciesHz: "NumberList", control: optional "Control" }
+    /// `roadAnalysis`'s input: distances (m) and elevations (m).
+    ROAD_ANALYSIS_KEYS = RoadProfile { distance: "NumberList", left: "NumberList", right: optional "NumberList" }
+    /// `trackCoherence`'s options: wavenumbers (cycles/m) and a track width (m).
+    TRACK_COHERENCE_KEYS = TrackCoherenceOptions { wavenumber: "NumberList", trackWidth: "number", coherence: optional "Coherence" }
+    /// `evaluateVibration`'s options: the record's step (s) or rate (Hz), and the weighting.
+    VIBRATION_KEYS = VibrationOptions { timeStep: optional "number", sampleRateHz: optional "number", weighting: optional "\"Wk\" | \"Wd\" | \"Wf\" | \"none\"" }
+    /// `estimateRide`'s options: the record's step or rate and the speed it was taken at (m/s).
+    RIDE_ESTIMATE_KEYS = RideEstimateOptions { timeStep: optional "number", sampleRateHz: optional "number", speedMps: "number", bandHz: optional "[number, number]", tracks: optional "\"independent\" | \"identical\"" }
+    @types {
+        "/** Numbers as an array or a Float64Array. */\nexport type NumberList = number[] | Float64Array;"
+        "/** An ISO 8608 road class. */\nexport type RoadClass = \"A\" | \"B\" | \"C\" | \"D\" | \"E\" | \"F\" | \"G\" | \"H\";"
+        "/** How the two tracks of a random road relate. */\nexport type TrackModel = \"independent\" | \"identical\" | \"coherent\";"
+        "/** One wheel's input signal, by its kind. */\nexport type Signal = StepSignal | PulseSignal | HalfSineSignal | HarmonicSignal | ImpulseSignal;"
+        "/** A road, by its kind. */\nexport type Road = BumpRoad | Iso8608Road | ProfileRoad;"
+        "/** A controller, by its kind. */\nexport type Control = PassiveControl | HookControl | HybridControl | LqrControl | SemiActiveControl;"
+        "/** A series of a transient result, as `outputs` names it. */\nexport type TransientSeries = \"time\" | \"response\" | \"road\" | \"corners\" | \"z2\" | \"bodyAcceleration\" | \"weightedAcceleration\" | \"seatAcceleration\" | \"weightedSeatAcceleration\" | \"suspensionTravel\" | \"tyreLoad\" | \"staticTyreLoad\" | \"energy\" | \"actuatorForce\" | \"actuatorPower\";"
+    }
+}
+
 /// A caller's value, as far as the options need to know it.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Value {
@@ -195,20 +316,20 @@ pub fn iteration(value: &Value) -> Result<IterationSettings, ModelError> {
     if value.is_absent() {
         return Ok(IterationSettings::default());
     }
-    let f = Fields::new(value, "", &["tolerance", "maxIterations"])?;
+    let f = Fields::new(value, "", ITERATION_KEYS)?;
     IterationSettings::from_options(f.optional_number("tolerance")?, f.optional_number("maxIterations")?)
 }
 
 /// `{ y1: { amplitude, phaseDeg? }, … }` at `path`.
 fn harmonic_wheels(value: &Value, path: &str) -> Result<WheelHarmonics, ModelError> {
-    let f = Fields::new(value, path, &INPUT_NAMES)?;
+    let f = Fields::new(value, path, WHEEL_HARMONIC_KEYS)?;
     let mut wheels: WheelHarmonics = [None; 4];
     for (r, name) in INPUT_NAMES.iter().enumerate() {
         let w = f.get(name);
         if w.is_absent() {
             continue;
         }
-        let h = Fields::new(w, &f.path(name), &["amplitude", "phaseDeg"])?;
+        let h = Fields::new(w, &f.path(name), HARMONIC_KEYS)?;
         wheels[r] = Some(Harmonic { amplitude: h.number("amplitude")?, phase_deg: h.optional_number("phaseDeg")?.unwrap_or(0.0) });
     }
     Ok(wheels)
@@ -216,7 +337,7 @@ fn harmonic_wheels(value: &Value, path: &str) -> Result<WheelHarmonics, ModelErr
 
 /// `{ frequenciesHz, wheels }` of `frequencyResponse` and its RK4 cross-check.
 pub fn frequency_response(value: &Value) -> Result<(Vec<f64>, WheelHarmonics), ModelError> {
-    let f = Fields::new(value, "", &["frequenciesHz", "wheels", "control"])?;
+    let f = Fields::new(value, "", FREQUENCY_RESPONSE_KEYS)?;
     let list = f.get("frequenciesHz");
     if matches!(list, Value::Undefined) {
         return Err(ModelError::option("frequenciesHz", "missing", "an array of frequencies in Hz"));
@@ -231,13 +352,13 @@ pub fn frequency_response(value: &Value) -> Result<(Vec<f64>, WheelHarmonics), M
 
 /// `{ frequencyHz, wheels }` of `forcedShape`.
 pub fn forced_shape(value: &Value) -> Result<(f64, WheelHarmonics), ModelError> {
-    let f = Fields::new(value, "", &["frequencyHz", "wheels", "control"])?;
+    let f = Fields::new(value, "", FORCED_SHAPE_KEYS)?;
     Ok((f.number("frequencyHz")?, harmonic_wheels(f.get("wheels"), "wheels")?))
 }
 
 /// `{ wavelength, speedsMps, amplitude?, tracks? }` of `roadSpeedResponse`.
 pub fn road_speed(value: &Value) -> Result<RoadSpeedOptions, ModelError> {
-    let f = Fields::new(value, "", &["wavelength", "speedsMps", "amplitude", "tracks", "control"])?;
+    let f = Fields::new(value, "", ROAD_SPEED_KEYS)?;
     let wavelength = f.number("wavelength")?;
     let amplitude = f.optional_number("amplitude")?.unwrap_or(0.01);
     let tracks = [Tracks::InPhase, Tracks::AntiPhase, Tracks::RightOnly][f.choice("tracks", &frf::TRACK_PATTERNS)?.unwrap_or(0)];
@@ -251,7 +372,7 @@ fn coherence(value: &Value, path: &str) -> Result<Coherence, ModelError> {
     if value.is_absent() {
         return Ok(Coherence::default());
     }
-    let f = Fields::new(value, path, &["preset", "omegaP", "p", "a", "w"])?;
+    let f = Fields::new(value, path, COHERENCE_KEYS)?;
     if let Some(preset) = f.text("preset")? {
         if let Some((key, _)) = f.entries.iter().find(|(k, v)| k != "preset" && !v.is_absent()) {
             return Err(ModelError::option(f.path(key), "given beside preset", "either preset or omegaP and p (with a and w), not both"));
@@ -312,7 +433,7 @@ fn band(f: &Fields) -> Result<Band, ModelError> {
 
 /// `rideSpectrum`'s options: the road at one speed, the band and the PSD grid (if given).
 pub fn ride_spectrum(value: &Value) -> Result<(RoadSpectrum, Band, Option<Vec<f64>>), ModelError> {
-    let f = Fields::new(value, "", &["roadClass", "gd0", "waviness", "speedMps", "bandHz", "frequenciesHz", "tracks", "coherence", "control"])?;
+    let f = Fields::new(value, "", RIDE_SPECTRUM_KEYS)?;
     let road = ride_road(&f, f.number("speedMps")?)?;
     let grid = f.get("frequenciesHz");
     let grid = if grid.is_absent() { None } else { Some(numbers(grid, "frequenciesHz", frf::MAX_FREQUENCIES, "frequencies")?) };
@@ -321,21 +442,21 @@ pub fn ride_spectrum(value: &Value) -> Result<(RoadSpectrum, Band, Option<Vec<f6
 
 /// `rideVsSpeed`'s options: the road (its speed unset), the speeds and the band.
 pub fn ride_vs_speed(value: &Value) -> Result<(RoadSpectrum, Vec<f64>, Band), ModelError> {
-    let f = Fields::new(value, "", &["roadClass", "gd0", "waviness", "speedsMps", "bandHz", "tracks", "coherence", "control"])?;
+    let f = Fields::new(value, "", RIDE_VS_SPEED_KEYS)?;
     let speeds = numbers(f.get("speedsMps"), "speedsMps", spectral::MAX_SPEEDS, "speeds")?;
     Ok((ride_road(&f, speeds.first().copied().unwrap_or(1.0))?, speeds, band(&f)?))
 }
 
 /// One axis of `rideMap`: `{ name, values }`.
 fn map_axis(value: &Value, path: &str) -> Result<MapAxis, ModelError> {
-    let f = Fields::new(value, path, &["name", "values"])?;
+    let f = Fields::new(value, path, MAP_AXIS_KEYS)?;
     let name = f.text("name")?.ok_or_else(|| ModelError::option(f.path("name"), "missing", "the name of a car parameter (k2, c2, …)"))?;
     Ok(MapAxis { name: name.to_string(), values: numbers(f.get("values"), &f.path("values"), spectral::MAX_MAP_CELLS, "values")? })
 }
 
 /// `rideMap`'s options: the road, the two axes and the band.
 pub fn ride_map(value: &Value) -> Result<(RoadSpectrum, MapAxis, MapAxis, Band), ModelError> {
-    let f = Fields::new(value, "", &["roadClass", "gd0", "waviness", "speedMps", "x", "y", "bandHz", "tracks", "coherence", "control"])?;
+    let f = Fields::new(value, "", RIDE_MAP_KEYS)?;
     let road = ride_road(&f, f.number("speedMps")?)?;
     Ok((road, map_axis(f.get("x"), "x")?, map_axis(f.get("y"), "y")?, band(&f)?))
 }
@@ -388,7 +509,7 @@ fn wheel_signals(value: &Value) -> Result<WheelSignals, ModelError> {
     if value.is_absent() {
         return Ok(wheels);
     }
-    let f = Fields::new(value, "wheels", &INPUT_NAMES)?;
+    let f = Fields::new(value, "wheels", WHEEL_SIGNAL_KEYS)?;
     for (r, name) in INPUT_NAMES.iter().enumerate() {
         let path = f.path(name);
         match f.get(name) {
@@ -434,20 +555,20 @@ fn road(value: &Value, system: &System, duration: f64) -> Result<WheelSignals, M
     let wheelbase = system.params.L1 + system.params.L2;
     match kind {
         Value::Text(k) if k == "bump" => {
-            let f = Fields::new(value, "road", &["kind", "length", "height", "speed", "sides", "shape", "start"])?;
+            let f = Fields::new(value, "road", BUMP_ROAD_KEYS)?;
             let sides = [Sides::Both, Sides::Right, Sides::Left][f.choice("sides", &crate::inputs::signals::BUMP_SIDES)?.unwrap_or(0)];
             let shape = [BumpShape::HalfSine, BumpShape::Pulse][f.choice("shape", &crate::inputs::signals::BUMP_SHAPES)?.unwrap_or(0)];
             let start = f.optional_number("start")?.unwrap_or(0.0);
             crate::inputs::road_events::bump(f.number("length")?, f.number("height")?, f.number("speed")?, sides, shape, start, wheelbase)
         }
         Value::Text(k) if k == "iso8608" => {
-            let f = Fields::new(value, "road", &["kind", "roadClass", "speed", "seed", "tracks", "coherence"])?;
+            let f = Fields::new(value, "road", ISO8608_ROAD_KEYS)?;
             let class = f.text("roadClass")?.ok_or_else(|| ModelError::option("road.roadClass", "missing", "a class letter A..H"))?;
             let tracks = tracks(&f)?;
             crate::inputs::road_events::iso8608(class, f.number("speed")?, f.optional_number("seed")?.unwrap_or(1.0), tracks, wheelbase, 2.0 * system.params.B)
         }
         Value::Text(k) if k == "profile" => {
-            let f = Fields::new(value, "road", &["kind", "distance", "left", "right", "speed", "start"])?;
+            let f = Fields::new(value, "road", PROFILE_ROAD_KEYS)?;
             let distance = required_series(&f, "distance", "an array of distances, m")?;
             let left = required_series(&f, "left", "an array of the left track's elevations, m")?;
             let right = profile_series(&f, "right")?;
@@ -465,7 +586,7 @@ fn road(value: &Value, system: &System, duration: f64) -> Result<WheelSignals, M
 
 /// `roadAnalysis`'s input `{ distance, left, right? }`: the series, unchecked.
 pub fn road_analysis(value: &Value) -> Result<(Vec<f64>, Vec<f64>, Option<Vec<f64>>), ModelError> {
-    let f = Fields::new(value, "", &["distance", "left", "right"])?;
+    let f = Fields::new(value, "", ROAD_ANALYSIS_KEYS)?;
     let distance = required_series(&f, "distance", "an array of distances, m")?;
     let left = required_series(&f, "left", "an array of the left track's elevations, m")?;
     Ok((distance, left, profile_series(&f, "right")?))
@@ -474,7 +595,7 @@ pub fn road_analysis(value: &Value) -> Result<(Vec<f64>, Vec<f64>, Option<Vec<f6
 /// `trackCoherence`'s input `{ wavenumber, trackWidth, coherence? }`: the wavenumbers (cycles/m,
 /// finite, ≥ 0), the track width b (m) and the coherence model (Chrono's class C preset without it).
 pub fn track_coherence(value: &Value) -> Result<(Vec<f64>, f64, Coherence), ModelError> {
-    let f = Fields::new(value, "", &["wavenumber", "trackWidth", "coherence"])?;
+    let f = Fields::new(value, "", TRACK_COHERENCE_KEYS)?;
     let given = f.get("wavenumber");
     if given.is_absent() {
         return Err(ModelError::option("wavenumber", "missing", "an array of wavenumbers, cycles/m"));
@@ -497,7 +618,7 @@ fn initial(value: &Value, n: usize) -> Result<([f64; MAX_DOF], [f64; MAX_DOF]), 
     if value.is_absent() {
         return Ok(state);
     }
-    let f = Fields::new(value, "initial", &["displacement", "velocity"])?;
+    let f = Fields::new(value, "initial", INITIAL_KEYS)?;
     for (key, target) in [("displacement", &mut state.0), ("velocity", &mut state.1)] {
         let list = f.get(key);
         if list.is_absent() {
@@ -512,9 +633,6 @@ fn initial(value: &Value, n: usize) -> Result<([f64; MAX_DOF], [f64; MAX_DOF]), 
     }
     Ok(state)
 }
-
-/// The keys of `transientResponse`'s options.
-const TRANSIENT_KEYS: &[&str] = &["duration", "timeStep", "method", "wheels", "road", "initial", "outputs", "tyreContact", "control"];
 
 /// The options of `transientResponse`, the road's signals built for this car.
 pub fn transient(value: &Value, system: &System) -> Result<TransientOptions, ModelError> {
@@ -589,12 +707,12 @@ pub fn control(options: &Value) -> Result<Control, ModelError> {
         v if v.is_absent() => return Err(ModelError::option("control.kind", "missing", format!("one of {}", kinds()))),
         v => return Err(ModelError::option("control.kind", v.describe(), "a string")),
     };
-    let keys: &[&str] = match kind {
-        "passive" => &["kind"],
-        "skyhook" | "groundhook" => &["kind", "gain"],
-        "hybrid" => &["kind", "gain", "alpha"],
-        "lqr" => &["kind", "weights"],
-        _ => &["kind", "law", "gain", "cMin", "cMax", "switching"],
+    let keys = match kind {
+        "passive" => PASSIVE_KEYS,
+        "skyhook" | "groundhook" => HOOK_KEYS,
+        "hybrid" => HYBRID_KEYS,
+        "lqr" => LQR_KEYS,
+        _ => SEMI_ACTIVE_KEYS,
     };
     let f = Fields::new(value, "control", keys)?;
     let control = match kind {
@@ -622,7 +740,7 @@ pub fn control(options: &Value) -> Result<Control, ModelError> {
 pub fn lqr_weights(value: &Value, path: &str) -> Result<LqrWeights, ModelError> {
     let mut values = LqrWeights::default().values();
     if !value.is_absent() {
-        let w = Fields::new(value, path, &LqrWeights::NAMES)?;
+        let w = Fields::new(value, path, LQR_WEIGHT_KEYS)?;
         for (v, name) in values.iter_mut().zip(LqrWeights::NAMES) {
             if let Some(x) = w.optional_number(name)? {
                 *v = x;
@@ -642,7 +760,7 @@ pub fn keys_only(value: &Value, allowed: &[&str]) -> Result<(), ModelError> {
 
 /// `quarterCarResponse`'s `{ frequenciesHz, control? }`: the frequencies.
 pub fn quarter_car(value: &Value) -> Result<Vec<f64>, ModelError> {
-    let f = Fields::new(value, "", &["frequenciesHz", "control"])?;
+    let f = Fields::new(value, "", QUARTER_CAR_KEYS)?;
     let list = f.get("frequenciesHz");
     if list.is_absent() {
         return Err(ModelError::option("frequenciesHz", "missing", "an array of frequencies in Hz"));
@@ -681,14 +799,14 @@ fn record_step(f: &Fields) -> Result<f64, ModelError> {
 /// `evaluateVibration`'s options `{ timeStep | sampleRateHz, weighting? }`: the step and the
 /// weighting ("Wk" by default, ISO 2631-1's vertical one).
 pub fn vibration(value: &Value) -> Result<(f64, Weighting), ModelError> {
-    let f = Fields::new(value, "", &["timeStep", "sampleRateHz", "weighting"])?;
+    let f = Fields::new(value, "", VIBRATION_KEYS)?;
     let weighting = Weighting::ALL[f.choice("weighting", &WEIGHTING_NAMES)?.unwrap_or(0)];
     Ok((record_step(&f)?, weighting))
 }
 
 /// `estimateRide`'s options `{ timeStep | sampleRateHz, speedMps, bandHz?, tracks? }`.
 pub fn ride_estimate(value: &Value) -> Result<EstimateOptions, ModelError> {
-    let f = Fields::new(value, "", &["timeStep", "sampleRateHz", "speedMps", "bandHz", "tracks"])?;
+    let f = Fields::new(value, "", RIDE_ESTIMATE_KEYS)?;
     let step = record_step(&f)?;
     let speed = f.number("speedMps")?;
     let band = if f.get("bandHz").is_absent() { None } else { Some(band(&f)?) };
@@ -710,6 +828,63 @@ mod tests {
     }
     fn field_of(e: ModelError) -> String {
         e.parts().field.to_string()
+    }
+
+    /// The fields of an interface of `OPTIONS_TYPESCRIPT`, each with whether it is optional.
+    fn interface_fields(name: &str) -> Vec<(String, bool)> {
+        let start = OPTIONS_TYPESCRIPT.find(&format!("export interface {name} {{\n")).unwrap_or_else(|| panic!("no interface {name}"));
+        let body = &OPTIONS_TYPESCRIPT[start..];
+        let body = &body[body.find('\n').unwrap() + 1..body.find("\n}").unwrap()];
+        body.lines().map(|line| {
+            let key = line.trim().split(':').next().unwrap();
+            (key.trim_end_matches('?').to_string(), key.ends_with('?'))
+        }).collect()
+    }
+
+    /// The string literals of a union type alias of `OPTIONS_TYPESCRIPT`.
+    fn union_members(name: &str) -> Vec<String> {
+        let line = OPTIONS_TYPESCRIPT.lines().find(|l| l.starts_with(&format!("export type {name} = "))).unwrap_or_else(|| panic!("no type {name}"));
+        line.split('"').skip(1).step_by(2).map(str::to_string).collect()
+    }
+
+    #[test]
+    fn the_option_types_name_what_the_model_tables_name() {
+        // Each signal's interface has the signal table's fields, optional where it says so.
+        for (interface, kind) in [("StepSignal", "step"), ("PulseSignal", "pulse"), ("HalfSineSignal", "halfSine"), ("HarmonicSignal", "harmonic"), ("ImpulseSignal", "impulse")] {
+            let spec = crate::inputs::signals::signal_kind(kind).unwrap();
+            let expected: Vec<(String, bool)> = std::iter::once(("kind".to_string(), false)).chain(spec.fields.iter().map(|f| (f.key.to_string(), f.optional))).collect();
+            assert_eq!(interface_fields(interface), expected, "{interface}");
+        }
+        assert_eq!(crate::inputs::signals::SIGNAL_KINDS.len(), 5, "a new signal kind needs its interface here");
+        for keys in [WHEEL_HARMONIC_KEYS, WHEEL_SIGNAL_KEYS] {
+            assert_eq!(keys, INPUT_NAMES);
+        }
+        assert_eq!(LQR_WEIGHT_KEYS, LqrWeights::NAMES);
+        assert_eq!(union_members("TransientSeries"), crate::output::TRANSIENT_SERIES);
+        let weightings: Vec<String> = interface_fields("VibrationOptions").iter().map(|(k, _)| k.clone()).collect();
+        assert_eq!(weightings, ["timeStep", "sampleRateHz", "weighting"]);
+        assert!(OPTIONS_TYPESCRIPT.contains(&format!("weighting?: {};", WEIGHTING_NAMES.map(|w| format!("\"{w}\"")).join(" | "))));
+        // Every controller kind has its interface.
+        let kinds: Vec<String> = ["PassiveControl", "HookControl", "HybridControl", "LqrControl", "SemiActiveControl"]
+            .iter()
+            .flat_map(|i| OPTIONS_TYPESCRIPT[OPTIONS_TYPESCRIPT.find(&format!("interface {i} ")).unwrap()..].lines().nth(1).unwrap().split('"').skip(1).step_by(2).map(str::to_string).collect::<Vec<_>>())
+            .collect();
+        assert_eq!(kinds, CONTROL_KINDS);
+    }
+
+    #[test]
+    fn a_key_the_reader_refuses_is_one_its_table_lacks() {
+        let harmonic = record(&[("frequenciesHz", Value::List(vec![n(1.0)])), ("wheels", record(&[("y1", record(&[("amplitude", n(0.01))]))]))]);
+        assert!(frequency_response(&harmonic).is_ok());
+        for key in FREQUENCY_RESPONSE_KEYS {
+            assert!(interface_fields("FrequencyResponseOptions").iter().any(|(k, _)| k == key));
+        }
+        let mut extra = harmonic.clone();
+        if let Value::Record(e) = &mut extra {
+            e.push(("frequencyHz".into(), n(1.0)));
+        }
+        assert_eq!(field_of(frequency_response(&extra).unwrap_err()), "frequencyHz");
+        assert!(!interface_fields("FrequencyResponseOptions").iter().any(|(k, _)| k == "frequencyHz"));
     }
 
     #[test]

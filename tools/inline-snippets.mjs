@@ -4,7 +4,8 @@
 // before the frequencies could be drawn). Each snippet may only define the functions the glue
 // imports from it, as `export function NAME`; anything else fails the build. The glue's first line,
 // wasm-bindgen's `/* @ts-self-types="./NAME.d.ts" */`, is dropped: TypeScript finds the declarations
-// beside the glue by name alone, and the page need not download the comment.
+// beside the glue by name alone, and the page need not download the comment. So are the glue's
+// JSDoc `@param {…}` and `@returns {…}` lines: the .d.ts files carry the same types.
 //   node tools/inline-snippets.mjs www/pkg/fullcar_first.js www/pkg/fullcar.js …
 import fs from "node:fs";
 import path from "node:path";
@@ -16,7 +17,7 @@ if (!files.length) {
 }
 const importLine = /^import \{ ([\w, ]+) \} from '(\.\/snippets\/[^']+)';\n/gm;
 for (const file of files) {
-  const source = fs.readFileSync(file, "utf8").replace(/^\/\* @ts-self-types="[^"]*" \*\/\n/, "");
+  const source = fs.readFileSync(file, "utf8").replace(/^\/\* @ts-self-types="[^"]*" \*\/\n/, "").replace(/^ *\* @(param|returns) \{.*\n/gm, "");
   let inlined = 0;
   const out = source.replace(importLine, (line, names, relative) => {
     const snippet = fs.readFileSync(path.join(path.dirname(file), relative), "utf8");

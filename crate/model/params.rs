@@ -93,7 +93,22 @@ pub struct ParameterInfo {
 /// 1.3×10⁴–1.1×10⁵ N/m) and a seat damping ratio up to about 1; the seat within the wheelbase and
 /// the track.
 macro_rules! parameter_table {
-    ($( $field:ident: $kind:ident, $latex:literal, $default:expr, [$low:expr, $high:expr], $assumed:literal, $description:literal, $doc:literal; )*) => {
+    (paper { $($paper:tt)* } extensions { $($extension:tt)* }) => {
+        parameter_table!(@typescript [$($paper)*] [$($extension)*]);
+        parameter_table!(@rows $($paper)* $($extension)*);
+    };
+    (@typescript [$( $field:ident: $kind:ident, $latex:literal, $default:expr, [$low:expr, $high:expr], $assumed:literal, $description:literal, $doc:literal; )*]
+        [$( $xfield:ident: $xkind:ident, $xlatex:literal, $xdefault:expr, [$xlow:expr, $xhigh:expr], $xassumed:literal, $xdescription:literal, $xdoc:literal; )*]) => {
+        /// The TypeScript interface of a car's parameters object, from the table: the paper's
+        /// parameters required, the extensions' optional (absent, they take their defaults).
+        pub const PARAMETERS_TYPESCRIPT: &str = concat!(
+            "/** The full-car parameters (paper, section 3), SI units. */\nexport interface CarParameters {\n",
+            $( "  /** ", $doc, " */\n  ", stringify!($field), ": number;\n", )*
+            $( "  /** ", $xdoc, " */\n  ", stringify!($xfield), "?: number;\n", )*
+            "}\n"
+        );
+    };
+    (@rows $( $field:ident: $kind:ident, $latex:literal, $default:expr, [$low:expr, $high:expr], $assumed:literal, $description:literal, $doc:literal; )*) => {
         /// The full-car parameters (paper, section 3), SI units.
         #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
         #[allow(non_snake_case)]
@@ -143,6 +158,7 @@ pub const PARAMETER_COUNT: usize = 24;
 pub const PAPER_PARAMETER_COUNT: usize = 16;
 
 parameter_table! {
+    paper {
     m1: Mass, "m_1", 100.0, [20.0, 400.0], false, "front axle mass, tyres included", "Front axle mass, kg.";
     m2: Mass, "m_2", 100.0, [20.0, 400.0], false, "rear axle mass, tyres included", "Rear axle mass, kg.";
     m3: Mass, "m_3", 1000.0, [300.0, 5000.0], false, "body mass: chassis, engine, body and passengers", "Body mass, kg.";
@@ -159,6 +175,8 @@ parameter_table! {
     L1: Length, "L_1", 1.0, [0.3, 4.0], false, "distance of G3 behind the front axle", "G3 behind the front axle, m.";
     L2: Length, "L_2", 2.5, [0.3, 4.0], false, "distance of G3 ahead of the rear axle", "G3 ahead of the rear axle, m.";
     B: Length, "B", 0.75, [0.4, 1.2], false, "half the track: tyres and springs sit at ±B", "Half track, m.";
+    }
+    extensions {
     kr1: TorsionalStiffness, "k_{r1}", 0.0, [0.0, 200_000.0], false, "front anti-roll bar: torque per radian of body roll relative to the front axle (0: none)", "Front anti-roll bar, N·m/rad (0: none).";
     kr2: TorsionalStiffness, "k_{r2}", 0.0, [0.0, 200_000.0], false, "rear anti-roll bar: torque per radian of body roll relative to the rear axle (0: none)", "Rear anti-roll bar, N·m/rad (0: none).";
     e: Offset, "e", 0.0, [-0.15, 0.15], false, "lateral offset of G3 to the left: right corners at B + e, left at B − e from G3 (0: symmetric)", "Lateral offset of G3 to the left, m (0: the paper's symmetric body).";
@@ -167,6 +185,7 @@ parameter_table! {
     cs: Damping, "c_s", SEAT_DEFAULTS[1], [0.0, 8_000.0], true, "seat damping", "Seat damping, N·s/m.";
     ls: Offset, "l_s", SEAT_DEFAULTS[2], [-2.5, 2.5], true, "seat ahead of G3 (behind when negative)", "Seat position ahead of G3, m.";
     bs: Offset, "b_s", SEAT_DEFAULTS[3], [-0.8, 0.8], true, "seat to the left of G3 (right when negative)", "Seat position to the left of G3, m.";
+    }
 }
 
 /// The parameter whose zero value removes the seat and its coordinate.
@@ -324,6 +343,16 @@ mod tests {
             for bound in info.physical_range {
                 assert!(validate_value(i, bound).is_ok(), "{}: the physical bound {bound} is not accepted", info.name);
             }
+        }
+    }
+
+    #[test]
+    fn the_typescript_interface_has_one_field_per_parameter_the_papers_required() {
+        let fields: Vec<&str> = PARAMETERS_TYPESCRIPT.lines().filter(|l| l.ends_with(": number;")).map(str::trim).collect();
+        assert_eq!(fields.len(), PARAMETER_COUNT);
+        for (i, (line, name)) in fields.iter().zip(PARAMETER_NAMES).enumerate() {
+            let optional = if i < PAPER_PARAMETER_COUNT { "" } else { "?" };
+            assert_eq!(*line, format!("{name}{optional}: number;"));
         }
     }
 

@@ -29,6 +29,17 @@ pub use text::*;
 
 type JsResult = Result<JsValue, JsValue>;
 
+// The declarations the exports' signatures name (`www/pkg/*.d.ts`), each from the table the code
+// reads or gives: the parameters from `parameter_table!`, the option objects from `option_objects!`,
+// the results from the results themselves (`results.d.ts`, generated and checked by
+// tests/result_types.rs). wasm-bindgen moves them into the .d.ts and leaves no byte in the module.
+#[wasm_bindgen(typescript_custom_section)]
+const CAR_PARAMETERS: &str = crate::model::params::PARAMETERS_TYPESCRIPT;
+#[wasm_bindgen(typescript_custom_section)]
+const OPTIONS: &str = crate::options::OPTIONS_TYPESCRIPT;
+#[wasm_bindgen(typescript_custom_section)]
+const RESULTS: &str = include_str!("results.d.ts");
+
 // The first-view module's allocator (feature "small-alloc"): wasm runs one thread, which is what
 // `AssumeSingleThreaded` asserts.
 #[cfg(feature = "small-alloc")]

@@ -13,32 +13,32 @@ use crate::{options as read, output};
 use std::cell::OnceCell;
 
 /// The paper's car (section 3) with this project's assumed damping.
-#[wasm_bindgen(js_name = defaultParameters)]
+#[wasm_bindgen(js_name = defaultParameters, unchecked_return_type = "Required<CarParameters>")]
 pub fn default_parameters() -> JsResult {
     to_js(&Parameters::default())
 }
 
 /// The validated parameters as a plain object; throws like `new Car`.
-#[wasm_bindgen(js_name = validateParameters)]
-pub fn validate_parameters(params: JsValue) -> JsResult {
+#[wasm_bindgen(js_name = validateParameters, unchecked_return_type = "Required<CarParameters>")]
+pub fn validate_parameters(#[wasm_bindgen(unchecked_param_type = "CarParameters")] params: JsValue) -> JsResult {
     to_js(&parameters(&params)?)
 }
 
 /// Static facts about the model: parameters with units, coordinates, wheels, groups, the paper's table.
-#[wasm_bindgen(js_name = modelInfo)]
+#[wasm_bindgen(js_name = modelInfo, unchecked_return_type = "ModelInfo")]
 pub fn model_info() -> JsResult {
     to_js(&crate::model::info::model_info())
 }
 
 /// Ready-made cars, the paper's first, each with its source.
-#[wasm_bindgen]
+#[wasm_bindgen(unchecked_return_type = "Preset[]")]
 pub fn presets() -> JsResult {
     to_js(&crate::model::presets::presets())
 }
 
 /// The paper's transient cases and common road events, as options for `transientResponse`.
 #[cfg(feature = "solver")]
-#[wasm_bindgen(js_name = transientPresets)]
+#[wasm_bindgen(js_name = transientPresets, unchecked_return_type = "TransientPreset[]")]
 pub fn transient_presets() -> JsResult {
     to_js(&crate::model::presets::transient_cases())
 }
@@ -81,7 +81,7 @@ impl Car {
 impl Car {
     /// Validates the 16 parameters once and assembles M, C, K, Ky, Cy once.
     #[wasm_bindgen(constructor)]
-    pub fn new(params: JsValue) -> Result<Car, JsValue> {
+    pub fn new(#[wasm_bindgen(unchecked_param_type = "CarParameters")] params: JsValue) -> Result<Car, JsValue> {
         let system = System::new(&parameters(&params)?).map_err(js_error)?;
         Ok(Car {
             system,
@@ -94,31 +94,33 @@ impl Car {
     }
 
     /// The validated parameters as a plain object.
+    #[wasm_bindgen(unchecked_return_type = "Required<CarParameters>")]
     pub fn params(&self) -> JsResult {
         to_js(&self.system.params)
     }
 
     /// This car's coordinates and groups, and why its groups split or what couples them.
+    #[wasm_bindgen(unchecked_return_type = "Structure")]
     pub fn structure(&self) -> JsResult {
         to_js(&crate::model::info::structure(&self.system))
     }
 
     /// M, C, K, Ky, Cy of M q̈ + C q̇ + K q = Ky y + Cy ẏ, numeric, with the groups.
-    #[wasm_bindgen(js_name = systemMatrices)]
+    #[wasm_bindgen(js_name = systemMatrices, unchecked_return_type = "SystemMatrices")]
     pub fn system_matrices(&self) -> JsResult {
         to_js(&output::matrices(&self.system))
     }
 
     /// Undamped natural modes (eq. 20), ascending by frequency, mass-normalised, with their identities.
-    #[wasm_bindgen(js_name = naturalModes)]
+    #[wasm_bindgen(js_name = naturalModes, unchecked_return_type = "NaturalMode[]")]
     pub fn natural_modes(&self) -> JsResult {
         to_js(&output::modes(self.table()?))
     }
 
     /// Damped modes from the state-space eigenvalues of each group, each with its undamped mode's
     /// id; with `{ control }` the closed loop's poles (the solver module only).
-    #[wasm_bindgen(js_name = dampedModes)]
-    pub fn damped_modes(&self, options: JsValue) -> JsResult {
+    #[wasm_bindgen(js_name = dampedModes, unchecked_return_type = "DampedMode[]")]
+    pub fn damped_modes(&self, #[wasm_bindgen(unchecked_param_type = "DampedModesOptions | undefined")] options: JsValue) -> JsResult {
         if options.is_undefined() || options.is_null() {
             return to_js(&output::damped(self.table()?));
         }
@@ -142,7 +144,7 @@ impl Car {
     /// `dampedModes({ control })`: the passive car's damped modes, or a linear controller's poles.
     fn controlled_poles(&self, options: &JsValue) -> JsResult {
         let value = super::options(options)?;
-        crate::options::keys_only(&value, &["control"]).map_err(js_error)?;
+        crate::options::keys_only(&value, crate::options::DAMPED_MODES_KEYS).map_err(js_error)?;
         match read::control(&value).map_err(js_error)? {
             crate::analysis::control::Control::Passive => to_js(&output::damped(self.table()?)),
             control => {
@@ -177,8 +179,8 @@ impl Car {
 
     /// The LQ-optimal actuator gain for the weights `{ heave, pitch, roll, travel, tyre, force }`
     /// (missing ones take the defaults), with its closed-loop poles and the cost's Q, R and N.
-    #[wasm_bindgen(js_name = lqrDesign)]
-    pub fn lqr_design(&self, weights: JsValue) -> JsResult {
+    #[wasm_bindgen(js_name = lqrDesign, unchecked_return_type = "LqrDesign")]
+    pub fn lqr_design(&self, #[wasm_bindgen(unchecked_param_type = "LqrWeights | undefined")] weights: JsValue) -> JsResult {
         let w = read::lqr_weights(&super::options(&weights)?, "weights").map_err(js_error)?;
         let design = crate::analysis::control::lqr::design(&self.system, &w).map_err(js_error)?;
         Ok(out_to_js(&output::lqr_design(&design, self.system.n())))
@@ -187,8 +189,8 @@ impl Car {
     /// The front quarter car under a controller `{ control, frequenciesHz }`: body acceleration,
     /// suspension travel, tyre load and force per metre of road, and Hedrick & Butsuen's
     /// invariant points.
-    #[wasm_bindgen(js_name = quarterCarResponse)]
-    pub fn quarter_car_response(&self, options: JsValue) -> JsResult {
+    #[wasm_bindgen(js_name = quarterCarResponse, unchecked_return_type = "QuarterCarResponse")]
+    pub fn quarter_car_response(&self, #[wasm_bindgen(unchecked_param_type = "QuarterCarOptions")] options: JsValue) -> JsResult {
         let value = super::options(&options)?;
         let frequencies = read::quarter_car(&value).map_err(js_error)?;
         let control = read::control(&value).map_err(js_error)?;
@@ -198,23 +200,23 @@ impl Car {
     }
 
     /// The paper's matrix iteration with sweeping, per group, with its convergence history.
-    #[wasm_bindgen(js_name = matrixIteration)]
-    pub fn matrix_iteration(&self, options: JsValue) -> JsResult {
+    #[wasm_bindgen(js_name = matrixIteration, unchecked_return_type = "IteratedMode[]")]
+    pub fn matrix_iteration(&self, #[wasm_bindgen(unchecked_param_type = "IterationOptions | undefined")] options: JsValue) -> JsResult {
         let settings = read::iteration(&super::options(&options)?).map_err(js_error)?;
         let modes = modal::matrix_iteration(&self.system, settings).map_err(js_error)?;
         to_js(&output::iterated(&modes, self.names()?))
     }
 
     /// Quarter-car and half-car reductions (paper, Figure 1) with their natural frequencies.
-    #[wasm_bindgen(js_name = reducedModels)]
+    #[wasm_bindgen(js_name = reducedModels, unchecked_return_type = "ReducedModels")]
     pub fn reduced_models(&self) -> JsResult {
         let models = crate::analysis::reduced::reduced_models(&self.system.params).map_err(js_error)?;
         to_js(&output::ReducedSet(&models))
     }
 
     /// Steady-state response to harmonic road input (section 4), nondimensional as in eq. (24).
-    #[wasm_bindgen(js_name = frequencyResponse)]
-    pub fn frequency_response(&self, options: JsValue) -> JsResult {
+    #[wasm_bindgen(js_name = frequencyResponse, unchecked_return_type = "FrequencyResponse")]
+    pub fn frequency_response(&self, #[wasm_bindgen(unchecked_param_type = "FrequencyResponseOptions")] options: JsValue) -> JsResult {
         let value = super::options(&options)?;
         let (frequencies, wheels) = read::frequency_response(&value).map_err(js_error)?;
         let r = frf::frequency_response(&*self.controlled(&value)?, &frequencies, &wheels).map_err(js_error)?;
@@ -222,8 +224,8 @@ impl Car {
     }
 
     /// The paper's method: RK4 to steady state at each frequency, as a cross-check.
-    #[wasm_bindgen(js_name = frequencyResponseRk4)]
-    pub fn frequency_response_rk4(&self, options: JsValue) -> JsResult {
+    #[wasm_bindgen(js_name = frequencyResponseRk4, unchecked_return_type = "FrequencyResponseRk4")]
+    pub fn frequency_response_rk4(&self, #[wasm_bindgen(unchecked_param_type = "FrequencyResponseOptions")] options: JsValue) -> JsResult {
         let value = super::options(&options)?;
         let (frequencies, wheels) = read::frequency_response(&value).map_err(js_error)?;
         let r = frf_rk4::frequency_response_rk4(&*self.controlled(&value)?, &frequencies, &wheels).map_err(js_error)?;
@@ -231,8 +233,8 @@ impl Car {
     }
 
     /// Steady-state motion at one frequency, physical units, for animating the forced response.
-    #[wasm_bindgen(js_name = forcedShape)]
-    pub fn forced_shape(&self, options: JsValue) -> JsResult {
+    #[wasm_bindgen(js_name = forcedShape, unchecked_return_type = "ForcedShape")]
+    pub fn forced_shape(&self, #[wasm_bindgen(unchecked_param_type = "ForcedShapeOptions")] options: JsValue) -> JsResult {
         let value = super::options(&options)?;
         let (frequency, wheels) = read::forced_shape(&value).map_err(js_error)?;
         let r = frf::forced_shape(&*self.controlled(&value)?, frequency, &wheels).map_err(js_error)?;
@@ -240,8 +242,8 @@ impl Car {
     }
 
     /// The response to a sinusoidal road of one wavelength over a range of speeds (eq. 21: f = V/L).
-    #[wasm_bindgen(js_name = roadSpeedResponse)]
-    pub fn road_speed_response(&self, options: JsValue) -> JsResult {
+    #[wasm_bindgen(js_name = roadSpeedResponse, unchecked_return_type = "RoadSpeedResponse")]
+    pub fn road_speed_response(&self, #[wasm_bindgen(unchecked_param_type = "RoadSpeedOptions")] options: JsValue) -> JsResult {
         let value = super::options(&options)?;
         let opts = read::road_speed(&value).map_err(js_error)?;
         let r = frf::road_speed_response(&*self.controlled(&value)?, &opts, self.names()?).map_err(js_error)?;
@@ -250,8 +252,8 @@ impl Car {
 
     /// Transient response (section 5) to per-wheel signals and/or a road, by RK4 or the exact
     /// method; `outputs` names the series to return (all by default).
-    #[wasm_bindgen(js_name = transientResponse)]
-    pub fn transient_response(&self, options: JsValue) -> JsResult {
+    #[wasm_bindgen(js_name = transientResponse, unchecked_return_type = "TransientResponse")]
+    pub fn transient_response(&self, #[wasm_bindgen(unchecked_param_type = "TransientOptions")] options: JsValue) -> JsResult {
         let value = super::options(&options)?;
         let opts = read::transient(&value, &self.system).map_err(js_error)?;
         let outputs = read::outputs(&value, &output::TRANSIENT_SERIES).map_err(js_error)?;
@@ -266,8 +268,8 @@ impl Car {
     }
 
     /// Ride on an ISO 8608 random road in the frequency domain: PSDs, RMS, loads and comfort.
-    #[wasm_bindgen(js_name = rideSpectrum)]
-    pub fn ride_spectrum(&self, options: JsValue) -> JsResult {
+    #[wasm_bindgen(js_name = rideSpectrum, unchecked_return_type = "RideSpectrum")]
+    pub fn ride_spectrum(&self, #[wasm_bindgen(unchecked_param_type = "RideSpectrumOptions")] options: JsValue) -> JsResult {
         let value = super::options(&options)?;
         let (road, band, grid) = read::ride_spectrum(&value).map_err(js_error)?;
         let grid = grid.unwrap_or_else(|| spectral::default_grid(band));
@@ -276,8 +278,8 @@ impl Car {
     }
 
     /// The spectral ride measures against speed.
-    #[wasm_bindgen(js_name = rideVsSpeed)]
-    pub fn ride_vs_speed(&self, options: JsValue) -> JsResult {
+    #[wasm_bindgen(js_name = rideVsSpeed, unchecked_return_type = "RideVsSpeed")]
+    pub fn ride_vs_speed(&self, #[wasm_bindgen(unchecked_param_type = "RideVsSpeedOptions")] options: JsValue) -> JsResult {
         let value = super::options(&options)?;
         let (road, speeds, band) = read::ride_vs_speed(&value).map_err(js_error)?;
         let r = spectral::ride_vs_speed(&*self.controlled(&value)?, &road, &speeds, band).map_err(js_error)?;
@@ -285,8 +287,8 @@ impl Car {
     }
 
     /// A design map: the spectral ride measures over a grid of two parameters.
-    #[wasm_bindgen(js_name = rideMap)]
-    pub fn ride_map(&self, options: JsValue) -> JsResult {
+    #[wasm_bindgen(js_name = rideMap, unchecked_return_type = "RideMap")]
+    pub fn ride_map(&self, #[wasm_bindgen(unchecked_param_type = "RideMapOptions")] options: JsValue) -> JsResult {
         let value = super::options(&options)?;
         let (road, x, y, band) = read::ride_map(&value).map_err(js_error)?;
         let control = read::control(&value).map_err(js_error)?;
@@ -295,8 +297,8 @@ impl Car {
     }
 
     /// A recorded body acceleration beside this car: its bounce from the PSD's peak and the ISO 8608 road class that explains it at a speed.
-    #[wasm_bindgen(js_name = estimateRide)]
-    pub fn estimate_ride(&self, samples: JsValue, options: JsValue) -> JsResult {
+    #[wasm_bindgen(js_name = estimateRide, unchecked_return_type = "RideEstimate")]
+    pub fn estimate_ride(&self, #[wasm_bindgen(unchecked_param_type = "NumberList")] samples: JsValue, #[wasm_bindgen(unchecked_param_type = "RideEstimateOptions")] options: JsValue) -> JsResult {
         let samples = read_samples(&samples)?;
         let opts = read::ride_estimate(&super::options(&options)?).map_err(js_error)?;
         let r = crate::measures::vibration::estimate_ride(&self.system, &samples, &opts).map_err(js_error)?;
@@ -306,8 +308,8 @@ impl Car {
 
 /// A road profile's ratings, no car needed: each track's PSD, fitted ISO 8608 line and class, IRI, and the tracks' coherence.
 #[cfg(feature = "solver")]
-#[wasm_bindgen(js_name = roadAnalysis)]
-pub fn road_analysis(profile: JsValue) -> JsResult {
+#[wasm_bindgen(js_name = roadAnalysis, unchecked_return_type = "RoadAnalysis")]
+pub fn road_analysis(#[wasm_bindgen(unchecked_param_type = "RoadProfile")] profile: JsValue) -> JsResult {
     let (distance, left, right) = read::road_analysis(&super::options(&profile)?).map_err(js_error)?;
     let r = crate::measures::road_rating::analyse(&distance, &left, right.as_deref()).map_err(js_error)?;
     Ok(out_to_js(&output::road_analysis(&r)))
@@ -315,8 +317,8 @@ pub fn road_analysis(profile: JsValue) -> JsResult {
 
 /// The coherence model's γ (and γ²) against wavenumber for a track width, no car needed.
 #[cfg(feature = "solver")]
-#[wasm_bindgen(js_name = trackCoherence)]
-pub fn track_coherence(options: JsValue) -> JsResult {
+#[wasm_bindgen(js_name = trackCoherence, unchecked_return_type = "TrackCoherence")]
+pub fn track_coherence(#[wasm_bindgen(unchecked_param_type = "TrackCoherenceOptions")] options: JsValue) -> JsResult {
     let (wavenumber, track_width, model) = read::track_coherence(&super::options(&options)?).map_err(js_error)?;
     let coherence = wavenumber.iter().map(|&n| model.at(n, track_width)).collect();
     Ok(out_to_js(&output::track_coherence(&wavenumber, coherence)))
@@ -324,119 +326,119 @@ pub fn track_coherence(options: JsValue) -> JsResult {
 
 /// M, C, K, Ky, Cy of M q̈ + C q̇ + K q = Ky y + Cy ẏ, numeric, with the groups (the symbolic
 /// entries are `symbolicMatrices` in the text module).
-#[wasm_bindgen(js_name = systemMatrices)]
-pub fn system_matrices(params: JsValue) -> JsResult {
+#[wasm_bindgen(js_name = systemMatrices, unchecked_return_type = "SystemMatrices")]
+pub fn system_matrices(#[wasm_bindgen(unchecked_param_type = "CarParameters")] params: JsValue) -> JsResult {
     Car::new(params)?.system_matrices()
 }
 
 /// Undamped natural modes (eq. 20), ascending by frequency, mass-normalised.
-#[wasm_bindgen(js_name = naturalModes)]
-pub fn natural_modes(params: JsValue) -> JsResult {
+#[wasm_bindgen(js_name = naturalModes, unchecked_return_type = "NaturalMode[]")]
+pub fn natural_modes(#[wasm_bindgen(unchecked_param_type = "CarParameters")] params: JsValue) -> JsResult {
     Car::new(params)?.natural_modes()
 }
 
 /// The paper's matrix iteration with sweeping, per group, with its convergence history.
 #[cfg(feature = "solver")]
-#[wasm_bindgen(js_name = matrixIteration)]
-pub fn matrix_iteration(params: JsValue, options: JsValue) -> JsResult {
+#[wasm_bindgen(js_name = matrixIteration, unchecked_return_type = "IteratedMode[]")]
+pub fn matrix_iteration(#[wasm_bindgen(unchecked_param_type = "CarParameters")] params: JsValue, #[wasm_bindgen(unchecked_param_type = "IterationOptions | undefined")] options: JsValue) -> JsResult {
     Car::new(params)?.matrix_iteration(options)
 }
 
 /// Damped modes from the eigenvalues of the state-space matrix of each group; with `{ control }`
 /// the closed loop's poles (the solver module only).
-#[wasm_bindgen(js_name = dampedModes)]
-pub fn damped_modes(params: JsValue, options: JsValue) -> JsResult {
+#[wasm_bindgen(js_name = dampedModes, unchecked_return_type = "DampedMode[]")]
+pub fn damped_modes(#[wasm_bindgen(unchecked_param_type = "CarParameters")] params: JsValue, #[wasm_bindgen(unchecked_param_type = "DampedModesOptions | undefined")] options: JsValue) -> JsResult {
     Car::new(params)?.damped_modes(options)
 }
 
 /// The LQ-optimal actuator gain of a car for the weights, with its closed-loop poles.
 #[cfg(feature = "solver")]
-#[wasm_bindgen(js_name = lqrDesign)]
-pub fn lqr_design(params: JsValue, weights: JsValue) -> JsResult {
+#[wasm_bindgen(js_name = lqrDesign, unchecked_return_type = "LqrDesign")]
+pub fn lqr_design(#[wasm_bindgen(unchecked_param_type = "CarParameters")] params: JsValue, #[wasm_bindgen(unchecked_param_type = "LqrWeights | undefined")] weights: JsValue) -> JsResult {
     Car::new(params)?.lqr_design(weights)
 }
 
 /// The front quarter car under a controller, with Hedrick & Butsuen's invariant points.
 #[cfg(feature = "solver")]
-#[wasm_bindgen(js_name = quarterCarResponse)]
-pub fn quarter_car_response(params: JsValue, options: JsValue) -> JsResult {
+#[wasm_bindgen(js_name = quarterCarResponse, unchecked_return_type = "QuarterCarResponse")]
+pub fn quarter_car_response(#[wasm_bindgen(unchecked_param_type = "CarParameters")] params: JsValue, #[wasm_bindgen(unchecked_param_type = "QuarterCarOptions")] options: JsValue) -> JsResult {
     Car::new(params)?.quarter_car_response(options)
 }
 
 /// Quarter-car and half-car reductions (paper, Figure 1) with their natural frequencies.
 #[cfg(feature = "solver")]
-#[wasm_bindgen(js_name = reducedModels)]
-pub fn reduced_models(params: JsValue) -> JsResult {
+#[wasm_bindgen(js_name = reducedModels, unchecked_return_type = "ReducedModels")]
+pub fn reduced_models(#[wasm_bindgen(unchecked_param_type = "CarParameters")] params: JsValue) -> JsResult {
     Car::new(params)?.reduced_models()
 }
 
 /// Steady-state response to harmonic road input (section 4), nondimensional as in eq. (24).
 #[cfg(feature = "solver")]
-#[wasm_bindgen(js_name = frequencyResponse)]
-pub fn frequency_response(params: JsValue, options: JsValue) -> JsResult {
+#[wasm_bindgen(js_name = frequencyResponse, unchecked_return_type = "FrequencyResponse")]
+pub fn frequency_response(#[wasm_bindgen(unchecked_param_type = "CarParameters")] params: JsValue, #[wasm_bindgen(unchecked_param_type = "FrequencyResponseOptions")] options: JsValue) -> JsResult {
     Car::new(params)?.frequency_response(options)
 }
 
 /// The paper's method: RK4 to steady state at each frequency, as a cross-check.
 #[cfg(feature = "solver")]
-#[wasm_bindgen(js_name = frequencyResponseRk4)]
-pub fn frequency_response_rk4(params: JsValue, options: JsValue) -> JsResult {
+#[wasm_bindgen(js_name = frequencyResponseRk4, unchecked_return_type = "FrequencyResponseRk4")]
+pub fn frequency_response_rk4(#[wasm_bindgen(unchecked_param_type = "CarParameters")] params: JsValue, #[wasm_bindgen(unchecked_param_type = "FrequencyResponseOptions")] options: JsValue) -> JsResult {
     Car::new(params)?.frequency_response_rk4(options)
 }
 
 /// Steady-state motion at one frequency, physical units, for animating the forced response.
 #[cfg(feature = "solver")]
-#[wasm_bindgen(js_name = forcedShape)]
-pub fn forced_shape(params: JsValue, options: JsValue) -> JsResult {
+#[wasm_bindgen(js_name = forcedShape, unchecked_return_type = "ForcedShape")]
+pub fn forced_shape(#[wasm_bindgen(unchecked_param_type = "CarParameters")] params: JsValue, #[wasm_bindgen(unchecked_param_type = "ForcedShapeOptions")] options: JsValue) -> JsResult {
     Car::new(params)?.forced_shape(options)
 }
 
 /// The response to a sinusoidal road of one wavelength over a range of speeds (eq. 21: f = V/L).
 #[cfg(feature = "solver")]
-#[wasm_bindgen(js_name = roadSpeedResponse)]
-pub fn road_speed_response(params: JsValue, options: JsValue) -> JsResult {
+#[wasm_bindgen(js_name = roadSpeedResponse, unchecked_return_type = "RoadSpeedResponse")]
+pub fn road_speed_response(#[wasm_bindgen(unchecked_param_type = "CarParameters")] params: JsValue, #[wasm_bindgen(unchecked_param_type = "RoadSpeedOptions")] options: JsValue) -> JsResult {
     Car::new(params)?.road_speed_response(options)
 }
 
 /// Transient response (section 5) to per-wheel signals and/or a road, by RK4 or the exact method.
 #[cfg(feature = "solver")]
-#[wasm_bindgen(js_name = transientResponse)]
-pub fn transient_response(params: JsValue, options: JsValue) -> JsResult {
+#[wasm_bindgen(js_name = transientResponse, unchecked_return_type = "TransientResponse")]
+pub fn transient_response(#[wasm_bindgen(unchecked_param_type = "CarParameters")] params: JsValue, #[wasm_bindgen(unchecked_param_type = "TransientOptions")] options: JsValue) -> JsResult {
     Car::new(params)?.transient_response(options)
 }
 
 /// Ride on an ISO 8608 random road in the frequency domain: PSDs, RMS, loads and comfort.
 #[cfg(feature = "solver")]
-#[wasm_bindgen(js_name = rideSpectrum)]
-pub fn ride_spectrum(params: JsValue, options: JsValue) -> JsResult {
+#[wasm_bindgen(js_name = rideSpectrum, unchecked_return_type = "RideSpectrum")]
+pub fn ride_spectrum(#[wasm_bindgen(unchecked_param_type = "CarParameters")] params: JsValue, #[wasm_bindgen(unchecked_param_type = "RideSpectrumOptions")] options: JsValue) -> JsResult {
     Car::new(params)?.ride_spectrum(options)
 }
 
 /// The spectral ride measures against speed.
 #[cfg(feature = "solver")]
-#[wasm_bindgen(js_name = rideVsSpeed)]
-pub fn ride_vs_speed(params: JsValue, options: JsValue) -> JsResult {
+#[wasm_bindgen(js_name = rideVsSpeed, unchecked_return_type = "RideVsSpeed")]
+pub fn ride_vs_speed(#[wasm_bindgen(unchecked_param_type = "CarParameters")] params: JsValue, #[wasm_bindgen(unchecked_param_type = "RideVsSpeedOptions")] options: JsValue) -> JsResult {
     Car::new(params)?.ride_vs_speed(options)
 }
 
 /// A design map: the spectral ride measures over a grid of two parameters.
 #[cfg(feature = "solver")]
-#[wasm_bindgen(js_name = rideMap)]
-pub fn ride_map(params: JsValue, options: JsValue) -> JsResult {
+#[wasm_bindgen(js_name = rideMap, unchecked_return_type = "RideMap")]
+pub fn ride_map(#[wasm_bindgen(unchecked_param_type = "CarParameters")] params: JsValue, #[wasm_bindgen(unchecked_param_type = "RideMapOptions")] options: JsValue) -> JsResult {
     Car::new(params)?.ride_map(options)
 }
 
 /// A recorded body acceleration beside the car: its bounce from the PSD's peak and the ISO 8608 road class that explains it at a speed.
 #[cfg(feature = "solver")]
-#[wasm_bindgen(js_name = estimateRide)]
-pub fn estimate_ride(params: JsValue, samples: JsValue, options: JsValue) -> JsResult {
+#[wasm_bindgen(js_name = estimateRide, unchecked_return_type = "RideEstimate")]
+pub fn estimate_ride(#[wasm_bindgen(unchecked_param_type = "CarParameters")] params: JsValue, #[wasm_bindgen(unchecked_param_type = "NumberList")] samples: JsValue, #[wasm_bindgen(unchecked_param_type = "RideEstimateOptions")] options: JsValue) -> JsResult {
     Car::new(params)?.estimate_ride(samples, options)
 }
 
 /// A recorded acceleration evaluated to ISO 2631-1 with an ISO 8041-1 weighting: weighted series, RMS, running RMS, MTVV, VDV, crest factor, comfort band, PSD, third octaves.
 #[cfg(feature = "solver")]
-#[wasm_bindgen(js_name = evaluateVibration)]
-pub fn evaluate_vibration(samples: JsValue, options: JsValue) -> JsResult {
+#[wasm_bindgen(js_name = evaluateVibration, unchecked_return_type = "VibrationEvaluation")]
+pub fn evaluate_vibration(#[wasm_bindgen(unchecked_param_type = "NumberList")] samples: JsValue, #[wasm_bindgen(unchecked_param_type = "VibrationOptions")] options: JsValue) -> JsResult {
     let samples = read_samples(&samples)?;
     let (step, weighting) = read::vibration(&super::options(&options)?).map_err(js_error)?;
     let e = crate::measures::vibration::evaluate_vibration(&samples, step, weighting).map_err(js_error)?;
