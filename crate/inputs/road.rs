@@ -19,6 +19,9 @@ pub const BAND: (f64, f64) = (0.011_048_543_456_039_806, 2.828_427_124_746_190_3
 /// ISO 8608's octave bands and each octave holds exactly its share of the variance.
 pub const COMPONENTS: usize = 200;
 
+/// The road quality the classes A–E are usually named by (very good to very poor); F–H have none.
+pub const CLASS_QUALITY: [&str; 5] = ["very good", "good", "average", "poor", "very poor"];
+
 /// Geometric mean Gd(n0) of each class A..H, m³ (ISO 8608; 10⁻⁶ m³ × 16·4^k).
 pub fn class_gd0(class: char) -> Result<f64, ModelError> {
     let index = "ABCDEFGH".find(class.to_ascii_uppercase()).ok_or_else(|| ModelError::option("road.roadClass", class, "one of the ISO 8608 classes A, B, C, D, E, F, G, H"))?;

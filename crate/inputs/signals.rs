@@ -36,6 +36,8 @@ pub struct SignalField {
 pub struct SignalKind {
     /// Its `kind` ("step", "halfSine", …).
     pub kind: &'static str,
+    /// Its name in words ("half-sine bump").
+    pub name: &'static str,
     /// What y(t) is, in words.
     pub description: &'static str,
     /// Its numbers, in the order a link lists them.
@@ -50,24 +52,28 @@ const fn field(key: &'static str, label: &'static str, unit: &'static str, defau
 /// The starting values are the paper's pulse (0.1 m for 0.05 s) and its impulse (500 m/s), a 5 cm
 /// step or hump and a 1 cm sine near the body's bounce frequency.
 pub const SIGNAL_KINDS: [SignalKind; 5] = [
-    SignalKind { kind: "step", description: "y = h from the delay on", fields: &[field("height", "height", "m", 0.05, false), field("delay", "delay", "s", 0.0, true)] },
+    SignalKind { kind: "step", name: "step", description: "y = h from the delay on", fields: &[field("height", "height", "m", 0.05, false), field("delay", "delay", "s", 0.0, true)] },
     SignalKind {
         kind: "pulse",
+        name: "rectangular pulse",
         description: "y = h for a duration from the delay on",
         fields: &[field("height", "height", "m", 0.1, false), field("duration", "duration", "s", 0.05, false), field("delay", "delay", "s", 0.0, true)],
     },
     SignalKind {
         kind: "halfSine",
+        name: "half-sine bump",
         description: "y = h·sin(π(t − delay)/duration) for a duration from the delay on",
         fields: &[field("height", "height", "m", 0.05, false), field("duration", "duration", "s", 0.1, false), field("delay", "delay", "s", 0.0, true)],
     },
     SignalKind {
         kind: "harmonic",
+        name: "harmonic",
         description: "y = a·sin(2πf(t − delay) + φ) from the delay on",
         fields: &[field("amplitude", "amplitude", "m", 0.01, false), field("frequencyHz", "frequency", "Hz", 1.8, false), field("phaseDeg", "phase", "°", 0.0, true), field("delay", "delay", "s", 0.0, true)],
     },
     SignalKind {
         kind: "impulse",
+        name: "velocity impulse",
         description: "a road velocity v fed to the tyre damper for a short width while y stays 0 (the paper's ẏ1(0) = 500 m/s)",
         fields: &[field("velocity", "velocity", "m/s", 500.0, false), field("width", "width", "s", 0.001, false), field("delay", "delay", "s", 0.0, true)],
     },

@@ -137,6 +137,8 @@ pub struct RoadClassInfo {
     pub lower: f64,
     /// The upper bound, twice the mean, m³ (`roadAnalysis` puts anything above G's upper bound in H).
     pub upper: f64,
+    /// The road quality it is usually named by ("very good" for A … "very poor" for E; none for F–H).
+    pub quality: Option<&'static str>,
 }
 
 /// What the road inputs offer: the ISO 8608 classes, the tracks' relations and the coherence model's presets.
@@ -326,7 +328,11 @@ pub fn model_info() -> ModelInfo {
         roads: RoadInfo {
             classes: "ABCDEFGH"
                 .chars()
-                .filter_map(|class| crate::inputs::road::class_gd0(class).ok().map(|gd0| RoadClassInfo { class: class.to_string(), gd0, lower: gd0 / 2.0, upper: gd0 * 2.0 }))
+                .enumerate()
+                .filter_map(|(k, class)| {
+                    let quality = crate::inputs::road::CLASS_QUALITY.get(k).copied();
+                    crate::inputs::road::class_gd0(class).ok().map(|gd0| RoadClassInfo { class: class.to_string(), gd0, lower: gd0 / 2.0, upper: gd0 * 2.0, quality })
+                })
                 .collect(),
             n0: crate::inputs::road::N0,
             waviness: crate::inputs::road::WAVINESS,

@@ -29,9 +29,9 @@ function fieldsOf(kind, model, modes) {
       ["tracks", "Tracks", "select", () => [["inPhase", "in phase"], ["antiPhase", "anti-phase"], ["rightOnly", "right only"]]]];
     case "amplitudeRatio": return [["coordinate", "Coordinate", "select", dofOptions], ["frequencyHz", "Frequency (Hz)", "number"], ["wheels", "Driven wheels (comma-separated)", "list"]];
     case "transient": return [["case", "Case", "select", () => model.transientPresets.map((p) => [p.id, p.name])], ["measure", "Measure", "select", () => Object.entries(TRANSIENT_MEASURES).map(([k, m]) => [k, m.name])]];
-    case "ride": return [["roadClass", "Road class", "select", () => "ABCDEFGH".split("").map((c) => [c, c])], ["speedKmh", "Speed (km/h)", "number"], ["measure", "Measure", "select", () => Object.entries(RIDE_MEASURES).map(([k, m]) => [k, m.name])]];
+    case "ride": return [["roadClass", "Road class", "select", () => model.roadClasses.map((c) => [c, c])], ["speedKmh", "Speed (km/h)", "number"], ["measure", "Measure", "select", () => Object.entries(RIDE_MEASURES).map(([k, m]) => [k, m.name])]];
     case "control": return [["controller", "Controller", "select", () => Object.keys(CONTROLLERS).map((k) => [k, k])], ["gain", "Gain (N·s/m)", "number"],
-      ["roadClass", "Road class", "select", () => "ABCDEFGH".split("").map((c) => [c, c])], ["speedKmh", "Speed (km/h)", "number"], ["measure", "Measure", "select", () => Object.entries(CONTROL_MEASURES).map(([k, m]) => [k, m.name])]];
+      ["roadClass", "Road class", "select", () => model.roadClasses.map((c) => [c, c])], ["speedKmh", "Speed (km/h)", "number"], ["measure", "Measure", "select", () => Object.entries(CONTROL_MEASURES).map(([k, m]) => [k, m.name])]];
     default: return [];
   }
 }

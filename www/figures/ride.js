@@ -7,7 +7,7 @@ import { el, uid } from "../lib/dom.js";
 import { createPlot } from "../lib/plot.js";
 import { fixed, sig, percent, formatNumber, kmhPerMps } from "../lib/format.js";
 import { toCsv, download, parameterComment } from "../lib/csv.js";
-import { ROAD_CLASSES, SPEED_KMH, SPEED_RULE } from "../lib/signals.js";
+import { ROAD_CLASSES, SPEED_KMH, SPEED_RULE, roadClassName } from "../lib/signals.js";
 import { solverRefusal } from "../lib/messages.js";
 
 export const id = "ride";
@@ -98,7 +98,7 @@ function tracksSentence(tracks, preset) {
 /** The panel's controls: the road class, the speed (a field and a slider), the tracks and the spectrum shown; sync() shows the view. */
 function rideControls(model, view, ctx) {
   const classId = uid("rideclass");
-  const classSelect = el("select", { id: classId }, ROAD_CLASSES.map((c) => el("option", { value: c }, `${c}${c === "A" ? " (very good)" : c === "C" ? " (average)" : c === "E" ? " (very poor)" : ""}`)));
+  const classSelect = el("select", { id: classId }, ROAD_CLASSES.map((c) => el("option", { value: c }, roadClassName(c))));
   classSelect.addEventListener("change", () => ctx.setView({ roadClass: classSelect.value }));
 
   const speedId = uid("ridespeed");

@@ -9,7 +9,7 @@ import { fixed, sig, kmhPerMps } from "../lib/format.js";
 import { solverRefusal, beyondRoadCars } from "../lib/messages.js";
 import { toCsv, download, parameterComment } from "../lib/csv.js";
 import {
-  SIGNAL_FIELDS, ROAD_CLASSES, SIGNAL_RULE, BUMP_RULE, ISO_RULE, defaultSignals, defaultBump, defaultIso,
+  SIGNAL_FIELDS, ROAD_CLASSES, roadClassName, SIGNAL_RULE, BUMP_RULE, ISO_RULE, defaultSignals, defaultBump, defaultIso,
   signalToList, signalFromList, bumpToList, bumpFromList, isoToList, isoFromList,
 } from "../lib/signals.js";
 import { ensureProfile, onProfileChange, currentProfile, stretch } from "../lib/profiles.js";
@@ -23,7 +23,6 @@ export const needs = ["transient"];
 /** What this figure's own results are called in its error line. */
 export const resultNames = { transient: "the transient response" };
 
-const SIGNAL_NAMES = { none: "none", step: "step", pulse: "rectangular pulse", halfSine: "half-sine bump", harmonic: "harmonic", impulse: "velocity impulse" };
 
 function defaults(ui, model) {
   const presets = model.transientPresets;
@@ -266,7 +265,8 @@ function wheelSignals(model, ui, numberField, rebuild) {
   for (const wheel of model.wheels) {
     const signal = ui.signals[wheel.name];
     const kindId = uid(`kind-${wheel.name}`);
-    const kind = el("select", { id: kindId }, Object.entries(SIGNAL_NAMES).map(([value, label]) => el("option", { value, selected: signal.kind === value }, label)));
+    const kinds = [["none", "none"], ...model.info.signals.map((k) => [k.kind, k.name])];
+    const kind = el("select", { id: kindId }, kinds.map(([value, label]) => el("option", { value, selected: signal.kind === value }, label)));
     kind.addEventListener("change", () => {
       const next = { kind: kind.value };
       for (const [key, , , fallback] of SIGNAL_FIELDS[kind.value] || []) next[key] = signal[key] ?? fallback;
@@ -307,7 +307,7 @@ function bumpControls(ui, numberField, menus, invalidate) {
 
 /** A random road (ISO 8608): its class, speed and seed. */
 function isoControls(ui, numberField, menus, invalidate) {
-  const classes = ROAD_CLASSES.map((c) => [c, `class ${c}${c === "A" ? " (very good)" : c === "C" ? " (average)" : c === "E" ? " (very poor)" : ""}`]);
+  const classes = ROAD_CLASSES.map((c) => [c, `class ${roadClassName(c)}`]);
   return el("div", { class: "controls" },
     menu("Road class", classes, () => ui.iso.roadClass, (v) => { ui.iso.roadClass = v; }, menus, invalidate),
     numberField("road.speed", "Speed", "km/h", () => ui.iso.speedKmh, (v) => { ui.iso.speedKmh = v; }, { min: 0.1 }).node,

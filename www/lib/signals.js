@@ -13,6 +13,13 @@ export const BUMP_SIDES = [];
 export const BUMP_SHAPES = [];
 /** ISO 8608's road classes, "A" … (modelInfo().roads.classes). */
 export const ROAD_CLASSES = [];
+const classQuality = new Map();
+
+/** A road class with the quality it is named by: "A (very good)", "F". */
+export function roadClassName(c) {
+  const quality = classQuality.get(c);
+  return quality ? `${c} (${quality})` : c;
+}
 
 /** The driving speeds the page's speed fields take, km/h (modelInfo().ranges.speedKmh). */
 export const SPEED_KMH = { min: NaN, max: NaN, unit: "km/h" };
@@ -39,6 +46,8 @@ export function learnSignals(info) {
   BUMP_SIDES.splice(0, BUMP_SIDES.length, ...info.roads.bumpSides);
   BUMP_SHAPES.splice(0, BUMP_SHAPES.length, ...info.roads.bumpShapes);
   ROAD_CLASSES.splice(0, ROAD_CLASSES.length, ...info.roads.classes.map((c) => c.class));
+  classQuality.clear();
+  for (const c of info.roads.classes) if (c.quality) classQuality.set(c.class, c.quality);
   Object.assign(SPEED_KMH, info.ranges.speedKmh);
   Object.assign(SPEED_RULE, { min: SPEED_KMH.min, max: SPEED_KMH.max });
 }
