@@ -85,6 +85,25 @@ test("a car the exact method cannot follow (B = 1e6) is said once, at the time-s
   await context.close();
 });
 
+test("a wheel amplitude the frequency response refuses is said once, at that wheel's row, in words", async () => {
+  const { page, context, record } = await openPage(browser);
+  await page.goto(server.url);
+  await waitForFrequencies(page);
+  await page.locator("#frf").scrollIntoViewIfNeeded();
+  await page.waitForSelector("#frf .plot canvas");
+  // 20 000 mm passes the panel's own check (a number ≥ 0) but not the solver's largest amplitude.
+  await page.locator('#frf input[aria-label="y1 amplitude in millimetres"]').fill("20000");
+  await page.waitForFunction(() => [...document.querySelectorAll("#frf .wheel-table .field-error")].some((e) => /refused/.test(e.textContent)), null, { timeout: 20000 });
+  const texts = await page.evaluate(() => [...document.querySelectorAll("#frf *")].filter((n) => [...n.childNodes].some((c) => c.nodeType === 3 && /refused/.test(c.textContent))).map((n) => n.textContent));
+  assert.equal(texts.length, 1, `one message: ${texts.join(" | ")}`);
+  assert.match(texts[0], /^y1 amplitude = 20 m is refused: it must be /, texts[0]);
+  assert.match(texts[0], /The plot shows the last good response\.$/, texts[0]);
+  assert.equal(await page.locator("#frf .figure-error").first().textContent(), "", "not above the plots as well");
+  assert.equal(await page.locator('#frf input[aria-label="y1 amplitude in millimetres"]').getAttribute("aria-invalid"), "true");
+  assert.deepEqual([...record.consoleErrors, ...record.pageErrors], []);
+  await context.close();
+});
+
 test("a value the link brings and the solver refuses is said in the banner as a sentence with the solver's range", async () => {
   const { page, context, record } = await openPage(browser);
   await page.goto(`${server.url}#m3=-1`);

@@ -12,6 +12,8 @@ import { solverRefusal, beyondRoadCars } from "../lib/messages.js";
 export const id = "frf";
 export const title = "Frequency response";
 export const needs = ["modes", "frf", "frfRk4"];
+/** It reports its own refusals (at their fields, and the RK4 cross-check's beside it), so the page's status line does not repeat them. */
+export const reportsErrors = ["frf", "frfRk4"];
 /** What this figure's own results are called in its error line. */
 export const resultNames = { frf: "the frequency response", frfRk4: "the RK4 cross-check" };
 
@@ -414,7 +416,12 @@ function rk4Summary(results, result, ui, model, params) {
   const rk4 = results.frfRk4;
   const rk4Fresh = rk4 && rk4.key === rk4Key(params, ui, model);
   if (!ui.rk4) return "";
-  if (results.errors.frfRk4 && !results.pending.frfRk4) return "The RK4 cross-check cannot run for this car (see the message above).";
+  if (results.errors.frfRk4 && !results.pending.frfRk4) {
+    // The cross-check reads the same options: a refusal of the same field is the one already shown.
+    const info = results.errorInfo.frfRk4;
+    const same = results.errors.frf && info?.field === results.errorInfo.frf?.field;
+    return same ? "The RK4 cross-check cannot run with these settings either." : `The RK4 cross-check cannot run: ${solverRefusal(info, { beyond: beyondRoadCars(model.parameters, params) })}`;
+  }
   if (results.pending.frfRk4 || !rk4Fresh) return "Integrating the RK4 cross-check…";
   let worst = 0;
   for (const k of model.dofNames) {
