@@ -138,6 +138,17 @@ option_objects! {
     }
 }
 
+/// `transientResponse`'s methods, in `Method`'s order.
+pub const METHODS: [&str; 2] = ["exact", "rk4"];
+/// The tyre contact models, in `TyreContact`'s order.
+pub const TYRE_CONTACTS: [&str; 2] = ["linear", "unilateral"];
+/// A semi-active damper's laws, in `SemiActiveLaw`'s order.
+pub const SEMI_ACTIVE_LAWS: [&str; 2] = ["skyhook", "groundhook"];
+/// A semi-active damper's switching, in `Switching`'s order.
+pub const SWITCHINGS: [&str; 2] = ["continuous", "onOff"];
+/// The track models `estimateRide` takes, in `TrackModel`'s order.
+pub const ESTIMATE_TRACKS: [&str; 2] = ["independent", "identical"];
+
 /// A caller's value, as far as the options need to know it.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Value {
@@ -639,7 +650,7 @@ pub fn transient(value: &Value, system: &System) -> Result<TransientOptions, Mod
     let f = Fields::new(value, "", TRANSIENT_KEYS)?;
     let duration = f.number("duration")?;
     let time_step = f.number("timeStep")?;
-    let method = [Method::Exact, Method::Rk4][f.choice("method", &["exact", "rk4"])?.unwrap_or(0)];
+    let method = [Method::Exact, Method::Rk4][f.choice("method", &METHODS)?.unwrap_or(0)];
     let mut wheels = wheel_signals(f.get("wheels"))?;
     let road_value = f.get("road");
     if !road_value.is_absent() {
@@ -680,7 +691,7 @@ pub fn outputs(value: &Value, names: &[&str]) -> Result<Option<Vec<bool>>, Model
 /// `tyreContact` of the transient options: "linear" (the default) or "unilateral".
 pub fn tyre_contact(value: &Value) -> Result<TyreContact, ModelError> {
     let f = Fields::new(value, "", TRANSIENT_KEYS)?;
-    Ok([TyreContact::Linear, TyreContact::Unilateral][f.choice("tyreContact", &["linear", "unilateral"])?.unwrap_or(0)])
+    Ok([TyreContact::Linear, TyreContact::Unilateral][f.choice("tyreContact", &TYRE_CONTACTS)?.unwrap_or(0)])
 }
 
 /// The kinds of controller, as `control.kind` takes them.
@@ -722,8 +733,8 @@ pub fn control(options: &Value) -> Result<Control, ModelError> {
         "hybrid" => Control::Hybrid { gain: f.number("gain")?, alpha: f.number("alpha")? },
         "lqr" => Control::Lqr(lqr_weights(f.get("weights"), "control.weights")?),
         _ => {
-            let law = [SemiActiveLaw::Skyhook, SemiActiveLaw::Groundhook][f.choice("law", &["skyhook", "groundhook"])?.unwrap_or(0)];
-            let switching = [Switching::Continuous, Switching::OnOff][f.choice("switching", &["continuous", "onOff"])?.unwrap_or(0)];
+            let law = [SemiActiveLaw::Skyhook, SemiActiveLaw::Groundhook][f.choice("law", &SEMI_ACTIVE_LAWS)?.unwrap_or(0)];
+            let switching = [Switching::Continuous, Switching::OnOff][f.choice("switching", &SWITCHINGS)?.unwrap_or(0)];
             let gain = match switching {
                 Switching::Continuous => f.number("gain")?,
                 Switching::OnOff => f.optional_number("gain")?.unwrap_or(0.0),
@@ -810,7 +821,7 @@ pub fn ride_estimate(value: &Value) -> Result<EstimateOptions, ModelError> {
     let step = record_step(&f)?;
     let speed = f.number("speedMps")?;
     let band = if f.get("bandHz").is_absent() { None } else { Some(band(&f)?) };
-    let tracks = [TrackModel::Independent, TrackModel::Identical][f.choice("tracks", &["independent", "identical"])?.unwrap_or(0)];
+    let tracks = [TrackModel::Independent, TrackModel::Identical][f.choice("tracks", &ESTIMATE_TRACKS)?.unwrap_or(0)];
     Ok(EstimateOptions { step, speed, band, tracks })
 }
 
@@ -870,6 +881,60 @@ mod tests {
             .flat_map(|i| OPTIONS_TYPESCRIPT[OPTIONS_TYPESCRIPT.find(&format!("interface {i} ")).unwrap()..].lines().nth(1).unwrap().split('"').skip(1).step_by(2).map(str::to_string).collect::<Vec<_>>())
             .collect();
         assert_eq!(kinds, CONTROL_KINDS);
+    }
+
+    #[test]
+    fn every_choice_the_types_offer_is_one_the_reader_takes() {
+        let choices: [(&str, &str, &[&str]); 12] = [
+            ("RoadSpeedOptions", "tracks", &frf::TRACK_PATTERNS),
+            ("RideSpectrumOptions", "tracks", &crate::inputs::road::TRACK_MODELS),
+            ("RideVsSpeedOptions", "tracks", &crate::inputs::road::TRACK_MODELS),
+            ("RideMapOptions", "tracks", &crate::inputs::road::TRACK_MODELS),
+            ("Iso8608Road", "tracks", &crate::inputs::road::TRACK_MODELS),
+            ("BumpRoad", "sides", &crate::inputs::signals::BUMP_SIDES),
+            ("BumpRoad", "shape", &crate::inputs::signals::BUMP_SHAPES),
+            ("TransientOptions", "method", &METHODS),
+            ("TransientOptions", "tyreContact", &TYRE_CONTACTS),
+            ("SemiActiveControl", "law", &SEMI_ACTIVE_LAWS),
+            ("SemiActiveControl", "switching", &SWITCHINGS),
+            ("RideEstimateOptions", "tracks", &ESTIMATE_TRACKS),
+        ];
+        let mut checked = 0;
+        for (interface, key, list) in choices.iter().copied().chain([("VibrationOptions", "weighting", &WEIGHTING_NAMES[..])]) {
+            let start = OPTIONS_TYPESCRIPT.find(&format!("export interface {interface} {{")).unwrap();
+            let body = &OPTIONS_TYPESCRIPT[start..start + OPTIONS_TYPESCRIPT[start..].find("\n}").unwrap()];
+            let line = body.lines().find(|l| l.trim().starts_with(&format!("{key}?:")) || l.trim().starts_with(&format!("{key}:"))).unwrap();
+            let ty = line.split_once(':').unwrap().1.trim().trim_end_matches(';');
+            let members: Vec<String> = match ty {
+                "TrackModel" => union_members("TrackModel"),
+                ty => ty.split('"').skip(1).step_by(2).map(str::to_string).collect(),
+            };
+            assert_eq!(members, list, "{interface}.{key}");
+            checked += 1;
+        }
+        assert_eq!(checked, choices.len() + 1);
+        // Every field typed as a choice of strings (other than a kind) is one of those above.
+        let mut interface = "";
+        for line in OPTIONS_TYPESCRIPT.lines() {
+            if let Some(name) = line.strip_prefix("export interface ") {
+                interface = name.trim_end_matches(" {");
+            } else if let Some((key, ty)) = line.strip_prefix("  ").and_then(|l| l.split_once(": ")) {
+                let key = key.trim_end_matches('?');
+                if key != "kind" && (ty.starts_with('"') || ty == "TrackModel;") && (interface, key) != ("Coherence", "preset") && interface != "VibrationOptions" {
+                    assert!(choices.iter().any(|(i, k, _)| (*i, *k) == (interface, key)), "{interface}.{key} is a choice without its check here");
+                }
+            }
+        }
+        // The road classes and coherence presets the types offer are the ones the model knows.
+        for class in union_members("RoadClass") {
+            assert!(spectral::class_roughness(&class).is_ok(), "{class}");
+        }
+        assert!(spectral::class_roughness("I").is_err());
+        let presets = OPTIONS_TYPESCRIPT.lines().find(|l| l.trim().starts_with("preset?:")).unwrap();
+        for preset in presets.split('"').skip(1).step_by(2) {
+            assert!(Coherence::preset(preset.chars().next().unwrap()).is_some(), "{preset}");
+        }
+        assert!(Coherence::preset('F').is_none());
     }
 
     #[test]
