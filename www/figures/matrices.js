@@ -209,6 +209,67 @@ function fillTable(entry, result, model) {
   }));
 }
 
+/** The figure's title: eq. (8) with the coordinates, the road inputs and the actuators' forces. */
+function figureTitle(id, model) {
+  const title = el("figcaption", { class: "fig-title", id: `${id}-title` });
+  title.append("The matrices of ", renderMath("M\\ddot q + C\\dot q + Kq = K_y\\,y + C_y\\,\\dot y"),
+    " (eq. 8), with ", renderMath(`q = [${model.dofs.map((d) => d.latex).join(", ")}]^T`),
+    " and ", renderMath(`y = [${model.wheels.map((w) => w.latex).join(", ")}]^T`),
+    "; with the control panel's actuators the right-hand side gains ", renderMath("B_u F"), ", ",
+    renderMath(`F = [${model.info.actuators.map((a) => a.latex).join(", ")}]^T`));
+  return title;
+}
+
+/** Whether the groups split in this car, in words: the zero blocks, or the entries that couple them, and the solver's reason. */
+function structureText(result, model) {
+  const count = offBlockNonzero(result);
+  const coupled = result.coupled || count > 0;
+  const note = coupled && count === 0
+    ? "The solver reports that the coordinates no longer split into two independent groups in this model."
+    : coupled
+    ? `The groups are coupled in this model: ${count} entr${count === 1 ? "y" : "ies"} of M, C, K outside the two blocks ${count === 1 ? "is" : "are"} nonzero (outlined), so bounce–pitch and roll can no longer be solved separately.`
+    : "Every entry of M, C and K outside the two tinted blocks is zero, so the seven equations split into group 1 (eq. 9a) and group 2 (eq. 9b). The road drives both: Ky and Cy feed the sum of a pair's inputs to group 1 and their difference to group 2.";
+  // The solver's sentence on why the groups split, or what breaks the split in this car.
+  const why = model.structure?.explanation;
+  return why ? `${note} ${why}` : note;
+}
+
+/** What one entry is: its row and column, its symbolic and numeric value with the unit, and which springs and dampers make it up. */
+function entryDetail({ key, i, j }, result, model) {
+  const square = MATRICES.find((m) => m.key === key).columns === "dofs";
+  const value = result[key][i][j];
+  const zero = isZero(value, maxAbs(result[key]));
+  const symbolic = result.symbolic[key].latex[i][j];
+  const rowName = model.dofs[i].description;
+  const columns = MATRICES.find((m) => m.key === key).columns;
+  const colName = square ? model.dofs[j].description : columns === "actuators" ? `force of the ${model.info.actuators[j].corner} actuator` : `road at the ${model.wheels[j].corner} wheel`;
+  const unit = zero ? "" : `\\ \\text{${unitOf(key, rotational(model, i), square ? rotational(model, j) : false)}}`;
+  const colsLatex = columnLatex(result, model, key);
+  const symbol = key.length > 1 ? `(${matrixSymbol(key)})` : key;
+  const numeric = `${latexNumber(value, 6)}${unit}`;
+  const formula = `${symbol}_{${i + 1}${j + 1}} = ${symbolic === "0" ? "" : symbolic + " = "}${numeric}`;
+  const where = el("div", { class: "fig-detail-where" }, "Row ", renderMath((result.dofsLatex ?? result.dofs)[i]),
+    ` (equation of the ${rowName}), column `, renderMath(colsLatex[j]), ` (${colName}).`);
+  const math = el("div", { class: "fig-detail-formula" });
+  setMath(math, formula);
+  const contributors = result.sources?.[key]?.[i]?.[j] ?? [];
+  let from;
+  if (key === "M") {
+    from = el("div", {}, i === j ? `Inertia of the ${rowName.replace(/ (bounce|pitch|roll).*$/, "")} for this coordinate.` : "The mass matrix is diagonal: each coordinate is measured at a centre of mass.");
+  } else if (columns === "actuators") {
+    from = el("div", {}, zero ? "This actuator does not move this coordinate." : `The lever of the ${model.info.actuators[j].corner} actuator on the ${rowName}: its corner's displacement row minus its axle end's.`);
+  } else if (contributors.length === 0) {
+    from = el("div", {}, "No spring or damper links these two coordinates.");
+  } else {
+    from = el("div", {}, zero ? "Contributions from " : "From ");
+    const list = el("ul", { class: "fig-contributors" });
+    for (const name of contributors) list.append(el("li", { class: /damp/.test(name) ? "fig-damper" : "fig-spring", text: name }));
+    from.append(list);
+    if (zero) from.append(" cancel: the right and left members sit at the same distance B from the centre line, one at −B and one at +B.");
+  }
+  return [where, math, from];
+}
+
 /** Mounts the matrices figure into `container`. */
 export function mount(container, ctx) {
   const { model } = ctx;
@@ -223,12 +284,7 @@ export function mount(container, ctx) {
   let focusedCell = null;
 
   const figure = el("figure", { class: "fig-figure fig-matrices", "aria-labelledby": `${id}-title` });
-  const title = el("figcaption", { class: "fig-title", id: `${id}-title` });
-  title.append("The matrices of ", renderMath("M\\ddot q + C\\dot q + Kq = K_y\\,y + C_y\\,\\dot y"),
-    " (eq. 8), with ", renderMath(`q = [${model.dofs.map((d) => d.latex).join(", ")}]^T`),
-    " and ", renderMath(`y = [${model.wheels.map((w) => w.latex).join(", ")}]^T`),
-    "; with the control panel's actuators the right-hand side gains ", renderMath("B_u F"), ", ",
-    renderMath(`F = [${model.info.actuators.map((a) => a.latex).join(", ")}]^T`));
+  const title = figureTitle(id, model);
 
   const matrixPicker = radioGroup("Matrix", `${id}-matrix`,
     MATRICES.map((m) => ({ value: m.key, latex: m.latex, title: m.name })),
@@ -277,17 +333,8 @@ export function mount(container, ctx) {
   }
 
   function refreshStructure() {
-    const count = offBlockNonzero(result);
-    const coupled = result.coupled || count > 0;
-    structureNote.className = coupled ? "fig-warning" : "fig-note";
-    const note = coupled && count === 0
-      ? "The solver reports that the coordinates no longer split into two independent groups in this model."
-      : coupled
-      ? `The groups are coupled in this model: ${count} entr${count === 1 ? "y" : "ies"} of M, C, K outside the two blocks ${count === 1 ? "is" : "are"} nonzero (outlined), so bounce–pitch and roll can no longer be solved separately.`
-      : "Every entry of M, C and K outside the two tinted blocks is zero, so the seven equations split into group 1 (eq. 9a) and group 2 (eq. 9b). The road drives both: Ky and Cy feed the sum of a pair's inputs to group 1 and their difference to group 2.";
-    // The solver's sentence on why the groups split, or what breaks the split in this car.
-    const why = model.structure?.explanation;
-    const text = why ? `${note} ${why}` : note;
+    structureNote.className = result.coupled || offBlockNonzero(result) > 0 ? "fig-warning" : "fig-note";
+    const text = structureText(result, model);
     if (structureNote.textContent !== text) structureNote.textContent = text; // a live region: only real changes
   }
 
@@ -313,39 +360,7 @@ export function mount(container, ctx) {
       detail.replaceChildren(el("span", { class: "fig-hint interaction-hint", text: "Hover over or focus an entry (Tab into the matrix, then arrow keys) to see which springs and dampers make it up." }));
       return;
     }
-    const { key, i, j } = activeCell;
-    const square = MATRICES.find((m) => m.key === key).columns === "dofs";
-    const value = result[key][i][j];
-    const zero = isZero(value, maxAbs(result[key]));
-    const symbolic = result.symbolic[key].latex[i][j];
-    const rowName = model.dofs[i].description;
-    const columns = MATRICES.find((m) => m.key === key).columns;
-    const colName = square ? model.dofs[j].description : columns === "actuators" ? `force of the ${model.info.actuators[j].corner} actuator` : `road at the ${model.wheels[j].corner} wheel`;
-    const unit = zero ? "" : `\\ \\text{${unitOf(key, rotational(model, i), square ? rotational(model, j) : false)}}`;
-    const colsLatex = columnLatex(result, model, key);
-    const symbol = key.length > 1 ? `(${matrixSymbol(key)})` : key;
-    const numeric = `${latexNumber(value, 6)}${unit}`;
-    const formula = `${symbol}_{${i + 1}${j + 1}} = ${symbolic === "0" ? "" : symbolic + " = "}${numeric}`;
-    const where = el("div", { class: "fig-detail-where" }, "Row ", renderMath((result.dofsLatex ?? result.dofs)[i]),
-      ` (equation of the ${rowName}), column `, renderMath(colsLatex[j]), ` (${colName}).`);
-    const math = el("div", { class: "fig-detail-formula" });
-    setMath(math, formula);
-    const contributors = result.sources?.[key]?.[i]?.[j] ?? [];
-    let from;
-    if (key === "M") {
-      from = el("div", {}, i === j ? `Inertia of the ${rowName.replace(/ (bounce|pitch|roll).*$/, "")} for this coordinate.` : "The mass matrix is diagonal: each coordinate is measured at a centre of mass.");
-    } else if (columns === "actuators") {
-      from = el("div", {}, zero ? "This actuator does not move this coordinate." : `The lever of the ${model.info.actuators[j].corner} actuator on the ${rowName}: its corner's displacement row minus its axle end's.`);
-    } else if (contributors.length === 0) {
-      from = el("div", {}, "No spring or damper links these two coordinates.");
-    } else {
-      from = el("div", {}, zero ? "Contributions from " : "From ");
-      const list = el("ul", { class: "fig-contributors" });
-      for (const name of contributors) list.append(el("li", { class: /damp/.test(name) ? "fig-damper" : "fig-spring", text: name }));
-      from.append(list);
-      if (zero) from.append(" cancel: the right and left members sit at the same distance B from the centre line, one at −B and one at +B.");
-    }
-    detail.replaceChildren(where, math, from);
+    detail.replaceChildren(...entryDetail(activeCell, result, model));
   }
 
   return {
