@@ -7,11 +7,14 @@
 //! assembly), `analysis` (modes, frequency and transient responses, reduced models), `inputs`
 //! (road signals, profiles and road events), `measures` (ride comfort, road holding and road
 //! ratings), `spectrum` (the FFT and Welch's spectra), `text` (the derivation), and `wasm`, the
-//! boundary. Below them all, `error` (the one error type) and `numfmt` (how messages and equations
-//! write numbers). Between the boundary and the
-//! analyses, `options` turns a caller's input (a value tree) into each analysis' typed options,
-//! naming every refusal by the caller's field path, and `output` lays out each result in the
-//! JS API's names.
+//! boundary. Imports run one way, from the boundary down: `measures` reads `analysis`, which reads
+//! `inputs` and `model`; `text` reads `model` only (the caller hands it the analyses' numbers).
+//! Below them all: `weighting` (the ISO 8041-1 frequency weightings, the measures of a weighted
+//! signal and the ISO 2631-1 comfort bands, which the analyses and the measures share), `linalg`
+//! (the small linear algebra and the matrix exponential), `error` (the one error type) and
+//! `numfmt` (how messages and equations write numbers). Between the boundary and the analyses,
+//! `options` turns a caller's input (a value tree) into each analysis' typed options, naming every
+//! refusal by the caller's field path, and `output` lays out each result in the JS API's names.
 
 pub mod analysis;
 pub mod error;

@@ -1,7 +1,10 @@
 //! The frequency weightings of human vibration, one implementation for the whole crate: ISO 8041-1's
 //! whole-body Wk (vertical, ISO 2631-1) and Wd (horizontal), the motion-sickness Wf, and "none";
 //! their analog transfer functions and magnitudes, their time-domain filter of a sampled signal,
-//! and the measures of a weighted signal (RMS, running RMS and MTVV, VDV, peak).
+//! and the measures of a weighted signal (RMS, running RMS and MTVV, VDV, peak), and the ISO 2631-1
+//! comfort bands a weighted RMS falls in. A layer below the analyses (the frequency response
+//! weighs its body acceleration, the spectral ride its PSDs) and the measures (the transient's
+//! ride, a recorded ride): it reads only `linalg` and `error`.
 //!
 //! Each weighting is a cascade of analog second-order sections (ISO 8041-1:2017, 5.6 and annex A;
 //! ISO 2631-1:1997, annex A): the band limits Hh = s²/(s² + ω1 s/Q1 + ω1²) and
