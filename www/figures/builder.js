@@ -42,7 +42,7 @@ function blankQuestion(kind, model) {
     frequency: { mode: "1.1", unit: "Hz" }, dominant: { mode: "1.1" },
     matrix: { matrix: "K", row: model.dofNames[0], col: model.dofNames[0], form: "numeric" },
     criticalSpeed: { mode: "1.1", wavelength: 10, unit: "km/h", tracks: "inPhase" },
-    amplitudeRatio: { coordinate: model.dofNames.find((n) => n === "x3") ?? model.dofNames[0], frequencyHz: 1.5, wheels: model.wheelNames.slice() },
+    amplitudeRatio: { coordinate: model.coordinateWhere({ role: "body", motion: "bounce" })?.name ?? model.dofNames[0], frequencyHz: 1.5, wheels: model.wheelNames.slice() },
     transient: { case: model.transientPresets[0]?.id ?? "", measure: "peakAcceleration" },
     ride: { roadClass: "C", speedKmh: 72, measure: "weightedBodyAcceleration" },
     control: { controller: "skyhook", gain: 2000, roadClass: "C", speedKmh: 72, measure: "weightedBodyAcceleration" },
