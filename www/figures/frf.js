@@ -281,6 +281,62 @@ function downloadCsv(result, driven, model, params) {
   ]));
 }
 
+/** The amplitude series of `keys`: nondimensional (eq. 24) or per metre of input. */
+function seriesFor(model, keys, nondimensional) {
+  return keys.map((key) => ({
+    key,
+    label: nondimensional ? model.dof(key).nondimensional : `${model.dof(key).plain} (${model.dof(key).unit}/m)`,
+    color: model.colour(key),
+  }));
+}
+
+/** A card's plot, made the first time it is drawn. */
+function ensurePlot(card, options) {
+  if (!card.plot) card.plot = createPlot(card.card, { syncKey: "frf", height: 240, xName: "f (Hz)", xFormat: (v) => `${fixed(v, 3)} Hz`, ...options });
+  return card.plot;
+}
+
+/** The amplitude plots of each group, and (when shown) their phase plots. */
+function drawPlots(results, result, { ui, model, params, amplitudeCards, phaseCards }) {
+  const nondimensional = ui.quantity === "amplitude";
+  const source = nondimensional ? result.amplitude : result.magnitude;
+  const modes = results.modes || [];
+  const markersFor = (group) => modes.filter((m) => m.group === group).map((m) => ({ x: m.frequencyHz, label: `${fixed(m.frequencyHz, 2)} Hz`, color: `--group${group}` }));
+  const rk4 = results.frfRk4;
+  const rk4Fresh = rk4 && rk4.key === rk4Key(params, ui, model);
+  const overlaysFor = (keys) => (nondimensional && ui.rk4 && rk4Fresh ? keys.map((key) => ({ x: rk4.frequencyHz, y: rk4.amplitude[key], color: model.colour(key) })) : []);
+  const yLabel = nondimensional ? "amplitude ÷ ym" : "amplitude per metre of input";
+  for (const card of amplitudeCards) {
+    const { group, dofs } = { group: card.group.group, dofs: card.group.dofs };
+    ensurePlot(card, { xLabel: "frequency (Hz)", yLabel }).update({
+      xLog: ui.xLog, yLog: ui.yLog, xLabel: "frequency (Hz)", yLabel, yZero: true,
+      series: seriesFor(model, dofs, nondimensional), markers: markersFor(group), overlays: overlaysFor(dofs),
+      ariaLabel: `Group ${group} amplitudes against frequency`,
+      data: [result.frequencyHz, ...dofs.map((k) => source[k])],
+    });
+  }
+  for (const card of phaseCards) {
+    const { group, dofs } = { group: card.group.group, dofs: card.group.dofs };
+    card.card.hidden = !ui.showPhase;
+    if (!ui.showPhase) continue;
+    ensurePlot(card, { xLabel: "frequency (Hz)", yLabel: "phase (°)", height: 170 }).update({
+      xLog: ui.xLog, yLog: false, yRange: () => [-180, 180], ySplits: [-180, -90, 0, 90, 180], height: 170,
+      series: dofs.map((k) => ({ key: k, label: model.dof(k).plain, color: model.colour(k), format: (v) => `${fixed(v, 1)}°` })),
+      markers: markersFor(group),
+      ariaLabel: `Group ${group} phase against frequency`,
+      data: [result.frequencyHz, ...dofs.map((k) => result.phaseDeg[k])],
+    });
+  }
+  // Groups that the chosen inputs cannot excite.
+  const peaks = amplitudeCards.map((card) => Math.max(...card.group.dofs.map((k) => maxOf(source[k]))));
+  amplitudeCards.forEach((card, i) => {
+    const others = Math.max(1, ...peaks.filter((_, j) => j !== i));
+    const other = amplitudeCards.find((c) => c !== card)?.group.group;
+    const [inputs, part] = i === 0 ? ["opposite inputs on left and right", "sum"] : ["inputs equal on left and right", "difference"];
+    card.quiet.textContent = peaks[i] < 1e-9 * others ? `Not excited: ${inputs} drive only group ${other} (their ${part} drives group ${card.group.group}).` : "";
+  });
+}
+
 /** Mount the figure. */
 export function mount(container, ctx) {
   const { model } = ctx;
@@ -319,17 +375,6 @@ export function mount(container, ctx) {
   root.append(message, grid, el("div", { class: "toolbar" }, csvButton, rk4Status), notes, peaks);
   container.append(root);
 
-  const seriesFor = (keys, nondimensional) => keys.map((key) => ({
-    key,
-    label: nondimensional ? model.dof(key).nondimensional : `${model.dof(key).plain} (${model.dof(key).unit}/m)`,
-    color: model.colour(key),
-  }));
-
-  function ensurePlot(card, options) {
-    if (!card.plot) card.plot = createPlot(card.card, { syncKey: "frf", height: 240, xName: "f (Hz)", xFormat: (v) => `${fixed(v, 3)} Hz`, ...options });
-    return card.plot;
-  }
-
   csvButton.addEventListener("click", () => {
     if (last) downloadCsv(last, wheelOptions(ui, model), model, ctx.params());
   });
@@ -355,51 +400,10 @@ export function mount(container, ctx) {
     }
     if (!result) return;
     last = result;
-    drawPlots(results, result);
+    drawPlots(results, result, { ui, model, params: ctx.params(), amplitudeCards, phaseCards });
     rk4Status.textContent = rk4Summary(results, result, ui, model, ctx.params());
     notes.textContent = responseNotes(result);
     peaks.replaceChildren(peakTable(result, ui, model));
-  }
-
-  /** The amplitude plots of each group, and (when shown) their phase plots. */
-  function drawPlots(results, result) {
-    const nondimensional = ui.quantity === "amplitude";
-    const source = nondimensional ? result.amplitude : result.magnitude;
-    const modes = results.modes || [];
-    const markersFor = (group) => modes.filter((m) => m.group === group).map((m) => ({ x: m.frequencyHz, label: `${fixed(m.frequencyHz, 2)} Hz`, color: `--group${group}` }));
-    const rk4 = results.frfRk4;
-    const rk4Fresh = rk4 && rk4.key === rk4Key(ctx.params(), ui, model);
-    const overlaysFor = (keys) => (nondimensional && ui.rk4 && rk4Fresh ? keys.map((key) => ({ x: rk4.frequencyHz, y: rk4.amplitude[key], color: model.colour(key) })) : []);
-    const yLabel = nondimensional ? "amplitude ÷ ym" : "amplitude per metre of input";
-    for (const card of amplitudeCards) {
-      const { group, dofs } = { group: card.group.group, dofs: card.group.dofs };
-      ensurePlot(card, { xLabel: "frequency (Hz)", yLabel }).update({
-        xLog: ui.xLog, yLog: ui.yLog, xLabel: "frequency (Hz)", yLabel, yZero: true,
-        series: seriesFor(dofs, nondimensional), markers: markersFor(group), overlays: overlaysFor(dofs),
-        ariaLabel: `Group ${group} amplitudes against frequency`,
-        data: [result.frequencyHz, ...dofs.map((k) => source[k])],
-      });
-    }
-    for (const card of phaseCards) {
-      const { group, dofs } = { group: card.group.group, dofs: card.group.dofs };
-      card.card.hidden = !ui.showPhase;
-      if (!ui.showPhase) continue;
-      ensurePlot(card, { xLabel: "frequency (Hz)", yLabel: "phase (°)", height: 170 }).update({
-        xLog: ui.xLog, yLog: false, yRange: () => [-180, 180], ySplits: [-180, -90, 0, 90, 180], height: 170,
-        series: dofs.map((k) => ({ key: k, label: model.dof(k).plain, color: model.colour(k), format: (v) => `${fixed(v, 1)}°` })),
-        markers: markersFor(group),
-        ariaLabel: `Group ${group} phase against frequency`,
-        data: [result.frequencyHz, ...dofs.map((k) => result.phaseDeg[k])],
-      });
-    }
-    // Groups that the chosen inputs cannot excite.
-    const peaks = amplitudeCards.map((card) => Math.max(...card.group.dofs.map((k) => maxOf(source[k]))));
-    amplitudeCards.forEach((card, i) => {
-      const others = Math.max(1, ...peaks.filter((_, j) => j !== i));
-      const other = amplitudeCards.find((c) => c !== card)?.group.group;
-      const [inputs, part] = i === 0 ? ["opposite inputs on left and right", "sum"] : ["inputs equal on left and right", "difference"];
-      card.quiet.textContent = peaks[i] < 1e-9 * others ? `Not excited: ${inputs} drive only group ${other} (their ${part} drives group ${card.group.group}).` : "";
-    });
   }
 
   return {
