@@ -12,7 +12,7 @@ import { createModel } from "./lib/model.js";
 import { createScheduler } from "./lib/scheduler.js";
 import { FIGURES } from "./figures/index.js";
 // lib/exercise.js, lib/export.js and lib/scorm.js are imported when they are needed, not in the first view.
-import { parameterRefused } from "./lib/messages.js";
+import { parameterRefused, solverRefusal } from "./lib/messages.js";
 import { watchScrollRegions } from "./lib/scrolling.js";
 
 /** The panels drawn before any other: the car's parameters and its natural frequencies. */
@@ -476,7 +476,8 @@ const exerciseControls = {
     state.paramErrors = {};
     pendingEdits = {};
     const error = scheduler.setCar(params);
-    if (error) showBanner([`The exercise's car was refused by the solver: ${error.message}`]);
+    // In the page's words from the refusal's fields (messages.js), not the solver's raw message.
+    if (error) showBanner([`The exercise's car was refused by the solver. ${error?.field ? solverRefusal(error) : String(error?.message ?? error)}`]);
   },
   revealPanel,
 };
