@@ -320,6 +320,93 @@ function profileControls(ui, numberField, source) {
     el("div", { class: "controls" }, numberField("road.speed", "Speed", "km/h", () => ui.drive.speedKmh, (v) => { ui.drive.speedKmh = v; }, { min: 1, max: 720 }).node));
 }
 
+/** A segmented choice's buttons, [value, button] each; onPick(value) when one is pressed (update() marks the pressed one). */
+function choiceButtons(choices, onPick) {
+  return choices.map(([value, label]) => {
+    const button = el("button", { type: "button", "aria-pressed": "false" }, label);
+    button.addEventListener("click", () => onPick(value));
+    return [value, button];
+  });
+}
+
+/** The composer's controls for the input chosen: the input's buttons, then a signal per wheel, a bump, a random road or a road profile. */
+function composerControls(ui, model, { numberField, menus, source, invalidate, rebuild }) {
+  const sourceButtons = [["wheels", "Signals per wheel"], ["bump", "Road bump"], ["iso", "Random road (ISO 8608)"], ["profile", "Road profile"]].map(([value, label]) => {
+    const button = el("button", { type: "button", "aria-pressed": String(ui.source === value) }, label);
+    button.addEventListener("click", () => { ui.source = value; ui.errors = {}; rebuild(); invalidate(); });
+    return button;
+  });
+  const inputs = el("div", { class: "controls" }, el("div", { class: "control" }, el("span", {}, "Input"), el("div", { class: "segmented", role: "group", "aria-label": "Input" }, sourceButtons)));
+  const again = () => {
+    rebuild();
+    invalidate();
+  };
+  if (ui.source === "wheels") return [inputs, wheelSignals(model, ui, numberField, again)];
+  if (ui.source === "bump") return [inputs, bumpControls(ui, numberField, menus, invalidate)];
+  if (ui.source === "profile") return [inputs, profileControls(ui, numberField, source)];
+  return [inputs, isoControls(ui, numberField, menus, invalidate)];
+}
+
+/** A solver refusal shown once: at the field it names, else above the plots (beyondAll(): the parameters beyond road cars). */
+function showRefusal(results, fieldInputs, message, beyondAll) {
+  // A solver error names its field (err.field: "wheels.y1.height", "timeStep"): show it there too.
+  // One message per refusal: at its field when the solver names one, else above the plots.
+  const solverError = results.errors.transient;
+  const info = results.errorInfo.transient;
+  const path = solverError ? info?.field : null;
+  const target = path && fieldInputs.get(path.replace(/\[\d+\]/g, ""));
+  const beyond = solverError ? beyondAll() : [];
+  const kept = results.transient ? "The plots show the last good run." : "No run is shown until then.";
+  message.textContent = solverError && !target ? `${solverRefusal(info, { beyond })} ${kept}` : "";
+  if (target) {
+    target.error.textContent = `${solverRefusal(info, { label: target.label, unit: target.unit, beyond })} ${kept}`;
+    target.input.setAttribute("aria-invalid", "true");
+  }
+}
+
+/**
+ * The page's road profile in the view: a new one is taken as it comes (and recomputes the run when
+ * the input is the profile); want() asks once for the ready one, when the input needs it.
+ */
+function watchProfile(ui, ctx, source) {
+  const stop = onProfileChange((profile) => {
+    if (usesProfile(ui)) ctx.setView({ profile }, { link: false });
+    else ui.profile = profile; // for when the profile input is chosen
+  });
+  let asked = false; // the ready profile is asked for once (a failure is said, not retried on every redraw)
+  const want = () => {
+    if (!usesProfile(ui) || ui.profile || asked) return;
+    asked = true;
+    ensureProfile().then((profile) => { if (ui.profile !== profile) ctx.setView({ profile }, { link: false }); })
+      .catch((failure) => source.fail(`The ready profile could not be loaded: ${failure?.message ?? failure}. Choose a file instead.`));
+  };
+  return { stop, want };
+}
+
+/** Each number field as the view has it: its value (unless being typed), its error. */
+function showFields(fieldInputs, ui) {
+  for (const [path, { input, error, get }] of fieldInputs) {
+    if (document.activeElement !== input && !ui.errors[path]) input.value = String(get());
+    error.textContent = ui.errors[path] || "";
+    input.setAttribute("aria-invalid", String(Boolean(ui.errors[path])));
+  }
+}
+
+/** One card and plot per plotted quantity (plotSpecs), in `grid`, their time axes kept together. */
+function transientPlots(model, grid) {
+return plotSpecs(model).map((spec) => {
+  const card = el("div", { class: "plot-card" }, el("h3", {}, spec.title, el("span", { class: "sub" }, spec.sub)));
+  grid.append(card);
+  return { spec, card, plot: createPlot(card, { syncKey: "transient", height: 200, xLabel: "time (s)", yLabel: spec.yLabel, xName: "t (s)", xFormat: (v) => `${fixed(v, 3)} s`, series: spec.series }) };
+});
+}
+
+/** The run's steps and method, and RK4's stability limit, in words. */
+function runStats(r, ui) {
+  const s = r.stats || {};
+  return `${s.steps ?? r.time.length - 1} steps of ${sig(ui.timeStep * 1000, 3)} ms, ${s.method === "rk4" ? "RK4" : "exact discretisation"}${Number.isFinite(s.stabilityLimit) ? `; RK4 is stable below a step of ${sig(s.stabilityLimit * 1000, 3)} ms (highest mode ${fixed(s.highestFrequencyHz, 2)} Hz)` : ""}.`;
+}
+
 /** Mount the figure. */
 export function mount(container, ctx) {
   const { model } = ctx;
@@ -354,16 +441,8 @@ export function mount(container, ctx) {
   const explanation = el("p", { class: "note" });
 
   // Common settings: method, duration, time step.
-  const methodButtons = [["exact", "Exact (matrix exponential, linear input hold)"], ["rk4", "RK4 (the paper's method)"]].map(([value, label]) => {
-    const button = el("button", { type: "button", "aria-pressed": "false" }, label);
-    button.addEventListener("click", () => { ui.method = value; invalidate(); });
-    return [value, button];
-  });
-  const contactButtons = [["linear", "Linear (pulls as well as pushes)"], ["unilateral", "Can lift (pushes only)"]].map(([value, label]) => {
-    const button = el("button", { type: "button", "aria-pressed": "false" }, label);
-    button.addEventListener("click", () => { ui.tyreContact = value; invalidate(); });
-    return [value, button];
-  });
+  const methodButtons = choiceButtons([["exact", "Exact (matrix exponential, linear input hold)"], ["rk4", "RK4 (the paper's method)"]], (value) => { ui.method = value; invalidate(); });
+  const contactButtons = choiceButtons([["linear", "Linear (pulls as well as pushes)"], ["unilateral", "Can lift (pushes only)"]], (value) => { ui.tyreContact = value; invalidate(); });
   const numberField = numberFields(ui, fieldInputs, invalidate, () => ctx.requestUpdate());
   const duration = numberField("duration", "Duration", "s", () => ui.duration, (v) => { ui.duration = v; }, { min: 0.01, max: 120 });
   const timeStep = numberField("timeStep", "Time step", "s", () => ui.timeStep, (v) => { ui.timeStep = v; }, { min: 1e-5, max: 1 });
@@ -392,34 +471,11 @@ export function mount(container, ctx) {
     composer.replaceChildren();
     for (const key of [...fieldInputs.keys()]) if (key !== "duration" && key !== "timeStep") fieldInputs.delete(key);
     if (ui.caseId !== "custom") return;
-    const sourceButtons = [["wheels", "Signals per wheel"], ["bump", "Road bump"], ["iso", "Random road (ISO 8608)"], ["profile", "Road profile"]].map(([value, label]) => {
-      const button = el("button", { type: "button", "aria-pressed": String(ui.source === value) }, label);
-      button.addEventListener("click", () => { ui.source = value; ui.errors = {}; rebuildComposer(); invalidate(); });
-      return button;
-    });
-    composer.append(el("div", { class: "controls" }, el("div", { class: "control" }, el("span", {}, "Input"), el("div", { class: "segmented", role: "group", "aria-label": "Input" }, sourceButtons))));
-    const rebuild = () => {
-      rebuildComposer();
-      invalidate();
-    };
-    if (ui.source === "wheels") composer.append(wheelSignals(model, ui, numberField, rebuild));
-    else if (ui.source === "bump") composer.append(bumpControls(ui, numberField, menus, invalidate));
-    else if (ui.source === "profile") composer.append(profileControls(ui, numberField, source));
-    else composer.append(isoControls(ui, numberField, menus, invalidate));
+    composer.append(...composerControls(ui, model, { numberField, menus, source, invalidate, rebuild: rebuildComposer }));
   }
   // The page's road profile: the composer shows it, the run drives it; the ready one loads when first asked for.
   const source = profileSource();
-  const stopProfile = onProfileChange((profile) => {
-    if (usesProfile(ui)) ctx.setView({ profile }, { link: false });
-    else ui.profile = profile; // for when the profile input is chosen
-  });
-  let asked = false; // the ready profile is asked for once (a failure is said, not retried on every redraw)
-  const wantProfile = () => {
-    if (!usesProfile(ui) || ui.profile || asked) return;
-    asked = true;
-    ensureProfile().then((profile) => { if (ui.profile !== profile) ctx.setView({ profile }, { link: false }); })
-      .catch((failure) => source.fail(`The ready profile could not be loaded: ${failure?.message ?? failure}. Choose a file instead.`));
-  };
+  const { stop: stopProfile, want: wantProfile } = watchProfile(ui, ctx, source);
   rebuildComposer();
 
   // Plots.
@@ -432,11 +488,7 @@ export function mount(container, ctx) {
   root.append(rideHost);
   container.append(root);
 
-  const plots = plotSpecs(model).map((spec) => {
-    const card = el("div", { class: "plot-card" }, el("h3", {}, spec.title, el("span", { class: "sub" }, spec.sub)));
-    grid.append(card);
-    return { spec, card, plot: createPlot(card, { syncKey: "transient", height: 200, xLabel: "time (s)", yLabel: spec.yLabel, xName: "t (s)", xFormat: (v) => `${fixed(v, 3)} s`, series: spec.series }) };
-  });
+  const plots = transientPlots(model, grid);
 
   csvButton.addEventListener("click", () => {
     if (last) downloadCsv(last, model, transientOptions(ctx.view, model), ctx.params());
@@ -452,31 +504,14 @@ export function mount(container, ctx) {
     if (usesProfile(ui)) source.update(ui.profile);
     for (const [value, button] of methodButtons) button.setAttribute("aria-pressed", String(ui.method === value));
     for (const [value, button] of contactButtons) button.setAttribute("aria-pressed", String(ui.tyreContact === value));
-    for (const [path, { input, error, get }] of fieldInputs) {
-      if (document.activeElement !== input && !ui.errors[path]) input.value = String(get());
-      error.textContent = ui.errors[path] || "";
-      input.setAttribute("aria-invalid", String(Boolean(ui.errors[path])));
-    }
-    // A solver error names its field (err.field: "wheels.y1.height", "timeStep"): show it there too.
-    // One message per refusal: at its field when the solver names one, else above the plots.
-    const solverError = results.errors.transient;
-    const info = results.errorInfo.transient;
-    const path = solverError ? info?.field : null;
-    const target = path && fieldInputs.get(path.replace(/\[\d+\]/g, ""));
-    const beyond = solverError ? beyondRoadCars(model.parameters, ctx.params()) : [];
-    const kept = results.transient ? "The plots show the last good run." : "No run is shown until then.";
-    message.textContent = solverError && !target ? `${solverRefusal(info, { beyond })} ${kept}` : "";
-    if (target) {
-      target.error.textContent = `${solverRefusal(info, { label: target.label, unit: target.unit, beyond })} ${kept}`;
-      target.input.setAttribute("aria-invalid", "true");
-    }
+    showFields(fieldInputs, ui);
+    showRefusal(results, fieldInputs, message, () => beyondRoadCars(model.parameters, ctx.params()));
     const r = results.transient;
     if (!r) return;
     last = r;
     for (const { spec, plot } of plots) plot.update({ data: [r.time, ...spec.data(r)], ariaLabel: `${spec.title} against time` });
     warnings.replaceChildren(...(r.warnings || []).map((w) => el("li", {}, `⚠ ${w}`)));
-    const s = r.stats || {};
-    stats.textContent = `${s.steps ?? r.time.length - 1} steps of ${sig(ui.timeStep * 1000, 3)} ms, ${s.method === "rk4" ? "RK4" : "exact discretisation"}${Number.isFinite(s.stabilityLimit) ? `; RK4 is stable below a step of ${sig(s.stabilityLimit * 1000, 3)} ms (highest mode ${fixed(s.highestFrequencyHz, 2)} Hz)` : ""}.`;
+    stats.textContent = runStats(r, ui);
     rideHost.replaceChildren(...rideTables(r, corners), ...contactList(r, model));
   }
 
