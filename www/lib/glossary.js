@@ -322,32 +322,68 @@ export function glossaryOrder() {
 export function setupGlossary({ root = document.body, embed = false } = {}) {
   const doc = root.ownerDocument ?? document;
   const touchQuery = doc.defaultView.matchMedia?.("(hover: none)");
-  let touch = Boolean(touchQuery?.matches);
 
   const descriptions = el("div", { id: "glossary-descriptions", hidden: true },
     GLOSSARY.map((entry) => el("p", { id: descriptionId(entry) }, entry.text)));
   root.append(descriptions);
   const list = embed ? null : buildList(root);
   const popover = buildPopover(root, embed);
+  const shown = createShownTerm(doc, popover);
 
-  // ---- marking, per panel
   // An embedded page shows one panel: only that one is marked.
   const panels = [...root.querySelectorAll("section.panel[data-panel]")].filter((section) => !embed || section.classList.contains("embedded-panel"));
-  const states = panels.map((panel) => ({ panel, marked: new Map(), dirty: true, observer: null }));
-  for (const state of states) {
-    state.observer = new MutationObserver((records) => {
-      if (touch) sayTouchNow(state, records);
-      if (state.dirty || !records.some(mayMatter)) return;
-      state.dirty = true;
-      scheduleScan();
-    });
-    state.observer.observe(state.panel, OBSERVE);
-  }
+  // After each round of scans: a popover whose term was re-rendered follows it, and the list's
+  // "on this page" links are brought up to date.
+  const marking = createMarking(doc, panels, Boolean(touchQuery?.matches), (states) => {
+    shown.follow(states);
+    if (list) list.update(states);
+  });
+  const stopListening = listenForTerms(doc, shown, popover);
 
+  // The link from a popover to the list moves there without writing the address: the list is
+  // added after the page reads its address, so "#glossary-…" would not survive a reload.
+  popover.onLink((entry) => {
+    shown.hide();
+    list?.focusEntry(entry);
+  });
+
+  const onTouchChange = () => {
+    const touch = Boolean(touchQuery?.matches);
+    marking.setTouch(touch);
+    list?.setTouch(touch);
+    marking.rescanAll();
+  };
+  touchQuery?.addEventListener?.("change", onTouchChange);
+  list?.setTouch(marking.touch);
+
+  marking.schedule();
+
+  return {
+    /** Remove the marks, the list, the popover and every listener. */
+    destroy() {
+      touchQuery?.removeEventListener?.("change", onTouchChange);
+      marking.destroy();
+      stopListening();
+      popover.element.remove();
+      descriptions.remove();
+      list?.element.remove();
+    },
+  };
+}
+
+/**
+ * The marking of `panels`: each watched by a MutationObserver, rescanned in idle time when a change
+ * could matter, with `onScanned(states)` after each round. A state is `{ panel, marked, dirty,
+ * observer }`, `marked` a Map from a term's id to its mark. `touch` says whether the panels'
+ * instructions are reworded for a touch screen.
+ */
+function createMarking(doc, panels, touch, onScanned) {
+  const win = doc.defaultView;
+  const states = panels.map((panel) => ({ panel, marked: new Map(), dirty: true, observer: null }));
   let scanQueued = false;
   let idleHandle = null;
-  const win = doc.defaultView;
-  function scheduleScan() {
+
+  function schedule() {
     if (scanQueued) return;
     scanQueued = true;
     idleHandle = win.requestIdleCallback ? win.requestIdleCallback(runScans, { timeout: 400 }) : win.setTimeout(() => runScans(null), 40);
@@ -365,117 +401,144 @@ export function setupGlossary({ root = document.body, embed = false } = {}) {
       if (!state.dirty) continue;
       const spent = performance.now() - start;
       if (!first && (spent > 4 || (deadline && !deadline.didTimeout && deadline.timeRemaining() < 3))) {
-        scheduleScan();
+        schedule();
         break;
       }
       first = false;
       state.dirty = false;
-      scan(state);
+      scanPanel(state, doc, touch);
     }
-    afterScans();
+    onScanned(states);
   }
 
-  /**
-   * Mark each term at its first appearance in the panel's shown text: new terms, terms whose mark
-   * went with the text it was in or was hidden (a closed <details>), and terms that now appear
-   * before their mark (text added above it). A mark with the focus stays where it is.
-   */
-  function scan(state) {
-    const { panel, marked, observer } = state;
-    observer.disconnect();
-    try {
-      for (const [id, mark] of marked) {
-        if (!mark.isConnected || !panel.contains(mark)) marked.delete(id);
-        else if (mark.closest("details:not([open]), [hidden]") && mark !== doc.activeElement) {
-          unwrap(mark);
-          marked.delete(id);
-        }
-      }
-      const runs = [];
-      collectRuns(panel, runs, touch);
-      const edits = [];
-      const decided = new Set();
-      for (const run of runs) {
-        if (!HOLDS_TERM.test(run.text)) continue;
-        FIND.lastIndex = 0;
-        for (let match = FIND.exec(run.text); match; match = FIND.exec(run.text)) {
-          if (match.index > 0 && WORD_CHARACTER.test(run.text[match.index - 1])) {
-            FIND.lastIndex = match.index + 1; // inside a word: look again from the next character
-            continue;
-          }
-          const entry = GLOSSARY[match.findIndex((group, k) => k > 0 && group !== undefined) - 1];
-          if (!entry || decided.has(entry.id)) continue;
-          const place = locate(run, match.index, match.index + match[0].length);
-          if (!place) continue;
-          decided.add(entry.id); // runs come in document order: this is the term's first appearance
-          const mark = marked.get(entry.id);
-          if (mark && (mark === doc.activeElement || !(place.first.node.compareDocumentPosition(mark) & 4))) continue;
-          edits.push({ entry, place, old: mark });
-        }
-      }
-      // Last first: splitting a text node keeps its head in place, so earlier places stay valid.
-      for (const { entry, place } of edits.reverse()) marked.set(entry.id, wrap(place, entry, doc));
-      for (const { old } of edits) if (old) unwrap(old);
-    } finally {
-      observer.observe(panel, OBSERVE);
-    }
-  }
-
-  /**
-   * On a touch screen, an instruction a figure has just written for a mouse is reworded before it is
-   * painted, rather than in the next idle time with the marks.
-   */
-  function sayTouchNow(state, records) {
-    const texts = [];
-    for (const record of records) {
-      if (record.type === "characterData") texts.push(record.target);
-      else for (const node of record.addedNodes) {
-        if (node.nodeType === 3) texts.push(node);
-        else if (node.nodeType === 1 && MOUSE_WORDING_TEST.test(node.textContent)) {
-          const walker = doc.createTreeWalker(node, 4);
-          for (let text = walker.nextNode(); text; text = walker.nextNode()) texts.push(text);
-        }
-      }
-    }
-    const reword = texts.filter((text) => text.isConnected && MOUSE_WORDING_TEST.test(text.data) && shownText(text, state.panel));
-    if (!reword.length) return;
-    state.observer.disconnect();
-    for (const text of reword) text.data = touchWording(text.data);
+  for (const state of states) {
+    state.observer = new MutationObserver((records) => {
+      if (touch) sayTouchNow(state, records, doc);
+      if (state.dirty || !records.some((record) => mayMatter(record, touch))) return;
+      state.dirty = true;
+      schedule();
+    });
     state.observer.observe(state.panel, OBSERVE);
   }
 
-  /** Whether a change in a panel could add a term or remove a mark (cheap: it runs on every change). */
-  function mayMatter(record) {
-    if (record.type === "characterData") return HOLDS_TERM.test(record.target.data) || (touch && MOUSE_WORDING_TEST.test(record.target.data));
-    if (record.type === "attributes") return HOLDS_TERM.test(record.target.textContent); // shown or hidden: its marks may move
-    if (record.target.closest?.(".katex, svg, .uplot")) return false; // typeset math and drawings hold no marks
-    for (const node of record.removedNodes) {
-      if (node.nodeType === 1 && (node.classList.contains("term") || node.querySelector(".term"))) return true;
-    }
-    for (const node of record.addedNodes) {
-      const text = node.nodeType === 3 ? node.data : node.nodeType === 1 ? node.textContent : "";
-      if (text && (HOLDS_TERM.test(text) || (touch && MOUSE_WORDING_TEST.test(text)))) return true;
-    }
-    return false;
-  }
+  return {
+    states,
+    schedule,
+    get touch() {
+      return touch;
+    },
+    /** Say the instructions for a touch screen or, when a mouse takes over, the mouse's again. */
+    setTouch(value) {
+      touch = value;
+      if (!touch) for (const state of states) restoreMouseWording(state.panel);
+    },
+    /** Rescan every panel at the next idle time. */
+    rescanAll() {
+      for (const state of states) state.dirty = true;
+      schedule();
+    },
+    /** Stop watching and take every mark away. */
+    destroy() {
+      if (idleHandle !== null) (win.cancelIdleCallback ?? win.clearTimeout)(idleHandle);
+      for (const state of states) {
+        state.observer.disconnect();
+        for (const mark of state.panel.querySelectorAll(".term[data-term]")) unwrap(mark);
+      }
+    },
+  };
+}
 
-  // ---- the list's "on this page" links, and a popover whose term was re-rendered
-  function afterScans() {
-    if (current && !current.isConnected) {
-      const state = states.find((s) => s.panel === currentPanel);
-      const again = state?.marked.get(current.dataset.term);
-      if (again) {
-        current = again;
-        place();
-      } else {
-        hide();
+/**
+ * Mark each term at its first appearance in the panel's shown text: new terms, terms whose mark
+ * went with the text it was in or was hidden (a closed <details>), and terms that now appear
+ * before their mark (text added above it). A mark with the focus stays where it is.
+ */
+function scanPanel(state, doc, touch) {
+  const { panel, marked, observer } = state;
+  observer.disconnect();
+  try {
+    for (const [id, mark] of marked) {
+      if (!mark.isConnected || !panel.contains(mark)) marked.delete(id);
+      else if (mark.closest("details:not([open]), [hidden]") && mark !== doc.activeElement) {
+        unwrap(mark);
+        marked.delete(id);
       }
     }
-    if (list) list.update(states);
+    const runs = [];
+    collectRuns(panel, runs, touch);
+    const edits = [];
+    const decided = new Set();
+    for (const run of runs) {
+      if (!HOLDS_TERM.test(run.text)) continue;
+      FIND.lastIndex = 0;
+      for (let match = FIND.exec(run.text); match; match = FIND.exec(run.text)) {
+        if (match.index > 0 && WORD_CHARACTER.test(run.text[match.index - 1])) {
+          FIND.lastIndex = match.index + 1; // inside a word: look again from the next character
+          continue;
+        }
+        const entry = GLOSSARY[match.findIndex((group, k) => k > 0 && group !== undefined) - 1];
+        if (!entry || decided.has(entry.id)) continue;
+        const place = locate(run, match.index, match.index + match[0].length);
+        if (!place) continue;
+        decided.add(entry.id); // runs come in document order: this is the term's first appearance
+        const mark = marked.get(entry.id);
+        if (mark && (mark === doc.activeElement || !(place.first.node.compareDocumentPosition(mark) & 4))) continue;
+        edits.push({ entry, place, old: mark });
+      }
+    }
+    // Last first: splitting a text node keeps its head in place, so earlier places stay valid.
+    for (const { entry, place } of edits.reverse()) marked.set(entry.id, wrap(place, entry, doc));
+    for (const { old } of edits) if (old) unwrap(old);
+  } finally {
+    observer.observe(panel, OBSERVE);
   }
+}
 
-  // ---- the popover
-  let current = null; // the term whose popover is shown
+/**
+ * On a touch screen, an instruction a figure has just written for a mouse is reworded before it is
+ * painted, rather than in the next idle time with the marks.
+ */
+function sayTouchNow(state, records, doc) {
+  const texts = [];
+  for (const record of records) {
+    if (record.type === "characterData") texts.push(record.target);
+    else for (const node of record.addedNodes) {
+      if (node.nodeType === 3) texts.push(node);
+      else if (node.nodeType === 1 && MOUSE_WORDING_TEST.test(node.textContent)) {
+        const walker = doc.createTreeWalker(node, 4);
+        for (let text = walker.nextNode(); text; text = walker.nextNode()) texts.push(text);
+      }
+    }
+  }
+  const reword = texts.filter((text) => text.isConnected && MOUSE_WORDING_TEST.test(text.data) && shownText(text, state.panel));
+  if (!reword.length) return;
+  state.observer.disconnect();
+  for (const text of reword) text.data = touchWording(text.data);
+  state.observer.observe(state.panel, OBSERVE);
+}
+
+/** Whether a change in a panel could add a term or remove a mark (cheap: it runs on every change). */
+function mayMatter(record, touch) {
+  if (record.type === "characterData") return HOLDS_TERM.test(record.target.data) || (touch && MOUSE_WORDING_TEST.test(record.target.data));
+  if (record.type === "attributes") return HOLDS_TERM.test(record.target.textContent); // shown or hidden: its marks may move
+  if (record.target.closest?.(".katex, svg, .uplot")) return false; // typeset math and drawings hold no marks
+  for (const node of record.removedNodes) {
+    if (node.nodeType === 1 && (node.classList.contains("term") || node.querySelector(".term"))) return true;
+  }
+  for (const node of record.addedNodes) {
+    const text = node.nodeType === 3 ? node.data : node.nodeType === 1 ? node.textContent : "";
+    if (text && (HOLDS_TERM.test(text) || (touch && MOUSE_WORDING_TEST.test(text)))) return true;
+  }
+  return false;
+}
+
+/**
+ * The term whose popover is shown (`current`), whether a click pinned it open, and the popover's
+ * showing, hiding and placing.
+ */
+function createShownTerm(doc, popover) {
+  const win = doc.defaultView;
+  let current = null;
   let currentPanel = null;
   let pinned = false;
   let hideTimer = null;
@@ -499,131 +562,141 @@ export function setupGlossary({ root = document.body, embed = false } = {}) {
     pinned = false;
     popover.element.hidden = true;
   }
-  function hideSoon() {
-    win.clearTimeout(hideTimer);
-    hideTimer = win.setTimeout(() => {
-      if (!pinned && !popover.element.matches(":hover") && !popover.element.contains(doc.activeElement) && doc.activeElement !== current) hide();
-    }, 300);
-  }
-  /** Below the term if it fits, else above; never over the term, always inside the viewport. */
   function place() {
-    const box = popover.element;
-    if (!current) return;
-    // The term's whole box: a term broken over two lines keeps both parts in view.
-    const rect = current.getClientRects().length ? current.getBoundingClientRect() : null;
-    const viewWidth = doc.documentElement.clientWidth;
-    const viewHeight = win.innerHeight;
-    if (!rect || rect.bottom < 0 || rect.top > viewHeight) {
-      box.hidden = true; // out of view (on its way in, as a focused term scrolls): shown when it is back
-      return;
-    }
-    const margin = 8;
-    const gap = 6;
-    box.style.maxHeight = "";
-    box.style.left = "0px";
-    box.style.top = "0px";
-    box.style.visibility = "hidden";
-    box.hidden = false;
-    const width = box.offsetWidth;
-    let height = box.offsetHeight;
-    const below = viewHeight - margin - (rect.bottom + gap);
-    const above = rect.top - gap - margin;
-    let top;
-    if (height <= below) top = rect.bottom + gap;
-    else if (height <= above) top = rect.top - gap - height;
-    else if (below >= above) {
-      height = Math.max(below, 48);
-      box.style.maxHeight = `${height}px`;
-      top = rect.bottom + gap;
-    } else {
-      height = Math.max(above, 48);
-      box.style.maxHeight = `${height}px`;
-      top = rect.top - gap - height;
-    }
-    const left = Math.min(Math.max(margin, rect.left), Math.max(margin, viewWidth - margin - width));
-    box.style.left = `${Math.round(left)}px`;
-    box.style.top = `${Math.round(top)}px`;
-    box.style.visibility = "";
+    if (current) placePopover(popover.element, current, doc);
   }
 
+  return {
+    get current() {
+      return current;
+    },
+    get pinned() {
+      return pinned;
+    },
+    show,
+    hide,
+    place,
+    /** Keep the popover: a pending hide is called off. */
+    keep() {
+      win.clearTimeout(hideTimer);
+    },
+    /** Hide after a moment, unless the pointer or the focus has come to the term or its popover by then. */
+    hideSoon() {
+      win.clearTimeout(hideTimer);
+      hideTimer = win.setTimeout(() => {
+        if (!pinned && !popover.element.matches(":hover") && !popover.element.contains(doc.activeElement) && doc.activeElement !== current) hide();
+      }, 300);
+    },
+    /** After a rescan: a term re-rendered away is followed to its new mark, or its popover hidden. */
+    follow(states) {
+      if (!current || current.isConnected) return;
+      const state = states.find((s) => s.panel === currentPanel);
+      const again = state?.marked.get(current.dataset.term);
+      if (again) {
+        current = again;
+        place();
+      } else {
+        hide();
+      }
+    },
+  };
+}
+
+/** Place `box` below `term` if it fits, else above; never over the term, always inside the viewport. */
+function placePopover(box, term, doc) {
+  const win = doc.defaultView;
+  // The term's whole box: a term broken over two lines keeps both parts in view.
+  const rect = term.getClientRects().length ? term.getBoundingClientRect() : null;
+  const viewWidth = doc.documentElement.clientWidth;
+  const viewHeight = win.innerHeight;
+  if (!rect || rect.bottom < 0 || rect.top > viewHeight) {
+    box.hidden = true; // out of view (on its way in, as a focused term scrolls): shown when it is back
+    return;
+  }
+  const margin = 8;
+  const gap = 6;
+  box.style.maxHeight = "";
+  box.style.left = "0px";
+  box.style.top = "0px";
+  box.style.visibility = "hidden";
+  box.hidden = false;
+  const width = box.offsetWidth;
+  let height = box.offsetHeight;
+  const below = viewHeight - margin - (rect.bottom + gap);
+  const above = rect.top - gap - margin;
+  let top;
+  if (height <= below) top = rect.bottom + gap;
+  else if (height <= above) top = rect.top - gap - height;
+  else if (below >= above) {
+    height = Math.max(below, 48);
+    box.style.maxHeight = `${height}px`;
+    top = rect.bottom + gap;
+  } else {
+    height = Math.max(above, 48);
+    box.style.maxHeight = `${height}px`;
+    top = rect.top - gap - height;
+  }
+  const left = Math.min(Math.max(margin, rect.left), Math.max(margin, viewWidth - margin - width));
+  box.style.left = `${Math.round(left)}px`;
+  box.style.top = `${Math.round(top)}px`;
+  box.style.visibility = "";
+}
+
+/**
+ * The page's listeners that show and hide a term's popover (pointer, focus, click, keys) and keep
+ * it beside its term (scroll, resize). Returns the function that removes them.
+ */
+function listenForTerms(doc, shown, popover) {
+  const win = doc.defaultView;
   const onPointerOver = (event) => {
     if (event.pointerType === "touch") return;
     const term = event.target.closest?.(".term");
     if (term && term.dataset.term) {
-      if (term !== current) show(term);
-      else win.clearTimeout(hideTimer);
+      if (term !== shown.current) shown.show(term);
+      else shown.keep();
     } else if (popover.element.contains(event.target)) {
-      win.clearTimeout(hideTimer);
+      shown.keep();
     }
   };
   const onPointerOut = (event) => {
-    if (event.pointerType === "touch" || !current || pinned) return;
+    if (event.pointerType === "touch" || !shown.current || shown.pinned) return;
     const from = event.target;
     const to = event.relatedTarget;
-    const inside = (node) => node && (current.contains(node) || popover.element.contains(node));
-    if (inside(from) && !inside(to)) hideSoon();
+    const inside = (node) => node && (shown.current.contains(node) || popover.element.contains(node));
+    if (inside(from) && !inside(to)) shown.hideSoon();
   };
   const onFocusIn = (event) => {
     const term = event.target.closest?.(".term");
-    if (term && term.dataset.term && term !== current) show(term);
+    if (term && term.dataset.term && term !== shown.current) shown.show(term);
   };
   const onFocusOut = (event) => {
+    const current = shown.current;
     if (!current) return;
     const to = event.relatedTarget;
     if (to && (current.contains(to) || popover.element.contains(to))) return;
     if (popover.element.contains(event.target) || event.target === current) {
       // Focus left for elsewhere on the page: a pointer still over the popover keeps it.
       if (!to && popover.element.matches(":hover")) return;
-      hide();
+      shown.hide();
     }
   };
   const onClick = (event) => {
     const term = event.target.closest?.(".term");
     if (term && term.dataset.term) {
       event.preventDefault(); // a term inside a <label> does not work its control
-      if (term === current && pinned) hide();
-      else show(term, { pin: true });
+      if (term === shown.current && shown.pinned) shown.hide();
+      else shown.show(term, { pin: true });
       return;
     }
-    if (current && !popover.element.contains(event.target)) hide();
+    if (shown.current && !popover.element.contains(event.target)) shown.hide();
   };
   // A press outside the term and its popover closes it (on a touch screen too, where a tap on
   // plain text may neither move the focus nor send a click to the document).
   const onPointerDown = (event) => {
-    if (!current || event.target.closest?.(".term[data-term]") || popover.element.contains(event.target)) return;
-    hide();
+    if (!shown.current || event.target.closest?.(".term[data-term]") || popover.element.contains(event.target)) return;
+    shown.hide();
   };
-  const onKeyDown = (event) => {
-    const term = event.target.closest?.(".term[data-term]");
-    if (term && (event.key === "Enter" || event.key === " ") && !event.repeat) {
-      event.preventDefault(); // Space would scroll the page
-      if (event.key === "Enter") term.click();
-      return;
-    }
-    if (!current) return;
-    if (event.key === "Escape") {
-      const focusInside = popover.element.contains(doc.activeElement);
-      const term = current;
-      hide();
-      if (focusInside) term.focus();
-      return;
-    }
-    if (event.key !== "Tab") return;
-    const link = popover.link();
-    if (doc.activeElement === current && pinned && link && !event.shiftKey) {
-      event.preventDefault();
-      link.focus();
-    } else if (link && doc.activeElement === link) {
-      event.preventDefault();
-      const term = current;
-      if (event.shiftKey) {
-        term.focus();
-      } else {
-        hide();
-        nextTabbable(term, doc)?.focus();
-      }
-    }
-  };
+  const onKeyDown = (event) => termKeyDown(event, doc, shown, popover);
   // Space acts on release, as on a native button.
   const onKeyUp = (event) => {
     const term = event.target.closest?.(".term[data-term]");
@@ -631,66 +704,58 @@ export function setupGlossary({ root = document.body, embed = false } = {}) {
   };
   let placeFrame = 0;
   const onScroll = () => {
-    if (!current || placeFrame) return;
+    if (!shown.current || placeFrame) return;
     placeFrame = win.requestAnimationFrame(() => {
       placeFrame = 0;
-      place();
+      shown.place();
     });
   };
-  doc.addEventListener("pointerover", onPointerOver);
-  doc.addEventListener("pointerout", onPointerOut);
-  doc.addEventListener("focusin", onFocusIn);
-  doc.addEventListener("focusout", onFocusOut);
-  doc.addEventListener("click", onClick);
-  doc.addEventListener("pointerdown", onPointerDown);
-  doc.addEventListener("keydown", onKeyDown);
-  doc.addEventListener("keyup", onKeyUp);
+  const listeners = [["pointerover", onPointerOver], ["pointerout", onPointerOut], ["focusin", onFocusIn], ["focusout", onFocusOut],
+    ["click", onClick], ["pointerdown", onPointerDown], ["keydown", onKeyDown], ["keyup", onKeyUp]];
+  for (const [type, listener] of listeners) doc.addEventListener(type, listener);
   win.addEventListener("scroll", onScroll, { capture: true, passive: true });
   win.addEventListener("resize", onScroll, { passive: true });
-
-  // The link from a popover to the list moves there without writing the address: the list is
-  // added after the page reads its address, so "#glossary-…" would not survive a reload.
-  popover.onLink((entry) => {
-    hide();
-    list?.focusEntry(entry);
-  });
-
-  const onTouchChange = () => {
-    touch = Boolean(touchQuery?.matches);
-    if (!touch) for (const state of states) restoreMouseWording(state.panel);
-    list?.setTouch(touch);
-    for (const state of states) state.dirty = true;
-    scheduleScan();
+  return () => {
+    for (const [type, listener] of listeners) doc.removeEventListener(type, listener);
+    win.removeEventListener("scroll", onScroll, { capture: true });
+    win.removeEventListener("resize", onScroll);
   };
-  touchQuery?.addEventListener?.("change", onTouchChange);
-  list?.setTouch(touch);
+}
 
-  scheduleScan();
-
-  return {
-    /** Remove the marks, the list, the popover and every listener. */
-    destroy() {
-      if (idleHandle !== null) (win.cancelIdleCallback ?? win.clearTimeout)(idleHandle);
-      touchQuery?.removeEventListener?.("change", onTouchChange);
-      for (const state of states) {
-        state.observer.disconnect();
-        for (const mark of state.panel.querySelectorAll(".term[data-term]")) unwrap(mark);
-      }
-      doc.removeEventListener("pointerover", onPointerOver);
-      doc.removeEventListener("pointerout", onPointerOut);
-      doc.removeEventListener("focusin", onFocusIn);
-      doc.removeEventListener("focusout", onFocusOut);
-      doc.removeEventListener("click", onClick);
-      doc.removeEventListener("pointerdown", onPointerDown);
-      doc.removeEventListener("keydown", onKeyDown);
-      doc.removeEventListener("keyup", onKeyUp);
-      win.removeEventListener("scroll", onScroll, { capture: true });
-      win.removeEventListener("resize", onScroll);
-      popover.element.remove();
-      descriptions.remove();
-      list?.element.remove();
-    },
-  };
+/**
+ * A key on a term or while its popover is shown: Enter and Space work the term as a button, Escape
+ * closes the popover (the focus back on the term if it was inside), and Tab goes from a pinned term
+ * to the popover's link and from the link on to what follows the term.
+ */
+function termKeyDown(event, doc, shown, popover) {
+  const term = event.target.closest?.(".term[data-term]");
+  if (term && (event.key === "Enter" || event.key === " ") && !event.repeat) {
+    event.preventDefault(); // Space would scroll the page
+    if (event.key === "Enter") term.click();
+    return;
+  }
+  const current = shown.current;
+  if (!current) return;
+  if (event.key === "Escape") {
+    const focusInside = popover.element.contains(doc.activeElement);
+    shown.hide();
+    if (focusInside) current.focus();
+    return;
+  }
+  if (event.key !== "Tab") return;
+  const link = popover.link();
+  if (doc.activeElement === current && shown.pinned && link && !event.shiftKey) {
+    event.preventDefault();
+    link.focus();
+  } else if (link && doc.activeElement === link) {
+    event.preventDefault();
+    if (event.shiftKey) {
+      current.focus();
+    } else {
+      shown.hide();
+      nextTabbable(current, doc)?.focus();
+    }
+  }
 }
 
 /**
