@@ -14,7 +14,7 @@ export async function firstView(wasm: BufferSource): Promise<number[]> {
   const info = first.modelInfo();
   const names: string[] = info.parameters.map((p) => `${p.name} (${p.unit})`);
   const preset = first.presets()[0];
-  const car = new first.Car(preset.params as CarParameters);
+  const car = new first.Car(preset.params);
   const modes: NaturalMode[] = car.naturalModes();
   const matrices = car.systemMatrices();
   const structure = car.structure();
