@@ -14,10 +14,13 @@
 //! (the small linear algebra and the matrix exponential), `error` (the one error type) and
 //! `numfmt` (how messages and equations write numbers). Between the boundary and the analyses,
 //! `options` turns a caller's input (a value tree) into each analysis' typed options, naming every
-//! refusal by the caller's field path, and `output` lays out each result in the JS API's names.
+//! refusal by the caller's field path, `output` lays out each result in the JS API's names, and
+//! `info` says the model's whole vocabulary to the page (`modelInfo()`: parameters, coordinates and
+//! their roles, wheels, signal kinds, roads, ranges), reading every layer and read by none.
 
 pub mod analysis;
 pub mod error;
+pub mod info;
 pub mod inputs;
 pub mod linalg;
 pub mod measures;

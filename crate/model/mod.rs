@@ -3,11 +3,10 @@
 //! The matrices are not written here; `assembly` derives them from this description.
 //!
 //! The layer's other modules: `params` (the car's numbers and their ranges), `symbolic` (the small
-//! polynomial algebra), `assembly` (M, C, K, Ky, Cy from the elements), `presets`, and `info` (the
-//! model's facts for the page: symbols, wordings, wheels, groups, the paper's table).
+//! polynomial algebra), `assembly` (M, C, K, Ky, Cy from the elements) and `presets`. The model's
+//! facts for the page (`modelInfo()`) are gathered above every layer, in `crate::info`.
 
 pub mod assembly;
-pub mod info;
 pub mod params;
 pub mod presets;
 #[cfg(test)]

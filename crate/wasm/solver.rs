@@ -27,7 +27,7 @@ pub fn validate_parameters(#[wasm_bindgen(unchecked_param_type = "CarParameters"
 /// Static facts about the model: parameters with units, coordinates, wheels, groups, the paper's table.
 #[wasm_bindgen(js_name = modelInfo, unchecked_return_type = "ModelInfo")]
 pub fn model_info() -> JsResult {
-    to_js(&crate::model::info::model_info())
+    to_js(&crate::info::model_info())
 }
 
 /// Ready-made cars, the paper's first, each with its source.
@@ -102,7 +102,7 @@ impl Car {
     /// This car's coordinates and groups, and why its groups split or what couples them.
     #[wasm_bindgen(unchecked_return_type = "Structure")]
     pub fn structure(&self) -> JsResult {
-        to_js(&crate::model::info::structure(&self.system))
+        to_js(&crate::info::structure(&self.system))
     }
 
     /// M, C, K, Ky, Cy of M q̈ + C q̇ + K q = Ky y + Cy ẏ, numeric, with the groups.

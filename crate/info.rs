@@ -2,9 +2,9 @@
 //! their symbols and the one wording of each, the wheels, the groups and the paper's table, all
 //! derived from the model data.
 
-use super::assembly::full_car_symbolic;
-use super::params::{self, ParameterInfo};
-use super::{group_name, PAPER_TABLE, WHEELS};
+use crate::model::assembly::full_car_symbolic;
+use crate::model::params::{self, ParameterInfo};
+use crate::model::{group_name, PAPER_TABLE, WHEELS};
 use serde::Serialize;
 
 /// One coordinate.
@@ -192,13 +192,13 @@ pub struct ModelInfo {
     /// The road inputs' vocabulary.
     pub roads: RoadInfo,
     /// The matrices of the equations of motion, in the page's order.
-    pub matrices: [super::MatrixInfo; 6],
+    pub matrices: [crate::model::MatrixInfo; 6],
     /// The actuators of a controlled car, one per corner: `{ name, latex, plain, corner }`.
     pub actuators: Vec<ActuatorInfo>,
     /// The kinds of wheel signal with their fields, units and starting values.
     pub signals: [crate::inputs::signals::SignalKind; 5],
     /// Which parameter switches which extension on (the rule `Extensions::of` evaluates).
-    pub extensions: [super::ExtensionSwitch; 6],
+    pub extensions: [crate::model::ExtensionSwitch; 6],
     /// The ranges the page's fields keep to.
     pub ranges: Ranges,
 }
@@ -232,9 +232,9 @@ pub const RANGES: Ranges = Ranges {
 };
 
 /// The parameter that a position is (`L1`, or `−L2` for a point behind G3), if it is one.
-fn parameter_of(position: &super::symbolic::Poly) -> Option<&'static str> {
+fn parameter_of(position: &crate::model::symbolic::Poly) -> Option<&'static str> {
     params::PARAMETER_NAMES.iter().copied().find(|&name| {
-        let p = super::symbolic::Poly::param(name);
+        let p = crate::model::symbolic::Poly::param(name);
         *position == p || *position == -&p
     })
 }
@@ -255,7 +255,7 @@ pub struct ActuatorInfo {
 /// The model's facts, from the model data and the paper's car's groups.
 pub fn model_info() -> ModelInfo {
     // Every coordinate a car can have: the paper's seven and the seat's (marked optional).
-    let model = super::assembly::model_for(super::Extensions { seat: true, ..Default::default() });
+    let model = crate::model::assembly::model_for(crate::model::Extensions { seat: true, ..Default::default() });
     let groups = &full_car_symbolic().groups;
     let group_of = |i: usize| groups.iter().position(|g| g.contains(&i)).map_or(0, |g| g + 1);
     let dofs = model
@@ -273,26 +273,26 @@ pub fn model_info() -> ModelInfo {
             positive: c.positive,
             motion: c.motion.name(),
             group: group_of(i),
-            optional: i >= super::PAPER_DOF,
+            optional: i >= crate::model::PAPER_DOF,
             body: model.bodies[c.body].name,
             role: model.bodies[c.body].role.name(),
-            axle: model.bodies[c.body].role.axle().map(super::Axle::name),
+            axle: model.bodies[c.body].role.axle().map(crate::model::Axle::name),
             inertia: c.inertia,
         })
         .collect();
     // Each wheel's springs and dampers, and where it stands, from the model's elements and points.
-    let element = |r: usize, kind: super::ElementKind, tyre: bool| {
+    let element = |r: usize, kind: crate::model::ElementKind, tyre: bool| {
         model
             .elements
             .iter()
-            .find(|e| e.kind == kind && if tyre { e.lower == super::points::road(r) } else { e.upper == super::points::body_corner(r) })
+            .find(|e| e.kind == kind && if tyre { e.lower == crate::model::points::road(r) } else { e.upper == crate::model::points::body_corner(r) })
             .map_or("", |e| e.coefficient)
     };
     let inputs = WHEELS
         .iter()
         .enumerate()
         .map(|(r, w)| {
-            let road = &model.points[super::points::road(r)];
+            let road = &model.points[crate::model::points::road(r)];
             InputInfo {
                 name: w.name,
                 latex: w.latex,
@@ -301,10 +301,10 @@ pub fn model_info() -> ModelInfo {
                 axle: w.axle.name(),
                 side: w.side.name(),
                 short: w.short,
-                tyre_spring: element(r, super::ElementKind::Spring, true),
-                tyre_damper: element(r, super::ElementKind::Damper, true),
-                spring: element(r, super::ElementKind::Spring, false),
-                damper: element(r, super::ElementKind::Damper, false),
+                tyre_spring: element(r, crate::model::ElementKind::Spring, true),
+                tyre_damper: element(r, crate::model::ElementKind::Damper, true),
+                spring: element(r, crate::model::ElementKind::Spring, false),
+                damper: element(r, crate::model::ElementKind::Damper, false),
                 axle_distance: parameter_of(&road.along).unwrap_or(""),
                 half_track: parameter_of(&road.lateral).unwrap_or(""),
             }
@@ -348,10 +348,10 @@ pub fn model_info() -> ModelInfo {
             default_coherence: "C",
             coherence_source: "Project Chrono, src/chrono_vehicle/terrain/RandomSurfaceTerrain.cpp: γ(Ω) = (1 + (Ω·b^a/Ω_p)^w)^−p, Ω the angular spatial frequency (rad/m), b the track width 2B; taken as the coherence, the tracks' cross-spectrum γ·G",
         },
-        matrices: super::MATRICES,
-        actuators: (0..4).map(|a| ActuatorInfo { name: super::ACTUATOR_NAMES[a], latex: super::ACTUATOR_LATEX[a], plain: super::ACTUATOR_PLAIN[a], corner: super::CORNER_NAMES[a] }).collect(),
+        matrices: crate::model::MATRICES,
+        actuators: (0..4).map(|a| ActuatorInfo { name: crate::model::ACTUATOR_NAMES[a], latex: crate::model::ACTUATOR_LATEX[a], plain: crate::model::ACTUATOR_PLAIN[a], corner: crate::model::CORNER_NAMES[a] }).collect(),
         signals: crate::inputs::signals::SIGNAL_KINDS,
-        extensions: super::EXTENSION_SWITCHES,
+        extensions: crate::model::EXTENSION_SWITCHES,
         ranges: RANGES,
     }
 }
@@ -391,7 +391,7 @@ pub fn structure(system: &crate::model::assembly::System) -> Structure {
                 // do not couple: only those whose summed contribution k·dᵢ·dⱼ survives are named.
                 for &e in elements {
                     let coefficient = model.elements[e].coefficient;
-                    let net = elements.iter().filter(|&&f| model.elements[f].coefficient == coefficient).fold(super::symbolic::Poly::zero(), |sum, &f| {
+                    let net = elements.iter().filter(|&&f| model.elements[f].coefficient == coefficient).fold(crate::model::symbolic::Poly::zero(), |sum, &f| {
                         let delta = model.elements[f].deflection(model);
                         &sum + &(&delta.coordinates[i] * &delta.coordinates[j])
                     });
