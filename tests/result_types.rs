@@ -198,10 +198,10 @@ fn declarations() -> String {
     let mut out = String::new();
     let mut add = |name: &str, doc: &str, samples: Vec<Shape>| out.push_str(&declare(name, doc, samples));
 
-    add("ModelInfo", "`modelInfo()`: the model's parameters, coordinates, wheels, groups, signals and ranges.", vec![serde(&fullcar::model::info::model_info())]);
+    add("ModelInfo", "`modelInfo()`: the model's parameters, coordinates, wheels, groups, signals and ranges.", vec![serde(&fullcar::info::model_info())]);
     add("Preset", "`presets()`: a ready-made car with its source.", vec![serde(&fullcar::model::presets::presets())]);
     add("TransientPreset", "`transientPresets()`: a transient case, as options for `transientResponse`.", vec![serde(&fullcar::model::presets::transient_cases())]);
-    add("Structure", "`Car.structure()`: this car's coordinates and groups.", cars.iter().map(|c| serde(&fullcar::model::info::structure(c))).collect());
+    add("Structure", "`Car.structure()`: this car's coordinates and groups.", cars.iter().map(|c| serde(&fullcar::info::structure(c))).collect());
     add("SystemMatrices", "`systemMatrices()`: M, C, K, Ky, Cy, Bu as arrays of rows, with the groups.", cars.iter().map(|c| serde(&output::matrices(c))).collect());
     // An overdamped body mode has no oscillating damped mode to pair with.
     let overdamped = System::new(&Parameters { c2: 2.0e5, c3: 2.0e5, ..Parameters::default() }).unwrap();
