@@ -9,6 +9,7 @@ import { el, clear } from "../lib/dom.js";
 import { symbol, formatNumber } from "../lib/format.js";
 import { KINDS, questionText, unitOf, answerOf, checkNumber, checkExpression, probeCars, scoreOf, exerciseCar, hashText } from "../lib/exercise.js";
 import { connectScorm } from "../lib/scorm.js";
+import { solverRefusal } from "../lib/messages.js";
 
 export const id = "exercise";
 export const title = "Exercise";
@@ -27,6 +28,11 @@ const HINTS = {
 
 /** Where a hint leads, by the panel it opens. */
 const HINT_TARGET = { derivation: "Open the derivation step", road: "Open the road-speed panel", frf: "Open the frequency response", transient: "Open the transient panel", ride: "Open the ride panel" };
+
+/** A refusal in words: the solver's structured Error as a sentence, anything else by its message. */
+function refusalWords(error) {
+  return error?.field ? solverRefusal(error) : String(error?.message ?? error);
+}
 
 /**
  * The attempts at an exercise, one per student: kept for the browser session (typing the same id
@@ -173,7 +179,7 @@ function questionItem(question, index, page) {
     try {
       worked = answer(question);
     } catch (error) {
-      feedback.textContent = `The solver could not compute this question for the car: ${error.message}`;
+      feedback.textContent = `The solver could not compute this question for the car. ${refusalWords(error)}`;
       return;
     }
     clear(solution);
@@ -196,7 +202,7 @@ function questionItem(question, index, page) {
     try {
       verdict = judge(question, field.value);
     } catch (error) {
-      feedback.textContent = `The solver could not compute this question for the car: ${error.message}`;
+      feedback.textContent = `The solver could not compute this question for the car. ${refusalWords(error)}`;
       feedback.dataset.verdict = "error";
       return;
     }
