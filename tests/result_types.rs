@@ -283,7 +283,7 @@ fn declarations() -> String {
     let pulse = record(&[("kind", text("pulse")), ("height", n(0.1)), ("duration", n(0.05))]);
     let runs = [
         record(&[("duration", n(1.0)), ("timeStep", n(1e-3)), ("wheels", record(&[("y1", pulse.clone())]))]),
-        record(&[("duration", n(1.0)), ("timeStep", n(1e-3)), ("wheels", record(&[("y1", pulse.clone())])), ("outputs", Value::List(vec![text("time")]))]),
+        record(&[("duration", n(1.0)), ("timeStep", n(1e-3)), ("wheels", record(&[("y1", pulse.clone())])), ("outputs", Value::List(vec![]))]),
         record(&[
             ("duration", n(1.0)),
             ("timeStep", n(1e-3)),

@@ -509,7 +509,7 @@ export interface RoadSpeedResponse {
 }
 /** `transientResponse()`: the time series (those `outputs` names), ride measures, statistics and warnings. */
 export interface TransientResponse {
-  time: Float64Array;
+  time?: Float64Array;
   response?: {
     x1: Float64Array;
     x2: Float64Array;
