@@ -317,6 +317,31 @@ function chartOptions(config, width, drawDecorations, drawUnder) {
   };
 }
 
+/** Put `chart`'s cursor on data point `index` (within the data) and say every series' value there in `readout`. */
+function readValuesAt(chart, data, config, index, readout) {
+  const xv = data[0][index];
+  const first = data.slice(1).map((ys) => ys[index]).find((v) => Number.isFinite(v));
+  if (Number.isFinite(xv) && chart.scales.x && (!config.xLog || xv > 0)) {
+    chart.setCursor({ left: chart.valToPos(xv, "x"), top: Number.isFinite(first) && (!config.yLog || first > 0) ? chart.valToPos(first, "y") : 0 });
+  }
+  const fmt = (format, v) => (Number.isFinite(v) ? (format || ((n) => sig(n, 4)))(v) : "—");
+  const values = config.series.map((s, k) => `${s.label} ${fmt(s.format, data[k + 1]?.[index])}`);
+  readout.textContent = `${config.xName || config.xLabel || "x"} ${fmt(config.xFormat, xv)}: ${values.join("; ")}`;
+}
+
+/**
+ * The data point a key moves the keyboard's cursor to, among `n` points from `cursorIndex` (−1:
+ * not placed yet, so any move starts at the first point), or null for a key that does not move it.
+ * The arrows step 1 % of the points (Shift: 10 %), the page keys 10 %, Home and End go to the ends.
+ */
+function keyMove(event, n, cursorIndex) {
+  const step = Math.max(1, Math.round(n / (event.shiftKey ? 10 : 100)));
+  const start = cursorIndex < 0 ? 0 : cursorIndex;
+  const moves = { ArrowRight: start + step, ArrowUp: start + step, ArrowLeft: start - step, ArrowDown: start - step, PageUp: start + Math.round(n / 10), PageDown: start - Math.round(n / 10), Home: 0, End: n - 1 };
+  if (!(event.key in moves)) return null;
+  return cursorIndex < 0 && !["Home", "End"].includes(event.key) ? 0 : moves[event.key];
+}
+
 /** Each plot's chart and options by its element, for the figure exports (lib/export.js). */
 const plots = new WeakMap();
 
@@ -352,26 +377,15 @@ export function createPlot(host, options) {
   /** Put the cursor on data point `index` and say every series' value there. */
   function readAt(index) {
     if (!chart || !data || !data[0]?.length) return;
-    const x = data[0];
-    cursorIndex = Math.max(0, Math.min(x.length - 1, index));
-    const xv = x[cursorIndex];
-    const first = data.slice(1).map((ys) => ys[cursorIndex]).find((v) => Number.isFinite(v));
-    if (Number.isFinite(xv) && chart.scales.x && (!config.xLog || xv > 0)) {
-      chart.setCursor({ left: chart.valToPos(xv, "x"), top: Number.isFinite(first) && (!config.yLog || first > 0) ? chart.valToPos(first, "y") : 0 });
-    }
-    const fmt = (format, v) => (Number.isFinite(v) ? (format || ((n) => sig(n, 4)))(v) : "—");
-    const values = config.series.map((s, k) => `${s.label} ${fmt(s.format, data[k + 1]?.[cursorIndex])}`);
-    readout.textContent = `${config.xName || config.xLabel || "x"} ${fmt(config.xFormat, xv)}: ${values.join("; ")}`;
+    cursorIndex = Math.max(0, Math.min(data[0].length - 1, index));
+    readValuesAt(chart, data, config, cursorIndex, readout);
   }
   wrapper.addEventListener("keydown", (event) => {
     if (!data?.[0]?.length) return;
-    const n = data[0].length;
-    const step = Math.max(1, Math.round(n / (event.shiftKey ? 10 : 100)));
-    const start = cursorIndex < 0 ? 0 : cursorIndex;
-    const moves = { ArrowRight: start + step, ArrowUp: start + step, ArrowLeft: start - step, ArrowDown: start - step, PageUp: start + Math.round(n / 10), PageDown: start - Math.round(n / 10), Home: 0, End: n - 1 };
-    if (!(event.key in moves)) return;
+    const index = keyMove(event, data[0].length, cursorIndex);
+    if (index === null) return;
     event.preventDefault();
-    readAt(cursorIndex < 0 && !["Home", "End"].includes(event.key) ? 0 : moves[event.key]);
+    readAt(index);
   });
   wrapper.addEventListener("focus", () => {
     if (!readout.textContent) readout.textContent = "Left and right arrow keys move along the curves (Shift: faster; Home, End: the ends) and read the values here.";
