@@ -333,125 +333,132 @@ const fmt = (x) => (Number.isFinite(x) ? Number(x.toPrecision(5)).toString() : S
  */
 export function answerOf(q, { params, model, solve, text = null, transientPresets = model.transientPresets ?? [] }) {
   const car = { ...params, ...(q.car ?? {}) };
-  const findMode = (modes) => {
-    const mode = modes.find((m) => m.id === q.mode);
-    if (!mode) throw new Error(`this car has no mode ${q.mode}`);
-    return mode;
-  };
-  switch (q.kind) {
-    case "frequency": {
-      const mode = solve(car, (c) => findMode(c.naturalModes()));
-      const group = model.group(mode.group);
-      const value = q.unit === "rad/s" ? mode.omega : mode.frequencyHz;
-      return {
-        value, unit: q.unit,
-        steps: [
-          `Mode ${mode.id} belongs to group ${mode.group}${group ? ` (${group.dofs.map((d) => model.dof(d).plain).join(", ")})` : ""}: its equations split from the rest (eq. 9${mode.group === 1 ? "a" : "b"}).`,
-          `Free motion q = φ·sin ωt turns M q̈ + K q = 0 into (K − ω²M) φ = 0; non-zero φ needs det(K − ω²M) = 0 (eq. 20).`,
-          `Its roots, in ascending order, give ω = ${fmt(mode.omega)} rad/s for the ${mode.order === 1 ? "lowest" : `mode of order ${mode.order}`}.`, // not its label: that would answer "which coordinate"
-          `f = ω/2π = ${fmt(mode.omega)}/(2π) = ${fmt(mode.frequencyHz)} Hz.`,
-        ],
-      };
-    }
-    case "dominant": {
-      const mode = solve(car, (c) => findMode(c.naturalModes()));
-      const dof = model.dof(mode.dominant);
-      const shares = mode.energyShare.map((s, i) => `${model.dofs[i].plain} ${(100 * s).toFixed(1)} %`).join(", ");
-      return {
-        choice: mode.dominant, unit: "",
-        steps: [
-          `Solve det(K − ω²M) = 0 for the group and take the mode shape φ of ${mode.id} (f = ${fmt(mode.frequencyHz)} Hz).`,
-          `Each coordinate's share of the kinetic energy is mᵢφᵢ² / Σ mⱼφⱼ²: ${shares}.`,
-          `The largest is ${dof.plain}, the ${dof.description}: the mode is “${mode.name}”.`,
-        ],
-      };
-    }
-    case "matrix": {
-      const i = model.dofs.findIndex((d) => d.name === q.row);
-      const j = model.matrixColumns()[q.matrix].indexOf(q.col);
-      const value = solve(car, (c) => c.systemMatrices()[q.matrix][i][j]);
-      const symbolic = text?.symbolicMatrices(car).symbolic[q.matrix].text[i][j] ?? null;
-      return {
-        value, expression: symbolic, unit: "SI", index: [i, j],
-        steps: [
-          `Write the kinetic and potential energies (and the dissipation function for C) in the coordinates, then apply Lagrange's equation (eqs. 1–7).`,
-          `Collect the terms of the equation of ${model.dofs[i].description} (row ${model.dofs[i].plain}) that multiply the column's coordinate (eq. 8).`,
-          symbolic ? `${q.matrix}[${model.dofs[i].plain}, ${q.col}] = ${symbolic} = ${fmt(value)} for this car.` : `${q.matrix}[${model.dofs[i].plain}, ${q.col}] = ${fmt(value)} for this car.`,
-        ],
-      };
-    }
-    case "criticalSpeed": {
-      const result = solve(car, (c) => c.roadSpeedResponse({ wavelength: q.wavelength, speedsMps: [1], tracks: q.tracks }));
-      const critical = result.criticalSpeeds.find((s) => s.id === q.mode);
-      if (!critical) throw new Error(`this car has no mode ${q.mode}`);
-      const value = q.unit === "km/h" ? critical.speedMps * 3.6 : critical.speedMps;
-      return {
-        value, unit: q.unit,
-        steps: [
-          `A road of wavelength L driven at speed V shakes the wheels at f = V/L (eq. 21).`,
-          `Mode ${critical.id} has f = ${fmt(critical.frequencyHz)} Hz, so it is excited at V = f·L = ${fmt(critical.frequencyHz)} × ${q.wavelength} = ${fmt(critical.speedMps)} m/s${q.unit === "km/h" ? ` = ${fmt(value)} km/h (× 3.6)` : ""}.`,
-          q.tracks === "inPhase" ? "With both tracks in phase only the bounce and pitch modes (group 1) are driven." : "A track pattern that differs between left and right also drives the roll modes.",
-        ],
-      };
-    }
-    case "amplitudeRatio": {
-      const wheels = Object.fromEntries(q.wheels.map((w) => [w, { amplitude: 0.01, phaseDeg: 0 }]));
-      const result = solve(car, (c) => c.frequencyResponse({ frequenciesHz: [q.frequencyHz], wheels }));
-      const value = result.amplitude[q.coordinate][0];
-      return {
-        value, unit: "",
-        steps: [
-          `With y = ym·sin ωt at the driven wheels, the steady motion solves (K − ω²M + iωC) X = (Ky + iωCy) Y (eqs. 22–23) at ω = 2π·${q.frequencyHz} rad/s.`,
-          `The amplitude of ${model.dof(q.coordinate).plain} divided by ym (eq. 24${model.dof(q.coordinate).unit === "rad" ? ", an angle made a length by its lever" : ""}) is ${fmt(value)}.`,
-        ],
-      };
-    }
-    case "transient": {
-      const preset = transientPresets.find((p) => p.id === q.case);
-      if (!preset) throw new Error(`there is no transient case “${q.case}”`);
-      const measure = TRANSIENT_MEASURES[q.measure];
-      const value = solve(car, (c) => measure.read(c.transientResponse(preset.options)));
-      return {
-        value, unit: measure.unit,
-        steps: [
-          `${preset.explanation}`,
-          `Integrate M q̈ + C q̇ + K q = Ky y + Cy ẏ from rest over ${preset.options.duration} s (time step ${preset.options.timeStep} s, ${preset.options.method === "exact" ? "matrix exponential" : "RK4"}).`,
-          `The ${measure.name} over the run is ${fmt(value)} ${measure.unit}.`,
-        ],
-      };
-    }
-    case "ride": {
-      const measure = RIDE_MEASURES[q.measure];
-      const result = solve(car, (c) => c.rideSpectrum({ roadClass: q.roadClass, speedMps: q.speedKmh / 3.6 }));
-      const value = result.rms[q.measure];
-      return {
-        value, unit: measure.unit,
-        steps: [
-          `At V = ${fmt(q.speedKmh / 3.6)} m/s the road's PSD Gd(n) becomes G(f) = Gd(f/V)/V at each wheel; the rear wheels see it (L1 + L2)/V later.`,
-          `Each response's PSD is Σ |H(f)|²·G(f) over the two independent tracks; its RMS is the square root of the PSD's integral over 0.5–50 Hz.`,
-          `The ${measure.name} is ${fmt(value)} ${measure.unit}.`,
-        ],
-      };
-    }
-    case "control": {
-      const measure = CONTROL_MEASURES[q.measure];
-      const control = { kind: q.controller, gain: q.gain };
-      const result = solve(car, (c) => c.rideSpectrum({ roadClass: q.roadClass, speedMps: q.speedKmh / 3.6, control }));
-      const value = measure.read(result);
-      const law = q.controller === "skyhook" ? "F_i = −g·ż_i, the body corner's absolute velocity" : "F_i = g·u̇_i, the axle end's absolute velocity";
-      return {
-        value, unit: measure.unit,
-        steps: [
-          `Each actuator pushes its body corner up and its axle end down with ${law}: M q̈ + C q̇ + K q = Ky y + Cy ẏ + Bu F, with Bu's column the corner's row minus the axle end's.`,
-          `The feedback is linear in q̇, so the controlled car is the passive one with C + g·Bu·${q.controller === "skyhook" ? "Z" : "(−U)"} in place of C: a damping matrix that is no longer symmetric.`,
-          `On the road the response PSDs are |H(f)|²·G(f) as for the passive car, the force's too (F = −g·${q.controller === "skyhook" ? "ż" : "(−u̇)"}); the ${measure.name} over 0.5–50 Hz is ${fmt(value)} ${measure.unit}.`,
-        ],
-      };
-    }
-    default:
-      throw new Error(`unknown question kind ${q.kind}`);
-  }
+  if (!Object.hasOwn(ANSWERS, q.kind)) throw new Error(`unknown question kind ${q.kind}`);
+  return ANSWERS[q.kind](q, car, { model, solve, text, transientPresets });
 }
+
+/** The mode `id` among `modes`, or an error that says this car has none. */
+function findMode(modes, id) {
+  const mode = modes.find((m) => m.id === id);
+  if (!mode) throw new Error(`this car has no mode ${id}`);
+  return mode;
+}
+
+/**
+ * Each kind's answer, from the question `q`, the car's parameters `car` and answerOf's `model`,
+ * `solve`, `text` and `transientPresets`.
+ */
+const ANSWERS = {
+  frequency(q, car, { model, solve }) {
+    const mode = solve(car, (c) => findMode(c.naturalModes(), q.mode));
+    const group = model.group(mode.group);
+    const value = q.unit === "rad/s" ? mode.omega : mode.frequencyHz;
+    return {
+      value, unit: q.unit,
+      steps: [
+        `Mode ${mode.id} belongs to group ${mode.group}${group ? ` (${group.dofs.map((d) => model.dof(d).plain).join(", ")})` : ""}: its equations split from the rest (eq. 9${mode.group === 1 ? "a" : "b"}).`,
+        `Free motion q = φ·sin ωt turns M q̈ + K q = 0 into (K − ω²M) φ = 0; non-zero φ needs det(K − ω²M) = 0 (eq. 20).`,
+        `Its roots, in ascending order, give ω = ${fmt(mode.omega)} rad/s for the ${mode.order === 1 ? "lowest" : `mode of order ${mode.order}`}.`, // not its label: that would answer "which coordinate"
+        `f = ω/2π = ${fmt(mode.omega)}/(2π) = ${fmt(mode.frequencyHz)} Hz.`,
+      ],
+    };
+  },
+  dominant(q, car, { model, solve }) {
+    const mode = solve(car, (c) => findMode(c.naturalModes(), q.mode));
+    const dof = model.dof(mode.dominant);
+    const shares = mode.energyShare.map((s, i) => `${model.dofs[i].plain} ${(100 * s).toFixed(1)} %`).join(", ");
+    return {
+      choice: mode.dominant, unit: "",
+      steps: [
+        `Solve det(K − ω²M) = 0 for the group and take the mode shape φ of ${mode.id} (f = ${fmt(mode.frequencyHz)} Hz).`,
+        `Each coordinate's share of the kinetic energy is mᵢφᵢ² / Σ mⱼφⱼ²: ${shares}.`,
+        `The largest is ${dof.plain}, the ${dof.description}: the mode is “${mode.name}”.`,
+      ],
+    };
+  },
+  matrix(q, car, { model, solve, text }) {
+    const i = model.dofs.findIndex((d) => d.name === q.row);
+    const j = model.matrixColumns()[q.matrix].indexOf(q.col);
+    const value = solve(car, (c) => c.systemMatrices()[q.matrix][i][j]);
+    const symbolic = text?.symbolicMatrices(car).symbolic[q.matrix].text[i][j] ?? null;
+    return {
+      value, expression: symbolic, unit: "SI", index: [i, j],
+      steps: [
+        `Write the kinetic and potential energies (and the dissipation function for C) in the coordinates, then apply Lagrange's equation (eqs. 1–7).`,
+        `Collect the terms of the equation of ${model.dofs[i].description} (row ${model.dofs[i].plain}) that multiply the column's coordinate (eq. 8).`,
+        symbolic ? `${q.matrix}[${model.dofs[i].plain}, ${q.col}] = ${symbolic} = ${fmt(value)} for this car.` : `${q.matrix}[${model.dofs[i].plain}, ${q.col}] = ${fmt(value)} for this car.`,
+      ],
+    };
+  },
+  criticalSpeed(q, car, { solve }) {
+    const result = solve(car, (c) => c.roadSpeedResponse({ wavelength: q.wavelength, speedsMps: [1], tracks: q.tracks }));
+    const critical = result.criticalSpeeds.find((s) => s.id === q.mode);
+    if (!critical) throw new Error(`this car has no mode ${q.mode}`);
+    const value = q.unit === "km/h" ? critical.speedMps * 3.6 : critical.speedMps;
+    return {
+      value, unit: q.unit,
+      steps: [
+        `A road of wavelength L driven at speed V shakes the wheels at f = V/L (eq. 21).`,
+        `Mode ${critical.id} has f = ${fmt(critical.frequencyHz)} Hz, so it is excited at V = f·L = ${fmt(critical.frequencyHz)} × ${q.wavelength} = ${fmt(critical.speedMps)} m/s${q.unit === "km/h" ? ` = ${fmt(value)} km/h (× 3.6)` : ""}.`,
+        q.tracks === "inPhase" ? "With both tracks in phase only the bounce and pitch modes (group 1) are driven." : "A track pattern that differs between left and right also drives the roll modes.",
+      ],
+    };
+  },
+  amplitudeRatio(q, car, { model, solve }) {
+    const wheels = Object.fromEntries(q.wheels.map((w) => [w, { amplitude: 0.01, phaseDeg: 0 }]));
+    const result = solve(car, (c) => c.frequencyResponse({ frequenciesHz: [q.frequencyHz], wheels }));
+    const value = result.amplitude[q.coordinate][0];
+    return {
+      value, unit: "",
+      steps: [
+        `With y = ym·sin ωt at the driven wheels, the steady motion solves (K − ω²M + iωC) X = (Ky + iωCy) Y (eqs. 22–23) at ω = 2π·${q.frequencyHz} rad/s.`,
+        `The amplitude of ${model.dof(q.coordinate).plain} divided by ym (eq. 24${model.dof(q.coordinate).unit === "rad" ? ", an angle made a length by its lever" : ""}) is ${fmt(value)}.`,
+      ],
+    };
+  },
+  transient(q, car, { solve, transientPresets }) {
+    const preset = transientPresets.find((p) => p.id === q.case);
+    if (!preset) throw new Error(`there is no transient case “${q.case}”`);
+    const measure = TRANSIENT_MEASURES[q.measure];
+    const value = solve(car, (c) => measure.read(c.transientResponse(preset.options)));
+    return {
+      value, unit: measure.unit,
+      steps: [
+        `${preset.explanation}`,
+        `Integrate M q̈ + C q̇ + K q = Ky y + Cy ẏ from rest over ${preset.options.duration} s (time step ${preset.options.timeStep} s, ${preset.options.method === "exact" ? "matrix exponential" : "RK4"}).`,
+        `The ${measure.name} over the run is ${fmt(value)} ${measure.unit}.`,
+      ],
+    };
+  },
+  ride(q, car, { solve }) {
+    const measure = RIDE_MEASURES[q.measure];
+    const result = solve(car, (c) => c.rideSpectrum({ roadClass: q.roadClass, speedMps: q.speedKmh / 3.6 }));
+    const value = result.rms[q.measure];
+    return {
+      value, unit: measure.unit,
+      steps: [
+        `At V = ${fmt(q.speedKmh / 3.6)} m/s the road's PSD Gd(n) becomes G(f) = Gd(f/V)/V at each wheel; the rear wheels see it (L1 + L2)/V later.`,
+        `Each response's PSD is Σ |H(f)|²·G(f) over the two independent tracks; its RMS is the square root of the PSD's integral over 0.5–50 Hz.`,
+        `The ${measure.name} is ${fmt(value)} ${measure.unit}.`,
+      ],
+    };
+  },
+  control(q, car, { solve }) {
+    const measure = CONTROL_MEASURES[q.measure];
+    const control = { kind: q.controller, gain: q.gain };
+    const result = solve(car, (c) => c.rideSpectrum({ roadClass: q.roadClass, speedMps: q.speedKmh / 3.6, control }));
+    const value = measure.read(result);
+    const law = q.controller === "skyhook" ? "F_i = −g·ż_i, the body corner's absolute velocity" : "F_i = g·u̇_i, the axle end's absolute velocity";
+    return {
+      value, unit: measure.unit,
+      steps: [
+        `Each actuator pushes its body corner up and its axle end down with ${law}: M q̈ + C q̇ + K q = Ky y + Cy ẏ + Bu F, with Bu's column the corner's row minus the axle end's.`,
+        `The feedback is linear in q̇, so the controlled car is the passive one with C + g·Bu·${q.controller === "skyhook" ? "Z" : "(−U)"} in place of C: a damping matrix that is no longer symmetric.`,
+        `On the road the response PSDs are |H(f)|²·G(f) as for the passive car, the force's too (F = −g·${q.controller === "skyhook" ? "ż" : "(−u̇)"}); the ${measure.name} over 0.5–50 Hz is ${fmt(value)} ${measure.unit}.`,
+      ],
+    };
+  },
+};
 
 // ---------------------------------------------------------------- checking
 
