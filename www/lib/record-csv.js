@@ -122,23 +122,8 @@ function statedRate(text) {
  */
 export function parseRecordCsv(text, options = {}) {
   if (typeof text !== "string") throw new RecordCsvError("the file is not text", 1);
-  const raw = text.replace(/^\uFEFF/, "").split(/\r\n|\n|\r/);
+  const { rows, comments } = readLines(text);
   const warnings = [];
-  const rows = []; // { line, fields }
-  const comments = [];
-  for (let i = 0; i < raw.length; i += 1) {
-    const line = raw[i];
-    // eslint-disable-next-line no-control-regex
-    const control = line.search(/[\u0000-\u0008\u000b\u000c\u000e-\u001f]/);
-    if (control >= 0) throw new RecordCsvError("the file holds binary data, not text", i + 1);
-    if (line.trim() === "") continue;
-    if (COMMENT.test(line)) {
-      comments.push(line);
-      continue;
-    }
-    rows.push({ line: i + 1, text: line });
-  }
-  if (rows.length === 0) throw new RecordCsvError("the file holds no data, only blank or comment lines", Math.max(1, raw.length));
   // The delimiter from the first rows of numbers (a header's words may hold anything).
   const numeric = rows.slice(0, 21).filter((r) => !/[^\d\s.,;eE+-]/.test(r.text));
   const delimiter = detectDelimiter((numeric.length > 0 ? numeric : rows.slice(0, 20)).map((r) => r.text));
@@ -164,7 +149,54 @@ export function parseRecordCsv(text, options = {}) {
   if (!hasTime && !(stated > 0)) {
     throw new RecordCsvError("a record without a time column needs its sample rate: state it in a comment (# sample rate: 100 Hz) or in the options", lineOfShape.line, 1);
   }
-  // Units from the header.
+  const { timeScale, columns, unitStated } = columnsOf(header, headerRow, width, hasTime, dataRows.length);
+  if (header && !unitStated) warnings.push("the header names no unit for the acceleration: read as m/s²");
+  const time = readRows(dataRows, { width, header, decimalComma, hasTime, timeScale, columns });
+  const { sampleRateHz, resampled, times } = hasTime ? uniformTimes(time, columns, stated, warnings) : { sampleRateHz: stated, resampled: false, times: time };
+  return {
+    time: times,
+    sampleRateHz,
+    columns: columns.map(({ name, unit, values }) => ({ name, unit, values })),
+    delimiter,
+    decimalComma,
+    header,
+    unitStated,
+    rows: dataRows.length,
+    resampled,
+    warnings,
+  };
+}
+
+/**
+ * The file's lines of data, `rows` ({ line (from 1), text }), and its comment lines, `comments`; blank lines are skipped.
+ * Throws RecordCsvError for binary data or a file with no rows.
+ */
+function readLines(text) {
+  const raw = text.replace(/^\uFEFF/, "").split(/\r\n|\n|\r/);
+  const rows = []; // { line, fields }
+  const comments = [];
+  for (let i = 0; i < raw.length; i += 1) {
+    const line = raw[i];
+    // eslint-disable-next-line no-control-regex
+    const control = line.search(/[\u0000-\u0008\u000b\u000c\u000e-\u001f]/);
+    if (control >= 0) throw new RecordCsvError("the file holds binary data, not text", i + 1);
+    if (line.trim() === "") continue;
+    if (COMMENT.test(line)) {
+      comments.push(line);
+      continue;
+    }
+    rows.push({ line: i + 1, text: line });
+  }
+  if (rows.length === 0) throw new RecordCsvError("the file holds no data, only blank or comment lines", Math.max(1, raw.length));
+  return { rows, comments };
+}
+
+/**
+ * The columns' names and units from the header (`header` its cells, `headerRow` its row, both null
+ * without one): the time's scale to s, the acceleration columns ({ name, unit, scale to m/s²,
+ * column, values ready for `rowCount` samples }) and whether any states its unit.
+ */
+function columnsOf(header, headerRow, width, hasTime, rowCount) {
   let timeScale = 1;
   const columns = [];
   let unitStated = false;
@@ -187,9 +219,16 @@ export function parseRecordCsv(text, options = {}) {
       ({ scale, unit } = known);
       unitStated = true;
     }
-    columns.push({ name, unit, scale, column: c, values: new Float64Array(dataRows.length) });
+    columns.push({ name, unit, scale, column: c, values: new Float64Array(rowCount) });
   }
-  if (header && !unitStated) warnings.push("the header names no unit for the acceleration: read as m/s²");
+  return { timeScale, columns, unitStated };
+}
+
+/**
+ * Reads the rows of data into `columns`' values (in m/s²) and returns the times (in s, increasing),
+ * or null without a time column. Throws RecordCsvError at the first cell that is not a number.
+ */
+function readRows(dataRows, { width, header, decimalComma, hasTime, timeScale, columns }) {
   const time = hasTime ? new Float64Array(dataRows.length) : null;
   dataRows.forEach((row, r) => {
     if (row.fields.length !== width) {
@@ -205,37 +244,32 @@ export function parseRecordCsv(text, options = {}) {
     });
     for (const column of columns) column.values[r] = readNumber(row.fields[column.column], decimalComma).value * column.scale;
   });
-  let sampleRateHz = stated;
+  return time;
+}
+
+/**
+ * The sample rate of a time column, its mean step's. Times that are not uniform (a step off the
+ * mean by more than UNIFORM_TOLERANCE) are resampled onto that rate, `columns`' values with them;
+ * `warnings` says so, and says when a `stated` rate differs. Returns { sampleRateHz, resampled, times }.
+ */
+function uniformTimes(time, columns, stated, warnings) {
   let resampled = false;
   let times = time;
-  if (hasTime) {
-    const n = time.length;
-    const mean = (time[n - 1] - time[0]) / (n - 1);
-    let worst = 0;
-    for (let k = 1; k < n; k += 1) worst = Math.max(worst, Math.abs(time[k] - time[k - 1] - mean));
-    sampleRateHz = 1 / mean;
-    if (worst > UNIFORM_TOLERANCE * mean) {
-      resampled = true;
-      const count = Math.floor((time[n - 1] - time[0]) / mean + 1e-9) + 1;
-      times = new Float64Array(count);
-      for (let k = 0; k < count; k += 1) times[k] = time[0] + k * mean;
-      for (const column of columns) column.values = interpolate(time, column.values, times);
-      warnings.push(`the time steps vary by up to ${(100 * worst / mean).toFixed(1)} % of their mean: resampled by linear interpolation to ${sampleRateHz.toPrecision(6)} Hz`);
-    }
-    if (stated && Math.abs(stated * mean - 1) > UNIFORM_TOLERANCE) warnings.push(`the stated sample rate ${stated} Hz differs from the time column's ${sampleRateHz.toPrecision(6)} Hz; the time column's is used`);
+  const n = time.length;
+  const mean = (time[n - 1] - time[0]) / (n - 1);
+  let worst = 0;
+  for (let k = 1; k < n; k += 1) worst = Math.max(worst, Math.abs(time[k] - time[k - 1] - mean));
+  const sampleRateHz = 1 / mean;
+  if (worst > UNIFORM_TOLERANCE * mean) {
+    resampled = true;
+    const count = Math.floor((time[n - 1] - time[0]) / mean + 1e-9) + 1;
+    times = new Float64Array(count);
+    for (let k = 0; k < count; k += 1) times[k] = time[0] + k * mean;
+    for (const column of columns) column.values = interpolate(time, column.values, times);
+    warnings.push(`the time steps vary by up to ${(100 * worst / mean).toFixed(1)} % of their mean: resampled by linear interpolation to ${sampleRateHz.toPrecision(6)} Hz`);
   }
-  return {
-    time: times,
-    sampleRateHz,
-    columns: columns.map(({ name, unit, values }) => ({ name, unit, values })),
-    delimiter,
-    decimalComma,
-    header,
-    unitStated,
-    rows: dataRows.length,
-    resampled,
-    warnings,
-  };
+  if (stated && Math.abs(stated * mean - 1) > UNIFORM_TOLERANCE) warnings.push(`the stated sample rate ${stated} Hz differs from the time column's ${sampleRateHz.toPrecision(6)} Hz; the time column's is used`);
+  return { sampleRateHz, resampled, times };
 }
 
 /** Linear interpolation of (x, y) at the points `at` (x increasing; held at the ends). */
