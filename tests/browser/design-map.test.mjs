@@ -6,7 +6,7 @@
 import fs from "node:fs";
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
-import { launch, serve, openPage, screenshot } from "./harness.mjs";
+import { launch, serve, openPage, screenshot, downloadedBytes } from "./harness.mjs";
 
 const TIMEOUT = 180000;
 
@@ -68,7 +68,7 @@ const shownNote = (page, selector) => page.evaluate((s) => { const n = document.
 /** The map's cells from its CSV download: [{ x, y, aw, lift, travel }] with the names of x and y. */
 async function mapCells(page) {
   const [download] = await Promise.all([page.waitForEvent("download"), page.locator("#design button", { hasText: "CSV" }).click()]);
-  const lines = fs.readFileSync(await download.path(), "utf8").split("\n").filter((line) => line && !line.startsWith("#"));
+  const lines = (await downloadedBytes(download)).toString("utf8").split("\n").filter((line) => line && !line.startsWith("#"));
   const header = lines[0].split(",");
   const rows = lines.slice(1).map((line) => Object.fromEntries(line.split(",").map((v, i) => [header[i], Number(v)])));
   const [xName, yName] = header;

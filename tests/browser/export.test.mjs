@@ -10,7 +10,7 @@ import fs from "node:fs";
 import os from "node:os";
 import path from "node:path";
 import { spawnSync } from "node:child_process";
-import { root, launch, serve, openPage, waitForFrequencies } from "./harness.mjs";
+import { root, launch, serve, openPage, waitForFrequencies, downloadedBytes } from "./harness.mjs";
 
 const PYTHON = path.join(root, "tests", "reference", ".venv", "bin", "python");
 const hasScipy = fs.existsSync(PYTHON) && spawnSync(PYTHON, ["-c", "import numpy, scipy"]).status === 0;
@@ -45,7 +45,7 @@ async function exported(panel, kind) {
   await page.locator(`#${panel} .export-menu summary`).click();
   const [download] = await Promise.all([page.waitForEvent("download"), page.locator(`#${panel} [data-export="${kind}"]`).click()]);
   await page.locator(`#${panel} .export-menu summary`).click();
-  return { name: download.suggestedFilename(), bytes: fs.readFileSync(await download.path()) };
+  return { name: download.suggestedFilename(), bytes: await downloadedBytes(download) };
 }
 
 test("close marker labels stack in rows instead of overlapping or vanishing, on the page and in the SVG", async () => {

@@ -2,6 +2,7 @@
 // by tools/serve.mjs on a free port, and a record of console errors and of every request, so a test
 // can assert that nothing failed and nothing left the page's origin.
 import fs from "node:fs";
+import os from "node:os";
 import path from "node:path";
 import { fileURLToPath } from "node:url";
 import { chromium } from "playwright-core";
@@ -117,4 +118,19 @@ export async function mountEverything(page, { typeset = false, openDerivation = 
   if (openDerivation) await page.locator("#derivation .fig-open-all").click();
   await page.waitForTimeout(800);
   return names;
+}
+
+/**
+ * A download's bytes. Saved to a temporary file first: a browser the test connected to (the shared
+ * one of tests/browser/run.mjs) keeps its downloads on its side, so `download.path()` is not there.
+ */
+export async function downloadedBytes(download) {
+  const folder = fs.mkdtempSync(path.join(os.tmpdir(), "fullcar-download-"));
+  const file = path.join(folder, "download");
+  try {
+    await download.saveAs(file);
+    return fs.readFileSync(file);
+  } finally {
+    fs.rmSync(folder, { recursive: true, force: true });
+  }
 }

@@ -8,7 +8,7 @@ import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import fs from "node:fs";
 import path from "node:path";
-import { launch, serve, openPage, screenshot, root } from "./harness.mjs";
+import { launch, serve, openPage, screenshot, root, downloadedBytes } from "./harness.mjs";
 import * as fc from "../../www/pkg/fullcar.js";
 import { parseRecordCsv } from "../../www/lib/record-csv.js";
 
@@ -125,6 +125,8 @@ test("a drive recorded from devicemotion events of a tilted phone gives the vert
     const [theta, phi] = [(35 * Math.PI) / 180, (20 * Math.PI) / 180];
     const u = [Math.sin(theta) * Math.cos(phi), Math.sin(theta) * Math.sin(phi), Math.cos(theta)];
     const start = performance.now();
+    // What a browser without the sensor sends: one event whose readings are null, which is no reading.
+    window.dispatchEvent(new DeviceMotionEvent("devicemotion", {}));
     for (let k = 0; k < rate * seconds; k += 1) {
       const up = 9.80665 + amplitude * Math.sin((2 * Math.PI * frequency * k) / rate);
       const event = new DeviceMotionEvent("devicemotion", { accelerationIncludingGravity: { x: up * u[0], y: up * u[1], z: up * u[2] }, interval: 1000 / rate });
@@ -133,7 +135,11 @@ test("a drive recorded from devicemotion events of a tilted phone gives the vert
       window.dispatchEvent(event);
     }
   }, { rate, seconds, amplitude, frequency });
-  await page.waitForFunction(() => /\d readings/.test(document.querySelector("#measured .measured-elapsed")?.textContent ?? ""));
+  // The meter ticks on its own clock: wait for a tick after every reading went in ("0 readings" may
+  // show first), and for exactly those: the null event is not counted.
+  await page.waitForFunction((count) => (document.querySelector("#measured .measured-elapsed")?.textContent ?? "").includes(`${count} readings`), rate * seconds, { timeout: 10000 }).catch(async (e) => {
+    throw new Error(`${e.message}: the panel counts ${await page.locator("#measured .measured-elapsed").textContent()} for ${rate * seconds} readings sent`);
+  });
   const level = Number((await page.locator("#measured .measured-level").textContent()).replace(/[^0-9.]+.*$/, ""));
   assert.ok(level > 0.3 && level < 1, `the level meter reads ${level} m/s²`);
   await page.getByRole("button", { name: "Stop" }).click();
@@ -153,7 +159,7 @@ test("a drive recorded from devicemotion events of a tilted phone gives the vert
   await page.waitForFunction(() => /measw=none/.test(location.hash)); // the weighting is in the link
   // Save as CSV gives a file the record reader reads back: the same samples.
   const [download] = await Promise.all([page.waitForEvent("download"), page.getByRole("button", { name: "Save as CSV" }).click()]);
-  const saved = parseRecordCsv(fs.readFileSync(await download.path(), "utf8"));
+  const saved = parseRecordCsv((await downloadedBytes(download)).toString("utf8"));
   assert.equal(saved.columns[0].values.length, rate * seconds);
   assert.ok(Math.abs(saved.sampleRateHz - rate) < 1e-9, `saved at ${saved.sampleRateHz} Hz`);
   assert.deepEqual([...session.record.consoleErrors, ...session.record.pageErrors], []);

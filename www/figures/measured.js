@@ -268,6 +268,8 @@ function phonePart(accept) {
   let lastRecording = null;
   const listener = (event) => {
     const sample = fromDeviceMotionEvent(event);
+    // A browser without the sensor fires one event whose readings are all null: it is no reading.
+    if (![sample.x, sample.y, sample.z].every(Number.isFinite)) return;
     samples.push(sample);
     meterState.add(sample);
   };
