@@ -198,7 +198,7 @@ pub struct ModelInfo {
     /// The kinds of wheel signal with their fields, units and starting values.
     pub signals: [crate::inputs::signals::SignalKind; 5],
     /// Which parameter switches which extension on (the rule `Extensions::of` evaluates).
-    pub extensions: [crate::model::ExtensionSwitch; 6],
+    pub extensions: [crate::model::ExtensionSwitch; crate::model::EXTENSION_SWITCHES.len()],
     /// The ranges the page's fields keep to.
     pub ranges: Ranges,
 }

@@ -613,11 +613,11 @@ pub fn track_coherence(value: &Value) -> Result<(Vec<f64>, f64, Coherence), Mode
     }
     let wavenumber = numbers(given, "wavenumber", crate::inputs::profile::MAX_PROFILE_POINTS, "wavenumbers")?;
     if let Some((i, n)) = wavenumber.iter().enumerate().find(|(_, n)| !(n.is_finite() && **n >= 0.0)) {
-        return Err(ModelError::option(format!("wavenumber[{i}]"), *n, "a wavenumber ≥ 0, cycles/m"));
+        return Err(ModelError::option(format!("wavenumber[{i}]"), *n, "a wavenumber ≥ 0, cycles/m").with_min(0.0, "cycles/m"));
     }
     let track_width = f.number("trackWidth")?;
     if !(track_width.is_finite() && track_width > 0.0 && track_width <= 100.0) {
-        return Err(ModelError::option("trackWidth", track_width, "a track width b > 0 and ≤ 100 m (the paper's car: 2B = 1.5 m)"));
+        return Err(ModelError::option("trackWidth", track_width, "a track width b > 0 and ≤ 100 m (the paper's car: 2B = 1.5 m)").with_range(f64::MIN_POSITIVE, 100.0, "m"));
     }
     Ok((wavenumber, track_width, coherence(f.get("coherence"), "coherence")?))
 }

@@ -259,7 +259,7 @@ impl Filter {
     /// `timeStep`.
     pub fn new(weighting: Weighting, step: f64) -> Result<Filter, ModelError> {
         if !(step.is_finite() && step > 0.0 && step <= longest_step()) {
-            return Err(ModelError::option("timeStep", step, format!("a step > 0 and ≤ {} s", crate::numfmt::number(longest_step()))));
+            return Err(ModelError::option("timeStep", step, format!("a step > 0 and ≤ {} s", crate::numfmt::number(longest_step()))).with_range(f64::MIN_POSITIVE, longest_step(), "s"));
         }
         let (a, b, c, d) = state_space(weighting.sections());
         let n = a.nrows();

@@ -79,7 +79,7 @@ pub fn validate_wheels(wheels: &WheelHarmonics) -> Result<(usize, f64), ModelErr
                 return Err(ModelError::option(format!("wheels.{}.amplitude", INPUT_NAMES[r]), h.amplitude, "0 (undriven) or a number from 1e-9 to 10 m"));
             }
             if !(h.phase_deg.is_finite() && h.phase_deg.abs() <= PHASE_LIMIT_DEG) {
-                return Err(ModelError::option(format!("wheels.{}.phaseDeg", INPUT_NAMES[r]), h.phase_deg, "a finite number of degrees, |φ| ≤ 1e6"));
+                return Err(ModelError::option(format!("wheels.{}.phaseDeg", INPUT_NAMES[r]), h.phase_deg, "a finite number of degrees, |φ| ≤ 1e6").with_range(-PHASE_LIMIT_DEG, PHASE_LIMIT_DEG, "°"));
             }
         }
     }
@@ -100,7 +100,7 @@ pub fn validate_frequencies(frequencies: &[f64]) -> Result<(), ModelError> {
     }
     for (i, &f) in frequencies.iter().enumerate() {
         if !(f.is_finite() && (0.0..=MAX_FREQUENCY_HZ).contains(&f)) {
-            return Err(ModelError::option(format!("frequenciesHz[{i}]"), f, format!("a frequency from 0 to {} Hz", crate::numfmt::number(MAX_FREQUENCY_HZ))));
+            return Err(ModelError::option(format!("frequenciesHz[{i}]"), f, format!("a frequency from 0 to {} Hz", crate::numfmt::number(MAX_FREQUENCY_HZ))).with_range(0.0, MAX_FREQUENCY_HZ, "Hz"));
         }
     }
     Ok(())
@@ -337,10 +337,10 @@ pub enum Tracks {
 /// Wheel inputs for a sinusoidal road of wavelength `wavelength` and amplitude `amplitude`.
 pub fn road_wheels(system: &System, wavelength: f64, amplitude: f64, tracks: Tracks) -> Result<WheelHarmonics, ModelError> {
     if !(wavelength.is_finite() && wavelength >= 0.01 && wavelength <= 1e4) {
-        return Err(ModelError::option("wavelength", wavelength, "a wavelength from 0.01 to 10000 m"));
+        return Err(ModelError::option("wavelength", wavelength, "a wavelength from 0.01 to 10000 m").with_range(0.01, 1e4, "m"));
     }
     if !(MIN_WHEEL_AMPLITUDE..=10.0).contains(&amplitude) {
-        return Err(ModelError::option("amplitude", amplitude, "an amplitude from 1e-9 to 10 m"));
+        return Err(ModelError::option("amplitude", amplitude, "an amplitude from 1e-9 to 10 m").with_range(MIN_WHEEL_AMPLITUDE, 10.0, "m"));
     }
     let wheelbase = system.params.L1 + system.params.L2;
     let rear_lag = -360.0 * wheelbase / wavelength;
@@ -352,7 +352,7 @@ pub fn road_wheels(system: &System, wavelength: f64, amplitude: f64, tracks: Tra
             "wavelength",
             wavelength,
             format!("a wavelength ≥ {} m for this car's wheelbase of {} m (the rear wheels' phase lag 360°·(L1 + L2)/L stays within 1e6°)", crate::numfmt::exponential(shortest, 3), crate::numfmt::number(wheelbase)),
-        ));
+        ).with_min(shortest, "m"));
     }
     let left = match tracks {
         Tracks::InPhase => Some(0.0),
@@ -381,7 +381,7 @@ pub struct ForcedShape {
 /// The steady motion at `frequency_hz` under the given wheel inputs.
 pub fn forced_shape(system: &System, frequency_hz: f64, wheels: &WheelHarmonics) -> Result<ForcedShape, ModelError> {
     if !(frequency_hz.is_finite() && (0.0..=MAX_FREQUENCY_HZ).contains(&frequency_hz)) {
-        return Err(ModelError::option("frequencyHz", frequency_hz, format!("a frequency from 0 to {} Hz", crate::numfmt::number(MAX_FREQUENCY_HZ))));
+        return Err(ModelError::option("frequencyHz", frequency_hz, format!("a frequency from 0 to {} Hz", crate::numfmt::number(MAX_FREQUENCY_HZ))).with_range(0.0, MAX_FREQUENCY_HZ, "Hz"));
     }
     let r = frequency_response(system, &[frequency_hz], wheels)?;
     Ok(ForcedShape { frequency_hz, amplitude: r.magnitude.iter().map(|m| m[0]).collect(), phase_deg: r.phase_deg.iter().map(|p| p[0]).collect(), nondimensional: r.amplitude.iter().map(|a| a[0]).collect(), unbounded: !r.unbounded.is_empty() })
@@ -437,7 +437,7 @@ pub fn road_speed_response(system: &System, options: &RoadSpeedOptions, modes: &
     }
     for (i, &v) in speeds_mps.iter().enumerate() {
         if !(v.is_finite() && (0.0..=200.0).contains(&v)) {
-            return Err(ModelError::option(format!("speedsMps[{i}]"), v, "a speed from 0 to 200 m/s"));
+            return Err(ModelError::option(format!("speedsMps[{i}]"), v, "a speed from 0 to 200 m/s").with_range(0.0, 200.0, "m/s"));
         }
     }
     let wheels = road_wheels(system, wavelength, amplitude, tracks)?;

@@ -63,7 +63,7 @@ pub fn frequency_response_rk4(system: &System, frequencies_hz: &[f64], wheels: &
     let mut steps_used = Vec::with_capacity(frequencies_hz.len());
     for (k, &f) in frequencies_hz.iter().enumerate() {
         if f <= 0.0 {
-            return Err(ModelError::option(format!("frequenciesHz[{k}]"), f, "a frequency > 0 (a steady state at 0 Hz has no period)"));
+            return Err(ModelError::option(format!("frequenciesHz[{k}]"), f, "a frequency > 0 (a steady state at 0 Hz has no period)").with_min(f64::MIN_POSITIVE, "Hz"));
         }
         let period = 1.0 / f;
         // Whole periods; at least 64 steps a period, and short against the highest mode

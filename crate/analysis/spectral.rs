@@ -118,13 +118,13 @@ impl RoadSpectrum {
     /// Checks the road's numbers, naming the field.
     pub fn validate(&self) -> Result<(), ModelError> {
         if !(self.gd0.is_finite() && self.gd0 > 0.0 && self.gd0 <= 1.0) {
-            return Err(ModelError::option("gd0", self.gd0, "a road roughness Gd(n0) > 0 and ≤ 1 m³ (ISO 8608 class A is 1.6e-5, H 0.262)"));
+            return Err(ModelError::option("gd0", self.gd0, "a road roughness Gd(n0) > 0 and ≤ 1 m³ (ISO 8608 class A is 1.6e-5, H 0.262)").with_range(f64::MIN_POSITIVE, 1.0, "m³"));
         }
         if !(self.waviness.is_finite() && self.waviness >= 0.5 && self.waviness <= 4.0) {
-            return Err(ModelError::option("waviness", self.waviness, "a waviness from 0.5 to 4 (ISO 8608 uses 2)"));
+            return Err(ModelError::option("waviness", self.waviness, "a waviness from 0.5 to 4 (ISO 8608 uses 2)").with_range(0.5, 4.0, ""));
         }
         if !(self.speed.is_finite() && self.speed > 0.0 && self.speed <= 200.0) {
-            return Err(ModelError::option("speedMps", self.speed, "a speed > 0 and ≤ 200 m/s"));
+            return Err(ModelError::option("speedMps", self.speed, "a speed > 0 and ≤ 200 m/s").with_range(f64::MIN_POSITIVE, 200.0, "m/s"));
         }
         if let TrackModel::Coherent(c) = &self.tracks {
             c.validate("coherence")?;
@@ -561,7 +561,7 @@ pub fn ride_spectrum(system: &System, road: &RoadSpectrum, band: Band, frequenci
     }
     for (i, &f) in frequencies_hz.iter().enumerate() {
         if !(f.is_finite() && f > 0.0 && f <= MAX_FREQUENCY_HZ) {
-            return Err(ModelError::option(format!("frequenciesHz[{i}]"), f, format!("a frequency > 0 and ≤ {} Hz", crate::numfmt::number(MAX_FREQUENCY_HZ))));
+            return Err(ModelError::option(format!("frequenciesHz[{i}]"), f, format!("a frequency > 0 and ≤ {} Hz", crate::numfmt::number(MAX_FREQUENCY_HZ))).with_range(f64::MIN_POSITIVE, MAX_FREQUENCY_HZ, "Hz"));
         }
     }
     let measures = ride_rms(system, road, band)?;
@@ -651,7 +651,7 @@ pub fn ride_vs_speed(system: &System, road: &RoadSpectrum, speeds_mps: &[f64], b
     for (i, &v) in speeds_mps.iter().enumerate() {
         let at = RoadSpectrum { speed: v, ..*road };
         at.validate().map_err(|e| match e.field() {
-            Some("speedMps") => ModelError::option(format!("speedsMps[{i}]"), v, "a speed > 0 and ≤ 200 m/s"),
+            Some("speedMps") => ModelError::option(format!("speedsMps[{i}]"), v, "a speed > 0 and ≤ 200 m/s").with_range(f64::MIN_POSITIVE, 200.0, "m/s"),
             _ => e,
         })?;
         band.validate()?;

@@ -68,7 +68,7 @@ pub fn validate(prefix: &str, distance: &[f64], tracks: &[(&str, &[f64])]) -> Re
     }
     for (i, &d) in distance.iter().enumerate() {
         if !(d.is_finite() && d.abs() <= MAX_DISTANCE) {
-            return Err(ModelError::option(format!("{field}[{i}]"), d, "a finite distance, |x| ≤ 1e7 m"));
+            return Err(ModelError::option(format!("{field}[{i}]"), d, "a finite distance, |x| ≤ 1e7 m").with_range(-MAX_DISTANCE, MAX_DISTANCE, "m"));
         }
         if i > 0 && d <= distance[i - 1] {
             return Err(ModelError::option(format!("{field}[{i}]"), d, format!("a distance greater than the one before ({} m): distances increase", crate::numfmt::number(distance[i - 1]))));
@@ -78,7 +78,7 @@ pub fn validate(prefix: &str, distance: &[f64], tracks: &[(&str, &[f64])]) -> Re
         let field = path(prefix, name);
         for (i, &y) in values.iter().enumerate() {
             if !(y.is_finite() && y.abs() <= MAX_ELEVATION) {
-                return Err(ModelError::option(format!("{field}[{i}]"), y, "a finite elevation, |z| ≤ 1e4 m"));
+                return Err(ModelError::option(format!("{field}[{i}]"), y, "a finite elevation, |z| ≤ 1e4 m").with_range(-MAX_ELEVATION, MAX_ELEVATION, "m"));
             }
         }
         // The first index without a partner names the mismatch.

@@ -13,14 +13,14 @@ use std::sync::Arc;
 /// sides; the front wheels meet it at `start` s, the rear ones a wheelbase/V later.
 pub fn bump(length: f64, height: f64, speed: f64, sides: Sides, shape: BumpShape, start: f64, wheelbase: f64) -> Result<WheelSignals, ModelError> {
     if !(0.0..=MAX_SIGNAL_TIME).contains(&start) {
-        return Err(ModelError::option("road.start", start, "a time ≥ 0 s"));
+        return Err(ModelError::option("road.start", start, "a time ≥ 0 s").with_range(0.0, MAX_SIGNAL_TIME, "s"));
     }
     let wheels = signals::bump(length, height, speed, sides, shape, start, wheelbase)?;
     // The rear wheels' delay is a signal time too: a slow car with a long wheelbase can push it
     // past the limit, which is the speed's doing, not a field the caller wrote.
     if start + wheelbase / speed > MAX_SIGNAL_TIME {
         let slowest = wheelbase / (MAX_SIGNAL_TIME - start).max(f64::MIN_POSITIVE);
-        return Err(ModelError::option("road.speed", speed, format!("a speed at which the rear wheels meet the bump within 1e6 s (at least {} m/s for this wheelbase)", crate::numfmt::exponential(slowest, 3))));
+        return Err(ModelError::option("road.speed", speed, format!("a speed at which the rear wheels meet the bump within 1e6 s (at least {} m/s for this wheelbase)", crate::numfmt::exponential(slowest, 3))).with_min(slowest, "m/s"));
     }
     Ok(wheels)
 }
@@ -38,7 +38,7 @@ pub fn iso8608(class: &str, speed: f64, seed: f64, tracks: TrackModel, wheelbase
     };
     let gd0 = class_gd0(letter)?;
     if !(speed > 0.0 && speed <= crate::inputs::signals::MAX_SPEED) {
-        return Err(ModelError::option("road.speed", speed, "a speed > 0 and ≤ 200 m/s"));
+        return Err(ModelError::option("road.speed", speed, "a speed > 0 and ≤ 200 m/s").with_range(f64::MIN_POSITIVE, crate::inputs::signals::MAX_SPEED, "m/s"));
     }
     if !((0.0..=9.007_199_254_740_991e15).contains(&seed) && seed.fract() == 0.0) {
         return Err(ModelError::option("road.seed", seed, "a whole number ≥ 0"));
@@ -75,10 +75,10 @@ pub fn profile(distance: &[f64], left: &[f64], right: Option<&[f64]>, speed: f64
     }
     profile::validate("road", distance, &tracks)?;
     if !(speed.is_finite() && speed > 0.0 && speed <= crate::inputs::signals::MAX_SPEED) {
-        return Err(ModelError::option("road.speed", speed, "a speed > 0 and ≤ 200 m/s"));
+        return Err(ModelError::option("road.speed", speed, "a speed > 0 and ≤ 200 m/s").with_range(f64::MIN_POSITIVE, crate::inputs::signals::MAX_SPEED, "m/s"));
     }
     if !(start.is_finite() && start.abs() <= MAX_SIGNAL_TIME) {
-        return Err(ModelError::option("road.start", start, "a time from −1e6 to 1e6 s at which the front wheels reach the profile's first point"));
+        return Err(ModelError::option("road.start", start, "a time from −1e6 to 1e6 s at which the front wheels reach the profile's first point").with_range(-MAX_SIGNAL_TIME, MAX_SIGNAL_TIME, "s"));
     }
     let left = Arc::new(Track::Measured(MeasuredProfile::new(distance, left)));
     let length = distance[distance.len() - 1] - distance[0];

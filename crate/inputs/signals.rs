@@ -249,14 +249,14 @@ impl Signal {
                 Ok(())
             } else {
                 let expected = if positive { "a time > 0 and ≤ 1e6 s" } else { "a time ≥ 0 and ≤ 1e6 s" };
-                Err(ModelError::option(format!("{path}.{name}"), v, expected))
+                Err(ModelError::option(format!("{path}.{name}"), v, expected).with_range(if positive { f64::MIN_POSITIVE } else { 0.0 }, MAX_SIGNAL_TIME, "s"))
             }
         };
         let height = |name: &str, v: f64| -> Result<(), ModelError> {
             if v.is_finite() && v.abs() <= MAX_HEIGHT {
                 Ok(())
             } else {
-                Err(ModelError::option(format!("{path}.{name}"), v, "a height from −10 to 10 m"))
+                Err(ModelError::option(format!("{path}.{name}"), v, "a height from −10 to 10 m").with_range(-MAX_HEIGHT, MAX_HEIGHT, "m"))
             }
         };
         match *self {
@@ -272,26 +272,26 @@ impl Signal {
             Signal::Harmonic { amplitude, frequency_hz, phase_deg, delay } => {
                 height("amplitude", amplitude)?;
                 if !(frequency_hz.is_finite() && (0.0..=1e4).contains(&frequency_hz)) {
-                    return Err(ModelError::option(format!("{path}.frequencyHz"), frequency_hz, "a frequency from 0 to 10000 Hz"));
+                    return Err(ModelError::option(format!("{path}.frequencyHz"), frequency_hz, "a frequency from 0 to 10000 Hz").with_range(0.0, 1e4, "Hz"));
                 }
                 if !(phase_deg.is_finite() && phase_deg.abs() <= 1e6) {
-                    return Err(ModelError::option(format!("{path}.phaseDeg"), phase_deg, "a finite phase in degrees, |φ| ≤ 1e6"));
+                    return Err(ModelError::option(format!("{path}.phaseDeg"), phase_deg, "a finite phase in degrees, |φ| ≤ 1e6").with_range(-1e6, 1e6, "°"));
                 }
                 time("delay", delay, false)
             }
             Signal::Impulse { velocity, width, delay } => {
                 if !(velocity.is_finite() && velocity.abs() <= 1e4) {
-                    return Err(ModelError::option(format!("{path}.velocity"), velocity, "a road velocity from −10000 to 10000 m/s"));
+                    return Err(ModelError::option(format!("{path}.velocity"), velocity, "a road velocity from −10000 to 10000 m/s").with_range(-1e4, 1e4, "m/s"));
                 }
                 time("width", width, true)?;
                 if width > 1.0 {
-                    return Err(ModelError::option(format!("{path}.width"), width, "a width ≤ 1 s (an impulse is short)"));
+                    return Err(ModelError::option(format!("{path}.width"), width, "a width ≤ 1 s (an impulse is short)").with_range(f64::MIN_POSITIVE, 1.0, "s"));
                 }
                 time("delay", delay, false)
             }
             Signal::Road { speed, offset, .. } => {
                 if !(speed.is_finite() && speed > 0.0 && speed <= MAX_SPEED) {
-                    return Err(ModelError::option(format!("{path}.speed"), speed, "a speed > 0 and ≤ 200 m/s"));
+                    return Err(ModelError::option(format!("{path}.speed"), speed, "a speed > 0 and ≤ 200 m/s").with_range(f64::MIN_POSITIVE, MAX_SPEED, "m/s"));
                 }
                 if !offset.is_finite() {
                     return Err(ModelError::option(format!("{path}.offset"), offset, "a finite distance"));
@@ -352,13 +352,13 @@ pub enum BumpShape {
 /// sides; the front wheels meet it at `start` s, the rear ones a wheelbase/V later.
 pub fn bump(length: f64, height: f64, speed: f64, sides: Sides, shape: BumpShape, start: f64, wheelbase: f64) -> Result<WheelSignals, ModelError> {
     if !(length.is_finite() && length > 0.0 && length <= 1000.0) {
-        return Err(ModelError::option("road.length", length, "a length > 0 and ≤ 1000 m"));
+        return Err(ModelError::option("road.length", length, "a length > 0 and ≤ 1000 m").with_range(f64::MIN_POSITIVE, 1000.0, "m"));
     }
     if !(height.is_finite() && height.abs() <= 1.0 && height != 0.0) {
         return Err(ModelError::option("road.height", height, "a non-zero height from −1 to 1 m (negative: a pothole)"));
     }
     if !(speed.is_finite() && speed >= 0.01 && speed <= MAX_SPEED) {
-        return Err(ModelError::option("road.speed", speed, "a speed from 0.01 to 200 m/s"));
+        return Err(ModelError::option("road.speed", speed, "a speed from 0.01 to 200 m/s").with_range(0.01, MAX_SPEED, "m/s"));
     }
     let duration = length / speed;
     let rear_delay = wheelbase / speed;

@@ -497,7 +497,7 @@ pub struct Extensions {
 
 impl Extensions {
     /// How many different sets of extensions there are (each one's model is built once).
-    pub const COUNT: usize = 64;
+    pub const COUNT: usize = 1 << EXTENSION_SWITCHES.len();
 
     /// The extensions a car's parameters switch on.
     pub fn of(p: &params::Parameters) -> Self {

@@ -99,6 +99,12 @@ macro_rules! parameter_table {
     };
     (@typescript [$( $field:ident: $kind:ident, $latex:literal, $default:expr, [$low:expr, $high:expr], $assumed:literal, $description:literal, $doc:literal; )*]
         [$( $xfield:ident: $xkind:ident, $xlatex:literal, $xdefault:expr, [$xlow:expr, $xhigh:expr], $xassumed:literal, $xdescription:literal, $xdoc:literal; )*]) => {
+        /// The number of the paper's own parameters, which every caller gives; the rest are optional.
+        pub const PAPER_PARAMETER_COUNT: usize = [$( stringify!($field) ),*].len();
+
+        /// The number of parameters.
+        pub const PARAMETER_COUNT: usize = [$( stringify!($field) ),* $(, stringify!($xfield) )*].len();
+
         /// The TypeScript interface of a car's parameters object, from the table: the paper's
         /// parameters required, the extensions' optional (absent, they take their defaults).
         pub const PARAMETERS_TYPESCRIPT: &str = concat!(
@@ -118,6 +124,9 @@ macro_rules! parameter_table {
 
         /// The parameters' names in the table's order; the index of each is its `Symbol` index.
         pub const PARAMETER_NAMES: [&str; PARAMETER_COUNT] = [$( stringify!($field) ),*];
+
+        /// The parameters' LaTeX symbols in the table's order.
+        pub const PARAMETER_LATEX: [&str; PARAMETER_COUNT] = [$( $latex ),*];
 
         /// Each parameter's row of the table.
         const TABLE: [Row; PARAMETER_COUNT] = [$(
@@ -151,11 +160,6 @@ struct Row {
     description: &'static str,
 }
 
-/// The number of parameters.
-pub const PARAMETER_COUNT: usize = 24;
-
-/// The number of the paper's own parameters, which every caller gives; the rest are optional.
-pub const PAPER_PARAMETER_COUNT: usize = 16;
 
 parameter_table! {
     paper {

@@ -7,11 +7,8 @@ use std::cmp::Ordering;
 use std::collections::BTreeMap;
 use std::ops::{Add, Mul, Neg, Sub};
 
-/// LaTeX of each parameter symbol, in the order of `PARAMETER_NAMES`.
-pub const SYMBOL_LATEX: [&str; PARAMETER_COUNT] = [
-    "m_1", "m_2", "m_3", "I_1", "I_2", "I_3", "I_4", "k_1", "k_2", "k_3", "c_1", "c_2", "c_3", "L_1", "L_2", "B",
-    "k_{r1}", "k_{r2}", "e", "m_s", "k_s", "c_s", "l_s", "b_s",
-];
+/// LaTeX of each parameter symbol, in the order of `PARAMETER_NAMES` (the parameter table's column).
+pub const SYMBOL_LATEX: [&str; PARAMETER_COUNT] = crate::model::params::PARAMETER_LATEX;
 
 /// A parameter symbol, by its index in `PARAMETER_NAMES`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]

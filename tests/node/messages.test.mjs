@@ -162,11 +162,11 @@ test("an RK4 step beyond the stability limit quotes the solver's limit", () => {
 
 test("option refusals read as sentences: ranges from the numbers, other limits with their symbols in words", () => {
   const cases = [
-    ["a duration too long", () => solver.transientResponse(paper, { duration: 1e6, timeStep: 1e-3 }), { label: "Duration", unit: "s" }, /^Duration = 1×10⁶ s is refused: it must be a duration greater than 0 and at most 3600 s\.$/],
-    ["a negative time step", () => solver.transientResponse(paper, { duration: 1, timeStep: -1 }), { label: "Time step", unit: "s" }, /^Time step = -1 s is refused: it must be a step of at least 1×10⁻⁷ s and at most the duration \(1 s\)\.$/],
+    ["a duration too long", () => solver.transientResponse(paper, { duration: 1e6, timeStep: 1e-3 }), { label: "Duration", unit: "s" }, /^Duration = 1×10⁶ s is refused: it must be greater than 0 and at most 3\s600 s\.$/],
+    ["a negative time step", () => solver.transientResponse(paper, { duration: 1, timeStep: -1 }), { label: "Time step", unit: "s" }, /^Time step = -1 s is refused: it must be between 1×10⁻⁷ and 1 s\.$/],
     ["a negative skyhook gain", () => solver.transientResponse(paper, { duration: 1, timeStep: 1e-3, control: { kind: "skyhook", gain: -5 } }), {}, /^control\.gain = -5 N·s\/m is refused: it must be between 0 and 1×10⁶ N·s\/m\.$/],
     ["a free LQR force", () => new solver.Car(paper).rideSpectrum({ roadClass: "C", speedMps: 20, control: { kind: "lqr", weights: { travel: 1, tyre: 1, force: 0 } } }), {}, /^control\.weights\.force = 0 is refused: it must be greater than 0\.$/],
-    ["a negative frequency", () => solver.frequencyResponse(paper, { frequenciesHz: [-1], wheels: { y1: { amplitude: 0.01 } } }), {}, /^frequenciesHz\[0\] = -1 is refused: it must be a frequency from 0 to 10000 Hz\.$/],
+    ["a negative frequency", () => solver.frequencyResponse(paper, { frequenciesHz: [-1], wheels: { y1: { amplitude: 0.01 } } }), {}, /^frequenciesHz\[0\] = -1 Hz is refused: it must be between 0 and 10\s000 Hz\.$/],
     ["an unknown option", () => solver.transientResponse(paper, { duration: 1, timeStep: 1e-3, metod: "rk4" }), {}, /^“metod” is not a setting the solver knows here: it takes one of duration, timeStep, method, /],
   ];
   for (const [label, call, options, pattern] of cases) {
@@ -174,6 +174,29 @@ test("option refusals read as sentences: ranges from the numbers, other limits w
     const message = solverRefusal(error, options);
     assertSentence(message, label);
     assert.match(message, pattern, `${label}: ${message}`);
+  }
+});
+
+test("option refusals carry their range as numbers: the API's documented limits (README), in the field's unit", () => {
+  // README, "Limits": 200 000 time steps of at least 10⁻⁷ s, durations up to 3600 s; a harmonic
+  // signal up to 10 kHz; a bump driven at 0.01 to 200 m/s; a ride on a road at up to 200 m/s.
+  const cases = [
+    ["duration", () => solver.transientResponse(paper, { duration: 1e6, timeStep: 1e-3 }), { min: Number.MIN_VALUE, max: 3600, unit: "s" }],
+    ["timeStep", () => solver.transientResponse(paper, { duration: 2, timeStep: 5e-8 }), { min: 1e-7, max: 2, unit: "s" }],
+    ["timeStep", () => solver.transientResponse(paper, { duration: 10, timeStep: 1e-6 }), { min: 10 / 200000, unit: "s" }],
+    ["wheels.y1.frequencyHz", () => solver.transientResponse(paper, { duration: 1, timeStep: 1e-3, wheels: { y1: { kind: "harmonic", amplitude: 0.01, frequencyHz: 2e4 } } }), { min: 0, max: 1e4, unit: "Hz" }],
+    ["road.speed", () => solver.transientResponse(paper, { duration: 1, timeStep: 1e-3, road: { kind: "bump", length: 0.5, height: 0.05, speed: 300 } }), { min: 0.01, max: 200, unit: "m/s" }],
+    ["speedMps", () => solver.rideSpectrum(paper, { roadClass: "C", speedMps: 0 }), { min: Number.MIN_VALUE, max: 200, unit: "m/s" }],
+  ];
+  for (const [field, call, want] of cases) {
+    const error = refusal(call);
+    assert.equal(error.field, field);
+    assert.equal(error.unit, want.unit, `${field}: unit`);
+    if (want.min === Number.MIN_VALUE) assert.ok(error.min > 0 && error.min < 1e-300, `${field}: greater than 0 (${error.min})`);
+    else assert.ok(Math.abs(error.min - want.min) <= 1e-12 * want.min, `${field}: min ${error.min}, want ${want.min}`);
+    if ("max" in want) assert.equal(error.max, want.max, `${field}: max`);
+    else assert.equal(error.max, undefined, `${field}: no max`);
+    assertSentence(solverRefusal(error), field);
   }
 });
 

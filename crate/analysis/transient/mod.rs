@@ -111,10 +111,10 @@ pub struct Trajectory {
 /// Validates the options and returns the number of steps.
 pub fn step_count(duration: f64, time_step: f64) -> Result<usize, ModelError> {
     if !(duration.is_finite() && duration > 0.0 && duration <= MAX_DURATION) {
-        return Err(ModelError::option("duration", duration, format!("a duration > 0 and ≤ {} s", crate::numfmt::number(MAX_DURATION))));
+        return Err(ModelError::option("duration", duration, format!("a duration > 0 and ≤ {} s", crate::numfmt::number(MAX_DURATION))).with_range(f64::MIN_POSITIVE, MAX_DURATION, "s"));
     }
     if !(time_step.is_finite() && time_step >= MIN_TIME_STEP && time_step <= duration) {
-        return Err(ModelError::option("timeStep", time_step, format!("a step ≥ {} s and ≤ the duration ({} s)", crate::numfmt::exponential(MIN_TIME_STEP, 3), crate::numfmt::number(duration))));
+        return Err(ModelError::option("timeStep", time_step, format!("a step ≥ {} s and ≤ the duration ({} s)", crate::numfmt::exponential(MIN_TIME_STEP, 3), crate::numfmt::number(duration))).with_range(MIN_TIME_STEP, duration, "s"));
     }
     let steps = (duration / time_step - 1e-9).ceil();
     if steps > MAX_STEPS as f64 {
@@ -122,7 +122,7 @@ pub fn step_count(duration: f64, time_step: f64) -> Result<usize, ModelError> {
             "timeStep",
             time_step,
             format!("a step giving at most {MAX_STEPS} steps (duration/timeStep = {}); use a step ≥ {} s", crate::numfmt::fixed(steps, 0), crate::numfmt::exponential(duration / MAX_STEPS as f64, 4)),
-        ));
+        ).with_min(duration / MAX_STEPS as f64, "s"));
     }
     Ok(steps as usize)
 }
@@ -316,7 +316,7 @@ fn validate_initial(options: &TransientOptions) -> Result<(), ModelError> {
     for i in 0..MAX_DOF {
         for (name, v) in [("initial.displacement", options.initial_displacement[i]), ("initial.velocity", options.initial_velocity[i])] {
             if !(v.is_finite() && v.abs() <= 1e3) {
-                return Err(ModelError::option(format!("{name}[{i}]"), v, "a finite number with |value| ≤ 1000"));
+                return Err(ModelError::option(format!("{name}[{i}]"), v, "a finite number with |value| ≤ 1000").with_range(-1e3, 1e3, ""));
             }
         }
     }
