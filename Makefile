@@ -38,17 +38,20 @@ setup-python:
 	@$(PYTHON_VENV)/bin/python -c "import numpy, scipy, sympy" 2>/dev/null || { \
 	  python3 -m venv $(PYTHON_VENV) && $(PYTHON_VENV)/bin/pip install --quiet numpy scipy sympy; }
 
+# The three modules build side by side (each profile has its own folder and lock under target/).
 build: setup
-	cargo build --profile release-first --target wasm32-unknown-unknown --lib --no-default-features --features first,small-alloc
-	cargo build --release --target wasm32-unknown-unknown --lib --no-default-features --features solver
-	cargo build --profile release-text --target wasm32-unknown-unknown --lib --no-default-features --features text
+	bash tools/run-parallel.sh \
+	  "cargo build --profile release-first --target wasm32-unknown-unknown --lib --no-default-features --features first,small-alloc" \
+	  "cargo build --release --target wasm32-unknown-unknown --lib --no-default-features --features solver" \
+	  "cargo build --profile release-text --target wasm32-unknown-unknown --lib --no-default-features --features text"
 	wasm-bindgen --target web --out-dir www/pkg --out-name fullcar_first $(WASM_FIRST)
 	wasm-bindgen --target web --out-dir www/pkg $(WASM_SOLVER)
 	wasm-bindgen --target web --out-dir www/pkg --out-name fullcar_text $(WASM_TEXT)
 	node tools/inline-snippets.mjs www/pkg/fullcar_first.js www/pkg/fullcar.js www/pkg/fullcar_text.js
-	node tools/optimize-wasm.mjs www/pkg/fullcar_first_bg.wasm --size
-	node tools/optimize-wasm.mjs www/pkg/fullcar_bg.wasm
-	node tools/optimize-wasm.mjs www/pkg/fullcar_text_bg.wasm --size
+	bash tools/run-parallel.sh \
+	  "node tools/optimize-wasm.mjs www/pkg/fullcar_first_bg.wasm --size" \
+	  "node tools/optimize-wasm.mjs www/pkg/fullcar_bg.wasm" \
+	  "node tools/optimize-wasm.mjs www/pkg/fullcar_text_bg.wasm --size"
 	node tools/copy-vendor.mjs
 
 serve: build
@@ -69,7 +72,11 @@ test-node: build
 test-browser: build setup-browser setup-python
 	node tests/browser/run.mjs
 
-test: setup test-native test-wasm test-node test-browser
+# The native and the wasm suites run side by side (two target folders, two locks), then the Node and
+# browser suites on the built modules.
+test: setup
+	bash tools/run-parallel.sh "$(MAKE) --no-print-directory test-native" "$(MAKE) --no-print-directory test-wasm"
+	$(MAKE) --no-print-directory test-node test-browser
 
 dist: build
 	node tools/dist.mjs

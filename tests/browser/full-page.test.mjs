@@ -5,9 +5,10 @@
 //   derivation equation that needs sideways scrolling unless it is a matrix; screenshots of every
 //   panel go to tests/artifacts/ for a reader to look at;
 // - accessibility with axe-core (the standard accessibility engine, from npm): no serious or critical
-//   violation of WCAG 2.x A/AA in the light and the dark theme on the laptop (the page follows the
-//   system's scheme until the reader picks one, and its figures redraw) and on the phone, where
-//   tables and equations scroll. Every derivation step is open, so that its working is checked too.
+//   violation of WCAG 2.x A/AA on the laptop and on the phone, where tables and equations scroll, and
+//   in the dark theme on the laptop none of the colour rules (the page follows the system's scheme
+//   until the reader picks one, and its figures redraw; a theme changes nothing but colours). Every
+//   derivation step is open, so that its working is checked too.
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import path from "node:path";
@@ -61,18 +62,24 @@ function layoutProblems() {
   return { wide: [...new Set(wide)], small: [...new Set(small)] };
 }
 
-/** axe's serious and critical violations, as "rule: target — summary" lines. */
-async function seriousViolations(page) {
-  await page.addScriptTag({ path: AXE });
-  const result = await page.evaluate(async () => window.axe.run(document, {
+/**
+ * axe's serious and critical violations, as "rule: target — summary" lines; `rules` runs only those
+ * rules (a theme changes colours alone, so its audit is the colour rules').
+ */
+async function seriousViolations(page, rules = null) {
+  if (!(await page.evaluate(() => Boolean(window.axe)))) await page.addScriptTag({ path: AXE });
+  const result = await page.evaluate(async (only) => window.axe.run(document, {
     // Experimental rules included: label-content-name-mismatch (WCAG 2.5.3) is one of them.
-    runOnly: { type: "tag", values: ["wcag2a", "wcag2aa", "wcag21a", "wcag21aa", "wcag22aa", "best-practice", "experimental"] },
+    runOnly: only ? { type: "rule", values: only } : { type: "tag", values: ["wcag2a", "wcag2aa", "wcag21a", "wcag21aa", "wcag22aa", "best-practice", "experimental"] },
     resultTypes: ["violations"],
-  }));
+  }), rules);
   return result.violations
     .filter((v) => v.impact === "serious" || v.impact === "critical")
     .flatMap((v) => v.nodes.map((n) => `${v.id} (${v.impact}): ${n.target.join(" ")} — ${n.failureSummary?.split("\n")[1]?.trim() ?? ""}`));
 }
+
+/** The rules whose outcome depends on the colours: what a theme can change. */
+const COLOUR_RULES = ["color-contrast", "link-in-text-block"];
 
 for (const [device, viewport] of [["phone", { width: 390, height: 844 }], ["laptop", { width: 1400, height: 900 }]]) {
   test(`on a ${device} (${viewport.width}×${viewport.height}), every panel mounted: nothing overflows unannounced, no text is under 11 px, no serious or critical axe violation`, { timeout: 300000 }, async () => {
@@ -99,7 +106,7 @@ for (const [device, viewport] of [["phone", { width: 390, height: 844 }], ["lapt
       await page.emulateMedia({ colorScheme: "dark" });
       await page.waitForFunction(() => matchMedia("(prefers-color-scheme: dark)").matches);
       await page.waitForTimeout(600);
-      violations.push(...(await seriousViolations(page)).map((line) => `dark: ${line}`));
+      violations.push(...(await seriousViolations(page, COLOUR_RULES)).map((line) => `dark: ${line}`));
     }
     assert.deepEqual(violations, [], violations.join("\n"));
     await context.close();
