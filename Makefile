@@ -16,7 +16,7 @@ KEEP_MEMORY := MALLOC_TRIM_THRESHOLD_=1000000000 MALLOC_MMAP_THRESHOLD_=10000000
 
 PYTHON_VENV := tests/reference/.venv
 
-.PHONY: setup setup-rust setup-node setup-browser setup-python build serve test test-native test-wasm test-node test-browser dist bench clean
+.PHONY: setup setup-rust setup-node setup-browser setup-python build serve test test-native test-wasm test-node test-browser screenshots dist bench clean
 
 setup: setup-rust setup-node
 
@@ -66,17 +66,25 @@ test-native:
 test-wasm: setup-rust
 	cargo test --target wasm32-unknown-unknown --test '*'
 
+# Two test files at a time: each is one single-threaded Node process, and this machine has 2 cores.
 test-node: build
-	node --test tests/node/
+	node --test --test-concurrency=2 tests/node/
 
 test-browser: build setup-browser setup-python
 	node tests/browser/run.mjs
 
-# The native and the wasm suites run side by side (two target folders, two locks), then the Node and
-# browser suites on the built modules.
-test: setup
-	bash tools/run-parallel.sh "$(MAKE) --no-print-directory test-native" "$(MAKE) --no-print-directory test-wasm"
-	$(MAKE) --no-print-directory test-node test-browser
+# The browser suite saving its screenshots of the panels to tests/artifacts/ (for a reader to look at).
+screenshots: build setup-browser setup-python
+	FULLCAR_SCREENSHOTS=1 node tests/browser/run.mjs
+
+# The native suite (after Chromium and the Python references, on a fresh machine) runs beside the rest
+# of the work up to the browser suite: the wasm-bindgen install (on a fresh machine), the wasm suite,
+# the modules' build and the Node suite (two target folders, two locks; the native suite needs none
+# of what the other line installs or builds). Then the browser suite on the built modules.
+test: setup-node
+	bash tools/run-parallel.sh "$(MAKE) --no-print-directory setup-browser setup-python test-native" \
+	  "$(MAKE) --no-print-directory test-wasm && $(MAKE) --no-print-directory test-node"
+	$(MAKE) --no-print-directory test-browser
 
 dist: build
 	node tools/dist.mjs

@@ -4,14 +4,11 @@
 // mount per device of full-page.test.mjs.
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
-import path from "node:path";
-import { launch, serve, root } from "./harness.mjs";
+import { launch, serve, seriousViolations } from "./harness.mjs";
 import { FIGURES } from "../../www/figures/index.js";
 import { READY_EXERCISES, exerciseLink } from "../../www/lib/exercise.js";
 
 const FIGURE_NAMES = Object.keys(FIGURES);
-
-const AXE = path.join(root, "node_modules", "axe-core", "axe.min.js");
 
 let browser;
 let server;
@@ -30,19 +27,6 @@ async function open(url, colorScheme, viewport = { width: 1400, height: 900 }) {
   const page = await context.newPage();
   await page.goto(url);
   return { page, context };
-}
-
-/** axe's serious and critical violations, as "rule: target — summary" lines. */
-async function seriousViolations(page) {
-  await page.addScriptTag({ path: AXE });
-  const result = await page.evaluate(async () => window.axe.run(document, {
-    // Experimental rules included: label-content-name-mismatch (WCAG 2.5.3) is one of them.
-    runOnly: { type: "tag", values: ["wcag2a", "wcag2aa", "wcag21a", "wcag21aa", "wcag22aa", "best-practice", "experimental"] },
-    resultTypes: ["violations"],
-  }));
-  return result.violations
-    .filter((v) => v.impact === "serious" || v.impact === "critical")
-    .flatMap((v) => v.nodes.map((n) => `${v.id} (${v.impact}): ${n.target.join(" ")} — ${n.failureSummary?.split("\n")[1]?.trim() ?? ""}`));
 }
 
 const PHONE = { width: 390, height: 844 };

@@ -2,8 +2,8 @@
 // checked on that one mount:
 // - the layout on a phone (390×844) and a laptop (1400×900): nothing wider than the viewport except
 //   inside a scroll container that says it scrolls, no text under 11 px, and on the laptop no
-//   derivation equation that needs sideways scrolling unless it is a matrix; screenshots of every
-//   panel go to tests/artifacts/ for a reader to look at;
+//   derivation equation that needs sideways scrolling unless it is a matrix; with
+//   FULLCAR_SCREENSHOTS=1, screenshots of every panel go to tests/artifacts/ for a reader to look at;
 // - accessibility with axe-core (the standard accessibility engine, from npm): no serious or critical
 //   violation of WCAG 2.x A/AA on the laptop and on the phone, where tables and equations scroll, and
 //   in the dark theme on the laptop none of the colour rules (the page follows the system's scheme
@@ -11,10 +11,7 @@
 //   derivation step is open, so that its working is checked too.
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
-import path from "node:path";
-import { launch, serve, waitForFrequencies, artifacts, root, mountEverything } from "./harness.mjs";
-
-const AXE = path.join(root, "node_modules", "axe-core", "axe.min.js");
+import { launch, serve, waitForFrequencies, mountEverything, screenshot, seriousViolations, SCREENSHOTS } from "./harness.mjs";
 
 let browser;
 let server;
@@ -62,22 +59,6 @@ function layoutProblems() {
   return { wide: [...new Set(wide)], small: [...new Set(small)] };
 }
 
-/**
- * axe's serious and critical violations, as "rule: target — summary" lines; `rules` runs only those
- * rules (a theme changes colours alone, so its audit is the colour rules').
- */
-async function seriousViolations(page, rules = null) {
-  if (!(await page.evaluate(() => Boolean(window.axe)))) await page.addScriptTag({ path: AXE });
-  const result = await page.evaluate(async (only) => window.axe.run(document, {
-    // Experimental rules included: label-content-name-mismatch (WCAG 2.5.3) is one of them.
-    runOnly: only ? { type: "rule", values: only } : { type: "tag", values: ["wcag2a", "wcag2aa", "wcag21a", "wcag21aa", "wcag22aa", "best-practice", "experimental"] },
-    resultTypes: ["violations"],
-  }), rules);
-  return result.violations
-    .filter((v) => v.impact === "serious" || v.impact === "critical")
-    .flatMap((v) => v.nodes.map((n) => `${v.id} (${v.impact}): ${n.target.join(" ")} — ${n.failureSummary?.split("\n")[1]?.trim() ?? ""}`));
-}
-
 /** The rules whose outcome depends on the colours: what a theme can change. */
 const COLOUR_RULES = ["color-contrast", "link-in-text-block"];
 
@@ -90,10 +71,10 @@ for (const [device, viewport] of [["phone", { width: 390, height: 844 }], ["lapt
     await waitForFrequencies(page);
     const names = await mountEverything(page, { openDerivation: true });
     const { wide, small } = await page.evaluate(layoutProblems);
-    for (const name of names) {
+    for (const name of SCREENSHOTS ? names : []) {
       await page.locator(`section[data-panel="${name}"]`).scrollIntoViewIfNeeded();
       await page.waitForTimeout(200);
-      await page.locator(`section[data-panel="${name}"]`).screenshot({ path: path.join(artifacts, `${device}-${name}.png`) });
+      await screenshot(page.locator(`section[data-panel="${name}"]`), `${device}-${name}`);
     }
     assert.deepEqual({ wide, small }, { wide: [], small: [] }, `wider than the viewport:\n${wide.join("\n")}\ntext under 11 px:\n${small.join("\n")}`);
     if (device === "laptop") {
@@ -106,7 +87,7 @@ for (const [device, viewport] of [["phone", { width: 390, height: 844 }], ["lapt
       await page.emulateMedia({ colorScheme: "dark" });
       await page.waitForFunction(() => matchMedia("(prefers-color-scheme: dark)").matches);
       await page.waitForTimeout(600);
-      violations.push(...(await seriousViolations(page, COLOUR_RULES)).map((line) => `dark: ${line}`));
+      violations.push(...(await seriousViolations(page, { rules: COLOUR_RULES })).map((line) => `dark: ${line}`));
     }
     assert.deepEqual(violations, [], violations.join("\n"));
     await context.close();

@@ -4,12 +4,10 @@
 // term alphabetically and reached by the keyboard; the marks back after a parameter change
 // re-renders a panel; "touch" for "hover" on a touch screen; an embedded panel with popovers but no
 // list; the print (no popover, the list and the terms kept); no serious axe violation.
-import path from "node:path";
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
-import { launch, serve, openPage, root, waitForFrequencies, parameterInput, screenshot, mountEverything } from "./harness.mjs";
+import { launch, serve, openPage, waitForFrequencies, parameterInput, screenshot, mountEverything, seriousViolations, AXE_TAGS } from "./harness.mjs";
 
-const AXE = path.join(root, "node_modules", "axe-core", "axe.min.js");
 const PHONE = { width: 390, height: 844 };
 
 // The terms the page must explain (issue 26, "A glossary"), by their ids in lib/glossary.js.
@@ -351,15 +349,7 @@ test("axe finds no serious or critical violation in the Glossary, the marks and 
     // The popover's colours follow the theme: it is drawn on the panels' background.
     const colours = await page.evaluate(() => [getComputedStyle(document.querySelector(".glossary-popover")).backgroundColor, getComputedStyle(document.querySelector("section.panel")).backgroundColor]);
     assert.equal(colours[0], colours[1], `${colorScheme}: the popover on the panels' colour`);
-    await page.addScriptTag({ path: AXE });
-    const violations = await page.evaluate(async () => {
-      const result = await window.axe.run({ include: [["#glossary"], ["#glossary-popover"], [".term"]] }, {
-        runOnly: { type: "tag", values: ["wcag2a", "wcag2aa", "wcag21a", "wcag21aa", "wcag22aa", "best-practice"] },
-        resultTypes: ["violations"],
-      });
-      return result.violations.filter((v) => v.impact === "serious" || v.impact === "critical")
-        .flatMap((v) => v.nodes.map((n) => `${v.id}: ${n.target.join(" ")} — ${n.failureSummary}`));
-    });
+    const violations = await seriousViolations(page, { include: [["#glossary"], ["#glossary-popover"], [".term"]], tags: AXE_TAGS.filter((tag) => tag !== "experimental") });
     assert.deepEqual(violations, [], violations.join("\n"));
     if (colorScheme === "dark") await screenshot(page, "glossary-popover-dark");
     await context.close();

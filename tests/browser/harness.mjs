@@ -85,11 +85,41 @@ export async function shownFrequencies(page) {
   });
 }
 
-/** Save a screenshot under tests/artifacts/. */
-export async function screenshot(page, name, options = {}) {
+/**
+ * Whether the tests save screenshots: `FULLCAR_SCREENSHOTS=1` (`make screenshots`). They are for a
+ * reader to look at, not assertions, and rasterising tall pages is a large share of the suite's time.
+ */
+export const SCREENSHOTS = process.env.FULLCAR_SCREENSHOTS === "1";
+
+/** Save a screenshot of a page or a locator under tests/artifacts/ when SCREENSHOTS is on; its path, or null. */
+export async function screenshot(target, name, options = {}) {
+  if (!SCREENSHOTS) return null;
   const file = path.join(artifacts, `${name}.png`);
-  await page.screenshot({ path: file, ...options });
+  await target.screenshot({ path: file, ...options });
   return file;
+}
+
+/** axe-core (the standard accessibility engine, from npm), injected into a page by the audits. */
+export const AXE = path.join(root, "node_modules", "axe-core", "axe.min.js");
+
+/** The audits' WCAG 2.x A/AA tags; experimental rules included: label-content-name-mismatch (WCAG 2.5.3) is one of them. */
+export const AXE_TAGS = ["wcag2a", "wcag2aa", "wcag21a", "wcag21aa", "wcag22aa", "best-practice", "experimental"];
+
+/**
+ * axe's serious and critical violations on `page`, as "rule (impact): target — summary" lines.
+ * `rules` runs only those rules, `tags` replaces AXE_TAGS, `include` limits the audit to those
+ * selectors (axe's context). axe is injected if the page does not have it yet; the page's context
+ * must bypass the page's CSP, which would refuse the injected script.
+ */
+export async function seriousViolations(page, { rules = null, tags = AXE_TAGS, include = null } = {}) {
+  if (!(await page.evaluate(() => Boolean(window.axe)))) await page.addScriptTag({ path: AXE });
+  const result = await page.evaluate(async ({ rules, tags, include }) => window.axe.run(include ? { include } : document, {
+    runOnly: rules ? { type: "rule", values: rules } : { type: "tag", values: tags },
+    resultTypes: ["violations"],
+  }), { rules, tags, include });
+  return result.violations
+    .filter((v) => v.impact === "serious" || v.impact === "critical")
+    .flatMap((v) => v.nodes.map((n) => `${v.id} (${v.impact}): ${n.target.join(" ")} — ${n.failureSummary?.split("\n")[1]?.trim() ?? ""}`));
 }
 
 /** The input element of a parameter in the parameters panel. */

@@ -2,13 +2,11 @@
 // the paper's column beside the mode of the same motion, the address that keeps the car through a
 // section jump, ?preset= in the query, the frequencies' note with a seat, the printed handout's
 // controls and instructions, and the matrix cells' accessible names.
-import path from "node:path";
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
-import { launch, serve, openPage, root, waitForFrequencies } from "./harness.mjs";
+import { launch, serve, openPage, waitForFrequencies, AXE } from "./harness.mjs";
 import { READY_EXERCISES, exerciseLink } from "../../www/lib/exercise.js";
 
-const AXE = path.join(root, "node_modules", "axe-core", "axe.min.js");
 
 let browser;
 let server;

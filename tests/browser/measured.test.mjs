@@ -8,12 +8,11 @@ import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import fs from "node:fs";
 import path from "node:path";
-import { launch, serve, openPage, screenshot, root, downloadedBytes } from "./harness.mjs";
+import { launch, serve, openPage, screenshot, root, downloadedBytes, seriousViolations } from "./harness.mjs";
 import * as fc from "../../www/pkg/fullcar.js";
 import { parseRecordCsv } from "../../www/lib/record-csv.js";
 
 fc.initSync({ module: fs.readFileSync(path.join(root, "www", "pkg", "fullcar_bg.wasm")) });
-const AXE = path.join(root, "node_modules", "axe-core", "axe.min.js");
 
 /** The sample record as this test reads it, and the solver's evaluation of it in Node. */
 const sample = parseRecordCsv(fs.readFileSync(path.join(root, "www", "data", "sample-ride.csv"), "utf8"));
@@ -174,12 +173,7 @@ test("the panel alone at phone width: no serious or critical axe violation", asy
   await waitForMeasures(page);
   await page.waitForSelector("#measured table.measured-estimates", { timeout: 20000 });
   await page.waitForTimeout(500);
-  await page.addScriptTag({ path: AXE });
-  const result = await page.evaluate(async () => window.axe.run(document, {
-    runOnly: { type: "tag", values: ["wcag2a", "wcag2aa", "wcag21a", "wcag21aa", "wcag22aa", "best-practice", "experimental"] },
-    resultTypes: ["violations"],
-  }));
-  const serious = result.violations.filter((v) => v.impact === "serious" || v.impact === "critical").flatMap((v) => v.nodes.map((n) => `${v.id}: ${n.target.join(" ")}`));
+  const serious = await seriousViolations(page);
   assert.deepEqual(serious, [], serious.join("\n"));
   const width = await page.evaluate(() => document.documentElement.scrollWidth);
   assert.ok(width <= 390, `nothing wider than the phone (${width} px)`);

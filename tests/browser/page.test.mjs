@@ -3,7 +3,7 @@
 // hostile hash without injecting anything, and shows one panel alone for embedding.
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
-import { launch, serve, openPage, waitForFrequencies, shownFrequencies, screenshot, parameterInput } from "./harness.mjs";
+import { launch, serve, openPage, waitForFrequencies, shownFrequencies, screenshot, SCREENSHOTS, parameterInput } from "./harness.mjs";
 
 // The paper's printed natural frequencies (section 3), Hz: the expected values come from the paper,
 // not from the code under test.
@@ -51,10 +51,10 @@ test("the page loads cleanly and shows the seven frequencies of the paper within
   }
   await page.waitForTimeout(800);
   await screenshot(page, "page-full", { fullPage: true });
-  for (const id of ["frequencies", "reduced", "frf", "road", "transient"]) {
+  for (const id of SCREENSHOTS ? ["frequencies", "reduced", "frf", "road", "transient"] : []) {
     await page.locator(`#${id}`).scrollIntoViewIfNeeded();
     await page.waitForTimeout(300);
-    await page.locator(`#${id}`).screenshot({ path: `tests/artifacts/panel-${id}.png` });
+    await screenshot(page.locator(`#${id}`), `panel-${id}`);
   }
   assertClean(record, origin);
   await context.close();
@@ -82,7 +82,7 @@ test("changing k2 changes the frequencies; invalid input is reported at the fiel
   assert.equal(await k2.getAttribute("aria-invalid"), "true");
   await page.waitForTimeout(100);
   assert.deepEqual(await shownFrequencies(page), changed, "the last good results stay");
-  await page.locator('#parameters .param-row[data-parameter="k2"]').screenshot({ path: "tests/artifacts/invalid-field.png" });
+  await screenshot(page.locator('#parameters .param-row[data-parameter="k2"]'), "invalid-field");
 
   // An empty field is reported too, and fixing it clears the message.
   await k2.fill("");

@@ -7,7 +7,7 @@ import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import fs from "node:fs";
 import path from "node:path";
-import { launch, serve, openPage, screenshot, root } from "./harness.mjs";
+import { launch, serve, openPage, screenshot, root, seriousViolations } from "./harness.mjs";
 import * as fc from "../../www/pkg/fullcar.js";
 
 fc.initSync({ module: fs.readFileSync(path.join(root, "www", "pkg", "fullcar_bg.wasm")) });
@@ -17,7 +17,6 @@ const readyProfile = {
   left: ready.left.map((z) => z / 1000),
   right: ready.right.map((z) => z / 1000),
 };
-const AXE = path.join(root, "node_modules", "axe-core", "axe.min.js");
 
 let browser;
 let server;
@@ -102,13 +101,7 @@ test("the profile panel alone on a phone: no serious or critical axe violation",
   await screenshot(page, "profile-panel-phone", { fullPage: true });
   const overflow = await page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
   assert.ok(overflow <= 1, `the page scrolls sideways by ${overflow} px`);
-  await page.addScriptTag({ path: AXE });
-  const result = await page.evaluate(async () => window.axe.run(document, {
-    runOnly: { type: "tag", values: ["wcag2a", "wcag2aa", "wcag21a", "wcag21aa", "wcag22aa", "best-practice", "experimental"] },
-    resultTypes: ["violations"],
-  }));
-  const serious = result.violations.filter((v) => v.impact === "serious" || v.impact === "critical")
-    .flatMap((v) => v.nodes.map((n) => `${v.id} (${v.impact}): ${n.target.join(" ")}`));
+  const serious = await seriousViolations(page);
   assert.deepEqual(serious, [], serious.join("\n"));
   await context.close();
 });
