@@ -137,8 +137,9 @@ export async function mountEverything(page, { typeset = false, openDerivation = 
   await page.waitForFunction(() => document.documentElement.dataset.ready === "true", null, { timeout });
   const names = await page.$$eval("section.panel[data-panel]", (s) => s.map((x) => x.dataset.panel));
   for (const name of names) {
+    // In view until its figures have mounted (a section without figures moves on at once).
     await page.locator(`section[data-panel="${name}"]`).scrollIntoViewIfNeeded();
-    await page.waitForTimeout(200);
+    await page.waitForFunction((n) => [...document.querySelectorAll(`section[data-panel="${n}"] .figure-host[data-figure]`)].every((h) => h.dataset.car), name, { timeout });
   }
   await page.waitForFunction(() => [...document.querySelectorAll(".figure-host[data-figure]")].every((h) => h.dataset.car), null, { timeout });
   if (typeset || openDerivation) {
