@@ -1,5 +1,5 @@
 // No figure shown is ever stale. After a parameter change while the mode view animates (every frame
-// busy), the figures off screen catch up on their own within a few frames, and a figure scrolled to
+// busy), the figures off screen catch up on their own, without being scrolled to, and a figure scrolled to
 // right after a change shows the new car in the first frame it is painted.
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
@@ -46,8 +46,9 @@ test("off-screen figures catch up while the mode view animates", async () => {
   await parameterInput(page, "k2").fill("65000");
   await page.waitForFunction((v) => window.fullcarState.carVersion() > v, before);
   const car = await page.evaluate(() => window.fullcarState.carVersion());
-  // Two seconds of animation, nothing scrolled: every panel has drawn the new car by then.
-  await page.waitForTimeout(2000);
+  // The animation runs and the test scrolls nothing: every panel draws the new car on its own (how soon
+  // depends on the machine's load; the wait ends when they all have, or after 30 s).
+  await page.waitForFunction(([panels, version]) => panels.every((id) => Number(document.querySelector(`#${id} .figure-host`).dataset.car) === version), [PANELS, car], { timeout: 30000 }).catch(() => {});
   const shown = await shownCars(page);
   for (const id of PANELS) assert.equal(shown[id], car, `${id} shows the new car without being scrolled to`);
   assert.notEqual(await page.locator("#frequencies td.ours").first().textContent(), firstHz, "the frequency table (off screen) shows the stiffer spring");

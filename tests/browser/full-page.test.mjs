@@ -82,7 +82,11 @@ for (const [device, viewport] of [["phone", { width: 390, height: 844 }], ["lapt
       const scrolling = await page.$$eval("#derivation .fig-equation-math.fig-scrolls", (boxes) => boxes.map((b) => b.dataset.latex).filter((latex) => !/\\begin\{bmatrix\}/.test(latex)));
       assert.deepEqual(scrolling, [], "every long sum is broken over lines");
     }
-    const violations = (await seriousViolations(page)).map((line) => `light: ${line}`);
+    // On the phone the typeset equations' drawn spans (.katex-html, aria-hidden, 27 000 of the page's
+    // 43 000 elements with every step open) are left to the laptop's audits: the same spans in the
+    // same colours, where both themes check them. Everything else is audited on both devices.
+    const within = device === "phone" ? { include: [["body"]], exclude: [[".katex-html"]] } : null;
+    const violations = (await seriousViolations(page, { context: within })).map((line) => `light: ${line}`);
     if (device === "laptop") {
       await page.emulateMedia({ colorScheme: "dark" });
       await page.waitForFunction(() => matchMedia("(prefers-color-scheme: dark)").matches);

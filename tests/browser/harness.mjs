@@ -108,15 +108,15 @@ export const AXE_TAGS = ["wcag2a", "wcag2aa", "wcag21a", "wcag21aa", "wcag22aa",
 /**
  * axe's serious and critical violations on `page`, as "rule (impact): target — summary" lines.
  * `rules` runs only those rules, `tags` replaces AXE_TAGS, `include` limits the audit to those
- * selectors (axe's context). axe is injected if the page does not have it yet; the page's context
+ * selectors, `context` is axe's context whole (`{ include, exclude }`). axe is injected if the page does not have it yet; the page's context
  * must bypass the page's CSP, which would refuse the injected script.
  */
-export async function seriousViolations(page, { rules = null, tags = AXE_TAGS, include = null } = {}) {
+export async function seriousViolations(page, { rules = null, tags = AXE_TAGS, include = null, context = null } = {}) {
   if (!(await page.evaluate(() => Boolean(window.axe)))) await page.addScriptTag({ path: AXE });
-  const result = await page.evaluate(async ({ rules, tags, include }) => window.axe.run(include ? { include } : document, {
+  const result = await page.evaluate(async ({ rules, tags, within }) => window.axe.run(within ?? document, {
     runOnly: rules ? { type: "rule", values: rules } : { type: "tag", values: tags },
     resultTypes: ["violations"],
-  }), { rules, tags, include });
+  }), { rules, tags, within: context ?? (include ? { include } : null) });
   return result.violations
     .filter((v) => v.impact === "serious" || v.impact === "critical")
     .flatMap((v) => v.nodes.map((n) => `${v.id} (${v.impact}): ${n.target.join(" ")} — ${n.failureSummary?.split("\n")[1]?.trim() ?? ""}`));

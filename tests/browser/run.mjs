@@ -14,9 +14,13 @@ import path from "node:path";
 import { launchServer, serve, root } from "./harness.mjs";
 
 const here = path.join(root, "tests", "browser");
+// The longest files first (measured: the full page's two mounts 4–5 minutes of one line, the hostile
+// links and the per-panel audits 1–2 each), so that the two lines end near each other.
+const LONGEST = ["full-page.test.mjs", "hostile-links.test.mjs", "a11y.test.mjs", "catchup.test.mjs", "glossary.test.mjs"];
+const weight = (f) => (LONGEST.includes(f) ? LONGEST.indexOf(f) : LONGEST.length);
 const files = process.argv.slice(2).length
   ? process.argv.slice(2)
-  : fs.readdirSync(here).filter((f) => f.endsWith(".test.mjs")).sort().map((f) => path.join("tests", "browser", f));
+  : fs.readdirSync(here).filter((f) => f.endsWith(".test.mjs")).sort((a, b) => weight(a) - weight(b) || a.localeCompare(b)).map((f) => path.join("tests", "browser", f));
 
 const browserServer = await launchServer();
 const server = await serve();
