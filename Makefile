@@ -20,11 +20,13 @@ PYTHON_VENV := tests/reference/.venv
 
 setup: setup-rust setup-node
 
+# wasm-bindgen-cli without its TLS stack (rustls and ring): the wasm suite runs under Node and the
+# tools download nothing.
 setup-rust:
 	@rustup target list --installed | grep -qx wasm32-unknown-unknown || rustup target add wasm32-unknown-unknown
 	@if ! wasm-bindgen --version 2>/dev/null | grep -q " $(WASM_BINDGEN_VERSION)$$"; then \
-	  echo "installing wasm-bindgen-cli $(WASM_BINDGEN_VERSION) (about 3 minutes)"; \
-	  cargo install wasm-bindgen-cli --version $(WASM_BINDGEN_VERSION) --force; \
+	  echo "installing wasm-bindgen-cli $(WASM_BINDGEN_VERSION) (about 4 minutes)"; \
+	  cargo install wasm-bindgen-cli --version $(WASM_BINDGEN_VERSION) --no-default-features --force; \
 	fi
 
 setup-node:
