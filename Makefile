@@ -72,21 +72,24 @@ test-wasm: setup-rust
 test-node: build
 	node --test --test-concurrency=2 tests/node/
 
+BROWSER_SUITE := node tests/browser/run.mjs
+
 test-browser: build setup-browser setup-python
-	node tests/browser/run.mjs
+	$(BROWSER_SUITE)
 
 # The browser suite saving its screenshots of the panels to tests/artifacts/ (for a reader to look at).
 screenshots: build setup-browser setup-python
-	FULLCAR_SCREENSHOTS=1 node tests/browser/run.mjs
+	FULLCAR_SCREENSHOTS=1 $(BROWSER_SUITE)
 
 # The native suite (after Chromium and the Python references, on a fresh machine) runs beside the rest
 # of the work up to the browser suite: the wasm-bindgen install (on a fresh machine), the wasm suite,
 # the modules' build and the Node suite (two target folders, two locks; the native suite needs none
-# of what the other line installs or builds). Then the browser suite on the built modules.
+# of what the other line installs or builds). Then the browser suite on the modules just built (not
+# `make test-browser`, whose build would run wasm-bindgen and wasm-opt again).
 test: setup-node
 	bash tools/run-parallel.sh "$(MAKE) --no-print-directory setup-browser setup-python test-native" \
 	  "$(MAKE) --no-print-directory test-wasm && $(MAKE) --no-print-directory test-node"
-	$(MAKE) --no-print-directory test-browser
+	$(BROWSER_SUITE)
 
 dist: build
 	node tools/dist.mjs

@@ -1,8 +1,9 @@
 // The mode view in the page: its buttons carry the solver's mode labels, the forced response is
 // computed through the page's scheduler, and a link with an enormous car (B = 1e12 m, L1 = 1e7 m)
-// still animates at 30 frames per second or more: the per-frame work is bounded by the screen,
-// not by the car's metres. The frame count is a behaviour bound (a link must not freeze the page),
-// counted over two seconds of requestAnimationFrame-driven drawing, not a benchmark.
+// animates as often as the paper's car: the per-frame work is bounded by the screen, not by the
+// car's metres. The two cars' drawings are counted side by side over the same two seconds of
+// requestAnimationFrame-driven drawing, so the comparison holds whatever the machine's load; it is
+// a behaviour bound (a link must not freeze the page), not a benchmark.
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import { launch, serve, openPage, screenshot, parameterInput } from "./harness.mjs";
@@ -55,13 +56,18 @@ function assertClean(record) {
 }
 
 for (const [hash, what] of [["#B=1e12", "a track of 2·10¹² m"], ["#L1=1e7", "a wheelbase of 10⁷ m"]]) {
-  test(`?panel=modes${hash} (${what}) animates at 30 frames per second or more`, async () => {
-    const { page, context, record } = await openModes(hash);
-    const draws = await drawsOver(page, 2000);
-    assert.ok(draws >= 60, `${draws} drawings of the 3-D view in 2 s`);
-    await screenshot(page, `modes-${hash.slice(1).replace(/[^A-Za-z0-9]+/g, "-")}`);
-    assertClean(record);
-    await context.close();
+  test(`?panel=modes${hash} (${what}) animates as often as the paper's car`, async () => {
+    // Both animate side by side over the same two seconds, so that both see the machine's load.
+    const hostile = await openModes(hash);
+    const paper = await openModes("");
+    const [draws, paperDraws] = await Promise.all([drawsOver(hostile.page, 2000), drawsOver(paper.page, 2000)]);
+    assert.ok(draws >= 10, `the 3-D view animates: ${draws} drawings in 2 s`);
+    assert.ok(draws >= 0.7 * paperDraws, `${draws} drawings of the 3-D view in 2 s, against ${paperDraws} for the paper's car in the same 2 s`);
+    await screenshot(hostile.page, `modes-${hash.slice(1).replace(/[^A-Za-z0-9]+/g, "-")}`);
+    assertClean(hostile.record);
+    assertClean(paper.record);
+    await hostile.context.close();
+    await paper.context.close();
   });
 }
 
