@@ -159,7 +159,8 @@ test("the whole page with every extension at once and then back to the paper's c
     assert.deepEqual(refusals, [], "no panel's computation was refused");
     // Back to the paper's car: seven coordinates, two groups, everywhere.
     await page.evaluate(() => { location.hash = ""; });
-    await page.waitForFunction(() => document.querySelectorAll("#frequencies td.ours").length === 7, null, { timeout: 20000 });
+    // Every mounted panel recomputes for the new car first: a long wait on a loaded machine.
+    await page.waitForFunction(() => document.querySelectorAll("#frequencies td.ours").length === 7, null, { timeout: 60000 });
     assert.equal(await page.evaluate(() => window.fullcarState.model.groups.length), 2);
     assert.deepEqual(await page.$$eval(".figure-unavailable", (nodes) => nodes.map((n) => n.textContent)), [], "every figure is available");
     assert.deepEqual(warnings.filter((w) => /failed/.test(w)), [], "no figure failed to mount or follow");

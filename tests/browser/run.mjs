@@ -3,9 +3,11 @@
 // contexts stay isolated), and www/ is served once. `node --test tests/browser/<file>` alone still
 // works: the harness then starts a browser and a server of its own.
 //
-// Two files run at a time (BROWSER_TEST_CONCURRENCY overrides): much of a browser test is waiting
-// on the page (its frames, its timers, the server), which the other file's work fills. Measured on
-// 2 cores, the same hour: 850 s one file at a time, 607 s two at a time, every test passing.
+// One file at a time by default; BROWSER_TEST_CONCURRENCY=2 runs two, since much of a browser test
+// is waiting on the page (its frames, its timers, the server), which the other file's work fills.
+// Measured on 2 cores, the same hour: 850 s one file at a time, 607 s two at a time. On this machine
+// at half its speed, two at a time pushed the heaviest pages past their waits' limits (the whole
+// page recomputing every panel beside the full-page audits), so the default stays at one.
 //
 // usage: node tests/browser/run.mjs [test files…]   (default: every tests/browser/*.test.mjs)
 import { spawn } from "node:child_process";
@@ -25,7 +27,7 @@ const files = process.argv.slice(2).length
 const browserServer = await launchServer();
 const server = await serve();
 const started = Date.now();
-const child = spawn(process.execPath, ["--test", `--test-concurrency=${process.env.BROWSER_TEST_CONCURRENCY || 2}`, ...files], {
+const child = spawn(process.execPath, ["--test", `--test-concurrency=${process.env.BROWSER_TEST_CONCURRENCY || 1}`, ...files], {
   cwd: root,
   stdio: "inherit",
   env: { ...process.env, FULLCAR_BROWSER_WS: browserServer.wsEndpoint(), FULLCAR_SERVER_URL: server.url },
