@@ -349,7 +349,7 @@ test("axe finds no serious or critical violation in the Glossary, the marks and 
     // The popover's colours follow the theme: it is drawn on the panels' background.
     const colours = await page.evaluate(() => [getComputedStyle(document.querySelector(".glossary-popover")).backgroundColor, getComputedStyle(document.querySelector("section.panel")).backgroundColor]);
     assert.equal(colours[0], colours[1], `${colorScheme}: the popover on the panels' colour`);
-    const violations = await seriousViolations(page, { include: [["#glossary"], ["#glossary-popover"], [".term"]], tags: AXE_TAGS.filter((tag) => tag !== "experimental") });
+    const violations = await seriousViolations(page, { context: { include: [["#glossary"], ["#glossary-popover"], [".term"]] }, tags: AXE_TAGS.filter((tag) => tag !== "experimental") });
     assert.deepEqual(violations, [], violations.join("\n"));
     if (colorScheme === "dark") await screenshot(page, "glossary-popover-dark");
     await context.close();

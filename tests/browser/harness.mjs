@@ -107,16 +107,16 @@ export const AXE_TAGS = ["wcag2a", "wcag2aa", "wcag21a", "wcag21aa", "wcag22aa",
 
 /**
  * axe's serious and critical violations on `page`, as "rule (impact): target — summary" lines.
- * `rules` runs only those rules, `tags` replaces AXE_TAGS, `include` limits the audit to those
- * selectors, `context` is axe's context whole (`{ include, exclude }`). axe is injected if the page does not have it yet; the page's context
- * must bypass the page's CSP, which would refuse the injected script.
+ * `rules` runs only those rules, `tags` replaces AXE_TAGS, `context` is axe's context (`{ include,
+ * exclude }`; the whole document by default). axe is injected if the page does not have it yet; the
+ * page's context must bypass the page's CSP, which would refuse the injected script.
  */
-export async function seriousViolations(page, { rules = null, tags = AXE_TAGS, include = null, context = null } = {}) {
+export async function seriousViolations(page, { rules = null, tags = AXE_TAGS, context = null } = {}) {
   if (!(await page.evaluate(() => Boolean(window.axe)))) await page.addScriptTag({ path: AXE });
-  const result = await page.evaluate(async ({ rules, tags, within }) => window.axe.run(within ?? document, {
+  const result = await page.evaluate(async ({ rules, tags, context }) => window.axe.run(context ?? document, {
     runOnly: rules ? { type: "rule", values: rules } : { type: "tag", values: tags },
     resultTypes: ["violations"],
-  }), { rules, tags, within: context ?? (include ? { include } : null) });
+  }), { rules, tags, context });
   return result.violations
     .filter((v) => v.impact === "serious" || v.impact === "critical")
     .flatMap((v) => v.nodes.map((n) => `${v.id} (${v.impact}): ${n.target.join(" ")} — ${n.failureSummary?.split("\n")[1]?.trim() ?? ""}`));
